@@ -1,0 +1,1 @@
+poise_module(core SOURCES check.cpp)

@@ -1,0 +1,199 @@
+#include "poise/geom/exact_input.hpp"
+
+#include <cctype>
+#include <cstdlib>
+#include <sstream>
+
+#include <CGAL/Fraction_traits.h>
+#include <mpfr.h>
+
+namespace poise::geom {
+
+namespace {
+using ET = FT::ET;
+using FracTraits = CGAL::Fraction_traits<ET>;
+using Integer = FracTraits::Numerator_type;
+
+// bound on decimal exponents: anything larger is not a physical quantity and would only blow up memory
+constexpr long kMaxExponent = 400;
+
+bool all_digits(const std::string& s) {
+  if (s.empty()) {
+    return false;
+  }
+  for (char c : s) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// decimal digit string → integer; GMP's string constructors would read a leading 0 as octal
+Integer decimal_integer(std::string digits) {
+  std::size_t nz = digits.find_first_not_of('0');
+  digits = nz == std::string::npos ? "0" : digits.substr(nz);
+  return Integer(digits.c_str());
+}
+
+Integer pow10(long k) {
+  Integer r(1);
+  for (long i = 0; i < k; ++i) {
+    r *= Integer(10);
+  }
+  return r;
+}
+
+FT make_fraction(const Integer& num, const Integer& den) { return FT(FracTraits::Compose()(num, den)); }
+
+std::string integer_text(const Integer& z) {
+  std::ostringstream os;
+  os << z;
+  return os.str();
+}
+
+// decimal literal in JSON grammar (optionally with a leading '+'): -?int(.frac)?([eE][+-]?exp)?
+std::optional<FT> parse_decimal(const std::string& text) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) {
+    negative = text[i] == '-';
+    ++i;
+  }
+  std::size_t e = text.find_first_of("eE", i);
+  std::string mantissa = text.substr(i, e == std::string::npos ? std::string::npos : e - i);
+  long exponent = 0;
+  if (e != std::string::npos) {
+    std::string ex = text.substr(e + 1);
+    std::size_t j = 0;
+    bool eneg = false;
+    if (j < ex.size() && (ex[j] == '-' || ex[j] == '+')) {
+      eneg = ex[j] == '-';
+      ++j;
+    }
+    std::string digits = ex.substr(j);
+    if (!all_digits(digits) || digits.size() > 6) {
+      return std::nullopt;
+    }
+    exponent = std::strtol(digits.c_str(), nullptr, 10);
+    if (eneg) {
+      exponent = -exponent;
+    }
+  }
+  std::size_t dot = mantissa.find('.');
+  std::string int_part = mantissa.substr(0, dot);
+  std::string frac_part = dot == std::string::npos ? "" : mantissa.substr(dot + 1);
+  if (!all_digits(int_part) || (dot != std::string::npos && !all_digits(frac_part))) {
+    return std::nullopt;
+  }
+  exponent -= static_cast<long>(frac_part.size());
+  if (exponent > kMaxExponent || exponent < -kMaxExponent) {
+    return std::nullopt;
+  }
+  Integer num = decimal_integer(int_part + frac_part);
+  if (negative) {
+    num = -num;
+  }
+  if (exponent >= 0) {
+    return make_fraction(num * pow10(exponent), Integer(1));
+  }
+  return make_fraction(num, pow10(-exponent));
+}
+}  // namespace
+
+
+std::optional<FT> parse_exact(const std::string& text) {
+  std::size_t slash = text.find('/');
+  if (slash == std::string::npos) {
+    return parse_decimal(text);
+  }
+  // "a/b": a a signed integer, b a positive integer
+  std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  std::string a_digits = (!a.empty() && (a[0] == '-' || a[0] == '+')) ? a.substr(1) : a;
+  if (!all_digits(a_digits) || !all_digits(b)) {
+    return std::nullopt;
+  }
+  Integer den = decimal_integer(b);
+  if (den == Integer(0)) {
+    return std::nullopt;
+  }
+  Integer num = decimal_integer(a_digits);
+  if (!a.empty() && a[0] == '-') {
+    num = -num;
+  }
+  return make_fraction(num, den);
+}
+
+
+Vector2 unit_vector_from_deg(const FT& deg_in) {
+  // reduce to (-180, 180]
+  FT deg = deg_in;
+  while (deg > FT(180)) {
+    deg -= FT(360);
+  }
+  while (deg <= FT(-180)) {
+    deg += FT(360);
+  }
+  // exact axis directions
+  if (deg == FT(0)) return Vector2(1, 0);
+  if (deg == FT(90)) return Vector2(0, 1);
+  if (deg == FT(180)) return Vector2(-1, 0);
+  if (deg == FT(-90)) return Vector2(0, -1);
+  // keep |θ| ≤ 90° so that t = tan(θ/2) ∈ [-1, 1]; otherwise flip by 180° and negate at the end
+  bool flip = false;
+  if (deg > FT(90)) {
+    deg -= FT(180);
+    flip = true;
+  } else if (deg < FT(-90)) {
+    deg += FT(180);
+    flip = true;
+  }
+  Integer num, den;
+  FracTraits::Decompose()(CGAL::exact(deg), num, den);
+  // t = tan(θ/2) in 256-bit floating point, θ = deg·π/180
+  mpfr_t t, d, pi;
+  mpfr_inits2(256, t, d, pi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_str(t, integer_text(num).c_str(), 10, MPFR_RNDN);
+  mpfr_set_str(d, integer_text(den).c_str(), 10, MPFR_RNDN);
+  mpfr_div(t, t, d, MPFR_RNDN);
+  mpfr_const_pi(pi, MPFR_RNDN);
+  mpfr_mul(t, t, pi, MPFR_RNDN);
+  mpfr_div_ui(t, t, 360, MPFR_RNDN);
+  mpfr_tan(t, t, MPFR_RNDN);
+  // q = round(t·2^64)/2^64: |Δθ| ≤ 2|Δt| ≤ 2^-64 ≈ 5.4e-20 rad
+  mpfr_mul_2ui(t, t, 64, MPFR_RNDN);
+  mpfr_rint(t, t, MPFR_RNDN);
+  mpfr_exp_t ex;
+  char* s = mpfr_get_str(nullptr, &ex, 10, 0, t, MPFR_RNDN);
+  // mpfr_get_str gives digits d1d2... with value 0.d1d2...·10^ex; t is an integer here
+  std::string digits(s);
+  mpfr_free_str(s);
+  mpfr_clears(t, d, pi, static_cast<mpfr_ptr>(nullptr));
+  bool neg = !digits.empty() && digits[0] == '-';
+  if (neg) {
+    digits.erase(0, 1);
+  }
+  long nd = static_cast<long>(digits.size());
+  if (ex >= nd) {
+    digits += std::string(static_cast<std::size_t>(ex - nd), '0');
+  } else {
+    digits = digits.substr(0, static_cast<std::size_t>(ex > 0 ? ex : 0));
+    if (digits.empty()) {
+      digits = "0";
+    }
+  }
+  Integer qn = decimal_integer(digits);
+  if (neg) {
+    qn = -qn;
+  }
+  Integer two64(1);
+  for (int i = 0; i < 64; ++i) {
+    two64 *= Integer(2);
+  }
+  FT q = make_fraction(qn, two64);
+  FT one_q2 = FT(1) + q * q;
+  Vector2 u((FT(1) - q * q) / one_q2, FT(2) * q / one_q2);
+  return flip ? -u : u;
+}
+
+}  // namespace poise::geom

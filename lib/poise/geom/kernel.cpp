@@ -1,0 +1,83 @@
+#include "poise/geom/kernel.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <CGAL/Fraction_traits.h>
+
+namespace poise::geom {
+
+namespace {
+using ET = FT::ET;
+using FracTraits = CGAL::Fraction_traits<ET>;
+using Integer = FracTraits::Numerator_type;
+
+void decompose(const FT& x, Integer& num, Integer& den) {
+  FracTraits::Decompose()(CGAL::exact(x), num, den);
+  // normalise the sign onto the numerator
+  if (CGAL::is_negative(den)) {
+    num = -num;
+    den = -den;
+  }
+}
+
+std::string integer_text(const Integer& z) {
+  std::ostringstream os;
+  os << z;
+  return os.str();
+}
+
+// exact integer square root when z is a perfect square
+bool integer_sqrt(const Integer& z, Integer& r) {
+  if (CGAL::is_negative(z)) {
+    return false;
+  }
+  Integer s = CGAL::sqrt(z);  // floor sqrt for GMP integers
+  if (s * s != z) {
+    return false;
+  }
+  r = s;
+  return true;
+}
+}  // namespace
+
+
+std::string to_rational_string(const FT& x) {
+  Integer num, den;
+  decompose(x, num, den);
+  if (den == Integer(1)) {
+    return integer_text(num);
+  }
+  return integer_text(num) + "/" + integer_text(den);
+}
+
+
+double to_double(const FT& x) { return CGAL::to_double(CGAL::exact(x)); }
+
+
+std::string to_decimal_string(const FT& x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", to_double(x));
+  return buf;
+}
+
+
+bool is_integer(const FT& x) {
+  Integer num, den;
+  decompose(x, num, den);
+  return den == Integer(1);
+}
+
+
+bool exact_sqrt(const FT& x, FT& r) {
+  Integer num, den, rn, rd;
+  decompose(x, num, den);
+  if (!integer_sqrt(num, rn) || !integer_sqrt(den, rd)) {
+    return false;
+  }
+  r = FT(FracTraits::Compose()(rn, rd));
+  return true;
+}
+
+}  // namespace poise::geom

@@ -1,0 +1,46 @@
+#pragma once
+// Reader for scene files, version 1 (shared spec scene-format.md). Numbers are read from their JSON text into
+// exact rationals (never through a double). Bad input throws SceneError naming the file, the JSON path, what
+// was expected and what was found.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "poise/stability/scene.hpp"
+
+namespace poise::io {
+
+/// Bad scene input; what() is "FILE: PATH: expected EXPECTED, found FOUND".
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string file, std::string json_path, std::string expected, std::string found);
+  const std::string& file() const { return file_; }
+  /// JSON path in dotted/indexed form, e.g. "contacts[1].friction"; "" for the whole document.
+  const std::string& json_path() const { return json_path_; }
+  const std::string& expected() const { return expected_; }
+  const std::string& found() const { return found_; }
+
+ private:
+  std::string file_, json_path_, expected_, found_;
+};
+
+/// A parsed scene plus what the reader has to say about it.
+struct SceneReadResult {
+  stability::Scene scene;
+  /// Non-fatal remarks, e.g. "FILE: contacts[0].colour: unknown field (ignored)".
+  std::vector<std::string> warnings;
+  /// Facts the output must state, e.g. that a `normal_deg` became a rational unit vector within 1e-15 rad.
+  std::vector<std::string> notes;
+};
+
+/// Reads and validates a scene file.
+/// \throws SceneError on any bad input (unreadable file, not JSON, wrong format tag, missing/mistyped field,
+///         zero normal, negative friction, non-positive radius/mass/gravity, interpenetrating curvatures,
+///         corner on corner).
+SceneReadResult read_scene_file(const std::string& path);
+
+/// Same, from text; `source_name` stands for the file name in messages and is the default scene name.
+SceneReadResult read_scene_string(const std::string& text, const std::string& source_name);
+
+}  // namespace poise::io

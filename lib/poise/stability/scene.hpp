@@ -1,0 +1,78 @@
+#pragma once
+// The scene: one planar rigid body touching fixed curves in one configuration (scene-format.md, v1).
+// An immutable value (Model-like); every algorithm takes it by const reference.
+//
+// Frames: everything is in the world frame W (x right, y up, gravity along −y), metres and newtons.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "poise/geom/kernel.hpp"
+
+namespace poise::stability {
+
+using geom::FT;
+using geom::Point2;
+using geom::Vector2;
+
+/// Local shape of a contact curve at the contact point.
+enum class CurveShape {
+  Corner,  ///< a vertex: radius of curvature 0
+  Line,    ///< straight: radius infinite
+  Arc,     ///< circular arc with a finite nonzero signed radius
+};
+
+/// One side's curve at a contact, as a signed radius of curvature along the contact normal n (which points
+/// from the fixed curve into the body): the centre of curvature is C + rho·n̂.
+/// Body (m-curve): convex → rho = +r, concave → rho = −r.  Ground (f-curve): convex → rho = −r,
+/// concave → rho = +r.  (Signed curvature k = 1/rho, the thesis' k_m, k_f of statics.md §2.1.)
+struct Curve {
+  CurveShape shape = CurveShape::Line;
+  FT rho = FT(0);  ///< signed radius along n [m]; meaningful for Arc only (nonzero)
+
+  static Curve corner() { return {CurveShape::Corner, FT(0)}; }
+  static Curve line() { return {CurveShape::Line, FT(0)}; }
+  /// \pre rho ≠ 0
+  static Curve arc(const FT& rho_signed) { return {CurveShape::Arc, rho_signed}; }
+  bool is_corner() const { return shape == CurveShape::Corner; }
+  bool is_line() const { return shape == CurveShape::Line; }
+  bool is_arc() const { return shape == CurveShape::Arc; }
+};
+
+/// One point contact C_i between the body and a fixed curve.
+struct Contact {
+  std::string id;          ///< name used in output ("c1", ...)
+  Point2 p_WC;             ///< contact point C in W [m]
+  Vector2 n_W;             ///< contact normal in W, from the fixed curve into the body; nonzero, any length [-]
+  FT mu = FT(0);           ///< static Coulomb coefficient μ ≥ 0 (0: frictionless) [-]
+  Curve body;              ///< m-curve (moves with the body)
+  Curve ground;            ///< f-curve (fixed)
+  bool normal_from_deg = false;  ///< normal came from `normal_deg`: a rational unit vector within 1e-15 rad
+
+  bool is_frictionless() const { return CGAL::is_zero(mu); }
+  /// Tangent t = (n_y, −n_x): (t, n) right-handed, |t| = |n|.
+  Vector2 t_W() const { return Vector2(n_W.y(), -n_W.x()); }
+};
+
+/// A constant external force besides gravity.
+struct AppliedForce {
+  Vector2 f_W;            ///< force in W [N]
+  bool at_cg = false;     ///< true: acts at the CG wherever it is; false: at the fixed body point p_WP
+  Point2 p_WP = Point2(0, 0);  ///< point of application in W [m] (this configuration), when !at_cg
+};
+
+/// The whole scene (immutable input).
+struct Scene {
+  std::string name;                    ///< shown in figures; defaults to the file name
+  FT mass = FT(1);                     ///< body mass [kg], > 0
+  FT gravity = FT(981) / FT(100);      ///< gravitational acceleration [m/s²] along −y, > 0
+  std::vector<Contact> contacts;       ///< may be empty
+  std::vector<AppliedForce> applied;   ///< external forces besides gravity
+  std::optional<Point2> p_WG;          ///< a query CG in W [m], if given
+
+  /// Weight W = m g [N].
+  FT weight() const { return mass * gravity; }
+};
+
+}  // namespace poise::stability

@@ -1,0 +1,46 @@
+#include "poise/geom/exact_input.hpp"
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+using poise::geom::FT;
+using poise::geom::parse_exact;
+using poise::geom::to_rational_string;
+
+TEST_CASE("parse_exact: decimals are the rationals they spell", "[geom]") {
+  // expected values: the decimal's definition (digits over a power of ten), reduced by hand
+  CHECK(to_rational_string(*parse_exact("0.1")) == "1/10");
+  CHECK(to_rational_string(*parse_exact("-0.25")) == "-1/4");
+  CHECK(to_rational_string(*parse_exact("981e-2")) == "981/100");
+  CHECK(to_rational_string(*parse_exact("2.5E+2")) == "250");
+  CHECK(to_rational_string(*parse_exact("12")) == "12");
+  CHECK(to_rational_string(*parse_exact("0.30000000000000004")) == "7500000000000001/25000000000000000");
+}
+
+TEST_CASE("parse_exact: rationals a/b", "[geom]") {
+  CHECK(to_rational_string(*parse_exact("1/3")) == "1/3");
+  CHECK(to_rational_string(*parse_exact("-2/7")) == "-2/7");
+  CHECK(to_rational_string(*parse_exact("6/4")) == "3/2");
+  CHECK_FALSE(parse_exact("1/0"));
+  CHECK_FALSE(parse_exact("3/-4"));
+  CHECK_FALSE(parse_exact("abc"));
+  CHECK_FALSE(parse_exact("1.2.3"));
+  CHECK_FALSE(parse_exact(""));
+  CHECK_FALSE(parse_exact("1e999999"));
+}
+
+TEST_CASE("unit_vector_from_deg: exact unit length, angle within 1e-15 rad", "[geom]") {
+  for (const char* d : {"10", "30", "-25", "-155", "36.87", "179.999", "-90", "45", "0.001", "270"}) {
+    FT deg = *parse_exact(d);
+    poise::geom::Vector2 u = poise::geom::unit_vector_from_deg(deg);
+    CHECK(u.squared_length() == FT(1));  // exact: rational point on the unit circle
+    // independent route: long double atan2 of the rational components against the angle
+    long double want = std::stold(d) * 3.14159265358979323846264338327950288L / 180.0L;
+    long double got = std::atan2((long double)poise::geom::to_double(u.y()),
+                                 (long double)poise::geom::to_double(u.x()));
+    long double diff = std::remainder(got - want, 2.0L * 3.14159265358979323846264338327950288L);
+    CHECK(std::fabs((double)diff) < 1e-15);
+  }
+  CHECK(poise::geom::unit_vector_from_deg(FT(90)) == poise::geom::Vector2(0, 1));
+}

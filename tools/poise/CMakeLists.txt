@@ -1,0 +1,8 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+# every subcommand lives in its own cmd_<name>.cpp and registers itself (see command.hpp)
+file(GLOB POISE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(poise_cli ${POISE_CLI_SOURCES})
+set_target_properties(poise_cli PROPERTIES OUTPUT_NAME poise)
+target_link_libraries(poise_cli PRIVATE poise::poise CLI11::CLI11 nlohmann_json::nlohmann_json poise_warnings)
+install(TARGETS poise_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

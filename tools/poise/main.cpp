@@ -1,0 +1,71 @@
+// poise: exact equilibrium and stability regions of a planar body on curved contacts (and the bundled thesis
+// pipeline). Subcommands register themselves (command.hpp).
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+
+#include "command.hpp"
+#include "poise/core/check.hpp"
+
+namespace poise::cli {
+
+std::vector<std::pair<std::string, CommandSetup>>& registered_commands() {
+  static std::vector<std::pair<std::string, CommandSetup>> commands;
+  return commands;
+}
+
+
+bool register_command(const std::string& name, CommandSetup setup) {
+  registered_commands().emplace_back(name, std::move(setup));
+  return true;
+}
+
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) {
+      break;
+    }
+    start = comma + 1;
+  }
+  return parts;
+}
+
+}  // namespace poise::cli
+
+
+int main(int argc, char** argv) {
+  CLI::App app{"poise — exact equilibrium and stability regions of a planar body touching fixed curves"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "poise 0.1.0");
+  auto& commands = poise::cli::registered_commands();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [name, setup] : commands) {
+    setup(app);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    // usage errors are bad input
+    return code == 0 ? 0 : 2;
+  } catch (const poise::cli::ExitStatus& s) {
+    return s.code;
+  } catch (const poise::cli::BadInput& e) {
+    std::cerr << "poise: error: " << e.what() << "\n";
+    return 2;
+  } catch (const poise::InvalidArgument& e) {
+    std::cerr << "poise: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "poise: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
