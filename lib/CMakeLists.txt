@@ -17,7 +17,12 @@ endfunction()
 # poise::<module>); each module is the only place where its third-party dependency is linked
 set(POISE_ALL_MODULES core geom io stability dyn gait viz sim)
 set(POISE_MODULES "")
+# developers working on one module may skip others' unfinished ones: -DPOISE_SKIP_MODULES="gait;dyn"
+set(POISE_SKIP_MODULES "" CACHE STRING "modules not to build (development only)")
 foreach(m IN LISTS POISE_ALL_MODULES)
+  if(m IN_LIST POISE_SKIP_MODULES)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/poise/${m}/CMakeLists.txt)
     add_subdirectory(poise/${m})
     list(APPEND POISE_MODULES ${m})

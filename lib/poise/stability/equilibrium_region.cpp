@@ -1,0 +1,508 @@
+#include "poise/stability/equilibrium_region.hpp"
+
+#include <array>
+#include <functional>
+
+#include "poise/core/check.hpp"
+
+namespace poise::stability {
+
+namespace {
+
+using geom::cross;
+
+FT dot(const Vector2& a, const Vector2& b) { return a * b; }
+
+struct Loads {
+  Vector2 L, R;
+  FT m_F;
+};
+
+// resultants of the loads: L travels with the CG, the rest acts at fixed body points
+Loads loads(const Scene& scene) {
+  Vector2 L(0, -scene.weight());
+  Vector2 F_fixed(0, 0);
+  FT m_F(0);
+  for (const AppliedForce& a : scene.applied) {
+    if (a.at_cg) {
+      L = L + a.f_W;
+    } else {
+      F_fixed = F_fixed + a.f_W;
+      m_F += cross(a.p_WP - CGAL::ORIGIN, a.f_W);
+    }
+  }
+  return {L, -(L + F_fixed), m_F};
+}
+
+// --- small exact dense linear algebra on 3-row column sets (for the per-CG witness) ---
+
+using Col = std::array<FT, 3>;
+
+// reduced row echelon form of a rows×cols matrix (rows = 3), in place; returns the pivot columns
+std::vector<std::size_t> rref(std::vector<std::vector<FT>>& M, std::size_t ncols) {
+  std::vector<std::size_t> pivots;
+  std::size_t r = 0;
+  for (std::size_t c = 0; c < ncols && r < M.size(); ++c) {
+    std::size_t p = r;
+    while (p < M.size() && CGAL::is_zero(M[p][c])) {
+      ++p;
+    }
+    if (p == M.size()) {
+      continue;
+    }
+    std::swap(M[p], M[r]);
+    FT inv = FT(1) / M[r][c];
+    for (FT& v : M[r]) {
+      v *= inv;
+    }
+    for (std::size_t q = 0; q < M.size(); ++q) {
+      if (q != r && !CGAL::is_zero(M[q][c])) {
+        FT f = M[q][c];
+        for (std::size_t k = 0; k < M[q].size(); ++k) {
+          M[q][k] -= f * M[r][k];
+        }
+      }
+    }
+    pivots.push_back(c);
+    ++r;
+  }
+  return pivots;
+}
+
+// α > 0 with Σ α_j cols[j] = b, when the columns are independent and b is in their span with all
+// coefficients strictly positive
+bool positive_solution(const std::vector<Col>& cols, const Col& b, std::vector<FT>& alpha) {
+  const std::size_t k = cols.size();
+  std::vector<std::vector<FT>> M(3, std::vector<FT>(k + 1));
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < k; ++j) {
+      M[i][j] = cols[j][i];
+    }
+    M[i][k] = b[i];
+  }
+  std::vector<std::size_t> piv = rref(M, k + 1);
+  if (piv.size() != k || (!piv.empty() && piv.back() == k)) {
+    return false;  // dependent columns, or inconsistent
+  }
+  for (std::size_t i = k; i < 3; ++i) {
+    if (!CGAL::is_zero(M[i][k])) {
+      return false;
+    }
+  }
+  alpha.assign(k, FT(0));
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!CGAL::is_positive(M[i][k])) {
+      return false;
+    }
+    alpha[i] = M[i][k];
+  }
+  return true;
+}
+
+// strictly positive null vector, when the null space of the columns is exactly one-dimensional
+bool positive_null_vector(const std::vector<Col>& cols, std::vector<FT>& alpha) {
+  const std::size_t k = cols.size();
+  std::vector<std::vector<FT>> M(3, std::vector<FT>(k));
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < k; ++j) {
+      M[i][j] = cols[j][i];
+    }
+  }
+  std::vector<std::size_t> piv = rref(M, k);
+  if (piv.size() + 1 != k) {
+    return false;
+  }
+  // the free column f; x_f = 1, x_pivot(i) = −M[i][f]
+  std::size_t f = 0;
+  for (std::size_t c = 0, p = 0; c < k; ++c) {
+    if (p < piv.size() && piv[p] == c) {
+      ++p;
+    } else {
+      f = c;
+    }
+  }
+  alpha.assign(k, FT(0));
+  alpha[f] = FT(1);
+  for (std::size_t i = 0; i < piv.size(); ++i) {
+    alpha[piv[i]] = -M[i][f];
+  }
+  for (const FT& a : alpha) {
+    if (!CGAL::is_positive(a)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// visits every subset of {0..n-1} of size 1..kmax (indices ascending)
+void for_each_subset(std::size_t n, std::size_t kmax,
+                     const std::function<void(const std::vector<std::size_t>&)>& visit) {
+  std::vector<std::size_t> idx;
+  std::function<void(std::size_t)> rec = [&](std::size_t start) {
+    if (!idx.empty()) {
+      visit(idx);
+    }
+    if (idx.size() == kmax) {
+      return;
+    }
+    for (std::size_t i = start; i < n; ++i) {
+      idx.push_back(i);
+      rec(i + 1);
+      idx.pop_back();
+    }
+  };
+  rec(0);
+}
+
+// a point of maximal support of P = {α ≥ 0 : Σ α_j (e_j, m_j) = (R, v)} over the allowed edges: the mean of
+// all vertices plus the sum of all extreme rays of the recession cone (a relative-interior point)
+bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<bool>& allowed, const Vector2& R,
+                       const FT& v, std::vector<FT>& alpha) {
+  std::vector<std::size_t> ids;
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    if (allowed[j]) {
+      ids.push_back(j);
+    }
+  }
+  const Col b{R.x(), R.y(), v};
+  std::vector<FT> sum(edges.size(), FT(0));
+  std::size_t nvert = 0;
+  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y()) && CGAL::is_zero(v)) {
+    ++nvert;  // α = 0
+  }
+  std::vector<FT> rays(edges.size(), FT(0));
+  std::vector<Col> cols;
+  std::vector<FT> sol;
+  for_each_subset(ids.size(), 4, [&](const std::vector<std::size_t>& sub) {
+    cols.clear();
+    for (std::size_t s : sub) {
+      const ConeEdge& e = edges[ids[s]];
+      cols.push_back(Col{e.e_W.x(), e.e_W.y(), e.m});
+    }
+    if (sub.size() <= 3 && positive_solution(cols, b, sol)) {
+      ++nvert;
+      for (std::size_t i = 0; i < sub.size(); ++i) {
+        sum[ids[sub[i]]] += sol[i];
+      }
+    }
+    if (sub.size() >= 2 && positive_null_vector(cols, sol)) {
+      for (std::size_t i = 0; i < sub.size(); ++i) {
+        rays[ids[sub[i]]] += sol[i];
+      }
+    }
+  });
+  if (nvert == 0) {
+    return false;
+  }
+  alpha.assign(edges.size(), FT(0));
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    alpha[j] = sum[j] / FT(static_cast<int>(nvert)) + rays[j];
+  }
+  return true;
+}
+
+}  // namespace
+
+
+std::string to_string(EquilibriumRegion::Kind kind) {
+  switch (kind) {
+    case EquilibriumRegion::Kind::Empty: return "empty";
+    case EquilibriumRegion::Kind::Line: return "line";
+    case EquilibriumRegion::Kind::Strip: return "strip";
+    case EquilibriumRegion::Kind::HalfPlane: return "half-plane";
+    case EquilibriumRegion::Kind::Plane: return "plane";
+  }
+  return "?";
+}
+
+
+FT EquilibriumRegion::s_of(const Point2& p_WG) const { return cross(L_W, p_WG - CGAL::ORIGIN); }
+
+
+bool EquilibriumRegion::is_vertical() const {
+  return CGAL::is_zero(L_W.x()) && CGAL::is_negative(L_W.y());
+}
+
+
+std::optional<FT> EquilibriumRegion::x_lo() const {
+  POISE_CHECK_ARG(is_vertical(), "x bounds exist only for a vertical strip (no CG force with x component)");
+  if (!s_lo) {
+    return std::nullopt;
+  }
+  return *s_lo / -L_W.y();
+}
+
+
+std::optional<FT> EquilibriumRegion::x_hi() const {
+  POISE_CHECK_ARG(is_vertical(), "x bounds exist only for a vertical strip (no CG force with x component)");
+  if (!s_hi) {
+    return std::nullopt;
+  }
+  return *s_hi / -L_W.y();
+}
+
+
+Point2 EquilibriumRegion::point_on_bound(const FT& s) const {
+  POISE_CHECK_ARG(!CGAL::is_zero(L_W.squared_length()), "the CG load L is zero: no bounding lines");
+  // G0 = s (−L_y, L_x)/|L|² satisfies L × G0 = s
+  FT k = s / L_W.squared_length();
+  return Point2(-L_W.y() * k, L_W.x() * k);
+}
+
+
+CGAL::Bounded_side EquilibriumRegion::side_of(const Point2& p_WG) const {
+  if (kind == Kind::Empty) {
+    return CGAL::ON_UNBOUNDED_SIDE;
+  }
+  if (kind == Kind::Plane) {
+    return CGAL::ON_BOUNDED_SIDE;
+  }
+  FT s = s_of(p_WG);
+  CGAL::Comparison_result lo = s_lo ? CGAL::compare(s, *s_lo) : CGAL::LARGER;
+  CGAL::Comparison_result hi = s_hi ? CGAL::compare(s, *s_hi) : CGAL::SMALLER;
+  if (lo == CGAL::SMALLER || hi == CGAL::LARGER) {
+    return CGAL::ON_UNBOUNDED_SIDE;
+  }
+  if (lo == CGAL::EQUAL || hi == CGAL::EQUAL) {
+    return CGAL::ON_BOUNDARY;
+  }
+  return CGAL::ON_BOUNDED_SIDE;
+}
+
+
+std::vector<ConeEdge> cone_edges(const Scene& scene) {
+  std::vector<ConeEdge> edges;
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const Contact& c = scene.contacts[i];
+    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
+    POISE_CHECK_ARG(!CGAL::is_negative(c.mu), "contact " + c.id + ": negative friction");
+    Vector2 C = c.p_WC - CGAL::ORIGIN;
+    if (c.is_frictionless()) {
+      edges.push_back({i, 0, c.n_W, cross(C, c.n_W)});
+    } else {
+      for (int side : {+1, -1}) {
+        Vector2 e = c.n_W + (side * c.mu) * c.t_W();
+        edges.push_back({i, side, e, cross(C, e)});
+      }
+    }
+  }
+  return edges;
+}
+
+
+EquilibriumRegion equilibrium_region(const Scene& scene) {
+  EquilibriumRegion region;
+  Loads ld = loads(scene);
+  region.L_W = ld.L;
+  region.R_W = ld.R;
+  region.m_F = ld.m_F;
+  region.edges = cone_edges(scene);
+  const auto& E = region.edges;
+  const Vector2& R = ld.R;
+
+  // candidate values of Σ α m at basic solutions (≤ 2 nonzero α: two equality rows)
+  std::optional<FT> lo, hi;
+  auto consider = [&](const FT& value, EdgeCombination comb) {
+    if (!lo || value < *lo) {
+      lo = value;
+      region.at_lo = comb;
+    }
+    if (!hi || value > *hi) {
+      hi = value;
+      region.at_hi = std::move(comb);
+    }
+  };
+  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y())) {
+    consider(FT(0), {});
+  }
+  for (std::size_t j = 0; j < E.size(); ++j) {
+    const Vector2& e = E[j].e_W;
+    if (CGAL::is_zero(cross(e, R)) && CGAL::is_positive(dot(e, R))) {
+      FT a = dot(R, e) / dot(e, e);
+      consider(a * E[j].m, {{j, a}});
+    }
+  }
+  for (std::size_t j = 0; j < E.size(); ++j) {
+    for (std::size_t k = j + 1; k < E.size(); ++k) {
+      FT d = cross(E[j].e_W, E[k].e_W);
+      if (CGAL::is_zero(d)) {
+        continue;
+      }
+      FT aj = cross(R, E[k].e_W) / d, ak = cross(E[j].e_W, R) / d;
+      if (CGAL::is_negative(aj) || CGAL::is_negative(ak)) {
+        continue;
+      }
+      EdgeCombination comb;
+      if (!CGAL::is_zero(aj)) comb.push_back({j, aj});
+      if (!CGAL::is_zero(ak)) comb.push_back({k, ak});
+      consider(aj * E[j].m + ak * E[k].m, std::move(comb));
+    }
+  }
+  if (!lo) {
+    region.kind = EquilibriumRegion::Kind::Empty;
+    return region;
+  }
+
+  // unboundedness: extreme rays of {α ≥ 0 : Σ α e = 0} (support ≤ 3) carrying a nonzero couple
+  bool pos_couple = false, neg_couple = false;
+  auto couple = [&](const FT& moment) {
+    pos_couple = pos_couple || CGAL::is_positive(moment);
+    neg_couple = neg_couple || CGAL::is_negative(moment);
+  };
+  for (std::size_t i = 0; i < E.size() && !(pos_couple && neg_couple); ++i) {
+    for (std::size_t j = i + 1; j < E.size(); ++j) {
+      const Vector2 &ei = E[i].e_W, &ej = E[j].e_W;
+      FT d = cross(ei, ej);
+      if (CGAL::is_zero(d)) {
+        // anti-parallel pair: c e_i + e_j = 0 with c = −(e_i·e_j)/|e_i|² > 0
+        if (CGAL::is_negative(dot(ei, ej))) {
+          couple(-dot(ei, ej) / dot(ei, ei) * E[i].m + E[j].m);
+        }
+        continue;
+      }
+      for (std::size_t k = 0; k < E.size(); ++k) {
+        if (k == i || k == j) {
+          continue;
+        }
+        // a e_i + b e_j = −e_k with a, b > 0
+        const Vector2& ek = E[k].e_W;
+        FT a = cross(ej, ek) / d, b = cross(ek, ei) / d;
+        if (CGAL::is_positive(a) && CGAL::is_positive(b)) {
+          couple(a * E[i].m + b * E[j].m + E[k].m);
+        }
+      }
+    }
+  }
+
+  if (!neg_couple) {
+    region.s_lo = *lo + ld.m_F;
+  } else {
+    region.at_lo.clear();
+  }
+  if (!pos_couple) {
+    region.s_hi = *hi + ld.m_F;
+  } else {
+    region.at_hi.clear();
+  }
+  if (CGAL::is_zero(ld.L.squared_length())) {
+    // s(G) ≡ 0: every CG or none
+    bool ok = (!region.s_lo || !CGAL::is_positive(*region.s_lo)) &&
+              (!region.s_hi || !CGAL::is_negative(*region.s_hi));
+    region.kind = ok ? EquilibriumRegion::Kind::Plane : EquilibriumRegion::Kind::Empty;
+    return region;
+  }
+  if (!region.s_lo && !region.s_hi) {
+    region.kind = EquilibriumRegion::Kind::Plane;
+  } else if (!region.s_lo || !region.s_hi) {
+    region.kind = EquilibriumRegion::Kind::HalfPlane;
+  } else if (*region.s_lo == *region.s_hi) {
+    region.kind = EquilibriumRegion::Kind::Line;
+  } else {
+    region.kind = EquilibriumRegion::Kind::Strip;
+  }
+  return region;
+}
+
+
+EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG) {
+  EquilibriumVerdict out;
+  const std::size_t n = scene.contacts.size();
+  out.f_W.assign(n, Vector2(0, 0));
+  out.a.assign(n, FT(0));
+  out.b.assign(n, FT(0));
+  out.nu_squared.assign(n, FT(0));
+  out.active.assign(n, false);
+  CGAL::Bounded_side side = region.side_of(p_WG);
+  if (side == CGAL::ON_UNBOUNDED_SIDE) {
+    if (region.kind == EquilibriumRegion::Kind::Empty) {
+      out.reason = "no CG position is in equilibrium: the friction cones cannot balance the load";
+    } else {
+      out.reason = "the CG lies outside the equilibrium " + to_string(region.kind);
+    }
+    return out;
+  }
+  out.equilibrium = true;
+  out.on_boundary = side == CGAL::ON_BOUNDARY || region.kind == EquilibriumRegion::Kind::Line;
+
+  // maximal-support witness; then drop contacts that can only carry load on a cone edge, until either no
+  // loaded contact is saturated (not saturated) or the balance becomes infeasible (saturated)
+  const FT v = region.s_of(p_WG) - region.m_F;
+  std::vector<bool> allowed(region.edges.size(), true);
+  std::vector<FT> alpha, first;
+  bool have_first = false;
+  while (true) {
+    if (!max_support_point(region.edges, allowed, region.R_W, v, alpha)) {
+      POISE_ASSERT(have_first);  // the full problem is feasible inside the region
+      out.friction_saturated = true;
+      alpha = first;
+      break;
+    }
+    if (!have_first) {
+      first = alpha;
+      have_first = true;
+    }
+    // per-contact count of positive edges among the frictional ones
+    std::vector<int> pos(n, 0), total(n, 0);
+    for (std::size_t j = 0; j < region.edges.size(); ++j) {
+      const ConeEdge& e = region.edges[j];
+      if (e.side != 0) {
+        ++total[e.contact];
+        if (CGAL::is_positive(alpha[j])) {
+          ++pos[e.contact];
+        }
+      }
+    }
+    bool saturated = false;
+    for (std::size_t j = 0; j < region.edges.size(); ++j) {
+      const ConeEdge& e = region.edges[j];
+      if (e.side != 0 && pos[e.contact] == 1) {
+        saturated = true;
+      }
+    }
+    if (!saturated) {
+      break;
+    }
+    // a saturated contact must be unloaded in any unsaturated equilibrium: remove both its edges
+    for (std::size_t j = 0; j < region.edges.size(); ++j) {
+      const ConeEdge& e = region.edges[j];
+      if (e.side != 0 && pos[e.contact] == 1) {
+        allowed[j] = false;
+      }
+    }
+  }
+
+  // contact forces from the edge coefficients
+  for (std::size_t j = 0; j < region.edges.size(); ++j) {
+    const ConeEdge& e = region.edges[j];
+    if (CGAL::is_zero(alpha[j])) {
+      continue;
+    }
+    const Contact& c = scene.contacts[e.contact];
+    out.f_W[e.contact] = out.f_W[e.contact] + alpha[j] * e.e_W;
+    out.a[e.contact] += alpha[j];
+    out.b[e.contact] += alpha[j] * FT(e.side) * c.mu;
+    out.active[e.contact] = true;
+  }
+  const FT W2 = scene.weight() * scene.weight();
+  for (std::size_t i = 0; i < n; ++i) {
+    // (f·n̂)² = (a |n|²)² / |n|² = a² |n|²
+    out.nu_squared[i] = out.a[i] * out.a[i] * scene.contacts[i].n_W.squared_length() / W2;
+  }
+  out.reason = out.friction_saturated ? "in equilibrium only with a contact force on a friction-cone edge"
+                                      : "in equilibrium";
+  if (out.on_boundary) {
+    out.reason += " (on the boundary of the equilibrium region)";
+  }
+  return out;
+}
+
+
+std::string nu_text(const FT& nu_squared) {
+  FT r;
+  if (geom::exact_sqrt(nu_squared, r)) {
+    return geom::to_rational_string(r);
+  }
+  return "sqrt(" + geom::to_rational_string(nu_squared) + ")";
+}
+
+}  // namespace poise::stability

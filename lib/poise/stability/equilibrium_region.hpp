@@ -1,0 +1,105 @@
+#pragma once
+// Exact equilibrium region of the CG (statics.md §2): the set of CG positions G for which contact forces
+// inside the friction cones balance gravity and the applied forces. Frame W throughout, SI units.
+//
+// Let L be the resultant of the forces that travel with the CG (gravity −W ŷ plus applied forces given
+// "at": "cg"), R = −L − Σ F_fixed the total contact force required, and m_F the moment of the fixed applied
+// forces about the origin. With edge generators e_j of the cones and their moments m_j = C(j) × e_j,
+//     G is in equilibrium  ⇔  s(G) − m_F ∈ M = { Σ α_j m_j : α ≥ 0, Σ α_j e_j = R },   s(G) := L × G.
+// M is an interval, so the region is a strip between two lines parallel to L (vertical with gravity alone).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CGAL/enum.h>
+
+#include "poise/stability/scene.hpp"
+
+namespace poise::stability {
+
+/// One edge of a contact's friction cone (a generator of the contact forces it can carry).
+struct ConeEdge {
+  std::size_t contact;  ///< index into Scene::contacts
+  int side;             ///< +1: e = n + μ t, −1: e = n − μ t, 0: frictionless e = n
+  Vector2 e_W;          ///< edge direction in W (exact, same scale as the contact normal) [-]
+  FT m;                 ///< moment about the W origin of the unit-coefficient force e at C: C × e [m]
+};
+
+/// A sparse nonnegative combination Σ α_k e_k of cone edges (indices into EquilibriumRegion::edges).
+using EdgeCombination = std::vector<std::pair<std::size_t, FT>>;
+
+/// The exact equilibrium region {G : s_lo ≤ L × G ≤ s_hi} (bounds absent = unbounded).
+struct EquilibriumRegion {
+  enum class Kind {
+    Empty,      ///< no CG position is in equilibrium
+    Line,       ///< a single line (s_lo = s_hi)
+    Strip,      ///< a strip of positive width
+    HalfPlane,  ///< one bound at infinity
+    Plane,      ///< every CG (force closure, or L = 0 with a feasible balance)
+  };
+  Kind kind = Kind::Empty;
+  Vector2 L_W;   ///< resultant of the forces that travel with the CG, in W [N]
+  Vector2 R_W;   ///< total contact force required, in W [N]
+  FT m_F;        ///< moment of the fixed applied forces about the W origin [N m]
+  std::vector<ConeEdge> edges;  ///< all cone edges of the scene, in contact order
+  std::optional<FT> s_lo, s_hi;  ///< bounds of s(G) = L × G [N m]; nullopt = −∞ / +∞
+  EdgeCombination at_lo, at_hi;  ///< contact forces (Σ α e = R) attaining the bounds, when finite
+
+  /// s(G) = L × G [N m] for a CG in W [m].
+  FT s_of(const Point2& p_WG) const;
+  /// True when L is vertical (gravity and vertical CG forces only): then the strip is x_lo ≤ x ≤ x_hi.
+  bool is_vertical() const;
+  /// Bounds as abscissae [m] when is_vertical() (x = s / (−L_y)); nullopt when unbounded on that side.
+  std::optional<FT> x_lo() const;
+  std::optional<FT> x_hi() const;
+  /// A point in W on the bounding line s(G) = s [m] (the foot of the perpendicular from the origin).
+  /// \pre L ≠ 0
+  Point2 point_on_bound(const FT& s) const;
+  /// ON_BOUNDED_SIDE strictly inside, ON_BOUNDARY on a bounding line (or on the line region), else
+  /// ON_UNBOUNDED_SIDE; exact.
+  CGAL::Bounded_side side_of(const Point2& p_WG) const;
+};
+
+/// Human-readable name of a region kind: "empty", "line", "strip", "half-plane", "plane".
+std::string to_string(EquilibriumRegion::Kind kind);
+
+/// Cone edges of every contact of the scene, in contact order (+ before −).
+std::vector<ConeEdge> cone_edges(const Scene& scene);
+
+/// The exact equilibrium region of the scene (statics.md §2.4: generator-pair enumeration for the bounds,
+/// extreme rays of the recession cone for unboundedness). O(k²) pairs + O(k³) triples for k cone edges.
+/// \note exact (Epeck rationals); no sampling, no tolerance.
+EquilibriumRegion equilibrium_region(const Scene& scene);
+
+/// Equilibrium verdict for one CG, with an exact witness.
+struct EquilibriumVerdict {
+  bool equilibrium = false;
+  /// G lies on a bounding line of the region (or the region is a line): equilibrium only in the limit.
+  bool on_boundary = false;
+  /// Every equilibrium force distribution puts some loaded frictional contact on an edge of its cone (impending
+  /// slip): then the stance is at most `critical` (scene-format.md).
+  bool friction_saturated = false;
+  /// Witness contact forces f_i in W [N], one per contact (zero for unloaded contacts). It has maximal support
+  /// (every contact that can carry load in some equilibrium carries load here) unless friction_saturated is
+  /// false because a witness without saturated contacts was found, which is then the one reported.
+  std::vector<Vector2> f_W;
+  /// f_i = a_i n_i + b_i t_i on the scene's (not necessarily unit) normal n_i and tangent t_i [N/|n|].
+  std::vector<FT> a, b;
+  /// ν_i² = (f_i · n̂_i)² / W² (exact; ν_i itself is irrational when |n_i| is).
+  std::vector<FT> nu_squared;
+  /// f_i ≠ 0 in the witness.
+  std::vector<bool> active;
+  std::string reason;  ///< why not, when !equilibrium; otherwise a short description
+};
+
+/// Decides whether the CG at p_WG [m, W] is in equilibrium, exactly, with a witness.
+/// \param[in] region  equilibrium_region(scene) of the same scene.
+EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
+
+/// ν_i as exact text: "p/q" when ν_i² is a rational square, else "sqrt(p/q)".
+std::string nu_text(const FT& nu_squared);
+
+}  // namespace poise::stability
