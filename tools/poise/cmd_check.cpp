@@ -1,0 +1,72 @@
+// `poise check SCENE [--cg x,y] [--json]`: the verdict for one CG (scene-format.md "What tools must answer").
+// poise-module: io
+#include <iostream>
+
+#include "command.hpp"
+#include "report.hpp"
+
+namespace {
+
+struct CheckOptions {
+  std::string scene;
+  std::string cg;
+  bool json = false;
+};
+
+void run_check(const CheckOptions& o) {
+  poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
+  const auto& scene = in.scene;
+  poise::geom::Point2 G = poise::cli::query_cg(in, o.cg, o.scene);
+  auto region = poise::stability::equilibrium_region(scene);
+  auto v = poise::stability::equilibrium_at(scene, region, G);
+  // the second-order stability verdict is the stability core's (issue 3); until then: unknown
+  std::string stability = v.equilibrium ? "unknown" : "none";
+  if (o.json) {
+    nlohmann::json j;
+    j["scene"] = scene.name;
+    j["file"] = o.scene;
+    j["cg"] = poise::cli::exact_point(G);
+    j["cg_decimal"] = poise::cli::decimal_point(G);
+    j["equilibrium"] = v.equilibrium;
+    j["stability"] = stability;
+    j["reason"] = v.reason;
+    j["on_boundary"] = v.on_boundary;
+    j["friction_saturated"] = v.friction_saturated;
+    if (v.equilibrium) {
+      j["contacts"] = poise::cli::witness_json(scene, v);
+    }
+    j["equilibrium_region"] = poise::cli::region_json(region);
+    j["notes"] = in.notes;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "scene: " << scene.name << "\ncg: (" << poise::geom::to_rational_string(G.x()) << ", "
+            << poise::geom::to_rational_string(G.y()) << ")\nequilibrium: " << (v.equilibrium ? "yes" : "no")
+            << "\nstability: " << stability << "\nreason: " << v.reason << "\n";
+  if (v.equilibrium) {
+    for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+      std::cout << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded")
+                << ", force (" << poise::geom::to_rational_string(v.f_W[i].x()) << ", "
+                << poise::geom::to_rational_string(v.f_W[i].y())
+                << ") N, nu = " << poise::stability::nu_text(v.nu_squared[i]) << "\n";
+    }
+  }
+  std::cout << poise::cli::region_text(region) << "\n";
+  for (const std::string& n : in.notes) {
+    std::cout << "note: " << n << "\n";
+  }
+}
+
+void setup_check(CLI::App& app) {
+  auto o = std::make_shared<CheckOptions>();
+  auto* cmd = app.add_subcommand("check", "equilibrium and stability verdict for one CG position");
+  cmd->add_option("SCENE", o->scene, "scene file (poise-scene/1 JSON)")->required();
+  cmd->add_option("--cg", o->cg, "CG position x,y in the world frame [m] (exact: 0.1 or 1/3); "
+                                 "default: the scene's `cg` field");
+  cmd->add_flag("--json", o->json, "print the verdict as JSON (exact rationals as strings)");
+  cmd->callback([o] { run_check(*o); });
+}
+
+}  // namespace
+
+POISE_REGISTER_COMMAND("check", setup_check);
