@@ -21,7 +21,7 @@ function(poise_test module)
 endfunction()
 
 # a module's tests: tests/<module>/CMakeLists.txt if present (extra deps), else every .cpp there
-foreach(m IN LISTS POISE_MODULES tools)
+foreach(m IN LISTS POISE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m})
@@ -29,5 +29,12 @@ foreach(m IN LISTS POISE_MODULES tools)
     if(_srcs)
       poise_test(${m} SOURCES ${_srcs})
     endif()
+  endif()
+endforeach()
+
+# suites that are not one module's: CLI end-to-end tests, installed-package consumer
+foreach(d IN ITEMS tools cli install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+    add_subdirectory(${d})
   endif()
 endforeach()

@@ -1,0 +1,6 @@
+# end-to-end tests of the `poise` CLI on the bundled scenes
+if(TARGET poise_cli AND "io" IN_LIST POISE_MODULES)
+  add_test(NAME "cli: region answers every T14/T15 case exactly"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/theory_regions.sh $<TARGET_FILE:poise_cli>
+            ${PROJECT_SOURCE_DIR}/examples/theory)
+endif()
