@@ -1,0 +1,241 @@
+#include "poise/io/json_exact.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "poise/geom/exact_input.hpp"
+#include "poise/io/scene_reader.hpp"
+
+namespace poise::io {
+
+const JsonValue* JsonValue::find(const std::string& key) const {
+  for (const auto& m : members) {
+    if (m.first == key) {
+      return &m.second;
+    }
+  }
+  return nullptr;
+}
+
+namespace {
+
+using json = nlohmann::json;
+
+// SAX handler that builds the exact document; stops (returns false) at the first problem and keeps it
+class ExactDomBuilder : public nlohmann::json_sax<json> {
+ public:
+  struct Problem {
+    std::string path, expected, found;
+  };
+
+  explicit ExactDomBuilder(const std::string& text) : text_(text) {}
+
+  std::optional<JsonValue> root;
+  std::optional<Problem> problem;
+
+  bool null() override { return add(JsonValue{}); }
+
+  bool boolean(bool val) override {
+    JsonValue v;
+    v.kind = JsonValue::Kind::Bool;
+    v.boolean = val;
+    return add(std::move(v));
+  }
+
+  bool number_integer(number_integer_t val) override { return add_number(std::to_string(val)); }
+
+  bool number_unsigned(number_unsigned_t val) override { return add_number(std::to_string(val)); }
+
+  // the literal text, not the double: 0.1 stays 1/10; integers beyond 64 bits arrive here too
+  bool number_float(number_float_t /*val*/, const string_t& s) override { return add_number(s); }
+
+  bool string(string_t& val) override {
+    JsonValue v;
+    v.kind = JsonValue::Kind::String;
+    v.text = val;
+    return add(std::move(v));
+  }
+
+  bool binary(binary_t& /*val*/) override {
+    problem = Problem{path(), "JSON text", "binary data"};
+    return false;
+  }
+
+  bool start_object(std::size_t /*elements*/) override {
+    JsonValue v;
+    v.kind = JsonValue::Kind::Object;
+    return open(std::move(v));
+  }
+
+  bool key(string_t& val) override {
+    Frame& f = stack_.back();
+    if (!f.keys.insert(val).second) {
+      f.key = val;
+      problem = Problem{path(), "each key at most once in an object", "a second " + quote_json(val)};
+      return false;
+    }
+    f.key = val;
+    return true;
+  }
+
+  bool end_object() override { return close(); }
+
+  bool start_array(std::size_t /*elements*/) override {
+    JsonValue v;
+    v.kind = JsonValue::Kind::Array;
+    return open(std::move(v));
+  }
+
+  bool end_array() override { return close(); }
+
+  bool parse_error(std::size_t position, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& ex) override {
+    // `position` counts the bytes read, the offending one included; report its 0-based offset, line, column
+    std::size_t offset = position > 0 ? position - 1 : 0;
+    offset = std::min(offset, text_.size());
+    std::size_t line = 1, line_start = 0;
+    for (std::size_t i = 0; i < offset; ++i) {
+      if (text_[i] == '\n') {
+        ++line;
+        line_start = i + 1;
+      }
+    }
+    // ex.what(): "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
+    std::string msg = ex.what();
+    std::size_t bracket = msg.find("] ");
+    if (msg.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) {
+      msg = msg.substr(bracket + 2);
+    }
+    if (msg.rfind("parse error at line ", 0) == 0) {
+      std::size_t colon = msg.find(": ");
+      if (colon != std::string::npos) {
+        msg = msg.substr(colon + 2);
+      }
+    }
+    // the message quotes the input: keep it printable, valid UTF-8
+    std::string clean = json(msg).dump(-1, ' ', false, json::error_handler_t::replace);
+    msg = clean.substr(1, clean.size() - 2);
+    syntax_error = "invalid JSON at line " + std::to_string(line) + ", column " +
+                   std::to_string(offset - line_start + 1) + " (byte offset " + std::to_string(offset) +
+                   "): " + msg;
+    return false;
+  }
+
+  std::string syntax_error;
+
+ private:
+  struct Frame {
+    JsonValue value;
+    std::string key;             // objects: key of the member being read
+    std::set<std::string> keys;  // objects: keys seen so far
+  };
+  std::vector<Frame> stack_;
+  const std::string& text_;
+
+  // JSON path of the value being read now (or of the container on top when it is complete)
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : stack_) {
+      if (f.value.kind == JsonValue::Kind::Array) {
+        p += "[" + std::to_string(f.value.items.size()) + "]";
+      } else {
+        p += (p.empty() ? "" : ".") + f.key;
+      }
+    }
+    return p;
+  }
+
+  bool add_number(const std::string& text) {
+    JsonValue v;
+    v.kind = JsonValue::Kind::Number;
+    v.text = text;
+    v.number = geom::parse_exact(text);  // nullopt only for absurd exponents (|e| > 400)
+    return add(std::move(v));
+  }
+
+  bool add(JsonValue v) {
+    if (stack_.empty()) {
+      root = std::move(v);
+      return true;
+    }
+    Frame& f = stack_.back();
+    if (f.value.kind == JsonValue::Kind::Array) {
+      f.value.items.push_back(std::move(v));
+    } else {
+      f.value.members.emplace_back(f.key, std::move(v));
+    }
+    return true;
+  }
+
+  bool open(JsonValue v) {
+    if (stack_.size() >= kMaxJsonDepth) {
+      problem = Problem{path(), "arrays/objects nested at most " + std::to_string(kMaxJsonDepth) + " deep",
+                        "deeper nesting"};
+      return false;
+    }
+    stack_.push_back(Frame{std::move(v), {}, {}});
+    return true;
+  }
+
+  bool close() {
+    JsonValue v = std::move(stack_.back().value);
+    stack_.pop_back();
+    return add(std::move(v));
+  }
+};
+
+}  // namespace
+
+
+JsonValue parse_json_exact(const std::string& text, const std::string& file) {
+  ExactDomBuilder builder(text);
+  bool ok = false;
+  try {
+    ok = json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true);
+  } catch (const json::exception& e) {
+    // not expected from the SAX parser, but never let a library exception escape untranslated
+    throw SceneError(file, "", "valid JSON", std::string("invalid JSON: ") + e.what());
+  }
+  if (builder.problem) {
+    throw SceneError(file, builder.problem->path, builder.problem->expected, builder.problem->found);
+  }
+  if (!ok || !builder.root) {
+    throw SceneError(file, "", "valid JSON",
+                     builder.syntax_error.empty() ? std::string("invalid JSON") : builder.syntax_error);
+  }
+  return std::move(*builder.root);
+}
+
+
+std::string quote_json(const std::string& s) {
+  constexpr std::size_t kMax = 80;
+  std::string cut = s.size() > kMax ? s.substr(0, kMax) : s;
+  std::string q = json(cut).dump(-1, ' ', false, json::error_handler_t::replace);
+  if (s.size() > kMax) {
+    q += "...";
+  }
+  return q;
+}
+
+
+std::string describe_json(const JsonValue& v) {
+  switch (v.kind) {
+    case JsonValue::Kind::Null:
+      return "null";
+    case JsonValue::Kind::Bool:
+      return v.boolean ? "true" : "false";
+    case JsonValue::Kind::Number:
+      return v.text.size() > 80 ? v.text.substr(0, 80) + "..." : v.text;
+    case JsonValue::Kind::String:
+      return quote_json(v.text);
+    case JsonValue::Kind::Array:
+      return "an array";
+    case JsonValue::Kind::Object:
+      return "an object";
+  }
+  return "an unknown value";
+}
+
+}  // namespace poise::io

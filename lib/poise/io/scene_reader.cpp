@@ -1,0 +1,427 @@
+#include "poise/io/scene_reader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+
+#include <CGAL/Fraction_traits.h>
+
+#include "poise/geom/exact_input.hpp"
+#include "poise/io/json_exact.hpp"
+
+namespace poise::io {
+
+namespace {
+std::string scene_error_message(const std::string& file, const std::string& path, const std::string& expected,
+                                const std::string& found) {
+  std::string m = file + ": ";
+  if (!path.empty()) {
+    m += path + ": ";
+  }
+  return m + "expected " + expected + ", found " + found;
+}
+}  // namespace
+
+SceneError::SceneError(std::string file, std::string json_path, std::string expected, std::string found)
+    : std::runtime_error(scene_error_message(file, json_path, expected, found)),
+      file_(std::move(file)),
+      json_path_(std::move(json_path)),
+      expected_(std::move(expected)),
+      found_(std::move(found)) {}
+
+namespace {
+
+using geom::FT;
+using geom::Point2;
+using geom::Vector2;
+using stability::AppliedForce;
+using stability::Contact;
+using stability::Curve;
+using stability::Scene;
+using Kind = JsonValue::Kind;
+
+const char* const kFormatTag = "poise-scene/1";
+const char* const kNumberExpected = "a number or a rational string \"a/b\"";
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// deg reduced exactly into [0, 360): unit_vector_from_deg reduces by repeated ±360, so huge angles must not
+// reach it unreduced
+FT reduce_degrees(const FT& deg) {
+  using ET = FT::ET;
+  using FracTraits = CGAL::Fraction_traits<ET>;
+  using Integer = FracTraits::Numerator_type;
+  Integer num, den;
+  FracTraits::Decompose()(CGAL::exact(deg / FT(360)), num, den);
+  if (CGAL::is_negative(den)) {
+    num = -num;
+    den = -den;
+  }
+  Integer q = num / den;  // truncates toward zero
+  if (CGAL::is_negative(num) && q * den != num) {
+    q = q - Integer(1);  // floor
+  }
+  return deg - FT(360) * FT(FracTraits::Compose()(q, Integer(1)));
+}
+
+// the state of one read: file name for messages, warnings and notes collected on the way
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  std::vector<std::string> warnings, notes;
+
+  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
+    throw SceneError(file_, path, expected, found);
+  }
+
+  // every member of `obj` that is not in `known` becomes a warning
+  void warn_unknown(const JsonValue& obj, const std::string& path, std::initializer_list<const char*> known) {
+    for (const auto& m : obj.members) {
+      bool ok = false;
+      for (const char* k : known) {
+        ok = ok || m.first == k;
+      }
+      if (!ok) {
+        warnings.push_back(file_ + ": " + join(path, m.first) + ": unknown field '" + m.first + "' (ignored)");
+      }
+    }
+  }
+
+  void warn(const std::string& path, const std::string& what) { warnings.push_back(file_ + ": " + path + ": " + what); }
+  void note(const std::string& path, const std::string& what) { notes.push_back(file_ + ": " + path + ": " + what); }
+
+  const JsonValue& require(const JsonValue& obj, const std::string& path, const std::string& key,
+                           const std::string& expected) const {
+    const JsonValue* v = obj.find(key);
+    if (!v) {
+      fail(join(path, key), expected, "missing");
+    }
+    return *v;
+  }
+
+  void require_object(const JsonValue& v, const std::string& path, const std::string& expected) const {
+    if (v.kind != Kind::Object) {
+      fail(path, expected, describe_json(v));
+    }
+  }
+
+  // an exact number: a JSON number, or a string "a/b" (or a decimal) giving a rational
+  FT number(const JsonValue& v, const std::string& path) const {
+    if (v.kind == Kind::Number) {
+      if (!v.number) {
+        fail(path, "a number with a decimal exponent within +-400", describe_json(v));
+      }
+      return *v.number;
+    }
+    if (v.kind == Kind::String) {
+      if (std::optional<FT> x = geom::parse_exact(v.text)) {
+        return *x;
+      }
+    }
+    fail(path, kNumberExpected, describe_json(v));
+  }
+
+  FT positive(const JsonValue& v, const std::string& path) const {
+    FT x = number(v, path);
+    if (!CGAL::is_positive(x)) {
+      fail(path, "a number > 0", describe_json(v));
+    }
+    return x;
+  }
+
+  // [a, b] of two exact numbers; `shape` names the pair in messages, e.g. "[x, y]"
+  std::pair<FT, FT> pair(const JsonValue& v, const std::string& path, const std::string& shape) const {
+    std::string expected = shape + ": an array of 2 numbers";
+    if (v.kind != Kind::Array) {
+      fail(path, expected, describe_json(v));
+    }
+    if (v.items.size() != 2) {
+      fail(path, expected, "an array of " + std::to_string(v.items.size()) + " element" +
+                               (v.items.size() == 1 ? "" : "s"));
+    }
+    return {number(v.items[0], index(path, 0)), number(v.items[1], index(path, 1))};
+  }
+
+  Point2 point(const JsonValue& v, const std::string& path) const {
+    auto xy = pair(v, path, "[x, y]");
+    return Point2(xy.first, xy.second);
+  }
+
+  // one side's curve object; `body`: the m-curve (convex → +r), else the f-curve (convex → −r)
+  Curve curve(const JsonValue& v, const std::string& path, bool body) {
+    const std::string expected_curve =
+        "a curve {\"shape\": \"corner\" | \"line\" | \"arc\", ...}";
+    require_object(v, path, expected_curve);
+    warn_unknown(v, path, {"shape", "radius", "side"});
+    const JsonValue& shape = require(v, path, "shape", "\"corner\", \"line\" or \"arc\"");
+    std::string spath = join(path, "shape");
+    if (shape.kind != Kind::String ||
+        (shape.text != "corner" && shape.text != "line" && shape.text != "arc")) {
+      fail(spath, "\"corner\", \"line\" or \"arc\"", describe_json(shape));
+    }
+    if (shape.text != "arc") {
+      for (const char* k : {"radius", "side"}) {
+        if (v.find(k)) {
+          warn(join(path, k), std::string("field '") + k + "' is ignored for shape " + quote_json(shape.text));
+        }
+      }
+      return shape.text == "corner" ? Curve::corner() : Curve::line();
+    }
+    FT r = positive(require(v, path, "radius", "a number > 0"), join(path, "radius"));
+    const JsonValue& side = require(v, path, "side", "\"convex\" or \"concave\"");
+    if (side.kind != Kind::String || (side.text != "convex" && side.text != "concave")) {
+      fail(join(path, "side"), "\"convex\" or \"concave\"", describe_json(side));
+    }
+    bool convex = side.text == "convex";
+    // scene.hpp: body convex → +r, concave → −r; ground convex → −r, concave → +r
+    return Curve::arc(convex == body ? r : -r);
+  }
+
+  // a signed curvature k along n (kappa_m/kappa_f): 0 is a line, else an arc with rho = 1/k
+  Curve curve_from_kappa(const JsonValue& v, const std::string& path) const {
+    FT k = number(v, path);
+    return CGAL::is_zero(k) ? Curve::line() : Curve::arc(FT(1) / k);
+  }
+
+  Contact contact(const JsonValue& v, const std::string& path, std::size_t i,
+                  std::map<std::string, std::string>& id_paths) {
+    require_object(v, path, "a contact object {\"point\": ..., \"normal\": ..., \"body\": ..., \"ground\": ...}");
+    warn_unknown(v, path,
+                 {"id", "point", "normal", "normal_deg", "friction", "body", "ground", "kappa_m", "kappa_f"});
+    Contact c;
+    // id
+    std::string id_path = join(path, "id");
+    if (const JsonValue* id = v.find("id")) {
+      if (id->kind != Kind::String || id->text.empty()) {
+        fail(id_path, "a nonempty string", describe_json(*id));
+      }
+      c.id = id->text;
+    } else {
+      c.id = "c" + std::to_string(i + 1);
+    }
+    auto [it, fresh] = id_paths.emplace(c.id, id_path);
+    if (!fresh) {
+      std::string what = v.find("id") ? quote_json(c.id) : "missing (default " + quote_json(c.id) + ")";
+      fail(id_path, "an id no other contact has", what + ", already the id of " + it->second);
+    }
+    // point
+    c.p_WC = point(require(v, path, "point", "[x, y]: an array of 2 numbers"), join(path, "point"));
+    // normal: exactly one of normal / normal_deg
+    const JsonValue* normal = v.find("normal");
+    const JsonValue* normal_deg = v.find("normal_deg");
+    if (normal && normal_deg) {
+      fail(join(path, "normal_deg"), "exactly one of normal and normal_deg", "both");
+    }
+    if (!normal && !normal_deg) {
+      fail(join(path, "normal"), "[nx, ny]: an array of 2 numbers (or normal_deg)", "missing");
+    }
+    if (normal) {
+      std::string npath = join(path, "normal");
+      auto n = pair(*normal, npath, "[nx, ny]");
+      if (CGAL::is_zero(n.first) && CGAL::is_zero(n.second)) {
+        fail(npath, "a nonzero vector [nx, ny]",
+             "[" + describe_json(normal->items[0]) + ", " + describe_json(normal->items[1]) + "]");
+      }
+      c.n_W = Vector2(n.first, n.second);
+    } else {
+      std::string dpath = join(path, "normal_deg");
+      FT deg = number(*normal_deg, dpath);
+      c.n_W = geom::unit_vector_from_deg(reduce_degrees(deg));
+      c.normal_from_deg = true;
+      note(dpath, "the normal of contact " + c.id + " is a rational unit vector within 1e-15 rad of " +
+                      describe_json(*normal_deg) + " degrees");
+    }
+    // friction
+    if (const JsonValue* mu = v.find("friction")) {
+      std::string fpath = join(path, "friction");
+      c.mu = number(*mu, fpath);
+      if (CGAL::is_negative(c.mu)) {
+        fail(fpath, "a number >= 0", describe_json(*mu));
+      }
+    }
+    // curves: body or kappa_m, ground or kappa_f
+    c.body = side_curve(v, path, "body", "kappa_m", true);
+    c.ground = side_curve(v, path, "ground", "kappa_f", false);
+    bool kappa_given = v.find("kappa_m") || v.find("kappa_f");
+    if (kappa_given && (c.body.is_corner() || c.ground.is_corner())) {
+      const char* kfield = v.find("kappa_m") ? "kappa_m" : "kappa_f";
+      fail(join(path, kfield),
+           "body and ground curves (kappa_m/kappa_f may replace them only when neither side is a corner)",
+           std::string(c.body.is_corner() ? "body" : "ground") + " is a corner");
+    }
+    check_non_penetration(c, path);
+    return c;
+  }
+
+  Curve side_curve(const JsonValue& v, const std::string& path, const char* curve_key, const char* kappa_key,
+                   bool body) {
+    const JsonValue* cv = v.find(curve_key);
+    const JsonValue* kv = v.find(kappa_key);
+    if (cv && kv) {
+      fail(join(path, kappa_key), std::string("either ") + curve_key + " or " + kappa_key + ", not both",
+           "both");
+    }
+    if (kv) {
+      return curve_from_kappa(*kv, join(path, kappa_key));
+    }
+    if (!cv) {
+      fail(join(path, curve_key),
+           std::string("a curve {\"shape\": \"corner\" | \"line\" | \"arc\", ...} (or ") + kappa_key + ")",
+           "missing");
+    }
+    return curve(*cv, join(path, curve_key), body);
+  }
+
+  // local non-penetration: k_m − k_f > 0 with k = 1/rho (line 0, body corner +inf, ground corner −inf)
+  void check_non_penetration(const Contact& c, const std::string& path) const {
+    const std::string expected =
+        "locally non-penetrating curves: k_m - k_f > 0 with k = 1/rho signed along the normal (a corner on a "
+        "line or an arc, or curvatures with k_m > k_f)";
+    if (c.body.is_corner() && c.ground.is_corner()) {
+      fail(path, expected, "corner on corner (no contact normal)");
+    }
+    if (c.body.is_corner() || c.ground.is_corner()) {
+      return;
+    }
+    FT k_m = c.body.is_line() ? FT(0) : FT(1) / c.body.rho;
+    FT k_f = c.ground.is_line() ? FT(0) : FT(1) / c.ground.rho;
+    FT d = k_m - k_f;
+    if (CGAL::is_positive(d)) {
+      return;
+    }
+    std::string ks = "k_m = " + geom::to_rational_string(k_m) + ", k_f = " + geom::to_rational_string(k_f);
+    if (c.body.is_line() && c.ground.is_line()) {
+      fail(path, expected,
+           "line on line (flat-on-flat point contact: model a flush edge as two corner contacts at its ends)");
+    }
+    if (CGAL::is_zero(d)) {
+      fail(path, expected, "conforming curves, " + ks + " (k_m - k_f = 0: the contact is not a point)");
+    }
+    fail(path, expected, "interpenetrating curves, " + ks + " (k_m - k_f = " + geom::to_rational_string(d) + ")");
+  }
+
+  AppliedForce applied(const JsonValue& v, const std::string& path) {
+    require_object(v, path, "an applied force {\"force\": [fx, fy], \"at\": [x, y] | \"cg\"}");
+    warn_unknown(v, path, {"force", "at"});
+    AppliedForce a;
+    auto f = pair(require(v, path, "force", "[fx, fy]: an array of 2 numbers"), join(path, "force"), "[fx, fy]");
+    a.f_W = Vector2(f.first, f.second);
+    std::string apath = join(path, "at");
+    const JsonValue& at = require(v, path, "at", "[x, y] or \"cg\"");
+    if (at.kind == Kind::String && at.text == "cg") {
+      a.at_cg = true;
+    } else if (at.kind == Kind::Array) {
+      a.p_WP = point(at, apath);
+    } else {
+      fail(apath, "[x, y] or \"cg\"", describe_json(at));
+    }
+    return a;
+  }
+
+  Scene scene(const JsonValue& root, const std::string& default_name) {
+    require_object(root, "", "a JSON object (a poise-scene/1 document)");
+    const JsonValue* format = root.find("format");
+    std::string tag = std::string("\"") + kFormatTag + "\"";
+    if (!format) {
+      fail("format", tag, "missing");
+    }
+    if (format->kind != Kind::String || format->text != kFormatTag) {
+      fail("format", tag, describe_json(*format));
+    }
+    warn_unknown(root, "", {"format", "name", "mass", "gravity", "contacts", "applied", "cg"});
+    Scene s;
+    s.name = default_name;
+    if (const JsonValue* name = root.find("name")) {
+      if (name->kind != Kind::String) {
+        fail("name", "a string", describe_json(*name));
+      }
+      s.name = name->text;
+    }
+    if (const JsonValue* m = root.find("mass")) {
+      s.mass = positive(*m, "mass");
+    }
+    if (const JsonValue* g = root.find("gravity")) {
+      s.gravity = positive(*g, "gravity");
+    }
+    const JsonValue& contacts = require(root, "", "contacts", "an array of contacts (may be empty)");
+    if (contacts.kind != Kind::Array) {
+      fail("contacts", "an array of contacts (may be empty)", describe_json(contacts));
+    }
+    std::map<std::string, std::string> id_paths;
+    for (std::size_t i = 0; i < contacts.items.size(); ++i) {
+      s.contacts.push_back(contact(contacts.items[i], index("contacts", i), i, id_paths));
+    }
+    if (const JsonValue* applied_v = root.find("applied")) {
+      if (applied_v->kind != Kind::Array) {
+        fail("applied", "an array of applied forces", describe_json(*applied_v));
+      }
+      for (std::size_t i = 0; i < applied_v->items.size(); ++i) {
+        s.applied.push_back(applied(applied_v->items[i], index("applied", i)));
+      }
+    }
+    if (const JsonValue* cg = root.find("cg")) {
+      s.p_WG = point(*cg, "cg");
+    }
+    return s;
+  }
+
+ private:
+  std::string file_;
+};
+
+// "dir/stairs.json" → "stairs"
+std::string default_scene_name(const std::string& source_name) {
+  std::string n = source_name;
+  std::size_t slash = n.find_last_of('/');
+  if (slash != std::string::npos) {
+    n = n.substr(slash + 1);
+  }
+  const std::string ext = ".json";
+  if (n.size() > ext.size() && n.compare(n.size() - ext.size(), ext.size(), ext) == 0) {
+    n = n.substr(0, n.size() - ext.size());
+  }
+  return n;
+}
+
+}  // namespace
+
+
+SceneReadResult read_scene_string(const std::string& text, const std::string& source_name) {
+  JsonValue root = parse_json_exact(text, source_name);
+  Reader reader(source_name);
+  SceneReadResult r;
+  r.scene = reader.scene(root, default_scene_name(source_name));
+  r.warnings = std::move(reader.warnings);
+  r.notes = std::move(reader.notes);
+  return r;
+}
+
+
+SceneReadResult read_scene_file(const std::string& path) {
+  const std::string expected = "a readable scene file";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw SceneError(path, "", expected, "a directory");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    int e = errno;
+    throw SceneError(path, "", expected,
+                     std::string("a file that cannot be opened (") + (e ? std::strerror(e) : "unknown error") + ")");
+  }
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) {
+    throw SceneError(path, "", expected, "a read error");
+  }
+  return read_scene_string(buf.str(), path);
+}
+
+}  // namespace poise::io

@@ -1,0 +1,72 @@
+#include "poise/io/scene_writer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "poise/core/check.hpp"
+
+namespace poise::io {
+
+namespace {
+
+using geom::FT;
+using geom::to_rational_string;
+using ojson = nlohmann::ordered_json;
+
+ojson pair(const FT& a, const FT& b) { return ojson::array({to_rational_string(a), to_rational_string(b)}); }
+
+// inverse of the reader's sign convention: body convex → rho = +r, ground convex → rho = −r
+ojson curve(const stability::Curve& c, bool body) {
+  if (c.is_corner()) {
+    return ojson{{"shape", "corner"}};
+  }
+  if (c.is_line()) {
+    return ojson{{"shape", "line"}};
+  }
+  POISE_CHECK_ARG(!CGAL::is_zero(c.rho), "an arc curve needs a nonzero signed radius rho");
+  bool convex = CGAL::is_positive(c.rho) == body;
+  return ojson{{"shape", "arc"},
+               {"radius", to_rational_string(CGAL::abs(c.rho))},
+               {"side", convex ? "convex" : "concave"}};
+}
+
+}  // namespace
+
+
+std::string scene_to_json(const stability::Scene& scene) {
+  ojson doc;
+  doc["format"] = "poise-scene/1";
+  doc["name"] = scene.name;
+  doc["mass"] = to_rational_string(scene.mass);
+  doc["gravity"] = to_rational_string(scene.gravity);
+  ojson contacts = ojson::array();
+  for (const stability::Contact& c : scene.contacts) {
+    ojson jc;
+    jc["id"] = c.id;
+    jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
+    jc["normal"] = pair(c.n_W.x(), c.n_W.y());
+    jc["friction"] = to_rational_string(c.mu);
+    jc["body"] = curve(c.body, true);
+    jc["ground"] = curve(c.ground, false);
+    contacts.push_back(std::move(jc));
+  }
+  doc["contacts"] = std::move(contacts);
+  ojson applied = ojson::array();
+  for (const stability::AppliedForce& a : scene.applied) {
+    ojson ja;
+    ja["force"] = pair(a.f_W.x(), a.f_W.y());
+    if (a.at_cg) {
+      ja["at"] = "cg";
+    } else {
+      ja["at"] = pair(a.p_WP.x(), a.p_WP.y());
+    }
+    applied.push_back(std::move(ja));
+  }
+  doc["applied"] = std::move(applied);
+  if (scene.p_WG) {
+    doc["cg"] = pair(scene.p_WG->x(), scene.p_WG->y());
+  }
+  // names and ids are UTF-8 from the reader; replace anything else rather than throw
+  return doc.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
+}
+
+}  // namespace poise::io

@@ -1,0 +1,17 @@
+#pragma once
+// Writer for scene files, version 1 (shared spec scene-format.md): the inverse of read_scene_string.
+
+#include <string>
+
+#include "poise/stability/scene.hpp"
+
+namespace poise::io {
+
+/// The scene as poise-scene/1 JSON text (2-space indented, trailing newline). Every number is written as
+/// its exact rational in a string ("981/100", "-1/3", "0"), so reading the text back gives the same scene
+/// field by field. A normal that came from `normal_deg` is written as its exact rational vector, so the
+/// re-read contact has normal_from_deg = false (nothing is approximated any more).
+/// \throws poise::InvalidArgument for a scene no reader could have produced (an arc with rho = 0).
+std::string scene_to_json(const stability::Scene& scene);
+
+}  // namespace poise::io
