@@ -219,23 +219,24 @@ TEST_CASE("read_scene_string: normal_deg gives a rational unit vector and a note
         "120 degrees");
   CHECK(r.notes[1] ==
         "t.json: contacts[1].normal_deg: the normal of contact toe is a rational unit vector within 1e-15 rad of "
-        "\"1e300\" degrees");
+        "1e300 degrees");
   CHECK(r.warnings.empty());
 }
 
 TEST_CASE("read_scene_string: unknown fields are warnings, never errors", "[io]") {
   SceneReadResult r = read_scene_string(
-      R"({"format": "poise-scene/1", "comment": "hi", "contacts": [
+      R"({"format": "poise-scene/1", "comment": "hi", "my key": 1, "contacts": [
            {"point": [0, 0], "normal": [0, 1], "colour": "red",
             "body": {"shape": "corner", "sharp": true}, "ground": {"shape": "line", "radius": 2}}],
           "applied": [{"force": [1, 0], "at": "cg", "label": 1}]})",
       "t.json");
-  REQUIRE(r.warnings.size() == 5);
+  REQUIRE(r.warnings.size() == 6);
   CHECK(r.warnings[0] == "t.json: comment: unknown field 'comment' (ignored)");
-  CHECK(r.warnings[1] == "t.json: contacts[0].colour: unknown field 'colour' (ignored)");
-  CHECK(r.warnings[2] == "t.json: contacts[0].body.sharp: unknown field 'sharp' (ignored)");
-  CHECK(r.warnings[3] == "t.json: contacts[0].ground.radius: field 'radius' is ignored for shape \"line\"");
-  CHECK(r.warnings[4] == "t.json: applied[0].label: unknown field 'label' (ignored)");
+  CHECK(r.warnings[1] == "t.json: [\"my key\"]: unknown field '\"my key\"' (ignored)");
+  CHECK(r.warnings[2] == "t.json: contacts[0].colour: unknown field 'colour' (ignored)");
+  CHECK(r.warnings[3] == "t.json: contacts[0].body.sharp: unknown field 'sharp' (ignored)");
+  CHECK(r.warnings[4] == "t.json: contacts[0].ground.radius: field 'radius' is ignored for shape \"line\"");
+  CHECK(r.warnings[5] == "t.json: applied[0].label: unknown field 'label' (ignored)");
   CHECK(r.scene.contacts.at(0).ground.is_line());
 }
 

@@ -1,6 +1,7 @@
 #include "poise/io/json_exact.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -141,7 +142,7 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
       if (f.value.kind == JsonValue::Kind::Array) {
         p += "[" + std::to_string(f.value.items.size()) + "]";
       } else {
-        p += (p.empty() ? "" : ".") + f.key;
+        p = json_path_member(p, f.key);
       }
     }
     return p;
@@ -206,6 +207,18 @@ JsonValue parse_json_exact(const std::string& text, const std::string& file) {
                      builder.syntax_error.empty() ? std::string("invalid JSON") : builder.syntax_error);
   }
   return std::move(*builder.root);
+}
+
+
+std::string json_path_member(const std::string& path, const std::string& key) {
+  bool identifier = !key.empty() && !std::isdigit(static_cast<unsigned char>(key[0]));
+  for (char c : key) {
+    identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  }
+  if (!identifier) {
+    return path + "[" + quote_json(key) + "]";
+  }
+  return path.empty() ? key : path + "." + key;
 }
 
 

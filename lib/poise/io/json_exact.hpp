@@ -40,6 +40,10 @@ JsonValue parse_json_exact(const std::string& text, const std::string& file);
 /// "an array", "an object".
 std::string describe_json(const JsonValue& v);
 
+/// JSON path of member `key` of the value at `path`: "contacts[0]" + "point" → "contacts[0].point"; a key that
+/// is not an identifier is written quoted, e.g. contacts[0]["my key"].
+std::string json_path_member(const std::string& path, const std::string& key);
+
 /// A string quoted as a JSON string literal (escapes applied), cut to about 80 characters.
 std::string quote_json(const std::string& s);
 

@@ -47,7 +47,7 @@ using Kind = JsonValue::Kind;
 const char* const kFormatTag = "poise-scene/1";
 const char* const kNumberExpected = "a number or a rational string \"a/b\"";
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
 std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 // deg reduced exactly into [0, 360): unit_vector_from_deg reduces by repeated ±360, so huge angles must not
@@ -88,7 +88,11 @@ class Reader {
         ok = ok || m.first == k;
       }
       if (!ok) {
-        warnings.push_back(file_ + ": " + join(path, m.first) + ": unknown field '" + m.first + "' (ignored)");
+        std::string shown = json_path_member("", m.first);  // the key itself, quoted when odd
+        if (shown.size() >= 2 && shown.front() == '[') {
+          shown = shown.substr(1, shown.size() - 2);
+        }
+        warnings.push_back(file_ + ": " + join(path, m.first) + ": unknown field '" + shown + "' (ignored)");
       }
     }
   }
@@ -235,7 +239,8 @@ class Reader {
       c.n_W = geom::unit_vector_from_deg(reduce_degrees(deg));
       c.normal_from_deg = true;
       note(dpath, "the normal of contact " + c.id + " is a rational unit vector within 1e-15 rad of " +
-                      describe_json(*normal_deg) + " degrees");
+                      (normal_deg->text.size() > 80 ? normal_deg->text.substr(0, 80) + "..." : normal_deg->text) +
+                      " degrees");
     }
     // friction
     if (const JsonValue* mu = v.find("friction")) {
