@@ -1,0 +1,34 @@
+# Tests that need more than one module or extra test-only dependencies (GLPK, MPFR), plus the CLI and
+# installed-package tests (plain add_test scripts). GLPK is linked here only, never by lib/.
+find_library(POISE_GLPK_LIBRARY glpk REQUIRED)
+find_path(POISE_GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(POISE_MPFR_LIBRARY mpfr REQUIRED)
+find_library(POISE_GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(POISE_GMP_LIBRARY gmp REQUIRED)
+
+set(_tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_random.cpp)
+foreach(_f oracle_random.cpp certify.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_f} AND EXISTS ${PROJECT_SOURCE_DIR}/lib/poise/stability/stability_at.cpp)
+    list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/${_f})
+  endif()
+endforeach()
+add_executable(test_tools ${_tools_sources} $<TARGET_OBJECTS:poise_test_main>)
+target_link_libraries(test_tools PRIVATE poise::poise Catch2::Catch2 poise_warnings ${POISE_GLPK_LIBRARY}
+  ${POISE_MPFR_LIBRARY} ${POISE_GMPXX_LIBRARY} ${POISE_GMP_LIBRARY})
+target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tests ${POISE_GLPK_INCLUDE_DIR})
+target_compile_definitions(test_tools PRIVATE
+  POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POISE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+catch_discover_tests(test_tools TEST_PREFIX "tools: " DISCOVERY_TIMEOUT 60)
+
+# `poise certify|check|region` exit codes 0/1/2 on good and bad scene files
+if(TARGET poise_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh)
+  add_test(NAME "tools: cli exit codes"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:poise_cli>
+      ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_tmp)
+endif()
+
+# installed-package consumer test: defined in tests/install/CMakeLists.txt; included from here until
+# `install` is among the test directories of tests/CMakeLists.txt (whichever comes first defines it)
+if(EXISTS ${PROJECT_SOURCE_DIR}/examples/consumer/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/install ${CMAKE_CURRENT_BINARY_DIR}/install)
+endif()
