@@ -11,7 +11,6 @@ namespace {
 
 using geom::cross;
 
-FT dot(const Vector2& a, const Vector2& b) { return a * b; }
 
 struct Loads {
   Vector2 L, R;
@@ -201,6 +200,231 @@ bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<boo
   return true;
 }
 
+
+// --- a small exact simplex for the per-CG witness (3 equality rows, k ≥ 0 columns) ---
+// CGAL's exact LP solver is GPL-only and GLPK is floating point, so the witness uses this dense exact
+// tableau (Bland's rule: no cycling); rows ≤ 3 keep each pivot O(k).
+class ExactSimplex {
+ public:
+  using ET = FT::ET;
+
+  // A: rows × k (column-major input: cols[j][i]), b: rows
+  ExactSimplex(const std::vector<std::array<ET, 3>>& cols, const std::array<ET, 3>& b) : k_(cols.size()) {
+    // tableau rows: [A | I_art | b], with rows negated where b < 0
+    for (std::size_t i = 0; i < 3; ++i) {
+      std::vector<ET> row(k_ + 3 + 1, ET(0));
+      bool neg = b[i] < 0;
+      for (std::size_t j = 0; j < k_; ++j) {
+        row[j] = neg ? ET(-cols[j][i]) : cols[j][i];
+      }
+      row[k_ + i] = ET(1);
+      row[k_ + 3] = neg ? ET(-b[i]) : b[i];
+      T_.push_back(std::move(row));
+      basis_.push_back(k_ + i);
+    }
+  }
+
+  // phase I; false when infeasible
+  bool find_feasible() {
+    std::vector<ET> c(k_ + 3, ET(0));
+    for (std::size_t i = 0; i < 3; ++i) {
+      c[k_ + i] = ET(-1);  // maximize −Σ artificials
+    }
+    if (optimize(c, k_ + 3) != Result::Optimal) {
+      return false;  // cannot happen: bounded by 0
+    }
+    for (std::size_t i = 0; i < T_.size(); ++i) {
+      if (basis_[i] >= k_ && T_[i].back() != 0) {
+        return false;
+      }
+    }
+    // drive zero-level artificials out of the basis, or drop redundant rows
+    for (std::size_t i = 0; i < T_.size();) {
+      if (basis_[i] < k_) {
+        ++i;
+        continue;
+      }
+      std::size_t col = k_;
+      for (std::size_t j = 0; j < k_; ++j) {
+        if (T_[i][j] != 0) {
+          col = j;
+          break;
+        }
+      }
+      if (col == k_) {
+        T_.erase(T_.begin() + static_cast<long>(i));
+        basis_.erase(basis_.begin() + static_cast<long>(i));
+        continue;
+      }
+      pivot(i, col);
+      ++i;
+    }
+    // forbid artificials from now on
+    for (auto& row : T_) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        row[k_ + a] = ET(0);
+      }
+    }
+    return true;
+  }
+
+  enum class Result { Optimal, Unbounded };
+
+  // maximize α_j from the current feasible basis; on Unbounded, `ray` is a recession direction with ray_j > 0
+  Result maximize(std::size_t j, std::vector<ET>& ray) {
+    std::vector<ET> c(k_ + 3, ET(0));
+    c[j] = ET(1);
+    Result r = optimize(c, k_);
+    if (r == Result::Unbounded) {
+      ray.assign(k_, ET(0));
+      ray[entering_] = ET(1);
+      for (std::size_t i = 0; i < T_.size(); ++i) {
+        if (basis_[i] < k_) {
+          ray[basis_[i]] = -T_[i][entering_];
+        }
+      }
+    }
+    return r;
+  }
+
+  std::vector<ET> point() const {
+    std::vector<ET> x(k_, ET(0));
+    for (std::size_t i = 0; i < T_.size(); ++i) {
+      if (basis_[i] < k_) {
+        x[basis_[i]] = T_[i].back();
+      }
+    }
+    return x;
+  }
+
+ private:
+  void pivot(std::size_t r, std::size_t c) {
+    ET inv = ET(1) / T_[r][c];
+    for (ET& v : T_[r]) {
+      v *= inv;
+    }
+    for (std::size_t i = 0; i < T_.size(); ++i) {
+      if (i != r && T_[i][c] != 0) {
+        ET f = T_[i][c];
+        for (std::size_t j = 0; j < T_[i].size(); ++j) {
+          if (T_[r][j] != 0) {
+            T_[i][j] -= f * T_[r][j];
+          }
+        }
+      }
+    }
+    basis_[r] = c;
+  }
+
+  // maximize c·x over the first `ncols` columns (Bland's rule)
+  Result optimize(const std::vector<ET>& c, std::size_t ncols) {
+    while (true) {
+      // reduced cost of column j: c_j − Σ c_B(i) T[i][j]
+      std::size_t enter = ncols;
+      for (std::size_t j = 0; j < ncols && enter == ncols; ++j) {
+        bool basic = false;
+        for (std::size_t b : basis_) {
+          basic = basic || b == j;
+        }
+        if (basic) {
+          continue;
+        }
+        ET d = c[j];
+        for (std::size_t i = 0; i < T_.size(); ++i) {
+          if (T_[i][j] != 0) {
+            d -= c[basis_[i]] * T_[i][j];
+          }
+        }
+        if (d > 0) {
+          enter = j;
+        }
+      }
+      if (enter == ncols) {
+        return Result::Optimal;
+      }
+      // ratio test; ties broken by the smallest basic index (Bland)
+      std::size_t leave = T_.size();
+      ET best(0);
+      for (std::size_t i = 0; i < T_.size(); ++i) {
+        if (T_[i][enter] > 0) {
+          ET ratio = T_[i].back() / T_[i][enter];
+          if (leave == T_.size() || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
+            leave = i;
+            best = ratio;
+          }
+        }
+      }
+      if (leave == T_.size()) {
+        entering_ = enter;
+        return Result::Unbounded;
+      }
+      pivot(leave, enter);
+    }
+  }
+
+  std::size_t k_;
+  std::vector<std::vector<ET>> T_;
+  std::vector<std::size_t> basis_;
+  std::size_t entering_ = 0;
+};
+
+// maximal-support point by LP: a feasible point, then max α_j for every j not yet in the support; the mean
+// of the points found plus the sum of the rays found has every possible generator positive
+bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<bool>& allowed, const Vector2& R,
+                          const FT& v, std::vector<FT>& alpha) {
+  using ET = FT::ET;
+  std::vector<std::size_t> ids;
+  std::vector<std::array<ET, 3>> cols;
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    if (allowed[j]) {
+      ids.push_back(j);
+      cols.push_back({CGAL::exact(edges[j].e_W.x()), CGAL::exact(edges[j].e_W.y()), CGAL::exact(edges[j].m)});
+    }
+  }
+  ExactSimplex lp(cols, {CGAL::exact(R.x()), CGAL::exact(R.y()), CGAL::exact(v)});
+  if (!lp.find_feasible()) {
+    return false;
+  }
+  const std::size_t k = ids.size();
+  std::vector<ET> sum = lp.point(), raysum(k, ET(0));
+  std::size_t npoints = 1;
+  std::vector<bool> in_support(k, false);
+  auto mark = [&](const std::vector<ET>& x) {
+    for (std::size_t j = 0; j < k; ++j) {
+      if (x[j] > 0) {
+        in_support[j] = true;
+      }
+    }
+  };
+  mark(sum);
+  std::vector<ET> ray;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (in_support[j]) {
+      continue;
+    }
+    if (lp.maximize(j, ray) == ExactSimplex::Result::Unbounded) {
+      mark(ray);
+      for (std::size_t i = 0; i < k; ++i) {
+        raysum[i] += ray[i];
+      }
+    } else {
+      std::vector<ET> x = lp.point();
+      if (x[j] > 0) {
+        mark(x);
+        for (std::size_t i = 0; i < k; ++i) {
+          sum[i] += x[i];
+        }
+        ++npoints;
+      }
+    }
+  }
+  alpha.assign(edges.size(), FT(0));
+  for (std::size_t i = 0; i < k; ++i) {
+    alpha[ids[i]] = FT(sum[i] / ET(static_cast<int>(npoints)) + raysum[i]);
+  }
+  return true;
+}
+
 }  // namespace
 
 
@@ -300,87 +524,109 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   const auto& E = region.edges;
   const Vector2& R = ld.R;
 
+  // the combinatorial loops run on the exact rationals themselves (no lazy DAG: many tests are exact zeros,
+  // which interval filters cannot decide)
+  using ET = FT::ET;
+  struct EdgeQ {
+    ET x, y, m;
+  };
+  std::vector<EdgeQ> Q;
+  Q.reserve(E.size());
+  for (const ConeEdge& e : E) {
+    Q.push_back({CGAL::exact(e.e_W.x()), CGAL::exact(e.e_W.y()), CGAL::exact(e.m)});
+  }
+  const ET rx = CGAL::exact(R.x()), ry = CGAL::exact(R.y());
+  auto crs = [](const ET& ax, const ET& ay, const ET& bx, const ET& by) { return ET(ax * by - ay * bx); };
+
   // candidate values of Σ α m at basic solutions (≤ 2 nonzero α: two equality rows)
-  std::optional<FT> lo, hi;
-  auto consider = [&](const FT& value, EdgeCombination comb) {
+  std::optional<ET> lo, hi;
+  EdgeCombination at_lo, at_hi;
+  auto consider = [&](const ET& value, const EdgeCombination& comb) {
     if (!lo || value < *lo) {
       lo = value;
-      region.at_lo = comb;
+      at_lo = comb;
     }
     if (!hi || value > *hi) {
       hi = value;
-      region.at_hi = std::move(comb);
+      at_hi = comb;
     }
   };
-  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y())) {
-    consider(FT(0), {});
+  if (rx == 0 && ry == 0) {
+    consider(ET(0), {});
   }
-  for (std::size_t j = 0; j < E.size(); ++j) {
-    const Vector2& e = E[j].e_W;
-    if (CGAL::is_zero(cross(e, R)) && CGAL::is_positive(dot(e, R))) {
-      FT a = dot(R, e) / dot(e, e);
-      consider(a * E[j].m, {{j, a}});
+  for (std::size_t j = 0; j < Q.size(); ++j) {
+    const EdgeQ& e = Q[j];
+    ET d = e.x * rx + e.y * ry;
+    if (crs(e.x, e.y, rx, ry) == 0 && d > 0) {
+      ET a = d / ET(e.x * e.x + e.y * e.y);
+      consider(ET(a * e.m), {{j, FT(a)}});
     }
   }
-  for (std::size_t j = 0; j < E.size(); ++j) {
-    for (std::size_t k = j + 1; k < E.size(); ++k) {
-      FT d = cross(E[j].e_W, E[k].e_W);
-      if (CGAL::is_zero(d)) {
+  for (std::size_t j = 0; j < Q.size(); ++j) {
+    for (std::size_t k = j + 1; k < Q.size(); ++k) {
+      ET d = crs(Q[j].x, Q[j].y, Q[k].x, Q[k].y);
+      if (d == 0) {
         continue;
       }
-      FT aj = cross(R, E[k].e_W) / d, ak = cross(E[j].e_W, R) / d;
-      if (CGAL::is_negative(aj) || CGAL::is_negative(ak)) {
+      ET nj = crs(rx, ry, Q[k].x, Q[k].y), nk = crs(Q[j].x, Q[j].y, rx, ry);
+      // α_j = nj/d ≥ 0 and α_k = nk/d ≥ 0
+      if ((d > 0 && (nj < 0 || nk < 0)) || (d < 0 && (nj > 0 || nk > 0))) {
         continue;
       }
+      ET aj = nj / d, ak = nk / d;
       EdgeCombination comb;
-      if (!CGAL::is_zero(aj)) comb.push_back({j, aj});
-      if (!CGAL::is_zero(ak)) comb.push_back({k, ak});
-      consider(aj * E[j].m + ak * E[k].m, std::move(comb));
+      if (aj != 0) comb.push_back({j, FT(aj)});
+      if (ak != 0) comb.push_back({k, FT(ak)});
+      consider(ET(aj * Q[j].m + ak * Q[k].m), comb);
     }
   }
   if (!lo) {
     region.kind = EquilibriumRegion::Kind::Empty;
     return region;
   }
+  region.at_lo = std::move(at_lo);
+  region.at_hi = std::move(at_hi);
 
   // unboundedness: extreme rays of {α ≥ 0 : Σ α e = 0} (support ≤ 3) carrying a nonzero couple
   bool pos_couple = false, neg_couple = false;
-  auto couple = [&](const FT& moment) {
-    pos_couple = pos_couple || CGAL::is_positive(moment);
-    neg_couple = neg_couple || CGAL::is_negative(moment);
+  auto couple = [&](const ET& moment) {
+    pos_couple = pos_couple || moment > 0;
+    neg_couple = neg_couple || moment < 0;
   };
-  for (std::size_t i = 0; i < E.size() && !(pos_couple && neg_couple); ++i) {
-    for (std::size_t j = i + 1; j < E.size(); ++j) {
-      const Vector2 &ei = E[i].e_W, &ej = E[j].e_W;
-      FT d = cross(ei, ej);
-      if (CGAL::is_zero(d)) {
+  for (std::size_t i = 0; i < Q.size() && !(pos_couple && neg_couple); ++i) {
+    for (std::size_t j = i + 1; j < Q.size(); ++j) {
+      const EdgeQ &ei = Q[i], &ej = Q[j];
+      ET d = crs(ei.x, ei.y, ej.x, ej.y);
+      if (d == 0) {
         // anti-parallel pair: c e_i + e_j = 0 with c = −(e_i·e_j)/|e_i|² > 0
-        if (CGAL::is_negative(dot(ei, ej))) {
-          couple(-dot(ei, ej) / dot(ei, ei) * E[i].m + E[j].m);
+        ET dd = ei.x * ej.x + ei.y * ej.y;
+        if (dd < 0) {
+          couple(ET(-dd / ET(ei.x * ei.x + ei.y * ei.y) * ei.m + ej.m));
         }
         continue;
       }
-      for (std::size_t k = 0; k < E.size(); ++k) {
+      for (std::size_t k = 0; k < Q.size(); ++k) {
         if (k == i || k == j) {
           continue;
         }
-        // a e_i + b e_j = −e_k with a, b > 0
-        const Vector2& ek = E[k].e_W;
-        FT a = cross(ej, ek) / d, b = cross(ek, ei) / d;
-        if (CGAL::is_positive(a) && CGAL::is_positive(b)) {
-          couple(a * E[i].m + b * E[j].m + E[k].m);
+        // a e_i + b e_j = −e_k with a, b > 0: a = (e_j × e_k)/d, b = (e_k × e_i)/d
+        const EdgeQ& ek = Q[k];
+        ET na = crs(ej.x, ej.y, ek.x, ek.y), nb = crs(ek.x, ek.y, ei.x, ei.y);
+        bool positive = d > 0 ? (na > 0 && nb > 0) : (na < 0 && nb < 0);
+        if (positive) {
+          couple(ET((na * ei.m + nb * ej.m) / d + ek.m));
         }
       }
     }
   }
 
   if (!neg_couple) {
-    region.s_lo = *lo + ld.m_F;
+    region.s_lo = FT(*lo) + ld.m_F;
   } else {
     region.at_lo.clear();
   }
   if (!pos_couple) {
-    region.s_hi = *hi + ld.m_F;
+    region.s_hi = FT(*hi) + ld.m_F;
   } else {
     region.at_hi.clear();
   }
@@ -404,7 +650,8 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
 }
 
 
-EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG) {
+EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                                  SupportMethod method) {
   EquilibriumVerdict out;
   const std::size_t n = scene.contacts.size();
   out.f_W.assign(n, Vector2(0, 0));
@@ -431,7 +678,10 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   std::vector<FT> alpha, first;
   bool have_first = false;
   while (true) {
-    if (!max_support_point(region.edges, allowed, region.R_W, v, alpha)) {
+    bool feasible = method == SupportMethod::Enumeration
+                        ? max_support_point(region.edges, allowed, region.R_W, v, alpha)
+                        : max_support_point_lp(region.edges, allowed, region.R_W, v, alpha);
+    if (!feasible) {
       POISE_ASSERT(have_first);  // the full problem is feasible inside the region
       out.friction_saturated = true;
       alpha = first;

@@ -95,9 +95,16 @@ struct EquilibriumVerdict {
   std::string reason;  ///< why not, when !equilibrium; otherwise a short description
 };
 
+/// How equilibrium_at finds the maximal-support witness (both exact; tests compare them).
+enum class SupportMethod {
+  Simplex,      ///< exact dense simplex, one LP per generator: O(k) LPs on 3 rows (default)
+  Enumeration,  ///< every basic solution and extreme ray: O(k⁴) subsets, for small k and as a test oracle
+};
+
 /// Decides whether the CG at p_WG [m, W] is in equilibrium, exactly, with a witness.
 /// \param[in] region  equilibrium_region(scene) of the same scene.
-EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
+EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                                  SupportMethod method = SupportMethod::Simplex);
 
 /// ν_i as exact text: "p/q" when ν_i² is a rational square, else "sqrt(p/q)".
 std::string nu_text(const FT& nu_squared);
