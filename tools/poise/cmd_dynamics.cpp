@@ -1,0 +1,1 @@
+// `poise dynamics`: placeholder
