@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "poise/core/check.hpp"
 
 namespace poise::sim {
@@ -41,10 +43,14 @@ void emit(const dyn::Model& model, int i, std::ostringstream& os, int depth) {
        << (l.type == dyn::JointType::revolute ? "hinge" : "slide") << "\" pos=\"0 0 0\" axis=\"" << vec(l.axis_L)
        << "\" limited=\"false\" damping=\"0\" armature=\"0\"/>\n";
   }
-  const Eigen::Matrix3d& I = body.inertia_C_L;
-  os << ind << "  <inertial pos=\"" << vec(body.com_L) << "\" mass=\"" << num(body.mass) << "\" fullinertia=\""
-     << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2)) << " "
-     << num(I(1, 2)) << "\"/>\n";
+  // principal axes computed here (Eigen, to 1e-16) so that MuJoCo's compiler does not re-diagonalize
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(body.inertia_C_L);
+  Eigen::Matrix3d V = eig.eigenvectors();
+  if (V.determinant() < 0) V.col(2) = -V.col(2);
+  const Eigen::Quaterniond qi(V);
+  os << ind << "  <inertial pos=\"" << vec(body.com_L) << "\" quat=\"" << num(qi.w()) << " " << num(qi.x()) << " "
+     << num(qi.y()) << " " << num(qi.z()) << "\" mass=\"" << num(body.mass) << "\" diaginertia=\""
+     << vec(eig.eigenvalues()) << "\"/>\n";
   for (int c : model.children[last]) emit(model, c, os, depth + 1);
   os << ind << "</body>\n";
 }

@@ -1,0 +1,2 @@
+find_package(mujoco REQUIRED)
+poise_test(sim DEPS mujoco::mujoco)
