@@ -223,7 +223,7 @@ TEST_CASE("read_scene_string: normal_deg gives a rational unit vector and a note
   CHECK(r.warnings.empty());
 }
 
-TEST_CASE("read_scene_string: unknown fields are warnings, never errors", "[io]") {
+TEST_CASE("read_scene_string: unknown fields are warnings and never errors", "[io]") {
   SceneReadResult r = read_scene_string(
       R"({"format": "poise-scene/1", "comment": "hi", "my key": 1, "contacts": [
            {"point": [0, 0], "normal": [0, 1], "colour": "red",
@@ -240,7 +240,7 @@ TEST_CASE("read_scene_string: unknown fields are warnings, never errors", "[io]"
   CHECK(r.scene.contacts.at(0).ground.is_line());
 }
 
-TEST_CASE("read_scene_string: bad documents name file, path, expected and found", "[io]") {
+TEST_CASE("read_scene_string: bad documents name file and path and what was expected and found", "[io]") {
   const std::string num = "a number or a rational string \"a/b\"";
   const std::string valid_json = "valid JSON";
   SECTION("not JSON") {
@@ -470,12 +470,14 @@ bool scene_is_valid(const poise::stability::Scene& s) {
 }
 
 // reads `text`; returns "" when it gave a SceneError or a valid scene, else what went wrong
-std::string robust_outcome(const std::string& text) {
+std::string robust_outcome(const std::string& text, int& accepted, int& refused) {
   try {
     SceneReadResult r = read_scene_string(text, "fuzz.json");
+    ++accepted;
     return scene_is_valid(r.scene) ? "" : "an invalid scene was accepted";
-  } catch (const SceneError&) {
-    return "";
+  } catch (const SceneError& e) {
+    ++refused;
+    return std::string(e.what()).rfind("fuzz.json: ", 0) == 0 ? "" : "a message without the file name";
   } catch (const std::exception& e) {
     return std::string("exception other than SceneError: ") + e.what();
   } catch (...) {
@@ -491,8 +493,9 @@ TEST_CASE("read_scene_string: truncated and garbled input never crashes and is n
   std::mt19937 rng(20261212);  // fixed seed: the same inputs every run
   const std::string alphabet = "{}[],:\"\\ 0123456789-+./eEtrufalsn\n\t\xff\xc3";
   std::vector<std::string> problems;
+  int accepted = 0, refused = 0;
   auto run = [&](const std::string& text) {
-    std::string p = robust_outcome(text);
+    std::string p = robust_outcome(text, accepted, refused);
     if (!p.empty()) {
       problems.push_back(p + " for input: " + text);
     }
@@ -541,6 +544,9 @@ TEST_CASE("read_scene_string: truncated and garbled input never crashes and is n
   }
   INFO((problems.empty() ? std::string() : problems.front()));
   CHECK(problems.empty());
+  // not vacuous: some mutants stay valid (e.g. a digit changed), most are refused
+  CHECK(accepted > 0);
+  CHECK(refused > accepted);
 }
 
 TEST_CASE("read_scene_file: the example scenes read without warnings", "[io]") {
