@@ -1,0 +1,112 @@
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's EigenSolver (Hessenberg reduction)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include "poise/gait/limit_cycle.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace poise::gait {
+
+bool step_map(const Walker& walker, const Eigen::VectorXd& x, const StepOptions& opt, Eigen::VectorXd& x_next,
+              StepRecord& record) {
+  StepOptions o = opt;
+  o.record = false;
+  const StepOutcome out = walker_step(walker, from_section(walker, x), Eigen::Vector2d::Zero(), o, 0.0, 0);
+  if (out.fall != FallReason::None) {
+    return false;
+  }
+  record = out.record;
+  x_next = to_section(walker, WalkState{out.record.theta_plus, out.record.theta_dot_plus});
+  return true;
+}
+
+
+namespace {
+bool jacobian(const Walker& walker, const Eigen::VectorXd& x, const LimitCycleOptions& opt, Eigen::MatrixXd& J) {
+  const int n = static_cast<int>(x.size());
+  J.resize(n, n);
+  StepRecord rec;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd xp = x, xm = x, fp, fm;
+    xp(i) += opt.fd_step;
+    xm(i) -= opt.fd_step;
+    if (!step_map(walker, xp, opt.step, fp, rec) || !step_map(walker, xm, opt.step, fm, rec)) {
+      return false;
+    }
+    J.col(i) = (fp - fm) / (2 * opt.fd_step);
+  }
+  return true;
+}
+}  // namespace
+
+
+LimitCycle find_limit_cycle(const Walker& walker, const WalkState& guess, const LimitCycleOptions& options) {
+  LimitCycleOptions opt = options;
+  opt.step.ode.event_tol = std::min(opt.step.ode.event_tol, opt.event_tol);
+  LimitCycle lc;
+  if (!is_translation_invariant(walker)) {
+    lc.applicable = false;
+    lc.message = "no period-one cycle: on a circular ground the step map depends on the position";
+    return lc;
+  }
+  WalkState start = guess;
+  if (opt.warmup_steps > 0) {
+    const WalkResult w = walk(walker, guess, opt.warmup_steps, opt.step);
+    start = w.starts.back();
+  }
+  Eigen::VectorXd x = to_section(walker, start), fx;
+  StepRecord rec;
+  for (lc.iterations = 0; lc.iterations < opt.max_iterations; ++lc.iterations) {
+    if (!step_map(walker, x, opt.step, fx, rec)) {
+      lc.message = "the walker falls from the current Newton iterate";
+      return lc;
+    }
+    const Eigen::VectorXd r = fx - x;
+    lc.residual = r.lpNorm<Eigen::Infinity>();
+    if (lc.residual < opt.tolerance) {
+      break;
+    }
+    Eigen::MatrixXd J;
+    if (!jacobian(walker, x, opt, J)) {
+      lc.message = "the walker falls near the current Newton iterate";
+      return lc;
+    }
+    const Eigen::MatrixXd A = J - Eigen::MatrixXd::Identity(x.size(), x.size());
+    Eigen::VectorXd dx = A.fullPivLu().solve(-r);
+    // damped step: halve until the residual decreases (or 1/64)
+    double s = 1;
+    for (int k = 0; k < 6; ++k) {
+      Eigen::VectorXd xn = x + s * dx, fn;
+      if (step_map(walker, xn, opt.step, fn, rec) && (fn - xn).lpNorm<Eigen::Infinity>() < lc.residual) {
+        break;
+      }
+      s /= 2;
+    }
+    x += s * dx;
+  }
+  if (lc.residual >= opt.tolerance) {
+    lc.message = "Newton did not converge (residual " + std::to_string(lc.residual) + ")";
+    return lc;
+  }
+  lc.converged = true;
+  lc.x = x;
+  lc.state = from_section(walker, x);
+  lc.step = rec;
+  if (!jacobian(walker, x, opt, lc.jacobian)) {
+    lc.converged = false;
+    lc.message = "the walker falls near the fixed point";
+    return lc;
+  }
+  Eigen::EigenSolver<Eigen::MatrixXd> es(lc.jacobian, false);
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
+    lc.floquet.push_back(es.eigenvalues()(i));
+  }
+  std::sort(lc.floquet.begin(), lc.floquet.end(),
+            [](const auto& a, const auto& b) { return std::abs(a) > std::abs(b); });
+  lc.max_abs = lc.floquet.empty() ? 0 : std::abs(lc.floquet.front());
+  lc.stable = lc.max_abs < 1;
+  return lc;
+}
+
+}  // namespace poise::gait

@@ -1,0 +1,379 @@
+#include "poise/gait/walker_spec.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace poise::gait {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+using nlohmann::json;
+
+std::string type_name(const json& j) {
+  std::string t = j.type_name();
+  if (j.is_string()) {
+    return "string \"" + j.get<std::string>() + "\"";
+  }
+  if (j.is_number() || j.is_boolean()) {
+    return t + " " + j.dump();
+  }
+  return t;
+}
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+// reader context: the file name and the warnings
+struct Reader {
+  std::string file;
+  std::vector<std::string>* warnings;
+
+  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
+    throw SpecError(file, path, expected, found);
+  }
+
+  void check_fields(const json& obj, const std::string& path, const std::set<std::string>& known) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      if (!known.count(it.key())) {
+        warnings->push_back(file + ": " + join(path, it.key()) + ": unknown field (ignored)");
+      }
+    }
+  }
+
+  const json& object(const json& parent, const std::string& key, const std::string& path) const {
+    const json& j = parent.at(key);
+    if (!j.is_object()) {
+      fail(join(path, key), "an object", type_name(j));
+    }
+    return j;
+  }
+
+  double number(const json& j, const std::string& path) const {
+    if (!j.is_number()) {
+      fail(path, "a number", type_name(j));
+    }
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) {
+      fail(path, "a finite number", j.dump());
+    }
+    return v;
+  }
+
+  // a number field, with the alternative KEY_deg in degrees; `def` when both are absent
+  std::optional<double> angle(const json& obj, const std::string& key, const std::string& path) const {
+    const bool has_rad = obj.contains(key), has_deg = obj.contains(key + "_deg");
+    if (has_rad && has_deg) {
+      fail(join(path, key), "either " + key + " or " + key + "_deg", "both");
+    }
+    if (has_rad) {
+      return number(obj.at(key), join(path, key));
+    }
+    if (has_deg) {
+      return number(obj.at(key + "_deg"), join(path, key + "_deg")) * kPi / 180;
+    }
+    return std::nullopt;
+  }
+
+  double positive(const json& obj, const std::string& key, const std::string& path, double def,
+                  bool allow_zero = false) const {
+    if (!obj.contains(key)) {
+      return def;
+    }
+    const double v = number(obj.at(key), join(path, key));
+    if (allow_zero ? v < 0 : v <= 0) {
+      fail(join(path, key), allow_zero ? "a number >= 0" : "a positive number", obj.at(key).dump());
+    }
+    return v;
+  }
+
+  bool boolean(const json& obj, const std::string& key, const std::string& path, bool def) const {
+    if (!obj.contains(key)) {
+      return def;
+    }
+    if (!obj.at(key).is_boolean()) {
+      fail(join(path, key), "true or false", type_name(obj.at(key)));
+    }
+    return obj.at(key).get<bool>();
+  }
+
+  std::string string(const json& obj, const std::string& key, const std::string& path) const {
+    if (!obj.contains(key)) {
+      fail(join(path, key), "a string", "nothing (missing field)");
+    }
+    if (!obj.at(key).is_string()) {
+      fail(join(path, key), "a string", type_name(obj.at(key)));
+    }
+    return obj.at(key).get<std::string>();
+  }
+
+  std::vector<double> vector(const json& obj, const std::string& key, const std::string& path, int size,
+                             double scale) const {
+    const json& j = obj.at(key);
+    const std::string p = join(path, key);
+    if (!j.is_array()) {
+      fail(p, "an array of " + std::to_string(size) + " numbers", type_name(j));
+    }
+    if (static_cast<int>(j.size()) != size) {
+      fail(p, "an array of " + std::to_string(size) + " numbers", "an array of " + std::to_string(j.size()));
+    }
+    std::vector<double> v;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      v.push_back(number(j[i], p + "[" + std::to_string(i) + "]") * scale);
+    }
+    return v;
+  }
+};
+
+KneedParams read_kneed_params(const Reader& rd, const json& doc, std::string& preset) {
+  if (!doc.contains("params")) {
+    preset = "table-4.1-normal";
+    return table41_normal();
+  }
+  const json& j = doc.at("params");
+  if (j.is_string()) {
+    preset = j.get<std::string>();
+    if (preset == "table-4.1-normal") {
+      return table41_normal();
+    }
+    if (preset == "table-4.1-curved") {
+      return table41_curved();
+    }
+    rd.fail("params", "\"table-4.1-normal\", \"table-4.1-curved\" or an object", type_name(j));
+  }
+  if (!j.is_object()) {
+    rd.fail("params", "\"table-4.1-normal\", \"table-4.1-curved\" or an object", type_name(j));
+  }
+  rd.check_fields(j, "params", {"m1", "m2", "m3", "l1", "l2", "l3", "a1", "a2", "a3", "I1", "I2", "I3", "g",
+                                "knee_damping", "locked_m", "locked_I", "locked_b"});
+  KneedParams d = table41_normal(), p;
+  p.m1 = rd.positive(j, "m1", "params", d.m1);
+  p.m2 = rd.positive(j, "m2", "params", d.m2);
+  p.m3 = rd.positive(j, "m3", "params", d.m3);
+  p.l1 = rd.positive(j, "l1", "params", d.l1);
+  p.l2 = rd.positive(j, "l2", "params", d.l2);
+  p.l3 = rd.positive(j, "l3", "params", d.l3);
+  p.a1 = rd.positive(j, "a1", "params", d.a1, true);
+  p.a2 = rd.positive(j, "a2", "params", d.a2, true);
+  p.a3 = rd.positive(j, "a3", "params", d.a3, true);
+  p.I1 = rd.positive(j, "I1", "params", d.I1, true);
+  p.I2 = rd.positive(j, "I2", "params", d.I2, true);
+  p.I3 = rd.positive(j, "I3", "params", d.I3, true);
+  p.g = rd.positive(j, "g", "params", d.g);
+  p.knee_damping = rd.positive(j, "knee_damping", "params", d.knee_damping, true);
+  p.locked_m = rd.positive(j, "locked_m", "params", p.m1);
+  p.locked_I = rd.positive(j, "locked_I", "params", p.I1, true);
+  p.locked_b = rd.positive(j, "locked_b", "params", p.l1 - p.a1, true);
+  preset.clear();
+  return p;
+}
+
+Ground read_ground(const Reader& rd, const json& doc) {
+  Ground g;
+  if (!doc.contains("ground")) {
+    return g;
+  }
+  const json& j = rd.object(doc, "ground", "");
+  const std::string type = rd.string(j, "type", "ground");
+  if (type == "level") {
+    rd.check_fields(j, "ground", {"type"});
+  } else if (type == "incline") {
+    rd.check_fields(j, "ground", {"type", "slope", "slope_deg", "descending"});
+    g.type = GroundType::Incline;
+    const auto s = rd.angle(j, "slope", "ground");
+    if (!s) {
+      rd.fail("ground.slope_deg", "a number (slope_deg or slope)", "nothing (missing field)");
+    }
+    if (!(*s > 0 && *s < kPi / 4)) {
+      rd.fail(j.contains("slope") ? "ground.slope" : "ground.slope_deg", "a slope in (0°, 45°)",
+              std::to_string(*s * 180 / kPi) + "°");
+    }
+    g.slope = *s;
+    g.descending = rd.boolean(j, "descending", "ground", true);
+  } else if (type == "circle") {
+    rd.check_fields(j, "ground", {"type", "radius", "side", "thesis_event"});
+    g.type = GroundType::Circle;
+    if (!j.contains("radius")) {
+      rd.fail("ground.radius", "a positive number [m]", "nothing (missing field)");
+    }
+    g.radius = rd.positive(j, "radius", "ground", 0);
+    if (g.radius < 2) {
+      rd.fail("ground.radius", "a radius >= 2 m (well above the leg length)", j.at("radius").dump());
+    }
+    const std::string side = j.contains("side") ? rd.string(j, "side", "ground") : "hill";
+    if (side == "hill") {
+      g.side = CircleSide::Hill;
+    } else if (side == "valley") {
+      g.side = CircleSide::Valley;
+    } else {
+      rd.fail("ground.side", "\"hill\" or \"valley\"", type_name(j.at("side")));
+    }
+    g.thesis_circle_event = rd.boolean(j, "thesis_event", "ground", false);
+    if (g.thesis_circle_event && g.side != CircleSide::Hill) {
+      rd.fail("ground.thesis_event", "false for a valley (the thesis' expression is a hill)", "true");
+    }
+  } else {
+    rd.fail("ground.type", "\"level\", \"incline\" or \"circle\"", type_name(j.at("type")));
+  }
+  return g;
+}
+}  // namespace
+
+
+SpecError::SpecError(std::string file, std::string json_path, std::string expected, std::string found)
+    : std::runtime_error(file + ": " + (json_path.empty() ? std::string("(document)") : json_path) +
+                         ": expected " + expected + ", found " + found),
+      file_(std::move(file)),
+      json_path_(std::move(json_path)),
+      expected_(std::move(expected)),
+      found_(std::move(found)) {}
+
+
+WalkerSpec read_walker_spec_string(const std::string& text, const std::string& source_name) {
+  WalkerSpec spec;
+  Reader rd{source_name, &spec.warnings};
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    rd.fail("", "valid JSON", std::string("a syntax error (") + e.what() + ")");
+  }
+  if (!doc.is_object()) {
+    rd.fail("", "a JSON object", type_name(doc));
+  }
+  rd.check_fields(doc, "", {"format", "name", "model", "params", "ground", "gains", "initial", "steps", "options",
+                            "comment"});
+  if (!doc.contains("format")) {
+    rd.fail("format", "\"poise-walker/1\"", "nothing (missing field)");
+  }
+  if (doc.at("format") != "poise-walker/1") {
+    rd.fail("format", "\"poise-walker/1\"", type_name(doc.at("format")));
+  }
+  if (doc.contains("name")) {
+    spec.name = rd.string(doc, "name", "");
+  } else {
+    std::string stem = source_name.substr(source_name.find_last_of('/') + 1);
+    spec.name = stem.substr(0, stem.find_last_of('.'));
+  }
+  const std::string model = rd.string(doc, "model", "");
+  Walker& w = spec.walker;
+  if (model == "kneed") {
+    w.model = ModelType::Kneed;
+    w.kneed = make_kneed_model(read_kneed_params(rd, doc, spec.params_preset));
+    if (!doc.contains("gains")) {
+      rd.fail("gains", "an object {\"kp\": ..., \"kd\": ...}", "nothing (missing field)");
+    }
+    const json& g = rd.object(doc, "gains", "");
+    rd.check_fields(g, "gains", {"kp", "kd"});
+    for (const char* k : {"kp", "kd"}) {
+      if (!g.contains(k)) {
+        rd.fail(std::string("gains.") + k, "a number", "nothing (missing field)");
+      }
+    }
+    w.gains.kp = rd.number(g.at("kp"), "gains.kp");
+    w.gains.kd = rd.number(g.at("kd"), "gains.kd");
+  } else if (model == "compass") {
+    w.model = ModelType::Compass;
+    CompassParams p;
+    if (doc.contains("params")) {
+      const json& j = rd.object(doc, "params", "");
+      rd.check_fields(j, "params", {"m", "mH", "a", "b", "g"});
+      p.m = rd.positive(j, "m", "params", p.m, true);
+      p.mH = rd.positive(j, "mH", "params", p.mH, true);
+      p.a = rd.positive(j, "a", "params", p.a);
+      p.b = rd.positive(j, "b", "params", p.b);
+      p.g = rd.positive(j, "g", "params", p.g);
+      if (p.m + p.mH <= 0) {
+        rd.fail("params", "a positive total mass (m or mH > 0)", "m = mH = 0");
+      }
+    }
+    w.compass = make_compass_model(p);
+  } else if (model == "simplest") {
+    w.model = ModelType::Simplest;
+    if (doc.contains("params")) {
+      const json& j = rd.object(doc, "params", "");
+      rd.check_fields(j, "params", {"slope", "slope_deg"});
+      const auto s = rd.angle(j, "slope", "params");
+      if (s) {
+        if (!(*s > 0 && *s < 0.2)) {
+          rd.fail(j.contains("slope") ? "params.slope" : "params.slope_deg", "a slope in (0, 0.2) rad",
+                  std::to_string(*s) + " rad");
+        }
+        w.simplest.slope = *s;
+      }
+    }
+    if (doc.contains("ground")) {
+      spec.warnings.push_back(source_name + ": ground: ignored for the simplest walker (its slope is params.slope)");
+    }
+  } else {
+    rd.fail("model", "\"kneed\", \"compass\" or \"simplest\"", type_name(doc.at("model")));
+  }
+  if (w.model != ModelType::Simplest) {
+    w.ground = read_ground(rd, doc);
+  }
+  if (w.model != ModelType::Kneed && doc.contains("gains")) {
+    spec.warnings.push_back(source_name + ": gains: ignored (kneed walker only)");
+  }
+
+  if (doc.contains("initial")) {
+    const json& j = rd.object(doc, "initial", "");
+    rd.check_fields(j, "initial", {"theta", "theta_deg", "theta_dot", "theta_dot_deg"});
+    const int n = w.model == ModelType::Kneed ? 3 : 2;
+    WalkState s;
+    for (const std::string key : {"theta", "theta_dot"}) {
+      const bool r = j.contains(key), d = j.contains(key + "_deg");
+      if (r == d) {
+        rd.fail("initial." + key, "exactly one of " + key + " [rad] or " + key + "_deg",
+                r ? "both" : "nothing (missing field)");
+      }
+      const std::vector<double> v = rd.vector(j, r ? key : key + "_deg", "initial", n, r ? 1.0 : kPi / 180);
+      VecN x(n);
+      for (int i = 0; i < n; ++i) {
+        x(i) = v[i];
+      }
+      (key == "theta" ? s.theta : s.theta_dot) = x;
+    }
+    spec.initial = s;
+  }
+  if (doc.contains("steps")) {
+    const json& j = doc.at("steps");
+    if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > 100000) {
+      rd.fail("steps", "an integer in [0, 100000]", type_name(j));
+    }
+    spec.steps = j.get<int>();
+  }
+  if (doc.contains("options")) {
+    const json& j = rd.object(doc, "options", "");
+    rd.check_fields(j, "options", {"abs_tol", "rel_tol", "max_dt", "event_tol", "t_max", "hip_min_fraction",
+                                   "sample_dt"});
+    StepOptions& o = spec.options;
+    o.ode.abs_tol = rd.positive(j, "abs_tol", "options", o.ode.abs_tol);
+    o.ode.rel_tol = rd.positive(j, "rel_tol", "options", o.ode.rel_tol);
+    o.ode.max_dt = rd.positive(j, "max_dt", "options", o.ode.max_dt);
+    o.ode.event_tol = rd.positive(j, "event_tol", "options", o.ode.event_tol);
+    o.ode.t_max = rd.positive(j, "t_max", "options", o.ode.t_max);
+    o.hip_min_fraction = rd.positive(j, "hip_min_fraction", "options", o.hip_min_fraction, true);
+    o.sample_dt = rd.positive(j, "sample_dt", "options", o.sample_dt);
+  }
+  return spec;
+}
+
+
+WalkerSpec read_walker_spec_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw SpecError(path, "", "a readable file", "it cannot be opened");
+  }
+  std::ostringstream os;
+  os << in.rdbuf();
+  return read_walker_spec_string(os.str(), path);
+}
+
+
+WalkState initial_state(const WalkerSpec& spec) {
+  return spec.initial ? *spec.initial : default_initial_state(spec.walker);
+}
+
+}  // namespace poise::gait
