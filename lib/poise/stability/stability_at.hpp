@@ -3,6 +3,7 @@
 // stability_region.{hpp,cpp}): the second-order stability verdict of scene-format.md for one CG.
 // Other engineers (certification, plotter, CLI) code against these declarations; extend compatibly only.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,9 +42,49 @@ struct StabilityVerdict {
   std::optional<FT> strip_margin_squared;
   std::optional<FT> s_lim_minus_s;
   std::optional<double> min_eigenvalue;
+
+  /// (added) Second-order data of every admissible direction on which the first order vanishes, for region
+  /// computations and tests. `key` names the mode and direction; it does not depend on the CG's position
+  /// along its load line. dim 1: `value` = V̈/W along the direction (twist normalised as in `basis`);
+  /// dim 2: `form` = (A, B, C) of V̈/W = A a² + 2B ab + C b² on a sector of the mode's twist plane.
+  struct SecondOrderSample {
+    std::string key;
+    int dim = 1;
+    FT value = FT(0);
+    std::array<FT, 3> form{};
+  };
+  std::vector<SecondOrderSample> second_order;
+  /// (added) Index into `modes` of the motion named in `reason` (lowering, or limiting at second order).
+  std::optional<std::size_t> deciding_mode;
 };
 
 /// Second-order stability verdict at the CG p_WG [m, W] (scene.p_WG is ignored).
+/// \param[in] scene  contacts, loads (gravity, applied forces) in W.
+/// \param[in] p_WG   the CG in W [m].
+/// \return  the verdict of scene-format.md: admissible motions (at least one contact persists; persisting
+///          frictional contacts roll, frictionless ones may slide; the others separate; none penetrates)
+///          are enumerated by their persisting set S; on each, the first order V̇ = g·ξ and, where it
+///          vanishes, the second order V̈ = min over the second-order contact conditions (an exact LP in the
+///          twist rate) are decided exactly (statics.md §3, §4.5, §6.3).
+/// \throws poise::InvalidArgument for interpenetrating curves, corner/corner or line/line contacts, arcs with
+///          a normal of irrational length, or more than 16 contacts.
+/// \note    exact; min_eigenvalue is a double for people only.
 StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
+
+/// Same, with a precomputed equilibrium region of the scene.
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
+
+/// The general second-order form of statics.md §4.5 (the core routine's quadratic form), for tests and
+/// people: V̈/W on the twist subspace T = {ξ : the contacts in `persisting` persist to first order}
+/// (frictional ones rolling, frictionless ones sliding), ξ = (v_x, v_y, ω) of the body point at the W origin.
+struct SecondOrderForm {
+  std::vector<std::array<FT, 3>> basis;  ///< basis of T (reduced row echelon nullspace), [m/s, m/s, rad/s]
+  bool first_order_vanishes = false;     ///< V̇ = 0 on all of T (then `matrix` is set)
+  std::vector<std::vector<FT>> matrix;   ///< symmetric, V̈/W = cᵀ M c for ξ = Σ c_k basis_k [m]
+};
+
+/// The §4.5 form for the persisting set at CG p_WG (no symmetry quotient, no separating contacts).
+/// \throws poise::InvalidArgument if the persisting constraints are dependent or a contact is invalid.
+SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG, const std::vector<std::size_t>& persisting);
 
 }  // namespace poise::stability

@@ -1,0 +1,225 @@
+#include "poise/stability/inflection_circle.hpp"
+
+#include "poise/core/check.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
+
+namespace poise::stability {
+
+namespace {
+
+using geom::cross;
+
+// J·N for a conjugate pair on the normal line through O = C + τ N (statics.md §4.4, rational form, with
+// the straight-edge and corner limits of §4.1)
+FT inflection_intercept_scaled(const Contact& c, const FT& tau) {
+  POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
+                  "contact " + c.id + ": conforming or interpenetrating curves");
+  const FT nn = c.n_W.squared_length();
+  const Curve &m = c.body, &f = c.ground;
+  if (m.is_arc() && f.is_arc()) {
+    FT sm = arc_sigma(c, m), sf = arc_sigma(c, f);
+    return (sm - tau) * (sf - tau) * nn / (sf - sm);
+  }
+  if (f.is_line()) {
+    FT sm = m.is_arc() ? arc_sigma(c, m) : FT(0);  // m corner: σ_m = 0
+    return (sm - tau) * nn;
+  }
+  if (m.is_line()) {
+    FT sf = f.is_arc() ? arc_sigma(c, f) : FT(0);  // f corner: σ_f = 0
+    return (tau - sf) * nn;
+  }
+  if (m.is_corner()) {
+    FT sf = arc_sigma(c, f);
+    return -tau * (sf - tau) * nn / sf;
+  }
+  POISE_ASSERT(f.is_corner() && m.is_arc());
+  FT sm = arc_sigma(c, m);
+  return tau * (sm - tau) * nn / sm;
+}
+
+// signed curvature k = 1/ρ along n̂ [1/m]; corners as ±infinity flags
+struct K {
+  bool infinite = false;  // corner
+  FT k = FT(0);
+};
+K curvature(const Curve& cv, bool body) {
+  if (cv.is_corner()) {
+    return {true, FT(body ? 1 : -1)};
+  }
+  if (cv.is_line()) {
+    return {false, FT(0)};
+  }
+  return {false, FT(1) / cv.rho};
+}
+
+// q = k_m k_f/(k_m − k_f): ÿ_G-contribution per unit sliding speed² (statics.md §4.4 degenerate case 1)
+FT sliding_q(const Contact& c) {
+  K km = curvature(c.body, true), kf = curvature(c.ground, false);
+  if (km.infinite) {
+    return kf.k;  // m corner: q → k_f
+  }
+  if (kf.infinite) {
+    return -km.k;  // f corner: q → −k_m
+  }
+  return km.k * kf.k / (km.k - kf.k);
+}
+
+Stability compare_below(const FT& y, const FT& y_lim, bool saturated) {
+  switch (CGAL::compare(y, y_lim)) {
+    case CGAL::SMALLER: return saturated ? Stability::Critical : Stability::Stable;
+    case CGAL::EQUAL: return Stability::Critical;
+    default: return Stability::Unstable;
+  }
+}
+
+bool has_conforming(const Scene& s) {
+  for (const Contact& c : s.contacts) {
+    if (contact_curvature(c) != ContactCurvature::Admissible) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+
+geom::Circle2 InflectionCircle::circle() const {
+  return geom::Circle2(pole_W + J_W / FT(2), J_W.squared_length() / FT(4));
+}
+
+
+Point2 InflectionCircle::J_g() const { return Point2(pole_W.x(), pole_W.y() + J_W.y()); }
+
+
+InflectionCircle rolling_inflection_circle(const Contact& c) {
+  // J = a_C/ω² = d n̂; |n| d = J·N/|n|... in rational form J = (J·N/|N|²) N with τ = 0
+  FT JN = inflection_intercept_scaled(c, FT(0));
+  return {c.p_WC, (JN / c.n_W.squared_length()) * c.n_W};
+}
+
+
+InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2) {
+  const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
+  FT d = cross(N1, N2);
+  POISE_CHECK_ARG(!CGAL::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
+  // O = C1 + τ1 N1 = C2 + τ2 N2
+  FT tau1 = cross(c2.p_WC - c1.p_WC, N2) / d;
+  Point2 O = c1.p_WC + tau1 * N1;
+  FT tau2 = ((O - c2.p_WC) * N2) / N2.squared_length();
+  FT w1 = inflection_intercept_scaled(c1, tau1), w2 = inflection_intercept_scaled(c2, tau2);
+  // J·N1 = w1, J·N2 = w2 (Cramer)
+  FT det = N1.x() * N2.y() - N1.y() * N2.x();
+  Vector2 J((w1 * N2.y() - w2 * N1.y()) / det, (N1.x() * w2 - N2.x() * w1) / det);
+  return {O, J};
+}
+
+
+DenFamily den_family(const Contact& c, const FT& h) {
+  POISE_CHECK_ARG(CGAL::is_zero(c.n_W.x()) && CGAL::is_positive(c.n_W.y()),
+                  "den_family: the normal must be vertical, pointing up");
+  POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
+                  "contact " + c.id + ": conforming or interpenetrating curves");
+  K km = curvature(c.body, true), kf = curvature(c.ground, false);
+  // Den(λ) = (k_m k_f λ² − 2 k_f λ + 1)/(k_m − k_f) − h, with the corner limits
+  if (km.infinite) {
+    return {kf.k, FT(0), -h};  // k_m → ∞: k_f λ² − h
+  }
+  if (kf.infinite) {
+    return {-km.k, FT(2), -h};  // k_f → −∞: −k_m λ² + 2λ − h
+  }
+  FT den = km.k - kf.k;
+  return {km.k * kf.k / den, FT(-2) * kf.k / den, FT(1) / den - h};
+}
+
+
+std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& G) {
+  if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene)) {
+    return std::nullopt;
+  }
+  EquilibriumRegion region = equilibrium_region(scene);
+  EquilibriumVerdict eq = equilibrium_at(scene, region, G);
+  if (!eq.equilibrium) {
+    return Stability::None;
+  }
+  const Contact& c1 = scene.contacts[0];
+  if (scene.contacts.size() == 1) {
+    if (!c1.is_frictionless()) {
+      // §4.2: J_g = C + d cosβ ŷ; the equilibrium is marginal when |β| = atan μ
+      const FT ty = c1.t_W().y(), ny = c1.n_W.y();
+      bool saturated = ty * ty == c1.mu * c1.mu * ny * ny;
+      return compare_below(G.y(), rolling_inflection_circle(c1).J_g().y(), saturated);
+    }
+    // §4.3: stable iff k_m k_f > 0 and h < ρ_m; flat ground: sliding is neutral, stable iff h < ρ_m
+    const FT h = G.y() - c1.p_WC.y();
+    if (c1.ground.is_line()) {
+      FT rho_m = c1.body.is_arc() ? c1.body.rho : FT(0);
+      return compare_below(h, rho_m, false);
+    }
+    DenFamily den = den_family(c1, h);
+    K km = curvature(c1.body, true), kf = curvature(c1.ground, false);
+    if (CGAL::sign(km.k) * CGAL::sign(kf.k) != CGAL::POSITIVE) {
+      return Stability::Unstable;
+    }
+    (void)den;
+    FT rho_m = km.infinite ? FT(0) : c1.body.rho;
+    return compare_below(h, rho_m, false);
+  }
+  const Contact& c2 = scene.contacts[1];
+  if (c1.is_frictionless() && c2.is_frictionless()) {
+    if (CGAL::is_zero(cross(c1.n_W, c2.n_W))) {
+      // §4.4 degenerate case 1: parallel vertical normals, translation mode; interior of the strip only
+      if (!CGAL::is_zero(c1.n_W.x()) || !CGAL::is_zero(c2.n_W.x()) || c1.p_WC.x() == c2.p_WC.x()) {
+        return std::nullopt;
+      }
+      FT x1 = c1.p_WC.x(), x2 = c2.p_WC.x();
+      if (!(CGAL::compare(G.x(), x1) * CGAL::compare(G.x(), x2) < 0)) {
+        return std::nullopt;
+      }
+      FT q1 = sliding_q(c1), q2 = sliding_q(c2);
+      FT y2 = (q1 * (x2 - G.x()) + q2 * (G.x() - x1)) / (x2 - x1);
+      switch (CGAL::sign(y2)) {
+        case CGAL::POSITIVE: return Stability::Stable;
+        case CGAL::NEGATIVE: return Stability::Unstable;
+        default:
+          return (c1.ground.is_line() && c2.ground.is_line()) ? Stability::Stable : Stability::Critical;
+      }
+    }
+    // §4.4: both contacts loaded (ν_i > 0: neither normal vertical), stable iff y_G < y(J_g)
+    if (CGAL::is_zero(c1.n_W.x()) || CGAL::is_zero(c2.n_W.x())) {
+      return std::nullopt;
+    }
+    return compare_below(G.y(), four_bar_inflection_circle(c1, c2).J_g().y(), false);
+  }
+  if (c1.is_frictionless() || c2.is_frictionless()) {
+    return std::nullopt;
+  }
+  // §4.6 (first order, pivot-and-lift): rolling about C_i lifts C_j for ω σ_ij > 0, σ_ij =
+  // sign((C_j − C_i) × n_j); the CG rises iff σ_ij (x_G − x_i) > 0; second order (§4.2 at C_i) on x_G = x_i
+  Stability out = eq.friction_saturated ? Stability::Critical : Stability::Stable;
+  for (int k = 0; k < 2; ++k) {
+    const Contact& ci = scene.contacts[k];
+    const Contact& cj = scene.contacts[1 - k];
+    CGAL::Sign sigma = CGAL::sign(cross(cj.p_WC - ci.p_WC, cj.n_W));
+    if (sigma == CGAL::ZERO) {
+      return std::nullopt;  // C_j slides on its tangent at first order: outside the closed form
+    }
+    CGAL::Sign first = sigma * CGAL::sign(G.x() - ci.p_WC.x());
+    if (first == CGAL::NEGATIVE) {
+      return Stability::Unstable;
+    }
+    if (first == CGAL::ZERO) {
+      Stability s = compare_below(G.y(), rolling_inflection_circle(ci).J_g().y(), false);
+      if (s == Stability::Unstable) {
+        return s;
+      }
+      if (s == Stability::Critical) {
+        out = Stability::Critical;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace poise::stability

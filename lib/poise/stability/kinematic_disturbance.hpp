@@ -1,0 +1,84 @@
+#pragma once
+// Kinematic disturbance of one contact (statics.md §3): the gap Δ(t) = C_Δ t + D_Δ t² + O(t³) between the
+// body curve and the fixed curve along a small body motion, and its classification into persistence,
+// separation and penetration. Frame W, SI units, exact.
+//
+// A small body motion M(t), M(0) = id, is given to second order by a twist ξ = (v_O, ω) and its rate
+// ζ = (a_O, α): the body point at X ∈ W moves as X(t) = X + v_X t + ½ a_X t² + O(t³) with
+//     v_X = v_O + ω k×X,        a_X = a_O + α k×X − ω² X,
+// where v_O, a_O are the velocity and acceleration of the body point at the W origin O.
+
+#include <optional>
+#include <string>
+
+#include "poise/stability/scene.hpp"
+
+namespace poise::stability {
+
+/// First-order body motion: velocity of the body point at the W origin [m/s] and angular velocity ω
+/// (CCW) [rad/s].
+struct Twist {
+  Vector2 v_W = Vector2(0, 0);
+  FT omega = FT(0);
+};
+
+/// Second-order term of a body motion: acceleration of the body point at the W origin [m/s²] and angular
+/// acceleration α [rad/s²].
+struct TwistRate {
+  Vector2 a_W = Vector2(0, 0);
+  FT alpha = FT(0);
+};
+
+/// Outcome of a disturbance at one contact.
+enum class GapClass {
+  Separation,   ///< C_Δ > 0, or C_Δ = 0 and D_Δ > 0
+  Persistence,  ///< C_Δ = D_Δ = 0 (contact kept to second order)
+  Penetration,  ///< C_Δ < 0, or C_Δ = 0 and D_Δ < 0 (inadmissible)
+};
+
+/// "separation", "persistence", "penetration".
+std::string to_string(GapClass g);
+
+/// Gap series of one contact along a disturbance.
+struct GapSeries {
+  /// |n|·C_Δ = v_C·n and |n|·D_Δ (n the scene's normal, not necessarily unit) [m/s, m/s²]: always exact.
+  FT C_scaled, D_scaled;
+  /// C_Δ = v_C·n̂ [m/s] and D_Δ = ½(a_C·n̂ − a_req) [m/s²] along the unit normal, when |n| is rational.
+  std::optional<FT> C, D;
+  GapClass kind = GapClass::Persistence;
+};
+
+/// Gap series Δ(t) = C_Δ t + D_Δ t² of contact c along the body motion (ξ, ζ) (statics.md §3).
+/// \param[in] c     the contact (point, normal from ground into body, body and ground curves) in W.
+/// \param[in] xi    twist of the body (v of the body point at the W origin [m/s], ω [rad/s]).
+/// \param[in] zeta  its rate (a of the body point at the W origin [m/s²], α [rad/s²]).
+/// \return  the exact coefficients and the classification. D_Δ is the second-order coefficient of the gap
+///          when C_Δ = 0 (the only case in which it decides).
+/// \throws  poise::InvalidArgument if the curves interpenetrate locally (k_m − k_f ≤ 0 is conforming or
+///          invalid), for corner on corner or line on line, or for an arc with a normal of irrational length.
+/// \note    exact (rationals).
+/// \see     statics.md §3 (a_req, with its flat and corner limits).
+GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRate& zeta);
+
+/// |n| · a_req(P, N) of statics.md §3: the normal acceleration of the body point at C (times |n|) that keeps
+/// the contact to second order, for p = v_C · t (t the scene's tangent, |t| = |n|) and N = ω.
+/// In the rational form σ = ρ/|n| (centres C + σ n):
+///   |n| a_req = (p²/|n|² − 2 σ_m p N + σ_m σ_f |n|² N²)/(σ_f − σ_m), with the flat/corner limits.
+/// \throws  poise::InvalidArgument as kinematic_disturbance; conforming arcs (σ_m = σ_f) too.
+/// \note    exact.
+FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& omega);
+
+/// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order
+/// inconclusive), or invalid (the curves interpenetrate, or corner on corner / line on line).
+enum class ContactCurvature { Admissible, Conforming, Invalid };
+
+/// Classifies k_m − k_f (> 0 admissible, = 0 conforming, < 0 invalid) exactly; corner/corner and line/line
+/// are Invalid. Arcs need a normal of rational length.
+/// \throws  poise::InvalidArgument for an arc whose normal has irrational length.
+ContactCurvature contact_curvature(const Contact& c);
+
+/// σ = ρ/|n| for an arc (centre of curvature C + σ n, n the scene's normal).
+/// \pre curve.is_arc(); \throws poise::InvalidArgument if |n| is irrational.
+FT arc_sigma(const Contact& c, const Curve& curve);
+
+}  // namespace poise::stability

@@ -1,0 +1,1 @@
+#include "poise/stability/stability_at.hpp"
