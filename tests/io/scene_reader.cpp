@@ -303,6 +303,8 @@ TEST_CASE("read_scene_string: bad documents name file and path and what was expe
                 "[x, y]: an array of 2 numbers", "an object");
     check_error(one_contact(kPointNormal + ", " + kCornerOnLine, R"("cg": [1], )"), "cg",
                 "[x, y]: an array of 2 numbers", "an array of 1 element");
+    check_error(one_contact(kPointNormal + ", " + kCornerOnLine, R"("cg": [0, "0.5.1"], )"), "cg[1]", num,
+                "\"0.5.1\"");
   }
   SECTION("mass, gravity, friction, radius") {
     check_error(one_contact(kPointNormal + ", " + kCornerOnLine, R"("mass": 0, )"), "mass", "a number > 0", "0");
