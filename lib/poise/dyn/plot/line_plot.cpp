@@ -53,6 +53,10 @@ void draw_panel(cairo_t* cr, const Panel& p, double x0, double y0, double w, dou
       ymax = std::max(ymax, s.y[i]);
     }
   }
+  if (p.y_lo < p.y_hi) {
+    ymin = p.y_lo;
+    ymax = p.y_hi;
+  }
   if (ymax - ymin < 1e-12) {
     ymin -= 1.0;
     ymax += 1.0;
@@ -88,6 +92,11 @@ void draw_panel(cairo_t* cr, const Panel& p, double x0, double y0, double w, dou
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_stroke(cr);
   text_at(cr, p.title, 0.5 * (left + right), y0 + 8, 0.5, 1.0, 13, true);
+  if (!p.note.empty()) {
+    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+    text_at(cr, p.note, right - 6, bottom - 6, 1.0, 0.0, 10);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+  }
   text_at(cr, p.x_label, 0.5 * (left + right), bottom + 24, 0.5, 1.0, 12);
   cairo_save(cr);
   cairo_translate(cr, x0 + 16, 0.5 * (top + bottom));
@@ -151,7 +160,18 @@ void write_svg(const std::string& path, const std::string& title, const std::vec
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_set_source_rgb(cr, 0, 0, 0);
-  if (!title.empty()) text_at(cr, title, 0.5 * width, 10, 0.5, 1.0, 14, true);
+  if (!title.empty()) {
+    // shrink the title until it fits the width
+    double size = 14;
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    for (; size > 8; size -= 0.5) {
+      cairo_set_font_size(cr, size);
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, title.c_str(), &e);
+      if (e.x_advance < width - 20) break;
+    }
+    text_at(cr, title, 0.5 * width, 10, 0.5, 1.0, size, true);
+  }
   for (std::size_t k = 0; k < panels.size(); ++k)
     draw_panel(cr, panels[k], 0.0, head + panel_height * static_cast<double>(k), width, panel_height);
   cairo_destroy(cr);

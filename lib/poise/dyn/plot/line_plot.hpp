@@ -18,6 +18,10 @@ struct Series {
 struct Panel {
   std::string title, x_label, y_label;
   std::vector<Series> series;
+  /// Fixed y range when y_lo < y_hi (curves are clipped to it), else fitted to the data.
+  double y_lo = 0.0, y_hi = 0.0;
+  /// Optional note drawn at the bottom right inside the frame (e.g. "impact peaks off-scale").
+  std::string note;
 };
 
 /// Writes `panels` stacked vertically into an SVG file of width x (panel height * panels) points.
