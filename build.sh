@@ -12,10 +12,11 @@ job=${1:-build}
 BUILD_DIR=${POISE_BUILD_DIR:-build}
 JOBS=${POISE_JOBS:-$(nproc)}
 
-# Debian packages poise builds against (never vendored)
+# Debian packages poise builds against (never vendored); libqhull-dev because Debian's mujoco CMake config
+# names /usr/include/libqhull_r as an include directory without depending on it
 PACKAGES=(cmake g++ make pkg-config ccache
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
-  libbenchmark-dev libcairo2-dev libmujoco-dev liburdfdom-dev libglpk-dev librsvg2-bin)
+  libbenchmark-dev libcairo2-dev libmujoco-dev libqhull-dev liburdfdom-dev libglpk-dev librsvg2-bin)
 
 install_missing() {
   local missing=()

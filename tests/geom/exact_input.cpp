@@ -44,3 +44,12 @@ TEST_CASE("unit_vector_from_deg: exact unit length, angle within 1e-15 rad", "[g
   }
   CHECK(poise::geom::unit_vector_from_deg(FT(90)) == poise::geom::Vector2(0, 1));
 }
+
+TEST_CASE("unit_vector_from_deg: huge angles reduce exactly modulo 360", "[geom]") {
+  // 10^300 mod 360 = 280 (10^k mod 360 = 280 for every k ≥ 3: 1000 = 2·360 + 280 and 280·10 = 7·360 + 280)
+  CHECK(poise::geom::unit_vector_from_deg(*parse_exact("1e300")) ==
+        poise::geom::unit_vector_from_deg(FT(280)));
+  CHECK(poise::geom::unit_vector_from_deg(FT(-240)) == poise::geom::unit_vector_from_deg(FT(120)));
+  CHECK(poise::geom::unit_vector_from_deg(FT(-180)) == poise::geom::Vector2(-1, 0));
+  CHECK(poise::geom::unit_vector_from_deg(FT(540)) == poise::geom::Vector2(-1, 0));
+}

@@ -126,13 +126,20 @@ std::optional<FT> parse_exact(const std::string& text) {
 
 
 Vector2 unit_vector_from_deg(const FT& deg_in) {
-  // reduce to (-180, 180]
-  FT deg = deg_in;
-  while (deg > FT(180)) {
-    deg -= FT(360);
+  // reduce exactly to (-180, 180]: deg − 360·floor(deg/360) ∈ [0, 360), then shift the upper half
+  Integer tn, td;
+  FracTraits::Decompose()(CGAL::exact(deg_in / FT(360)), tn, td);
+  if (CGAL::is_negative(td)) {
+    tn = -tn;
+    td = -td;
   }
-  while (deg <= FT(-180)) {
-    deg += FT(360);
+  Integer fl = tn / td;  // truncates towards zero
+  if (CGAL::is_negative(tn) && fl * td != tn) {
+    fl -= Integer(1);
+  }
+  FT deg = deg_in - FT(360) * make_fraction(fl, Integer(1));
+  if (deg > FT(180)) {
+    deg -= FT(360);
   }
   // exact axis directions
   if (deg == FT(0)) return Vector2(1, 0);
