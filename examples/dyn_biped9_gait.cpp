@@ -171,7 +171,8 @@ Series compliant_ground(const Model& model, double t_end, double dt_out, double 
   auto joints = [&](double t, Eigen::Matrix<double, 8, 1>& q, Eigen::Matrix<double, 8, 1>& qd,
                     Eigen::Matrix<double, 8, 1>& qdd) {
     // central differences of the formulas of the current step (O(h^2))
-    const int step = std::max(0, static_cast<int>(std::floor(t / Ts)));
+    // step k on (k Ts, (k+1) Ts] as trajectory.m (t = k Ts still belongs to step k-1)
+    const int step = std::max(0, static_cast<int>(std::ceil(t / Ts - 1e-9)) - 1);
     q = thesis_joint_angles(t, step);
     const auto qp = thesis_joint_angles(t + h, step), qm = thesis_joint_angles(t - h, step);
     qd = (qp - qm) / (2 * h);
