@@ -2,6 +2,8 @@
 // poise-module: io
 #include <iostream>
 
+#include "poise/core/check.hpp"
+
 #include "command.hpp"
 #include "report.hpp"
 
@@ -18,9 +20,13 @@ void run_check(const CheckOptions& o) {
   const auto& scene = in.scene;
   poise::geom::Point2 G = poise::cli::query_cg(in, o.cg, o.scene);
   auto region = poise::stability::equilibrium_region(scene);
-  auto v = poise::stability::equilibrium_at(scene, region, G);
-  // the second-order stability verdict is the stability core's (issue 3); until then: unknown
-  std::string stability = v.equilibrium ? "unknown" : "none";
+  poise::stability::StabilityVerdict sv;
+  try {
+    sv = poise::stability::stability_at(scene, region, G);
+  } catch (const poise::InvalidArgument& e) {
+    throw poise::cli::BadInput(o.scene + ": " + e.what());
+  }
+  const auto& v = sv.equilibrium;
   if (o.json) {
     nlohmann::json j;
     j["scene"] = scene.name;
@@ -28,8 +34,8 @@ void run_check(const CheckOptions& o) {
     j["cg"] = poise::cli::exact_point(G);
     j["cg_decimal"] = poise::cli::decimal_point(G);
     j["equilibrium"] = v.equilibrium;
-    j["stability"] = stability;
-    j["reason"] = v.reason;
+    poise::cli::add_verdict_json(j, scene, sv);
+    j["equilibrium_reason"] = v.reason;
     j["on_boundary"] = v.on_boundary;
     j["friction_saturated"] = v.friction_saturated;
     if (v.equilibrium) {
@@ -42,7 +48,7 @@ void run_check(const CheckOptions& o) {
   }
   std::cout << "scene: " << scene.name << "\ncg: (" << poise::geom::to_rational_string(G.x()) << ", "
             << poise::geom::to_rational_string(G.y()) << ")\nequilibrium: " << (v.equilibrium ? "yes" : "no")
-            << "\nstability: " << stability << "\nreason: " << v.reason << "\n";
+            << " (" << v.reason << ")\n" << poise::cli::verdict_text(scene, sv) << "\n";
   if (v.equilibrium) {
     for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
       std::cout << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded")
@@ -59,7 +65,7 @@ void run_check(const CheckOptions& o) {
 
 void setup_check(CLI::App& app) {
   auto o = std::make_shared<CheckOptions>();
-  auto* cmd = app.add_subcommand("check", "equilibrium and stability verdict for one CG position");
+  auto* cmd = app.add_subcommand("check", "equilibrium and second-order stability verdict for one CG position: stable / unstable / critical / none, the lowering motion, neutral symmetries, motion modes with inflection circles, margins");
   cmd->add_option("SCENE", o->scene, "scene file (poise-scene/1 JSON)")->required();
   cmd->add_option("--cg", o->cg, "CG position x,y in the world frame [m] (exact: 0.1 or 1/3); "
                                  "default: the scene's `cg` field");

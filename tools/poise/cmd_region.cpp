@@ -1,7 +1,9 @@
-// `poise region SCENE [--json]`: the exact equilibrium region (and, with the stability core, the stability
+// `poise region SCENE [--json]`: the exact equilibrium region, the stability region and the inflection
+// circles of the motion modes used.
 // poise-module: io
-// region and the inflection circles of the motion modes used).
 #include <iostream>
+
+#include "poise/core/check.hpp"
 
 #include "command.hpp"
 #include "report.hpp"
@@ -17,19 +19,27 @@ void run_region(const RegionOptions& o) {
   poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
   const auto& scene = in.scene;
   auto region = poise::stability::equilibrium_region(scene);
+  poise::stability::StabilityRegion sr;
+  try {
+    sr = poise::stability::stability_region(scene);
+  } catch (const poise::InvalidArgument& e) {
+    throw poise::cli::BadInput(o.scene + ": " + e.what());
+  }
   if (o.json) {
     nlohmann::json j;
     j["scene"] = scene.name;
     j["file"] = o.scene;
     j["weight"] = poise::cli::exact(scene.weight());
     j["equilibrium_region"] = poise::cli::region_json(region);
+    j["stability_region"] = poise::cli::stability_region_json(scene, sr);
     j["notes"] = in.notes;
     std::cout << j.dump(2) << "\n";
     return;
   }
   std::cout << "scene: " << scene.name << " (" << o.scene << "), " << scene.contacts.size()
             << " contact(s), weight " << poise::geom::to_decimal_string(scene.weight()) << " N\n"
-            << poise::cli::region_text(region) << "\n";
+            << poise::cli::region_text(region) << "\n"
+            << poise::cli::stability_region_text(scene, sr) << "\n";
   for (const std::string& n : in.notes) {
     std::cout << "note: " << n << "\n";
   }
@@ -37,7 +47,7 @@ void run_region(const RegionOptions& o) {
 
 void setup_region(CLI::App& app) {
   auto o = std::make_shared<RegionOptions>();
-  auto* cmd = app.add_subcommand("region", "exact equilibrium region of a scene (and its stability region)");
+  auto* cmd = app.add_subcommand("region", "exact equilibrium region and stability region of a scene (pieces with exact ends), with the inflection circles of the motion modes");
   cmd->add_option("SCENE", o->scene, "scene file (poise-scene/1 JSON)")->required();
   cmd->add_flag("--json", o->json, "print JSON: exact rationals as strings, decimals beside them");
   cmd->callback([o] { run_region(*o); });

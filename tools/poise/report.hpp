@@ -7,6 +7,8 @@
 
 #include "poise/io/scene_reader.hpp"
 #include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/stability_at.hpp"
+#include "poise/stability/stability_region.hpp"
 
 namespace poise::cli {
 
@@ -38,5 +40,21 @@ std::string region_text(const stability::EquilibriumRegion& region);
 
 /// JSON of an equilibrium verdict's witness, per contact.
 nlohmann::json witness_json(const stability::Scene& scene, const stability::EquilibriumVerdict& v);
+
+/// JSON of one motion mode: name, persisting contact ids, pole, inflection pole, inflection circle (exact
+/// centre and squared radius, decimals beside), J_g.
+nlohmann::json mode_json(const stability::Scene& scene, const stability::MotionMode& m);
+/// Text lines for one motion mode (indented by two spaces).
+std::string mode_text(const stability::Scene& scene, const stability::MotionMode& m);
+
+/// The stability part of `check`: stability, reason, neutral, modes, margins (exact and decimal).
+void add_verdict_json(nlohmann::json& j, const stability::Scene& scene, const stability::StabilityVerdict& v);
+/// Text form of the same.
+std::string verdict_text(const stability::Scene& scene, const stability::StabilityVerdict& v);
+
+/// JSON of the stability region: pieces (kind, exact parameters, open/closed ends), modes, notes.
+nlohmann::json stability_region_json(const stability::Scene& scene, const stability::StabilityRegion& r);
+/// Text form of the same.
+std::string stability_region_text(const stability::Scene& scene, const stability::StabilityRegion& r);
 
 }  // namespace poise::cli

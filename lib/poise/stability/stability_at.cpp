@@ -400,6 +400,7 @@ struct RayResult {
   RayKind kind = RayKind::Inadmissible;
   FT value = FT(0);  // V̈ (second order) [N m/s²-ish]
   std::vector<std::size_t> lifting;
+  std::vector<std::size_t> tight;  // the other contacts kept at first order (r_j·ξ = 0)
   std::string undecided_why;
 };
 
@@ -420,6 +421,7 @@ RayResult eval_ray(const Ctx& c, Mask S, const Vec3& xi) {
       r.lifting.push_back(j);
     }
   }
+  r.tight = tight;
   for (std::size_t i = 0; i < c.n; ++i) {
     if ((in(S, i) || std::find(tight.begin(), tight.end(), i) != tight.end()) &&
         c.curv[i] == ContactCurvature::Conforming) {
@@ -665,7 +667,12 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   const bool L_rational = geom::exact_sqrt(L2, Llen);
 
   // record a 1-D motion mode with its inflection circle; returns its index in out.modes
-  auto record_mode = [&](Mask S, const Vec3& xi, const RayResult& rr) {
+  auto record_mode = [&](Mask S0, const Vec3& xi, const RayResult& rr) {
+    // the contacts kept at first order along ξ belong to the motion's persisting set
+    Mask S = S0;
+    for (std::size_t j : rr.tight) {
+      S |= 1u << j;
+    }
     MotionMode m;
     m.name = mode_name(c, S, xi, rr.lifting);
     for (std::size_t k = 0; k < out.modes.size(); ++k) {
@@ -934,6 +941,48 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
                                  : "every admissible motion raises the CG";
   if (!out.neutral.empty()) {
     out.reason += " (modulo the neutral slide)";
+  }
+  return out;
+}
+
+
+std::vector<FT> first_order_breakpoints(const Scene& scene) {
+  const Ctx c = make_ctx(scene, Point2(0, 0));
+  std::vector<FT> out;
+  // g(s) = g(0) + s e_ω for a CG with L × G = s
+  const Vec3& g0 = c.g;
+  const Mask all = (1u << c.n) - 1u;
+  for (Mask S = 1; S <= all && S != 0; ++S) {
+    std::vector<Vec3> rows = first_order_rows(c, S, false);
+    std::size_t rk = rank_of(rows);
+    bool minimal = rk == rows.size();
+    for (std::size_t i = 0; i < c.n && minimal; ++i) {
+      if (in(S, i) && rank_of(first_order_rows(c, S & ~(1u << i), false)) == rk) {
+        minimal = false;
+      }
+    }
+    if (!minimal) {
+      continue;
+    }
+    std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
+    auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
+      if (!CGAL::is_zero(a1)) {
+        out.push_back(-a0 / a1);
+      }
+    };
+    if (B.size() == 1) {
+      root(dot3(g0, B[0]), B[0][2]);
+    } else if (B.size() == 2) {
+      FT p0 = dot3(g0, B[0]), p1 = B[0][2], q0 = dot3(g0, B[1]), q1 = B[1][2];
+      root(p0, p1);
+      root(q0, q1);
+      for (std::size_t j = 0; j < c.n; ++j) {
+        if (!in(S, j)) {
+          FT a1 = dot3(c.rn[j], B[0]), a2 = dot3(c.rn[j], B[1]);
+          root(p0 * a2 - q0 * a1, p1 * a2 - q1 * a1);
+        }
+      }
+    }
   }
   return out;
 }

@@ -74,6 +74,12 @@ StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 /// Same, with a precomputed equilibrium region of the scene.
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
 
+/// (added) Values of s(G) = L × G [N m] at which the first-order part of some motion mode changes sign or
+/// vanishes identically (candidate boundaries of the stability region inside the equilibrium region; the
+/// gradient of V in twist coordinates is affine in s alone). Unsorted, may contain duplicates and values
+/// outside the equilibrium region.
+std::vector<FT> first_order_breakpoints(const Scene& scene);
+
 /// The general second-order form of statics.md §4.5 (the core routine's quadratic form), for tests and
 /// people: V̈/W on the twist subspace T = {ξ : the contacts in `persisting` persist to first order}
 /// (frictional ones rolling, frictionless ones sliding), ξ = (v_x, v_y, ω) of the body point at the W origin.
