@@ -46,6 +46,7 @@ struct Series {
   std::vector<std::vector<double>> base = std::vector<std::vector<double>>(3);  // torso x, y [m], pitch [rad]
   double axial_max[2] = {0.0, 0.0};  // |force along the thigh| through the hip second axis, per leg
   double base_residual = 0.0;
+  double out_of_plane = 0.0;  // max |z|, |ry|, |rx| of the base [m, rad]
   std::vector<double> peak_tau = std::vector<double>(8, 0.0), peak_jarf = std::vector<double>(8, 0.0);  // every step
   void record(double t, const Model& model, const Data& data, const Eigen::VectorXd& q) {
     time.push_back(t);
@@ -56,6 +57,7 @@ struct Series {
     base[0].push_back(q[0]);
     base[1].push_back(q[1]);
     base[2].push_back(q[3]);
+    out_of_plane = std::max({out_of_plane, std::abs(q[2]), std::abs(q[4]), std::abs(q[5])});
     for (int leg = 0; leg < 2; ++leg) {
       const int thigh = 7 + 4 * leg;
       if (t >= 0.1) axial_max[leg] = std::max(axial_max[leg], std::abs(data.f_W[thigh].dot(data.R_WL[thigh].col(0))));
@@ -309,7 +311,8 @@ void print_maxima(const Model& model, const Series& S, const char* what, std::si
   }
   std::printf("max |force along the thigh| at the hip second axis: leg 1 %.4g N, leg 2 %.4g N\n", S.axial_max[0],
               S.axial_max[1]);
-  std::printf("max base-row residual %.3g N or N m (0 = the base is balanced)\n\n", S.base_residual);
+  std::printf("max base-row residual %.3g N or N m (0 = the base is balanced)\n", S.base_residual);
+  std::printf("max out-of-plane base motion |z|, |ry|, |rx|: %.3g\n\n", S.out_of_plane);
 }
 
 }  // namespace
