@@ -1,4 +1,5 @@
 // URDF reader on urdfdom: moving joints become links, fixed joints are merged into the moving parent body.
+#include <fstream>
 #include <functional>
 
 #include <urdf_parser/urdf_parser.h>
@@ -25,6 +26,7 @@ struct MassSum {
 }  // namespace
 
 Model read_urdf(const std::string& path, bool floating_base) {
+  if (!std::ifstream(path)) throw ModelFileError(path, "(file)", "a readable URDF file", "cannot open");
   urdf::ModelInterfaceSharedPtr urdf;
   try {
     urdf = urdf::parseURDFFile(path);
