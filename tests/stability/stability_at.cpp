@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "poise/core/check.hpp"
 #include "poise/stability/inflection_circle.hpp"
 #include "scene_builders.hpp"
 
@@ -366,4 +367,61 @@ TEST_CASE("stability_at: T17 authors' eq. (15) equals the four-bar limit", "[sta
   }
   CHECK_THAT(authors(std::atan2(-3.0, 4.0), std::atan2(3.0, 4.0), 2.5, 2.5, 2, 0.2, 1, -0.5),
              Catch::Matchers::WithinAbs(605.0 / 288.0, 1e-12));
+}
+
+TEST_CASE("stability_at: applied forces enter the potential (theory 6.3)", "[stability]") {
+  // disc r = 1 rolling on a floor (J = d n̂, d = 1), horizontal F = (1/5, 0) W at the fixed body point
+  // P = (1/2, 1/10). By hand: V̈/ω² = W(d − h) − F·(J − (P − C)) = (1 − h) + (1/5)(1/2), so the CG is
+  // critical at h = 11/10 on its equilibrium line x = −1/50 (§2.3: x_C + (y_C − y_F) F/W).
+  Scene s = one(disc(1, 0, q("1/2")));
+  add_force(s, q("1/5"), 0, q("1/2"), q("1/10"));
+  CHECK(stability_at(s, Point2(q("-1/50"), 1)).stability == Stability::Stable);
+  CHECK(second_order_value(stability_at(s, Point2(q("-1/50"), 1))) == q("1/10"));
+  CHECK(stability_at(s, Point2(q("-1/50"), q("11/10"))).stability == Stability::Critical);
+  CHECK(stability_at(s, Point2(q("-1/50"), q("6/5"))).stability == Stability::Unstable);
+  CHECK(stability_at(s, Point2(0, 1)).stability == Stability::None);
+  // the same force attached at the CG tilts the load line to direction (−1/5, 1) through C; by hand
+  // V̈/ω² = W d − τ (W² + f²) at G = τ(−1/5, 1): critical at τ = 25/26, which is also the second intersection
+  // of the load line with the inflection circle (centre (0, 1/2), radius 1/2)
+  Scene t = one(disc(1, 0, q("1/2")));
+  add_force_at_cg(t, q("1/5"), 0);
+  CHECK(stability_at(t, Point2(q("-5/26"), q("25/26"))).stability == Stability::Critical);
+  CHECK(stability_at(t, Point2(q("-1/10"), q("1/2"))).stability == Stability::Stable);
+  CHECK(stability_at(t, Point2(q("-1/5"), 1)).stability == Stability::Unstable);
+  auto v = stability_at(t, Point2(q("-1/10"), q("1/2")));
+  bool jg = false;
+  for (const auto& m : v.modes) {
+    if (m.J_g_W) {
+      CHECK(*m.J_g_W == Point2(q("-5/26"), q("25/26")));
+      jg = true;
+    }
+  }
+  CHECK(jg);
+}
+
+TEST_CASE("stability_at: conforming and invalid contacts", "[stability]") {
+  // a disc of radius 1 in a bowl of radius 1 conforms: the second order is inconclusive → critical
+  auto c = stability_at(one(disc(1, 1, q("1/2"))), Point2(0, q("1/2")));
+  CHECK(c.stability == Stability::Critical);
+  CHECK(c.reason.find("conforming") != std::string::npos);
+  // interpenetrating curves are bad input
+  CHECK_THROWS_AS(stability_at(one(disc(q("3/10"), q("1/5"), q("1/2"))), Point2(0, 0)), poise::InvalidArgument);
+  // an arc with a normal of irrational length cannot be certified exactly
+  CHECK_THROWS_AS(stability_at(one(disc(1, 0, 2, 1, 1)), Point2(0, 0)), poise::InvalidArgument);
+}
+
+TEST_CASE("stability_at: three frictionless contacts are first-order immobile inside the strip", "[stability]") {
+  // §4.5 / Rimon et al.: with ≥ 3 active frictionless contacts the admissible subspace is {0} (generic
+  // normals): every interior CG of the equilibrium strip is stable, at any height
+  Scene s = unit_weight_scene();
+  add(s, point_contact(0, 0, 3, 4, 0));
+  add(s, point_contact(3, 0, -3, 4, 0));
+  add(s, point_contact(1, -1, 0, 1, 0));  // its normal line x = 1 misses the pole (3/2, 2) of the others
+  auto eq = poise::stability::equilibrium_region(s);
+  REQUIRE(eq.x_lo());
+  REQUIRE(eq.x_hi());
+  FT mid = (*eq.x_lo() + *eq.x_hi()) / 2;
+  for (const char* y : {"-5", "1", "50"}) {
+    CHECK(stability_at(s, Point2(mid, q(y))).stability == Stability::Stable);
+  }
 }
