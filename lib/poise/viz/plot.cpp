@@ -1,0 +1,1220 @@
+#include "poise/viz/plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include "poise/core/check.hpp"
+#include "poise/geom/exact_input.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+#ifdef POISE_HAVE_STABILITY
+#include "poise/stability/stability_at.hpp"
+#endif
+#ifdef POISE_HAVE_STABILITY_REGION
+#include "poise/stability/stability_region.hpp"
+#endif
+
+namespace poise::viz {
+
+namespace {
+
+using geom::to_double;
+constexpr double kPi = 3.14159265358979323846;
+
+struct P {
+  double x = 0, y = 0;
+};
+P operator+(P a, P b) { return {a.x + b.x, a.y + b.y}; }
+P operator-(P a, P b) { return {a.x - b.x, a.y - b.y}; }
+P operator*(double s, P a) { return {s * a.x, s * a.y}; }
+double norm(P a) { return std::hypot(a.x, a.y); }
+P unit(P a) {
+  double n = norm(a);
+  return n > 0 ? P{a.x / n, a.y / n} : P{0, 0};
+}
+P dbl(const geom::Point2& p) { return {to_double(p.x()), to_double(p.y())}; }
+P dbl(const geom::Vector2& v) { return {to_double(v.x()), to_double(v.y())}; }
+
+struct Rgb {
+  double r, g, b;
+};
+// one colour per layer (also what the SVG structure tests look for)
+const Rgb kStrip{0.55, 0.75, 0.95};
+const Rgb kStripEdge{0.15, 0.40, 0.75};
+const Rgb kStability{0.10, 0.65, 0.25};
+const Rgb kGround{0.80, 0.78, 0.74};
+const Rgb kGroundEdge{0.35, 0.33, 0.30};
+const Rgb kFoot{0.20, 0.20, 0.25};
+const Rgb kCone{0.95, 0.60, 0.20};
+const Rgb kNormal{0.60, 0.20, 0.60};
+const Rgb kApplied{0.85, 0.10, 0.45};
+const Rgb kContact{0.05, 0.05, 0.05};
+const Rgb kMode{0.45, 0.30, 0.10};
+const Rgb kText{0.10, 0.10, 0.10};
+const Rgb kGrid{0.88, 0.88, 0.88};
+
+Rgb class_colour(CgClass c) {
+  switch (c) {
+    case CgClass::Stable: return {0.15, 0.70, 0.30};
+    case CgClass::Critical: return {0.95, 0.75, 0.10};
+    case CgClass::Unstable: return {0.90, 0.25, 0.20};
+    case CgClass::None: return {0.70, 0.70, 0.70};
+    case CgClass::Equilibrium: return {0.25, 0.45, 0.90};
+  }
+  return {0.5, 0.5, 0.5};
+}
+
+// one motion mode, in doubles
+struct ModeD {
+  std::string name;
+  std::optional<P> pole, infl_pole, jg, centre;
+  double radius = 0;
+};
+
+// everything the figure needs, converted once
+struct Data {
+  std::vector<P> contact_p, contact_n;
+  std::vector<std::array<P, 2>> cone;  // e+, e− (unit), frictional contacts only
+  std::vector<bool> frictional;
+  std::vector<std::string> ids;
+  stability::EquilibriumRegion region;
+  P L;  // load direction (vertical for gravity alone)
+  std::optional<double> s_lo, s_hi;
+  std::optional<P> cg;
+  CgClass cg_class = CgClass::None;
+  std::string cg_reason;
+  std::vector<ModeD> modes;
+  std::string region_text;
+  // the stability region: bands (open, between two load lines) and pieces of load lines
+  struct PieceD {
+    bool band = false;
+    std::optional<double> s_lo, s_hi;  // band
+    double s = 0;                      // line pieces
+    std::optional<P> from, to;         // line pieces: ends along `up` (absent: unbounded)
+    bool from_closed = false, to_closed = false;
+    P up{0, 1};
+  };
+  bool have_region = false;
+  std::vector<std::string> warnings;
+  std::vector<PieceD> pieces;
+  std::vector<std::string> stability_text;
+};
+
+std::string fmt(double v, int prec = 4) {
+  if (std::fabs(v) < 5e-13) {
+    v = 0;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+  return buf;
+}
+
+class Figure {
+ public:
+  Figure(const View& v, double width_px) : view_(v) {
+    width_ = width_px;
+    plot_w_ = width_ - kLeft - kRight;
+    k_ = plot_w_ / (v.xmax - v.xmin);
+    plot_h_ = k_ * (v.ymax - v.ymin);
+    height_ = plot_h_ + kTop + kBottom;
+  }
+  static constexpr double kLeft = 70, kRight = 300, kTop = 46, kBottom = 56;
+
+  double width() const { return width_; }
+  double height() const { return height_; }
+  double k() const { return k_; }
+  const View& view() const { return view_; }
+  P page(P w) const { return {kLeft + (w.x - view_.xmin) * k_, kTop + (view_.ymax - w.y) * k_}; }
+  double plot_w() const { return plot_w_; }
+  double plot_h() const { return plot_h_; }
+
+ private:
+  View view_;
+  double width_, height_, plot_w_, plot_h_, k_;
+};
+
+// Sutherland–Hodgman: polygon ∩ {q : a·q ≥ c}
+std::vector<P> clip_half(const std::vector<P>& poly, P a, double c) {
+  std::vector<P> out;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    P p = poly[i], q = poly[(i + 1) % poly.size()];
+    double fp = a.x * p.x + a.y * p.y - c, fq = a.x * q.x + a.y * q.y - c;
+    if (fp >= 0) {
+      out.push_back(p);
+    }
+    if ((fp >= 0) != (fq >= 0)) {
+      double t = fp / (fp - fq);
+      out.push_back(p + t * (q - p));
+    }
+  }
+  return out;
+}
+
+// "nice" tick step for a span
+double tick_step(double span, int target) {
+  double raw = span / target;
+  double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * mag >= raw) {
+      return m * mag;
+    }
+  }
+  return 10 * mag;
+}
+
+class Painter {
+ public:
+  Painter(cairo_t* cr, const Figure& fig, PlotReport& rep) : cr_(cr), f_(fig), rep_(rep) {
+    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
+  }
+
+  void layer(const std::string& name) {
+    rep_.layers.push_back({name, 0});
+  }
+  void bump(std::size_t n = 1) { rep_.layers.back().elements += n; }
+
+  void colour(const Rgb& c, double alpha = 1) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
+  void move(P w) {
+    P p = f_.page(w);
+    cairo_move_to(cr_, p.x, p.y);
+  }
+  void line(P w) {
+    P p = f_.page(w);
+    cairo_line_to(cr_, p.x, p.y);
+  }
+  void clip_plot() {
+    cairo_save(cr_);
+    cairo_rectangle(cr_, Figure::kLeft, Figure::kTop, f_.plot_w(), f_.plot_h());
+    cairo_clip(cr_);
+  }
+  void unclip() { cairo_restore(cr_); }
+  void stroke(const Rgb& c, double w, double alpha = 1, bool dashed = false) {
+    colour(c, alpha);
+    cairo_set_line_width(cr_, w);
+    if (dashed) {
+      const double d[] = {6, 4};
+      cairo_set_dash(cr_, d, 2, 0);
+    }
+    cairo_stroke(cr_);
+    cairo_set_dash(cr_, nullptr, 0, 0);
+  }
+  void fill(const Rgb& c, double alpha = 1) {
+    colour(c, alpha);
+    cairo_fill(cr_);
+  }
+  void polygon(const std::vector<P>& pts) {
+    if (pts.empty()) {
+      return;
+    }
+    move(pts[0]);
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      line(pts[i]);
+    }
+    cairo_close_path(cr_);
+  }
+  void circle_world(P c, double r_world) {
+    P p = f_.page(c);
+    cairo_new_sub_path(cr_);
+    cairo_arc(cr_, p.x, p.y, r_world * f_.k(), 0, 2 * kPi);
+  }
+  // world CCW arc from angle a0 to a1 (a1 > a0) about c
+  void arc_world(P c, double r_world, double a0, double a1) {
+    P p = f_.page(c);
+    cairo_new_sub_path(cr_);
+    cairo_arc_negative(cr_, p.x, p.y, r_world * f_.k(), -a0, -a1);
+  }
+  void dot(P w, double r_px) {
+    P p = f_.page(w);
+    cairo_new_sub_path(cr_);
+    cairo_arc(cr_, p.x, p.y, r_px, 0, 2 * kPi);
+  }
+  // arrow from world point a along unit direction u, page length len
+  void arrow(P a, P u, double len, const Rgb& c, double w) {
+    P pa = f_.page(a);
+    P du{u.x, -u.y};
+    P pb = pa + len * du;
+    cairo_move_to(cr_, pa.x, pa.y);
+    cairo_line_to(cr_, pb.x, pb.y);
+    stroke(c, w);
+    P side{-du.y, du.x};
+    P h1 = pb - 9.0 * du + 4.0 * side, h2 = pb - 9.0 * du - 4.0 * side;
+    cairo_move_to(cr_, pb.x, pb.y);
+    cairo_line_to(cr_, h1.x, h1.y);
+    cairo_line_to(cr_, h2.x, h2.y);
+    cairo_close_path(cr_);
+    fill(c);
+  }
+  void text_page(P p, const std::string& s, double size, const Rgb& c, double align_x = 0, double align_y = 0,
+                 bool bold = false) {
+    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr_, size);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    colour(c);
+    cairo_move_to(cr_, p.x - align_x * e.x_advance, p.y + align_y * size * 0.72);
+    cairo_show_text(cr_, s.c_str());
+  }
+  // label near a world point with a white halo, offset in page px
+  void label(P w, const std::string& s, P off, const Rgb& c, double size = 12) {
+    P p = f_.page(w) + off;
+    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr_, size);
+    cairo_move_to(cr_, p.x, p.y);
+    cairo_text_path(cr_, s.c_str());
+    colour({1, 1, 1}, 0.85);
+    cairo_set_line_width(cr_, 3);
+    cairo_stroke(cr_);
+    text_page(p, s, size, c);
+  }
+  cairo_t* cr() { return cr_; }
+  const Figure& fig() const { return f_; }
+
+ private:
+  cairo_t* cr_;
+  const Figure& f_;
+  PlotReport& rep_;
+};
+
+// the world rectangle as a polygon (slightly larger than the view so clipped fills reach the frame)
+std::vector<P> view_poly(const View& v) {
+  double mx = 0.01 * (v.xmax - v.xmin), my = 0.01 * (v.ymax - v.ymin);
+  return {{v.xmin - mx, v.ymin - my}, {v.xmax + mx, v.ymin - my}, {v.xmax + mx, v.ymax + my}, {v.xmin - mx, v.ymax + my}};
+}
+
+#ifdef POISE_HAVE_STABILITY
+ModeD mode_d(const stability::MotionMode& m) {
+  ModeD md;
+  md.name = m.name;
+  if (m.pole_W) {
+    md.pole = dbl(*m.pole_W);
+  }
+  if (m.inflection_pole_W) {
+    md.infl_pole = dbl(*m.inflection_pole_W);
+  }
+  if (m.J_g_W) {
+    md.jg = dbl(*m.J_g_W);
+  }
+  if (m.inflection_circle_W) {
+    md.centre = dbl(m.inflection_circle_W->center());
+    md.radius = std::sqrt(to_double(m.inflection_circle_W->squared_radius()));
+  }
+  return md;
+}
+#endif
+
+Data prepare(const stability::Scene& scene, const PlotOptions& o) {
+  Data d;
+  for (const auto& c : scene.contacts) {
+    P n = unit(dbl(c.n_W));
+    d.contact_p.push_back(dbl(c.p_WC));
+    d.contact_n.push_back(n);
+    d.ids.push_back(c.id);
+    bool fr = !c.is_frictionless();
+    d.frictional.push_back(fr);
+    P t{n.y, -n.x};
+    double mu = to_double(c.mu);
+    d.cone.push_back({unit(n + mu * t), unit(n - mu * t)});
+  }
+  d.region = stability::equilibrium_region(scene);
+  d.L = dbl(d.region.L_W);
+  if (d.region.s_lo) {
+    d.s_lo = to_double(*d.region.s_lo);
+  }
+  if (d.region.s_hi) {
+    d.s_hi = to_double(*d.region.s_hi);
+  }
+  using K = stability::EquilibriumRegion::Kind;
+  std::ostringstream rt;
+  rt << "equilibrium: " << stability::to_string(d.region.kind);
+  if (d.region.is_vertical() && d.region.kind != K::Empty && d.region.kind != K::Plane) {
+    auto xl = d.region.x_lo(), xh = d.region.x_hi();
+    if (d.region.kind == K::Line && xl) {
+      rt << " x = " << fmt(to_double(*xl), 6);
+    } else {
+      rt << " x in [" << (xl ? fmt(to_double(*xl), 6) : "-inf") << ", " << (xh ? fmt(to_double(*xh), 6) : "+inf")
+         << "]";
+    }
+  }
+  d.region_text = rt.str();
+  if (o.p_WG) {
+    d.cg = dbl(*o.p_WG);
+  }
+#ifdef POISE_HAVE_STABILITY_REGION
+  try {
+    stability::StabilityRegion sr = stability::stability_region(scene);
+    d.have_region = true;
+    for (const auto& pc : sr.pieces) {
+      Data::PieceD q;
+      q.band = pc.kind == stability::StabilityPiece::Kind::Band;
+      if (pc.s_lo) {
+        q.s_lo = to_double(*pc.s_lo);
+      }
+      if (pc.s_hi) {
+        q.s_hi = to_double(*pc.s_hi);
+      }
+      q.s = to_double(pc.s);
+      if (pc.from_W) {
+        q.from = dbl(*pc.from_W);
+      }
+      if (pc.to_W) {
+        q.to = dbl(*pc.to_W);
+      }
+      q.from_closed = pc.from_closed;
+      q.to_closed = pc.to_closed;
+      q.up = unit(dbl(pc.up_W));
+      d.pieces.push_back(q);
+      // in words, decimals for people
+      std::string t = "stable: " + stability::describe_kind(pc);
+      if (q.band && pc.x_lo && pc.x_hi) {
+        t += " x in (" + fmt(to_double(*pc.x_lo)) + ", " + fmt(to_double(*pc.x_hi)) + ")";
+      } else if (!q.band && pc.x) {
+        t += " x = " + fmt(to_double(*pc.x));
+        if (q.to && !q.from) {
+          t += std::string(", y ") + (q.to_closed ? "<= " : "< ") + fmt(q.to->y);
+        } else if (q.from && !q.to) {
+          t += std::string(", y ") + (q.from_closed ? ">= " : "> ") + fmt(q.from->y);
+        } else if (q.from && q.to) {
+          t += ", y in [" + fmt(q.from->y) + ", " + fmt(q.to->y) + "]";
+        }
+      }
+      d.stability_text.push_back(t);
+    }
+    if (sr.pieces.empty()) {
+      d.stability_text.push_back("stable: none");
+    }
+    for (const auto& m : sr.modes) {
+      d.modes.push_back(mode_d(m));
+    }
+    if (!sr.complete) {
+      d.stability_text.push_back("(stability region incomplete)");
+    }
+  } catch (const InvalidArgument& e) {
+    // the equilibrium picture is still worth drawing; say why the stability layers are missing
+    d.stability_text.push_back("stability not computed (see warning)");
+    d.warnings.push_back(std::string("stability region not computed: ") + e.what());
+  }
+#endif
+#ifdef POISE_HAVE_STABILITY
+  if (o.p_WG) {
+    stability::StabilityVerdict v = stability::stability_at(scene, d.region, *o.p_WG);
+    d.cg_class = classify_cg(scene, *o.p_WG);
+    d.cg_reason = v.reason;
+    // the mode that decided the verdict, when it has an inflection circle the region did not already show
+    if (v.deciding_mode && *v.deciding_mode < v.modes.size()) {
+      ModeD md = mode_d(v.modes[*v.deciding_mode]);
+      bool seen = false;
+      for (const auto& m : d.modes) {
+        seen = seen || m.name == md.name;
+      }
+      if (!seen && (md.centre || md.jg)) {
+        d.modes.push_back(md);
+      }
+    }
+  }
+#else
+  if (o.p_WG) {
+    d.cg_class = classify_cg(scene, *o.p_WG);
+    d.cg_reason = stability::equilibrium_at(scene, d.region, *o.p_WG).reason;
+  }
+#endif
+  return d;
+}
+
+View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const Data& d) {
+  std::vector<P> pts = d.contact_p;
+  if (d.cg) {
+    pts.push_back(*d.cg);
+  }
+  for (const auto& f : g.feet) {
+    pts.push_back(dbl(f.p_W));
+    if (f.kind == io::FootShape::Kind::Flat) {
+      pts.push_back(dbl(f.heel_W));
+      pts.push_back(dbl(f.toe_W));
+    }
+  }
+  for (const auto& a : scene.applied) {
+    if (!a.at_cg) {
+      pts.push_back(dbl(a.p_WP));
+    }
+  }
+  if (pts.empty()) {
+    pts.push_back({0, 0});
+  }
+  P lo = pts[0], hi = pts[0];
+  for (P p : pts) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  double span = std::max({hi.x - lo.x, hi.y - lo.y, 0.5});
+  P mid = 0.5 * (lo + hi);
+  auto near = [&](P p) { return std::fabs(p.x - mid.x) < 2.5 * span && std::fabs(p.y - mid.y) < 2.5 * span; };
+  std::vector<P> extra;
+  // the strip's bounds at the contacts' heights, and the interesting points of the modes
+  if (d.region.is_vertical()) {
+    for (double y : {lo.y, hi.y}) {
+      for (const auto& s : {d.s_lo, d.s_hi}) {
+        if (s && std::fabs(d.L.y) > 0) {
+          extra.push_back({*s / (-d.L.y), y});
+        }
+      }
+    }
+  }
+  for (const auto& pc : d.pieces) {
+    for (const auto& q : {pc.from, pc.to}) {
+      if (q) {
+        extra.push_back(*q);
+      }
+    }
+  }
+  for (const auto& m : d.modes) {
+    for (const auto& q : {m.pole, m.jg, m.infl_pole}) {
+      if (q) {
+        extra.push_back(*q);
+      }
+    }
+  }
+  for (P p : extra) {
+    if (near(p)) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+  }
+  double w = std::max(hi.x - lo.x, 0.6), h = std::max(hi.y - lo.y, 0.6);
+  double pad = 0.18 * std::max(w, h);
+  View v{lo.x - pad, lo.y - pad, hi.x + pad, hi.y + pad};
+  // keep the picture between 1:2.2 and 2:1 (height:width)
+  w = v.xmax - v.xmin;
+  h = v.ymax - v.ymin;
+  if (h > 1.25 * w) {
+    double add = (h / 1.25 - w) / 2;
+    v.xmin -= add;
+    v.xmax += add;
+  } else if (h < 0.45 * w) {
+    double add = (0.45 * w - h) / 2;
+    v.ymin -= add;
+    v.ymax += add;
+  }
+  return v;
+}
+
+void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeometry& g, const PlotOptions& o,
+              const Data& d, PlotReport& rep) {
+  const Figure& f = pt.fig();
+  const View& v = f.view();
+  cairo_t* cr = pt.cr();
+  const double scale_w = (v.xmax - v.xmin);  // world size of the view
+  // background
+  cairo_rectangle(cr, 0, 0, f.width(), f.height());
+  pt.fill({1, 1, 1});
+
+  // grid lines
+  pt.layer("grid");
+  double step = tick_step(std::max(v.xmax - v.xmin, v.ymax - v.ymin), 8);
+  for (double x = std::ceil(v.xmin / step) * step; x <= v.xmax + 1e-12; x += step) {
+    pt.move({x, v.ymin});
+    pt.line({x, v.ymax});
+    pt.bump();
+  }
+  for (double y = std::ceil(v.ymin / step) * step; y <= v.ymax + 1e-12; y += step) {
+    pt.move({v.xmin, y});
+    pt.line({v.xmax, y});
+    pt.bump();
+  }
+  pt.stroke(kGrid, 1);
+
+  pt.clip_plot();
+  // sweep map
+  if (o.sweep) {
+    pt.layer("sweep");
+    const SweepResult& s = *o.sweep;
+    double x0 = to_double(s.x.a), x1 = to_double(s.x.b), y0 = to_double(s.y.a), y1 = to_double(s.y.b);
+    double dx = s.x.n > 1 ? (x1 - x0) / double(s.x.n - 1) : (v.xmax - v.xmin);
+    double dy = s.y.n > 1 ? (y1 - y0) / double(s.y.n - 1) : (v.ymax - v.ymin);
+    for (CgClass c : {CgClass::None, CgClass::Unstable, CgClass::Critical, CgClass::Stable, CgClass::Equilibrium}) {
+      bool any = false;
+      for (std::size_t j = 0; j < s.y.n; ++j) {
+        for (std::size_t i = 0; i < s.x.n; ++i) {
+          if (s.at(i, j) != c) {
+            continue;
+          }
+          double cx = s.x.n > 1 ? x0 + dx * double(i) : x0, cy = s.y.n > 1 ? y0 + dy * double(j) : y0;
+          P a = f.page({cx - dx / 2, cy + dy / 2}), b = f.page({cx + dx / 2, cy - dy / 2});
+          // a hair of overlap so neighbouring cells leave no seams
+          cairo_rectangle(cr, a.x - 0.25, a.y - 0.25, b.x - a.x + 0.5, b.y - a.y + 0.5);
+          any = true;
+          pt.bump();
+        }
+      }
+      if (any) {
+        pt.fill(class_colour(c), c == CgClass::None ? 0.35 : 0.6);
+      }
+    }
+  }
+
+  // equilibrium strip: {q : s_lo ≤ L × q ≤ s_hi}, L × q = L_x q_y − L_y q_x = a·q with a = (−L_y, L_x)
+  using K = stability::EquilibriumRegion::Kind;
+  pt.layer("strip");
+  P a{-d.L.y, d.L.x};
+  if (d.region.kind == K::Plane) {
+    pt.polygon(view_poly(v));
+    pt.fill(kStrip, o.sweep ? 0.25 : 0.45);
+    pt.bump();
+  } else if (d.region.kind == K::Line && d.s_lo) {
+    // a thick line along L through the bound
+    double na = norm(a);
+    P foot = (*d.s_lo / (na * na)) * a;
+    P u = unit(d.L);
+    double far = 10 * (scale_w + (v.ymax - v.ymin)) + norm(foot);
+    pt.move(foot - far * u);
+    pt.line(foot + far * u);
+    pt.stroke(kStripEdge, 5, 0.9);
+    pt.bump();
+  } else if (d.region.kind != K::Empty) {
+    std::vector<P> poly = view_poly(v);
+    if (d.s_lo) {
+      poly = clip_half(poly, a, *d.s_lo);
+    }
+    if (d.s_hi) {
+      poly = clip_half(poly, -1.0 * a, -*d.s_hi);
+    }
+    if (poly.size() >= 3) {
+      pt.polygon(poly);
+      pt.fill(kStrip, o.sweep ? 0.25 : 0.45);
+      pt.bump();
+      double na = norm(a);
+      P u = unit(d.L);
+      double far = 10 * (scale_w + (v.ymax - v.ymin));
+      for (const auto& s : {d.s_lo, d.s_hi}) {
+        if (s) {
+          P foot = (*s / (na * na)) * a;
+          pt.move(foot - (far + norm(foot)) * u);
+          pt.line(foot + (far + norm(foot)) * u);
+          pt.stroke(kStripEdge, 1.5, 0.9, true);
+          pt.bump();
+        }
+      }
+    }
+  }
+
+  // stability region, bands: hatched over the strip (the line pieces come later, on top)
+  pt.layer("stability");
+  for (const auto& q : d.pieces) {
+    if (!q.band) {
+      continue;
+    }
+    std::vector<P> poly = view_poly(v);
+    if (q.s_lo) {
+      poly = clip_half(poly, a, *q.s_lo);
+    }
+    if (q.s_hi) {
+      poly = clip_half(poly, -1.0 * a, -*q.s_hi);
+    }
+    if (poly.size() < 3) {
+      continue;
+    }
+    pt.polygon(poly);
+    pt.fill(kStability, 0.16);
+    cairo_save(cr);
+    pt.polygon(poly);
+    cairo_clip(cr);
+    for (double t = -f.height(); t < f.width() + f.height(); t += 14) {
+      cairo_move_to(cr, t, 0);
+      cairo_line_to(cr, t + f.height(), f.height());
+    }
+    pt.stroke(kStability, 1.2, 0.55);
+    cairo_restore(cr);
+    pt.bump();
+  }
+
+  // terrain (from the builder), else the local ground curve at each contact
+  pt.layer("terrain");
+  std::vector<P> vp = view_poly(v);
+  double below = v.ymin - (v.ymax - v.ymin);
+  for (const auto& piece : g.terrain) {
+    if (piece.kind == io::TerrainPiece::Kind::Polyline) {
+      std::vector<P> pts;
+      for (const auto& q : piece.points) {
+        pts.push_back(dbl(q));
+      }
+      if (pts.size() < 2) {
+        continue;
+      }
+      std::vector<P> poly = pts;
+      poly.push_back({pts.back().x, below});
+      poly.push_back({pts.front().x, below});
+      pt.polygon(poly);
+      pt.fill(kGround);
+      pt.move(pts[0]);
+      for (std::size_t i = 1; i < pts.size(); ++i) {
+        pt.line(pts[i]);
+      }
+      pt.stroke(kGroundEdge, 2);
+      pt.bump();
+    } else {
+      P c = dbl(piece.centre);
+      double r = to_double(piece.radius);
+      if (piece.hill) {
+        pt.circle_world(c, r);
+        pt.fill(kGround);
+      } else {
+        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+        P lo{std::min(v.xmin, c.x - r) - 1, std::min(v.ymin, c.y - r) - 1};
+        P hi{std::max(v.xmax, c.x + r) + 1, std::max(v.ymax, c.y + r) + 1};
+        pt.polygon({lo, {hi.x, lo.y}, hi, {lo.x, hi.y}});
+        pt.circle_world(c, r);
+        pt.fill(kGround);
+        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+      }
+      pt.circle_world(c, r);
+      pt.stroke(kGroundEdge, 2);
+      pt.bump();
+    }
+  }
+  if (g.terrain.empty()) {
+    const double half = 0.12 * scale_w;
+    for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+      const auto& c = scene.contacts[i];
+      P p = d.contact_p[i], n = d.contact_n[i], t{n.y, -n.x};
+      if (c.ground.is_arc()) {
+        double rho = to_double(c.ground.rho);
+        P centre = p + rho * n;
+        double r = std::fabs(rho);
+        double phi = std::atan2(p.y - centre.y, p.x - centre.x);
+        double da = std::min(half / r, kPi);
+        // the ground side: a convex hill (rho < 0) is the disc; a valley is outside it
+        pt.arc_world(centre, r, phi - da, phi + da);
+        if (rho < 0) {
+          pt.line(centre);
+          cairo_close_path(cr);
+          pt.fill(kGround, 0.8);
+        } else {
+          pt.fill(kGround, 0.0);
+        }
+        pt.arc_world(centre, r, phi - da, phi + da);
+        pt.stroke(kGroundEdge, 2);
+      } else if (c.ground.is_line()) {
+        double depth = 0.05 * scale_w;
+        pt.polygon({p - half * t, p + half * t, p + half * t - depth * n, p - half * t - depth * n});
+        pt.fill(kGround, 0.8);
+        pt.move(p - half * t);
+        pt.line(p + half * t);
+        pt.stroke(kGroundEdge, 2);
+      } else {  // a fixed corner (peg edge) under a body curve
+        double s = 0.05 * scale_w;
+        pt.polygon({p, p - s * n + s * t, p - s * n - s * t});
+        pt.fill(kGround);
+        pt.polygon({p, p - s * n + s * t, p - s * n - s * t});
+        pt.stroke(kGroundEdge, 1.5);
+      }
+      pt.bump();
+    }
+  }
+
+  // feet (builder), else the body's curve at each contact
+  pt.layer("feet");
+  const double foot_h = 0.025 * scale_w;
+  auto corner_marker = [&](P p, P n) {
+    double s = 0.035 * scale_w;
+    P t{n.y, -n.x};
+    pt.polygon({p, p + s * n + 0.6 * s * t, p + s * n - 0.6 * s * t});
+    pt.fill(kFoot);
+  };
+  for (const auto& ft : g.feet) {
+    P n = unit(dbl(ft.n_W));
+    if (ft.kind == io::FootShape::Kind::Flat) {
+      P h = dbl(ft.heel_W), t = dbl(ft.toe_W);
+      pt.polygon({h, t, t + foot_h * n, h + foot_h * n});
+      pt.fill(kFoot);
+    } else if (ft.kind == io::FootShape::Kind::Arc) {
+      // the sole circle: a translucent disc with a dark rim
+      double r = to_double(ft.radius);
+      P c = dbl(ft.p_W) + r * n;
+      pt.circle_world(c, r);
+      pt.fill(kFoot, 0.25);
+      pt.circle_world(c, r);
+      pt.stroke(kFoot, 2.5);
+    } else {
+      corner_marker(dbl(ft.p_W), n);
+    }
+    pt.bump();
+  }
+  if (g.feet.empty()) {
+    const double half = 0.08 * scale_w;
+    for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+      const auto& c = scene.contacts[i];
+      P p = d.contact_p[i], n = d.contact_n[i], t{n.y, -n.x};
+      if (c.body.is_corner()) {
+        corner_marker(p, n);
+      } else if (c.body.is_line()) {
+        pt.polygon({p - half * t, p + half * t, p + half * t + foot_h * n, p - half * t + foot_h * n});
+        pt.fill(kFoot);
+      } else {
+        // a thick stroke along the body's osculating circle near the contact
+        double rho = to_double(c.body.rho);
+        P centre = p + rho * n;
+        double r = std::fabs(rho);
+        double phi = std::atan2(p.y - centre.y, p.x - centre.x);
+        double da = std::min(2.0 * half / r, kPi);
+        pt.arc_world(centre, r, phi - da, phi + da);
+        pt.stroke(kFoot, 5);
+      }
+      pt.bump();
+    }
+  }
+
+  // the body: legs from each foot to the CG, or a line joining the feet
+  pt.layer("body");
+  {
+    std::vector<P> feet_pts;
+    if (!g.feet.empty()) {
+      for (const auto& ft : g.feet) {
+        P n = unit(dbl(ft.n_W));
+        P base = dbl(ft.p_W);
+        if (ft.kind == io::FootShape::Kind::Arc) {
+          base = base + to_double(ft.radius) * n;
+        } else if (ft.kind == io::FootShape::Kind::Flat) {
+          base = base + foot_h * n;
+        }
+        feet_pts.push_back(base);
+      }
+    } else {
+      for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
+        feet_pts.push_back(d.contact_p[i] + 0.035 * scale_w * d.contact_n[i]);
+      }
+    }
+    if (d.cg) {
+      for (P q : feet_pts) {
+        pt.move(q);
+        pt.line(*d.cg);
+        pt.stroke(kFoot, 2.5, 0.55);
+        pt.bump();
+      }
+    } else if (feet_pts.size() >= 2) {
+      std::vector<P> s = feet_pts;
+      std::sort(s.begin(), s.end(), [](P a1, P b1) { return a1.x < b1.x; });
+      pt.move(s[0]);
+      for (std::size_t i = 1; i < s.size(); ++i) {
+        pt.line(s[i]);
+      }
+      pt.stroke(kFoot, 2, 0.55, true);
+      pt.bump();
+    }
+  }
+
+  // friction cones
+  pt.layer("cones");
+  for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
+    if (!d.frictional[i]) {
+      continue;
+    }
+    P c = f.page(d.contact_p[i]);
+    double len = 62;
+    P e1{d.cone[i][0].x, -d.cone[i][0].y}, e2{d.cone[i][1].x, -d.cone[i][1].y};
+    double a1 = std::atan2(e1.y, e1.x), a2 = std::atan2(e2.y, e2.x);
+    cairo_move_to(cr, c.x, c.y);
+    cairo_arc(cr, c.x, c.y, len, a2, a1);  // e− → e+ is clockwise on the page
+    cairo_close_path(cr);
+    pt.fill(kCone, 0.35);
+    cairo_move_to(cr, c.x + len * e1.x, c.y + len * e1.y);
+    cairo_line_to(cr, c.x, c.y);
+    cairo_line_to(cr, c.x + len * e2.x, c.y + len * e2.y);
+    pt.stroke(kCone, 1.5);
+    pt.bump();
+  }
+  // normals
+  pt.layer("normals");
+  for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
+    pt.arrow(d.contact_p[i], d.contact_n[i], 44, kNormal, 2);
+    pt.bump();
+  }
+  // applied forces
+  pt.layer("applied");
+  for (const auto& ap : scene.applied) {
+    std::optional<P> at;
+    if (ap.at_cg) {
+      at = d.cg;
+    } else {
+      at = dbl(ap.p_WP);
+    }
+    P fv = dbl(ap.f_W);
+    if (!at || norm(fv) == 0) {
+      continue;
+    }
+    pt.arrow(*at, unit(fv), 50, kApplied, 2.5);
+    pt.dot(*at, 3);
+    pt.fill(kApplied);
+    double w = to_double(scene.weight());
+    pt.label(*at, "F = " + fmt(norm(fv) / w, 3) + " W", {8, 16}, kApplied, 11);
+    pt.bump();
+  }
+  // stability region, line pieces: thick lines with end markers (filled: the end is stable, open: not)
+  pt.layer("stability");
+  {
+    double na = norm(a);
+    double far = 10 * (scale_w + (v.ymax - v.ymin));
+    for (const auto& q : d.pieces) {
+      if (q.band || na == 0) {
+        continue;
+      }
+      P foot = (q.s / (na * na)) * a;
+      P lo = q.from ? *q.from : foot - (far + norm(foot)) * q.up;
+      P hi = q.to ? *q.to : foot + (far + norm(foot)) * q.up;
+      pt.move(lo);
+      pt.line(hi);
+      pt.stroke(kStability, 6, 0.85);
+      for (int end = 0; end < 2; ++end) {
+        const std::optional<P>& e = end == 0 ? q.from : q.to;
+        bool closed = end == 0 ? q.from_closed : q.to_closed;
+        if (!e) {
+          continue;
+        }
+        pt.dot(*e, 6);
+        pt.fill(closed ? kStability : Rgb{1, 1, 1});
+        pt.dot(*e, 6);
+        pt.stroke(kStability, 2.5);
+      }
+      pt.bump();
+    }
+  }
+  // contacts with ids
+  pt.layer("contacts");
+  for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
+    pt.dot(d.contact_p[i], 4);
+    pt.fill(kContact);
+    P n = d.contact_n[i];
+    P off{-n.x * 14 - 4, n.y * 14 + 12};
+    pt.label(d.contact_p[i], d.ids[i], off, kContact, 12);
+    pt.bump();
+  }
+  // motion modes: pole O, inflection circle, J_g
+  pt.layer("modes");
+  for (const auto& m : d.modes) {
+    if (m.centre && m.radius > 0) {
+      pt.circle_world(*m.centre, m.radius);
+      pt.stroke(kMode, 1.5, 0.9, true);
+      pt.bump();
+    }
+    if (m.pole) {
+      P p = f.page(*m.pole);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, p.x, p.y, 5, 0, 2 * kPi);
+      pt.stroke(kMode, 2);
+      cairo_move_to(cr, p.x - 7, p.y);
+      cairo_line_to(cr, p.x + 7, p.y);
+      cairo_move_to(cr, p.x, p.y - 7);
+      cairo_line_to(cr, p.x, p.y + 7);
+      pt.stroke(kMode, 1.2);
+      pt.label(*m.pole, "O", {7, -7}, kMode);
+      pt.bump();
+    }
+    if (m.jg) {
+      P p = f.page(*m.jg);
+      cairo_move_to(cr, p.x, p.y - 7);
+      cairo_line_to(cr, p.x + 7, p.y);
+      cairo_line_to(cr, p.x, p.y + 7);
+      cairo_line_to(cr, p.x - 7, p.y);
+      cairo_close_path(cr);
+      pt.fill(kStability);
+      pt.label(*m.jg, "J_g", {9, -6}, kStability);
+      pt.bump();
+    }
+  }
+  // the CG: the quartered disc, coloured by its verdict
+  pt.layer("cg");
+  if (d.cg) {
+    P p = f.page(*d.cg);
+    Rgb c = class_colour(d.cg_class);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.x, p.y, 9, 0, 2 * kPi);
+    pt.fill({1, 1, 1});
+    cairo_move_to(cr, p.x, p.y);
+    cairo_arc(cr, p.x, p.y, 9, 0, kPi / 2);
+    cairo_close_path(cr);
+    cairo_move_to(cr, p.x, p.y);
+    cairo_arc(cr, p.x, p.y, 9, kPi, 1.5 * kPi);
+    cairo_close_path(cr);
+    pt.fill(c);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.x, p.y, 9, 0, 2 * kPi);
+    pt.stroke(c, 2.5);
+    pt.label(*d.cg, "G (" + to_string(d.cg_class) + ")", {12, -10}, {0.1, 0.1, 0.1}, 12);
+    pt.bump();
+    rep.cg_verdict = to_string(d.cg_class);
+  }
+  pt.unclip();
+
+  // axes: frame, ticks, labels
+  pt.layer("axes");
+  cairo_rectangle(cr, Figure::kLeft, Figure::kTop, f.plot_w(), f.plot_h());
+  pt.stroke({0.2, 0.2, 0.2}, 1.2);
+  int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+  if (std::fabs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-9) {
+    ++decimals;
+  }
+  auto tick_text = [&](double t) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", decimals, std::fabs(t) < 1e-12 ? 0.0 : t);
+    return std::string(b);
+  };
+  for (double x = std::ceil(v.xmin / step) * step; x <= v.xmax + 1e-12; x += step) {
+    P p = f.page({x, v.ymin});
+    cairo_move_to(cr, p.x, p.y);
+    cairo_line_to(cr, p.x, p.y + 6);
+    pt.stroke({0.2, 0.2, 0.2}, 1.2);
+    pt.text_page({p.x, p.y + 20}, tick_text(x), 12, kText, 0.5);
+    pt.bump();
+  }
+  for (double y = std::ceil(v.ymin / step) * step; y <= v.ymax + 1e-12; y += step) {
+    P p = f.page({v.xmin, y});
+    cairo_move_to(cr, p.x, p.y);
+    cairo_line_to(cr, p.x - 6, p.y);
+    pt.stroke({0.2, 0.2, 0.2}, 1.2);
+    pt.text_page({p.x - 9, p.y}, tick_text(y), 12, kText, 1.0, 0.5);
+    pt.bump();
+  }
+  pt.text_page({Figure::kLeft + f.plot_w() / 2, f.height() - 12}, "x [m]", 13, kText, 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, 18, Figure::kTop + f.plot_h() / 2);
+  cairo_rotate(cr, -kPi / 2);
+  pt.text_page({0, 0}, "y [m]", 13, kText, 0.5);
+  cairo_restore(cr);
+
+  // legend (outside the plot, right)
+  pt.layer("legend");
+  double lx = Figure::kLeft + f.plot_w() + 18, ly = Figure::kTop + 8;
+  auto entry = [&](const std::string& text, const std::function<void(P)>& swatch) {
+    swatch({lx + 12, ly});
+    pt.text_page({lx + 32, ly}, text, 12, kText, 0, 0.5);
+    rep.legend.push_back(text);
+    ly += 21;
+    pt.bump();
+  };
+  auto box = [&](const Rgb& c, double alpha) {
+    return [&pt, cr, c, alpha](P q) {
+      cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+      pt.fill(c, alpha);
+    };
+  };
+  auto seg = [&](const Rgb& c, double w, bool dashed) {
+    return [&pt, cr, c, w, dashed](P q) {
+      cairo_move_to(cr, q.x - 10, q.y);
+      cairo_line_to(cr, q.x + 10, q.y);
+      pt.stroke(c, w, 1, dashed);
+    };
+  };
+  if (d.region.kind == K::Line) {
+    entry("equilibrium line", seg(kStripEdge, 5, false));
+  } else if (d.region.kind == K::Empty) {
+    entry("no equilibrium region", box({1, 1, 1}, 1));
+  } else {
+    entry("equilibrium region", box(kStrip, 0.6));
+  }
+  if (rep.count("stability")) {
+    bool band = std::any_of(d.pieces.begin(), d.pieces.end(), [](const Data::PieceD& q) { return q.band; });
+    if (band) {
+      entry("stability region (hatched)", [&pt, cr](P q) {
+        cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+        pt.fill(kStability, 0.16);
+        cairo_save(cr);
+        cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+        cairo_clip(cr);
+        for (double t = -14; t < 20; t += 7) {
+          cairo_move_to(cr, q.x - 10 + t, q.y - 7);
+          cairo_line_to(cr, q.x - 10 + t + 14, q.y + 7);
+        }
+        pt.stroke(kStability, 1.2, 0.55);
+        cairo_restore(cr);
+      });
+    } else {
+      entry("stability region (thick)", seg(kStability, 6, false));
+    }
+  }
+  if (rep.count("terrain")) {
+    entry("ground", box(kGround, 1));
+  }
+  if (rep.count("feet")) {
+    entry(g.feet.empty() ? "body curve at contact" : "foot", box(kFoot, 1));
+  }
+  entry("contact point", [&](P q) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, q.x, q.y, 4, 0, 2 * kPi);
+    pt.fill(kContact);
+  });
+  entry("contact normal", seg(kNormal, 2, false));
+  if (rep.count("cones")) {
+    entry("friction cone", box(kCone, 0.5));
+  }
+  if (rep.count("applied")) {
+    entry("applied force", seg(kApplied, 2.5, false));
+  }
+  bool circle = false, pole = false;
+  for (const auto& m : d.modes) {
+    circle = circle || (m.centre && m.radius > 0);
+    pole = pole || m.pole;
+  }
+  if (pole) {
+    entry("pole O", [&](P q) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, q.x, q.y, 5, 0, 2 * kPi);
+      pt.stroke(kMode, 2);
+    });
+  }
+  if (circle) {
+    entry("inflection circle", seg(kMode, 1.5, true));
+  }
+  if (rep.count("modes") && std::any_of(d.modes.begin(), d.modes.end(), [](const ModeD& m) { return m.jg.has_value(); })) {
+    entry("J_g (stability limit)", [&](P q) {
+      cairo_move_to(cr, q.x, q.y - 7);
+      cairo_line_to(cr, q.x + 7, q.y);
+      cairo_line_to(cr, q.x, q.y + 7);
+      cairo_line_to(cr, q.x - 7, q.y);
+      cairo_close_path(cr);
+      pt.fill(kStability);
+    });
+  }
+  if (d.cg) {
+    entry("CG: " + to_string(d.cg_class), box(class_colour(d.cg_class), 1));
+  }
+  if (o.sweep) {
+    ly += 6;
+    pt.text_page({lx, ly}, "CG map (" + std::to_string(o.sweep->x.n) + " x " + std::to_string(o.sweep->y.n) + ")",
+                 12, kText, 0, 0.5, true);
+    ly += 21;
+    for (CgClass c : {CgClass::Stable, CgClass::Critical, CgClass::Unstable, CgClass::None, CgClass::Equilibrium}) {
+      std::size_t n = o.sweep->count(c);
+      if (n == 0 && c == CgClass::Equilibrium) {
+        continue;
+      }
+      if (n == 0 && c != CgClass::None && !sweep_decides_stability()) {
+        continue;
+      }
+      entry(to_string(c) + ": " + std::to_string(n), box(class_colour(c), c == CgClass::None ? 0.35 : 0.6));
+    }
+  }
+  // exact results in words (decimals for people)
+  ly += 8;
+  pt.text_page({lx, ly}, d.region_text, 11, kText, 0, 0.5);
+  ly += 17;
+  for (const auto& t : d.stability_text) {
+    pt.text_page({lx, ly}, t, 11, kText, 0, 0.5);
+    ly += 17;
+  }
+  for (const auto& m : d.modes) {
+    if (m.jg) {
+      pt.text_page({lx, ly}, m.name + ": J_g = (" + fmt(m.jg->x) + ", " + fmt(m.jg->y) + ")", 11, kText, 0, 0.5);
+      ly += 17;
+    }
+  }
+  if (!sweep_decides_stability()) {
+    pt.text_page({lx, ly}, "(stability core not built in)", 11, {0.5, 0.5, 0.5}, 0, 0.5);
+  }
+
+  // title
+  pt.layer("title");
+  pt.text_page({Figure::kLeft, 28}, o.title.empty() ? scene.name : o.title, 16, kText, 0, 0, true);
+  pt.bump();
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+
+}  // namespace
+
+
+std::size_t PlotReport::count(const std::string& name) const {
+  std::size_t n = 0;
+  for (const auto& l : layers) {
+    if (l.name == name) {
+      n += l.elements;
+    }
+  }
+  return n;
+}
+
+
+View parse_view(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    auto x = geom::parse_exact(part);
+    POISE_CHECK_ARG(x.has_value(), option + ": expected numbers xmin,ymin,xmax,ymax, found '" + text + "'");
+    v.push_back(to_double(*x));
+  }
+  POISE_CHECK_ARG(v.size() == 4, option + ": expected 4 numbers xmin,ymin,xmax,ymax, found '" + text + "'");
+  POISE_CHECK_ARG(v[0] < v[2] && v[1] < v[3], option + ": expected xmin < xmax and ymin < ymax, found '" + text + "'");
+  return View{v[0], v[1], v[2], v[3]};
+}
+
+
+PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& geometry, const PlotOptions& options,
+                      const PlotFiles& files) {
+  POISE_CHECK_ARG(!files.svg.empty() || !files.png.empty(), "plot_scene needs an SVG or a PNG path");
+  POISE_CHECK_ARG(options.width_px >= 400 && options.width_px <= 8000, "the page width must be in [400, 8000] px");
+  Data d = prepare(scene, options);
+  View view = options.view ? *options.view : auto_view(scene, geometry, d);
+  // equal scales on both axes; a very flat or very tall window is widened to a readable page
+  {
+    double w = view.xmax - view.xmin, h = view.ymax - view.ymin;
+    if (h > 1.6 * w) {
+      view.xmin -= (h / 1.6 - w) / 2;
+      view.xmax += (h / 1.6 - w) / 2;
+    } else if (h < 0.3 * w) {
+      view.ymin -= (0.3 * w - h) / 2;
+      view.ymax += (0.3 * w - h) / 2;
+    }
+  }
+  Figure fig(view, options.width_px);
+  PlotReport report;
+  auto render = [&](cairo_surface_t* raw, PlotReport& rep) {
+    std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(raw);
+    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    Painter painter(cr.get(), fig, rep);
+    draw_all(painter, scene, geometry, options, d, rep);
+    cairo_show_page(cr.get());
+    cairo_status_t st = cairo_status(cr.get());
+    POISE_CHECK_ARG(st == CAIRO_STATUS_SUCCESS, std::string("cairo: ") + cairo_status_to_string(st));
+    return surface.release();
+  };
+  if (!files.svg.empty()) {
+    cairo_surface_t* s = cairo_svg_surface_create(files.svg.c_str(), fig.width(), fig.height());
+    POISE_CHECK_ARG(cairo_surface_status(s) == CAIRO_STATUS_SUCCESS, "cannot write the SVG file " + files.svg);
+    cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
+    s = render(s, report);
+    cairo_surface_finish(s);
+    cairo_status_t st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    POISE_CHECK_ARG(st == CAIRO_STATUS_SUCCESS, "cannot write the SVG file " + files.svg);
+  }
+  if (!files.png.empty()) {
+    PlotReport png_report;
+    int w = static_cast<int>(std::ceil(fig.width())), h = static_cast<int>(std::ceil(fig.height()));
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    s = render(s, files.svg.empty() ? report : png_report);
+    cairo_status_t st = cairo_surface_write_to_png(s, files.png.c_str());
+    cairo_surface_destroy(s);
+    POISE_CHECK_ARG(st == CAIRO_STATUS_SUCCESS, "cannot write the PNG file " + files.png);
+  }
+  report.view = view;
+  report.warnings = d.warnings;
+  report.width_px = fig.width();
+  report.height_px = fig.height();
+  return report;
+}
+
+}  // namespace poise::viz

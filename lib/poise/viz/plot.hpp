@@ -1,0 +1,70 @@
+#pragma once
+// The region plotter: a picture of the stance (terrain, feet, contacts with ids, normals, friction cones) with
+// the exact equilibrium strip, the stability region and the motion modes (pole O, inflection circle, J_g) on
+// it, the CG coloured by its verdict, and optionally a CG sweep map underneath. Cairo, SVG or PNG, axes in
+// metres. Doubles only from here on: every exact value passes through geom::to_double.
+//
+// Output is deterministic: the same input gives the same bytes (drawing order is fixed, no clocks, no
+// randomness; Cairo's SVG ids depend only on the order of surfaces created in the process).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "poise/io/stance_builder.hpp"
+#include "poise/stability/scene.hpp"
+#include "poise/viz/sweep.hpp"
+
+namespace poise::viz {
+
+/// A rectangle of the world frame W [m].
+struct View {
+  double xmin = 0, ymin = 0, xmax = 1, ymax = 1;
+};
+
+/// Parses "xmin,ymin,xmax,ymax" [m]. \throws poise::InvalidArgument naming `option` unless xmin < xmax, ymin < ymax.
+View parse_view(const std::string& text, const std::string& option);
+
+/// What to draw besides the scene itself.
+struct PlotOptions {
+  std::optional<View> view;              ///< world window [m]; default: automatic (contacts, CG, poles, J_g)
+  std::optional<geom::Point2> p_WG;      ///< the CG to mark and classify, in W [m]; default: none
+  std::string title;                     ///< default: the scene name
+  const SweepResult* sweep = nullptr;    ///< a CG map to draw under the stance (not owned)
+  double width_px = 1000;                ///< page width [px] (SVG user units / PNG pixels)
+};
+
+/// One drawn layer and how many elements (paths, markers, labels) it holds.
+struct PlotLayer {
+  std::string name;
+  std::size_t elements = 0;
+};
+
+/// What was drawn: the view used, the page size and the layers in drawing order.
+struct PlotReport {
+  View view;
+  double width_px = 0, height_px = 0;
+  std::vector<PlotLayer> layers;
+  std::vector<std::string> legend;  ///< legend entries, top to bottom
+  std::string cg_verdict;           ///< the CG's class ("stable", ..., "equilibrium") when a CG was given
+  std::vector<std::string> warnings;  ///< e.g. why the stability region could not be computed
+  /// Elements in the layer `name` (0 when absent).
+  std::size_t count(const std::string& name) const;
+  bool has(const std::string& name) const { return count(name) > 0; }
+};
+
+/// Output files; an empty path is not written.
+struct PlotFiles {
+  std::string svg;
+  std::string png;
+};
+
+/// Draws the scene (with its builder geometry, possibly empty) to the SVG and/or PNG files.
+/// Layers: "sweep", "grid", "strip", "stability", "terrain", "feet", "body", "cones", "normals", "applied",
+/// "contacts", "modes", "cg", "axes", "legend", "title".
+/// \throws poise::InvalidArgument when no file is asked for or a file cannot be written.
+PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& geometry,
+                      const PlotOptions& options, const PlotFiles& files);
+
+}  // namespace poise::viz

@@ -1,0 +1,60 @@
+// `poise demo [--out-dir DIR]`: the region plotter on the bundled stairs example; prints the figure's paths.
+// poise-module: io
+// poise-module: viz
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "poise/io/stance_builder.hpp"
+#include "poise/viz/plot.hpp"
+
+#ifndef POISE_SOURCE_DIR_CLI
+#define POISE_SOURCE_DIR_CLI ""
+#endif
+
+namespace {
+
+struct DemoOptions {
+  std::string out_dir = "build/demo";
+  std::string scene;
+};
+
+void run_demo(const DemoOptions& o) {
+  std::string scene = o.scene;
+  if (scene.empty()) {
+    scene = "examples/stairs.json";
+    if (!std::filesystem::exists(scene) && std::string(POISE_SOURCE_DIR_CLI).size()) {
+      scene = std::string(POISE_SOURCE_DIR_CLI) + "/examples/stairs.json";
+    }
+  }
+  poise::io::BuiltScene in;
+  try {
+    in = poise::io::read_scene_with_builders_file(scene);
+  } catch (const poise::io::SceneError& e) {
+    throw poise::cli::BadInput(e.what());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    throw poise::cli::BadInput("--out-dir: cannot create " + o.out_dir + ": " + ec.message());
+  }
+  std::string stem = std::filesystem::path(scene).stem().string();
+  std::string svg = o.out_dir + "/" + stem + ".svg", png = o.out_dir + "/" + stem + ".png";
+  poise::viz::PlotOptions po;
+  po.p_WG = in.read.scene.p_WG;
+  poise::viz::plot_scene(in.read.scene, in.geometry, po, {svg, png});
+  std::cout << svg << "\n" << png << "\n";
+}
+
+void setup_demo(CLI::App& app) {
+  auto o = std::make_shared<DemoOptions>();
+  auto* cmd = app.add_subcommand("demo", "draw the bundled stairs example (SVG + PNG) and print the paths");
+  cmd->add_option("--out-dir", o->out_dir, "directory for the figures")->capture_default_str();
+  cmd->add_option("--scene", o->scene, "scene to draw instead of examples/stairs.json");
+  cmd->callback([o] { run_demo(*o); });
+}
+
+}  // namespace
+
+POISE_REGISTER_COMMAND("demo", setup_demo);
