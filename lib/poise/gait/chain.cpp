@@ -55,10 +55,16 @@ Eigen::Vector2d link_direction(double phi) { return {std::sin(phi), -std::cos(ph
 
 MatN mass_matrix(const Chain& chain, const VecN& theta) {
   const int n = static_cast<int>(chain.links.size());
+  // one sine/cosine per link; cos(θi − θj) = ci cj + si sj
+  double s[3], c[3];
+  for (int i = 0; i < n; ++i) {
+    s[i] = std::sin(theta(i));
+    c[i] = std::cos(theta(i));
+  }
   MatN M(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      M(i, j) = chain.c(i, j) * std::cos(theta(i) - theta(j));
+      M(i, j) = chain.c(i, j) * (c[i] * c[j] + s[i] * s[j]);
     }
     M(i, i) += chain.links[i].I;
   }
@@ -68,13 +74,19 @@ MatN mass_matrix(const Chain& chain, const VecN& theta) {
 
 VecN bias_forces(const Chain& chain, const VecN& theta, const VecN& theta_dot) {
   const int n = static_cast<int>(chain.links.size());
+  double s[3], c[3];
+  for (int i = 0; i < n; ++i) {
+    s[i] = std::sin(theta(i));
+    c[i] = std::cos(theta(i));
+  }
+  // sin(θi − θj) = si cj − ci sj
   VecN h(n);
   for (int i = 0; i < n; ++i) {
-    double s = chain.g * chain.d(i) * std::sin(theta(i));
+    double acc = chain.g * chain.d(i) * s[i];
     for (int j = 0; j < n; ++j) {
-      s += chain.c(i, j) * std::sin(theta(i) - theta(j)) * theta_dot(j) * theta_dot(j);
+      acc += chain.c(i, j) * (s[i] * c[j] - c[i] * s[j]) * theta_dot(j) * theta_dot(j);
     }
-    h(i) = s;
+    h(i) = acc;
   }
   return h;
 }

@@ -28,8 +28,8 @@ struct OdeEvent {
 
 /// Tolerances and limits.
 struct OdeOptions {
-  double abs_tol = 1e-11;    ///< absolute error per step
-  double rel_tol = 1e-11;    ///< relative error per step
+  double abs_tol = 1e-10;    ///< absolute error per step
+  double rel_tol = 1e-10;    ///< relative error per step
   double max_dt = 0.01;      ///< largest step, so that no double crossing is missed [s]
   double event_tol = 1e-10;  ///< width of the bracket of a located event [s]
   double t_max = 3.0;        ///< give up after this time (measured from t0) [s]

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
+#include <fstream>
+#include <map>
 #include <memory>
 
 #include <cairo-svg.h>
@@ -198,25 +201,65 @@ void draw_legend(cairo_t* cr, const Frame& f, const std::vector<PlotSeries>& ser
   }
 }
 
+// Cairo numbers SVG surfaces with a process-wide counter (id="surfaceN"): the page is written to memory
+// and those ids are renumbered in order of appearance, so that the bytes depend only on the picture
 struct Page {
+  std::string path;
+  std::string bytes;
   SurfacePtr surface{nullptr, cairo_surface_destroy};
   ContextPtr cr{nullptr, cairo_destroy};
 };
 
-Page open_page(const std::string& path, double w, double h) {
-  Page pg;
-  pg.surface.reset(cairo_svg_surface_create(path.c_str(), w, h));
-  POISE_CHECK_ARG(cairo_surface_status(pg.surface.get()) == CAIRO_STATUS_SUCCESS, "cannot write " + path);
-  cairo_svg_surface_restrict_to_version(pg.surface.get(), CAIRO_SVG_VERSION_1_1);
-  pg.cr.reset(cairo_create(pg.surface.get()));
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+std::unique_ptr<Page> open_page(const std::string& path, double w, double h) {
+  auto pg = std::make_unique<Page>();
+  pg->path = path;
+  pg->surface.reset(cairo_svg_surface_create_for_stream(append_bytes, &pg->bytes, w, h));
+  POISE_CHECK_ARG(cairo_surface_status(pg->surface.get()) == CAIRO_STATUS_SUCCESS, "cannot draw " + path);
+  cairo_svg_surface_restrict_to_version(pg->surface.get(), CAIRO_SVG_VERSION_1_1);
+  pg->cr.reset(cairo_create(pg->surface.get()));
   return pg;
 }
 
-void close_page(Page& pg, const std::string& path) {
-  pg.cr.reset();
-  cairo_surface_finish(pg.surface.get());
-  POISE_CHECK_ARG(cairo_surface_status(pg.surface.get()) == CAIRO_STATUS_SUCCESS, "cannot write " + path);
-  pg.surface.reset();
+std::string renumber_surfaces(const std::string& in) {
+  std::map<std::string, int> ids;
+  std::string out;
+  const std::string key = "surface";
+  std::size_t i = 0;
+  while (i < in.size()) {
+    const std::size_t k = in.find(key, i);
+    if (k == std::string::npos) {
+      out.append(in, i, std::string::npos);
+      break;
+    }
+    std::size_t e = k + key.size();
+    while (e < in.size() && std::isdigit(static_cast<unsigned char>(in[e]))) {
+      ++e;
+    }
+    out.append(in, i, k + key.size() - i);
+    if (e > k + key.size()) {
+      const std::string num = in.substr(k + key.size(), e - k - key.size());
+      const auto it = ids.emplace(num, static_cast<int>(ids.size()) + 1).first;
+      out += std::to_string(it->second);
+    }
+    i = e;
+  }
+  return out;
+}
+
+void close_page(std::unique_ptr<Page>& pg, const std::string& path) {
+  pg->cr.reset();
+  cairo_surface_finish(pg->surface.get());
+  POISE_CHECK_ARG(cairo_surface_status(pg->surface.get()) == CAIRO_STATUS_SUCCESS, "cannot draw " + path);
+  pg->surface.reset();
+  std::ofstream out(path, std::ios::binary);
+  out << renumber_surfaces(pg->bytes);
+  out.close();
+  POISE_CHECK_ARG(static_cast<bool>(out), "cannot write " + path);
 }
 
 // joint positions of a sample in W: stance foot, hip, knee (kneed), swing foot
@@ -251,8 +294,8 @@ double simplest_ground_y(const Walker& w, double x) { return std::tan(w.simplest
 void write_plot_svg(const std::string& path, const PlotSpec& p) {
   double x0, x1, y0, y1;
   range_of(p, x0, x1, y0, y1);
-  Page pg = open_page(path, p.width, p.height);
-  cairo_t* cr = pg.cr.get();
+  auto pg = open_page(path, p.width, p.height);
+  cairo_t* cr = pg->cr.get();
   const Frame f = draw_axes(cr, p, x0, x1, y0, y1);
   cairo_save(cr);
   cairo_rectangle(cr, f.left, f.top, f.width, f.height);
@@ -298,8 +341,8 @@ void write_stick_svg(const std::string& path, const Walker& w, const WalkResult&
   p.series.push_back(all);
   double x0, x1, y0, y1;
   range_of(p, x0, x1, y0, y1);
-  Page pg = open_page(path, p.width, p.height);
-  cairo_t* cr = pg.cr.get();
+  auto pg = open_page(path, p.width, p.height);
+  cairo_t* cr = pg->cr.get();
   const Frame f = draw_axes(cr, p, x0, x1, y0, y1);
   cairo_save(cr);
   cairo_rectangle(cr, f.left, f.top, f.width, f.height);

@@ -40,9 +40,11 @@ StepOutcome simplest_step(const SimplestParams& params, const Eigen::Vector4d& x
       dx[i] = f(i);
     }
   };
-  // φ − 2θ = 0, accepted only once the stance leg has passed the slope normal (θ < 0)
+  // φ − 2θ = 0, accepted only well past the slope normal (θ < −|θ0|/2): the scuffing crossing near
+  // mid-stance (φ ≈ 0 while θ ≈ 0) is ignored, also for the tiny angles of small slopes
   auto event = [](double, const OdeState& x) { return x[1] - 2 * x[0]; };
-  auto past_normal = [](double, const OdeState& x) { return x[0] < 0; };
+  const double theta_arm = -0.5 * std::abs(x0v(0));
+  auto past_normal = [theta_arm](double, const OdeState& x) { return x[0] < theta_arm; };
   // swing-foot height above the slope: cos θ − cos(φ − θ)
   auto height = [](const OdeState& x) { return std::cos(x[0]) - std::cos(x[1] - x[0]); };
   auto fallen = [](double, const OdeState& x) { return std::abs(x[0]) > kPi / 2; };

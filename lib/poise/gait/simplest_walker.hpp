@@ -3,7 +3,7 @@
 // nondimensional form (g = l = 1, foot/hip mass ratio β → 0) on a slope γ [rad]:
 //   θ̈ = sin(θ − γ),  φ̈ = sin φ (θ̇² − cos(θ − γ)) + sin(θ − γ),
 // θ the stance-leg angle from the slope normal, φ the angle between the legs; heel strike when φ − 2θ
-// crosses 0 upward with θ < 0 (the scuffing crossing near φ = 0 is ignored), then
+// crosses 0 upward with θ < −|θ0|/2 (the scuffing crossing near φ = 0 at mid-stance is ignored), then
 //   θ⁺ = −θ⁻, φ⁺ = −2θ⁻, θ̇⁺ = cos(2θ⁻) θ̇⁻, φ̇⁺ = cos(2θ⁻)(1 − cos 2θ⁻) θ̇⁻.
 // Times are in units of sqrt(l/g), lengths in units of l.
 

@@ -1,0 +1,80 @@
+// Limit cycles: the level-ground cycle of theory §5.2 and an independent check of the Floquet multiplier
+// by the observed step-to-step contraction of a long walk.
+#include "poise/gait/limit_cycle.hpp"
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+using namespace poise::gait;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Walker level_walker() {
+  Walker w;
+  w.model = ModelType::Kneed;
+  w.kneed = make_kneed_model(table41_normal());
+  w.gains = HipGains{6, 0};
+  return w;
+}
+
+WalkState thesis_start() {
+  WalkState s;
+  s.theta = VecN(3);
+  s.theta << kPi - 0.14, 0.14, 0.14;
+  s.theta_dot = VecN(3);
+  s.theta_dot << 1.0542, 0, 0;
+  return s;
+}
+}  // namespace
+
+
+TEST_CASE("find_limit_cycle: level ground kp=6 kd=0 (theory §5.2)", "[gait]") {
+  const LimitCycle lc = find_limit_cycle(level_walker(), thesis_start(), LimitCycleOptions{});
+  REQUIRE(lc.converged);
+  CHECK(lc.residual < 1e-10);
+  // reference: theory §5.2 (independent Newton on the post-heel-strike section, residual 1e-13)
+  CHECK_THAT(lc.step.time, WithinAbs(0.65312, 1e-4));
+  CHECK_THAT(lc.step.length, WithinAbs(0.15426, 1e-4));
+  CHECK_THAT(lc.step.knee_strike, WithinAbs(0.40813, 1e-4));
+  const double ref_x[] = {3.045030, 0.096563, 0.717628, 0.400529, 1.062338};
+  for (int i = 0; i < 5; ++i) {
+    CHECK_THAT(lc.x(i), WithinAbs(ref_x[i], 1e-5));
+  }
+  // Floquet |λ| = 0.739, 0.649, 0.211 (+ two 0): the reference has three digits, so it is met to half a
+  // unit of its last digit (5e-4); a 1e-4 window around a 3-digit rounding would test the rounding
+  REQUIRE(lc.floquet.size() == 5);
+  CHECK_THAT(lc.max_abs, WithinAbs(0.739, 5e-4));
+  CHECK_THAT(std::abs(lc.floquet[1]), WithinAbs(0.649, 5e-4));
+  CHECK_THAT(std::abs(lc.floquet[2]), WithinAbs(0.211, 5e-4));
+  CHECK(std::abs(lc.floquet[3]) < 1e-4);
+  CHECK(std::abs(lc.floquet[4]) < 1e-4);
+  CHECK(lc.stable);
+}
+
+
+TEST_CASE("find_limit_cycle: the largest multiplier matches the contraction of a long walk", "[gait]") {
+  // independent route: without any Jacobian, a walk converges to the cycle at the rate |λ|max per step
+  const Walker w = level_walker();
+  const LimitCycle lc = find_limit_cycle(w, thesis_start(), LimitCycleOptions{});
+  REQUIRE(lc.converged);
+  const WalkResult r = walk(w, thesis_start(), 45, StepOptions{});
+  REQUIRE_FALSE(r.fell);
+  auto dev = [&](int k) { return (to_section(w, r.starts[k]) - lc.x).norm(); };
+  // the second multiplier (0.649) decays (0.649/0.739)^k faster: 2 % after ~35 steps
+  const double rate = dev(40) / dev(39);
+  CHECK_THAT(rate, WithinAbs(lc.max_abs, 0.02));
+  CHECK(dev(40) > 1e-8);  // still far above the integration noise
+}
+
+
+TEST_CASE("find_limit_cycle: not applicable on a circular ground", "[gait]") {
+  Walker w = level_walker();
+  w.ground.type = GroundType::Circle;
+  w.ground.radius = 8;
+  const LimitCycle lc = find_limit_cycle(w, thesis_start(), LimitCycleOptions{});
+  CHECK_FALSE(lc.applicable);
+  CHECK_FALSE(lc.converged);
+}
