@@ -140,3 +140,22 @@ TEST_CASE("stability_region: no equilibrium gives no pieces", "[stability]") {
   CHECK(r.pieces.empty());
   CHECK(r.equilibrium.kind == poise::stability::EquilibriumRegion::Kind::Empty);
 }
+
+TEST_CASE("stability_region: tilted load lines (force attached at the CG)", "[stability]") {
+  // the load L = (1/5, −1) is not vertical: the equilibrium set is a tilted line (one contact) or a tilted
+  // strip (two feet); membership must still equal "stable" pointwise
+  Scene a = one(point_contact(0, 0, 0, 1, q("1/2"), Curve::arc(1), Curve::line()));
+  add_force_at_cg(a, q("1/5"), 0);
+  auto ra = stability_region(a);
+  REQUIRE(ra.pieces.size() == 1);
+  CHECK(ra.pieces[0].kind == Kind::HalfLine);
+  REQUIRE(ra.pieces[0].to_W);
+  CHECK(*ra.pieces[0].to_W == Point2(q("-5/26"), q("25/26")));  // J_g on the tilted load line (by hand)
+  for (const char* t : {"-1", "0", "1/2", "25/26", "1", "2"}) {
+    Point2 G(q("-1/5") * q(t), q(t));
+    CHECK(contains(ra, G) == (stability_at(a, G).stability == Stability::Stable));
+  }
+  Scene b = two(point_contact(0, 0, 0, 1, q("1/2")), point_contact(1, 0, 0, 1, q("1/2")));
+  add_force_at_cg(b, q("1/5"), 0);
+  require_pointwise(b, -1, 2, -1, 2, 6);
+}

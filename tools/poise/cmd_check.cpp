@@ -15,6 +15,23 @@ struct CheckOptions {
   bool json = false;
 };
 
+// a short qualifier of the equilibrium verdict for the text output
+std::string equilibrium_note(const poise::stability::EquilibriumRegion& region,
+                             const poise::stability::EquilibriumVerdict& v) {
+  if (!v.equilibrium) {
+    return "";
+  }
+  std::string note;
+  if (v.on_boundary && region.kind != poise::stability::EquilibriumRegion::Kind::Line) {
+    note += " (on the boundary of the equilibrium region)";
+  }
+  if (v.friction_saturated) {
+    note += " (needs a contact force on a friction-cone edge)";
+  }
+  return note;
+}
+
+
 void run_check(const CheckOptions& o) {
   poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
   const auto& scene = in.scene;
@@ -48,7 +65,7 @@ void run_check(const CheckOptions& o) {
   }
   std::cout << "scene: " << scene.name << "\ncg: (" << poise::geom::to_rational_string(G.x()) << ", "
             << poise::geom::to_rational_string(G.y()) << ")\nequilibrium: " << (v.equilibrium ? "yes" : "no")
-            << " (" << v.reason << ")\n" << poise::cli::verdict_text(scene, sv) << "\n";
+            << equilibrium_note(region, v) << "\n" << poise::cli::verdict_text(scene, sv) << "\n";
   if (v.equilibrium) {
     for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
       std::cout << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded")
