@@ -360,37 +360,37 @@ std::string point_text(const Point2& p) {
 Point2 pole_of(const Vec3& xi) { return Point2(-xi[1] / xi[2], xi[0] / xi[2]); }
 
 std::string mode_name(const Ctx& c, Mask S, const Vec3& xi, const std::vector<std::size_t>& lifting) {
-  std::vector<std::size_t> pers;
+  std::vector<std::size_t> rolling, sliding;
   for (std::size_t i = 0; i < c.n; ++i) {
     if (in(S, i)) {
-      pers.push_back(i);
+      (c.scene.contacts[i].is_frictionless() ? sliding : rolling).push_back(i);
     }
   }
   std::string name;
-  if (pers.size() == 1 && !c.scene.contacts[pers[0]].is_frictionless()) {
-    const Contact& k = c.scene.contacts[pers[0]];
+  if (rolling.size() == 1) {
+    const Contact& k = c.scene.contacts[rolling[0]];
     bool corner = k.body.is_corner() || k.ground.is_corner();
     name = (corner ? "pivot about " : "roll on ") + k.id;
-  } else if (pers.size() == 1) {
-    const Contact& k = c.scene.contacts[pers[0]];
-    if (CGAL::is_zero(xi[2])) {
-      name = "slide on " + k.id;
-    } else {
-      name = "rock on " + k.id + " about " + point_text(pole_of(xi));
+    if (!sliding.empty()) {
+      name += " sliding on " + ids_of(c, sliding);
     }
-  } else if (pers.size() == 2 && CGAL::is_zero(xi[2])) {
-    name = "slide on " + ids_of(c, pers);
-  } else if (pers.size() == 2) {
-    name = "four-bar " + c.scene.contacts[pers[0]].id + "-" + c.scene.contacts[pers[1]].id + " about " +
+  } else if (!rolling.empty()) {
+    name = "move keeping " + ids_of(c, rolling) + (sliding.empty() ? "" : ", " + ids_of(c, sliding));
+  } else if (sliding.size() == 1) {
+    const Contact& k = c.scene.contacts[sliding[0]];
+    name = CGAL::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_of(xi));
+  } else if (sliding.size() == 2 && !CGAL::is_zero(xi[2])) {
+    name = "four-bar " + c.scene.contacts[sliding[0]].id + "-" + c.scene.contacts[sliding[1]].id + " about " +
            point_text(pole_of(xi));
   } else {
-    name = "move keeping " + ids_of(c, pers);
+    name = (CGAL::is_zero(xi[2]) ? "slide on " : "move keeping ") + ids_of(c, sliding);
   }
   if (!lifting.empty()) {
     name += " lifting " + ids_of(c, lifting);
   }
   return name;
 }
+
 
 // --- evaluation of one direction ξ of mode S ---
 
@@ -669,12 +669,22 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   // record a 1-D motion mode with its inflection circle; returns its index in out.modes
   auto record_mode = [&](Mask S0, const Vec3& xi, const RayResult& rr) {
     // the contacts kept at first order along ξ belong to the motion's persisting set
+    // (frictionless ones slide, frictional ones only if they roll; a frictional one slipping on its
+    // tangent must separate at second order and is named as such)
     Mask S = S0;
+    std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
-      S |= 1u << j;
+      if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
+        S |= 1u << j;
+      } else {
+        slipping.push_back(j);
+      }
     }
     MotionMode m;
     m.name = mode_name(c, S, xi, rr.lifting);
+    if (!slipping.empty()) {
+      m.name += " grazing " + ids_of(c, slipping);
+    }
     for (std::size_t k = 0; k < out.modes.size(); ++k) {
       if (out.modes[k].name == m.name) {
         return k;
