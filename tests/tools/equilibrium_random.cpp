@@ -9,8 +9,6 @@
 //             |Σ α m − (s(G) − m_F)| over α ≥ 0 with Σ α e = R; a residual above a clear margin means the
 //             LP rejects the CG, and then the exact region must exclude it.
 // Counts (agree / skipped near the boundary / disagree) are printed with WARN so they can be quoted.
-#include <glpk.h>
-
 #include <gmpxx.h>
 
 #include <algorithm>
@@ -21,6 +19,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "glpk_lp.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 
@@ -237,49 +236,11 @@ bool random_feasible_moment(const Model& M, Gen& g, mpq_class& moment) {
   return true;
 }
 
-// GLPK: min p + q subject to Σ α e = R, Σ α m − p + q = target, α, p, q ≥ 0. Returns the optimum, or a
-// negative number when the force balance alone is infeasible (reported as +inf residual by the caller).
+// GLPK (double precision): the moment residual of the per-CG LP, see glpk_lp.hpp
 double lp_residual(const Model& M, double target) {
-  const int k = static_cast<int>(M.edges.size());
-  glp_prob* lp = glp_create_prob();
-  glp_set_obj_dir(lp, GLP_MIN);
-  glp_add_rows(lp, 3);
-  glp_set_row_bnds(lp, 1, GLP_FX, M.R.x.get_d(), M.R.x.get_d());
-  glp_set_row_bnds(lp, 2, GLP_FX, M.R.y.get_d(), M.R.y.get_d());
-  glp_set_row_bnds(lp, 3, GLP_FX, target, target);
-  glp_add_cols(lp, k + 2);
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int j = 1; j <= k + 2; ++j) {
-    glp_set_col_bnds(lp, j, GLP_LO, 0.0, 0.0);
-    glp_set_obj_coef(lp, j, j > k ? 1.0 : 0.0);
-  }
-  for (int j = 1; j <= k; ++j) {
-    const Edge& e = M.edges[static_cast<std::size_t>(j - 1)];
-    const double v[3] = {e.e.x.get_d(), e.e.y.get_d(), e.m.get_d()};
-    for (int r = 1; r <= 3; ++r) {
-      ia.push_back(r);
-      ja.push_back(j);
-      ar.push_back(v[r - 1]);
-    }
-  }
-  ia.push_back(3), ja.push_back(k + 1), ar.push_back(-1.0);
-  ia.push_back(3), ja.push_back(k + 2), ar.push_back(1.0);
-  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_OFF;
-  double result = -1.0;
-  if (glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT) {
-    result = std::max(0.0, glp_get_obj_val(lp));
-  } else if (glp_get_status(lp) == GLP_NOFEAS) {
-    result = -1.0;
-  } else {
-    result = -2.0;  // solver trouble: skipped
-  }
-  glp_delete_prob(lp);
-  return result;
+  std::vector<poise::test::LpEdge> edges;
+  for (const Edge& e : M.edges) edges.push_back({e.e.x.get_d(), e.e.y.get_d(), e.m.get_d()});
+  return poise::test::lp_moment_residual(edges, M.R.x.get_d(), M.R.y.get_d(), target);
 }
 
 }  // namespace
