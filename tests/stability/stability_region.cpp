@@ -4,6 +4,8 @@
 // "stable" everywhere, boundaries included).
 #include "poise/stability/stability_region.hpp"
 
+#include <random>
+
 #include <catch2/catch.hpp>
 
 #include "scene_builders.hpp"
@@ -158,4 +160,50 @@ TEST_CASE("stability_region: tilted load lines (force attached at the CG)", "[st
   Scene b = two(point_contact(0, 0, 0, 1, q("1/2")), point_contact(1, 0, 0, 1, q("1/2")));
   add_force_at_cg(b, q("1/5"), 0);
   require_pointwise(b, -1, 2, -1, 2, 6);
+}
+
+TEST_CASE("stability_region: pointwise agreement on random scenes", "[stability]") {
+  // random rational scenes with 2–3 contacts (corners/lines/arcs, some frictionless); the region's pieces
+  // must contain exactly the grid CGs (including the region's own boundary abscissae) that stability_at
+  // calls stable
+  std::mt19937 gen(7u);
+  auto ri = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(gen); };
+  static const int P[][2] = {{0, 1}, {3, 4}, {-3, 4}, {4, 3}, {-4, 3}, {5, 12}, {-5, 12}};
+  int checked = 0;
+  for (int iter = 0; iter < 40; ++iter) {
+    Scene s = unit_weight_scene();
+    const int n = 2 + iter % 2;
+    for (int k = 0; k < n; ++k) {
+      const auto& d = P[ri(0, 6)];
+      FT mu = ri(0, 2) == 0 ? FT(0) : FT(ri(1, 8)) / FT(4);
+      int shape = ri(0, 2);
+      Curve body = shape == 0 ? Curve::corner() : (shape == 1 ? Curve::arc(FT(ri(1, 8)) / FT(4)) : Curve::line());
+      Curve ground = shape == 2 ? Curve::corner() : (ri(0, 1) ? Curve::line() : Curve::arc(-FT(ri(1, 8)) / FT(4)));
+      add(s, point_contact(FT(ri(-4, 4)) / FT(2), FT(ri(-2, 2)) / FT(2), d[0], d[1], mu, body, ground));
+    }
+    auto region = stability_region(s);
+    if (!region.complete) {
+      continue;
+    }
+    std::vector<FT> xs{FT(-3), FT(0), FT(3)};
+    for (const auto& p : region.pieces) {
+      for (const auto& x : {p.x_lo, p.x_hi, p.x}) {
+        if (x) xs.push_back(*x);
+      }
+    }
+    auto eq = poise::stability::equilibrium_region(s);
+    if (eq.x_lo()) xs.push_back(*eq.x_lo());
+    if (eq.x_hi()) xs.push_back(*eq.x_hi());
+    if (eq.x_lo() && eq.x_hi()) xs.push_back((*eq.x_lo() + *eq.x_hi()) / 2);
+    for (const FT& x : xs) {
+      for (int j = -2; j <= 3; ++j) {
+        Point2 G(x, FT(j) / FT(2));
+        INFO("scene " << iter << " CG (" << poise::geom::to_rational_string(G.x()) << ", "
+                      << poise::geom::to_rational_string(G.y()) << ")");
+        CHECK(contains(region, G) == (stability_at(s, eq, G).stability == Stability::Stable));
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked > 500);
 }

@@ -442,12 +442,31 @@ RayResult eval_ray(const Ctx& c, Mask S, const Vec3& xi) {
     return r;
   }
   LinSys sys = second_order_system(c, S, xi, tight);
+  // a frictional contact that slips on its tangent at first order (v_C·t ≠ 0) may not persist: it must
+  // separate at second order (strictly); one ζ per such contact with a strict gap suffices (their mean is
+  // strict for all, by convexity)
+  auto strictly_admissible = [&]() {
+    for (std::size_t k = 0; k < tight.size(); ++k) {
+      std::size_t j = tight[k];
+      if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
+        continue;
+      }
+      LpResult best = lp_min(sys, scale3(FT(-1), c.rn[j]));
+      if (best.status == LpStatus::Infeasible) {
+        return false;
+      }
+      if (best.status == LpStatus::Optimal && !(-best.value > sys.h[k])) {
+        return false;
+      }
+    }
+    return true;
+  };
   if (e == CGAL::NEGATIVE) {
-    r.kind = feasible(sys) ? RayKind::LowersFirst : RayKind::Inadmissible;
+    r.kind = feasible(sys) && strictly_admissible() ? RayKind::LowersFirst : RayKind::Inadmissible;
     return r;
   }
   LpResult lp = lp_min(sys, c.g);
-  if (lp.status == LpStatus::Infeasible) {
+  if (lp.status == LpStatus::Infeasible || !strictly_admissible()) {
     return r;
   }
   if (lp.status == LpStatus::Unbounded) {
@@ -807,10 +826,9 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
       // first order: negative somewhere on a piece iff negative on one of its edges; step off the edge
       // into the piece so that the contacts tight only on that edge separate
       for (const Piece& p : pieces) {
+        // interior candidates first, so that the reported motion separates the other contacts strictly
         std::vector<Vec2> cand;
-        cand.push_back(p.u);
         if (p.sector) {
-          cand.push_back(p.w);
           FT gu = dot2(gB, p.u), gw = dot2(gB, p.w);
           FT au = CGAL::abs(gu), aw = CGAL::abs(gw);
           if (CGAL::is_negative(gu)) {
@@ -819,7 +837,9 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
           if (CGAL::is_negative(gw)) {
             cand.push_back(comb2(aw / (FT(2) * (au + aw)), p.u, FT(1), p.w));
           }
+          cand.push_back(p.w);
         }
+        cand.push_back(p.u);
         for (const Vec2& d : cand) {
           if (CGAL::is_negative(dot2(gB, d))) {
             handle_ray(lift(B, d), key_base + "f");
