@@ -1,4 +1,6 @@
 poise_module(stability
   SOURCES equilibrium_region.cpp kinematic_disturbance.cpp inflection_circle.cpp stability_at.cpp
-          stability_region.cpp
+          stability_region.cpp certify.cpp
   DEPS poise_geom)
+# Catch2 matchers for users' tests (header-only; Catch2 is the user's): installed beside the module headers
+install(FILES ${PROJECT_SOURCE_DIR}/lib/poise/testing.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/poise)

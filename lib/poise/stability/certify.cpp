@@ -1,0 +1,267 @@
+#include "poise/stability/certify.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "poise/core/check.hpp"
+
+namespace poise::stability {
+
+namespace {
+
+using geom::to_rational_string;
+
+std::string point_text(const Point2& p) {
+  return "(" + to_rational_string(p.x()) + ", " + to_rational_string(p.y()) + ")";
+}
+
+std::array<Point2, 4> corners(const CgBox& b) {
+  return {Point2(b.x_min, b.y_min), Point2(b.x_max, b.y_min), Point2(b.x_max, b.y_max), Point2(b.x_min, b.y_max)};
+}
+
+// the chord of the box on the line s(G) = s: G(λ) = P0 + λ up for λ in [lo, hi]; false when empty
+struct Chord {
+  Point2 P0;
+  Vector2 up;
+  FT lo, hi;
+  Point2 at(const FT& lambda) const { return P0 + lambda * up; }
+};
+
+bool clip(const FT& p, const FT& d, const FT& lo, const FT& hi, std::optional<FT>& l0, std::optional<FT>& l1) {
+  // lo ≤ p + λ d ≤ hi
+  if (CGAL::is_zero(d)) {
+    return lo <= p && p <= hi;
+  }
+  FT a = (lo - p) / d, b = (hi - p) / d;
+  if (b < a) {
+    std::swap(a, b);
+  }
+  if (!l0 || *l0 < a) l0 = a;
+  if (!l1 || b < *l1) l1 = b;
+  return true;
+}
+
+std::optional<Chord> chord(const EquilibriumRegion& R, const CgBox& box, const FT& s) {
+  Chord c{R.point_on_bound(s), -R.L_W, FT(0), FT(0)};
+  std::optional<FT> l0, l1;
+  if (!clip(c.P0.x(), c.up.x(), box.x_min, box.x_max, l0, l1) ||
+      !clip(c.P0.y(), c.up.y(), box.y_min, box.y_max, l0, l1)) {
+    return std::nullopt;
+  }
+  POISE_ASSERT(l0 && l1);  // up ≠ 0, so at least one coordinate clips
+  if (*l1 < *l0) {
+    return std::nullopt;
+  }
+  c.lo = *l0;
+  c.hi = *l1;
+  return c;
+}
+
+// an interval of a line coordinate with optional (infinite) and open/closed ends
+struct Interval {
+  std::optional<FT> lo, hi;
+  bool lo_closed = false, hi_closed = false;
+};
+
+// first point of [a, b] not covered by the (disjoint) intervals, if any
+std::optional<FT> first_uncovered(std::vector<Interval> pieces, const FT& a, const FT& b) {
+  std::sort(pieces.begin(), pieces.end(), [](const Interval& x, const Interval& y) {
+    if (!x.lo) return bool(y.lo);
+    if (!y.lo) return false;
+    if (*x.lo != *y.lo) return *x.lo < *y.lo;
+    return x.lo_closed && !y.lo_closed;
+  });
+  FT pos = a;
+  bool pos_needed = true;  // whether the point pos itself is still to be covered (else only (pos, b])
+  for (const Interval& p : pieces) {
+    if (b < pos || (pos == b && !pos_needed)) {
+      return std::nullopt;
+    }
+    const bool starts_after = p.lo && (pos < *p.lo || (*p.lo == pos && pos_needed && !p.lo_closed));
+    if (starts_after) {
+      if (pos_needed) return pos;
+      return (pos + (*p.lo < b ? *p.lo : b)) / 2;  // a point of the gap (pos, min(lo, b))
+    }
+    if (!p.hi) {
+      return std::nullopt;  // covers everything from pos on
+    }
+    if (pos < *p.hi) {
+      pos = *p.hi;
+      pos_needed = !p.hi_closed;
+    } else if (*p.hi == pos && p.hi_closed) {
+      pos_needed = false;
+    }
+  }
+  if (pos < b) {
+    return pos_needed ? pos : (pos + b) / 2;
+  }
+  if (pos == b && pos_needed) {
+    return pos;
+  }
+  return std::nullopt;
+}
+
+Certificate fail(const Scene& scene, const Point2& G, const std::string& where) {
+  Certificate c;
+  c.certified = false;
+  StabilityVerdict v = stability_at(scene, G);
+  if (v.stability == Stability::Stable) {
+    throw InternalError("certify: the stability region excludes " + point_text(G) +
+                        " but stability_at calls it stable (" + where + ")");
+  }
+  const std::string verdict = v.stability == Stability::None ? "not in equilibrium (verdict none)"
+                                                              : to_string(v.stability);
+  c.explanation = "the CG " + point_text(G) + " in the box is " + verdict + " (" + where + ")";
+  c.counterexample = std::move(v);
+  return c;
+}
+
+}  // namespace
+
+Certificate certify(const Scene& scene, const CgBox& box) {
+  POISE_CHECK_ARG(box.x_min <= box.x_max && box.y_min <= box.y_max,
+                  "the CG box needs x_min <= x_max and y_min <= y_max");
+  return certify(scene, stability_region(scene), box);
+}
+
+Certificate certify(const Scene& scene, const StabilityRegion& region, const CgBox& box) {
+  POISE_CHECK_ARG(box.x_min <= box.x_max && box.y_min <= box.y_max,
+                  "the CG box needs x_min <= x_max and y_min <= y_max");
+  const EquilibriumRegion& R = region.equilibrium;
+  const auto C = corners(box);
+
+  if (!region.complete) {
+    Certificate c;
+    c.explanation = "the stability region could not be resolved exactly, so the box is not certified:";
+    for (const std::string& n : region.notes) {
+      c.explanation += " " + n;
+    }
+    return c;
+  }
+  if (CGAL::is_zero(R.L_W.squared_length())) {
+    // no load travels with the CG: the potential and the equilibrium do not depend on it, so one verdict
+    // holds for every CG
+    StabilityVerdict v = stability_at(scene, C[0]);
+    Certificate c;
+    c.certified = v.stability == Stability::Stable;
+    c.explanation = "no load travels with the CG, so every CG has the verdict of " + point_text(C[0]) + ": " +
+                    to_string(v.stability);
+    if (!c.certified) c.counterexample = std::move(v);
+    return c;
+  }
+
+  // the range of s over the box, at the corners
+  std::size_t i_min = 0, i_max = 0;
+  std::array<FT, 4> s;
+  for (std::size_t i = 0; i < 4; ++i) {
+    s[i] = R.s_of(C[i]);
+    if (s[i] < s[i_min]) i_min = i;
+    if (s[i_max] < s[i]) i_max = i;
+  }
+  const FT s_min = s[i_min], s_max = s[i_max];
+
+  // the part of [s_min, s_max] not covered by the open bands: closed intervals [a, b]
+  std::vector<Interval> bands;
+  std::vector<const StabilityPiece*> lines;
+  for (const StabilityPiece& p : region.pieces) {
+    if (p.kind == StabilityPiece::Kind::Band) {
+      bands.push_back({p.s_lo, p.s_hi, false, false});
+    } else {
+      lines.push_back(&p);
+    }
+  }
+  std::sort(bands.begin(), bands.end(), [](const Interval& x, const Interval& y) {
+    if (!x.lo) return bool(y.lo);
+    if (!y.lo) return false;
+    return *x.lo < *y.lo;
+  });
+  std::vector<std::pair<FT, FT>> gaps;
+  std::optional<FT> pos = s_min;  // nullopt: +∞ reached
+  for (const Interval& b : bands) {
+    if (!pos || *pos > s_max) break;
+    if (b.lo && *b.lo >= *pos) {
+      gaps.emplace_back(*pos, std::min(*b.lo, s_max));
+      pos = b.hi;
+    } else if (!b.hi || *b.hi > *pos) {
+      pos = b.hi;
+    }
+  }
+  if (pos && *pos <= s_max) {
+    gaps.emplace_back(*pos, s_max);
+  }
+
+  std::string covered = "the box lies in the stability region";
+  for (const auto& [a, b] : gaps) {
+    if (a < b) {
+      // a gap of positive width: pick an s in (a, b) that no line piece has
+      FT t = (a + b) / 2;
+      for (std::size_t tries = 0; tries <= lines.size(); ++tries) {
+        bool on_piece = std::any_of(lines.begin(), lines.end(), [&](const StabilityPiece* p) { return p->s == t; });
+        if (!on_piece) break;
+        t = (a + t) / 2;
+      }
+      // a box point with s(G) = t on the segment between the corners of smallest and largest s
+      const FT lambda = (t - s_min) / (s_max - s_min);
+      const Point2 G = C[i_min] + lambda * (C[i_max] - C[i_min]);
+      return fail(scene, G,
+                  "the box crosses a part of the plane outside the stability region's bands, with L x G = " +
+                      to_rational_string(t) + " N m");
+    }
+    // an isolated value: the chord of the box on that line must lie in the line pieces at s = a
+    std::optional<Chord> ch = chord(R, box, a);
+    POISE_ASSERT(ch);
+    std::vector<Interval> on_line;
+    const FT uu = ch->up.squared_length();
+    auto coord = [&](const Point2& p) { return ((p - ch->P0) * ch->up) / uu; };  // λ of a point on the line
+    for (const StabilityPiece* p : lines) {
+      if (p->s != a) continue;
+      Interval iv;
+      // pieces are ordered along up_W = −L, the chord's direction too
+      if (p->from_W) iv.lo = coord(*p->from_W), iv.lo_closed = p->from_closed;
+      if (p->to_W) iv.hi = coord(*p->to_W), iv.hi_closed = p->to_closed;
+      on_line.push_back(iv);
+    }
+    if (std::optional<FT> lam = first_uncovered(on_line, ch->lo, ch->hi)) {
+      return fail(scene, ch->at(*lam),
+                  "the box meets the line L x G = " + to_rational_string(a) +
+                      " N m between the stability region's bands at a point outside its pieces there");
+    }
+    covered = "the box lies in the stability region (it meets the line L x G = " + to_rational_string(a) +
+              " N m only inside the region's pieces there)";
+  }
+
+  // consistency: stability_at agrees at the corners (the verdict's definition)
+  for (const Point2& G : C) {
+    StabilityVerdict v = stability_at(scene, G);
+    if (v.stability != Stability::Stable) {
+      throw InternalError("certify: the stability region contains the box corner " + point_text(G) +
+                          " but stability_at calls it " + to_string(v.stability));
+    }
+  }
+  Certificate c;
+  c.certified = true;
+  c.explanation = covered;
+  return c;
+}
+
+Certificate certify(const std::vector<Scene>& scenes, const CgBox& box) {
+  POISE_CHECK_ARG(!scenes.empty(), "certify needs at least one scene");
+  if (scenes.size() == 1) {
+    return certify(scenes[0], box);
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    Certificate c = certify(scenes[i], box);
+    if (!c.certified) {
+      c.scene_index = i;
+      c.explanation = "scene " + std::to_string(i + 1) + " (" + scenes[i].name + "): " + c.explanation;
+      return c;
+    }
+  }
+  Certificate c;
+  c.certified = true;
+  c.explanation = "the box lies in the stability region of every one of the " + std::to_string(scenes.size()) +
+                  " scenes";
+  return c;
+}
+
+}  // namespace poise::stability

@@ -1,0 +1,193 @@
+#pragma once
+// Catch2 matchers that certify a design in the user's own test suite (header-only: Catch2 is the user's;
+// Catch2 2.x <catch2/catch.hpp> or 3.x <catch2/matchers/catch_matchers.hpp>, whichever is available).
+//
+//   #include <poise/testing.hpp>
+//   REQUIRE_THAT(scene, poise::IsStableAt(poise::cg("0.2", "0.5")));          // one CG, exact
+//   REQUIRE_THAT(scene, poise::IsStableOver(poise::cg_box("0.1", "0.3", "0.4", "0.6")));  // every CG of a box
+//   REQUIRE_THAT(terrains, poise::AreStableOver(box));                         // every scene of a list
+//   REQUIRE_THAT(scene, poise::HasVerdictAt(cg, poise::stability::Stability::Critical));
+//
+// The verdicts are those of scene-format.md, decided exactly (stability_at, certify); a failure message
+// prints poise's verdict and its reason (the lowering motion, or why there is no equilibrium), and for a
+// box the exact counterexample CG. Frame W, SI units; CG coordinates are exact rationals (text "0.1" is
+// 1/10, "1/3" is a third).
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#if __has_include(<catch2/matchers/catch_matchers.hpp>)
+#include <catch2/catch_tostring.hpp>
+#include <catch2/matchers/catch_matchers.hpp>
+namespace poise::testing_detail {
+template <class T>
+using MatcherBase = Catch::Matchers::MatcherBase<T>;
+}
+#else
+#include <catch2/catch.hpp>
+namespace poise::testing_detail {
+template <class T>
+using MatcherBase = Catch::MatcherBase<T>;
+}
+#endif
+
+#include "poise/geom/exact_input.hpp"
+#include "poise/stability/certify.hpp"
+#include "poise/stability/stability_at.hpp"
+
+namespace poise {
+
+namespace testing_detail {
+
+inline geom::FT exact(const std::string& text) {
+  std::optional<geom::FT> v = geom::parse_exact(text);
+  if (!v) {
+    throw std::invalid_argument("poise/testing.hpp: not an exact number: '" + text + "'");
+  }
+  return *v;
+}
+
+inline std::string point_text(const geom::Point2& p) {
+  return "(" + geom::to_rational_string(p.x()) + ", " + geom::to_rational_string(p.y()) + ")";
+}
+
+inline std::string box_text(const stability::CgBox& b) {
+  return "[" + geom::to_rational_string(b.x_min) + ", " + geom::to_rational_string(b.x_max) + "] x [" +
+         geom::to_rational_string(b.y_min) + ", " + geom::to_rational_string(b.y_max) + "]";
+}
+
+inline std::string certificate_text(const stability::Certificate& c) {
+  std::string s = c.certified ? "certified: " : "not certified: ";
+  s += c.explanation;
+  if (c.counterexample) {
+    s += "; counterexample CG " + point_text(c.counterexample->p_WG) + " is " +
+         stability::to_string(c.counterexample->stability) + ": " + c.counterexample->reason;
+  }
+  return s;
+}
+
+}  // namespace testing_detail
+
+/// An exact CG position in W [m] from text: cg("0.25", "1/3").
+inline geom::Point2 cg(const std::string& x, const std::string& y) {
+  return geom::Point2(testing_detail::exact(x), testing_detail::exact(y));
+}
+
+/// An exact closed CG box [x_min, x_max] × [y_min, y_max] in W [m] from text (the order of `poise certify
+/// --cg-box xmin,ymin,xmax,ymax`).
+inline stability::CgBox cg_box(const std::string& x_min, const std::string& y_min, const std::string& x_max,
+                               const std::string& y_max) {
+  return {testing_detail::exact(x_min), testing_detail::exact(y_min), testing_detail::exact(x_max),
+          testing_detail::exact(y_max)};
+}
+
+/// Matches a scene whose verdict at the CG is `want` (stability_at, exact).
+class HasVerdictAtMatcher : public testing_detail::MatcherBase<stability::Scene> {
+ public:
+  HasVerdictAtMatcher(geom::Point2 p_WG, stability::Stability want) : p_WG_(std::move(p_WG)), want_(want) {}
+
+  bool match(const stability::Scene& scene) const override {
+    verdict_ = stability::stability_at(scene, p_WG_);
+    return verdict_->stability == want_;
+  }
+
+  std::string describe() const override {
+    std::string s = "is " + stability::to_string(want_) + " with its CG at " + testing_detail::point_text(p_WG_);
+    if (verdict_) {
+      s += " (poise: " + stability::to_string(verdict_->stability) + ": " + verdict_->reason + ")";
+    }
+    return s;
+  }
+
+ private:
+  geom::Point2 p_WG_;
+  stability::Stability want_;
+  mutable std::optional<stability::StabilityVerdict> verdict_;
+};
+
+/// Matches a scene that is `stable` with its CG at p_WG [m, W].
+inline HasVerdictAtMatcher IsStableAt(const geom::Point2& p_WG) {
+  return HasVerdictAtMatcher(p_WG, stability::Stability::Stable);
+}
+
+/// Matches a scene with the given verdict at p_WG [m, W].
+inline HasVerdictAtMatcher HasVerdictAt(const geom::Point2& p_WG, stability::Stability want) {
+  return HasVerdictAtMatcher(p_WG, want);
+}
+
+/// Matches a scene that is `stable` for every CG of the closed box (certify, exact).
+class IsStableOverMatcher : public testing_detail::MatcherBase<stability::Scene> {
+ public:
+  explicit IsStableOverMatcher(stability::CgBox box) : box_(std::move(box)) {}
+
+  bool match(const stability::Scene& scene) const override {
+    certificate_ = stability::certify(scene, box_);
+    return certificate_->certified;
+  }
+
+  std::string describe() const override {
+    std::string s = "is stable for every CG in " + testing_detail::box_text(box_);
+    if (certificate_) {
+      s += " (poise: " + testing_detail::certificate_text(*certificate_) + ")";
+    }
+    return s;
+  }
+
+ private:
+  stability::CgBox box_;
+  mutable std::optional<stability::Certificate> certificate_;
+};
+
+/// Matches a scene that is `stable` for every CG of the box [m, W].
+inline IsStableOverMatcher IsStableOver(const stability::CgBox& box) { return IsStableOverMatcher(box); }
+
+/// Matches a list of scenes (terrain variants) that are all `stable` for every CG of the box.
+class AreStableOverMatcher : public testing_detail::MatcherBase<std::vector<stability::Scene>> {
+ public:
+  explicit AreStableOverMatcher(stability::CgBox box) : box_(std::move(box)) {}
+
+  bool match(const std::vector<stability::Scene>& scenes) const override {
+    certificate_ = stability::certify(scenes, box_);
+    return certificate_->certified;
+  }
+
+  std::string describe() const override {
+    std::string s = "are all stable for every CG in " + testing_detail::box_text(box_);
+    if (certificate_) {
+      s += " (poise: " + testing_detail::certificate_text(*certificate_) + ")";
+    }
+    return s;
+  }
+
+ private:
+  stability::CgBox box_;
+  mutable std::optional<stability::Certificate> certificate_;
+};
+
+/// Matches scenes that are all `stable` for every CG of the box [m, W].
+inline AreStableOverMatcher AreStableOver(const stability::CgBox& box) { return AreStableOverMatcher(box); }
+
+}  // namespace poise
+
+namespace Catch {
+/// How Catch prints a scene in a failed assertion.
+template <>
+struct StringMaker<poise::stability::Scene> {
+  static std::string convert(const poise::stability::Scene& s) {
+    return "scene '" + s.name + "' (" + std::to_string(s.contacts.size()) + " contacts)";
+  }
+};
+template <>
+struct StringMaker<std::vector<poise::stability::Scene>> {
+  static std::string convert(const std::vector<poise::stability::Scene>& v) {
+    std::string out = "{";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      out += (i ? ", '" : "'") + v[i].name + "'";
+    }
+    return out + "}";
+  }
+};
+}  // namespace Catch
