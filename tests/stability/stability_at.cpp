@@ -425,3 +425,22 @@ TEST_CASE("stability_at: three frictionless contacts are first-order immobile in
     CHECK(stability_at(s, Point2(mid, q(y))).stability == Stability::Stable);
   }
 }
+
+TEST_CASE("stability_at: the critical member of the frictionless family (theory 4.3)", "[stability]") {
+  // disc in a bowl, frictionless: min_λ Den = ρ_m − h at λ* = ρ_m, the spin about the disc centre (0, 1)
+  Scene f = one(disc(1, 3, 0));
+  auto v = stability_at(f, Point2(0, q("9/10")));
+  bool spin = false;
+  for (const auto& m : v.modes) {
+    if (m.name.find("critical member") != std::string::npos) {
+      spin = true;
+      REQUIRE(m.pole_W);
+      CHECK(*m.pole_W == Point2(0, 1));
+      REQUIRE(m.J_g_W);
+      CHECK(*m.J_g_W == Point2(0, 1));
+    }
+  }
+  CHECK(spin);
+  REQUIRE(v.s_lim_minus_s);
+  CHECK(*v.s_lim_minus_s == q("1/10"));  // ρ_m − h
+}

@@ -876,6 +876,7 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
       handle_ray(B[0], key_base + "c");
       continue;
     }
+    std::size_t fam_index = 0;
     {
       // the family itself as a mode (poles on the normal line), for the report
       MotionMode fam;
@@ -885,11 +886,32 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
           pers.push_back(i);
         }
       }
-      fam.name = "slide and rock on " + ids_of(c, pers) + " (two-parameter family)";
+      fam.name = "slide and rock on " + ids_of(c, pers) + " (two-parameter family, poles on the normal)";
       fam.persisting = pers;
       out.modes.push_back(fam);
+      fam_index = out.modes.size() - 1;
+      // its critical member (statics.md §4.3): the spin about the body curve's centre of curvature A_m,
+      // where J·n̂ = w(ρ_m) = 0, so J_g = A_m (the tangential part of J is free in the family)
+      const Contact& k = c.scene.contacts[pers[0]];
+      if (pers.size() == 1 && (k.body.is_corner() || k.body.is_arc())) {
+        FT sigma = k.body.is_arc() ? arc_sigma(k, k.body) : FT(0);
+        Point2 A = k.p_WC + sigma * k.n_W;
+        MotionMode spin;
+        spin.name = "spin about the centre of curvature of the body at " + k.id + " (critical member)";
+        spin.persisting = pers;
+        spin.pole_W = A;
+        if (CGAL::is_zero(cross(p_WG - A, region.L_W))) {
+          spin.J_g_W = A;
+          if (L_rational) {
+            FT d = ((A - p_WG) * (-region.L_W)) / Llen;  // ρ_m − h for a vertical normal
+            if (!out.s_lim_minus_s || d < *out.s_lim_minus_s) {
+              out.s_lim_minus_s = d;
+            }
+          }
+        }
+        out.modes.push_back(spin);
+      }
     }
-    std::size_t fam_index = out.modes.size() - 1;
     std::size_t pidx = 0;
     for (const Piece& p : pieces) {
       std::string key = key_base + "p" + std::to_string(pidx++);
@@ -917,7 +939,8 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
           std::size_t mi = record_mode(S, lift(B, d), rr);
           consider(RayKind::LowersSecond, out.modes[mi].name + " lowers the CG at second order", mi);
         } else if (rr.kind != RayKind::Inadmissible) {
-          consider(RayKind::Undecided, "second-order form and direct evaluation disagree (degenerate)", fam_index);
+          consider(RayKind::Undecided, "second-order form and direct evaluation disagree (degenerate)",
+                   fam_index);
         }
       };
       CGAL::Sign sa = CGAL::sign(A), sc = CGAL::sign(C), sb = CGAL::sign(Bc);
