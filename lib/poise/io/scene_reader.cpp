@@ -12,6 +12,9 @@
 
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
+#ifdef POISE_IO_BUILDERS
+#include "poise/io/stance_builder.hpp"
+#endif
 
 namespace poise::io {
 
@@ -399,6 +402,12 @@ std::string default_scene_name(const std::string& source_name) {
 
 SceneReadResult read_scene_string(const std::string& text, const std::string& source_name) {
   JsonValue root = parse_json_exact(text, source_name);
+#ifdef POISE_IO_BUILDERS
+  // terrain + feet (stance_builder.hpp): the builder reads its fields and hands the rest back to this reader
+  if (root.kind == Kind::Object && (root.find("terrain") || root.find("feet"))) {
+    return read_scene_with_builders_string(text, source_name).read;
+  }
+#endif
   Reader reader(source_name);
   SceneReadResult r;
   r.scene = reader.scene(root, default_scene_name(source_name));

@@ -543,17 +543,24 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     double dy = s.y.n > 1 ? (y1 - y0) / double(s.y.n - 1) : (v.ymax - v.ymin);
     for (CgClass c : {CgClass::None, CgClass::Unstable, CgClass::Critical, CgClass::Stable, CgClass::Equilibrium}) {
       bool any = false;
+      // one rectangle per run of equal cells in a row (small SVGs for fine grids)
       for (std::size_t j = 0; j < s.y.n; ++j) {
         for (std::size_t i = 0; i < s.x.n; ++i) {
           if (s.at(i, j) != c) {
             continue;
           }
-          double cx = s.x.n > 1 ? x0 + dx * double(i) : x0, cy = s.y.n > 1 ? y0 + dy * double(j) : y0;
-          P a = f.page({cx - dx / 2, cy + dy / 2}), b = f.page({cx + dx / 2, cy - dy / 2});
+          std::size_t i1 = i;
+          while (i1 + 1 < s.x.n && s.at(i1 + 1, j) == c) {
+            ++i1;
+          }
+          double cx0 = s.x.n > 1 ? x0 + dx * double(i) : x0, cx1 = s.x.n > 1 ? x0 + dx * double(i1) : x0;
+          double cy = s.y.n > 1 ? y0 + dy * double(j) : y0;
+          P a = f.page({cx0 - dx / 2, cy + dy / 2}), b = f.page({cx1 + dx / 2, cy - dy / 2});
           // a hair of overlap so neighbouring cells leave no seams
           cairo_rectangle(cr, a.x - 0.25, a.y - 0.25, b.x - a.x + 0.5, b.y - a.y + 0.5);
           any = true;
-          pt.bump();
+          pt.bump(i1 - i + 1);
+          i = i1;
         }
       }
       if (any) {
@@ -1144,6 +1151,30 @@ std::size_t PlotReport::count(const std::string& name) const {
     }
   }
   return n;
+}
+
+
+std::string layer_colour_svg(const std::string& layer) {
+  auto pct = [](double c) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%g%%", std::round(c * 1000) / 10);
+    return std::string(b);
+  };
+  auto text = [&](const Rgb& c) { return "rgb(" + pct(c.r) + "," + pct(c.g) + "," + pct(c.b) + ")"; };
+  static const std::map<std::string, Rgb> colours = {
+      {"strip", kStrip},   {"stability", kStability}, {"terrain", kGround},   {"feet", kFoot},
+      {"cones", kCone},    {"normals", kNormal},      {"applied", kApplied}, {"contacts", kContact},
+      {"modes", kMode}};
+  auto it = colours.find(layer);
+  if (it != colours.end()) {
+    return text(it->second);
+  }
+  for (CgClass c : {CgClass::Stable, CgClass::Critical, CgClass::Unstable, CgClass::None, CgClass::Equilibrium}) {
+    if (layer == "cg:" + to_string(c)) {
+      return text(class_colour(c));
+    }
+  }
+  return "";
 }
 
 

@@ -60,6 +60,11 @@ struct PlotFiles {
   std::string png;
 };
 
+/// The SVG colour text ("rgb(55%,75%,95%)", as Cairo writes it) that identifies a layer's main paint, for
+/// structure checks of the SVG: "strip", "stability", "terrain", "feet", "cones", "normals", "applied",
+/// "contacts", "modes", and "cg:<class>" for the CG marker of each class; "" for other names.
+std::string layer_colour_svg(const std::string& layer);
+
 /// Draws the scene (with its builder geometry, possibly empty) to the SVG and/or PNG files.
 /// Layers: "sweep", "grid", "strip", "stability", "terrain", "feet", "body", "cones", "normals", "applied",
 /// "contacts", "modes", "cg", "axes", "legend", "title".

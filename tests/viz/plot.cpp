@@ -1,0 +1,172 @@
+// The region plotter: every example renders to well-formed SVG that librsvg draws, with the expected layers;
+// output is byte-identical across processes.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "poise/io/stance_builder.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+#include "poise/viz/plot.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+fs::path out_dir() {
+  fs::path d = fs::path(POISE_BINARY_DIR) / "tests" / "viz" / "out";
+  fs::create_directories(d);
+  return d;
+}
+
+int run(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()); }
+
+poise::io::BuiltScene example(const std::string& name) {
+  return poise::io::read_scene_with_builders_file(std::string(POISE_SOURCE_DIR) + "/examples/" + name + ".json");
+}
+
+}  // namespace
+
+
+TEST_CASE("plot_scene: every example renders, is well-formed and has its layers", "[viz]") {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(POISE_SOURCE_DIR) / "examples")) {
+    if (e.path().extension() == ".json") {
+      files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 10);
+  for (const fs::path& f : files) {
+    INFO(f.filename().string());
+    poise::io::BuiltScene in = poise::io::read_scene_with_builders_file(f.string());
+    const auto& scene = in.read.scene;
+    poise::viz::PlotOptions o;
+    o.p_WG = scene.p_WG;
+    std::string svg = (out_dir() / (f.stem().string() + ".svg")).string();
+    poise::viz::PlotReport r = poise::viz::plot_scene(scene, in.geometry, o, {svg, ""});
+    std::string text = slurp(svg);
+    // XML well-formed and drawable by librsvg (independent parsers)
+    CHECK(run("xmllint --noout '" + svg + "'") == 0);
+    CHECK(run("rsvg-convert -o '" + svg + ".png' '" + svg + "'") == 0);
+    CHECK(fs::file_size(svg + ".png") > 1000);
+    // layers against the scene: one contact marker and one normal per contact, a cone per frictional contact
+    std::size_t frictional = 0;
+    for (const auto& c : scene.contacts) {
+      frictional += c.is_frictionless() ? 0 : 1;
+    }
+    CHECK(r.count("contacts") == scene.contacts.size());
+    CHECK(r.count("normals") == scene.contacts.size());
+    CHECK(r.count("cones") == frictional);
+    CHECK((occurrences(text, poise::viz::layer_colour_svg("cones")) > 0) == (frictional > 0));
+    CHECK(occurrences(text, poise::viz::layer_colour_svg("contacts")) >= 1);
+    CHECK(occurrences(text, poise::viz::layer_colour_svg("normals")) >= 1);
+    // the strip is drawn exactly when the equilibrium region is not empty
+    auto region = poise::stability::equilibrium_region(scene);
+    bool empty = region.kind == poise::stability::EquilibriumRegion::Kind::Empty;
+    CHECK(r.has("strip") == !empty);
+    if (!empty && region.kind != poise::stability::EquilibriumRegion::Kind::Line) {
+      CHECK(occurrences(text, poise::viz::layer_colour_svg("strip")) >= 1);
+    }
+    CHECK(r.has("terrain"));
+    CHECK(r.has("feet"));
+    CHECK(r.count("title") == 1);
+    CHECK(r.count("axes") >= 4);  // ticks with labels on both axes
+    if (scene.p_WG) {
+      CHECK(r.count("cg") == 1);
+      CHECK(occurrences(text, poise::viz::layer_colour_svg("cg:" + r.cg_verdict)) >= 1);
+    }
+    // every drawn element is at least one SVG path (Cairo writes one <path> per fill or stroke)
+    CHECK(occurrences(text, "<path") >= r.count("contacts") + r.count("cones") + r.count("normals"));
+    CHECK(r.warnings.empty());
+  }
+}
+
+
+TEST_CASE("plot_scene: V-groove shows the four-bar's pole, inflection circle and J_g (T8)", "[viz]") {
+  // statics.md T8: O = (3/2, 2), J_g = (3/2, 9/2), circle through O and the foot centres A1 = (3, 4), A2 = (3/5, 16/5)
+  poise::io::BuiltScene in = example("v_groove");
+  poise::viz::PlotOptions o;
+  o.p_WG = in.read.scene.p_WG;
+  std::string svg = (out_dir() / "v_groove_modes.svg").string();
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, o, {svg, ""});
+#ifdef POISE_HAVE_STABILITY_REGION
+  CHECK(r.count("modes") >= 3);  // circle, pole, J_g
+  CHECK(r.has("stability"));
+  CHECK(occurrences(slurp(svg), poise::viz::layer_colour_svg("modes")) >= 1);
+  // the automatic view holds the contacts, the CG and J_g
+  CHECK(r.view.xmin < 0);
+  CHECK(r.view.xmax > 3);
+  CHECK(r.view.ymax > 4.5);
+  bool jg = false;
+  for (const auto& l : r.legend) {
+    jg = jg || l.find("J_g") != std::string::npos;
+  }
+  CHECK(jg);
+  CHECK(r.cg_verdict == "stable");  // y_G = 4 < 9/2
+#else
+  CHECK(r.has("strip"));
+#endif
+}
+
+
+TEST_CASE("plot_scene: the view option and bad arguments", "[viz]") {
+  poise::io::BuiltScene in = example("stairs");
+  poise::viz::PlotOptions o;
+  o.view = poise::viz::View{-1, -1, 2, 2};
+  std::string svg = (out_dir() / "stairs_view.svg").string();
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, o, {svg, ""});
+  CHECK(r.view.xmin == -1);
+  CHECK(r.view.ymax == 2);
+  CHECK(r.width_px == 1000);
+  // equal scales: height of the plot area over its width equals the view's aspect
+  CHECK((r.height_px - 46 - 56) / (1000 - 70 - 300) == Approx(1.0));
+  CHECK_THROWS(poise::viz::plot_scene(in.read.scene, in.geometry, o, {"", ""}));
+  CHECK_THROWS(poise::viz::parse_view("0,0,1", "--view"));
+  CHECK_THROWS(poise::viz::parse_view("1,0,0,1", "--view"));
+  poise::viz::View v = poise::viz::parse_view("-1/2,0,2,1.5", "--view");
+  CHECK(v.xmin == -0.5);
+  CHECK(v.ymax == 1.5);
+}
+
+
+#ifdef POISE_CLI
+TEST_CASE("poise plot: same input gives the same bytes in separate processes", "[viz]") {
+  std::string scene = std::string(POISE_SOURCE_DIR) + "/examples/stairs.json";
+  std::string a = (out_dir() / "det_a").string(), b = (out_dir() / "det_b").string();
+  for (const std::string& stem : {a, b}) {
+    REQUIRE(run(std::string(POISE_CLI) + " plot '" + scene + "' -o '" + stem + ".svg' --png '" + stem +
+                ".png' --cg 0.5,0.8") == 0);
+  }
+  std::string sa = slurp(a + ".svg"), sb = slurp(b + ".svg");
+  REQUIRE(sa.size() > 1000);
+  CHECK(sa == sb);
+  CHECK(slurp(a + ".png") == slurp(b + ".png"));
+  // the demo command writes both files and prints their paths
+  std::string dir = (out_dir() / "demo").string();
+  REQUIRE(run(std::string(POISE_CLI) + " demo --out-dir '" + dir + "' --scene '" + scene + "'") == 0);
+  CHECK(fs::file_size(dir + "/stairs.svg") > 1000);
+  CHECK(fs::file_size(dir + "/stairs.png") > 1000);
+  // bad input is exit status 2
+  CHECK(WEXITSTATUS(std::system((std::string(POISE_CLI) + " plot /nonexistent.json -o /tmp/x.svg 2>/dev/null").c_str())) == 2);
+}
+#endif

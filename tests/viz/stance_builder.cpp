@@ -1,0 +1,230 @@
+// Scene builders (io/stance_builder): derived contacts against hand-computed exact values.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "poise/geom/exact_input.hpp"
+#include "poise/io/scene_writer.hpp"
+#include "poise/io/stance_builder.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+
+namespace {
+
+using poise::geom::FT;
+using poise::geom::Point2;
+using poise::geom::Vector2;
+using poise::io::BuiltScene;
+using poise::io::read_scene_with_builders_string;
+
+BuiltScene build(const std::string& terrain, const std::string& feet, const std::string& extra = "") {
+  std::string text = "{\"format\": \"poise-scene/1\", \"terrain\": " + terrain + ", \"feet\": " + feet + extra + "}";
+  return read_scene_with_builders_string(text, "test.json");
+}
+
+bool has_warning(const BuiltScene& b) { return !b.read.warnings.empty(); }
+
+}  // namespace
+
+
+TEST_CASE("stance_builder: stairs with point and flat feet", "[viz]") {
+  // hand computation: tread k at height k·rise over [x0 + k·run, x0 + (k+1)·run], x0 = -1/2, run = rise = 1;
+  // a point foot at tread position 1/2 of tread 0 is (0, 0), of tread 1 (1, 1); a flat foot of length 3/10
+  // centred on tread 1 (default at = run/2) has ends 1 ∓ 3/20 at height 1
+  BuiltScene b = build(R"({"type": "stairs", "origin": [-0.5, 0], "rise": 1, "run": 1, "steps": 2})",
+                       R"([{"id": "l", "type": "point", "step": 0, "at": 0.5, "friction": 0.4},
+                           {"id": "r", "type": "flat", "length": 0.3, "step": 1, "friction": "41/100"}])");
+  const auto& c = b.read.scene.contacts;
+  REQUIRE(c.size() == 3);
+  CHECK(c[0].id == "l");
+  CHECK(c[0].p_WC == Point2(0, 0));
+  CHECK(c[1].id == "r.heel");
+  CHECK(c[1].p_WC == Point2(FT(17) / 20, 1));
+  CHECK(c[2].id == "r.toe");
+  CHECK(c[2].p_WC == Point2(FT(23) / 20, 1));
+  for (const auto& k : c) {
+    CHECK(k.n_W == Vector2(0, 1));
+    CHECK(k.body.is_corner());
+    CHECK(k.ground.is_line());
+  }
+  CHECK(c[0].mu == FT(2) / 5);
+  CHECK(c[2].mu == FT(41) / 100);
+  CHECK_FALSE(has_warning(b));
+  // drawing geometry: 3 treads and 2 risers → 8 vertices
+  REQUIRE(b.geometry.terrain.size() == 1);
+  CHECK(b.geometry.terrain[0].points.size() == 8);
+  CHECK(b.geometry.terrain[0].points.front() == Point2(FT(-1) / 2, 0));
+  CHECK(b.geometry.terrain[0].points.back() == Point2(FT(5) / 2, 2));
+  REQUIRE(b.geometry.feet.size() == 2);
+  CHECK(b.geometry.feet[1].contacts == std::vector<std::size_t>{1, 2});
+}
+
+
+TEST_CASE("stance_builder: steep stairs give the closed-form strip of T15f", "[viz]") {
+  // statics.md §2.3: stairs C1 = (0,0), C2 = (L,H), equal μ with μH > L: X = [(L − μH)/2, (L + μH)/2];
+  // L = H = 1, μ = 2 → [−1/2, 3/2]
+  BuiltScene b = build(R"({"type": "stairs", "origin": [-0.5, 0], "rise": 1, "run": 1, "steps": 1})",
+                       R"([{"type": "point", "step": 0, "friction": 2}, {"type": "point", "step": 1, "friction": 2}])");
+  auto region = poise::stability::equilibrium_region(b.read.scene);
+  REQUIRE(region.x_lo());
+  REQUIRE(region.x_hi());
+  CHECK(*region.x_lo() == FT(-1) / 2);
+  CHECK(*region.x_hi() == FT(3) / 2);
+  CHECK(b.read.scene.contacts[0].id == "f1");
+  CHECK(b.read.scene.contacts[1].id == "f2");
+}
+
+
+TEST_CASE("stance_builder: incline by rise/run, point and flat feet", "[viz]") {
+  // slope 3/4: the point at x = 1 is (1, 3/4); normal (−rise, run) = (−3, 4); a flat foot of length 1 centred at
+  // x = 0 has its ends at ∓(1/2)(4, 3)/5 = ∓(2/5, 3/10) (|(4,3)| = 5 is rational, so the length is exact)
+  BuiltScene b = build(R"({"type": "incline", "rise": 3, "run": 4})",
+                       R"([{"id": "p", "type": "point", "x": 1, "friction": 0.8},
+                           {"id": "q", "type": "flat", "length": 1, "x": 0}])");
+  const auto& c = b.read.scene.contacts;
+  REQUIRE(c.size() == 3);
+  CHECK(c[0].p_WC == Point2(1, FT(3) / 4));
+  CHECK(c[0].n_W == Vector2(-3, 4));
+  CHECK(c[1].p_WC == Point2(FT(-2) / 5, FT(-3) / 10));
+  CHECK(c[2].p_WC == Point2(FT(2) / 5, FT(3) / 10));
+  CHECK(b.read.notes.empty());
+  // T15b: μ = 4/5 on slope 3/4 with point feet at x = 0 and 1 gives [0, 1]
+  BuiltScene t = build(R"({"type": "incline", "rise": 3, "run": 4})",
+                       R"([{"type": "point", "x": 0, "friction": 0.8}, {"type": "point", "x": 1, "friction": 0.8}])");
+  auto region = poise::stability::equilibrium_region(t.read.scene);
+  CHECK(*region.x_lo() == FT(0));
+  CHECK(*region.x_hi() == FT(1));
+}
+
+
+TEST_CASE("stance_builder: incline with an irrational slope length keeps the feet on the line", "[viz]") {
+  // rise/run = 2/1: |(1, 2)| = √5 is irrational, so the sole length is approximate (noted) but both ends lie
+  // exactly on y = 2x and the normal is exactly perpendicular to the slope
+  BuiltScene b = build(R"({"type": "incline", "rise": 2, "run": 1})", R"([{"type": "flat", "length": 1, "x": 0}])");
+  const auto& c = b.read.scene.contacts;
+  REQUIRE(c.size() == 2);
+  for (const auto& k : c) {
+    CHECK(k.p_WC.y() == FT(2) * k.p_WC.x());
+    CHECK(k.n_W * Vector2(1, 2) == FT(0));
+  }
+  double len = std::sqrt(poise::geom::to_double((c[1].p_WC - c[0].p_WC).squared_length()));
+  CHECK(len == Approx(1.0).margin(1e-15));
+  REQUIRE(b.read.notes.size() == 1);
+  CHECK(b.read.notes[0].find("within 1e-15 m") != std::string::npos);
+}
+
+
+TEST_CASE("stance_builder: incline by slope_deg", "[viz]") {
+  // the slope direction is the rational unit vector of 30°: the foot at x = 1 is at height s/c ≈ tan 30°
+  BuiltScene b = build(R"({"type": "incline", "slope_deg": 30})", R"([{"type": "point", "x": 1}])");
+  const auto& c = b.read.scene.contacts.at(0);
+  Vector2 u = poise::geom::unit_vector_from_deg(FT(30));
+  CHECK(c.p_WC.y() == u.y() / u.x());
+  CHECK(poise::geom::to_double(c.p_WC.y()) == Approx(1.0 / std::sqrt(3.0)).margin(1e-14));
+  CHECK(c.n_W == Vector2(-u.y(), u.x()));
+  CHECK(c.n_W.squared_length() == FT(1));
+  CHECK(c.normal_from_deg);
+  CHECK_FALSE(b.read.notes.empty());
+}
+
+
+TEST_CASE("stance_builder: arc foot on a circular hill (rocking stone)", "[viz]") {
+  // hill of radius 2 centred at (0, −2), foot radius 1 at tilt 0: C = (0, 0), n = (0, 1);
+  // signed radii along n (scene.hpp): body convex +1, ground convex −2 → k_m = 1, k_f = −1/2 as T2
+  BuiltScene b = build(R"({"type": "circle", "side": "hill", "radius": 2, "center": [0, -2]})",
+                       R"([{"type": "arc", "radius": 1, "tilt_deg": 0, "friction": 0.5}])");
+  const auto& c = b.read.scene.contacts.at(0);
+  CHECK(c.p_WC == Point2(0, 0));
+  CHECK(c.n_W == Vector2(0, 1));
+  CHECK(c.body.is_arc());
+  CHECK(c.body.rho == FT(1));
+  CHECK(c.ground.is_arc());
+  CHECK(c.ground.rho == FT(-2));
+  REQUIRE(b.geometry.feet.at(0).centre_W);
+  CHECK(*b.geometry.feet[0].centre_W == Point2(0, 1));
+}
+
+
+TEST_CASE("stance_builder: circle through a point with a tilt (the authors' curve)", "[viz]") {
+  // through (1, 3/5) with the normal tilted 30° CCW from vertical: the foot placed without its own tilt touches
+  // exactly at (1, 3/5), the hill's centre is C − R n̂ at distance exactly R = 1
+  BuiltScene b = build(R"([{"id": "h", "type": "circle", "side": "hill", "radius": 1, "through": [1, 0.6], "tilt_deg": 30}])",
+                       R"([{"type": "arc", "radius": 0.2, "on": "h"}])");
+  const auto& c = b.read.scene.contacts.at(0);
+  CHECK(c.p_WC == Point2(1, FT(3) / 5));
+  CHECK(c.n_W == poise::geom::unit_vector_from_deg(FT(120)));
+  const auto& piece = b.geometry.terrain.at(0);
+  CHECK((c.p_WC - piece.centre).squared_length() == FT(1));
+  CHECK(c.ground.rho == FT(-1));
+  CHECK(c.body.rho == FT(1) / 5);
+}
+
+
+TEST_CASE("stance_builder: feet in a circular valley", "[viz]") {
+  // valley of radius 8 centred (0, 8): the normal points to the centre, C = centre − 8 n̂, ground concave +8;
+  // at tilt 0 the contact is (0, 0)
+  BuiltScene b = build(R"({"type": "circle", "side": "valley", "radius": 8, "center": [0, 8]})",
+                       R"([{"type": "point", "tilt_deg": 0}, {"type": "arc", "radius": 0.2, "tilt_deg": 12}])");
+  const auto& c = b.read.scene.contacts;
+  REQUIRE(c.size() == 2);
+  CHECK(c[0].p_WC == Point2(0, 0));
+  CHECK(c[0].ground.rho == FT(8));
+  CHECK((c[1].p_WC - Point2(0, 8)).squared_length() == FT(64));
+  CHECK(c[1].n_W == poise::geom::unit_vector_from_deg(FT(102)));
+  // an arc foot as large as the valley would conform: rejected
+  CHECK_THROWS_AS(build(R"({"type": "circle", "side": "valley", "radius": 8, "center": [0, 8]})",
+                        R"([{"type": "arc", "radius": 8, "tilt_deg": 0}])"),
+                  poise::io::SceneError);
+}
+
+
+TEST_CASE("stance_builder: piecewise terrain and bad input", "[viz]") {
+  // two pieces: feet must say which; ids and indices both work
+  BuiltScene b = build(R"([{"type": "flat"}, {"id": "up", "type": "flat", "height": 0.5}])",
+                       R"([{"type": "point", "on": 0, "x": 0}, {"type": "point", "on": "up", "x": 1}])");
+  CHECK(b.read.scene.contacts[1].p_WC == Point2(1, FT(1) / 2));
+  try {
+    build(R"([{"type": "flat"}, {"type": "flat"}])", R"([{"type": "point", "x": 0}])");
+    FAIL("expected a SceneError");
+  } catch (const poise::io::SceneError& e) {
+    CHECK(e.json_path() == "feet[0].on");
+  }
+  // a flat foot that does not fit on its tread
+  try {
+    build(R"({"type": "stairs", "rise": 1, "run": 1, "steps": 1})", R"([{"type": "flat", "length": 0.5, "step": 0, "at": 0.1}])");
+    FAIL("expected a SceneError");
+  } catch (const poise::io::SceneError& e) {
+    CHECK(e.json_path() == "feet[0].at");
+  }
+  // unknown fields inside the builder's objects warn; the builder's own top-level fields do not
+  BuiltScene w = build(R"({"type": "flat", "colour": "red"})", R"([{"type": "point", "x": 0}])");
+  REQUIRE(w.read.warnings.size() == 1);
+  CHECK(w.read.warnings[0].find("terrain.colour") != std::string::npos);
+  // a contact id used twice
+  CHECK_THROWS_AS(build(R"({"type": "flat"})", R"([{"id": "a", "type": "point", "x": 0}, {"id": "a", "type": "point", "x": 1}])"),
+                  poise::io::SceneError);
+}
+
+
+TEST_CASE("stance_builder: the reader accepts terrain + feet and the writer round-trips them", "[viz]") {
+  std::string text = R"({"format": "poise-scene/1", "name": "n", "mass": 2,
+    "terrain": {"type": "incline", "rise": 3, "run": 4},
+    "feet": [{"type": "point", "x": 0, "friction": 0.5}, {"type": "arc", "radius": 0.25, "x": 1}],
+    "contacts": [{"id": "hand", "point": [3, 3], "normal": [-1, 0], "body": {"shape": "corner"}, "ground": {"shape": "line"}}]})";
+  BuiltScene b = read_scene_with_builders_string(text, "t.json");
+  poise::io::SceneReadResult r = poise::io::read_scene_string(text, "t.json");
+  CHECK(r.warnings.empty());
+  REQUIRE(r.scene.contacts.size() == 3);
+  CHECK(r.scene.contacts[0].id == "hand");  // given contacts first, then the derived ones
+  CHECK(r.scene.mass == FT(2));
+  // the written low-level scene reads back to the same contacts (poise contacts)
+  poise::io::SceneReadResult again = poise::io::read_scene_string(poise::io::scene_to_json(b.read.scene), "again");
+  REQUIRE(again.scene.contacts.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(again.scene.contacts[i].p_WC == b.read.scene.contacts[i].p_WC);
+    CHECK(again.scene.contacts[i].n_W == b.read.scene.contacts[i].n_W);
+    CHECK(again.scene.contacts[i].mu == b.read.scene.contacts[i].mu);
+    CHECK(again.scene.contacts[i].body.rho == b.read.scene.contacts[i].body.rho);
+  }
+  CHECK(b.read.scene.contacts[2].p_WC == Point2(1, FT(3) / 4));
+  CHECK(b.read.scene.contacts[2].body.rho == FT(1) / 4);
+}
