@@ -865,7 +865,8 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
     std::optional<MultiplierForm> mf = multipliers(c, S, true);
     if (!mf || degenerate) {
       consider(RayKind::Undecided,
-               "degenerate contact arrangement (contacts on one normal line): second order not decided", 0);
+               "degenerate contact arrangement (contacts on one normal line): second order not decided",
+               static_cast<std::size_t>(-1));
       continue;
     }
     bool conf = false;
