@@ -52,6 +52,23 @@ TEST_CASE("find_limit_cycle: level ground kp=6 kd=0 (theory §5.2)", "[gait]") {
   CHECK(std::abs(lc.floquet[3]) < 1e-4);
   CHECK(std::abs(lc.floquet[4]) < 1e-4);
   CHECK(lc.stable);
+
+  // powers on the cycle (theory §5.2: repo formula 0.576 W, |u(θ̇1 − θ̇2)| 0.655 W, net hip work
+  // 0.428 J/step, mean speed 0.2362 m/s), three or four digits: half a unit of the last digit (the repo
+  // formula lands on 0.5765, at the rounding boundary of "0.576": one unit there)
+  CHECK_THAT(lc.step.work_repo / lc.step.time, WithinAbs(0.576, 1e-3));
+  CHECK_THAT(lc.step.work_hip_abs / lc.step.time, WithinAbs(0.655, 5e-4));
+  CHECK_THAT(lc.step.work_hip, WithinAbs(0.428, 5e-4));
+  CHECK_THAT(lc.step.length / lc.step.time, WithinAbs(0.2362, 5e-5));
+  // on a cycle the net hip work is what the knee damper and the two impacts take out (level ground)
+  const KneedModel& m = level_walker().kneed;
+  VecN th2(2), w2(2);
+  th2 << lc.step.knee_theta(0), lc.step.knee_theta(1);
+  w2 << lc.step.knee_rate_plus(0), lc.step.knee_rate_plus(1);
+  const double knee_loss = phase1_energy(m, lc.step.knee_theta, lc.step.knee_rate_minus) - phase2_energy(m, th2, w2);
+  const double heel_loss = phase2_energy(m, lc.step.theta_minus, lc.step.theta_dot_minus) -
+                           phase1_energy(m, lc.step.theta_plus, lc.step.theta_dot_plus);
+  CHECK_THAT(lc.step.work_hip, WithinAbs(lc.step.work_damping + knee_loss + heel_loss, 1e-7));
 }
 
 
@@ -67,6 +84,20 @@ TEST_CASE("find_limit_cycle: the largest multiplier matches the contraction of a
   const double rate = dev(40) / dev(39);
   CHECK_THAT(rate, WithinAbs(lc.max_abs, 0.02));
   CHECK(dev(40) > 1e-8);  // still far above the integration noise
+}
+
+
+TEST_CASE("find_limit_cycle: period-two cycle of the two-step map", "[gait]") {
+  // a period-one cycle is also a fixed point of the two-step map, with squared multipliers
+  LimitCycleOptions o;
+  const LimitCycle one = find_limit_cycle(level_walker(), thesis_start(), o);
+  o.period = 2;
+  const LimitCycle two = find_limit_cycle(level_walker(), thesis_start(), o);
+  REQUIRE(one.converged);
+  REQUIRE(two.converged);
+  REQUIRE(two.steps.size() == 2);
+  CHECK_THAT(two.period, WithinAbs(2 * one.period, 1e-8));
+  CHECK_THAT(two.max_abs, WithinAbs(one.max_abs * one.max_abs, 1e-4));
 }
 
 

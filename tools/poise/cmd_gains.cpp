@@ -119,6 +119,7 @@ void run_gains(const GainsCliOptions& o) {
     p.title = (o.title.empty() ? spec.name : o.title) + ": gains that walk " + std::to_string(steps) + " steps";
     p.xlabel = "kp [N m/rad]";
     p.ylabel = "kd [N m s/rad]";
+    p.headroom = 0.15;
     gait::PlotSeries ok, bad;
     ok.label = "walks";
     ok.colour = 2;

@@ -29,7 +29,10 @@ struct WalkCliOptions {
   int steps = -1;
   bool limit_cycle = false, json = false;
   double hip_rate = std::numeric_limits<double>::quiet_NaN();
+  double kp = std::numeric_limits<double>::quiet_NaN();
+  double kd = std::numeric_limits<double>::quiet_NaN();
   int phase_step = 1;
+  int period = 1;
 };
 
 gait::WalkerSpec load_spec(const std::string& path) {
@@ -50,6 +53,25 @@ std::string num(double v, int prec = 6) {
   return os.str();
 }
 
+// sums and extremes over the k steps of a cycle
+struct CycleTotals {
+  double length = 0, work_repo = 0, work_hip_abs = 0, work_hip = 0, clearance = 0, vx_min = 1e300, vx_max = -1e300;
+};
+
+CycleTotals totals(const gait::LimitCycle& lc) {
+  CycleTotals t;
+  for (const auto& s : lc.steps) {
+    t.length += s.length;
+    t.work_repo += s.work_repo;
+    t.work_hip_abs += s.work_hip_abs;
+    t.work_hip += s.work_hip;
+    t.clearance = std::max(t.clearance, s.clearance);
+    t.vx_min = std::min(t.vx_min, s.hip_vx_min);
+    t.vx_max = std::max(t.vx_max, s.hip_vx_max);
+  }
+  return t;
+}
+
 nlohmann::json limit_cycle_json(const gait::LimitCycle& lc) {
   nlohmann::json j;
   j["applicable"] = lc.applicable;
@@ -58,8 +80,15 @@ nlohmann::json limit_cycle_json(const gait::LimitCycle& lc) {
     j["message"] = lc.message;
     return j;
   }
-  j["period"] = lc.step.time;
-  j["step_length"] = lc.step.length;
+  double length = 0;
+  j["steps_per_cycle"] = lc.steps.size();
+  j["cycle_steps"] = nlohmann::json::array();
+  for (const auto& s : lc.steps) {
+    length += s.length / static_cast<double>(lc.steps.size());
+    j["cycle_steps"].push_back({{"time", s.time}, {"length", s.length}});
+  }
+  j["period"] = lc.period;
+  j["step_length"] = length;
   if (!std::isnan(lc.step.knee_strike)) {
     j["knee_strike"] = lc.step.knee_strike;
   }
@@ -69,6 +98,15 @@ nlohmann::json limit_cycle_json(const gait::LimitCycle& lc) {
   j["floquet"] = nlohmann::json::array();
   for (const auto& l : lc.floquet) {
     j["floquet"].push_back({{"re", l.real()}, {"im", l.imag()}, {"abs", std::abs(l)}});
+  }
+  const CycleTotals t = totals(lc);
+  j["clearance"] = t.clearance;
+  j["hip_vx"] = {t.vx_min, t.vx_max};
+  j["mean_speed"] = t.length / lc.period;
+  if (!std::isnan(lc.step.knee_strike)) {
+    j["power_repo"] = t.work_repo / lc.period;
+    j["power_hip"] = t.work_hip_abs / lc.period;
+    j["hip_work_per_step"] = t.work_hip / static_cast<double>(lc.steps.size());
   }
   j["max_abs"] = lc.max_abs;
   j["stable"] = lc.stable;
@@ -83,6 +121,14 @@ void run_walk(const WalkCliOptions& o) {
   if (!std::isnan(o.hip_rate)) {
     init.theta_dot(0) = o.hip_rate;
   }
+  if (!std::isnan(o.kp) || !std::isnan(o.kd)) {
+    if (spec.walker.model != gait::ModelType::Kneed) {
+      throw poise::cli::BadInput("--kp/--kd: expected a kneed walker spec, found model \"" +
+                                 gait::to_string(spec.walker.model) + "\"");
+    }
+    spec.walker.gains.kp = std::isnan(o.kp) ? spec.walker.gains.kp : o.kp;
+    spec.walker.gains.kd = std::isnan(o.kd) ? spec.walker.gains.kd : o.kd;
+  }
   gait::StepOptions opt = spec.options;
   opt.record = !o.svg_dir.empty();
   const gait::WalkResult w = gait::walk(spec.walker, init, steps, opt);
@@ -92,7 +138,8 @@ void run_walk(const WalkCliOptions& o) {
   if (o.limit_cycle) {
     gait::LimitCycleOptions lo;
     lo.step = spec.options;
-    lo.warmup_steps = spec.initial ? std::min(10, steps) : 10;
+    lo.warmup_steps = 10;
+    lo.period = o.period;
     lc = gait::find_limit_cycle(spec.walker, init, lo);
   }
 
@@ -170,10 +217,27 @@ void run_walk(const WalkCliOptions& o) {
       if (!lc.converged) {
         std::cout << "limit cycle: " << lc.message << "\n";
       } else {
-        std::cout << "limit cycle: period " << num(lc.step.time) << tu << ", step length " << num(lc.step.length)
-                  << lu;
+        std::cout << "limit cycle: period " << num(lc.period) << tu;
+        if (lc.steps.size() > 1) {
+          std::cout << " (" << lc.steps.size() << " steps:";
+          for (const auto& s : lc.steps) {
+            std::cout << " " << num(s.time) << tu << "/" << num(s.length) << lu;
+          }
+          std::cout << ")";
+        }
+        std::cout << ", first step length " << num(lc.step.length) << lu;
         if (!std::isnan(lc.step.knee_strike)) {
           std::cout << ", knee strike " << num(lc.step.knee_strike) << tu;
+        }
+        const CycleTotals t = totals(lc);
+        const double k = static_cast<double>(lc.steps.size());
+        std::cout << "\n  mean speed " << num(t.length / lc.period, 4) << (simplest ? "" : " m/s")
+                  << ", max clearance " << num(t.clearance, 5) << lu << ", hip vx " << num(t.vx_min, 4) << " .. "
+                  << num(t.vx_max, 4);
+        if (!std::isnan(lc.step.knee_strike)) {
+          std::cout << "\n  actuation power " << num(t.work_repo / lc.period, 4) << " W (thesis formula), "
+                    << num(t.work_hip_abs / lc.period, 4) << " W (physical), net hip work "
+                    << num(t.work_hip / k, 4) << " J/step";
         }
         std::cout << "\n  Floquet multipliers |λ|:";
         for (const auto& l : lc.floquet) {
@@ -208,6 +272,9 @@ void setup_walk(CLI::App& app) {
                 "and its Floquet multipliers");
   cmd->add_flag("--json", o->json, "print JSON: {steps: [{time, knee_strike, length, clearance, ...}], fell, "
                                    "limit_cycle: {period, step_length, floquet, stable}}");
+  cmd->add_option("--period", o->period,
+                  "steps per cycle for --limit-cycle (2: a period-two gait, fixed point of the two-step map)")
+      ->check(CLI::Range(1, 16));
   cmd->add_option("--svg", o->svg_dir,
                   "write the gait figures (stick diagram, phase planes, step length, clearance, hip velocity) "
                   "as SVG into this directory");
@@ -217,6 +284,8 @@ void setup_walk(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--hip-rate", o->hip_rate,
                   "override the initial stance-leg (hip joint) rate dθ1/dt(0) [rad/s] (thesis Figs 4.26-4.33)");
+  cmd->add_option("--kp", o->kp, "override the spec's proportional hip gain kp [N m/rad] (kneed only)");
+  cmd->add_option("--kd", o->kd, "override the spec's derivative hip gain kd [N m s/rad] (kneed only)");
   cmd->callback([o] {
     WalkCliOptions c = *o;
     c.phase_step = std::max(0, o->phase_step - 1);

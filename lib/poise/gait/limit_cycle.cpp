@@ -6,18 +6,26 @@
 #include <algorithm>
 #include <cmath>
 
+#include "poise/core/check.hpp"
+
 namespace poise::gait {
 
-bool step_map(const Walker& walker, const Eigen::VectorXd& x, const StepOptions& opt, Eigen::VectorXd& x_next,
-              StepRecord& record) {
+bool step_map(const Walker& walker, const Eigen::VectorXd& x, const StepOptions& opt, int k,
+              Eigen::VectorXd& x_next, std::vector<StepRecord>& records) {
   StepOptions o = opt;
   o.record = false;
-  const StepOutcome out = walker_step(walker, from_section(walker, x), Eigen::Vector2d::Zero(), o, 0.0, 0);
-  if (out.fall != FallReason::None) {
-    return false;
+  records.clear();
+  WalkState s = from_section(walker, x);
+  for (int i = 0; i < k; ++i) {
+    // translation invariant: every step may start at the origin
+    const StepOutcome out = walker_step(walker, s, Eigen::Vector2d::Zero(), o, 0.0, i);
+    if (out.fall != FallReason::None) {
+      return false;
+    }
+    records.push_back(out.record);
+    s = WalkState{out.record.theta_plus, out.record.theta_dot_plus};
   }
-  record = out.record;
-  x_next = to_section(walker, WalkState{out.record.theta_plus, out.record.theta_dot_plus});
+  x_next = to_section(walker, s);
   return true;
 }
 
@@ -26,12 +34,13 @@ namespace {
 bool jacobian(const Walker& walker, const Eigen::VectorXd& x, const LimitCycleOptions& opt, Eigen::MatrixXd& J) {
   const int n = static_cast<int>(x.size());
   J.resize(n, n);
-  StepRecord rec;
+  std::vector<StepRecord> rec;
   for (int i = 0; i < n; ++i) {
     Eigen::VectorXd xp = x, xm = x, fp, fm;
     xp(i) += opt.fd_step;
     xm(i) -= opt.fd_step;
-    if (!step_map(walker, xp, opt.step, fp, rec) || !step_map(walker, xm, opt.step, fm, rec)) {
+    if (!step_map(walker, xp, opt.step, opt.period, fp, rec) ||
+        !step_map(walker, xm, opt.step, opt.period, fm, rec)) {
       return false;
     }
     J.col(i) = (fp - fm) / (2 * opt.fd_step);
@@ -55,10 +64,11 @@ LimitCycle find_limit_cycle(const Walker& walker, const WalkState& guess, const 
     const WalkResult w = walk(walker, guess, opt.warmup_steps, opt.step);
     start = w.starts.back();
   }
+  POISE_CHECK_ARG(opt.period >= 1, "the period of a cycle is at least one step");
   Eigen::VectorXd x = to_section(walker, start), fx;
-  StepRecord rec;
+  std::vector<StepRecord> rec;
   for (lc.iterations = 0; lc.iterations < opt.max_iterations; ++lc.iterations) {
-    if (!step_map(walker, x, opt.step, fx, rec)) {
+    if (!step_map(walker, x, opt.step, opt.period, fx, rec)) {
       lc.message = "the walker falls from the current Newton iterate";
       return lc;
     }
@@ -78,7 +88,8 @@ LimitCycle find_limit_cycle(const Walker& walker, const WalkState& guess, const 
     double s = 1;
     for (int k = 0; k < 6; ++k) {
       Eigen::VectorXd xn = x + s * dx, fn;
-      if (step_map(walker, xn, opt.step, fn, rec) && (fn - xn).lpNorm<Eigen::Infinity>() < lc.residual) {
+      if (step_map(walker, xn, opt.step, opt.period, fn, rec) &&
+          (fn - xn).lpNorm<Eigen::Infinity>() < lc.residual) {
         break;
       }
       s /= 2;
@@ -92,7 +103,11 @@ LimitCycle find_limit_cycle(const Walker& walker, const WalkState& guess, const 
   lc.converged = true;
   lc.x = x;
   lc.state = from_section(walker, x);
-  lc.step = rec;
+  lc.steps = rec;
+  lc.step = rec.front();
+  for (const auto& r : rec) {
+    lc.period += r.time;
+  }
   if (!jacobian(walker, x, opt, lc.jacobian)) {
     lc.converged = false;
     lc.message = "the walker falls near the fixed point";

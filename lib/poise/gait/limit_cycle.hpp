@@ -17,6 +17,7 @@ namespace poise::gait {
 struct LimitCycleOptions {
   StepOptions step;          ///< integrator settings of each step
   int warmup_steps = 10;     ///< steps walked from the guess before Newton starts (0: none)
+  int period = 1;            ///< steps per cycle k: fixed point of the k-fold step map (1 = period one)
   int max_iterations = 30;
   double tolerance = 1e-10;  ///< on ‖P(x) − x‖∞ (section units: rad, rad/s)
   double fd_step = 1e-6;     ///< central-difference step of the Jacobian
@@ -34,18 +35,20 @@ struct LimitCycle {
   Eigen::VectorXd x;        ///< its section coordinates
   double residual = 0;      ///< ‖P(x) − x‖∞
   int iterations = 0;
-  StepRecord step;          ///< the step along the cycle (period = step.time, step.length, ...)
+  StepRecord step;          ///< the first step along the cycle (period one: period = step.time, ...)
+  std::vector<StepRecord> steps;  ///< all k steps of the cycle
+  double period = 0;        ///< duration of the whole cycle (sum of the k step times)
   Eigen::MatrixXd jacobian; ///< dP/dx at the fixed point
   std::vector<std::complex<double>> floquet;  ///< multipliers, by decreasing modulus
   double max_abs = 0;       ///< largest |λ|
   bool stable = false;      ///< max_abs < 1
 };
 
-/// Step-to-step map on the section: x → x⁺ (false when the walker falls).
-bool step_map(const Walker& walker, const Eigen::VectorXd& x, const StepOptions& opt, Eigen::VectorXd& x_next,
-              StepRecord& record);
+/// k-step map on the section: x → x after k steps (false when the walker falls); records the k steps.
+bool step_map(const Walker& walker, const Eigen::VectorXd& x, const StepOptions& opt, int k,
+              Eigen::VectorXd& x_next, std::vector<StepRecord>& records);
 
-/// Finds the period-one cycle near `guess`.
+/// Finds the period-k cycle (k = opt.period) near `guess`.
 LimitCycle find_limit_cycle(const Walker& walker, const WalkState& guess, const LimitCycleOptions& opt);
 
 }  // namespace poise::gait

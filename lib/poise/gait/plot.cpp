@@ -96,6 +96,7 @@ void range_of(const PlotSpec& p, double& x0, double& x1, double& y0, double& y1)
   };
   pad(x0, x1);
   pad(y0, y1);
+  y1 += p.headroom * (y1 - y0);
 }
 
 // frame, ticks, grid, labels; returns the mapping
@@ -184,6 +185,20 @@ void draw_series(cairo_t* cr, const Frame& f, const PlotSeries& s) {
 }
 
 void draw_legend(cairo_t* cr, const Frame& f, const std::vector<PlotSeries>& series) {
+  int n = 0;
+  for (const auto& s : series) {
+    n += s.label.empty() ? 0 : 1;
+  }
+  if (n == 0) {
+    return;
+  }
+  // white box behind the entries
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+  cairo_rectangle(cr, f.left + f.width - 176, f.top + 4, 172, 16.0 * n + 2);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr, 0.6);
+  cairo_stroke(cr);
   double y = f.top + 12;
   for (const auto& s : series) {
     if (s.label.empty()) {
@@ -191,10 +206,15 @@ void draw_legend(cairo_t* cr, const Frame& f, const std::vector<PlotSeries>& ser
     }
     const Rgb c = colour(s.colour);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
-    cairo_set_line_width(cr, 2);
-    cairo_move_to(cr, f.left + f.width - 170, y);
-    cairo_line_to(cr, f.left + f.width - 150, y);
-    cairo_stroke(cr);
+    if (s.style == PlotSeries::Style::Markers) {
+      cairo_arc(cr, f.left + f.width - 160, y, 3.2, 0, 2 * kPi);
+      cairo_fill(cr);
+    } else {
+      cairo_set_line_width(cr, 2);
+      cairo_move_to(cr, f.left + f.width - 170, y);
+      cairo_line_to(cr, f.left + f.width - 150, y);
+      cairo_stroke(cr);
+    }
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     text(cr, f.left + f.width - 145, y, s.label, 11, 0, 0.5);
     y += 16;
@@ -328,6 +348,7 @@ void write_stick_svg(const std::string& path, const Walker& w, const WalkResult&
   p.xlabel = w.model == ModelType::Simplest ? "x [leg lengths]" : "x [m]";
   p.ylabel = w.model == ModelType::Simplest ? "y [leg lengths]" : "y [m]";
   p.equal_aspect = true;
+  p.headroom = 0.3;
   p.width = 900;
   p.height = 380;
   // data range: the sticks and the ground under them
@@ -341,6 +362,7 @@ void write_stick_svg(const std::string& path, const Walker& w, const WalkResult&
   p.series.push_back(all);
   double x0, x1, y0, y1;
   range_of(p, x0, x1, y0, y1);
+
   auto pg = open_page(path, p.width, p.height);
   cairo_t* cr = pg->cr.get();
   const Frame f = draw_axes(cr, p, x0, x1, y0, y1);

@@ -24,6 +24,7 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
   bool equal_aspect = false;  ///< same scale on both axes
   bool zero_line = false;     ///< draw y = 0
+  double headroom = 0;        ///< extra fraction of the y range above the data (room for the legend)
   double width = 640, height = 420;  ///< page size [pt]
 };
 
