@@ -1,0 +1,137 @@
+// certify() and the Catch2 matchers of poise/testing.hpp (lib/poise/stability/certify.hpp). Expected regions
+// are the theory's closed forms (statics.md): §4.2 rolling on one frictional contact, stable iff
+// y_G − y_C < d cos β (disc r = 1 on a floor: J_g = (0, 1)); §4.6/T16 frictional stairs, first-order stable
+// strip 0 < x_G < 1 inside the equilibrium strip [−1/2, 3/2]; §4.4 degenerate case 1/T13, parallel vertical
+// normals, stable iff x_G < 1 for every height. Every counterexample is re-checked here: inside the box and
+// not `stable` by stability_at.
+#include <catch2/catch.hpp>
+
+#include "poise/core/check.hpp"
+#include "poise/testing.hpp"
+#include "stability/scene_builders.hpp"
+
+using namespace poise::test;
+using poise::stability::CgBox;
+using poise::stability::Certificate;
+using poise::stability::Stability;
+using poise::stability::certify;
+using poise::stability::stability_at;
+
+namespace {
+
+Scene disc_on_floor() {  // T1/T7 geometry with friction: ρ_m = 1 on a flat floor, J_g = (0, 1)
+  Scene s = unit_weight_scene();
+  s.name = "disc";
+  add(s, point_contact(0, 0, 0, 1, q("1/2"), Curve::arc(1), Curve::line()));
+  return s;
+}
+
+Scene stairs_mu2() {  // T16
+  Scene s = unit_weight_scene();
+  s.name = "stairs";
+  add(s, point_contact(0, 0, 0, 1, 2));
+  add(s, point_contact(1, 1, 0, 1, 2));
+  return s;
+}
+
+Scene parallel_normals() {  // T13: C1 = (0,0) ρ_m = 1 in ρ_f = 4; C2 = (2,0) ρ_m = 1 on ρ_f = −2, frictionless
+  Scene s = unit_weight_scene();
+  s.name = "T13";
+  add(s, point_contact(0, 0, 0, 1, 0, Curve::arc(1), Curve::arc(4)));
+  add(s, point_contact(2, 0, 0, 1, 0, Curve::arc(1), Curve::arc(-2)));
+  return s;
+}
+
+CgBox box(const char* x0, const char* y0, const char* x1, const char* y1) { return poise::cg_box(x0, y0, x1, y1); }
+
+// the counterexample lies in the box and is not stable
+void check_counterexample(const Scene& s, const CgBox& b, const Certificate& c) {
+  REQUIRE_FALSE(c.certified);
+  REQUIRE(c.counterexample);
+  const Point2& G = c.counterexample->p_WG;
+  CHECK(b.contains(G));
+  CHECK(stability_at(s, G).stability != Stability::Stable);
+  CHECK(c.counterexample->stability != Stability::Stable);
+}
+
+}  // namespace
+
+TEST_CASE("certify: rolling disc, the segment of the stable half-line below J_g", "[tools][certify]") {
+  const Scene s = disc_on_floor();
+  CHECK(certify(s, box("0", "-3", "0", "0.99")).certified);
+  CHECK(certify(s, box("0", "1/2", "0", "1/2")).certified);  // a point box
+  // up to J_g itself: J_g is critical (second order vanishes), the counterexample is exactly (0, 1)
+  const CgBox to_jg = box("0", "0", "0", "1");
+  Certificate c = certify(s, to_jg);
+  check_counterexample(s, to_jg, c);
+  CHECK(c.counterexample->p_WG == Point2(0, 1));
+  CHECK(c.counterexample->stability == Stability::Critical);
+  // beyond J_g: unstable
+  const CgBox above = box("0", "1.5", "0", "2");
+  c = certify(s, above);
+  check_counterexample(s, above, c);
+  CHECK(c.counterexample->stability == Stability::Unstable);
+}
+
+TEST_CASE("certify: a box of positive area around a 1-D stability region is never certified", "[tools][certify]") {
+  const Scene s = disc_on_floor();
+  const CgBox b = box("-0.001", "0.2", "0.001", "0.3");
+  Certificate c = certify(s, b);
+  check_counterexample(s, b, c);
+  CHECK(c.counterexample->stability == Stability::None);  // off the equilibrium line x = 0
+  // a horizontal segment crossing the line: also not certified
+  const CgBox seg = box("-1", "0.5", "1", "0.5");
+  check_counterexample(s, seg, certify(s, seg));
+}
+
+TEST_CASE("certify: frictional stairs (T16), boxes inside and across the first-order strip (0, 1)", "[tools][certify]") {
+  const Scene s = stairs_mu2();
+  CHECK(certify(s, box("0.01", "-2", "0.99", "5")).certified);
+  for (const CgBox& b : {box("-0.4", "0", "0.5", "2"),   // tips about c1
+                         box("0", "0.5", "0.5", "2"),     // touches x = 0: the pivot line
+                         box("0.5", "0", "1.2", "2"),     // tips about c2
+                         box("1.4", "0", "1.8", "2")}) {  // leaves the equilibrium strip [−1/2, 3/2]
+    check_counterexample(s, b, certify(s, b));
+  }
+}
+
+TEST_CASE("certify: parallel vertical normals (T13), stable iff x_G < 1 at every height", "[tools][certify]") {
+  const Scene s = parallel_normals();
+  CHECK(certify(s, box("0.1", "-10", "0.9", "10")).certified);
+  const CgBox b = box("0.5", "0", "1", "1");
+  Certificate c = certify(s, b);
+  check_counterexample(s, b, c);
+  CHECK(c.counterexample->p_WG.x() == FT(1));  // where the box leaves the region
+}
+
+TEST_CASE("certify: over a list of scenes, all must hold", "[tools][certify]") {
+  const std::vector<Scene> ok{stairs_mu2(), parallel_normals()};
+  CHECK(certify(ok, box("0.1", "0", "0.9", "1")).certified);
+  const std::vector<Scene> bad{stairs_mu2(), parallel_normals(), disc_on_floor()};
+  const CgBox b = box("0.1", "0", "0.9", "1");
+  Certificate c = certify(bad, b);
+  REQUIRE_FALSE(c.certified);
+  CHECK(c.scene_index == 2);
+  check_counterexample(bad[2], b, c);
+  CHECK_THROWS_AS(certify(std::vector<Scene>{}, b), poise::InvalidArgument);
+  CHECK_THROWS_AS(certify(ok[0], box("1", "0", "0", "1")), poise::InvalidArgument);
+}
+
+TEST_CASE("testing.hpp: matchers pass and fail with the reason in the message", "[tools][certify]") {
+  const Scene disc = disc_on_floor();
+  REQUIRE_THAT(disc, poise::IsStableAt(poise::cg("0", "0.5")));
+  REQUIRE_THAT(disc, !poise::IsStableAt(poise::cg("0", "1.5")));
+  REQUIRE_THAT(disc, poise::HasVerdictAt(poise::cg("0", "1"), Stability::Critical));
+  REQUIRE_THAT(disc, poise::IsStableOver(box("0", "0", "0", "0.9")));
+  REQUIRE_THAT(std::vector<Scene>({stairs_mu2(), parallel_normals()}), poise::AreStableOver(box("0.1", "0", "0.9", "1")));
+
+  // a failing matcher describes poise's verdict and the lowering motion / counterexample
+  auto at = poise::IsStableAt(poise::cg("0", "1.5"));
+  CHECK_FALSE(at.match(disc));
+  CHECK_THAT(at.describe(), Catch::Contains("is stable with its CG at (0, 3/2)") && Catch::Contains("unstable"));
+  CHECK_THAT(at.describe(), Catch::Contains(stability_at(disc, Point2(0, FT(3) / 2)).reason));
+  auto over = poise::IsStableOver(box("-1/10", "0", "0", "1/2"));
+  CHECK_FALSE(over.match(disc));
+  CHECK_THAT(over.describe(), Catch::Contains("not certified") && Catch::Contains("counterexample CG"));
+  CHECK_THROWS_AS(poise::cg("x", "1"), std::invalid_argument);
+}

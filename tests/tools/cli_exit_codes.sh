@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Exit codes of `poise certify`, `poise check`, `poise region` (scene-format.md, tools/poise/command.hpp):
+# 0 answered / certified, 1 not certified, 2 bad input naming the file and the JSON path.
+# Usage: cli_exit_codes.sh POISE DATA_DIR TMP_DIR
+# Expected answers come from theory statics.md: disc r = 1 on a floor with friction is stable on x = 0 below
+# J_g = (0, 1) (§4.2, d cos β = 1); point feet on stairs with μ = 2 are stable for 0 < x_G < 1 (§4.6, T16).
+set -u
+poise=$1 data=$2 tmp=$3
+mkdir -p "$tmp"
+fail=0
+
+expect() {  # expect CODE DESCRIPTION -- command...
+  local want=$1 what=$2; shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [[ $got -ne $want ]]; then
+    echo "FAIL: $what: exit $got, expected $want: $*"; sed 's/^/  out: /' "$tmp/out"; sed 's/^/  err: /' "$tmp/err"
+    fail=1
+  else
+    echo "ok: $what (exit $got)"
+  fi
+}
+expect_text() {  # expect_text FILE REGEX DESCRIPTION
+  if ! grep -Eq -- "$2" "$1"; then
+    echo "FAIL: $3: no match for /$2/ in:"; sed 's/^/  /' "$1"; fail=1
+  fi
+}
+
+disc=$data/disc_on_floor.json stairs=$data/stairs_mu2.json
+
+# certify: 0 certified, 1 not certified (with the counterexample printed), 2 bad input
+expect 0 "certify segment below J_g" -- "$poise" certify "$disc" --cg-box 0,0.2,0,0.9
+expect_text "$tmp/out" '^certified' "certify prints certified"
+expect 1 "certify segment reaching J_g" -- "$poise" certify "$disc" --cg-box 0,0.2,0,1
+expect_text "$tmp/out" 'counterexample cg: \(0, 1\)' "the counterexample is J_g = (0, 1)"
+expect_text "$tmp/out" 'stability there: critical' "J_g is critical"
+expect 1 "certify a box of positive area around a 1-D region" -- "$poise" certify "$disc" --cg-box=-0.1,0.2,0.1,0.5
+expect_text "$tmp/out" 'stability there: none' "off the equilibrium line: none"
+expect 0 "certify stairs box inside (0, 1)" -- "$poise" certify "$stairs" --cg-box 0.1,0,0.9,3
+expect 1 "certify stairs box reaching x = -0.2" -- "$poise" certify "$stairs" --cg-box=-0.2,0,0.5,3 --json
+expect_text "$tmp/out" '"certified": false' "JSON says not certified"
+expect_text "$tmp/out" '"stability": "(unstable|critical)"' "JSON counterexample verdict"
+expect 1 "certify over two scenes, the second failing" -- "$poise" certify "$stairs" "$disc" --cg-box 0.1,0.2,0.9,0.5
+expect_text "$tmp/out" "failing scene: $disc" "names the failing scene file"
+expect 2 "certify with a malformed box" -- "$poise" certify "$disc" --cg-box 0,0,1
+expect 2 "certify with an empty box" -- "$poise" certify "$disc" --cg-box 1,0,0,1
+expect 2 "certify without --cg-box" -- "$poise" certify "$disc"
+expect 0 "certify --help" -- "$poise" certify --help
+expect_text "$tmp/out" 'cg-box' "help documents --cg-box"
+
+# check and region answer with exit 0 whatever the verdict
+expect 0 "check stable" -- "$poise" check "$disc" --json
+expect_text "$tmp/out" '"stability": "stable"' "check: disc CG at h = 1/2 < 1 is stable"
+expect 0 "check unstable" -- "$poise" check "$disc" --cg 0,1.5
+expect 0 "check no equilibrium" -- "$poise" check "$stairs" --cg 2,0
+expect 0 "region" -- "$poise" region "$stairs"
+expect 0 "region --json" -- "$poise" region "$disc" --json
+
+# bad input: exit 2, message naming the file and the JSON path
+bad() {  # bad FILE JSON_PATH_REGEX
+  local f=$data/$1
+  for cmd in "certify $f --cg-box 0,0,1,1" "check $f --cg 0,0" "region $f"; do
+    # shellcheck disable=SC2086
+    expect 2 "$cmd" -- "$poise" $cmd
+    expect_text "$tmp/err" "$f" "$cmd: message names the file"
+    [[ -n $2 ]] && expect_text "$tmp/err" "$2" "$cmd: message names the JSON path"
+  done
+}
+bad bad_negative_friction.json 'contacts\[1\]\.friction'
+bad bad_missing_point.json 'contacts\[0\]\.point'
+bad bad_zero_radius.json 'contacts\[0\]\.body\.radius'
+bad bad_format.json 'format'
+bad bad_not_json.json ''
+expect 2 "missing file" -- "$poise" check "$data/does_not_exist.json" --cg 0,0
+expect_text "$tmp/err" "does_not_exist.json" "missing file named"
+
+exit $fail
