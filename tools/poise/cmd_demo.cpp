@@ -9,10 +9,6 @@
 #include "poise/io/stance_builder.hpp"
 #include "poise/viz/plot.hpp"
 
-#ifndef POISE_SOURCE_DIR_CLI
-#define POISE_SOURCE_DIR_CLI ""
-#endif
-
 namespace {
 
 struct DemoOptions {
@@ -21,13 +17,8 @@ struct DemoOptions {
 };
 
 void run_demo(const DemoOptions& o) {
-  std::string scene = o.scene;
-  if (scene.empty()) {
-    scene = "examples/stairs.json";
-    if (!std::filesystem::exists(scene) && std::string(POISE_SOURCE_DIR_CLI).size()) {
-      scene = std::string(POISE_SOURCE_DIR_CLI) + "/examples/stairs.json";
-    }
-  }
+  // run from the source tree (./build.sh demo does)
+  std::string scene = o.scene.empty() ? "examples/stairs.json" : o.scene;
   poise::io::BuiltScene in;
   try {
     in = poise::io::read_scene_with_builders_file(scene);
@@ -51,7 +42,7 @@ void setup_demo(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
   auto* cmd = app.add_subcommand("demo", "draw the bundled stairs example (SVG + PNG) and print the paths");
   cmd->add_option("--out-dir", o->out_dir, "directory for the figures")->capture_default_str();
-  cmd->add_option("--scene", o->scene, "scene to draw instead of examples/stairs.json");
+  cmd->add_option("--scene", o->scene, "scene to draw instead of examples/stairs.json (relative to the working directory)");
   cmd->callback([o] { run_demo(*o); });
 }
 

@@ -585,7 +585,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     double far = 10 * (scale_w + (v.ymax - v.ymin)) + norm(foot);
     pt.move(foot - far * u);
     pt.line(foot + far * u);
-    pt.stroke(kStripEdge, 5, 0.9);
+    pt.stroke(kStripEdge, o.sweep ? 2.5 : 5, o.sweep ? 0.6 : 0.9);
     pt.bump();
   } else if (d.region.kind != K::Empty) {
     std::vector<P> poly = view_poly(v);
@@ -699,15 +699,16 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
         double r = std::fabs(rho);
         double phi = std::atan2(p.y - centre.y, p.x - centre.x);
         double da = std::min(half / r, kPi);
-        // the ground side: a convex hill (rho < 0) is the disc; a valley is outside it
-        pt.arc_world(centre, r, phi - da, phi + da);
-        if (rho < 0) {
-          pt.line(centre);
-          cairo_close_path(cr);
-          pt.fill(kGround, 0.8);
-        } else {
-          pt.fill(kGround, 0.0);
-        }
+        // a band on the ground side: inside the circle for a convex hill (rho < 0), outside for a valley
+        double depth = std::min(0.05 * scale_w, 0.5 * r);
+        double r_in = rho < 0 ? r - depth : r, r_out = rho < 0 ? r : r + depth;
+        P p0 = centre + r_out * P{std::cos(phi - da), std::sin(phi - da)};
+        pt.move(p0);
+        P pc = f.page(centre);
+        cairo_arc_negative(cr, pc.x, pc.y, r_out * f.k(), -(phi - da), -(phi + da));
+        cairo_arc(cr, pc.x, pc.y, r_in * f.k(), -(phi + da), -(phi - da));
+        cairo_close_path(cr);
+        pt.fill(kGround, 0.8);
         pt.arc_world(centre, r, phi - da, phi + da);
         pt.stroke(kGroundEdge, 2);
       } else if (c.ground.is_line()) {
@@ -879,7 +880,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       P hi = q.to ? *q.to : foot + (far + norm(foot)) * q.up;
       pt.move(lo);
       pt.line(hi);
-      pt.stroke(kStability, 6, 0.85);
+      pt.stroke(kStability, o.sweep ? 3 : 6, o.sweep ? 0.6 : 0.85);
       for (int end = 0; end < 2; ++end) {
         const std::optional<P>& e = end == 0 ? q.from : q.to;
         bool closed = end == 0 ? q.from_closed : q.to_closed;
@@ -922,7 +923,8 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       cairo_move_to(cr, p.x, p.y - 7);
       cairo_line_to(cr, p.x, p.y + 7);
       pt.stroke(kMode, 1.2);
-      pt.label(*m.pole, "O", {7, -7}, kMode);
+      bool same = m.jg && norm(*m.jg - *m.pole) < 1e-12 * (1 + norm(*m.pole));
+      pt.label(*m.pole, same ? "O = J_g" : "O", {7, -7}, kMode);
       pt.bump();
     }
     if (m.jg) {
@@ -933,7 +935,9 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       cairo_line_to(cr, p.x - 7, p.y);
       cairo_close_path(cr);
       pt.fill(kStability);
-      pt.label(*m.jg, "J_g", {9, -6}, kStability);
+      if (!(m.pole && norm(*m.jg - *m.pole) < 1e-12 * (1 + norm(*m.pole)))) {
+        pt.label(*m.jg, "J_g", {9, -6}, kStability);
+      }
       pt.bump();
     }
   }
@@ -1119,7 +1123,9 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   }
   for (const auto& m : d.modes) {
     if (m.jg) {
-      pt.text_page({lx, ly}, m.name + ": J_g = (" + fmt(m.jg->x) + ", " + fmt(m.jg->y) + ")", 11, kText, 0, 0.5);
+      pt.text_page({lx, ly}, m.name + ":", 11, kText, 0, 0.5);
+      ly += 15;
+      pt.text_page({lx + 10, ly}, "J_g = (" + fmt(m.jg->x) + ", " + fmt(m.jg->y) + ")", 11, kText, 0, 0.5);
       ly += 17;
     }
   }
