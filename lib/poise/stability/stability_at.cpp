@@ -445,22 +445,23 @@ RayResult eval_ray(const Ctx& c, Mask S, const Vec3& xi) {
   // a frictional contact that slips on its tangent at first order (v_C·t ≠ 0) may not persist: it must
   // separate at second order (strictly); one ζ per such contact with a strict gap suffices (their mean is
   // strict for all, by convexity)
-  auto strictly_admissible = [&]() {
+  auto strictly_admissible_in = [&](const LinSys& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
       if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
         continue;
       }
-      LpResult best = lp_min(sys, scale3(FT(-1), c.rn[j]));
+      LpResult best = lp_min(sy, scale3(FT(-1), c.rn[j]));
       if (best.status == LpStatus::Infeasible) {
         return false;
       }
-      if (best.status == LpStatus::Optimal && !(-best.value > sys.h[k])) {
+      if (best.status == LpStatus::Optimal && !(-best.value > sy.h[k])) {
         return false;
       }
     }
     return true;
   };
+  auto strictly_admissible = [&]() { return strictly_admissible_in(sys); };
   if (e == CGAL::NEGATIVE) {
     r.kind = feasible(sys) && strictly_admissible() ? RayKind::LowersFirst : RayKind::Inadmissible;
     return r;
@@ -474,6 +475,17 @@ RayResult eval_ray(const Ctx& c, Mask S, const Vec3& xi) {
     return r;
   }
   r.value = lp.value + xi[2] * xi[2] * c.c0;
+  if (CGAL::is_zero(r.value)) {
+    // V̈ = 0 only counts if it is attained with the slipping contacts strictly separating; otherwise every
+    // admissible continuation has V̈ > 0
+    LinSys opt = sys;
+    opt.E.push_back(c.g);
+    opt.e.push_back(lp.value);
+    if (!strictly_admissible_in(opt)) {
+      r.kind = RayKind::RisesSecond;
+      return r;
+    }
+  }
   switch (CGAL::sign(r.value)) {
     case CGAL::POSITIVE: r.kind = RayKind::RisesSecond; break;
     case CGAL::NEGATIVE: r.kind = RayKind::LowersSecond; break;
