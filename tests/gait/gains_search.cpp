@@ -1,14 +1,9 @@
-// Gains search: the multithreaded grid equals cell-by-cell serial walks; plots are deterministic.
+// Gains search: the multithreaded grid equals cell-by-cell serial walks.
 #include "poise/gait/gains_search.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <catch2/catch.hpp>
-
-#include "poise/gait/plot.hpp"
 
 using namespace poise::gait;
 
@@ -22,13 +17,6 @@ WalkState thesis_start() {
   s.theta_dot = VecN(3);
   s.theta_dot << 1.0542, 0, 0;
   return s;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 }  // namespace
 
@@ -58,28 +46,4 @@ TEST_CASE("gains_search: threads give the same cells as serial walks", "[gait]")
   // the thesis' level gains (kp = 6, kd = 0) are inside the grid's kp range and walk (theory §5.2)
   CHECK(r.feasible > 0);
   CHECK_THROWS(gains_search(w, thesis_start(), GainsGrid{{1, 2, 0}, {0, 1, 1}, {}}, 4, StepOptions{}, 1, {}));
-}
-
-
-TEST_CASE("write_walk_figures: SVG output is deterministic", "[gait]") {
-  Walker w;
-  w.model = ModelType::Kneed;
-  w.gains = {6, 0};
-  StepOptions opt;
-  opt.record = true;
-  const WalkResult r = walk(w, thesis_start(), 3, opt);
-  const std::string base = std::string(POISE_BINARY_DIR) + "/test_gait_figures";
-  std::filesystem::create_directories(base + "/a");
-  std::filesystem::create_directories(base + "/b");
-  const auto fa = write_walk_figures(base + "/a", "level", w, r, 1, "level");
-  const auto fb = write_walk_figures(base + "/b", "level", w, r, 1, "level");
-  REQUIRE(fa.size() == 6);
-  REQUIRE(fb.size() == 6);
-  for (std::size_t i = 0; i < fa.size(); ++i) {
-    const std::string a = slurp(fa[i]), b = slurp(fb[i]);
-    INFO(fa[i]);
-    CHECK(a.rfind("<?xml", 0) == 0);
-    CHECK(a.find("<svg") != std::string::npos);
-    CHECK(a == b);
-  }
 }

@@ -69,6 +69,10 @@ TEST_CASE("find_limit_cycle: level ground kp=6 kd=0 (theory §5.2)", "[gait]") {
   const double heel_loss = phase2_energy(m, lc.step.theta_minus, lc.step.theta_dot_minus) -
                            phase1_energy(m, lc.step.theta_plus, lc.step.theta_dot_plus);
   CHECK_THAT(lc.step.work_hip, WithinAbs(lc.step.work_damping + knee_loss + heel_loss, 1e-7));
+  CHECK(knee_loss > 0);
+  CHECK(heel_loss > 0);
+  // the ground pushes (never pulls) at heel strike
+  CHECK(lc.step.heel_impulse.y() > 0);
 }
 
 
