@@ -444,3 +444,19 @@ TEST_CASE("stability_at: the critical member of the frictionless family (theory 
   REQUIRE(v.s_lim_minus_s);
   CHECK(*v.s_lim_minus_s == q("1/10"));  // ρ_m − h
 }
+
+TEST_CASE("den_family: T2 and T5 coefficients and the sliding limit (theory 4.3)", "[stability]") {
+  // Den(λ) = (k_m k_f λ² − 2 k_f λ + 1)/(k_m − k_f) − h, by hand: rocking stone k_m = 1, k_f = −1/2:
+  // a = −1/3 (< 0: pure sliding, λ = ∞, lowers the CG), b = 2/3, c = 2/3 − h
+  auto d2 = poise::stability::den_family(disc(1, -2, 0), q("1/2"));
+  CHECK(d2.a == q("-1/3"));
+  CHECK(d2.b == q("2/3"));
+  CHECK(d2.c == q("1/6"));
+  // ring on peg k_m = −1/2, k_f = −2: a = 2/3 (> 0), b = 8/3, c = 2/3 − h; at h = −5/2 no real root
+  // (discriminant 64/9 − 4·(2/3)(19/6) = −12/9 < 0): Den > 0 for every pole, stable
+  auto d5 = poise::stability::den_family(disc(-2, q("-1/2"), 0), q("-5/2"));
+  CHECK(d5.a == q("2/3"));
+  CHECK(d5.b == q("8/3"));
+  CHECK(d5.c == q("19/6"));
+  CHECK(d5.discriminant() == q("-4/3"));
+}
