@@ -483,6 +483,12 @@ View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const
         extra.push_back(*q);
       }
     }
+    // the whole inflection circle when it is not much larger than the stance
+    if (m.centre && m.radius > 0 && m.radius < 1.5 * span) {
+      for (P off : {P{m.radius, 0}, P{-m.radius, 0}, P{0, m.radius}, P{0, -m.radius}}) {
+        extra.push_back(*m.centre + off);
+      }
+    }
   }
   for (P p : extra) {
     if (near(p)) {
@@ -491,7 +497,7 @@ View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const
     }
   }
   double w = std::max(hi.x - lo.x, 0.6), h = std::max(hi.y - lo.y, 0.6);
-  double pad = 0.18 * std::max(w, h);
+  double pad = std::max(0.2 * std::max(w, h), 0.12);
   View v{lo.x - pad, lo.y - pad, hi.x + pad, hi.y + pad};
   // keep the picture between 1:2.2 and 2:1 (height:width)
   w = v.xmax - v.xmin;
@@ -820,6 +826,35 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     }
   }
 
+  // stability region, line pieces: thick lines with end markers (filled: the end is stable, open: not)
+  pt.layer("stability");
+  {
+    double na = norm(a);
+    double far = 10 * (scale_w + (v.ymax - v.ymin));
+    for (const auto& q : d.pieces) {
+      if (q.band || na == 0) {
+        continue;
+      }
+      P foot = (q.s / (na * na)) * a;
+      P lo = q.from ? *q.from : foot - (far + norm(foot)) * q.up;
+      P hi = q.to ? *q.to : foot + (far + norm(foot)) * q.up;
+      pt.move(lo);
+      pt.line(hi);
+      pt.stroke(kStability, o.sweep ? 3 : 6, o.sweep ? 0.6 : 0.85);
+      for (int end = 0; end < 2; ++end) {
+        const std::optional<P>& e = end == 0 ? q.from : q.to;
+        bool closed = end == 0 ? q.from_closed : q.to_closed;
+        if (!e) {
+          continue;
+        }
+        pt.dot(*e, 6);
+        pt.fill(closed ? kStability : Rgb{1, 1, 1});
+        pt.dot(*e, 6);
+        pt.stroke(kStability, 2.5);
+      }
+      pt.bump();
+    }
+  }
   // friction cones
   pt.layer("cones");
   for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
@@ -865,35 +900,6 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     double w = to_double(scene.weight());
     pt.label(*at, "F = " + fmt(norm(fv) / w, 3) + " W", {8, 16}, kApplied, 11);
     pt.bump();
-  }
-  // stability region, line pieces: thick lines with end markers (filled: the end is stable, open: not)
-  pt.layer("stability");
-  {
-    double na = norm(a);
-    double far = 10 * (scale_w + (v.ymax - v.ymin));
-    for (const auto& q : d.pieces) {
-      if (q.band || na == 0) {
-        continue;
-      }
-      P foot = (q.s / (na * na)) * a;
-      P lo = q.from ? *q.from : foot - (far + norm(foot)) * q.up;
-      P hi = q.to ? *q.to : foot + (far + norm(foot)) * q.up;
-      pt.move(lo);
-      pt.line(hi);
-      pt.stroke(kStability, o.sweep ? 3 : 6, o.sweep ? 0.6 : 0.85);
-      for (int end = 0; end < 2; ++end) {
-        const std::optional<P>& e = end == 0 ? q.from : q.to;
-        bool closed = end == 0 ? q.from_closed : q.to_closed;
-        if (!e) {
-          continue;
-        }
-        pt.dot(*e, 6);
-        pt.fill(closed ? kStability : Rgb{1, 1, 1});
-        pt.dot(*e, 6);
-        pt.stroke(kStability, 2.5);
-      }
-      pt.bump();
-    }
   }
   // contacts with ids
   pt.layer("contacts");
@@ -1027,7 +1033,10 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   if (d.region.kind == K::Line) {
     entry("equilibrium line", seg(kStripEdge, 5, false));
   } else if (d.region.kind == K::Empty) {
-    entry("no equilibrium region", box({1, 1, 1}, 1));
+    entry("no equilibrium region", [&pt, cr](P q) {
+      cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+      pt.stroke(kStripEdge, 1.2, 1, true);
+    });
   } else {
     entry("equilibrium region", box(kStrip, 0.6));
   }
@@ -1113,20 +1122,44 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       entry(to_string(c) + ": " + std::to_string(n), box(class_colour(c), c == CgClass::None ? 0.35 : 0.6));
     }
   }
-  // exact results in words (decimals for people)
+  // exact results in words (decimals for people), wrapped to the legend column
   ly += 8;
-  pt.text_page({lx, ly}, d.region_text, 11, kText, 0, 0.5);
-  ly += 17;
+  const double max_w = f.width() - lx - 8;
+  auto para = [&](const std::string& text, double indent) {
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 11);
+    std::string line, word;
+    std::istringstream words(text);
+    bool first = true;
+    auto flush = [&]() {
+      pt.text_page({lx + (first ? 0 : indent + 10), ly}, line, 11, kText, 0, 0.5);
+      ly += 15;
+      line.clear();
+      first = false;
+    };
+    while (words >> word) {
+      std::string trial = line.empty() ? word : line + " " + word;
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, trial.c_str(), &e);
+      if (!line.empty() && e.x_advance > max_w - (first ? 0 : indent + 10)) {
+        flush();
+        line = word;
+      } else {
+        line = trial;
+      }
+    }
+    if (!line.empty()) {
+      flush();
+    }
+    ly += 2;
+  };
+  para(d.region_text, 0);
   for (const auto& t : d.stability_text) {
-    pt.text_page({lx, ly}, t, 11, kText, 0, 0.5);
-    ly += 17;
+    para(t, 0);
   }
   for (const auto& m : d.modes) {
     if (m.jg) {
-      pt.text_page({lx, ly}, m.name + ":", 11, kText, 0, 0.5);
-      ly += 15;
-      pt.text_page({lx + 10, ly}, "J_g = (" + fmt(m.jg->x) + ", " + fmt(m.jg->y) + ")", 11, kText, 0, 0.5);
-      ly += 17;
+      para(m.name + ": J_g = (" + fmt(m.jg->x) + ", " + fmt(m.jg->y) + ")", 0);
     }
   }
   if (!sweep_decides_stability()) {
