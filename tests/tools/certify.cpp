@@ -135,3 +135,23 @@ TEST_CASE("testing.hpp: matchers pass and fail with the reason in the message", 
   CHECK_THAT(over.describe(), Catch::Contains("not certified") && Catch::Contains("counterexample CG"));
   CHECK_THROWS_AS(poise::cg("x", "1"), std::invalid_argument);
 }
+
+TEST_CASE("StabilityClassifier, EquilibriumClassifier: the exact answers, also exactly on the bounds", "[tools][certify]") {
+  // the filtered classifiers must give exactly contains() / side_of(); CGs on a grid of 1/8 hit the bounds
+  // x = 0, 1/2, 1, 3/2 of these regions exactly (the exact fallback), the others are decided by intervals
+  for (const Scene& s : {stairs_mu2(), parallel_normals(), disc_on_floor()}) {
+    const poise::stability::StabilityRegion R = poise::stability::stability_region(s);
+    const poise::stability::StabilityClassifier sc(R);
+    const poise::stability::EquilibriumClassifier ec(R.equilibrium);
+    long inside = 0;
+    for (int i = -16; i <= 24; ++i) {
+      for (int j = -8; j <= 16; ++j) {
+        const Point2 G(FT(i) / FT(8), FT(j) / FT(8));
+        CHECK(sc.contains(G) == poise::stability::contains(R, G));
+        CHECK(ec.side_of(G) == R.equilibrium.side_of(G));
+        inside += sc.contains(G);
+      }
+    }
+    CHECK(inside > 0);
+  }
+}

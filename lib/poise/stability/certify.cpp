@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include <CGAL/Interval_nt.h>
+
 #include "poise/core/check.hpp"
 
 namespace poise::stability {
@@ -242,6 +244,88 @@ Certificate certify(const Scene& scene, const StabilityRegion& region, const CgB
   c.certified = true;
   c.explanation = covered;
   return c;
+}
+
+namespace {
+using IntervalNT = CGAL::Interval_nt<false>;
+}
+
+StabilityClassifier::StabilityClassifier(StabilityRegion region) : region_(std::move(region)) {
+  const EquilibriumRegion& R = region_.equilibrium;
+  never_ = R.kind == EquilibriumRegion::Kind::Empty || CGAL::is_zero(R.L_W.squared_length());
+  const IntervalNT Lx = CGAL::to_interval(R.L_W.x()), Ly = CGAL::to_interval(R.L_W.y());
+  Lx_inf_ = Lx.inf(), Lx_sup_ = Lx.sup(), Ly_inf_ = Ly.inf(), Ly_sup_ = Ly.sup();
+  auto bound = [](const std::optional<FT>& v) {
+    Bound b;
+    if (v) {
+      const std::pair<double, double> i = CGAL::to_interval(*v);
+      b = {true, i.first, i.second};
+    }
+    return b;
+  };
+  for (const StabilityPiece& p : region_.pieces) {
+    if (p.kind == StabilityPiece::Kind::Band) {
+      bands_.push_back({bound(p.s_lo), bound(p.s_hi)});
+    } else {
+      lines_.push_back(bound(p.s));
+    }
+  }
+}
+
+bool StabilityClassifier::contains(const Point2& p_WG) const {
+  if (never_) {
+    return false;
+  }
+  bool undecided = false;
+  {
+    CGAL::Protect_FPU_rounding<true> rounding;
+    const auto& a = CGAL::approx(p_WG);
+    const IntervalNT s = IntervalNT(Lx_inf_, Lx_sup_) * a.y() - IntervalNT(Ly_inf_, Ly_sup_) * a.x();
+    for (const BandBounds& b : bands_) {
+      // s > lo and s < hi, each decided by the intervals when they do not overlap
+      int lo = 1, hi = 1;  // 1 true, 0 false, −1 undecided
+      if (b.lo.finite) lo = s.inf() > b.lo.sup ? 1 : s.sup() <= b.lo.inf ? 0 : -1;
+      if (b.hi.finite) hi = s.sup() < b.hi.inf ? 1 : s.inf() >= b.hi.sup ? 0 : -1;
+      if (lo == 1 && hi == 1) return true;
+      if (lo != 0 && hi != 0) undecided = true;
+    }
+    for (const Bound& l : lines_) {
+      if (!(s.sup() < l.inf || s.inf() > l.sup)) undecided = true;  // possibly on that line
+    }
+  }
+  return undecided && stability::contains(region_, p_WG);
+}
+
+EquilibriumClassifier::EquilibriumClassifier(EquilibriumRegion region) : region_(std::move(region)) {
+  using Kind = EquilibriumRegion::Kind;
+  filter_ = region_.kind != Kind::Empty && region_.kind != Kind::Plane && !CGAL::is_zero(region_.L_W.squared_length());
+  const std::pair<double, double> Lx = CGAL::to_interval(region_.L_W.x()), Ly = CGAL::to_interval(region_.L_W.y());
+  Lx_inf_ = Lx.first, Lx_sup_ = Lx.second, Ly_inf_ = Ly.first, Ly_sup_ = Ly.second;
+  if (region_.s_lo) {
+    const std::pair<double, double> i = CGAL::to_interval(*region_.s_lo);
+    has_lo_ = true, lo_inf_ = i.first, lo_sup_ = i.second;
+  }
+  if (region_.s_hi) {
+    const std::pair<double, double> i = CGAL::to_interval(*region_.s_hi);
+    has_hi_ = true, hi_inf_ = i.first, hi_sup_ = i.second;
+  }
+}
+
+CGAL::Bounded_side EquilibriumClassifier::side_of(const Point2& p_WG) const {
+  if (filter_) {
+    CGAL::Protect_FPU_rounding<true> rounding;
+    const auto& a = CGAL::approx(p_WG);
+    const IntervalNT s = IntervalNT(Lx_inf_, Lx_sup_) * a.y() - IntervalNT(Ly_inf_, Ly_sup_) * a.x();
+    const bool below = has_lo_ && s.sup() < lo_inf_, above = has_hi_ && s.inf() > hi_sup_;
+    if (below || above) {
+      return CGAL::ON_UNBOUNDED_SIDE;
+    }
+    const bool in_lo = !has_lo_ || s.inf() > lo_sup_, in_hi = !has_hi_ || s.sup() < hi_inf_;
+    if (in_lo && in_hi) {
+      return CGAL::ON_BOUNDED_SIDE;
+    }
+  }
+  return region_.side_of(p_WG);  // undecided by the intervals, or Empty/Plane (trivial)
 }
 
 Certificate certify(const std::vector<Scene>& scenes, const CgBox& box) {

@@ -1,0 +1,252 @@
+// Benchmarks of the exact statics core (issues 2 and 3), all in one run so the ratios compare like with like:
+//  * BM_EquilibriumRegion/k      exact region of k contacts (k = 1 … 32), theory §2.4 enumeration
+//  * BM_EquilibriumSideOf/k      per-CG equilibrium verdict against the computed region (region.side_of)
+//  * BM_EquilibriumClassify/k    the same verdict through certify.hpp's EquilibriumClassifier (interval filter,
+//                                exact fallback)
+//  * BM_LpEquilibrium/k          baseline: the per-CG equilibrium test by LP (GLPK simplex, built and solved
+//                                per CG, as peer tools do) on the same scenes and CGs
+//  * BM_LpEquilibriumWarm/k      kinder baseline: one LP per scene, warm-started re-solve per CG
+//  * BM_StabilityContains        per-CG stability verdict against a precomputed stability region (contains)
+//  * BM_StabilityClassify        the same through certify.hpp's classify() (interval filter + exact fallback)
+//  * BM_CheckTwoContacts         full `check`: stability_at from a parsed scene with 2 contacts
+// Scenes: k point feet (corners) with friction on gently tilted straight ground, deterministic.
+#include <glpk.h>
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "poise/io/scene_reader.hpp"
+#include "poise/stability/certify.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/stability_at.hpp"
+#include "poise/stability/stability_region.hpp"
+
+namespace {
+
+using poise::geom::FT;
+using poise::geom::Point2;
+using poise::geom::Vector2;
+namespace st = poise::stability;
+
+st::Scene feet_scene(int k) {
+  std::mt19937 rng(1234u + static_cast<unsigned>(k));
+  std::uniform_int_distribution<int> tilt(-3, 3), height(-10, 10);
+  st::Scene s;
+  for (int i = 0; i < k; ++i) {
+    st::Contact c;
+    c.id = "c" + std::to_string(i + 1);
+    c.p_WC = Point2(FT(i) / FT(k), FT(height(rng)) / FT(100));
+    c.n_W = Vector2(FT(tilt(rng)), FT(20));
+    c.mu = FT(1) / FT(2);
+    c.body = st::Curve::corner();
+    c.ground = st::Curve::line();
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+// CGs across and around the feet (about half inside the region), off the region's exact bounds (a CG exactly
+// on a bound is decided by the exact path of the classifiers, about a microsecond)
+std::vector<Point2> cgs(int n) {
+  std::vector<Point2> out;
+  for (int i = 0; i < n; ++i) {
+    out.emplace_back(FT(i * 3 - n) / FT(n) + FT(1) / FT(1000), FT(1) / FT(2) + FT(i % 7) / FT(10));
+  }
+  return out;
+}
+
+void BM_EquilibriumRegion(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    st::EquilibriumRegion r = st::equilibrium_region(s);
+    benchmark::DoNotOptimize(r.kind);
+  }
+}
+BENCHMARK(BM_EquilibriumRegion)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+void BM_EquilibriumSideOf(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  const st::EquilibriumRegion r = st::equilibrium_region(s);
+  const std::vector<Point2> G = cgs(64);
+  std::size_t i = 0, inside = 0;
+  for (auto _ : state) {
+    inside += r.side_of(G[i]) != CGAL::ON_UNBOUNDED_SIDE;
+    i = (i + 1) & 63u;
+  }
+  benchmark::DoNotOptimize(inside);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EquilibriumSideOf)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+
+void BM_EquilibriumClassify(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  const st::EquilibriumClassifier C(st::equilibrium_region(s));
+  const std::vector<Point2> G = cgs(64);
+  std::size_t i = 0, inside = 0;
+  for (auto _ : state) {
+    inside += C.side_of(G[i]) != CGAL::ON_UNBOUNDED_SIDE;
+    i = (i + 1) & 63u;
+  }
+  benchmark::DoNotOptimize(inside);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EquilibriumClassify)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+
+// the per-CG LP: find α ≥ 0 with Σ α e_j = R and Σ α m_j = L × G − m_F (feasibility, GLPK simplex)
+bool lp_equilibrium(const std::vector<std::array<double, 3>>& cols, double Rx, double Ry, double target) {
+  const int k = static_cast<int>(cols.size());
+  glp_prob* lp = glp_create_prob();
+  glp_add_rows(lp, 3);
+  glp_set_row_bnds(lp, 1, GLP_FX, Rx, Rx);
+  glp_set_row_bnds(lp, 2, GLP_FX, Ry, Ry);
+  glp_set_row_bnds(lp, 3, GLP_FX, target, target);
+  glp_add_cols(lp, k);
+  std::vector<int> ia(1), ja(1);
+  std::vector<double> ar(1);
+  for (int j = 1; j <= k; ++j) {
+    glp_set_col_bnds(lp, j, GLP_LO, 0.0, 0.0);
+    for (int r = 1; r <= 3; ++r) {
+      ia.push_back(r);
+      ja.push_back(j);
+      ar.push_back(cols[static_cast<std::size_t>(j - 1)][static_cast<std::size_t>(r - 1)]);
+    }
+  }
+  glp_load_matrix(lp, 3 * k, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  const bool ok = glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
+  glp_delete_prob(lp);
+  return ok;
+}
+
+void BM_LpEquilibrium(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  const st::EquilibriumRegion r = st::equilibrium_region(s);  // only for the cone edges and loads
+  std::vector<std::array<double, 3>> cols;
+  for (const st::ConeEdge& e : r.edges) {
+    cols.push_back({CGAL::to_double(e.e_W.x()), CGAL::to_double(e.e_W.y()), CGAL::to_double(e.m)});
+  }
+  const std::vector<Point2> G = cgs(64);
+  std::vector<double> targets;
+  for (const Point2& g : G) targets.push_back(CGAL::to_double(r.s_of(g) - r.m_F));
+  const double Rx = CGAL::to_double(r.R_W.x()), Ry = CGAL::to_double(r.R_W.y());
+  std::size_t i = 0, inside = 0;
+  for (auto _ : state) {
+    inside += lp_equilibrium(cols, Rx, Ry, targets[i]);
+    i = (i + 1) & 63u;
+  }
+  benchmark::DoNotOptimize(inside);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LpEquilibrium)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+
+// a kinder baseline: one LP object per scene, only the moment row's bound changes per CG (warm start)
+void BM_LpEquilibriumWarm(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  const st::EquilibriumRegion r = st::equilibrium_region(s);
+  const int k = static_cast<int>(r.edges.size());
+  glp_prob* lp = glp_create_prob();
+  glp_add_rows(lp, 3);
+  const double Rx = CGAL::to_double(r.R_W.x()), Ry = CGAL::to_double(r.R_W.y());
+  glp_set_row_bnds(lp, 1, GLP_FX, Rx, Rx);
+  glp_set_row_bnds(lp, 2, GLP_FX, Ry, Ry);
+  glp_add_cols(lp, k);
+  std::vector<int> ia(1), ja(1);
+  std::vector<double> ar(1);
+  for (int j = 1; j <= k; ++j) {
+    const st::ConeEdge& e = r.edges[static_cast<std::size_t>(j - 1)];
+    const double v[3] = {CGAL::to_double(e.e_W.x()), CGAL::to_double(e.e_W.y()), CGAL::to_double(e.m)};
+    glp_set_col_bnds(lp, j, GLP_LO, 0.0, 0.0);
+    for (int row = 1; row <= 3; ++row) {
+      ia.push_back(row);
+      ja.push_back(j);
+      ar.push_back(v[row - 1]);
+    }
+  }
+  glp_load_matrix(lp, 3 * k, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  const std::vector<Point2> G = cgs(64);
+  std::vector<double> targets;
+  for (const Point2& g : G) targets.push_back(CGAL::to_double(r.s_of(g) - r.m_F));
+  std::size_t i = 0, inside = 0;
+  for (auto _ : state) {
+    glp_set_row_bnds(lp, 3, GLP_FX, targets[i], targets[i]);
+    inside += glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
+    i = (i + 1) & 63u;
+  }
+  glp_delete_prob(lp);
+  benchmark::DoNotOptimize(inside);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LpEquilibriumWarm)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+
+// 2 contacts with curved feet on stairs: a band plus half-lines in the stability region
+st::Scene two_contacts() {
+  const char* text = R"({
+    "format": "poise-scene/1", "name": "stairs, rounded heel and point toe",
+    "contacts": [
+      {"point": [0, 0], "normal": [0, 1], "friction": 0.6,
+       "body": {"shape": "arc", "radius": 0.05, "side": "convex"}, "ground": {"shape": "line"}},
+      {"point": [0.3, 0.15], "normal": [0, 1], "friction": 0.6,
+       "body": {"shape": "corner"}, "ground": {"shape": "line"}}]})";
+  return poise::io::read_scene_string(text, "bench").scene;
+}
+
+std::vector<Point2> cgs_two(int n) {
+  std::vector<Point2> out;
+  for (int i = 0; i < n; ++i) {
+    out.emplace_back(FT(i * 5 - n) / FT(10 * n), FT(i % 9) / FT(10) - FT(1) / FT(5));
+  }
+  return out;
+}
+
+void BM_StabilityContains(benchmark::State& state) {
+  const st::Scene s = two_contacts();
+  const st::StabilityRegion R = st::stability_region(s);
+  const std::vector<Point2> G = cgs_two(64);
+  std::size_t i = 0, stable = 0;
+  for (auto _ : state) {
+    stable += st::contains(R, G[i]);
+    i = (i + 1) & 63u;
+  }
+  benchmark::DoNotOptimize(stable);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StabilityContains);
+
+void BM_StabilityClassify(benchmark::State& state) {
+  const st::Scene s = two_contacts();
+  const st::StabilityClassifier C(st::stability_region(s));
+  const std::vector<Point2> G = cgs_two(64);
+  std::size_t i = 0, stable = 0;
+  for (auto _ : state) {
+    stable += C.contains(G[i]);
+    i = (i + 1) & 63u;
+  }
+  benchmark::DoNotOptimize(stable);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StabilityClassify);
+
+void BM_CheckTwoContacts(benchmark::State& state) {
+  const st::Scene s = two_contacts();
+  const std::vector<Point2> G = cgs_two(64);
+  std::size_t i = 0, stable = 0;
+  for (auto _ : state) {
+    st::StabilityVerdict v = st::stability_at(s, G[i]);
+    stable += v.stability == st::Stability::Stable;
+    i = (i + 1) & 63u;
+  }
+  benchmark::DoNotOptimize(stable);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CheckTwoContacts)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
