@@ -1168,7 +1168,21 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
 
   // title
   pt.layer("title");
-  pt.text_page({Figure::kLeft, 28}, o.title.empty() ? scene.name : o.title, 16, kText, 0, 0, true);
+  {
+    // shrink a long title to fit the page (down to 11 pt)
+    std::string title = o.title.empty() ? scene.name : o.title;
+    double size = 16;
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    for (; size > 11; size -= 0.5) {
+      cairo_set_font_size(cr, size);
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, title.c_str(), &e);
+      if (e.x_advance <= f.width() - Figure::kLeft - 12) {
+        break;
+      }
+    }
+    pt.text_page({Figure::kLeft, 28}, title, size, kText, 0, 0, true);
+  }
   pt.bump();
 }
 
