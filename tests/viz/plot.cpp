@@ -2,6 +2,8 @@
 // output is byte-identical across processes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -40,6 +42,105 @@ fs::path out_dir() {
 
 int run(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()); }
 
+// a small independent well-formedness check (XML 1.0 subset that Cairo writes): declarations, comments,
+// balanced and matching tags, quoted attributes, entities in text and attributes
+std::string xml_problem(const std::string& x) {
+  std::vector<std::string> open;
+  std::size_t i = 0;
+  auto entity_ok = [&](std::size_t p) {
+    std::size_t semi = x.find(';', p);
+    if (semi == std::string::npos || semi - p > 10) {
+      return false;
+    }
+    std::string e = x.substr(p + 1, semi - p - 1);
+    return e == "amp" || e == "lt" || e == "gt" || e == "quot" || e == "apos" || (!e.empty() && e[0] == '#');
+  };
+  bool root_seen = false;
+  while (i < x.size()) {
+    if (x[i] != '<') {
+      if (x[i] == '&' && !entity_ok(i)) {
+        return "bad entity at " + std::to_string(i);
+      }
+      if (open.empty() && !std::isspace(static_cast<unsigned char>(x[i]))) {
+        return "text outside the root at " + std::to_string(i);
+      }
+      ++i;
+      continue;
+    }
+    if (x.compare(i, 4, "<!--") == 0) {
+      std::size_t e = x.find("-->", i);
+      if (e == std::string::npos) {
+        return "unclosed comment";
+      }
+      i = e + 3;
+      continue;
+    }
+    if (x.compare(i, 2, "<?") == 0) {
+      std::size_t e = x.find("?>", i);
+      if (e == std::string::npos) {
+        return "unclosed declaration";
+      }
+      i = e + 2;
+      continue;
+    }
+    bool closing = x.compare(i, 2, "</") == 0;
+    std::size_t p = i + (closing ? 2 : 1), n0 = p;
+    while (p < x.size() && (std::isalnum(static_cast<unsigned char>(x[p])) || x[p] == ':' || x[p] == '-' || x[p] == '_')) {
+      ++p;
+    }
+    std::string name = x.substr(n0, p - n0);
+    if (name.empty()) {
+      return "tag without a name at " + std::to_string(i);
+    }
+    // attributes
+    while (p < x.size() && x[p] != '>' && x[p] != '/') {
+      if (std::isspace(static_cast<unsigned char>(x[p]))) {
+        ++p;
+        continue;
+      }
+      std::size_t eq = x.find('=', p);
+      if (closing || eq == std::string::npos || eq + 1 >= x.size() || (x[eq + 1] != '"' && x[eq + 1] != '\'')) {
+        return "bad attribute in <" + name + "> at " + std::to_string(p);
+      }
+      char q = x[eq + 1];
+      std::size_t end = x.find(q, eq + 2);
+      if (end == std::string::npos) {
+        return "unclosed attribute value in <" + name + ">";
+      }
+      for (std::size_t k = eq + 2; k < end; ++k) {
+        if (x[k] == '<' || (x[k] == '&' && !entity_ok(k))) {
+          return "bad character in an attribute of <" + name + ">";
+        }
+      }
+      p = end + 1;
+    }
+    if (p >= x.size()) {
+      return "unclosed tag <" + name + ">";
+    }
+    bool self = x[p] == '/';
+    if (self && (p + 1 >= x.size() || x[p + 1] != '>')) {
+      return "bad self-closing tag <" + name + ">";
+    }
+    if (closing) {
+      if (open.empty() || open.back() != name) {
+        return "</" + name + "> does not close " + (open.empty() ? std::string("anything") : "<" + open.back() + ">");
+      }
+      open.pop_back();
+    } else if (!self) {
+      if (open.empty() && root_seen) {
+        return "a second root element <" + name + ">";
+      }
+      root_seen = true;
+      open.push_back(name);
+    }
+    i = p + (self ? 2 : 1);
+  }
+  if (!open.empty()) {
+    return "unclosed <" + open.back() + ">";
+  }
+  return root_seen ? "" : "no root element";
+}
+
 poise::io::BuiltScene example(const std::string& name) {
   return poise::io::read_scene_with_builders_file(std::string(POISE_SOURCE_DIR) + "/examples/" + name + ".json");
 }
@@ -65,8 +166,11 @@ TEST_CASE("plot_scene: every example renders, is well-formed and has its layers"
     std::string svg = (out_dir() / (f.stem().string() + ".svg")).string();
     poise::viz::PlotReport r = poise::viz::plot_scene(scene, in.geometry, o, {svg, ""});
     std::string text = slurp(svg);
-    // XML well-formed and drawable by librsvg (independent parsers)
-    CHECK(run("xmllint --noout '" + svg + "'") == 0);
+    // XML well-formed (our checker, and xmllint where installed) and drawable by librsvg (its own parser)
+    CHECK(xml_problem(text) == "");
+    if (run("command -v xmllint") == 0) {
+      CHECK(run("xmllint --noout '" + svg + "'") == 0);
+    }
     CHECK(run("rsvg-convert -o '" + svg + ".png' '" + svg + "'") == 0);
     CHECK(fs::file_size(svg + ".png") > 1000);
     // layers against the scene: one contact marker and one normal per contact, a cone per frictional contact
@@ -126,6 +230,16 @@ TEST_CASE("plot_scene: V-groove shows the four-bar's pole, inflection circle and
 #else
   CHECK(r.has("strip"));
 #endif
+}
+
+
+TEST_CASE("xml_problem: the checker itself rejects broken XML", "[viz]") {
+  CHECK(xml_problem("<svg a=\"1\"><g><path d=\"M 0 0\"/></g></svg>") == "");
+  CHECK(xml_problem("<svg><g></svg>") != "");
+  CHECK(xml_problem("<svg a=1></svg>") != "");
+  CHECK(xml_problem("<svg>a & b</svg>") != "");
+  CHECK(xml_problem("<svg></svg><svg></svg>") != "");
+  CHECK(xml_problem("<svg>") != "");
 }
 
 
