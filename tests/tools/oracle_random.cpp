@@ -17,12 +17,16 @@
 //  * along each motion the first and second derivatives of V and of the gaps are taken by Richardson-
 //    extrapolated central differences; on 2-D families (one frictionless contact) the first-order form b·u
 //    and the second-order quadratic form are fitted and minimised exactly over the admissible cone of
-//    directions (cone ends and eigen-directions);
-//  * a motion with zero first and second order is a symmetry (neutral) if V stays constant for finite t,
-//    else `critical`.
+//    directions (cone ends and stationary directions); on a cone end, where other contacts persist at first
+//    order, the curve's free second-order term is chosen by a small LP (GLPK) so that they separate (strictly
+//    for a frictional contact, which may not persist while slipping);
+//  * a motion with zero first and second order is a symmetry (neutral) if it is a translation that keeps V
+//    and every contact exactly (finite t) on straight ground, else `critical` (a V-preserving translation of a
+//    straight body edge over curved ground is not named by the spec: in the band).
 // Declared band: values with 1e-9 < |x| < 1e-6 (V/W in metres, gaps in metres, per unit parameter) leave the
-// CG undecided; such CGs are skipped and counted. Outside the band the exact verdict and the oracle must
-// agree exactly: zero disagreements.
+// CG undecided, and so do CGs whose equilibrium needs friction on a cone edge (infeasible when the cones
+// shrink by 1e-5) or lies within the LP margin of a bound; such CGs are skipped and counted. Outside the band
+// the exact verdict and the oracle must agree exactly: zero disagreements.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -694,7 +698,10 @@ int equilibrium(const OScene& s, V2 G) {
 Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
   int eq = equilibrium(s, G);
   if (eq == 0) return Verdict::None;
-  if (eq < 0) return Verdict::Skip;
+  if (eq < 0) {
+    if (why) *why = "band: equilibrium";
+    return Verdict::Skip;
+  }
   std::vector<Outcome> outs;
   std::vector<std::string> names;
   const std::size_t n = s.c.size();
@@ -717,7 +724,10 @@ Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
     }
     if (!frictionless) continue;
     Family F = make_family(s, P);
-    if (!F.ok) return Verdict::Skip;
+    if (!F.ok) {
+      if (why) *why = "band: motion";
+      return Verdict::Skip;
+    }
     if (F.null.size() == 1) {
       auto u = F.null[0];
       outs.push_back(analyse_1d(s, G, Motion{[&s, F, u](Real t) { return project(s, F, u, t); }, P}));
@@ -741,7 +751,10 @@ Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
     zero = zero || o == Outcome::Zero;
     if (why && o == Outcome::Zero) *why = names[k] + " leaves V unchanged to second order";
   }
-  if (band) return Verdict::Skip;
+  if (band) {
+    if (why) *why = "band: motion";
+    return Verdict::Skip;
+  }
   return zero ? Verdict::Critical : Verdict::Stable;
 }
 
@@ -927,7 +940,7 @@ TEST_CASE("oracle: theory section 5 cases", "[tools][oracle]") {
 TEST_CASE("stability_at: agrees with an independent numerical oracle on random scenes", "[tools][random][oracle]") {
   Gen g(3141592653);
   const int n_scenes = 10000;
-  long agree = 0, skipped = 0, disagree = 0, threw = 0;
+  long agree = 0, skipped = 0, disagree = 0, threw = 0, skipped_equilibrium = 0;
   long by_verdict[4] = {0, 0, 0, 0};
   std::ostringstream failures;
   int n_fail_printed = 0;
@@ -967,6 +980,7 @@ TEST_CASE("stability_at: agrees with an independent numerical oracle on random s
       Verdict want = oracle(os, Go, &why);
       if (want == Verdict::Skip) {
         ++skipped;
+        skipped_equilibrium += why == "band: equilibrium";
         continue;
       }
       Verdict got;
@@ -1003,7 +1017,9 @@ TEST_CASE("stability_at: agrees with an independent numerical oracle on random s
   std::ostringstream counts;
   counts << n_scenes << " random scenes, " << (agree + skipped + disagree + threw) << " CGs: agree " << agree
          << " (none " << by_verdict[0] << ", stable " << by_verdict[1] << ", unstable " << by_verdict[2]
-         << ", critical " << by_verdict[3] << "), in-band skipped " << skipped << ", disagree " << disagree
+         << ", critical " << by_verdict[3] << "), in-band skipped " << skipped << " (equilibrium band: friction "
+         << "saturated or CG within the LP margin of a bound " << skipped_equilibrium << ", motion band "
+         << skipped - skipped_equilibrium << "), disagree " << disagree
          << ", library threw " << threw;
   WARN(counts.str());
   INFO(failures.str());
