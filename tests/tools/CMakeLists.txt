@@ -1,20 +1,16 @@
 # Tests that need more than one module or extra test-only dependencies (GLPK, MPFR), plus the CLI and
-# installed-package tests (plain add_test scripts). GLPK is linked here only, never by lib/.
+# installed-package tests (plain add_test scripts). GLPK is linked here only, never by lib/; the oracle's own
+# numerics are long double.
 find_library(POISE_GLPK_LIBRARY glpk REQUIRED)
 find_path(POISE_GLPK_INCLUDE_DIR glpk.h REQUIRED)
-find_library(POISE_MPFR_LIBRARY mpfr REQUIRED)
 find_library(POISE_GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(POISE_GMP_LIBRARY gmp REQUIRED)
 
 set(_tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_random.cpp)
-foreach(_f oracle_random.cpp certify.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_f} AND EXISTS ${PROJECT_SOURCE_DIR}/lib/poise/stability/stability_at.cpp)
-    list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/${_f})
-  endif()
-endforeach()
+list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/oracle_random.cpp ${CMAKE_CURRENT_SOURCE_DIR}/certify.cpp)
 add_executable(test_tools ${_tools_sources} $<TARGET_OBJECTS:poise_test_main>)
-target_link_libraries(test_tools PRIVATE poise::poise Catch2::Catch2 poise_warnings ${POISE_GLPK_LIBRARY}
-  ${POISE_MPFR_LIBRARY} ${POISE_GMPXX_LIBRARY} ${POISE_GMP_LIBRARY})
+target_link_libraries(test_tools PRIVATE poise::poise Catch2::Catch2 poise_warnings ${POISE_GLPK_LIBRARY} ${POISE_GMPXX_LIBRARY}
+  ${POISE_GMP_LIBRARY})
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/tests ${POISE_GLPK_INCLUDE_DIR})
 target_compile_definitions(test_tools PRIVATE
   POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" POISE_BINARY_DIR="${PROJECT_BINARY_DIR}")

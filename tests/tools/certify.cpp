@@ -6,6 +6,8 @@
 // not `stable` by stability_at.
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include "poise/core/check.hpp"
 #include "poise/testing.hpp"
 #include "stability/scene_builders.hpp"
@@ -154,4 +156,58 @@ TEST_CASE("StabilityClassifier, EquilibriumClassifier: the exact answers, also e
     }
     CHECK(inside > 0);
   }
+}
+
+TEST_CASE("certify: random scenes and boxes, certificates never refuted by sampling", "[tools][certify][random]") {
+  // an independent refutation route: a certified box must have every sampled CG (a 5 × 5 grid with the
+  // corners) stable by stability_at; a refused box must come with a verified counterexample inside it
+  std::mt19937 rng(271828);
+  auto uni = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  long certified = 0, refused = 0;
+  for (int sc = 0; sc < 150; ++sc) {
+    Scene s = unit_weight_scene();
+    const int k = uni(1, 3);
+    for (int i = 0; i < k; ++i) {
+      const bool frictional = uni(0, 3) > 0;
+      const Curve body = uni(0, 2) == 0 ? Curve::arc(FT(uni(1, 4)) / FT(2)) : Curve::corner();
+      static const int normals[][2] = {{0, 1}, {3, 4}, {-3, 4}, {5, 12}, {-5, 12}, {7, 24}, {-7, 24}};
+      const auto& n = normals[uni(0, 6)];  // rational length (arc contacts need it)
+      add(s, point_contact(FT(uni(-4, 4)) / FT(4), FT(uni(-2, 2)) / FT(4), FT(n[0]), FT(n[1]),
+                           frictional ? FT(uni(2, 10)) / FT(10) : FT(0), body, Curve::line()));
+    }
+    const poise::stability::StabilityRegion R = poise::stability::stability_region(s);
+    // boxes: random, and a box inside the first band when there is one
+    std::vector<CgBox> boxes;
+    for (int b = 0; b < 2; ++b) {
+      const FT x0 = FT(uni(-8, 8)) / FT(8), y0 = FT(uni(-8, 8)) / FT(8);
+      boxes.push_back({x0, y0, x0 + FT(uni(0, 4)) / FT(8), y0 + FT(uni(0, 4)) / FT(8)});
+    }
+    for (const auto& p : R.pieces) {
+      if (p.kind == poise::stability::StabilityPiece::Kind::Band && p.x_lo && p.x_hi) {
+        const FT w = *p.x_hi - *p.x_lo;
+        boxes.push_back({*p.x_lo + w / 4, FT(-1), *p.x_hi - w / 4, FT(1)});
+        break;
+      }
+    }
+    for (const CgBox& b : boxes) {
+      const Certificate c = certify(s, R, b);
+      if (c.certified) {
+        ++certified;
+        for (int i = 0; i <= 4; ++i) {
+          for (int j = 0; j <= 4; ++j) {
+            const Point2 G(b.x_min + (b.x_max - b.x_min) * FT(i) / FT(4), b.y_min + (b.y_max - b.y_min) * FT(j) / FT(4));
+            INFO("scene " << sc << " CG (" << CGAL::to_double(G.x()) << ", " << CGAL::to_double(G.y()) << ")");
+            CHECK(stability_at(s, G).stability == Stability::Stable);
+          }
+        }
+      } else {
+        ++refused;
+        check_counterexample(s, b, c);
+      }
+    }
+  }
+  WARN("random certify: " << certified << " boxes certified (each confirmed on 25 sampled CGs), " << refused
+                          << " refused with a verified counterexample");
+  CHECK(certified >= 20);
+  CHECK(refused >= 100);
 }
