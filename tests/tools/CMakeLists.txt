@@ -1,4 +1,4 @@
-# Tests that need more than one module or extra test-only dependencies (GLPK, MPFR), plus the CLI and
+# Tests that need more than one module or extra test-only dependencies (GLPK, GMP), plus the CLI and
 # installed-package tests (plain add_test scripts). GLPK is linked here only, never by lib/; the oracle's own
 # numerics are long double.
 find_library(POISE_GLPK_LIBRARY glpk REQUIRED)
@@ -6,6 +6,9 @@ find_path(POISE_GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(POISE_GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(POISE_GMP_LIBRARY gmp REQUIRED)
 
+if(NOT "stability" IN_LIST POISE_MODULES OR NOT "io" IN_LIST POISE_MODULES)
+  return()  # development builds that skip the statics modules
+endif()
 set(_tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_random.cpp)
 list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/oracle_random.cpp ${CMAKE_CURRENT_SOURCE_DIR}/certify.cpp)
 add_executable(test_tools ${_tools_sources} $<TARGET_OBJECTS:poise_test_main>)

@@ -113,8 +113,8 @@ void setup_certify(CLI::App& app) {
                                       "all must hold")
       ->required();
   cmd->add_option("--cg-box", o->box,
-                  "closed CG box xmin,ymin,xmax,ymax in the world frame [m], exact numbers (0.1 or 1/3); use "
-                  "--cg-box=-1,0,1,2 when xmin is negative")
+                  "closed CG box xmin,ymin,xmax,ymax in the world frame [m], exact numbers (0.1 or 1/3), "
+                  "e.g. --cg-box -0.1,0.7,0.1,0.9")
       ->required();
   cmd->add_flag("--json", o->json, "print the certificate as JSON (exact rationals as strings)");
   cmd->callback([o] { run_certify(*o); });
