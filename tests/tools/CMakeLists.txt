@@ -25,9 +25,3 @@ if(TARGET poise_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:poise_cli>
       ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_tmp)
 endif()
-
-# installed-package consumer test: defined in tests/install/CMakeLists.txt; included from here until
-# `install` is among the test directories of tests/CMakeLists.txt (whichever comes first defines it)
-if(EXISTS ${PROJECT_SOURCE_DIR}/examples/consumer/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/install ${CMAKE_CURRENT_BINARY_DIR}/install)
-endif()

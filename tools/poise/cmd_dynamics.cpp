@@ -1,4 +1,5 @@
 // `poise dynamics MODEL`: joint torques and joint-axis reaction forces (JARF) by the recursive DeNOC inverse
+// poise-module: dyn
 // dynamics, or accelerations by the O(n) forward dynamics, and on request GIM/MCI/VCI/gravity and their
 // reaction counterparts, for a URDF or a JSON DH model (lib/poise/dyn/README.md).
 #include <iomanip>
