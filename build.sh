@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # poise build driver: installs what is missing (Debian 12, as root), configures and builds Release into
 # build/, then runs the requested job.
-#   ./build.sh demo      region plotter on the bundled stairs scene
+#   ./build.sh demo      region plotter on the bundled stairs scene (figure in build/demo/)
 #   ./build.sh test      the whole test suite (ctest)
 #   ./build.sh figures   regenerate every figure in figures/
 #   ./build.sh bench     run the benchmarks (Google Benchmark), results on stdout
@@ -47,9 +47,8 @@ case "$job" in
     install_missing; configure_and_build ;;
   demo)
     install_missing; configure_and_build
-    # the main job on the bundled stairs scene
-    "$BUILD_DIR/tools/poise/poise" region examples/stairs.json
-    echo "build.sh: demo done (exact region printed above; JSON: $BUILD_DIR/tools/poise/poise region examples/stairs.json --json)" ;;
+    # the region plotter on the bundled stairs scene (prints where the figures are)
+    "$BUILD_DIR/tools/poise/poise" demo --out-dir "$BUILD_DIR/demo" ;;
   test)
     install_missing; configure_and_build
     (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS") ;;

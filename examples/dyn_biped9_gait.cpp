@@ -2,7 +2,7 @@
 // with the LIPM-based trajectory (step length 0.06 m, clearance 0.03 m, step time 1.1 s): joint torques
 // and joint-axis reaction forces (JARF) over the gait, like thesis Figs. 3.8-3.9.
 //
-// Two routes (figures/dyn/README.md):
+// Two routes (figures/README.md, dynamics section):
 //  * compliant ground, as the thesis code (ReDySim): the joint angles follow the thesis trajectory
 //    formulas (trajectory.m: LIPM hip, cosine swing foot, planar IK with thigh 0.108 m and shank 0.100 m),
 //    the 6 base coordinates are integrated (RK4) under gravity and the ground model of fcalc.m (spring

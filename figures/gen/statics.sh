@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every statics figure of issue 4 (figures/statics/*.svg and *.png) from the scenes in examples/
 # with the poise CLI; run by `./build.sh figures` with POISE=<path of the poise binary>. The table that maps
-# each figure to the thesis figure is figures/statics/README.md.
+# each figure to the thesis figure is figures/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 POISE=${POISE:-build/tools/poise/poise}

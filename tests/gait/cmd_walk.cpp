@@ -68,7 +68,7 @@ TEST_CASE("poise walk: exit status 1 for a fall, 2 for bad input", "[gait]") {
   if (!have_poise()) {
     return;
   }
-  // the valley with the circle gains falls in step 3 (figures/gait/README.md)
+  // the valley with the circle gains falls in step 3 (figures/README.md)
   CHECK(run("walk " + kExamples + "circle_valley.json").status == 1);
   const std::string bad = std::string(POISE_BINARY_DIR) + "/test_gait_bad_walker.json";
   std::ofstream(bad) << R"({"format": "poise-walker/1", "model": "kneed", "gains": {"kp": "six", "kd": 0}})";

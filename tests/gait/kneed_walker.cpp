@@ -273,7 +273,7 @@ TEST_CASE("walk: kneed walker on the other grounds of the thesis", "[gait]") {
       CHECK(r.steps[k].length > 0.1);
     }
   }
-  // the valley and an ascending slope run without error (they need other gains: see figures/gait/README.md)
+  // the valley and an ascending slope run without error (they need other gains: see figures/README.md)
   for (const Ground& g : {valley, up}) {
     Walker w = level_walker();
     w.ground = g;

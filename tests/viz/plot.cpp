@@ -213,7 +213,6 @@ TEST_CASE("plot_scene: V-groove shows the four-bar's pole, inflection circle and
   o.p_WG = in.read.scene.p_WG;
   std::string svg = (out_dir() / "v_groove_modes.svg").string();
   poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, o, {svg, ""});
-#ifdef POISE_HAVE_STABILITY_REGION
   CHECK(r.count("modes") >= 3);  // circle, pole, J_g
   CHECK(r.has("stability"));
   CHECK(occurrences(slurp(svg), poise::viz::layer_colour_svg("modes")) >= 1);
@@ -227,9 +226,6 @@ TEST_CASE("plot_scene: V-groove shows the four-bar's pole, inflection circle and
   }
   CHECK(jg);
   CHECK(r.cg_verdict == "stable");  // y_G = 4 < 9/2
-#else
-  CHECK(r.has("strip"));
-#endif
 }
 
 

@@ -7,9 +7,7 @@
 #include "poise/io/stance_builder.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/viz/sweep.hpp"
-#ifdef POISE_HAVE_STABILITY
 #include "poise/stability/stability_at.hpp"
-#endif
 
 namespace {
 
@@ -53,12 +51,8 @@ TEST_CASE("sweep_cg: V-groove map matches T8's closed form", "[viz]") {
       INFO("x = " << poise::geom::to_double(gx.at(i)) << ", y = " << poise::geom::to_double(gy.at(j)));
       CgClass expected = CgClass::None;
       if (gx.at(i) == FT(3) / 2) {
-#ifdef POISE_HAVE_STABILITY
         FT y = gy.at(j);
         expected = y < FT(9) / 2 ? CgClass::Stable : y == FT(9) / 2 ? CgClass::Critical : CgClass::Unstable;
-#else
-        expected = CgClass::Equilibrium;
-#endif
       }
       CHECK(r.at(i, j) == expected);
     }
@@ -83,7 +77,6 @@ TEST_CASE("sweep_cg: steep stairs, equilibrium exactly on the T15f strip", "[viz
 }
 
 
-#ifdef POISE_HAVE_STABILITY
 TEST_CASE("sweep_cg: classes agree with stability_at at every grid point (threads vs one call)", "[viz]") {
   // independent route: a direct single-threaded stability_at on the original scene at each grid point
   for (const char* name : {"stairs", "curve_c", "rocking_stone", "disc_in_bowl"}) {
@@ -100,10 +93,9 @@ TEST_CASE("sweep_cg: classes agree with stability_at at every grid point (thread
     }
   }
 }
-#endif
 
 
-#if defined(POISE_CLI) && defined(POISE_HAVE_STABILITY)
+#if defined(POISE_CLI)
 TEST_CASE("poise sweep: CSV classes agree with poise check at sampled grid points", "[viz]") {
   std::string scene = std::string(POISE_SOURCE_DIR) + "/examples/rocking_stone.json";
   std::string base = std::string(POISE_BINARY_DIR) + "/tests/viz/out/rock_map";

@@ -251,4 +251,112 @@ std::string describe_json(const JsonValue& v) {
   return "an unknown value";
 }
 
+
+std::string json_path_index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+
+void JsonChecker::fail(const std::string& path, const std::string& expected, const std::string& found) const {
+  throw SceneError(file_, path, expected, found);
+}
+
+
+void JsonChecker::warn_unknown(const JsonValue& obj, const std::string& path,
+                               std::initializer_list<const char*> known) {
+  for (const auto& m : obj.members) {
+    bool ok = false;
+    for (const char* k : known) {
+      ok = ok || m.first == k;
+    }
+    if (!ok) {
+      std::string shown = json_path_member("", m.first);  // the key itself, quoted when odd
+      if (shown.size() >= 2 && shown.front() == '[') {
+        shown = shown.substr(1, shown.size() - 2);
+      }
+      warnings.push_back(file_ + ": " + json_path_member(path, m.first) + ": unknown field '" + shown +
+                         "' (ignored)");
+    }
+  }
+}
+
+
+void JsonChecker::warn(const std::string& path, const std::string& what) {
+  warnings.push_back(file_ + ": " + path + ": " + what);
+}
+
+
+void JsonChecker::note(const std::string& path, const std::string& what) {
+  notes.push_back(file_ + ": " + path + ": " + what);
+}
+
+
+const JsonValue& JsonChecker::require(const JsonValue& obj, const std::string& path, const std::string& key,
+                                      const std::string& expected) const {
+  const JsonValue* v = obj.find(key);
+  if (!v) {
+    fail(json_path_member(path, key), expected, "missing");
+  }
+  return *v;
+}
+
+
+void JsonChecker::require_object(const JsonValue& v, const std::string& path, const std::string& expected) const {
+  if (v.kind != JsonValue::Kind::Object) {
+    fail(path, expected, describe_json(v));
+  }
+}
+
+
+geom::FT JsonChecker::number(const JsonValue& v, const std::string& path) const {
+  if (v.kind == JsonValue::Kind::Number) {
+    if (!v.number) {
+      fail(path, "a number with a decimal exponent within +-400", describe_json(v));
+    }
+    return *v.number;
+  }
+  if (v.kind == JsonValue::Kind::String) {
+    if (std::optional<geom::FT> x = geom::parse_exact(v.text)) {
+      return *x;
+    }
+  }
+  fail(path, "a number or a rational string \"a/b\"", describe_json(v));
+}
+
+
+geom::FT JsonChecker::positive(const JsonValue& v, const std::string& path) const {
+  geom::FT x = number(v, path);
+  if (!CGAL::is_positive(x)) {
+    fail(path, "a number > 0", describe_json(v));
+  }
+  return x;
+}
+
+
+std::optional<geom::FT> JsonChecker::opt_number(const JsonValue& obj, const std::string& path,
+                                                const char* key) const {
+  if (const JsonValue* v = obj.find(key)) {
+    return number(*v, json_path_member(path, key));
+  }
+  return std::nullopt;
+}
+
+
+std::pair<geom::FT, geom::FT> JsonChecker::pair(const JsonValue& v, const std::string& path,
+                                                const std::string& shape) const {
+  std::string expected = shape + ": an array of 2 numbers";
+  if (v.kind != JsonValue::Kind::Array) {
+    fail(path, expected, describe_json(v));
+  }
+  if (v.items.size() != 2) {
+    fail(path, expected,
+         "an array of " + std::to_string(v.items.size()) + " element" + (v.items.size() == 1 ? "" : "s"));
+  }
+  return {number(v.items[0], json_path_index(path, 0)), number(v.items[1], json_path_index(path, 1))};
+}
+
+
+geom::Point2 JsonChecker::point(const JsonValue& v, const std::string& path) const {
+  auto xy = pair(v, path, "[x, y]");
+  return geom::Point2(xy.first, xy.second);
+}
+
 }  // namespace poise::io

@@ -3,6 +3,7 @@
 // double), built from nlohmann-json's SAX events, with duplicate-key detection and JSON paths for messages.
 // Internal to io/ (the scene reader and its tests); not a general JSON library.
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -46,5 +47,40 @@ std::string json_path_member(const std::string& path, const std::string& key);
 
 /// A string quoted as a JSON string literal (escapes applied), cut to about 80 characters.
 std::string quote_json(const std::string& s);
+
+/// JSON path of element i of the array at `path`: "contacts" + 1 → "contacts[1]".
+std::string json_path_index(const std::string& path, std::size_t i);
+
+/// The checks that the scene reader and the stance builder share: typed access to an exact document that throws
+/// SceneError(file, path, expected, found) on bad input, and collects warnings and notes prefixed "FILE: PATH: ".
+class JsonChecker {
+ public:
+  explicit JsonChecker(std::string file) : file_(std::move(file)) {}
+
+  std::vector<std::string> warnings, notes;
+
+  const std::string& file() const { return file_; }
+  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const;
+  /// every member of `obj` not in `known` becomes a warning "unknown field 'x' (ignored)"
+  void warn_unknown(const JsonValue& obj, const std::string& path, std::initializer_list<const char*> known);
+  void warn(const std::string& path, const std::string& what);
+  void note(const std::string& path, const std::string& what);
+
+  /// member `key` of `obj`, or fail with found "missing"
+  const JsonValue& require(const JsonValue& obj, const std::string& path, const std::string& key,
+                           const std::string& expected) const;
+  void require_object(const JsonValue& v, const std::string& path, const std::string& expected) const;
+  /// an exact number: a JSON number, or a string "a/b" (or a decimal) giving a rational
+  geom::FT number(const JsonValue& v, const std::string& path) const;
+  geom::FT positive(const JsonValue& v, const std::string& path) const;
+  /// member `key` as a number, if present
+  std::optional<geom::FT> opt_number(const JsonValue& obj, const std::string& path, const char* key) const;
+  /// [a, b] of two exact numbers; `shape` names the pair in messages, e.g. "[x, y]"
+  std::pair<geom::FT, geom::FT> pair(const JsonValue& v, const std::string& path, const std::string& shape) const;
+  geom::Point2 point(const JsonValue& v, const std::string& path) const;
+
+ private:
+  std::string file_;
+};
 
 }  // namespace poise::io

@@ -8,13 +8,10 @@
 #include <map>
 #include <sstream>
 
-#include <CGAL/Fraction_traits.h>
 
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
-#ifdef POISE_IO_BUILDERS
 #include "poise/io/stance_builder.hpp"
-#endif
 
 namespace poise::io {
 
@@ -48,117 +45,14 @@ using stability::Scene;
 using Kind = JsonValue::Kind;
 
 const char* const kFormatTag = "poise-scene/1";
-const char* const kNumberExpected = "a number or a rational string \"a/b\"";
 
 std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
-std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-// deg reduced exactly into [0, 360): unit_vector_from_deg reduces by repeated ±360, so huge angles must not
-// reach it unreduced
-FT reduce_degrees(const FT& deg) {
-  using ET = FT::ET;
-  using FracTraits = CGAL::Fraction_traits<ET>;
-  using Integer = FracTraits::Numerator_type;
-  Integer num, den;
-  FracTraits::Decompose()(CGAL::exact(deg / FT(360)), num, den);
-  if (CGAL::is_negative(den)) {
-    num = -num;
-    den = -den;
-  }
-  Integer q = num / den;  // truncates toward zero
-  if (CGAL::is_negative(num) && q * den != num) {
-    q = q - Integer(1);  // floor
-  }
-  return deg - FT(360) * FT(FracTraits::Compose()(q, Integer(1)));
-}
+std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
 
 // the state of one read: file name for messages, warnings and notes collected on the way
-class Reader {
+class Reader : public JsonChecker {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  std::vector<std::string> warnings, notes;
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
-    throw SceneError(file_, path, expected, found);
-  }
-
-  // every member of `obj` that is not in `known` becomes a warning
-  void warn_unknown(const JsonValue& obj, const std::string& path, std::initializer_list<const char*> known) {
-    for (const auto& m : obj.members) {
-      bool ok = false;
-      for (const char* k : known) {
-        ok = ok || m.first == k;
-      }
-      if (!ok) {
-        std::string shown = json_path_member("", m.first);  // the key itself, quoted when odd
-        if (shown.size() >= 2 && shown.front() == '[') {
-          shown = shown.substr(1, shown.size() - 2);
-        }
-        warnings.push_back(file_ + ": " + join(path, m.first) + ": unknown field '" + shown + "' (ignored)");
-      }
-    }
-  }
-
-  void warn(const std::string& path, const std::string& what) { warnings.push_back(file_ + ": " + path + ": " + what); }
-  void note(const std::string& path, const std::string& what) { notes.push_back(file_ + ": " + path + ": " + what); }
-
-  const JsonValue& require(const JsonValue& obj, const std::string& path, const std::string& key,
-                           const std::string& expected) const {
-    const JsonValue* v = obj.find(key);
-    if (!v) {
-      fail(join(path, key), expected, "missing");
-    }
-    return *v;
-  }
-
-  void require_object(const JsonValue& v, const std::string& path, const std::string& expected) const {
-    if (v.kind != Kind::Object) {
-      fail(path, expected, describe_json(v));
-    }
-  }
-
-  // an exact number: a JSON number, or a string "a/b" (or a decimal) giving a rational
-  FT number(const JsonValue& v, const std::string& path) const {
-    if (v.kind == Kind::Number) {
-      if (!v.number) {
-        fail(path, "a number with a decimal exponent within +-400", describe_json(v));
-      }
-      return *v.number;
-    }
-    if (v.kind == Kind::String) {
-      if (std::optional<FT> x = geom::parse_exact(v.text)) {
-        return *x;
-      }
-    }
-    fail(path, kNumberExpected, describe_json(v));
-  }
-
-  FT positive(const JsonValue& v, const std::string& path) const {
-    FT x = number(v, path);
-    if (!CGAL::is_positive(x)) {
-      fail(path, "a number > 0", describe_json(v));
-    }
-    return x;
-  }
-
-  // [a, b] of two exact numbers; `shape` names the pair in messages, e.g. "[x, y]"
-  std::pair<FT, FT> pair(const JsonValue& v, const std::string& path, const std::string& shape) const {
-    std::string expected = shape + ": an array of 2 numbers";
-    if (v.kind != Kind::Array) {
-      fail(path, expected, describe_json(v));
-    }
-    if (v.items.size() != 2) {
-      fail(path, expected, "an array of " + std::to_string(v.items.size()) + " element" +
-                               (v.items.size() == 1 ? "" : "s"));
-    }
-    return {number(v.items[0], index(path, 0)), number(v.items[1], index(path, 1))};
-  }
-
-  Point2 point(const JsonValue& v, const std::string& path) const {
-    auto xy = pair(v, path, "[x, y]");
-    return Point2(xy.first, xy.second);
-  }
+  using JsonChecker::JsonChecker;
 
   // one side's curve object; `body`: the m-curve (convex → +r), else the f-curve (convex → −r)
   Curve curve(const JsonValue& v, const std::string& path, bool body) {
@@ -239,7 +133,7 @@ class Reader {
     } else {
       std::string dpath = join(path, "normal_deg");
       FT deg = number(*normal_deg, dpath);
-      c.n_W = geom::unit_vector_from_deg(reduce_degrees(deg));
+      c.n_W = geom::unit_vector_from_deg(deg);
       c.normal_from_deg = true;
       note(dpath, "the normal of contact " + c.id + " is a rational unit vector within 1e-15 rad of " +
                       (normal_deg->text.size() > 80 ? normal_deg->text.substr(0, 80) + "..." : normal_deg->text) +
@@ -379,8 +273,6 @@ class Reader {
     return s;
   }
 
- private:
-  std::string file_;
 };
 
 // "dir/stairs.json" → "stairs"
@@ -402,12 +294,10 @@ std::string default_scene_name(const std::string& source_name) {
 
 SceneReadResult read_scene_string(const std::string& text, const std::string& source_name) {
   JsonValue root = parse_json_exact(text, source_name);
-#ifdef POISE_IO_BUILDERS
   // terrain + feet (stance_builder.hpp): the builder reads its fields and hands the rest back to this reader
   if (root.kind == Kind::Object && (root.find("terrain") || root.find("feet"))) {
     return read_scene_with_builders_string(text, source_name).read;
   }
-#endif
   Reader reader(source_name);
   SceneReadResult r;
   r.scene = reader.scene(root, default_scene_name(source_name));

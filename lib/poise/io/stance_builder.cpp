@@ -20,10 +20,9 @@ using stability::Contact;
 using stability::Curve;
 using Kind = JsonValue::Kind;
 
-const char* const kNumberExpected = "a number or a rational string \"a/b\"";
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
+std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
 
 // JSON string literal with escapes (full length: this text is re-read, not shown)
 std::string json_string(const std::string& s) {
@@ -102,75 +101,9 @@ struct Piece {
   std::optional<FT> through_tilt_deg;
 };
 
-class Builder {
+class Builder : public JsonChecker {
  public:
-  explicit Builder(std::string file) : file_(std::move(file)) {}
-
-  std::vector<std::string> warnings, notes;
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
-    throw SceneError(file_, path, expected, found);
-  }
-
-  void warn_unknown(const JsonValue& obj, const std::string& path, std::initializer_list<const char*> known) {
-    for (const auto& m : obj.members) {
-      bool ok = false;
-      for (const char* k : known) {
-        ok = ok || m.first == k;
-      }
-      if (!ok) {
-        warnings.push_back(file_ + ": " + join(path, m.first) + ": unknown field '" + m.first + "' (ignored)");
-      }
-    }
-  }
-
-  void note(const std::string& path, const std::string& what) { notes.push_back(file_ + ": " + path + ": " + what); }
-
-  const JsonValue& require(const JsonValue& obj, const std::string& path, const std::string& key,
-                           const std::string& expected) const {
-    const JsonValue* v = obj.find(key);
-    if (!v) {
-      fail(join(path, key), expected, "missing");
-    }
-    return *v;
-  }
-
-  FT number(const JsonValue& v, const std::string& path) const {
-    if (v.kind == Kind::Number) {
-      if (!v.number) {
-        fail(path, "a number with a decimal exponent within +-400", describe_json(v));
-      }
-      return *v.number;
-    }
-    if (v.kind == Kind::String) {
-      if (std::optional<FT> x = geom::parse_exact(v.text)) {
-        return *x;
-      }
-    }
-    fail(path, kNumberExpected, describe_json(v));
-  }
-
-  FT positive(const JsonValue& v, const std::string& path) const {
-    FT x = number(v, path);
-    if (!CGAL::is_positive(x)) {
-      fail(path, "a number > 0", describe_json(v));
-    }
-    return x;
-  }
-
-  std::optional<FT> opt_number(const JsonValue& obj, const std::string& path, const char* key) const {
-    if (const JsonValue* v = obj.find(key)) {
-      return number(*v, join(path, key));
-    }
-    return std::nullopt;
-  }
-
-  Point2 point(const JsonValue& v, const std::string& path) const {
-    if (v.kind != Kind::Array || v.items.size() != 2) {
-      fail(path, "[x, y]: an array of 2 numbers", describe_json(v));
-    }
-    return Point2(number(v.items[0], index(path, 0)), number(v.items[1], index(path, 1)));
-  }
+  using JsonChecker::JsonChecker;
 
   long integer(const JsonValue& v, const std::string& path, long lo, long hi) const {
     FT x = number(v, path);
@@ -188,17 +121,6 @@ class Builder {
     return v.text;
   }
 
-  // exact unit vector at `deg` from +x (CCW), with the reader's note
-  static Vector2 reduced_unit(const FT& deg) {
-    FT d = deg;
-    while (d >= FT(360)) {
-      d -= FT(360);
-    }
-    while (d < FT(0)) {
-      d += FT(360);
-    }
-    return geom::unit_vector_from_deg(d);
-  }
 
   Vector2 unit_deg(const FT& deg, const std::string& path, const JsonValue& v, const std::string& what) {
     if (CGAL::abs(deg) > FT(720)) {
@@ -206,7 +128,7 @@ class Builder {
     }
     note(path, what + " is a rational unit vector within 1e-15 rad of " + describe_json(v) + " degrees (" +
                    geom::to_decimal_string(deg) + " from +x)");
-    return reduced_unit(deg);
+    return geom::unit_vector_from_deg(deg);
   }
 
   // ---- terrain -------------------------------------------------------------------------------------------
@@ -377,7 +299,7 @@ class Builder {
     auto forbid = [&](std::initializer_list<const char*> keys) {
       for (const char* key : keys) {
         if (v.find(key)) {
-          fail(join(path, key), "no " + std::string(key) + " on a " + type + " piece (see README-builders.md)",
+          fail(join(path, key), "no " + std::string(key) + " on a " + type + " piece (see README.md, section Scene builders)",
                describe_json(*v.find(key)));
         }
       }
@@ -417,7 +339,7 @@ class Builder {
         n = unit_deg(number(*tdv, tpath) + FT(90), tpath, *tdv, "the normal of foot " + f.id);
       } else if (p.through_tilt_deg) {
         // the same rational unit vector as the piece's through normal
-        n = reduced_unit(*p.through_tilt_deg + FT(90));
+        n = geom::unit_vector_from_deg(*p.through_tilt_deg + FT(90));
       } else {
         fail(tpath, "the normal's tilt from vertical [deg] (CCW positive)", "missing");
       }
@@ -486,8 +408,6 @@ class Builder {
     geometry.feet.push_back(f);
   }
 
- private:
-  std::string file_;
 };
 
 // extents of flat/incline pieces for drawing: given from/to, else the feet's span plus a margin

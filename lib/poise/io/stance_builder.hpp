@@ -2,7 +2,7 @@
 // Scene builders: terrain (flat, stairs, incline, circular hill/valley, piecewise) and feet (point, flat, arc)
 // placed on it; the builder derives the low-level contacts of scene-format.md exactly (points, normals,
 // signed radii of curvature, friction) and keeps the exact geometry for drawing. Fields are documented in
-// lib/poise/io/README-builders.md. Frame W (x right, y up), metres; angles only in `*_deg` fields.
+// README.md, section "Scene builders". Frame W (x right, y up), metres; angles only in `*_deg` fields.
 
 #include <optional>
 #include <string>

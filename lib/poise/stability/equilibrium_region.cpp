@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/exact_rref.hpp"
 
 namespace poise::stability {
 
@@ -37,36 +38,7 @@ Loads loads(const Scene& scene) {
 
 using Col = std::array<FT, 3>;
 
-// reduced row echelon form of a rows×cols matrix (rows = 3), in place; returns the pivot columns
-std::vector<std::size_t> rref(std::vector<std::vector<FT>>& M, std::size_t ncols) {
-  std::vector<std::size_t> pivots;
-  std::size_t r = 0;
-  for (std::size_t c = 0; c < ncols && r < M.size(); ++c) {
-    std::size_t p = r;
-    while (p < M.size() && CGAL::is_zero(M[p][c])) {
-      ++p;
-    }
-    if (p == M.size()) {
-      continue;
-    }
-    std::swap(M[p], M[r]);
-    FT inv = FT(1) / M[r][c];
-    for (FT& v : M[r]) {
-      v *= inv;
-    }
-    for (std::size_t q = 0; q < M.size(); ++q) {
-      if (q != r && !CGAL::is_zero(M[q][c])) {
-        FT f = M[q][c];
-        for (std::size_t k = 0; k < M[q].size(); ++k) {
-          M[q][k] -= f * M[r][k];
-        }
-      }
-    }
-    pivots.push_back(c);
-    ++r;
-  }
-  return pivots;
-}
+using detail::rref;
 
 // α > 0 with Σ α_j cols[j] = b, when the columns are independent and b is in their span with all
 // coefficients strictly positive

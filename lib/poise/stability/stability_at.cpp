@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/exact_rref.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
 // The core routine (statics.md §4.5 generalised to the admissible motions of scene-format.md).
@@ -47,36 +48,7 @@ Vec3 row_of(const Vector2& n, const Point2& C) { return {n.x(), n.y(), cross(C -
 
 // --- exact dense linear algebra (3 columns) ---
 
-// reduced row echelon form in place (augmented columns beyond `ncols` are carried along); pivot columns
-std::vector<std::size_t> rref(std::vector<std::vector<FT>>& M, std::size_t ncols) {
-  std::vector<std::size_t> pivots;
-  std::size_t r = 0;
-  for (std::size_t c = 0; c < ncols && r < M.size(); ++c) {
-    std::size_t p = r;
-    while (p < M.size() && CGAL::is_zero(M[p][c])) {
-      ++p;
-    }
-    if (p == M.size()) {
-      continue;
-    }
-    std::swap(M[p], M[r]);
-    FT inv = FT(1) / M[r][c];
-    for (FT& v : M[r]) {
-      v *= inv;
-    }
-    for (std::size_t q = 0; q < M.size(); ++q) {
-      if (q != r && !CGAL::is_zero(M[q][c])) {
-        FT f = M[q][c];
-        for (std::size_t k = 0; k < M[q].size(); ++k) {
-          M[q][k] -= f * M[r][k];
-        }
-      }
-    }
-    pivots.push_back(c);
-    ++r;
-  }
-  return pivots;
-}
+using detail::rref;
 
 std::size_t rank_of(const std::vector<Vec3>& rows) {
   std::vector<std::vector<FT>> M;

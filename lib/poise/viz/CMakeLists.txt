@@ -2,27 +2,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
-# the scene builders live in io/ (stance_builder.cpp, a new file of this issue); until io's CMakeLists.txt
-# lists it, add it to poise_io from here (viz is configured after io) and switch on the reader's hook
-# (POISE_IO_BUILDERS: read_scene_* accept terrain + feet)
-if(TARGET poise_io AND EXISTS ${PROJECT_SOURCE_DIR}/lib/poise/io/stance_builder.cpp)
-  get_target_property(_poise_io_srcs poise_io SOURCES)
-  if(NOT _poise_io_srcs MATCHES "stance_builder.cpp")
-    target_sources(poise_io PRIVATE ${PROJECT_SOURCE_DIR}/lib/poise/io/stance_builder.cpp)
-    target_compile_definitions(poise_io PRIVATE POISE_IO_BUILDERS=1)
-  endif()
-endif()
 poise_module(viz SOURCES plot.cpp sweep.cpp DEPS poise_io poise_stability poise_geom PkgConfig::CAIRO
   Threads::Threads)
-# the stability core (stability_at.cpp, another engineer's) is drawn and swept once its code exists
-if(EXISTS ${PROJECT_SOURCE_DIR}/lib/poise/stability/stability_at.cpp)
-  target_compile_definitions(poise_viz PUBLIC POISE_HAVE_STABILITY=1)
-endif()
-# the exact stability region is drawn once its definition exists (checked at configure time)
-set(_poise_sr_cpp ${PROJECT_SOURCE_DIR}/lib/poise/stability/stability_region.cpp)
-if(EXISTS ${PROJECT_SOURCE_DIR}/lib/poise/stability/stability_at.cpp AND EXISTS ${_poise_sr_cpp})
-  file(STRINGS ${_poise_sr_cpp} _poise_sr_def REGEX "^StabilityRegion stability_region\\(")
-  if(_poise_sr_def)
-    target_compile_definitions(poise_viz PUBLIC POISE_HAVE_STABILITY_REGION=1)
-  endif()
-endif()

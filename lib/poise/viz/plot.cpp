@@ -15,12 +15,8 @@
 #include "poise/core/check.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/equilibrium_region.hpp"
-#ifdef POISE_HAVE_STABILITY
 #include "poise/stability/stability_at.hpp"
-#endif
-#ifdef POISE_HAVE_STABILITY_REGION
 #include "poise/stability/stability_region.hpp"
-#endif
 
 namespace poise::viz {
 
@@ -292,7 +288,6 @@ std::vector<P> view_poly(const View& v) {
   return {{v.xmin - mx, v.ymin - my}, {v.xmax + mx, v.ymin - my}, {v.xmax + mx, v.ymax + my}, {v.xmin - mx, v.ymax + my}};
 }
 
-#ifdef POISE_HAVE_STABILITY
 ModeD mode_d(const stability::MotionMode& m) {
   ModeD md;
   md.name = m.name;
@@ -311,7 +306,6 @@ ModeD mode_d(const stability::MotionMode& m) {
   }
   return md;
 }
-#endif
 
 Data prepare(const stability::Scene& scene, const PlotOptions& o) {
   Data d;
@@ -350,7 +344,6 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
   if (o.p_WG) {
     d.cg = dbl(*o.p_WG);
   }
-#ifdef POISE_HAVE_STABILITY_REGION
   try {
     stability::StabilityRegion sr = stability::stability_region(scene);
     d.have_region = true;
@@ -404,8 +397,6 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
     d.stability_text.push_back("stability not computed (see warning)");
     d.warnings.push_back(std::string("stability region not computed: ") + e.what());
   }
-#endif
-#ifdef POISE_HAVE_STABILITY
   if (o.p_WG) {
     stability::StabilityVerdict v = stability::stability_at(scene, d.region, *o.p_WG);
     d.cg_class = classify_cg(scene, *o.p_WG);
@@ -422,12 +413,6 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
       }
     }
   }
-#else
-  if (o.p_WG) {
-    d.cg_class = classify_cg(scene, *o.p_WG);
-    d.cg_reason = stability::equilibrium_at(scene, d.region, *o.p_WG).reason;
-  }
-#endif
   return d;
 }
 

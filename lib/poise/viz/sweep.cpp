@@ -8,9 +8,7 @@
 #include "poise/core/check.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/equilibrium_region.hpp"
-#ifdef POISE_HAVE_STABILITY
 #include "poise/stability/stability_at.hpp"
-#endif
 
 namespace poise::viz {
 
@@ -46,12 +44,6 @@ stability::Scene deep_copy(const stability::Scene& s) {
   return c;
 }
 
-#ifndef POISE_HAVE_STABILITY
-CgClass classify_with_region(const stability::Scene& scene, const stability::EquilibriumRegion& region,
-                             const Point2& p_WG) {
-  return stability::equilibrium_at(scene, region, p_WG).equilibrium ? CgClass::Equilibrium : CgClass::None;
-}
-#endif
 
 }  // namespace
 
@@ -107,16 +99,11 @@ std::size_t SweepResult::count(CgClass c) const { return static_cast<std::size_t
 
 
 bool sweep_decides_stability() {
-#ifdef POISE_HAVE_STABILITY
   return true;
-#else
-  return false;
-#endif
 }
 
 
 CgClass classify_cg(const stability::Scene& scene, const Point2& p_WG) {
-#ifdef POISE_HAVE_STABILITY
   switch (stability::stability_at(scene, p_WG).stability) {
     case stability::Stability::Stable: return CgClass::Stable;
     case stability::Stability::Critical: return CgClass::Critical;
@@ -124,9 +111,6 @@ CgClass classify_cg(const stability::Scene& scene, const Point2& p_WG) {
     case stability::Stability::None: return CgClass::None;
   }
   return CgClass::None;
-#else
-  return classify_with_region(scene, stability::equilibrium_region(scene), p_WG);
-#endif
 }
 
 
@@ -156,18 +140,11 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
     try {
       const stability::Scene& s = copies[t];
       GridAxis ax{fresh(gx.a), fresh(gx.b), gx.n}, ay{fresh(gy.a), fresh(gy.b), gy.n};
-#ifndef POISE_HAVE_STABILITY
-      stability::EquilibriumRegion region = stability::equilibrium_region(s);
-#endif
       for (std::size_t j = next_row++; j < ay.n; j = next_row++) {
         FT yj = ay.at(j);
         for (std::size_t i = 0; i < ax.n; ++i) {
           Point2 G(ax.at(i), yj);
-#ifdef POISE_HAVE_STABILITY
           r.cls[j * ax.n + i] = classify_cg(s, G);
-#else
-          r.cls[j * ax.n + i] = classify_with_region(s, region, G);
-#endif
           ++done;
         }
       }
