@@ -1,6 +1,7 @@
 #include "poise/geom/exact_input.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <catch2/catch.hpp>
 
@@ -52,4 +53,14 @@ TEST_CASE("unit_vector_from_deg: huge angles reduce exactly modulo 360", "[geom]
   CHECK(poise::geom::unit_vector_from_deg(FT(-240)) == poise::geom::unit_vector_from_deg(FT(120)));
   CHECK(poise::geom::unit_vector_from_deg(FT(-180)) == poise::geom::Vector2(-1, 0));
   CHECK(poise::geom::unit_vector_from_deg(FT(540)) == poise::geom::Vector2(-1, 0));
+}
+
+TEST_CASE("to_double: the nearest double, not a truncation", "[geom]") {
+  // expected: the C library's correctly rounded strtod of the same decimal text (an independent conversion)
+  for (const char* d : {"0.8", "0.1", "-0.3", "1.18", "-0.02", "123456.789", "1e-300", "2.5", "0.7999999999999999"}) {
+    CHECK(poise::geom::to_double(*parse_exact(d)) == std::strtod(d, nullptr));
+  }
+  // 1/3 and 2/3: nearest doubles of the exact values (long double route, 64-bit significand)
+  CHECK(poise::geom::to_double(FT(1) / FT(3)) == static_cast<double>(1.0L / 3.0L));
+  CHECK(poise::geom::to_double(FT(2) / FT(3)) == static_cast<double>(2.0L / 3.0L));
 }

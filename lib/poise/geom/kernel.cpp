@@ -1,7 +1,10 @@
 #include "poise/geom/kernel.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <utility>
 #include <sstream>
 
 #include <CGAL/Fraction_traits.h>
@@ -53,7 +56,26 @@ std::string to_rational_string(const FT& x) {
 }
 
 
-double to_double(const FT& x) { return CGAL::to_double(CGAL::exact(x)); }
+double to_double(const FT& x) {
+  // the nearest double (ties to even): the tight enclosing interval of the exact value, then an exact
+  // comparison with its midpoint (CGAL::to_double of a GMP rational truncates: 4/5 would print 0.7999...)
+  const ET& e = CGAL::exact(x);
+  std::pair<double, double> iv = CGAL::to_interval(e);
+  if (iv.first == iv.second) {
+    return iv.first;
+  }
+  ET mid = (ET(iv.first) + ET(iv.second)) / ET(2);
+  if (e < mid) {
+    return iv.first;
+  }
+  if (e > mid) {
+    return iv.second;
+  }
+  // tie: the one with an even last bit of the significand
+  std::int64_t bits;
+  std::memcpy(&bits, &iv.first, sizeof bits);
+  return (bits & 1) == 0 ? iv.first : iv.second;
+}
 
 
 std::string to_decimal_string(const FT& x) {
