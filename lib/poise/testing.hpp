@@ -118,44 +118,20 @@ inline HasVerdictAtMatcher HasVerdictAt(const geom::Point2& p_WG, stability::Sta
   return HasVerdictAtMatcher(p_WG, want);
 }
 
-/// Matches a scene that is `stable` for every CG of the closed box (certify, exact).
-class IsStableOverMatcher : public testing_detail::MatcherBase<stability::Scene> {
+/// Matches a scene (Arg = Scene) or a list of terrain variants (Arg = vector<Scene>) that is `stable` for every
+/// CG of the closed box (certify, exact).
+template <class Arg>
+class StableOverMatcher : public testing_detail::MatcherBase<Arg> {
  public:
-  explicit IsStableOverMatcher(stability::CgBox box) : box_(std::move(box)) {}
+  StableOverMatcher(stability::CgBox box, const char* subject) : box_(std::move(box)), subject_(subject) {}
 
-  bool match(const stability::Scene& scene) const override {
-    certificate_ = stability::certify(scene, box_);
-    return certificate_->certified;
-  }
-
-  std::string describe() const override {
-    std::string s = "is stable for every CG in " + testing_detail::box_text(box_);
-    if (certificate_) {
-      s += " (poise: " + testing_detail::certificate_text(*certificate_) + ")";
-    }
-    return s;
-  }
-
- private:
-  stability::CgBox box_;
-  mutable std::optional<stability::Certificate> certificate_;
-};
-
-/// Matches a scene that is `stable` for every CG of the box [m, W].
-inline IsStableOverMatcher IsStableOver(const stability::CgBox& box) { return IsStableOverMatcher(box); }
-
-/// Matches a list of scenes (terrain variants) that are all `stable` for every CG of the box.
-class AreStableOverMatcher : public testing_detail::MatcherBase<std::vector<stability::Scene>> {
- public:
-  explicit AreStableOverMatcher(stability::CgBox box) : box_(std::move(box)) {}
-
-  bool match(const std::vector<stability::Scene>& scenes) const override {
+  bool match(const Arg& scenes) const override {
     certificate_ = stability::certify(scenes, box_);
     return certificate_->certified;
   }
 
   std::string describe() const override {
-    std::string s = "are all stable for every CG in " + testing_detail::box_text(box_);
+    std::string s = std::string(subject_) + " stable for every CG in " + testing_detail::box_text(box_);
     if (certificate_) {
       s += " (poise: " + testing_detail::certificate_text(*certificate_) + ")";
     }
@@ -164,11 +140,20 @@ class AreStableOverMatcher : public testing_detail::MatcherBase<std::vector<stab
 
  private:
   stability::CgBox box_;
+  const char* subject_;
   mutable std::optional<stability::Certificate> certificate_;
 };
 
+using IsStableOverMatcher = StableOverMatcher<stability::Scene>;
+using AreStableOverMatcher = StableOverMatcher<std::vector<stability::Scene>>;
+
+/// Matches a scene that is `stable` for every CG of the box [m, W].
+inline IsStableOverMatcher IsStableOver(const stability::CgBox& box) { return IsStableOverMatcher(box, "is"); }
+
 /// Matches scenes that are all `stable` for every CG of the box [m, W].
-inline AreStableOverMatcher AreStableOver(const stability::CgBox& box) { return AreStableOverMatcher(box); }
+inline AreStableOverMatcher AreStableOver(const stability::CgBox& box) {
+  return AreStableOverMatcher(box, "are all");
+}
 
 }  // namespace poise
 

@@ -4,6 +4,9 @@
 
 namespace poise {
 
+/// π (double), for the floating-point modules.
+constexpr double kPi = 3.14159265358979323846;
+
 /// Standard gravity [m/s²], the default of scene and walker files (exactly 981/100 in exact code).
 constexpr double kGravity = 9.81;
 

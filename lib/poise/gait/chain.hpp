@@ -14,6 +14,13 @@ namespace poise::gait {
 
 /// Up to three links: fixed-capacity Eigen types (no heap).
 using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+
+/// The 2-vector (a, b) as a VecN.
+inline VecN vec2(double a, double b) {
+  VecN v(2);
+  v << a, b;
+  return v;
+}
 using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
 
 /// One rigid link of a chain.

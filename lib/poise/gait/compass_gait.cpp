@@ -4,19 +4,9 @@
 #include <cmath>
 
 #include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-VecN vec2(double a, double b) {
-  VecN v(2);
-  v << a, b;
-  return v;
-}
-}  // namespace
-
 
 CompassModel make_compass_model(const CompassParams& p) {
   POISE_CHECK_ARG(p.m >= 0 && p.mH >= 0 && p.m + p.mH > 0, "masses must be >= 0, not both 0");

@@ -4,13 +4,9 @@
 #include <sstream>
 
 #include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 
 double ground_height_world(const Ground& ground, const Eigen::Vector2d& p_WP) {
   switch (ground.type) {

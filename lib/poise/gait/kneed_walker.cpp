@@ -4,21 +4,15 @@
 #include <cmath>
 
 #include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 VecN vec3(double a, double b, double c) {
   VecN v(3);
   v << a, b, c;
-  return v;
-}
-
-VecN vec2(double a, double b) {
-  VecN v(2);
-  v << a, b;
   return v;
 }
 

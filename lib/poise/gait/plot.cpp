@@ -12,11 +12,11 @@
 #include <cairo.h>
 
 #include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct Rgb {
   double r, g, b;

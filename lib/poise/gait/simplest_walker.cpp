@@ -2,19 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-VecN vec2(double a, double b) {
-  VecN v(2);
-  v << a, b;
-  return v;
-}
-}  // namespace
-
 
 Eigen::Vector4d simplest_heel_strike(const Eigen::Vector4d& x) {
   const double c = std::cos(2 * x(0));

@@ -4,11 +4,11 @@
 #include <initializer_list>
 
 #include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 VecN vec(std::initializer_list<double> v) {
   VecN x(static_cast<Eigen::Index>(v.size()));

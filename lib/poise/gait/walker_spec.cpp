@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include "poise/core/constants.hpp"
 
 namespace poise::gait {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 using nlohmann::json;
 
 std::string type_name(const json& j) {
