@@ -40,6 +40,20 @@ inline void add(Scene& s, Contact c) {
   s.contacts.push_back(c);
 }
 
+/// A unit-weight scene with one contact, or with two.
+inline Scene one(const Contact& c) {
+  Scene s = unit_weight_scene();
+  add(s, c);
+  return s;
+}
+
+inline Scene two(const Contact& a, const Contact& b) {
+  Scene s = unit_weight_scene();
+  add(s, a);
+  add(s, b);
+  return s;
+}
+
 inline void add_force(Scene& s, const FT& fx, const FT& fy, const FT& px, const FT& py) {
   stability::AppliedForce f;
   f.f_W = Vector2(fx, fy);

@@ -22,19 +22,6 @@ using poise::geom::to_rational_string;
 
 namespace {
 
-Scene one(const Contact& c) {
-  Scene s = unit_weight_scene();
-  add(s, c);
-  return s;
-}
-
-Scene two(const Contact& a, const Contact& b) {
-  Scene s = unit_weight_scene();
-  add(s, a);
-  add(s, b);
-  return s;
-}
-
 // V̈/W of the unique 1-D second-order sample (a rolling or four-bar mode)
 FT second_order_value(const StabilityVerdict& v) {
   const StabilityVerdict::SecondOrderSample* found = nullptr;

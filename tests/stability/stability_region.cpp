@@ -20,18 +20,6 @@ using Kind = StabilityPiece::Kind;
 
 namespace {
 
-Scene one(const Contact& c) {
-  Scene s = unit_weight_scene();
-  add(s, c);
-  return s;
-}
-Scene two(const Contact& a, const Contact& b) {
-  Scene s = unit_weight_scene();
-  add(s, a);
-  add(s, b);
-  return s;
-}
-
 // a half-line of x = x0 from −∞ up to (x0, y1), end excluded
 void require_half_line_below(const StabilityPiece& p, const FT& x0, const FT& y1) {
   CHECK(p.kind == Kind::HalfLine);
