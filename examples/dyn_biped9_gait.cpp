@@ -52,7 +52,7 @@ struct Series {
     time.push_back(t);
     for (int j = 0; j < 8; ++j) {
       tau[j].push_back(data.tau[6 + j]);
-      jarf[j].push_back(data.jarf[6 + j]);
+      jarf[j].push_back(data.joint_reaction[6 + j]);
     }
     base[0].push_back(q[0]);
     base[1].push_back(q[1]);
@@ -232,7 +232,7 @@ Series compliant_ground(const Model& model, double t_end, double dt_out, double 
       if (t >= 0.1) {
         for (int j = 0; j < 8; ++j) {
           out.peak_tau[j] = std::max(out.peak_tau[j], std::abs(data.tau[6 + j]));
-          out.peak_jarf[j] = std::max(out.peak_jarf[j], std::abs(data.jarf[6 + j]));
+          out.peak_jarf[j] = std::max(out.peak_jarf[j], std::abs(data.joint_reaction[6 + j]));
         }
       }
       const auto k2 = evaluate(t + dt / 2, y + dt / 2 * k1);

@@ -30,10 +30,11 @@ TEST_CASE("denoc_matrices: matrix forms equal the recursions on random trees", "
     const Eigen::VectorXd jarf_m = (D.N_l * D.Nc_d).transpose() * w;
     const Eigen::VectorXd tau = inverse_dynamics(model, data, s.q, s.qd, s.qdd);
     CHECK(rel_diff(tau_m, tau) < 1e-11);
-    CHECK(rel_diff(jarf_m, data.jarf) < 1e-11);
+    CHECK(rel_diff(jarf_m, data.joint_reaction) < 1e-11);
     generalized_inertia(model, data, s.q);
-    CHECK(rel_diff(N.transpose() * D.M * N, data.gim) < 1e-11);
-    CHECK(rel_diff(D.Nc_d.transpose() * D.N_l.transpose() * D.M * N, data.rim, data.gim.norm()) < 1e-11);
+    CHECK(rel_diff(N.transpose() * D.M * N, data.mass_matrix) < 1e-11);
+    CHECK(rel_diff(D.Nc_d.transpose() * D.N_l.transpose() * D.M * N, data.reaction_inertia_matrix,
+                   data.mass_matrix.norm()) < 1e-11);
     // twists t = N qd equal the recursive velocities
     forward_velocities(model, data, s.qd);
     for (int i = 0; i < n; ++i) {

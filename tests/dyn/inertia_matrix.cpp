@@ -39,12 +39,12 @@ TEST_CASE("convective_inertia: dI/dt - 2C is skew-symmetric and C qd = VCI", "[d
       const Eigen::MatrixXd Im = generalized_inertia(model, data, s.q - hstep * s.qd);
       const Eigen::MatrixXd Id = (Ip - Im) / (2 * hstep);
       const Eigen::MatrixXd C = convective_inertia(model, data, s.q, s.qd);
-      const Eigen::MatrixXd Cr = data.rmci;
+      const Eigen::MatrixXd Cr = data.reaction_convective_inertia_matrix;
       const Eigen::MatrixXd S = Id - 2 * C;
       CHECK((S + S.transpose()).cwiseAbs().maxCoeff() < 1e-7 * (1 + Id.cwiseAbs().maxCoeff()));
       const Eigen::VectorXd h = convective_torque(model, data, s.q, s.qd);
       CHECK(rel_diff(C * s.qd, h, 1e-9) < 1e-10);
-      CHECK(rel_diff(Cr * s.qd, data.jarf, 1e-9) < 1e-10);
+      CHECK(rel_diff(Cr * s.qd, data.joint_reaction, 1e-9) < 1e-10);
     }
   }
 }

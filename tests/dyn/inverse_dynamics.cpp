@@ -31,21 +31,21 @@ TEST_CASE("inverse_dynamics: spatial RR case RR-A matches theory §4.1", "[dyn]"
   // expected values: theory §4.1 case RR-A [calc, three independent routes]
   const Eigen::VectorXd tau = inverse_dynamics(model, data, q, qd, qdd);
   CHECK(rel_diff(tau, v2(0.037880626535, 1.300329857066)) < 1e-9);
-  CHECK(rel_diff(data.jarf, v2(34.667572423526, -0.098616431954)) < 1e-9);
+  CHECK(rel_diff(data.joint_reaction, v2(34.667572423526, -0.098616431954)) < 1e-9);
   // transmitted forces in W (6 digits in the theory)
   CHECK((data.f_W[0] - Eigen::Vector3d(-0.416106, 0.021792, 34.667572)).cwiseAbs().maxCoeff() < 1e-6);
   CHECK((data.f_W[1] - Eigen::Vector3d(-0.229570, -0.013042, 15.047572)).cwiseAbs().maxCoeff() < 1e-6);
   const Eigen::VectorXd g = gravity_torque(model, data, q);
   CHECK(rel_diff(g, v2(0.0, 1.281504903505)) < 1e-9);
-  CHECK(rel_diff(data.jarf, v2(34.335, 0.0)) < 1e-9);  // (m1 + m2) g on the vertical axis 1
+  CHECK(rel_diff(data.joint_reaction, v2(34.335, 0.0)) < 1e-9);  // (m1 + m2) g on the vertical axis 1
   const Eigen::VectorXd h = convective_torque(model, data, q, qd);
   CHECK(rel_diff(h, v2(-0.101230072991, -0.027180217121)) < 1e-9);
-  CHECK(rel_diff(data.jarf, v2(0.162750163127, 0.133636571263)) < 1e-9);  // RVCI
+  CHECK(rel_diff(data.joint_reaction, v2(0.162750163127, 0.133636571263)) < 1e-9);  // RVCI
   generalized_inertia(model, data, q);
-  CHECK(rel_diff(data.gim, m2(0.304062862027, 0.013450426704, 0.013450426704, 0.031250000000)) < 1e-9);
-  CHECK(rel_diff(data.rim, m2(0.0, 0.130632508003, -0.580632508003, 0.0)) < 1e-9);
+  CHECK(rel_diff(data.mass_matrix, m2(0.304062862027, 0.013450426704, 0.013450426704, 0.031250000000)) < 1e-9);
+  CHECK(rel_diff(data.reaction_inertia_matrix, m2(0.0, 0.130632508003, -0.580632508003, 0.0)) < 1e-9);
   convective_inertia(model, data, q, qd);
-  CHECK(rel_diff(data.mci, m2(-0.061016813945, 0.053198457482, -0.038828881604, 0.0)) < 1e-9);
+  CHECK(rel_diff(data.convective_inertia_matrix, m2(-0.061016813945, 0.053198457482, -0.038828881604, 0.0)) < 1e-9);
 }
 
 TEST_CASE("inverse_dynamics: planar 2R matches theory §4.2 and the closed form", "[dyn]") {
@@ -54,7 +54,7 @@ TEST_CASE("inverse_dynamics: planar 2R matches theory §4.2 and the closed form"
   const Eigen::VectorXd q = v2(0.3, 0.6), qd = v2(1.0, -0.5), qdd = v2(0.2, 0.3);
   // expected values: theory §4.2 [calc]
   CHECK(rel_diff(inverse_dynamics(model, data, q, qd, qdd), v2(19.647090073418, 2.837748020712)) < 1e-9);
-  CHECK(data.jarf.cwiseAbs().maxCoeff() < 1e-12);  // axes normal to the plane of motion
+  CHECK(data.joint_reaction.cwiseAbs().maxCoeff() < 1e-12);  // axes normal to the plane of motion
   CHECK(rel_diff(gravity_torque(model, data, q), v2(18.839936692558, 2.439197515494)) < 1e-9);
   CHECK(rel_diff(convective_torque(model, data, q, qd), v2(0.169392742037, 0.225856989359)) < 1e-9);
   CHECK(rel_diff(generalized_inertia(model, data, q),
@@ -85,14 +85,14 @@ TEST_CASE("inverse_dynamics: tau = I qdd + h + gamma and JARF = I_r qdd + h_r + 
     Data data = make_data(model);
     const auto s = poise::dyn::testing::random_state(n, rng);
     const Eigen::VectorXd tau = inverse_dynamics(model, data, s.q, s.qd, s.qdd);
-    const Eigen::VectorXd jarf = data.jarf;
+    const Eigen::VectorXd jarf = data.joint_reaction;
     const Eigen::VectorXd h = convective_torque(model, data, s.q, s.qd);
-    const Eigen::VectorXd hr = data.jarf;
+    const Eigen::VectorXd hr = data.joint_reaction;
     const Eigen::VectorXd g = gravity_torque(model, data, s.q);
-    const Eigen::VectorXd gr = data.jarf;
+    const Eigen::VectorXd gr = data.joint_reaction;
     generalized_inertia(model, data, s.q);
-    CHECK(rel_diff(data.gim * s.qdd + h + g, tau) < 1e-11);
-    CHECK(rel_diff(data.rim * s.qdd + hr + gr, jarf) < 1e-11);
+    CHECK(rel_diff(data.mass_matrix * s.qdd + h + g, tau) < 1e-11);
+    CHECK(rel_diff(data.reaction_inertia_matrix * s.qdd + hr + gr, jarf) < 1e-11);
   }
 }
 
@@ -107,11 +107,11 @@ TEST_CASE("inverse_dynamics: JARF and torque are the real and dual parts of the 
     const Eigen::Vector3d n0 = data.n_W[i] + data.p_WO[i].cross(data.f_W[i]);
     const Dual p = dot(line(data.e_W[i], data.p_WO[i]), DualVector(data.f_W[i], n0));
     if (model.links[i].type == JointType::revolute) {
-      CHECK(std::abs(p.re - data.jarf[i]) < 1e-12 * (1 + std::abs(p.re)));
+      CHECK(std::abs(p.re - data.joint_reaction[i]) < 1e-12 * (1 + std::abs(p.re)));
       CHECK(std::abs(p.du - data.tau[i]) < 1e-12 * (1 + std::abs(p.du)));
     } else {
       CHECK(std::abs(p.re - data.tau[i]) < 1e-12 * (1 + std::abs(p.re)));
-      CHECK(std::abs(p.du - data.jarf[i]) < 1e-12 * (1 + std::abs(p.du)));
+      CHECK(std::abs(p.du - data.joint_reaction[i]) < 1e-12 * (1 + std::abs(p.du)));
     }
   }
 }

@@ -35,7 +35,7 @@ void compare(const Model& model, int states, unsigned seed) {
   for (int k = 0; k < states; ++k) {
     const auto s = poise::dyn::testing::random_state(model.nv(), rng);
     const Eigen::VectorXd tau = inverse_dynamics(model, data, s.q, s.qd, s.qdd);
-    const Eigen::VectorXd jarf = data.jarf;
+    const Eigen::VectorXd jarf = data.joint_reaction;
     const Eigen::VectorXd tau_mj = mj.inverse_dynamics(s.q, s.qd, s.qdd);
     CHECK(rel_diff(tau, tau_mj) < 1e-9);
     const Eigen::VectorXd jarf_mj = mj.jarf(s.q, s.qd, s.qdd);

@@ -122,7 +122,7 @@ void run(const Options& o) {
     }
     dyn::inverse_dynamics(model, data, q, qd, qdd);
   }
-  const Eigen::VectorXd jarf = data.jarf;
+  const Eigen::VectorXd jarf = data.joint_reaction;
   nlohmann::json out{{"model", model.name}, {"gravity", to_json(Eigen::VectorXd(model.gravity_W))}};
   if (!o.qdd.empty()) {
     out["tau"] = to_json(tau);
@@ -134,13 +134,13 @@ void run(const Options& o) {
   Eigen::VectorXd vci, rvci, grav, grav_r;
   if (o.matrices) {
     gim = dyn::generalized_inertia(model, data, q);
-    rim = data.rim;
+    rim = data.reaction_inertia_matrix;
     mci = dyn::convective_inertia(model, data, q, qd);
-    rmci = data.rmci;
+    rmci = data.reaction_convective_inertia_matrix;
     vci = dyn::convective_torque(model, data, q, qd);
-    rvci = data.jarf;
+    rvci = data.joint_reaction;
     grav = dyn::gravity_torque(model, data, q);
-    grav_r = data.jarf;
+    grav_r = data.joint_reaction;
     out["gim"] = to_json(gim);
     out["mci"] = to_json(mci);
     out["vci"] = to_json(vci);

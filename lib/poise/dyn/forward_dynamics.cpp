@@ -55,49 +55,52 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const Ei
     const Link& l = model.links[i];
     const Eigen::Vector3d& d = data.d_W[i];
     const double m = l.mass;
-    Matrix6d& M = data.Ma[i];
+    Matrix6d& M = data.articulated_inertia[i];
     const Eigen::Matrix3d dx = skew(d);
     M.topLeftCorner<3, 3>() = data.I_C_W[i] - m * dx * dx;
     M.topRightCorner<3, 3>() = m * dx;
     M.bottomLeftCorner<3, 3>() = -m * dx;
     M.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-    data.eta[i].setZero();
+    data.articulated_bias_wrench[i].setZero();
   }
   // backward: articulated inertias, D = diag(mhat), reduced forces
   for (int i = n - 1; i >= 0; --i) {
     const Link& l = model.links[i];
     const Eigen::Vector3d& e = data.e_W[i];
-    const Matrix6d& M = data.Ma[i];
-    Vector6d& psi = data.psi[i];
+    const Matrix6d& M = data.articulated_inertia[i];
+    Vector6d& psi = data.articulated_axis_wrench[i];
     // psi = M p_i, mhat = p_i^T psi, phihat = phi_i - p_i^T eta_i
     double pe;
     if (l.type == JointType::revolute) {
       psi = M.leftCols<3>() * e;
-      data.mhat[i] = e.dot(psi.head<3>());
-      pe = e.dot(data.eta[i].head<3>());
+      data.articulated_joint_inertia[i] = e.dot(psi.head<3>());
+      pe = e.dot(data.articulated_bias_wrench[i].head<3>());
     } else {
       psi = M.rightCols<3>() * e;
-      data.mhat[i] = e.dot(psi.tail<3>());
-      pe = e.dot(data.eta[i].tail<3>());
+      data.articulated_joint_inertia[i] = e.dot(psi.tail<3>());
+      pe = e.dot(data.articulated_bias_wrench[i].tail<3>());
     }
-    POISE_CHECK_ARG(data.mhat[i] > 0.0, "link '" + l.name + "': zero articulated inertia (massless subtree)");
-    data.phihat[i] = tau[i] - data.tau[i] - pe;
+    POISE_CHECK_ARG(data.articulated_joint_inertia[i] > 0.0,
+                    "link '" + l.name + "': zero articulated inertia (massless subtree)");
+    data.reduced_joint_force[i] = tau[i] - data.tau[i] - pe;
     if (l.parent >= 0) {
       const Eigen::Vector3d r = data.p_WO[i] - data.p_WO[l.parent];
-      const Vector6d psihat = psi / data.mhat[i];
+      const Vector6d psihat = psi / data.articulated_joint_inertia[i];
       const Matrix6d Mbar = M - psihat * psi.transpose();
-      data.Ma[l.parent] += shift_inertia(Mbar, r);
-      data.eta[l.parent] += shift_wrench(psihat * data.phihat[i] + data.eta[i], r);
+      data.articulated_inertia[l.parent] += shift_inertia(Mbar, r);
+      data.articulated_bias_wrench[l.parent] +=
+          shift_wrench(psihat * data.reduced_joint_force[i] + data.articulated_bias_wrench[i], r);
     }
   }
   // forward: accelerations, mu_i = p_i qdd_i + A mu_parent
   for (int i = 0; i < n; ++i) {
     const Link& l = model.links[i];
     Vector6d mup = Vector6d::Zero();
-    if (l.parent >= 0) mup = shift_twist(data.mu[l.parent], data.p_WO[i] - data.p_WO[l.parent]);
-    const double qddi = (data.phihat[i] - data.psi[i].dot(mup)) / data.mhat[i];
+    if (l.parent >= 0) mup = shift_twist(data.joint_rate_twist[l.parent], data.p_WO[i] - data.p_WO[l.parent]);
+    const double qddi = (data.reduced_joint_force[i] - data.articulated_axis_wrench[i].dot(mup)) /
+                        data.articulated_joint_inertia[i];
     data.qdd[i] = qddi;
-    Vector6d& mu = data.mu[i];
+    Vector6d& mu = data.joint_rate_twist[i];
     mu = mup;
     if (l.type == JointType::revolute) {
       mu.head<3>() += data.e_W[i] * qddi;
@@ -116,7 +119,7 @@ const Eigen::VectorXd& forward_dynamics_cholesky(const Model& model, Data& data,
   detail::rnea(model, data, qd, nullptr, model.gravity_W, w_ext_W);
   const Eigen::VectorXd rhs = tau - data.tau;
   generalized_inertia(model, data, q);
-  Eigen::LLT<Eigen::MatrixXd> llt(data.gim);
+  Eigen::LLT<Eigen::MatrixXd> llt(data.mass_matrix);
   POISE_CHECK_ARG(llt.info() == Eigen::Success, "GIM is not positive definite (massless subtree?)");
   data.qdd = llt.solve(rhs);
   return data.qdd;

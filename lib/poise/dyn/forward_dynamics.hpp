@@ -9,8 +9,8 @@
 namespace poise::dyn {
 
 /// Accelerations qdd (nv) from q, qd, tau (nv each) with gravity model.gravity_W and optional external
-/// wrenches (6 x nv, as in inverse_dynamics). O(n). \returns data.qdd [rad/s^2 | m/s^2]; data.mhat holds
-/// the diagonal D of I = U D U^T.
+/// wrenches (6 x nv, as in inverse_dynamics). O(n). \returns data.qdd [rad/s^2 | m/s^2];
+/// data.articulated_joint_inertia holds the diagonal D of I = U D U^T.
 const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const Eigen::VectorXd& q,
                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
                                         const Matrix6Xd* w_ext_W = nullptr);

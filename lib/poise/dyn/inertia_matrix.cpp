@@ -26,16 +26,17 @@ void composite_bodies(const Model& model, Data& data) {
   for (int i = 0; i < n; ++i) {
     const double m = model.links[i].mass;
     const Eigen::Vector3d c = data.p_WO[i] + data.d_W[i];
-    data.mc[i] = m;
-    data.sc_W[i] = m * c;
-    data.Jc_W[i] = data.I_C_W[i] + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    data.composite_mass[i] = m;
+    data.composite_first_moment_W[i] = m * c;
+    data.composite_inertia_W[i] =
+        data.I_C_W[i] + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   }
   for (int i = n - 1; i >= 0; --i) {
     const int p = model.links[i].parent;
     if (p >= 0) {
-      data.mc[p] += data.mc[i];
-      data.sc_W[p] += data.sc_W[i];
-      data.Jc_W[p] += data.Jc_W[i];
+      data.composite_mass[p] += data.composite_mass[i];
+      data.composite_first_moment_W[p] += data.composite_first_moment_W[i];
+      data.composite_inertia_W[p] += data.composite_inertia_W[i];
     }
   }
 }
@@ -46,13 +47,16 @@ const Eigen::MatrixXd& generalized_inertia(const Model& model, Data& data, const
   const int n = model.nv();
   forward_kinematics(model, data, q);
   detail::composite_bodies(model, data);
-  data.gim.setZero(n, n);
-  data.rim.setZero(n, n);
+  data.mass_matrix.setZero(n, n);
+  data.reaction_inertia_matrix.setZero(n, n);
   for (int i = 0; i < n; ++i) {
     const bool rev = model.links[i].type == JointType::revolute;
     // F: wrench of subtree i for p_i (unit joint rate); Fc: for the complement p'_i
-    const DualVector F = unit_rate_wrench(rev, data.e_W[i], data.p_WO[i], data.mc[i], data.sc_W[i], data.Jc_W[i]);
-    const DualVector Fc = unit_rate_wrench(!rev, data.e_W[i], data.p_WO[i], data.mc[i], data.sc_W[i], data.Jc_W[i]);
+    const double mc = data.composite_mass[i];
+    const Eigen::Vector3d& sc = data.composite_first_moment_W[i];
+    const Eigen::Matrix3d& Jc = data.composite_inertia_W[i];
+    const DualVector F = unit_rate_wrench(rev, data.e_W[i], data.p_WO[i], mc, sc, Jc);
+    const DualVector Fc = unit_rate_wrench(!rev, data.e_W[i], data.p_WO[i], mc, sc, Jc);
     for (int k = i; k >= 0; k = model.links[k].parent) {
       // dual projection on the joint line of k: real part e.f, dual part moment about the axis
       const DualVector ek = line(data.e_W[k], data.p_WO[k]);
@@ -60,16 +64,16 @@ const Eigen::MatrixXd& generalized_inertia(const Model& model, Data& data, const
       const bool revk = model.links[k].type == JointType::revolute;
       const double tau_k = revk ? pF.du : pF.re;
       const double react_k = revk ? pF.re : pF.du;
-      data.gim(k, i) = tau_k;
-      data.gim(i, k) = tau_k;
-      data.rim(k, i) = react_k;
+      data.mass_matrix(k, i) = tau_k;
+      data.mass_matrix(i, k) = tau_k;
+      data.reaction_inertia_matrix(k, i) = react_k;
       if (k != i) {
         const Dual pFc = dot(ek, Fc);
-        data.rim(i, k) = revk ? pFc.du : pFc.re;
+        data.reaction_inertia_matrix(i, k) = revk ? pFc.du : pFc.re;
       }
     }
   }
-  return data.gim;
+  return data.mass_matrix;
 }
 
 const Eigen::MatrixXd& convective_inertia(const Model& model, Data& data, const Eigen::VectorXd& q,
@@ -77,8 +81,8 @@ const Eigen::MatrixXd& convective_inertia(const Model& model, Data& data, const 
   const int n = model.nv();
   forward_kinematics(model, data, q);
   forward_velocities(model, data, qd);
-  data.mci.setZero(n, n);
-  data.rmci.setZero(n, n);
+  data.convective_inertia_matrix.setZero(n, n);
+  data.reaction_convective_inertia_matrix.setZero(n, n);
   std::vector<int> path;
   std::vector<Eigen::Vector3d> Jw, Jv, Wn, Wf;
   for (int k = 0; k < n; ++k) {
@@ -122,12 +126,12 @@ const Eigen::MatrixXd& convective_inertia(const Model& model, Data& data, const 
       const Eigen::Vector3d ra = c - data.p_WO[ja];
       for (std::size_t b = 0; b < np; ++b) {
         const int jb = path[b];
-        data.mci(ja, jb) += Jw[a].dot(Wn[b]) + Jv[a].dot(Wf[b]);
-        data.rmci(ja, jb) += reva ? ea.dot(Wf[b]) : ea.dot(Wn[b] + ra.cross(Wf[b]));
+        data.convective_inertia_matrix(ja, jb) += Jw[a].dot(Wn[b]) + Jv[a].dot(Wf[b]);
+        data.reaction_convective_inertia_matrix(ja, jb) += reva ? ea.dot(Wf[b]) : ea.dot(Wn[b] + ra.cross(Wf[b]));
       }
     }
   }
-  return data.mci;
+  return data.convective_inertia_matrix;
 }
 
 }  // namespace poise::dyn

@@ -69,10 +69,10 @@ void rnea(const Model& model, Data& data, const Eigen::VectorXd& qd, const Eigen
     const double en = e.dot(data.n_W[i]), ef = e.dot(data.f_W[i]);
     if (l.type == JointType::revolute) {
       data.tau[i] = en;
-      data.jarf[i] = ef;
+      data.joint_reaction[i] = ef;
     } else {
       data.tau[i] = ef;
-      data.jarf[i] = en;
+      data.joint_reaction[i] = en;
     }
     if (l.parent >= 0) {
       const int p = l.parent;
@@ -116,7 +116,7 @@ const Eigen::VectorXd& floating_base_inverse_dynamics(const Model& model, Data& 
   inverse_dynamics(model, data, q, qd, acc, w_ext_W);
   const Eigen::Matrix<double, 6, 1> rhs = -data.tau.head<6>();
   generalized_inertia(model, data, q);
-  const Eigen::Matrix<double, 6, 6> Ibb = data.gim.topLeftCorner<6, 6>();
+  const Eigen::Matrix<double, 6, 6> Ibb = data.mass_matrix.topLeftCorner<6, 6>();
   acc.head<6>() = Ibb.ldlt().solve(rhs);
   inverse_dynamics(model, data, q, qd, acc, w_ext_W);
   data.qdd = acc;

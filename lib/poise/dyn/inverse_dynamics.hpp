@@ -13,24 +13,24 @@ namespace poise::dyn {
 
 /// Joint torques tau = I(q) qdd + C(q, qd) qd + gamma(q) - tau_E for given q, qd, qdd (each nv) with gravity
 /// model.gravity_W. Optional `w_ext_W` (6 x nv): external wrench on link i, column i = [moment about O_i;
-/// force] in W [N m; N]. \returns data.tau (nv) [N m | N]; data.jarf (nv) receives the joint-axis reaction
+/// force] in W [N m; N]. \returns data.tau (nv) [N m | N]; data.joint_reaction (nv) receives the joint-axis reaction
 /// forces [N] (revolute; for prismatic joints the reaction moment about the axis [N m]). data.n_W/f_W hold
 /// the transmitted wrenches.
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const Eigen::VectorXd& q,
                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                         const Matrix6Xd* w_ext_W = nullptr);
 
-/// Gravity vector gamma(q) (nv) = inverse_dynamics(q, 0, 0); data.jarf receives its reaction counterpart.
+/// Gravity vector gamma(q) (nv) = inverse_dynamics(q, 0, 0); data.joint_reaction receives its reaction counterpart.
 const Eigen::VectorXd& gravity_torque(const Model& model, Data& data, const Eigen::VectorXd& q);
 
-/// Vector of convective inertia h = C(q, qd) qd (nv), without gravity; data.jarf receives the RVCI h_r.
+/// Vector of convective inertia h = C(q, qd) qd (nv), without gravity; data.joint_reaction receives the RVCI h_r.
 const Eigen::VectorXd& convective_torque(const Model& model, Data& data, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd);
 
 /// Floating-base inverse dynamics (needs model.num_floating == 6): the joint accelerations qdd[6..] are
 /// prescribed and qdd[0..5] ignored; the base accelerations are solved from the 6 unactuated base rows
 /// I_bb qdd_b = -(I_bj qdd_j + h_b + gamma_b - tau_E,b). \returns data.tau (base entries ~0); data.qdd holds
-/// the full acceleration, data.jarf the JARF.
+/// the full acceleration, data.joint_reaction the JARF.
 const Eigen::VectorXd& floating_base_inverse_dynamics(const Model& model, Data& data, const Eigen::VectorXd& q,
                                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                                       const Matrix6Xd* w_ext_W = nullptr);

@@ -76,21 +76,25 @@ struct Data {
   // motion (recursions)
   std::vector<Eigen::Vector3d> w_W, v_W, wd_W, a_W;  ///< omega, v_O, omega-dot, a_O (classical) in W
   std::vector<Eigen::Vector3d> n_W, f_W;  ///< wrench transmitted through joint i onto link i, about O_i
-  // composite / articulated bodies
-  std::vector<Eigen::Matrix3d> Jc_W;  ///< composite inertia about the W origin
-  std::vector<Eigen::Vector3d> sc_W;  ///< composite first moment sum(m c) in W
-  std::vector<double> mc;             ///< composite mass
-  std::vector<Matrix6d> Ma;           ///< articulated inertia about O_i (forward dynamics)
-  std::vector<Vector6d> psi, eta, mu;
-  Eigen::VectorXd mhat, phihat;
+  // composite bodies (generalized_inertia)
+  std::vector<Eigen::Matrix3d> composite_inertia_W;       ///< J_c: composite inertia about the W origin [kg m^2]
+  std::vector<Eigen::Vector3d> composite_first_moment_W;  ///< s_c = sum(m c) of the subtree in W [kg m]
+  std::vector<double> composite_mass;                     ///< m_c: mass of the subtree [kg]
+  // articulated bodies (forward_dynamics, the U D U^T recursion)
+  std::vector<Matrix6d> articulated_inertia;       ///< M_a: articulated inertia about O_i
+  std::vector<Vector6d> articulated_axis_wrench;   ///< psi_i = M_a p_i
+  std::vector<Vector6d> articulated_bias_wrench;   ///< eta_i: reduced wrenches of the subtree about O_i
+  std::vector<Vector6d> joint_rate_twist;          ///< mu_i = p_i qdd_i + A mu_parent (twist rate from qdd)
+  Eigen::VectorXd articulated_joint_inertia;       ///< mhat_i = p_i^T psi_i: the diagonal D of I = U D U^T
+  Eigen::VectorXd reduced_joint_force;             ///< phihat_i = phi_i - p_i^T eta_i
   // results (nv): filled by the algorithm named in the comment
   Eigen::VectorXd tau;             ///< inverse_dynamics: joint torques/forces [N m or N]
-  Eigen::VectorXd jarf;            ///< inverse_dynamics: joint-axis reaction force (revolute) [N] / moment (prismatic)
-  Eigen::VectorXd qdd;             ///< forward dynamics: accelerations
-  Eigen::MatrixXd gim;             ///< generalized_inertia: GIM I (nv x nv, symmetric)
-  Eigen::MatrixXd rim;             ///< generalized_inertia: reaction inertia matrix I_r (nv x nv)
-  Eigen::MatrixXd mci;             ///< convective_inertia: MCI C (Saha's COM form)
-  Eigen::MatrixXd rmci;            ///< convective_inertia: reaction MCI C_r
+  Eigen::VectorXd joint_reaction;  ///< inverse_dynamics: JARF, joint-axis reaction [N] (moment [N m] if prismatic)
+  Eigen::VectorXd qdd;             ///< forward dynamics: accelerations [rad/s^2 or m/s^2]
+  Eigen::MatrixXd mass_matrix;     ///< generalized_inertia: GIM I (nv x nv, symmetric)
+  Eigen::MatrixXd reaction_inertia_matrix;             ///< generalized_inertia: RIM I_r (nv x nv)
+  Eigen::MatrixXd convective_inertia_matrix;           ///< convective_inertia: MCI C (Saha's COM form)
+  Eigen::MatrixXd reaction_convective_inertia_matrix;  ///< convective_inertia: RMCI C_r
   Eigen::VectorXd scratch;
 };
 
