@@ -1,10 +1,13 @@
 #include "poise/stability/equilibrium_region.hpp"
 
+#include <algorithm>
 #include <array>
 #include <functional>
 
 #include "poise/core/check.hpp"
 #include "poise/stability/exact_rref.hpp"
+#include "poise/stability/loads.hpp"
+#include "poise/stability/lp2.hpp"
 
 namespace poise::stability {
 
@@ -12,27 +15,6 @@ namespace {
 
 using geom::cross;
 
-
-struct Loads {
-  Vector2 L, R;
-  FT m_F;
-};
-
-// resultants of the loads: L travels with the CG, the rest acts at fixed body points
-Loads loads(const Scene& scene) {
-  Vector2 L(0, -scene.weight());
-  Vector2 F_fixed(0, 0);
-  FT m_F(0);
-  for (const AppliedForce& a : scene.applied) {
-    if (a.at_cg) {
-      L = L + a.f_W;
-    } else {
-      F_fixed = F_fixed + a.f_W;
-      m_F += cross(a.p_WP - CGAL::ORIGIN, a.f_W);
-    }
-  }
-  return {L, -(L + F_fixed), m_F};
-}
 
 // --- small exact dense linear algebra on 3-row column sets (for the per-CG witness) ---
 
@@ -486,123 +468,128 @@ std::vector<ConeEdge> cone_edges(const Scene& scene) {
 }
 
 
+namespace {
+
+// R ∈ cone{e_j : j ∈ ids}, with a certificate R = Σ α e over at most two generators (exact, O(|ids|)):
+// a generator along R, or the generators nearest to R on either side when they span less than π
+bool in_cone(const Vector2& R, const std::vector<ConeEdge>& E, const std::vector<std::size_t>& ids,
+             EdgeCombination& comb) {
+  comb.clear();
+  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y())) {
+    return true;
+  }
+  std::optional<std::size_t> left, right;
+  for (std::size_t j : ids) {
+    const Vector2& e = E[j].e_W;
+    CGAL::Sign side = CGAL::sign(cross(R, e));
+    if (side == CGAL::ZERO) {
+      if (CGAL::is_positive(R * e)) {
+        comb.push_back({j, (R * e) / e.squared_length()});
+        return true;
+      }
+    } else if (side == CGAL::POSITIVE) {
+      if (!left || CGAL::is_positive(cross(e, E[*left].e_W))) {
+        left = j;
+      }
+    } else if (!right || CGAL::is_negative(cross(e, E[*right].e_W))) {
+      right = j;
+    }
+  }
+  if (!left || !right) {
+    return false;
+  }
+  const Vector2 &l = E[*left].e_W, &r = E[*right].e_W;
+  const FT d = cross(r, l);
+  if (!CGAL::is_positive(d)) {
+    return false;
+  }
+  // R = a r + b l
+  comb.push_back({*right, cross(R, l) / d});
+  comb.push_back({*left, cross(r, R) / d});
+  return true;
+}
+
+// one strip end: min Σ α_j w_j s.t. Σ α_j e_j = R, α ≥ 0 (w_j = ±m_j), by its dual
+// max y·R s.t. y·e_j ≤ w_j, a 2-variable LP. nullopt: unbounded below (−∞); `comb` attains the minimum.
+struct End {
+  bool feasible = false;
+  std::optional<FT> value;
+  EdgeCombination comb;
+};
+
+End strip_end(const std::vector<ConeEdge>& E, const Vector2& R, int sign) {
+  End out;
+  std::vector<Lp2Row> rows;
+  rows.reserve(E.size());
+  for (const ConeEdge& e : E) {
+    rows.push_back({-e.e_W.x(), -e.e_W.y(), sign > 0 ? FT(-e.m) : e.m});
+  }
+  Lp2Result lp = lp2_minimise({-R.x(), -R.y()}, rows);
+  std::vector<std::size_t> all(E.size());
+  for (std::size_t j = 0; j < E.size(); ++j) {
+    all[j] = j;
+  }
+  switch (lp.status) {
+    case Lp2Result::Status::Unbounded: return out;  // the primal is infeasible: R is not in the cone
+    case Lp2Result::Status::Infeasible:
+      // the primal is infeasible or unbounded below
+      out.feasible = in_cone(R, E, all, out.comb);
+      out.comb.clear();
+      return out;
+    case Lp2Result::Status::Optimal: break;
+  }
+  out.feasible = true;
+  out.value = -lp.value;
+  // a primal solution from the dual optimum: the generators tight at y* carry it (complementary slackness)
+  std::vector<std::size_t> tight;
+  if (lp.x) {
+    const FT &y0 = (*lp.x)[0], &y1 = (*lp.x)[1];
+    for (std::size_t j = 0; j < E.size(); ++j) {
+      if (y0 * rows[j].ax + y1 * rows[j].ay == rows[j].b) {
+        tight.push_back(j);
+      }
+    }
+  } else {
+    tight = lp.basis;
+  }
+  const bool ok = in_cone(R, E, tight, out.comb);
+  POISE_ASSERT(ok);
+  for (auto& [j, a] : out.comb) {
+    (void)j;
+    POISE_ASSERT(!CGAL::is_negative(a));
+  }
+  out.comb.erase(std::remove_if(out.comb.begin(), out.comb.end(),
+                                [](const std::pair<std::size_t, FT>& x) { return CGAL::is_zero(x.second); }),
+                 out.comb.end());
+  return out;
+}
+
+}  // namespace
+
+
 EquilibriumRegion equilibrium_region(const Scene& scene) {
   EquilibriumRegion region;
-  Loads ld = loads(scene);
-  region.L_W = ld.L;
-  region.R_W = ld.R;
+  const LoadResultants ld = load_resultants(scene);
+  region.L_W = ld.L_W;
+  region.R_W = ld.R_W;
   region.m_F = ld.m_F;
   region.edges = cone_edges(scene);
-  const auto& E = region.edges;
-  const Vector2& R = ld.R;
-
-  // the combinatorial loops run on the exact rationals themselves (no lazy DAG: many tests are exact zeros,
-  // which interval filters cannot decide)
-  using ET = FT::ET;
-  struct EdgeQ {
-    ET x, y, m;
-  };
-  std::vector<EdgeQ> Q;
-  Q.reserve(E.size());
-  for (const ConeEdge& e : E) {
-    Q.push_back({CGAL::exact(e.e_W.x()), CGAL::exact(e.e_W.y()), CGAL::exact(e.m)});
-  }
-  const ET rx = CGAL::exact(R.x()), ry = CGAL::exact(R.y());
-  auto crs = [](const ET& ax, const ET& ay, const ET& bx, const ET& by) { return ET(ax * by - ay * bx); };
-
-  // candidate values of Σ α m at basic solutions (≤ 2 nonzero α: two equality rows)
-  std::optional<ET> lo, hi;
-  EdgeCombination at_lo, at_hi;
-  auto consider = [&](const ET& value, const EdgeCombination& comb) {
-    if (!lo || value < *lo) {
-      lo = value;
-      at_lo = comb;
-    }
-    if (!hi || value > *hi) {
-      hi = value;
-      at_hi = comb;
-    }
-  };
-  if (rx == 0 && ry == 0) {
-    consider(ET(0), {});
-  }
-  for (std::size_t j = 0; j < Q.size(); ++j) {
-    const EdgeQ& e = Q[j];
-    ET d = e.x * rx + e.y * ry;
-    if (crs(e.x, e.y, rx, ry) == 0 && d > 0) {
-      ET a = d / ET(e.x * e.x + e.y * e.y);
-      consider(ET(a * e.m), {{j, FT(a)}});
-    }
-  }
-  for (std::size_t j = 0; j < Q.size(); ++j) {
-    for (std::size_t k = j + 1; k < Q.size(); ++k) {
-      ET d = crs(Q[j].x, Q[j].y, Q[k].x, Q[k].y);
-      if (d == 0) {
-        continue;
-      }
-      ET nj = crs(rx, ry, Q[k].x, Q[k].y), nk = crs(Q[j].x, Q[j].y, rx, ry);
-      // α_j = nj/d ≥ 0 and α_k = nk/d ≥ 0
-      if ((d > 0 && (nj < 0 || nk < 0)) || (d < 0 && (nj > 0 || nk > 0))) {
-        continue;
-      }
-      ET aj = nj / d, ak = nk / d;
-      EdgeCombination comb;
-      if (aj != 0) comb.push_back({j, FT(aj)});
-      if (ak != 0) comb.push_back({k, FT(ak)});
-      consider(ET(aj * Q[j].m + ak * Q[k].m), comb);
-    }
-  }
-  if (!lo) {
+  // s_lo − m_F = min Σ α m, s_hi − m_F = max Σ α m = −min Σ α (−m)
+  End lo = strip_end(region.edges, ld.R_W, +1);
+  if (!lo.feasible) {
     region.kind = EquilibriumRegion::Kind::Empty;
     return region;
   }
-  region.at_lo = std::move(at_lo);
-  region.at_hi = std::move(at_hi);
-
-  // unboundedness: extreme rays of {α ≥ 0 : Σ α e = 0} (support ≤ 3) carrying a nonzero couple
-  bool pos_couple = false, neg_couple = false;
-  auto couple = [&](const ET& moment) {
-    pos_couple = pos_couple || moment > 0;
-    neg_couple = neg_couple || moment < 0;
-  };
-  for (std::size_t i = 0; i < Q.size() && !(pos_couple && neg_couple); ++i) {
-    for (std::size_t j = i + 1; j < Q.size(); ++j) {
-      const EdgeQ &ei = Q[i], &ej = Q[j];
-      ET d = crs(ei.x, ei.y, ej.x, ej.y);
-      if (d == 0) {
-        // anti-parallel pair: c e_i + e_j = 0 with c = −(e_i·e_j)/|e_i|² > 0
-        ET dd = ei.x * ej.x + ei.y * ej.y;
-        if (dd < 0) {
-          couple(ET(-dd / ET(ei.x * ei.x + ei.y * ei.y) * ei.m + ej.m));
-        }
-        continue;
-      }
-      for (std::size_t k = 0; k < Q.size(); ++k) {
-        if (k == i || k == j) {
-          continue;
-        }
-        // a e_i + b e_j = −e_k with a, b > 0: a = (e_j × e_k)/d, b = (e_k × e_i)/d
-        const EdgeQ& ek = Q[k];
-        ET na = crs(ej.x, ej.y, ek.x, ek.y), nb = crs(ek.x, ek.y, ei.x, ei.y);
-        bool positive = d > 0 ? (na > 0 && nb > 0) : (na < 0 && nb < 0);
-        if (positive) {
-          couple(ET((na * ei.m + nb * ej.m) / d + ek.m));
-        }
-      }
-    }
+  End hi = strip_end(region.edges, ld.R_W, -1);
+  if (lo.value) {
+    region.s_lo = *lo.value + ld.m_F;
+    region.at_lo = std::move(lo.comb);
   }
-
-  if (!neg_couple) {
-    region.s_lo = FT(*lo) + ld.m_F;
-  } else {
-    region.at_lo.clear();
+  if (hi.value) {
+    region.s_hi = -*hi.value + ld.m_F;
+    region.at_hi = std::move(hi.comb);
   }
-  if (!pos_couple) {
-    region.s_hi = FT(*hi) + ld.m_F;
-  } else {
-    region.at_hi.clear();
-  }
-  if (CGAL::is_zero(ld.L.squared_length())) {
+  if (CGAL::is_zero(ld.L_W.squared_length())) {
     // s(G) ≡ 0: every CG or none
     bool ok = (!region.s_lo || !CGAL::is_positive(*region.s_lo)) &&
               (!region.s_hi || !CGAL::is_negative(*region.s_hi));

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 #include "poise/core/check.hpp"
+#include "poise/core/limits.hpp"
+#include "poise/stability/loads.hpp"
+#include "poise/stability/lp2.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
@@ -106,89 +110,40 @@ struct LinSys {
   std::vector<FT> e, h;
 };
 
-void for_each_subset(std::size_t n, std::size_t kmax, const std::function<bool(const std::vector<std::size_t>&)>& f) {
-  std::vector<std::size_t> idx;
-  std::function<bool(std::size_t)> rec = [&](std::size_t start) {
-    if (f(idx)) {
-      return true;
-    }
-    if (idx.size() == kmax) {
-      return false;
-    }
-    for (std::size_t i = start; i < n; ++i) {
-      idx.push_back(i);
-      if (rec(i + 1)) {
-        return true;
-      }
-      idx.pop_back();
-    }
-    return false;
-  };
-  rec(0);
-}
-
-// visits a point of every minimal face of the polyhedron (and possibly other feasible points); stops when
-// visit returns true
-void for_each_face_point(const LinSys& s, const std::function<bool(const Vec3&)>& visit) {
-  for_each_subset(s.I.size(), 3, [&](const std::vector<std::size_t>& J) {
-    std::vector<Vec3> rows = s.E;
-    std::vector<FT> rhs = s.e;
-    for (std::size_t j : J) {
-      rows.push_back(s.I[j]);
-      rhs.push_back(s.h[j]);
-    }
-    std::optional<Vec3> x = solve_particular(rows, rhs);
-    if (!x) {
-      return false;
-    }
-    for (std::size_t k = 0; k < s.I.size(); ++k) {
-      if (CGAL::is_negative(dot3(s.I[k], *x) - s.h[k])) {
-        return false;
-      }
-    }
-    return visit(*x);
-  });
-}
-
-bool feasible(const LinSys& s) {
-  bool found = false;
-  for_each_face_point(s, [&](const Vec3&) { return found = true; });
-  return found;
-}
-
 enum class LpStatus { Infeasible, Unbounded, Optimal };
 struct LpResult {
   LpStatus status = LpStatus::Infeasible;
   FT value = FT(0);
-  Vec3 argmin{};
 };
 
+// min g·ζ over the system: ζ = ζ0 + Σ c_k N_k on the solutions of E ζ = e (E has rank ≥ 1, so at most two
+// free coordinates), then the exact 2-variable LP in c over the inequalities
 LpResult lp_min(const LinSys& s, const Vec3& g) {
   LpResult out;
-  bool any = false;
-  for_each_face_point(s, [&](const Vec3& x) {
-    FT v = dot3(g, x);
-    if (!any || v < out.value) {
-      out.value = v;
-      out.argmin = x;
-    }
-    any = true;
-    return false;
-  });
-  if (!any) {
+  std::optional<Vec3> z0 = solve_particular(s.E, s.e);
+  if (!z0) {
     return out;
   }
-  // unbounded iff some recession direction d (E d = 0, I d ≥ 0) has g·d < 0
-  LinSys rec;
-  rec.E = s.E;
-  rec.e.assign(s.E.size(), FT(0));
-  rec.E.push_back(g);
-  rec.e.push_back(FT(-1));
-  rec.I = s.I;
-  rec.h.assign(s.I.size(), FT(0));
-  out.status = feasible(rec) ? LpStatus::Unbounded : LpStatus::Optimal;
+  const std::vector<Vec3> N = nullspace(s.E);
+  POISE_ASSERT(N.size() <= 2);
+  auto coord = [&](const Vec3& a, std::size_t k) { return k < N.size() ? dot3(a, N[k]) : FT(0); };
+  std::vector<Lp2Row> rows;
+  rows.reserve(s.I.size());
+  for (std::size_t k = 0; k < s.I.size(); ++k) {
+    rows.push_back({coord(s.I[k], 0), coord(s.I[k], 1), s.h[k] - dot3(s.I[k], *z0)});
+  }
+  const Lp2Result r = lp2_minimise({coord(g, 0), coord(g, 1)}, rows);
+  switch (r.status) {
+    case Lp2Result::Status::Infeasible: return out;
+    case Lp2Result::Status::Unbounded: out.status = LpStatus::Unbounded; return out;
+    case Lp2Result::Status::Optimal: break;
+  }
+  out.status = LpStatus::Optimal;
+  out.value = dot3(g, *z0) + r.value;
   return out;
 }
+
+bool feasible(const LinSys& s) { return lp_min(s, Vec3{FT(0), FT(0), FT(0)}).status != LpStatus::Infeasible; }
 
 // --- the scene in twist coordinates ---
 
@@ -210,7 +165,9 @@ struct Ctx {
 Ctx make_ctx(const Scene& scene, const Point2& G) {
   Ctx c(scene, G);
   c.n = scene.contacts.size();
-  POISE_CHECK_ARG(c.n <= 16, "stability_at: at most 16 contacts");
+  POISE_CHECK_ARG(c.n <= limits::max_contacts,
+                  "stability_at: " + std::to_string(c.n) + " contacts, more than the limit of " +
+                      std::to_string(limits::max_contacts));
   POISE_CHECK_ARG(CGAL::is_positive(scene.weight()), "stability_at: the weight m g must be positive");
   c.W = scene.weight();
   for (const Contact& k : scene.contacts) {
@@ -224,21 +181,11 @@ Ctx make_ctx(const Scene& scene, const Point2& G) {
     c.curv.push_back(cc);
   }
   // loads: L travels with the CG; fixed forces F at P
-  Vector2 L(0, -scene.weight());
-  Vector2 Fsum(0, 0);
-  FT mom(0), lin(0);  // Σ F·(k×P), Σ F·P
-  for (const AppliedForce& a : scene.applied) {
-    if (a.at_cg) {
-      L = L + a.f_W;
-    } else {
-      Fsum = Fsum + a.f_W;
-      Vector2 P = a.p_WP - CGAL::ORIGIN;
-      mom += a.f_W * Vector2(-P.y(), P.x());
-      lin += a.f_W * P;
-    }
-  }
+  const LoadResultants ld = load_resultants(scene);
+  const Vector2& L = ld.L_W;
   Vector2 Gv = G - CGAL::ORIGIN;
-  Vector2 T = L + Fsum;
+  Vector2 T = L + ld.F_fixed_W;
+  const FT &mom = ld.m_F, &lin = ld.w_F;
   c.g = {-T.x(), -T.y(), -(L * Vector2(-Gv.y(), Gv.x()) + mom)};
   c.c0 = L * Gv + lin;
   // exact symmetry: all contacts frictionless on straight ground with parallel normals, and the total load
@@ -273,17 +220,30 @@ FT rolling_tangent_rhs(const Ctx& c, std::size_t i, const Vec3& xi) {
   return xi[2] * xi[2] * ((k.p_WC - CGAL::ORIGIN) * k.t_W());
 }
 
-using Mask = unsigned;
-bool in(Mask S, std::size_t i) { return (S >> i) & 1u; }
+// a persisting set: its contacts ascending, and membership by index
+struct Mask {
+  std::vector<std::size_t> ids;
+  std::vector<char> member;
+  Mask(std::size_t n, std::vector<std::size_t> sorted_ids) : ids(std::move(sorted_ids)), member(n, 0) {
+    for (std::size_t i : ids) {
+      member[i] = 1;
+    }
+  }
+  void insert(std::size_t i) {
+    if (!member[i]) {
+      member[i] = 1;
+      ids.insert(std::lower_bound(ids.begin(), ids.end(), i), i);
+    }
+  }
+};
+bool in(const Mask& S, std::size_t i) { return S.member[i] != 0; }
 
-std::vector<Vec3> first_order_rows(const Ctx& c, Mask S, bool with_quotient) {
+std::vector<Vec3> first_order_rows(const Ctx& c, const Mask& S, bool with_quotient) {
   std::vector<Vec3> rows;
-  for (std::size_t i = 0; i < c.n; ++i) {
-    if (in(S, i)) {
-      rows.push_back(c.rn[i]);
-      if (!c.scene.contacts[i].is_frictionless()) {
-        rows.push_back(c.rt[i]);
-      }
+  for (std::size_t i : S.ids) {
+    rows.push_back(c.rn[i]);
+    if (!c.scene.contacts[i].is_frictionless()) {
+      rows.push_back(c.rt[i]);
     }
   }
   if (with_quotient && c.quotient) {
@@ -293,16 +253,14 @@ std::vector<Vec3> first_order_rows(const Ctx& c, Mask S, bool with_quotient) {
 }
 
 // the second-order conditions on ζ along ξ for mode S (tight: the other contacts with r_j·ξ = 0)
-LinSys second_order_system(const Ctx& c, Mask S, const Vec3& xi, const std::vector<std::size_t>& tight) {
+LinSys second_order_system(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& tight) {
   LinSys s;
-  for (std::size_t i = 0; i < c.n; ++i) {
-    if (in(S, i)) {
-      s.E.push_back(c.rn[i]);
-      s.e.push_back(persist_rhs(c, i, xi));
-      if (!c.scene.contacts[i].is_frictionless()) {
-        s.E.push_back(c.rt[i]);
-        s.e.push_back(rolling_tangent_rhs(c, i, xi));
-      }
+  for (std::size_t i : S.ids) {
+    s.E.push_back(c.rn[i]);
+    s.e.push_back(persist_rhs(c, i, xi));
+    if (!c.scene.contacts[i].is_frictionless()) {
+      s.E.push_back(c.rt[i]);
+      s.e.push_back(rolling_tangent_rhs(c, i, xi));
     }
   }
   if (c.quotient) {
@@ -331,12 +289,10 @@ std::string point_text(const Point2& p) {
 // pole of a twist with ω ≠ 0: v + ω k×O = 0
 Point2 pole_of(const Vec3& xi) { return Point2(-xi[1] / xi[2], xi[0] / xi[2]); }
 
-std::string mode_name(const Ctx& c, Mask S, const Vec3& xi, const std::vector<std::size_t>& lifting) {
+std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& lifting) {
   std::vector<std::size_t> rolling, sliding;
-  for (std::size_t i = 0; i < c.n; ++i) {
-    if (in(S, i)) {
-      (c.scene.contacts[i].is_frictionless() ? sliding : rolling).push_back(i);
-    }
+  for (std::size_t i : S.ids) {
+    (c.scene.contacts[i].is_frictionless() ? sliding : rolling).push_back(i);
   }
   std::string name;
   if (rolling.size() == 1) {
@@ -376,7 +332,7 @@ struct RayResult {
   std::string undecided_why;
 };
 
-RayResult eval_ray(const Ctx& c, Mask S, const Vec3& xi) {
+RayResult eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
   RayResult r;
   std::vector<std::size_t> tight;
   for (std::size_t j = 0; j < c.n; ++j) {
@@ -532,24 +488,22 @@ Vec3 lift(const std::vector<Vec3>& B, const Vec2& c) { return add3(scale3(c[0], 
 // V̈ along ξ from the equality multipliers μ (g = Σ μ_k rows_k): Σ μ_k rhs_k(ξ) + ω² c0
 struct MultiplierForm {
   std::vector<FT> mu;
-  Mask S = 0;
+  std::vector<std::size_t> S;  // the persisting contacts, ascending
 };
 
 FT form_value(const Ctx& c, const MultiplierForm& m, const Vec3& xi) {
   FT v = xi[2] * xi[2] * c.c0;
   std::size_t k = 0;
-  for (std::size_t i = 0; i < c.n; ++i) {
-    if (in(m.S, i)) {
-      v += m.mu[k++] * persist_rhs(c, i, xi);
-      if (!c.scene.contacts[i].is_frictionless()) {
-        v += m.mu[k++] * rolling_tangent_rhs(c, i, xi);
-      }
+  for (std::size_t i : m.S) {
+    v += m.mu[k++] * persist_rhs(c, i, xi);
+    if (!c.scene.contacts[i].is_frictionless()) {
+      v += m.mu[k++] * rolling_tangent_rhs(c, i, xi);
     }
   }
   return v;  // the quotient row (if any) has a zero multiplier and a zero right-hand side
 }
 
-std::optional<MultiplierForm> multipliers(const Ctx& c, Mask S, bool with_quotient) {
+std::optional<MultiplierForm> multipliers(const Ctx& c, const Mask& S, bool with_quotient) {
   std::vector<Vec3> rows = first_order_rows(c, S, with_quotient);
   // solve Σ μ_k rows_k = g: the transposed system, 3 equations in rows.size() unknowns
   std::vector<std::vector<FT>> M(3, std::vector<FT>(rows.size() + 1));
@@ -569,7 +523,7 @@ std::optional<MultiplierForm> multipliers(const Ctx& c, Mask S, bool with_quotie
     }
   }
   MultiplierForm m;
-  m.S = S;
+  m.S = S.ids;
   m.mu.assign(rows.size(), FT(0));
   for (std::size_t a = 0; a < piv.size(); ++a) {
     m.mu[piv[a]] = M[a][rows.size()];
@@ -578,6 +532,32 @@ std::optional<MultiplierForm> multipliers(const Ctx& c, Mask S, bool with_quotie
     m.mu.pop_back();
   }
   return m;
+}
+
+// --- mode enumeration: the persisting sets with independent rows and a nonzero twist space ---
+
+// Every frictional or frictionless contact alone, and every pair of frictionless contacts with distinct
+// normal lines (independent rows); larger independent sets have three rows and no motion. Ordered as the
+// binary numbers of their membership masks (by the largest index, then the smaller one).
+template <class Visit>
+void for_each_persisting_set(const Ctx& c, Visit&& visit) {
+  std::vector<std::size_t> frictionless_before;
+  for (std::size_t hi = 0; hi < c.n; ++hi) {
+    visit(Mask(c.n, {hi}));
+    if (!c.scene.contacts[hi].is_frictionless()) {
+      continue;
+    }
+    for (std::size_t lo : frictionless_before) {
+      const Vec3 &a = c.rn[lo], &b = c.rn[hi];
+      const bool parallel_rows = CGAL::is_zero(a[0] * b[1] - a[1] * b[0]) &&
+                                 CGAL::is_zero(a[0] * b[2] - a[2] * b[0]) &&
+                                 CGAL::is_zero(a[1] * b[2] - a[2] * b[1]);
+      if (!parallel_rows) {
+        visit(Mask(c.n, {lo, hi}));
+      }
+    }
+    frictionless_before.push_back(hi);
+  }
 }
 
 // --- the verdict ---
@@ -612,6 +592,34 @@ double generalized_min_eig_2x2(double a, double b, double cc, const Vec3& u3, co
 }
 
 }  // namespace
+
+
+bool operator==(const ModeKey& a, const ModeKey& b) {
+  if (a.family != b.family || a.persisting != b.persisting || a.lifting != b.lifting || a.grazing != b.grazing ||
+      a.pole_W.has_value() != b.pole_W.has_value()) {
+    return false;
+  }
+  return !a.pole_W || *a.pole_W == *b.pole_W;
+}
+
+bool operator<(const ModeKey& a, const ModeKey& b) {
+  auto head = [](const ModeKey& k) { return std::tie(k.family, k.persisting, k.lifting, k.grazing); };
+  if (head(a) != head(b)) {
+    return head(a) < head(b);
+  }
+  if (a.pole_W.has_value() != b.pole_W.has_value()) {
+    return !a.pole_W.has_value();
+  }
+  return a.pole_W && CGAL::compare_xy(*a.pole_W, *b.pole_W) == CGAL::SMALLER;
+}
+
+bool operator<(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b) {
+  return std::tie(a.persisting, a.direction, a.piece) < std::tie(b.persisting, b.direction, b.piece);
+}
+
+bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b) {
+  return a.persisting == b.persisting && a.direction == b.direction && a.piece == b.piece;
+}
 
 
 std::string to_string(Stability s) {
@@ -670,7 +678,7 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   const bool L_rational = geom::exact_sqrt(L2, Llen);
 
   // record a 1-D motion mode with its inflection circle; returns its index in out.modes
-  auto record_mode = [&](Mask S0, const Vec3& xi, const RayResult& rr) {
+  auto record_mode = [&](const Mask& S0, const Vec3& xi, const RayResult& rr) {
     // the contacts kept at first order along ξ belong to the motion's persisting set
     // (frictionless ones slide, frictional ones only if they roll; a frictional one slipping on its
     // tangent must separate at second order and is named as such)
@@ -678,28 +686,30 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
     std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
       if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
-        S |= 1u << j;
+        S.insert(j);
       } else {
         slipping.push_back(j);
       }
     }
     MotionMode m;
+    m.key.persisting = S.ids;
+    m.key.lifting = rr.lifting;
+    m.key.grazing = slipping;
+    if (!CGAL::is_zero(xi[2])) {
+      m.key.pole_W = pole_of(xi);
+    }
+    for (std::size_t k = 0; k < out.modes.size(); ++k) {
+      if (out.modes[k].key == m.key) {
+        return k;
+      }
+    }
     m.name = mode_name(c, S, xi, rr.lifting);
     if (!slipping.empty()) {
       m.name += " grazing " + ids_of(c, slipping);
     }
-    for (std::size_t k = 0; k < out.modes.size(); ++k) {
-      if (out.modes[k].name == m.name) {
-        return k;
-      }
-    }
-    for (std::size_t i = 0; i < c.n; ++i) {
-      if (in(S, i)) {
-        m.persisting.push_back(i);
-      }
-    }
+    m.persisting = S.ids;
     if (!CGAL::is_zero(xi[2])) {
-      Point2 O = pole_of(xi);
+      Point2 O = *m.key.pole_W;
       m.pole_W = O;
       bool conf = false;
       for (std::size_t i : m.persisting) {
@@ -728,27 +738,15 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
     return out.modes.size() - 1;
   };
 
-  const Mask all = (c.n >= 32) ? ~0u : ((1u << c.n) - 1u);
-  for (Mask S = 1; S <= all && S != 0; ++S) {
-    // only independent persisting sets: each contact must add rank (else a smaller set covers the motion)
-    std::vector<Vec3> rows = first_order_rows(c, S, false);
-    std::size_t rk = rank_of(rows);
-    bool minimal = true;
-    for (std::size_t i = 0; i < c.n && minimal; ++i) {
-      if (in(S, i) && rank_of(first_order_rows(c, S & ~(1u << i), false)) == rk) {
-        minimal = false;
-      }
-    }
-    if (!minimal || rk != rows.size()) {
-      continue;
-    }
+  using Dir = StabilityVerdict::SampleKey::Direction;
+  for_each_persisting_set(c, [&](const Mask& S) {
     std::vector<Vec3> rows_q = first_order_rows(c, S, true);
     std::vector<Vec3> B = nullspace(rows_q);
     if (B.empty()) {
-      continue;  // immobile in this mode
+      return;  // immobile in this mode
     }
-    std::string key_base = "S" + std::to_string(S);
-    auto handle_ray = [&](const Vec3& xi, const std::string& key) {
+    auto key_of = [&](Dir d, std::size_t piece = 0) { return StabilityVerdict::SampleKey{S.ids, d, piece}; };
+    auto handle_ray = [&](const Vec3& xi, const StabilityVerdict::SampleKey& key) {
       RayResult rr = eval_ray(c, S, xi);
       if (rr.kind == RayKind::Inadmissible) {
         return;
@@ -790,9 +788,9 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
       }
     };
     if (B.size() == 1) {
-      handle_ray(B[0], key_base + "+");
-      handle_ray(scale3(FT(-1), B[0]), key_base + "-");
-      continue;
+      handle_ray(B[0], key_of(Dir::Plus));
+      handle_ray(scale3(FT(-1), B[0]), key_of(Dir::Minus));
+      return;
     }
     POISE_ASSERT(B.size() == 2);
     std::vector<Vec2> a;
@@ -826,7 +824,7 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
         cand.push_back(p.u);
         for (const Vec2& d : cand) {
           if (CGAL::is_negative(dot2(gB, d))) {
-            handle_ray(lift(B, d), key_base + "f");
+            handle_ray(lift(B, d), key_of(Dir::FirstOrder));
           }
         }
       }
@@ -839,11 +837,11 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
           ok = ok && !CGAL::is_negative(dot2(aj, d));
         }
         if (ok) {
-          handle_ray(lift(B, d), key_base + (idx == 0 ? "z+" : "z-"));
+          handle_ray(lift(B, d), key_of(idx == 0 ? Dir::ZeroPlus : Dir::ZeroMinus));
         }
         ++idx;
       }
-      continue;
+      return;
     }
     // V̇ ≡ 0 on the twist plane: second-order quadratic form from the multipliers
     std::optional<MultiplierForm> mf = multipliers(c, S, true);
@@ -851,26 +849,23 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
       consider(RayKind::Undecided,
                "degenerate contact arrangement (contacts on one normal line): second order not decided",
                static_cast<std::size_t>(-1));
-      continue;
+      return;
     }
     bool conf = false;
-    for (std::size_t i = 0; i < c.n; ++i) {
-      conf = conf || (in(S, i) && c.curv[i] == ContactCurvature::Conforming);
+    for (std::size_t i : S.ids) {
+      conf = conf || c.curv[i] == ContactCurvature::Conforming;
     }
     if (conf) {
-      handle_ray(B[0], key_base + "c");
-      continue;
+      handle_ray(B[0], key_of(Dir::Conforming));
+      return;
     }
     std::size_t fam_index = 0;
     {
       // the family itself as a mode (poles on the normal line), for the report
       MotionMode fam;
-      std::vector<std::size_t> pers;
-      for (std::size_t i = 0; i < c.n; ++i) {
-        if (in(S, i)) {
-          pers.push_back(i);
-        }
-      }
+      const std::vector<std::size_t>& pers = S.ids;
+      fam.key.family = ModeKey::Family::TwoParameter;
+      fam.key.persisting = pers;
       fam.name = "slide and rock on " + ids_of(c, pers) + " (two-parameter family, poles on the normal)";
       fam.persisting = pers;
       out.modes.push_back(fam);
@@ -882,6 +877,9 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
         FT sigma = k.body.is_arc() ? arc_sigma(k, k.body) : FT(0);
         Point2 A = k.p_WC + sigma * k.n_W;
         MotionMode spin;
+        spin.key.family = ModeKey::Family::CriticalMember;
+        spin.key.persisting = pers;
+        spin.key.pole_W = A;
         spin.name = "spin about the centre of curvature of the body at " + k.id + " (critical member)";
         spin.persisting = pers;
         spin.pole_W = A;
@@ -899,7 +897,8 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
     }
     std::size_t pidx = 0;
     for (const Piece& p : pieces) {
-      std::string key = key_base + "p" + std::to_string(pidx++);
+      const std::size_t piece = pidx++;
+      const StabilityVerdict::SampleKey key = key_of(Dir::Sector, piece);
       if (!p.sector) {
         handle_ray(lift(B, p.u), key);
         continue;
@@ -941,19 +940,19 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
                                     : comb2(aB / (aB + aA + FT(1)), p.u, FT(1), p.w);
           lowering(d);
         } else {
-          if (sa == CGAL::ZERO) handle_ray(U, key + "u");
-          if (sc == CGAL::ZERO) handle_ray(Wv, key + "w");
+          if (sa == CGAL::ZERO) handle_ray(U, key_of(Dir::SectorEdgeU, piece));
+          if (sc == CGAL::ZERO) handle_ray(Wv, key_of(Dir::SectorEdgeW, piece));
         }
       } else if (sb == CGAL::NEGATIVE) {
         FT disc = Bc * Bc - A * C;
         if (CGAL::is_positive(disc)) {
           lowering(comb2(-Bc / A, p.u, FT(1), p.w));
         } else if (CGAL::is_zero(disc)) {
-          handle_ray(lift(B, comb2(-Bc / A, p.u, FT(1), p.w)), key + "m");
+          handle_ray(lift(B, comb2(-Bc / A, p.u, FT(1), p.w)), key_of(Dir::SectorDoubleRoot, piece));
         }
       }
     }
-  }
+  });
 
   out.min_eigenvalue = min_eig;
   if (!found.empty()) {
@@ -989,19 +988,7 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
   std::vector<FT> out;
   // g(s) = g(0) + s e_ω for a CG with L × G = s
   const Vec3& g0 = c.g;
-  const Mask all = (1u << c.n) - 1u;
-  for (Mask S = 1; S <= all && S != 0; ++S) {
-    std::vector<Vec3> rows = first_order_rows(c, S, false);
-    std::size_t rk = rank_of(rows);
-    bool minimal = rk == rows.size();
-    for (std::size_t i = 0; i < c.n && minimal; ++i) {
-      if (in(S, i) && rank_of(first_order_rows(c, S & ~(1u << i), false)) == rk) {
-        minimal = false;
-      }
-    }
-    if (!minimal) {
-      continue;
-    }
+  for_each_persisting_set(c, [&](const Mask& S) {
     std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
     auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
       if (!CGAL::is_zero(a1)) {
@@ -1021,7 +1008,7 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
         }
       }
     }
-  }
+  });
   return out;
 }
 
@@ -1030,11 +1017,14 @@ SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG,
                                   const std::vector<std::size_t>& persisting) {
   Ctx c = make_ctx(scene, p_WG);
   c.quotient.reset();
-  Mask S = 0;
-  for (std::size_t i : persisting) {
+  std::vector<std::size_t> ids = persisting;
+  for (std::size_t i : ids) {
     POISE_CHECK_ARG(i < c.n, "second_order_form: contact index out of range");
-    S |= 1u << i;
   }
+  std::sort(ids.begin(), ids.end());
+  POISE_CHECK_ARG(std::adjacent_find(ids.begin(), ids.end()) == ids.end(),
+                  "second_order_form: a contact is listed twice");
+  const Mask S(c.n, ids);
   std::vector<Vec3> rows = first_order_rows(c, S, false);
   POISE_CHECK_ARG(rank_of(rows) == rows.size(), "second_order_form: dependent persisting constraints");
   SecondOrderForm f;

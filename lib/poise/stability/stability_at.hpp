@@ -1,7 +1,18 @@
 #pragma once
-// API CONTRACT (written by the lead; implemented by the stability-core engineer in stability_at.cpp and
-// stability_region.{hpp,cpp}): the second-order stability verdict of scene-format.md for one CG.
-// Other engineers (certification, plotter, CLI) code against these declarations; extend compatibly only.
+// The second-order stability verdict of scene-format.md for one CG (statics.md §3, §4.5, §6.3).
+//
+// Motion modes are enumerated by their geometry, not by subsets of contacts: a first-order motion keeps a
+// persisting set S whose constraint rows (normal row for every contact of S, plus the tangent row of a
+// frictional one, which rolls) are independent and leave a nonzero twist space. Rows live in ℝ³, so S is
+//   • one frictional contact (the pole fixed at its point),
+//   • one frictionless contact (a line constraint: a two-parameter family of twists), or
+//   • two frictionless contacts with distinct normal lines (the pole at their intersection, or a
+//     translation when the lines are parallel);
+// every larger independent set immobilises the body. Contacts whose constraints coincide along the motion
+// (same pole, tight at first order) are merged into the mode's persisting set and reported once (ModeKey).
+// With k_f frictional and k_0 frictionless contacts (k = k_f + k_0) that is at most k + k_0(k_0 − 1)/2
+// persisting sets, each evaluated in O(k) (first order, non-penetration of the others) plus one exact
+// 2-variable LP over the contacts tight along the motion (expected linear): O(k² + k_0² k) per CG.
 
 #include <array>
 #include <optional>
@@ -18,9 +29,26 @@ enum class Stability { Stable, Unstable, Critical, None };
 /// "stable", "unstable", "critical", "none".
 std::string to_string(Stability s);
 
+/// Identity of a motion mode (what its name says, as data).
+struct ModeKey {
+  enum class Family {
+    Single,          ///< one motion direction (up to a positive factor)
+    TwoParameter,    ///< the two-parameter family of one frictionless contact (poles on its normal)
+    CriticalMember,  ///< the spin about the body curve's centre of curvature in that family
+  };
+  Family family = Family::Single;
+  std::vector<std::size_t> persisting;  ///< contacts kept (rolling or sliding), ascending
+  std::vector<std::size_t> lifting;     ///< contacts separating at first order, ascending
+  std::vector<std::size_t> grazing;     ///< frictional contacts tight at first order but slipping, ascending
+  std::optional<Point2> pole_W;         ///< the velocity pole; nullopt for a translation or a family
+};
+bool operator==(const ModeKey& a, const ModeKey& b);
+bool operator<(const ModeKey& a, const ModeKey& b);
+
 /// One admissible motion mode that the verdict examined (a rolling contact, a four-bar, a pivot-and-lift, ...).
 struct MotionMode {
-  std::string name;                      ///< e.g. "roll on c1", "four-bar c1-c2", "pivot about c2 lifting c1"
+  ModeKey key;                           ///< identity (modes are matched by key, never by name)
+  std::string name;                      ///< for people, e.g. "roll on c1", "four-bar c1-c2", "pivot about c2 lifting c1"
   std::vector<std::size_t> persisting;   ///< indices of the contacts that persist in this mode
   std::optional<Point2> pole_W;          ///< velocity pole O in W [m]; nullopt when at infinity (translation)
   std::optional<Point2> inflection_pole_W;  ///< O + J, the inflection pole, in W [m], when the circle exists
@@ -43,18 +71,36 @@ struct StabilityVerdict {
   std::optional<FT> s_lim_minus_s;
   std::optional<double> min_eigenvalue;
 
-  /// (added) Second-order data of every admissible direction on which the first order vanishes, for region
-  /// computations and tests. `key` names the mode and direction; it does not depend on the CG's position
-  /// along its load line. dim 1: `value` = V̈/W along the direction (twist normalised as in `basis`);
+  /// Which direction of which persisting set a second-order sample belongs to; it does not depend on the
+  /// CG's position along its load line.
+  struct SampleKey {
+    enum class Direction {
+      Plus,            ///< +basis of a one-dimensional twist space
+      Minus,           ///< −basis
+      FirstOrder,      ///< a direction lowering the CG at first order
+      ZeroPlus,        ///< +perp(g) in a twist plane: the first order vanishes
+      ZeroMinus,       ///< −perp(g)
+      Conforming,      ///< a family with a conforming contact
+      Sector,          ///< a sector (piece) of a two-parameter family
+      SectorEdgeU,     ///< its first edge
+      SectorEdgeW,     ///< its second edge
+      SectorDoubleRoot,  ///< the double root of its form
+    };
+    std::vector<std::size_t> persisting;  ///< the persisting set enumerated, ascending
+    Direction direction = Direction::Plus;
+    std::size_t piece = 0;                ///< sector index for the Sector* directions
+  };
+  /// Second-order data of every admissible direction on which the first order vanishes, for region
+  /// computations and tests. dim 1: `value` = V̈/W along the direction (twist normalised as in `basis`);
   /// dim 2: `form` = (A, B, C) of V̈/W = A a² + 2B ab + C b² on a sector of the mode's twist plane.
   struct SecondOrderSample {
-    std::string key;
+    SampleKey key;
     int dim = 1;
     FT value = FT(0);
     std::array<FT, 3> form{};
   };
   std::vector<SecondOrderSample> second_order;
-  /// (added) Index into `modes` of the motion named in `reason` (lowering, or limiting at second order).
+  /// Index into `modes` of the motion named in `reason` (lowering, or limiting at second order).
   std::optional<std::size_t> deciding_mode;
 };
 
@@ -67,14 +113,17 @@ struct StabilityVerdict {
 ///          vanishes, the second order V̈ = min over the second-order contact conditions (an exact LP in the
 ///          twist rate) are decided exactly (statics.md §3, §4.5, §6.3).
 /// \throws poise::InvalidArgument for interpenetrating curves, corner/corner or line/line contacts, arcs with
-///          a normal of irrational length, or more than 16 contacts.
+///          a normal of irrational length, or more than limits::max_contacts contacts.
 /// \note    exact; min_eigenvalue is a double for people only.
 StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 
 /// Same, with a precomputed equilibrium region of the scene.
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
 
-/// (added) Values of s(G) = L × G [N m] at which the first-order part of some motion mode changes sign or
+bool operator<(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);
+bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);
+
+/// Values of s(G) = L × G [N m] at which the first-order part of some motion mode changes sign or
 /// vanishes identically (candidate boundaries of the stability region inside the equilibrium region; the
 /// gradient of V in twist coordinates is affine in s alone). Unsorted, may contain duplicates and values
 /// outside the equilibrium region.

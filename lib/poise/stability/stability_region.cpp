@@ -23,8 +23,8 @@ StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
   return stability_at(f.scene, f.region, at(f, s, tau));
 }
 
-std::map<std::string, Sample> samples(const StabilityVerdict& v) {
-  std::map<std::string, Sample> m;
+std::map<StabilityVerdict::SampleKey, Sample> samples(const StabilityVerdict& v) {
+  std::map<StabilityVerdict::SampleKey, Sample> m;
   for (const Sample& s : v.second_order) {
     m[s.key] = s;
   }
@@ -40,7 +40,7 @@ void add_modes(StabilityRegion& out, const StabilityVerdict& v) {
   for (const MotionMode& m : v.modes) {
     bool dup = false;
     for (const MotionMode& k : out.modes) {
-      dup = dup || k.name == m.name;
+      dup = dup || k.key == m.key;
     }
     if (!dup) {
       out.modes.push_back(m);

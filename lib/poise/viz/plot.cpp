@@ -71,6 +71,7 @@ Rgb class_colour(CgClass c) {
 // one motion mode, in doubles
 struct ModeD {
   std::string name;
+  stability::ModeKey key;
   std::optional<P> pole, infl_pole, jg, centre;
   double radius = 0;
 };
@@ -291,6 +292,7 @@ std::vector<P> view_poly(const View& v) {
 ModeD mode_d(const stability::MotionMode& m) {
   ModeD md;
   md.name = m.name;
+  md.key = m.key;
   if (m.pole_W) {
     md.pole = dbl(*m.pole_W);
   }
@@ -406,7 +408,7 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
       ModeD md = mode_d(v.modes[*v.deciding_mode]);
       bool seen = false;
       for (const auto& m : d.modes) {
-        seen = seen || m.name == md.name;
+        seen = seen || m.key == md.key;
       }
       if (!seen && (md.centre || md.jg)) {
         d.modes.push_back(md);
