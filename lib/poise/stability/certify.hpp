@@ -1,6 +1,6 @@
 #pragma once
-// Certification of a design's CG uncertainty (issue 3, "certify designs in tests"): decides exactly whether
-// every CG in a closed box is `stable` (scene-format.md), from the exact stability region of the scene.
+// Certification of a design's CG uncertainty: decides exactly whether every CG in a closed box is `stable`
+// (scene-format.md), from the exact stability region of the scene.
 // Frame W, SI units, exact rationals; no sampling.
 //
 // Method: the stability region (stability_region.hpp) is a union of open bands s_lo < s(G) < s_hi and of
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "poise/stability/stability_at.hpp"
+#include "poise/stability/classifiers.hpp"
 #include "poise/stability/stability_region.hpp"
 
 namespace poise::stability {
@@ -55,51 +56,6 @@ Certificate certify(const Scene& scene, const CgBox& box);
 
 /// Same, with the stability region already computed (stability_region(scene) of the same scene).
 Certificate certify(const Scene& scene, const StabilityRegion& region, const CgBox& box);
-
-/// Fast per-CG membership in a precomputed stability region, for sweeps and benchmarks: the same answer as
-/// contains(region, p_WG) (exact), decided first with interval arithmetic on s(G) = L × G against the pieces'
-/// bounds and, only when an interval comparison is undecided, by the exact test.
-class StabilityClassifier {
- public:
-  /// \param[in] region  stability_region(scene) of some scene (kept by value).
-  explicit StabilityClassifier(StabilityRegion region);
-  /// True iff the CG [m, W] lies in the stability region (exact).
-  bool contains(const Point2& p_WG) const;
-  const StabilityRegion& region() const { return region_; }
-
- private:
-  struct Bound {
-    bool finite = false;
-    double inf = 0, sup = 0;  // an interval enclosing the exact bound
-  };
-  struct BandBounds {
-    Bound lo, hi;
-  };
-  StabilityRegion region_;
-  bool never_ = false;          // empty equilibrium region or no load on the CG: contains() is false
-  double Lx_inf_ = 0, Lx_sup_ = 0, Ly_inf_ = 0, Ly_sup_ = 0;
-  std::vector<BandBounds> bands_;
-  std::vector<Bound> lines_;    // s of each line piece
-};
-
-/// Fast per-CG equilibrium verdict against a computed equilibrium region: the same answer as
-/// region.side_of(p_WG) (exact), decided with interval arithmetic on s(G) = L × G and, only when an interval
-/// comparison is undecided (the CG within rounding of a bound), by the exact side_of.
-class EquilibriumClassifier {
- public:
-  /// \param[in] region  equilibrium_region(scene) of some scene (kept by value).
-  explicit EquilibriumClassifier(EquilibriumRegion region);
-  /// As EquilibriumRegion::side_of (exact).
-  CGAL::Bounded_side side_of(const Point2& p_WG) const;
-  const EquilibriumRegion& region() const { return region_; }
-
- private:
-  EquilibriumRegion region_;
-  bool filter_ = false;  // Line/Strip/HalfPlane with L ≠ 0: the interval filter applies
-  double Lx_inf_ = 0, Lx_sup_ = 0, Ly_inf_ = 0, Ly_sup_ = 0;
-  bool has_lo_ = false, has_hi_ = false;
-  double lo_inf_ = 0, lo_sup_ = 0, hi_inf_ = 0, hi_sup_ = 0;
-};
 
 /// Over a list of scenes (terrain variants): certified iff certified in every scene; otherwise the first
 /// failing scene's index and counterexample.

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "poise/core/check.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
@@ -568,6 +569,9 @@ End strip_end(const std::vector<ConeEdge>& E, const Vector2& R, int sign) {
 
 
 EquilibriumRegion equilibrium_region(const Scene& scene) {
+  POISE_CHECK_ARG(scene.contacts.size() <= limits::max_contacts,
+                  "the scene has " + std::to_string(scene.contacts.size()) + " contacts, more than the limit of " +
+                      std::to_string(limits::max_contacts));
   EquilibriumRegion region;
   const LoadResultants ld = load_resultants(scene);
   region.L_W = ld.L_W;

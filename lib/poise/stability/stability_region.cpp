@@ -129,7 +129,7 @@ StabilityPiece line_piece(const Frame& f, const FT& s, const std::optional<FT>& 
   return p;
 }
 
-// the stable pieces of the line s(G) = s
+// the stable pieces of the line s(G) = s; the verdict of every element of the line goes to out.verdicts
 std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityRegion& out) {
   std::vector<FT> r = line_roots(f, s, out);
   const std::size_t k = r.size();
@@ -140,8 +140,13 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
     bool stable;
   };
   std::vector<Element> el;
+  VerdictMap::Line line;
+  line.s = s;
+  line.roots = r;
   auto stable_at = [&](const FT& tau) {
-    return verdict(f, s, tau).stability == Stability::Stable;
+    const Stability v = verdict(f, s, tau).stability;
+    line.elements.push_back(v);
+    return v == Stability::Stable;
   };
   for (std::size_t i = 0; i <= k; ++i) {
     FT tau = k == 0 ? FT(0) : (i == 0 ? r[0] - 1 : (i == k ? r[k - 1] + 1 : (r[i - 1] + r[i]) / 2));
@@ -150,6 +155,7 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
       el.push_back({true, i, stable_at(r[i])});
     }
   }
+  out.verdicts.lines.push_back(std::move(line));
   std::vector<StabilityPiece> pieces;
   for (std::size_t a = 0; a < el.size();) {
     if (!el[a].stable) {
@@ -241,8 +247,10 @@ StabilityRegion stability_region(const Scene& scene) {
     return out;
   }
   const Frame f{scene, R, -R.L_W};
+  out.verdicts.resolved = true;
   if (R.kind == EquilibriumRegion::Kind::Line) {
     out.pieces = analyse_line(f, *R.s_lo, out);
+    out.verdicts.bands = {Stability::None, Stability::None};
     return out;
   }
 
@@ -305,6 +313,7 @@ StabilityRegion stability_region(const Scene& scene) {
     return it;
   };
   if (R.s_lo) {
+    out.verdicts.bands.push_back(Stability::None);
     items.push_back(line_item(*R.s_lo));
   }
   for (std::size_t i = 0; i <= cuts.size(); ++i) {
@@ -318,6 +327,7 @@ StabilityRegion stability_region(const Scene& scene) {
     }
     bool all_stable = std::all_of(seen.begin(), seen.end(), [](Stability x) { return x == Stability::Stable; });
     bool uniform = std::all_of(seen.begin(), seen.end(), [&](Stability x) { return x == seen[0]; });
+    out.verdicts.bands.push_back(uniform ? std::optional<Stability>(seen[0]) : std::nullopt);
     if (!uniform) {
       out.complete = false;
       out.notes.push_back("the verdict varies inside the band around s = " + geom::to_rational_string(a) +
@@ -340,6 +350,7 @@ StabilityRegion stability_region(const Scene& scene) {
   }
   if (R.s_hi) {
     items.push_back(line_item(*R.s_hi));
+    out.verdicts.bands.push_back(Stability::None);
   }
   // merge stable bands across fully stable cut lines
   std::vector<StabilityPiece> merged;

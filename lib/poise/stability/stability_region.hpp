@@ -43,9 +43,23 @@ std::string to_string(StabilityPiece::Kind k);
 /// The name of a piece for people: "strip interior", "half-plane interior", "plane", "half-line", ...
 std::string describe_kind(const StabilityPiece& p);
 
+/// The verdict everywhere in the plane as the region computation found it: open bands between consecutive
+/// lines s(G) = s, and on each line the elements between its roots (along up = −L).
+struct VerdictMap {
+  struct Line {
+    FT s;                            ///< the line s(G) = s [N m]
+    std::vector<FT> roots;           ///< ascending τ of the points G = point_on_bound(s) + τ up splitting it
+    std::vector<Stability> elements;  ///< 2 roots.size() + 1 verdicts: (−∞, r_0), r_0, (r_0, r_1), ..., (r_last, ∞)
+  };
+  bool resolved = false;                       ///< false: no map (no equilibrium, or L = 0)
+  std::vector<Line> lines;                     ///< ascending s (the strip ends included when finite)
+  std::vector<std::optional<Stability>> bands;  ///< lines.size() + 1 bands; nullopt: not uniform (unresolved)
+};
+
 /// The stability region with the motion modes (and inflection circles) that bound it.
 struct StabilityRegion {
   EquilibriumRegion equilibrium;
+  VerdictMap verdicts;                 ///< every verdict, for the classifiers
   std::vector<StabilityPiece> pieces;  ///< disjoint, in order of s then along the lines
   std::vector<MotionMode> modes;       ///< modes examined on the region's boundary lines, with circles
   std::vector<std::string> notes;      ///< limits of the computation (e.g. an unresolved band)
