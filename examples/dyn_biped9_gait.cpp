@@ -25,13 +25,15 @@
 #include <vector>
 
 #include "poise/dyn/inverse_dynamics.hpp"
+#include "poise/core/constants.hpp"
 #include "poise/dyn/model_io.hpp"
-#include "poise/dyn/plot/line_plot.hpp"
+#include "poise/viz/chart.hpp"
 
 namespace {
 
 using namespace poise::dyn;
-constexpr double kPi = 3.14159265358979323846;
+namespace viz = poise::viz;
+using poise::kPi;
 
 // gait parameters (trajectory.m of the thesis code, theory §1.3)
 constexpr double Ts = 1.1;       // step time [s]
@@ -262,31 +264,34 @@ void figures(const Series& S, const std::string& prefix, const std::string& what
   const double colours[4][3] = {{0.00, 0.35, 0.75}, {0.85, 0.45, 0.00}, {0.80, 0.10, 0.10}, {0.10, 0.55, 0.20}};
   const char* names[4] = {"hip pitch", "hip 2nd axis", "knee", "ankle"};
   auto panels = [&](const std::vector<std::vector<double>>& v, const char* quantity, const char* unit) {
-    std::vector<plot::Panel> ps;
+    std::vector<viz::Chart> ps;
     for (int leg = 0; leg < 2; ++leg) {
-      plot::Panel p;
+      viz::Chart p;
       p.title = std::string("leg ") + std::to_string(leg + 1) + " (links " + (leg ? "6-9" : "2-5") + "): " + quantity;
       p.x_label = "time t [s]";
       p.y_label = unit;
       for (int j = 0; j < 4; ++j) {
-        plot::Series s;
+        viz::Series s;
         s.label = names[j];
         s.x = S.time;
         s.y = v[4 * leg + j];
-        s.r = colours[j][0];
-        s.g = colours[j][1];
-        s.b = colours[j][2];
+        s.colour = {colours[j][0], colours[j][1], colours[j][2]};
         s.dashed = j == 1;
         p.series.push_back(s);
       }
-      if (clip && robust_range(v, 4 * leg, p.y_lo, p.y_hi)) p.note = "foot-impact peaks off-scale (see README)";
+      if (clip) {
+        // the 1..99 % band of the curves (the rest is impact peaks), noted when something is cut
+        double lo = 0, hi = 0;
+        if (robust_range(v, 4 * leg, lo, hi)) p.note = "foot-impact peaks off-scale (see README)";
+        p.y_range = viz::Range{lo, hi};
+      }
       ps.push_back(p);
     }
     return ps;
   };
-  plot::write_svg(prefix + "joint_torques.svg", "Nine-link biped, LIPM gait, " + what + ": joint torques",
+  viz::write_panels(prefix + "joint_torques.svg", "Nine-link biped, LIPM gait, " + what + ": joint torques",
                   panels(S.tau, "joint torque", "torque [N m]"));
-  plot::write_svg(prefix + "jarf.svg", "Nine-link biped, LIPM gait, " + what + ": JARF",
+  viz::write_panels(prefix + "jarf.svg", "Nine-link biped, LIPM gait, " + what + ": JARF",
                   panels(S.jarf, "force along the joint axis (JARF)", "JARF [N]"));
 }
 
@@ -334,25 +339,23 @@ int main(int argc, char** argv) {
     figures(C, out + "/biped9_", "compliant ground (thesis model)", true);
     figures(R, out + "/biped9_rigid_", "rigid ground, stance foot fixed", false);
     // base motion of the compliant-ground run
-    plot::Panel pb;
+    viz::Chart pb;
     pb.title = "torso (floating base) of the compliant-ground run";
     pb.x_label = "time t [s]";
     pb.y_label = "position [m] / angle [rad]";
     const char* bl[3] = {"x [m]", "y (height) [m]", "pitch rz+pi/2 [rad]"};
     const double bc[3][3] = {{0.0, 0.35, 0.75}, {0.8, 0.1, 0.1}, {0.1, 0.55, 0.2}};
     for (int k = 0; k < 3; ++k) {
-      plot::Series s;
+      viz::Series s;
       s.label = bl[k];
       s.x = C.time;
       s.y = C.base[k];
       if (k == 2)
         for (double& v : s.y) v += kPi / 2;
-      s.r = bc[k][0];
-      s.g = bc[k][1];
-      s.b = bc[k][2];
+      s.colour = {bc[k][0], bc[k][1], bc[k][2]};
       pb.series.push_back(s);
     }
-    plot::write_svg(out + "/biped9_base.svg", "", {pb});
+    viz::write_panels(out + "/biped9_base.svg", "", {pb});
     // data tables
     for (const auto& [S, name] : {std::pair<const Series*, const char*>{&C, "biped9_gait.csv"},
                                   std::pair<const Series*, const char*>{&R, "biped9_rigid_gait.csv"}}) {

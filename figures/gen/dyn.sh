@@ -8,7 +8,7 @@ cd "$(dirname "$0")/../.."
 : "${POISE_BUILD_DIR:?set POISE_BUILD_DIR to the build directory}"
 out=figures/dyn
 mkdir -p "$out"
-"$POISE_BUILD_DIR/lib/poise/dyn/poise_dyn_gait_figures" examples/models/biped9.json "$out" > "$out/biped9_maxima.txt"
+"$POISE_BUILD_DIR/examples/poise_dyn_gait_figures" examples/models/biped9.json "$out" > "$out/biped9_maxima.txt"
 cat "$out/biped9_maxima.txt" >&2
 # theory §4.1 case RR-A through the CLI (torques, JARF and every matrix), as a reproducible record
 "$POISE" dynamics examples/models/rr_a.json --q 0.5,-0.8 --qd 0.7,-1.1 --qdd 0.4,1.3 --matrices --json \

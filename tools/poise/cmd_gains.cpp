@@ -2,6 +2,7 @@
 // 4.4) for the kneed walker of the spec: every (kp, kd) — and optionally every initial hip rate — is walked
 // for a number of steps on std::thread workers; prints the feasible region and the actuation powers (issue 6).
 // poise-module: gait
+// poise-module: viz
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,12 +17,13 @@
 #include "command.hpp"
 #include "poise/core/check.hpp"
 #include "poise/gait/gains_search.hpp"
-#include "poise/gait/plot.hpp"
+#include "poise/viz/chart.hpp"
 #include "poise/gait/walker_spec.hpp"
 
 namespace {
 
 namespace gait = poise::gait;
+namespace viz = poise::viz;
 
 struct GainsCliOptions {
   std::string spec, kp, kd, hip_rate, svg, title;
@@ -115,17 +117,17 @@ void run_gains(const GainsCliOptions& o) {
                          o.quiet ? std::function<void(int, int)>() : progress_bar);
 
   if (!o.svg.empty()) {
-    gait::PlotSpec p;
+    viz::Chart p;
     p.title = (o.title.empty() ? spec.name : o.title) + ": gains that walk " + std::to_string(steps) + " steps";
-    p.xlabel = "kp [N m/rad]";
-    p.ylabel = "kd [N m s/rad]";
+    p.x_label = "kp [N m/rad]";
+    p.y_label = "kd [N m s/rad]";
     p.headroom = 0.15;
-    gait::PlotSeries ok, bad;
+    viz::Series ok, bad;
     ok.label = "walks";
-    ok.colour = 2;
+    ok.colour = viz::palette(2);
     bad.label = "falls";
-    bad.colour = 5;
-    ok.style = bad.style = gait::PlotSeries::Style::Markers;
+    bad.colour = viz::palette(5);
+    ok.style = bad.style = viz::Series::Style::Markers;
     for (const auto& c : res.cells) {
       auto& s = c.walked ? ok : bad;
       s.x.push_back(c.kp);
@@ -133,7 +135,7 @@ void run_gains(const GainsCliOptions& o) {
     }
     p.series = {bad, ok};
     try {
-      gait::write_plot_svg(o.svg, p);
+      viz::write_chart(o.svg, p);
     } catch (const poise::InvalidArgument& e) {
       throw poise::cli::BadInput(std::string("--svg: ") + e.what());
     }

@@ -2,6 +2,7 @@
 // biped of thesis ch. 4, compass gait, simplest walker) step by step; optionally finds its period-one limit
 // cycle and Floquet multipliers, and writes the gait figures (issue 6).
 // poise-module: gait
+// poise-module: viz
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,8 +18,8 @@
 #include "command.hpp"
 #include "poise/core/check.hpp"
 #include "poise/gait/limit_cycle.hpp"
-#include "poise/gait/plot.hpp"
 #include "poise/gait/walker_spec.hpp"
+#include "poise/viz/walk_figures.hpp"
 
 namespace {
 
@@ -149,7 +150,7 @@ void run_walk(const WalkCliOptions& o) {
     const std::string prefix = o.prefix.empty() ? spec.name : o.prefix;
     const std::string title = o.title.empty() ? spec.name : o.title;
     try {
-      figures = gait::write_walk_figures(o.svg_dir, prefix, spec.walker, w, o.phase_step, title);
+      figures = poise::viz::write_walk_figures(o.svg_dir, prefix, spec.walker, w, o.phase_step, title);
     } catch (const poise::InvalidArgument& e) {
       throw poise::cli::BadInput(std::string("--svg: ") + e.what());
     }

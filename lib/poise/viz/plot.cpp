@@ -9,21 +9,20 @@
 #include <memory>
 #include <sstream>
 
-#include <cairo-svg.h>
-#include <cairo.h>
-
 #include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/stability_at.hpp"
 #include "poise/stability/stability_region.hpp"
+#include "poise/viz/axes.hpp"
+#include "poise/viz/page.hpp"
 
 namespace poise::viz {
 
 namespace {
 
 using geom::to_double;
-constexpr double kPi = 3.14159265358979323846;
 
 struct P {
   double x = 0, y = 0;
@@ -38,10 +37,8 @@ P unit(P a) {
 }
 P dbl(const geom::Point2& p) { return {to_double(p.x()), to_double(p.y())}; }
 P dbl(const geom::Vector2& v) { return {to_double(v.x()), to_double(v.y())}; }
+Pt pt(P p) { return {p.x, p.y}; }
 
-struct Rgb {
-  double r, g, b;
-};
 // one colour per layer (also what the SVG structure tests look for)
 const Rgb kStrip{0.55, 0.75, 0.95};
 const Rgb kStripEdge{0.15, 0.40, 0.75};
@@ -154,60 +151,24 @@ std::vector<P> clip_half(const std::vector<P>& poly, P a, double c) {
   return out;
 }
 
-// "nice" tick step for a span
-double tick_step(double span, int target) {
-  double raw = span / target;
-  double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (m * mag >= raw) {
-      return m * mag;
-    }
-  }
-  return 10 * mag;
-}
-
+// world-coordinate drawing on the page, and the report's layer counts
 class Painter {
  public:
-  Painter(cairo_t* cr, const Figure& fig, PlotReport& rep) : cr_(cr), f_(fig), rep_(rep) {
-    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
-    cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
-  }
+  Painter(Page& page, const Figure& fig, PlotReport& rep) : pg_(page), f_(fig), rep_(rep) {}
 
   void layer(const std::string& name) {
     rep_.layers.push_back({name, 0});
   }
   void bump(std::size_t n = 1) { rep_.layers.back().elements += n; }
 
-  void colour(const Rgb& c, double alpha = 1) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
-  void move(P w) {
-    P p = f_.page(w);
-    cairo_move_to(cr_, p.x, p.y);
-  }
-  void line(P w) {
-    P p = f_.page(w);
-    cairo_line_to(cr_, p.x, p.y);
-  }
-  void clip_plot() {
-    cairo_save(cr_);
-    cairo_rectangle(cr_, Figure::kLeft, Figure::kTop, f_.plot_w(), f_.plot_h());
-    cairo_clip(cr_);
-  }
-  void unclip() { cairo_restore(cr_); }
+  void move(P w) { pg_.move_to(pt(f_.page(w))); }
+  void line(P w) { pg_.line_to(pt(f_.page(w))); }
+  void clip_plot() { pg_.push_clip({Figure::kLeft, Figure::kTop, f_.plot_w(), f_.plot_h()}); }
+  void unclip() { pg_.pop(); }
   void stroke(const Rgb& c, double w, double alpha = 1, bool dashed = false) {
-    colour(c, alpha);
-    cairo_set_line_width(cr_, w);
-    if (dashed) {
-      const double d[] = {6, 4};
-      cairo_set_dash(cr_, d, 2, 0);
-    }
-    cairo_stroke(cr_);
-    cairo_set_dash(cr_, nullptr, 0, 0);
+    pg_.stroke({c, w, alpha, dashed ? viz::dashed() : std::vector<double>{}});
   }
-  void fill(const Rgb& c, double alpha = 1) {
-    colour(c, alpha);
-    cairo_fill(cr_);
-  }
+  void fill(const Rgb& c, double alpha = 1) { pg_.fill(c, alpha); }
   void polygon(const std::vector<P>& pts) {
     if (pts.empty()) {
       return;
@@ -216,68 +177,41 @@ class Painter {
     for (std::size_t i = 1; i < pts.size(); ++i) {
       line(pts[i]);
     }
-    cairo_close_path(cr_);
+    pg_.close_path();
   }
-  void circle_world(P c, double r_world) {
-    P p = f_.page(c);
-    cairo_new_sub_path(cr_);
-    cairo_arc(cr_, p.x, p.y, r_world * f_.k(), 0, 2 * kPi);
-  }
+  void circle_world(P c, double r_world) { pg_.circle(pt(f_.page(c)), r_world * f_.k()); }
   // world CCW arc from angle a0 to a1 (a1 > a0) about c
   void arc_world(P c, double r_world, double a0, double a1) {
-    P p = f_.page(c);
-    cairo_new_sub_path(cr_);
-    cairo_arc_negative(cr_, p.x, p.y, r_world * f_.k(), -a0, -a1);
+    pg_.new_sub_path();
+    pg_.arc_negative(pt(f_.page(c)), r_world * f_.k(), -a0, -a1);
   }
-  void dot(P w, double r_px) {
-    P p = f_.page(w);
-    cairo_new_sub_path(cr_);
-    cairo_arc(cr_, p.x, p.y, r_px, 0, 2 * kPi);
-  }
+  void dot(P w, double r_px) { pg_.circle(pt(f_.page(w)), r_px); }
   // arrow from world point a along unit direction u, page length len
   void arrow(P a, P u, double len, const Rgb& c, double w) {
     P pa = f_.page(a);
     P du{u.x, -u.y};
     P pb = pa + len * du;
-    cairo_move_to(cr_, pa.x, pa.y);
-    cairo_line_to(cr_, pb.x, pb.y);
+    pg_.move_to(pt(pa));
+    pg_.line_to(pt(pb));
     stroke(c, w);
     P side{-du.y, du.x};
     P h1 = pb - 9.0 * du + 4.0 * side, h2 = pb - 9.0 * du - 4.0 * side;
-    cairo_move_to(cr_, pb.x, pb.y);
-    cairo_line_to(cr_, h1.x, h1.y);
-    cairo_line_to(cr_, h2.x, h2.y);
-    cairo_close_path(cr_);
+    pg_.polyline({pt(pb), pt(h1), pt(h2)}, true);
     fill(c);
   }
   void text_page(P p, const std::string& s, double size, const Rgb& c, double align_x = 0, double align_y = 0,
                  bool bold = false) {
-    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr_, s.c_str(), &e);
-    colour(c);
-    cairo_move_to(cr_, p.x - align_x * e.x_advance, p.y + align_y * size * 0.72);
-    cairo_show_text(cr_, s.c_str());
+    pg_.text(pt(p), s, Font{size, bold}, c, align_x, align_y);
   }
   // label near a world point with a white halo, offset in page px
   void label(P w, const std::string& s, P off, const Rgb& c, double size = 12) {
-    P p = f_.page(w) + off;
-    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
-    cairo_move_to(cr_, p.x, p.y);
-    cairo_text_path(cr_, s.c_str());
-    colour({1, 1, 1}, 0.85);
-    cairo_set_line_width(cr_, 3);
-    cairo_stroke(cr_);
-    text_page(p, s, size, c);
+    pg_.text_halo(pt(f_.page(w) + off), s, Font{size}, c);
   }
-  cairo_t* cr() { return cr_; }
+  Page& page() { return pg_; }
   const Figure& fig() const { return f_; }
 
  private:
-  cairo_t* cr_;
+  Page& pg_;
   const Figure& f_;
   PlotReport& rep_;
 };
@@ -503,15 +437,12 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
               const Data& d, PlotReport& rep) {
   const Figure& f = pt.fig();
   const View& v = f.view();
-  cairo_t* cr = pt.cr();
+  Page& pg = pt.page();
   const double scale_w = (v.xmax - v.xmin);  // world size of the view
-  // background
-  cairo_rectangle(cr, 0, 0, f.width(), f.height());
-  pt.fill({1, 1, 1});
 
   // grid lines
   pt.layer("grid");
-  double step = tick_step(std::max(v.xmax - v.xmin, v.ymax - v.ymin), 8);
+  double step = nice_step(std::max(v.xmax - v.xmin, v.ymax - v.ymin), 8);
   for (double x = std::ceil(v.xmin / step) * step; x <= v.xmax + 1e-12; x += step) {
     pt.move({x, v.ymin});
     pt.line({x, v.ymax});
@@ -548,7 +479,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
           double cy = s.y.n > 1 ? y0 + dy * double(j) : y0;
           P a = f.page({cx0 - dx / 2, cy + dy / 2}), b = f.page({cx1 + dx / 2, cy - dy / 2});
           // a hair of overlap so neighbouring cells leave no seams
-          cairo_rectangle(cr, a.x - 0.25, a.y - 0.25, b.x - a.x + 0.5, b.y - a.y + 0.5);
+          pg.rectangle({a.x - 0.25, a.y - 0.25, b.x - a.x + 0.5, b.y - a.y + 0.5});
           any = true;
           pt.bump(i1 - i + 1);
           i = i1;
@@ -623,15 +554,14 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     }
     pt.polygon(poly);
     pt.fill(kStability, 0.16);
-    cairo_save(cr);
     pt.polygon(poly);
-    cairo_clip(cr);
+    pg.push_clip_path();
     for (double t = -f.height(); t < f.width() + f.height(); t += 14) {
-      cairo_move_to(cr, t, 0);
-      cairo_line_to(cr, t + f.height(), f.height());
+      pg.move_to({t, 0});
+      pg.line_to({t + f.height(), f.height()});
     }
     pt.stroke(kStability, 1.2, 0.55);
-    cairo_restore(cr);
+    pg.pop();
     pt.bump();
   }
 
@@ -666,13 +596,13 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
         pt.circle_world(c, r);
         pt.fill(kGround);
       } else {
-        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+        pg.set_even_odd(true);
         P lo{std::min(v.xmin, c.x - r) - 1, std::min(v.ymin, c.y - r) - 1};
         P hi{std::max(v.xmax, c.x + r) + 1, std::max(v.ymax, c.y + r) + 1};
         pt.polygon({lo, {hi.x, lo.y}, hi, {lo.x, hi.y}});
         pt.circle_world(c, r);
         pt.fill(kGround);
-        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+        pg.set_even_odd(false);
       }
       pt.circle_world(c, r);
       pt.stroke(kGroundEdge, 2);
@@ -696,9 +626,9 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
         P p0 = centre + r_out * P{std::cos(phi - da), std::sin(phi - da)};
         pt.move(p0);
         P pc = f.page(centre);
-        cairo_arc_negative(cr, pc.x, pc.y, r_out * f.k(), -(phi - da), -(phi + da));
-        cairo_arc(cr, pc.x, pc.y, r_in * f.k(), -(phi + da), -(phi - da));
-        cairo_close_path(cr);
+        pg.arc_negative({pc.x, pc.y}, r_out * f.k(), -(phi - da), -(phi + da));
+        pg.arc({pc.x, pc.y}, r_in * f.k(), -(phi + da), -(phi - da));
+        pg.close_path();
         pt.fill(kGround, 0.8);
         pt.arc_world(centre, r, phi - da, phi + da);
         pt.stroke(kGroundEdge, 2);
@@ -850,13 +780,13 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     double len = 62;
     P e1{d.cone[i][0].x, -d.cone[i][0].y}, e2{d.cone[i][1].x, -d.cone[i][1].y};
     double a1 = std::atan2(e1.y, e1.x), a2 = std::atan2(e2.y, e2.x);
-    cairo_move_to(cr, c.x, c.y);
-    cairo_arc(cr, c.x, c.y, len, a2, a1);  // e− → e+ is clockwise on the page
-    cairo_close_path(cr);
+    pg.move_to({c.x, c.y});
+    pg.arc({c.x, c.y}, len, a2, a1);  // e− → e+ is clockwise on the page
+    pg.close_path();
     pt.fill(kCone, 0.35);
-    cairo_move_to(cr, c.x + len * e1.x, c.y + len * e1.y);
-    cairo_line_to(cr, c.x, c.y);
-    cairo_line_to(cr, c.x + len * e2.x, c.y + len * e2.y);
+    pg.move_to({c.x + len * e1.x, c.y + len * e1.y});
+    pg.line_to({c.x, c.y});
+    pg.line_to({c.x + len * e2.x, c.y + len * e2.y});
     pt.stroke(kCone, 1.5);
     pt.bump();
   }
@@ -906,13 +836,13 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     }
     if (m.pole) {
       P p = f.page(*m.pole);
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, p.x, p.y, 5, 0, 2 * kPi);
+      pg.new_sub_path();
+      pg.arc({p.x, p.y}, 5, 0, 2 * kPi);
       pt.stroke(kMode, 2);
-      cairo_move_to(cr, p.x - 7, p.y);
-      cairo_line_to(cr, p.x + 7, p.y);
-      cairo_move_to(cr, p.x, p.y - 7);
-      cairo_line_to(cr, p.x, p.y + 7);
+      pg.move_to({p.x - 7, p.y});
+      pg.line_to({p.x + 7, p.y});
+      pg.move_to({p.x, p.y - 7});
+      pg.line_to({p.x, p.y + 7});
       pt.stroke(kMode, 1.2);
       bool same = m.jg && norm(*m.jg - *m.pole) < 1e-12 * (1 + norm(*m.pole));
       pt.label(*m.pole, same ? "O = J_g" : "O", {7, -7}, kMode);
@@ -920,11 +850,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     }
     if (m.jg) {
       P p = f.page(*m.jg);
-      cairo_move_to(cr, p.x, p.y - 7);
-      cairo_line_to(cr, p.x + 7, p.y);
-      cairo_line_to(cr, p.x, p.y + 7);
-      cairo_line_to(cr, p.x - 7, p.y);
-      cairo_close_path(cr);
+      pg.move_to({p.x, p.y - 7});
+      pg.line_to({p.x + 7, p.y});
+      pg.line_to({p.x, p.y + 7});
+      pg.line_to({p.x - 7, p.y});
+      pg.close_path();
       pt.fill(kStability);
       if (!(m.pole && norm(*m.jg - *m.pole) < 1e-12 * (1 + norm(*m.pole)))) {
         pt.label(*m.jg, "J_g", {9, -6}, kStability);
@@ -937,18 +867,18 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   if (d.cg) {
     P p = f.page(*d.cg);
     Rgb c = class_colour(d.cg_class);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, p.x, p.y, 9, 0, 2 * kPi);
+    pg.new_sub_path();
+    pg.arc({p.x, p.y}, 9, 0, 2 * kPi);
     pt.fill({1, 1, 1});
-    cairo_move_to(cr, p.x, p.y);
-    cairo_arc(cr, p.x, p.y, 9, 0, kPi / 2);
-    cairo_close_path(cr);
-    cairo_move_to(cr, p.x, p.y);
-    cairo_arc(cr, p.x, p.y, 9, kPi, 1.5 * kPi);
-    cairo_close_path(cr);
+    pg.move_to({p.x, p.y});
+    pg.arc({p.x, p.y}, 9, 0, kPi / 2);
+    pg.close_path();
+    pg.move_to({p.x, p.y});
+    pg.arc({p.x, p.y}, 9, kPi, 1.5 * kPi);
+    pg.close_path();
     pt.fill(c);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, p.x, p.y, 9, 0, 2 * kPi);
+    pg.new_sub_path();
+    pg.arc({p.x, p.y}, 9, 0, 2 * kPi);
     pt.stroke(c, 2.5);
     pt.label(*d.cg, "G (" + to_string(d.cg_class) + ")", {12, -10}, {0.1, 0.1, 0.1}, 12);
     pt.bump();
@@ -958,39 +888,29 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
 
   // axes: frame, ticks, labels
   pt.layer("axes");
-  cairo_rectangle(cr, Figure::kLeft, Figure::kTop, f.plot_w(), f.plot_h());
+  pg.rectangle({Figure::kLeft, Figure::kTop, f.plot_w(), f.plot_h()});
   pt.stroke({0.2, 0.2, 0.2}, 1.2);
-  int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  if (std::fabs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) > 1e-9) {
-    ++decimals;
-  }
-  auto tick_text = [&](double t) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", decimals, std::fabs(t) < 1e-12 ? 0.0 : t);
-    return std::string(b);
-  };
+  auto tick_text = [&](double t) { return tick_label(t, step); };
   for (double x = std::ceil(v.xmin / step) * step; x <= v.xmax + 1e-12; x += step) {
     P p = f.page({x, v.ymin});
-    cairo_move_to(cr, p.x, p.y);
-    cairo_line_to(cr, p.x, p.y + 6);
+    pg.move_to({p.x, p.y});
+    pg.line_to({p.x, p.y + 6});
     pt.stroke({0.2, 0.2, 0.2}, 1.2);
     pt.text_page({p.x, p.y + 20}, tick_text(x), 12, kText, 0.5);
     pt.bump();
   }
   for (double y = std::ceil(v.ymin / step) * step; y <= v.ymax + 1e-12; y += step) {
     P p = f.page({v.xmin, y});
-    cairo_move_to(cr, p.x, p.y);
-    cairo_line_to(cr, p.x - 6, p.y);
+    pg.move_to({p.x, p.y});
+    pg.line_to({p.x - 6, p.y});
     pt.stroke({0.2, 0.2, 0.2}, 1.2);
     pt.text_page({p.x - 9, p.y}, tick_text(y), 12, kText, 1.0, 0.5);
     pt.bump();
   }
   pt.text_page({Figure::kLeft + f.plot_w() / 2, f.height() - 12}, "x [m]", 13, kText, 0.5);
-  cairo_save(cr);
-  cairo_translate(cr, 18, Figure::kTop + f.plot_h() / 2);
-  cairo_rotate(cr, -kPi / 2);
+  pg.push_transform({18, Figure::kTop + f.plot_h() / 2}, -kPi / 2);
   pt.text_page({0, 0}, "y [m]", 13, kText, 0.5);
-  cairo_restore(cr);
+  pg.pop();
 
   // legend (outside the plot, right)
   pt.layer("legend");
@@ -1003,23 +923,23 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     pt.bump();
   };
   auto box = [&](const Rgb& c, double alpha) {
-    return [&pt, cr, c, alpha](P q) {
-      cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+    return [&pt, &pg, c, alpha](P q) {
+      pg.rectangle({q.x - 10, q.y - 7, 20, 14});
       pt.fill(c, alpha);
     };
   };
   auto seg = [&](const Rgb& c, double w, bool dashed) {
-    return [&pt, cr, c, w, dashed](P q) {
-      cairo_move_to(cr, q.x - 10, q.y);
-      cairo_line_to(cr, q.x + 10, q.y);
+    return [&pt, &pg, c, w, dashed](P q) {
+      pg.move_to({q.x - 10, q.y});
+      pg.line_to({q.x + 10, q.y});
       pt.stroke(c, w, 1, dashed);
     };
   };
   if (d.region.kind == K::Line) {
     entry("equilibrium line", seg(kStripEdge, 5, false));
   } else if (d.region.kind == K::Empty) {
-    entry("no equilibrium region", [&pt, cr](P q) {
-      cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+    entry("no equilibrium region", [&pt, &pg](P q) {
+      pg.rectangle({q.x - 10, q.y - 7, 20, 14});
       pt.stroke(kStripEdge, 1.2, 1, true);
     });
   } else {
@@ -1028,18 +948,16 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   if (rep.count("stability")) {
     bool band = std::any_of(d.pieces.begin(), d.pieces.end(), [](const Data::PieceD& q) { return q.band; });
     if (band) {
-      entry("stability region (hatched)", [&pt, cr](P q) {
-        cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
+      entry("stability region (hatched)", [&pt, &pg](P q) {
+        pg.rectangle({q.x - 10, q.y - 7, 20, 14});
         pt.fill(kStability, 0.16);
-        cairo_save(cr);
-        cairo_rectangle(cr, q.x - 10, q.y - 7, 20, 14);
-        cairo_clip(cr);
+        pg.push_clip({q.x - 10, q.y - 7, 20, 14});
         for (double t = -14; t < 20; t += 7) {
-          cairo_move_to(cr, q.x - 10 + t, q.y - 7);
-          cairo_line_to(cr, q.x - 10 + t + 14, q.y + 7);
+          pg.move_to({q.x - 10 + t, q.y - 7});
+          pg.line_to({q.x - 10 + t + 14, q.y + 7});
         }
         pt.stroke(kStability, 1.2, 0.55);
-        cairo_restore(cr);
+        pg.pop();
       });
     } else {
       entry("stability region (thick)", seg(kStability, 6, false));
@@ -1052,8 +970,8 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     entry(g.feet.empty() ? "body curve at contact" : "foot", box(kFoot, 1));
   }
   entry("contact point", [&](P q) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, q.x, q.y, 4, 0, 2 * kPi);
+    pg.new_sub_path();
+    pg.arc({q.x, q.y}, 4, 0, 2 * kPi);
     pt.fill(kContact);
   });
   entry("contact normal", seg(kNormal, 2, false));
@@ -1070,8 +988,8 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   }
   if (pole) {
     entry("pole O", [&](P q) {
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, q.x, q.y, 5, 0, 2 * kPi);
+      pg.new_sub_path();
+      pg.arc({q.x, q.y}, 5, 0, 2 * kPi);
       pt.stroke(kMode, 2);
     });
   }
@@ -1080,11 +998,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   }
   if (rep.count("modes") && std::any_of(d.modes.begin(), d.modes.end(), [](const ModeD& m) { return m.jg.has_value(); })) {
     entry("J_g (stability limit)", [&](P q) {
-      cairo_move_to(cr, q.x, q.y - 7);
-      cairo_line_to(cr, q.x + 7, q.y);
-      cairo_line_to(cr, q.x, q.y + 7);
-      cairo_line_to(cr, q.x - 7, q.y);
-      cairo_close_path(cr);
+      pg.move_to({q.x, q.y - 7});
+      pg.line_to({q.x + 7, q.y});
+      pg.line_to({q.x, q.y + 7});
+      pg.line_to({q.x - 7, q.y});
+      pg.close_path();
       pt.fill(kStability);
     });
   }
@@ -1111,8 +1029,6 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   ly += 8;
   const double max_w = f.width() - lx - 8;
   auto para = [&](const std::string& text, double indent) {
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 11);
     std::string line, word;
     std::istringstream words(text);
     bool first = true;
@@ -1124,9 +1040,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     };
     while (words >> word) {
       std::string trial = line.empty() ? word : line + " " + word;
-      cairo_text_extents_t e;
-      cairo_text_extents(cr, trial.c_str(), &e);
-      if (!line.empty() && e.x_advance > max_w - (first ? 0 : indent + 10)) {
+      if (!line.empty() && pg.text_width(trial, Font{11}) > max_w - (first ? 0 : indent + 10)) {
         flush();
         line = word;
       } else {
@@ -1156,27 +1070,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   {
     // shrink a long title to fit the page (down to 11 pt)
     std::string title = o.title.empty() ? scene.name : o.title;
-    double size = 16;
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    for (; size > 11; size -= 0.5) {
-      cairo_set_font_size(cr, size);
-      cairo_text_extents_t e;
-      cairo_text_extents(cr, title.c_str(), &e);
-      if (e.x_advance <= f.width() - Figure::kLeft - 12) {
-        break;
-      }
-    }
+    const double size = pg.fit_text(title, Font{16, true}, f.width() - Figure::kLeft - 12, 11);
     pt.text_page({Figure::kLeft, 28}, title, size, kText, 0, 0, true);
   }
   pt.bump();
 }
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
 
 }  // namespace
 
@@ -1250,34 +1148,18 @@ PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& g
   }
   Figure fig(view, options.width_px);
   PlotReport report;
-  auto render = [&](cairo_surface_t* raw, PlotReport& rep) {
-    std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(raw);
-    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
-    Painter painter(cr.get(), fig, rep);
+  auto render = [&](Format format, const std::string& path, PlotReport& rep) {
+    Page page(fig.width(), fig.height(), format);
+    Painter painter(page, fig, rep);
     draw_all(painter, scene, geometry, options, d, rep);
-    cairo_show_page(cr.get());
-    cairo_status_t st = cairo_status(cr.get());
-    POISE_CHECK_ARG(st == CAIRO_STATUS_SUCCESS, std::string("cairo: ") + cairo_status_to_string(st));
-    return surface.release();
+    page.write(path);
   };
   if (!files.svg.empty()) {
-    cairo_surface_t* s = cairo_svg_surface_create(files.svg.c_str(), fig.width(), fig.height());
-    POISE_CHECK_ARG(cairo_surface_status(s) == CAIRO_STATUS_SUCCESS, "cannot write the SVG file " + files.svg);
-    cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
-    s = render(s, report);
-    cairo_surface_finish(s);
-    cairo_status_t st = cairo_surface_status(s);
-    cairo_surface_destroy(s);
-    POISE_CHECK_ARG(st == CAIRO_STATUS_SUCCESS, "cannot write the SVG file " + files.svg);
+    render(Format::Svg, files.svg, report);
   }
   if (!files.png.empty()) {
     PlotReport png_report;
-    int w = static_cast<int>(std::ceil(fig.width())), h = static_cast<int>(std::ceil(fig.height()));
-    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-    s = render(s, files.svg.empty() ? report : png_report);
-    cairo_status_t st = cairo_surface_write_to_png(s, files.png.c_str());
-    cairo_surface_destroy(s);
-    POISE_CHECK_ARG(st == CAIRO_STATUS_SUCCESS, "cannot write the PNG file " + files.png);
+    render(Format::Png, files.png, files.svg.empty() ? report : png_report);
   }
   report.view = view;
   report.warnings = d.warnings;

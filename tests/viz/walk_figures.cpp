@@ -1,5 +1,8 @@
-// Gait figures: the SVG files are complete and byte-for-byte reproducible.
-#include "poise/gait/plot.hpp"
+// Gait figures (viz draws what gait computes): the SVG files are complete and byte-for-byte reproducible.
+#include "poise/viz/walk_figures.hpp"
+
+#include "poise/core/constants.hpp"
+#include "poise/viz/chart.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -9,9 +12,10 @@
 #include <catch2/catch.hpp>
 
 using namespace poise::gait;
+using poise::kPi;
+using poise::viz::write_walk_figures;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 WalkState thesis_start() {
   WalkState s;
@@ -31,7 +35,7 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 
-TEST_CASE("write_walk_figures: SVG output is deterministic", "[gait]") {
+TEST_CASE("write_walk_figures: SVG output is deterministic", "[viz]") {
   Walker w;
   w.model = ModelType::Kneed;
   w.gains = {6, 0};
@@ -44,7 +48,7 @@ TEST_CASE("write_walk_figures: SVG output is deterministic", "[gait]") {
   const auto fa = write_walk_figures(base + "/a", "level", w, r, 1, "level");
   const auto fb = write_walk_figures(base + "/b", "level", w, r, 1, "level");
   // a plot without data is refused
-  CHECK_THROWS(write_plot_svg(base + "/empty.svg", PlotSpec{}));
+  CHECK_THROWS(poise::viz::write_chart(base + "/empty.svg", poise::viz::Chart{}));
   REQUIRE(fa.size() == 6);
   REQUIRE(fb.size() == 6);
   for (std::size_t i = 0; i < fa.size(); ++i) {

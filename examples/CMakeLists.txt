@@ -1,0 +1,6 @@
+# example programs (the libraries' CMakeLists.txt build none)
+# the nine-link biped gait figures (figures/gen/dyn.sh runs it)
+if(TARGET poise_dyn AND TARGET poise_viz)
+  add_executable(poise_dyn_gait_figures dyn_biped9_gait.cpp)
+  target_link_libraries(poise_dyn_gait_figures PRIVATE poise_dyn poise_viz poise_warnings)
+endif()
