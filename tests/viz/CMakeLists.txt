@@ -1,6 +1,6 @@
-# viz tests: the plotter, the sweep and the scene builders (io/stance_builder, linked through poise_viz);
+# viz tests: the plotting layer, the stance plotter, the sweep and the gait figures;
 # the determinism and CLI checks run the `poise` executable in separate processes
-poise_test(viz SOURCES page.cpp axes.cpp chart.cpp plot.cpp sweep.cpp stance_builder.cpp walk_figures.cpp)
+poise_test(viz SOURCES page.cpp axes.cpp chart.cpp plot.cpp sweep.cpp walk_figures.cpp)
 if(TARGET poise_cli)
   add_dependencies(test_viz poise_cli)
   target_compile_definitions(test_viz PRIVATE POISE_CLI="$<TARGET_FILE:poise_cli>")

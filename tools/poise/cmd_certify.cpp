@@ -6,43 +6,22 @@
 #include <memory>
 
 #include "command.hpp"
-#include "poise/geom/exact_input.hpp"
 #include "poise/stability/certify.hpp"
-#include "report.hpp"
+#include "cli_input.hpp"
+#include "poise/io/result_json.hpp"
+#include "poise/io/result_text.hpp"
 
 namespace {
-
-using poise::geom::to_rational_string;
 
 struct CertifyOptions {
   std::vector<std::string> scenes;
   std::string box;
   bool json = false;
+  bool exact = false;
 };
 
-poise::stability::CgBox parse_box(const std::string& text) {
-  std::vector<std::string> parts = poise::cli::split_commas(text);
-  if (parts.size() != 4) {
-    throw poise::cli::BadInput("--cg-box: expected four numbers xmin,ymin,xmax,ymax, found '" + text + "'");
-  }
-  std::vector<poise::geom::FT> v;
-  for (const std::string& p : parts) {
-    auto x = poise::geom::parse_exact(p);
-    if (!x) {
-      throw poise::cli::BadInput("--cg-box: expected exact numbers (decimal or a/b) xmin,ymin,xmax,ymax, found '" +
-                                 text + "'");
-    }
-    v.push_back(*x);
-  }
-  poise::stability::CgBox box{v[0], v[1], v[2], v[3]};
-  if (box.x_max < box.x_min || box.y_max < box.y_min) {
-    throw poise::cli::BadInput("--cg-box: expected xmin <= xmax and ymin <= ymax, found '" + text + "'");
-  }
-  return box;
-}
-
 void run_certify(const CertifyOptions& o) {
-  const poise::stability::CgBox box = parse_box(o.box);
+  const poise::stability::CgBox box = poise::cli::parse_box_option(o.box, "--cg-box");
   std::vector<poise::io::SceneReadResult> inputs;
   std::vector<poise::stability::Scene> scenes;
   for (const std::string& f : o.scenes) {
@@ -50,53 +29,10 @@ void run_certify(const CertifyOptions& o) {
     scenes.push_back(inputs.back().scene);
   }
   const poise::stability::Certificate c = poise::stability::certify(scenes, box);
-  const std::string& failing_file = o.scenes[c.scene_index];
-
   if (o.json) {
-    nlohmann::json j;
-    j["certified"] = c.certified;
-    j["cg_box"] = {poise::cli::exact(box.x_min), poise::cli::exact(box.y_min), poise::cli::exact(box.x_max),
-                   poise::cli::exact(box.y_max)};
-    j["cg_box_decimal"] = {poise::cli::decimal(box.x_min), poise::cli::decimal(box.y_min),
-                           poise::cli::decimal(box.x_max), poise::cli::decimal(box.y_max)};
-    j["files"] = o.scenes;
-    j["explanation"] = c.explanation;
-    if (!c.certified) {
-      j["failing_file"] = failing_file;
-      j["failing_scene"] = scenes[c.scene_index].name;
-      if (c.counterexample) {
-        const auto& v = *c.counterexample;
-        j["counterexample"] = {{"cg", poise::cli::exact_point(v.p_WG)},
-                               {"cg_decimal", poise::cli::decimal_point(v.p_WG)},
-                               {"equilibrium", v.equilibrium.equilibrium},
-                               {"stability", poise::stability::to_string(v.stability)},
-                               {"reason", v.reason}};
-      }
-    }
-    nlohmann::json notes = nlohmann::json::array();
-    for (const auto& in : inputs) {
-      for (const std::string& n : in.notes) notes.push_back(n);
-    }
-    j["notes"] = notes;
-    std::cout << j.dump(2) << "\n";
+    std::cout << poise::io::certificate_json(inputs, o.scenes, box, c).dump(2) << "\n";
   } else {
-    std::cout << "cg box: [" << to_rational_string(box.x_min) << ", " << to_rational_string(box.x_max) << "] x ["
-              << to_rational_string(box.y_min) << ", " << to_rational_string(box.y_max) << "] m\n";
-    std::cout << (c.certified ? "certified" : "NOT certified") << ": " << c.explanation << "\n";
-    if (!c.certified) {
-      std::cout << "failing scene: " << failing_file << " (" << scenes[c.scene_index].name << ")\n";
-      if (c.counterexample) {
-        const auto& v = *c.counterexample;
-        std::cout << "counterexample cg: (" << to_rational_string(v.p_WG.x()) << ", "
-                  << to_rational_string(v.p_WG.y()) << ") = (" << poise::geom::to_decimal_string(v.p_WG.x())
-                  << ", " << poise::geom::to_decimal_string(v.p_WG.y()) << ")\n"
-                  << "stability there: " << poise::stability::to_string(v.stability) << "\nreason: " << v.reason
-                  << "\n";
-      }
-    }
-    for (const auto& in : inputs) {
-      for (const std::string& n : in.notes) std::cout << "note: " << n << "\n";
-    }
+    std::cout << poise::io::certificate_text(inputs, o.scenes, box, c, {o.exact});
   }
   if (!c.certified) {
     throw poise::cli::ExitStatus{1};
@@ -116,7 +52,8 @@ void setup_certify(CLI::App& app) {
                   "closed CG box xmin,ymin,xmax,ymax in the world frame [m], exact numbers (0.1 or 1/3), "
                   "e.g. --cg-box -0.1,0.7,0.1,0.9")
       ->required();
-  cmd->add_flag("--json", o->json, "print the certificate as JSON (exact rationals as strings)");
+  cmd->add_flag("--json", o->json, "print the certificate as JSON (exact rationals as strings, decimals beside them)");
+  cmd->add_flag("--exact", o->exact, "text output: print the exact rationals after the decimals");
   cmd->callback([o] { run_certify(*o); });
 }
 

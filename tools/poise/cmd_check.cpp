@@ -5,7 +5,9 @@
 #include "poise/core/check.hpp"
 
 #include "command.hpp"
-#include "report.hpp"
+#include "cli_input.hpp"
+#include "poise/io/result_json.hpp"
+#include "poise/io/result_text.hpp"
 
 namespace {
 
@@ -13,70 +15,23 @@ struct CheckOptions {
   std::string scene;
   std::string cg;
   bool json = false;
+  bool exact = false;
 };
 
-// a short qualifier of the equilibrium verdict for the text output
-std::string equilibrium_note(const poise::stability::EquilibriumRegion& region,
-                             const poise::stability::EquilibriumVerdict& v) {
-  if (!v.equilibrium) {
-    return "";
-  }
-  std::string note;
-  if (v.on_boundary && region.kind != poise::stability::EquilibriumRegion::Kind::Line) {
-    note += " (on the boundary of the equilibrium region)";
-  }
-  if (v.friction_saturated) {
-    note += " (needs a contact force on a friction-cone edge)";
-  }
-  return note;
-}
-
-
 void run_check(const CheckOptions& o) {
-  poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
-  const auto& scene = in.scene;
-  poise::geom::Point2 G = poise::cli::query_cg(in, o.cg, o.scene);
-  auto region = poise::stability::equilibrium_region(scene);
+  const poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
+  const poise::geom::Point2 G = poise::cli::query_cg(in, o.cg, o.scene);
+  const auto region = poise::stability::equilibrium_region(in.scene);
   poise::stability::StabilityVerdict sv;
   try {
-    sv = poise::stability::stability_at(scene, region, G);
+    sv = poise::stability::stability_at(in.scene, region, G);
   } catch (const poise::InvalidArgument& e) {
     throw poise::cli::BadInput(o.scene + ": " + e.what());
   }
-  const auto& v = sv.equilibrium;
   if (o.json) {
-    nlohmann::json j;
-    j["scene"] = scene.name;
-    j["file"] = o.scene;
-    j["cg"] = poise::cli::exact_point(G);
-    j["cg_decimal"] = poise::cli::decimal_point(G);
-    j["equilibrium"] = v.equilibrium;
-    poise::cli::add_verdict_json(j, scene, sv);
-    j["equilibrium_reason"] = v.reason;
-    j["on_boundary"] = v.on_boundary;
-    j["friction_saturated"] = v.friction_saturated;
-    if (v.equilibrium) {
-      j["contacts"] = poise::cli::witness_json(scene, v);
-    }
-    j["equilibrium_region"] = poise::cli::region_json(region);
-    j["notes"] = in.notes;
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::cout << "scene: " << scene.name << "\ncg: (" << poise::geom::to_rational_string(G.x()) << ", "
-            << poise::geom::to_rational_string(G.y()) << ")\nequilibrium: " << (v.equilibrium ? "yes" : "no")
-            << equilibrium_note(region, v) << "\n" << poise::cli::verdict_text(scene, sv) << "\n";
-  if (v.equilibrium) {
-    for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
-      std::cout << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded")
-                << ", force (" << poise::geom::to_rational_string(v.f_W[i].x()) << ", "
-                << poise::geom::to_rational_string(v.f_W[i].y())
-                << ") N, nu = " << poise::stability::nu_text(v.nu_squared[i]) << "\n";
-    }
-  }
-  std::cout << poise::cli::region_text(region) << "\n";
-  for (const std::string& n : in.notes) {
-    std::cout << "note: " << n << "\n";
+    std::cout << poise::io::check_json(in, o.scene, G, region, sv).dump(2) << "\n";
+  } else {
+    std::cout << poise::io::check_text(in, G, region, sv, {o.exact});
   }
 }
 
@@ -86,7 +41,8 @@ void setup_check(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "scene file (poise-scene/1 JSON)")->required();
   cmd->add_option("--cg", o->cg, "CG position x,y in the world frame [m] (exact: 0.1 or 1/3); "
                                  "default: the scene's `cg` field");
-  cmd->add_flag("--json", o->json, "print the verdict as JSON (exact rationals as strings)");
+  cmd->add_flag("--json", o->json, "print the verdict as JSON (exact rationals as strings, decimals beside them)");
+  cmd->add_flag("--exact", o->exact, "text output: print the exact rationals after the decimals");
   cmd->callback([o] { run_check(*o); });
 }
 

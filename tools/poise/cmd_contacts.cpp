@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_input.hpp"
 #include "command.hpp"
 #include "poise/io/scene_writer.hpp"
 #include "poise/io/stance_builder.hpp"
@@ -17,15 +18,7 @@ struct ContactsOptions {
 };
 
 void run_contacts(const ContactsOptions& o) {
-  poise::io::BuiltScene in;
-  try {
-    in = poise::io::read_scene_with_builders_file(o.scene);
-  } catch (const poise::io::SceneError& e) {
-    throw poise::cli::BadInput(e.what());
-  }
-  for (const std::string& w : in.read.warnings) {
-    std::cerr << "poise: warning: " << w << "\n";
-  }
+  const poise::io::BuiltScene in = poise::cli::load_built_scene(o.scene);
   for (const std::string& n : in.read.notes) {
     std::cerr << "poise: note: " << n << "\n";
   }

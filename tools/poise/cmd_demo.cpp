@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_input.hpp"
 #include "command.hpp"
 #include "poise/io/stance_builder.hpp"
 #include "poise/viz/plot.hpp"
@@ -19,12 +20,7 @@ struct DemoOptions {
 void run_demo(const DemoOptions& o) {
   // run from the source tree (./build.sh demo does)
   std::string scene = o.scene.empty() ? "examples/stairs.json" : o.scene;
-  poise::io::BuiltScene in;
-  try {
-    in = poise::io::read_scene_with_builders_file(scene);
-  } catch (const poise::io::SceneError& e) {
-    throw poise::cli::BadInput(e.what());
-  }
+  const poise::io::BuiltScene in = poise::cli::load_built_scene(scene);
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) {

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_input.hpp"
 #include "command.hpp"
 #include "poise/core/check.hpp"
 #include "poise/gait/gains_search.hpp"
@@ -74,16 +75,6 @@ gait::GridRange parse_range(const std::string& text, const std::string& option) 
   return r;
 }
 
-void progress_bar(int done, int total) {
-  const int width = 40;
-  const int filled = total > 0 ? width * done / total : width;
-  std::cerr << "\rpoise gains [" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
-            << "/" << total << std::flush;
-  if (done == total) {
-    std::cerr << "\n";
-  }
-}
-
 void run_gains(const GainsCliOptions& o) {
   gait::WalkerSpec spec;
   try {
@@ -114,7 +105,10 @@ void run_gains(const GainsCliOptions& o) {
   const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const gait::GainsResult res =
       gait::gains_search(spec.walker, gait::initial_state(spec), grid, steps, spec.options, threads,
-                         o.quiet ? std::function<void(int, int)>() : progress_bar);
+                         o.quiet ? std::function<void(int, int)>() : [](int done, int total) {
+                           poise::cli::ProgressBar("gains", true)(static_cast<std::size_t>(done),
+                                                                  static_cast<std::size_t>(total));
+                         });
 
   if (!o.svg.empty()) {
     viz::Chart p;

@@ -9,7 +9,7 @@
 #include "poise/core/check.hpp"
 #include "poise/io/stance_builder.hpp"
 #include "poise/viz/plot.hpp"
-#include "report.hpp"
+#include "cli_input.hpp"
 
 namespace {
 
@@ -18,20 +18,8 @@ struct PlotCliOptions {
   double width = 1000;
 };
 
-poise::io::BuiltScene load_built(const std::string& path) {
-  try {
-    poise::io::BuiltScene b = poise::io::read_scene_with_builders_file(path);
-    for (const std::string& w : b.read.warnings) {
-      std::cerr << "poise: warning: " << w << "\n";
-    }
-    return b;
-  } catch (const poise::io::SceneError& e) {
-    throw poise::cli::BadInput(e.what());
-  }
-}
-
 void run_plot(const PlotCliOptions& o) {
-  poise::io::BuiltScene in = load_built(o.scene);
+  poise::io::BuiltScene in = poise::cli::load_built_scene(o.scene);
   poise::viz::PlotOptions po;
   po.width_px = o.width;
   po.title = o.title;

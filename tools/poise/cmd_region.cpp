@@ -6,42 +6,31 @@
 #include "poise/core/check.hpp"
 
 #include "command.hpp"
-#include "report.hpp"
+#include "cli_input.hpp"
+#include "poise/io/result_json.hpp"
+#include "poise/io/result_text.hpp"
 
 namespace {
 
 struct RegionOptions {
   std::string scene;
   bool json = false;
+  bool exact = false;
 };
 
 void run_region(const RegionOptions& o) {
-  poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
-  const auto& scene = in.scene;
-  auto region = poise::stability::equilibrium_region(scene);
+  const poise::io::SceneReadResult in = poise::cli::load_scene(o.scene);
+  const auto region = poise::stability::equilibrium_region(in.scene);
   poise::stability::StabilityRegion sr;
   try {
-    sr = poise::stability::stability_region(scene);
+    sr = poise::stability::stability_region(in.scene);
   } catch (const poise::InvalidArgument& e) {
     throw poise::cli::BadInput(o.scene + ": " + e.what());
   }
   if (o.json) {
-    nlohmann::json j;
-    j["scene"] = scene.name;
-    j["file"] = o.scene;
-    j["weight"] = poise::cli::exact(scene.weight());
-    j["equilibrium_region"] = poise::cli::region_json(region);
-    j["stability_region"] = poise::cli::stability_region_json(scene, sr);
-    j["notes"] = in.notes;
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::cout << "scene: " << scene.name << " (" << o.scene << "), " << scene.contacts.size()
-            << " contact(s), weight " << poise::geom::to_decimal_string(scene.weight()) << " N\n"
-            << poise::cli::region_text(region) << "\n"
-            << poise::cli::stability_region_text(scene, sr) << "\n";
-  for (const std::string& n : in.notes) {
-    std::cout << "note: " << n << "\n";
+    std::cout << poise::io::region_json(in, o.scene, region, sr).dump(2) << "\n";
+  } else {
+    std::cout << poise::io::region_text(in, o.scene, region, sr, {o.exact});
   }
 }
 
@@ -50,6 +39,7 @@ void setup_region(CLI::App& app) {
   auto* cmd = app.add_subcommand("region", "exact equilibrium region and stability region of a scene (pieces with exact ends), with the inflection circles of the motion modes");
   cmd->add_option("SCENE", o->scene, "scene file (poise-scene/1 JSON)")->required();
   cmd->add_flag("--json", o->json, "print JSON: exact rationals as strings, decimals beside them");
+  cmd->add_flag("--exact", o->exact, "text output: print the exact rationals after the decimals");
   cmd->callback([o] { run_region(*o); });
 }
 

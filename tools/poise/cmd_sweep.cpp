@@ -12,7 +12,7 @@
 #include "poise/io/stance_builder.hpp"
 #include "poise/viz/plot.hpp"
 #include "poise/viz/sweep.hpp"
-#include "report.hpp"
+#include "cli_input.hpp"
 
 namespace {
 
@@ -23,32 +23,12 @@ struct SweepOptions {
 };
 
 void run_sweep(const SweepOptions& o) {
-  poise::io::BuiltScene in;
-  try {
-    in = poise::io::read_scene_with_builders_file(o.scene);
-  } catch (const poise::io::SceneError& e) {
-    throw poise::cli::BadInput(e.what());
-  }
-  for (const std::string& w : in.read.warnings) {
-    std::cerr << "poise: warning: " << w << "\n";
-  }
+  poise::io::BuiltScene in = poise::cli::load_built_scene(o.scene);
   poise::viz::GridAxis gx = poise::viz::parse_grid_axis(o.x, "--x");
   poise::viz::GridAxis gy = poise::viz::parse_grid_axis(o.y, "--y");
   std::size_t total = gx.n * gy.n;
   // a progress bar for runs long enough to need one
-  bool bar = !o.quiet && total >= 2000;
-  auto progress = [&](std::size_t done, std::size_t all) {
-    if (!bar) {
-      return;
-    }
-    int width = 40;
-    int filled = static_cast<int>(width * done / (all ? all : 1));
-    std::cerr << "\rpoise sweep [" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
-              << "/" << all << std::flush;
-    if (done == all) {
-      std::cerr << "\n";
-    }
-  };
+  const poise::cli::ProgressBar progress("sweep", !o.quiet && total >= 2000);
   poise::viz::SweepResult r = poise::viz::sweep_cg(in.read.scene, gx, gy, o.threads, progress);
   if (!o.csv.empty()) {
     std::ofstream f(o.csv, std::ios::binary);

@@ -26,7 +26,7 @@ bool has_warning(const BuiltScene& b) { return !b.read.warnings.empty(); }
 }  // namespace
 
 
-TEST_CASE("stance_builder: stairs with point and flat feet", "[viz]") {
+TEST_CASE("stance_builder: stairs with point and flat feet", "[io]") {
   // hand computation: tread k at height k·rise over [x0 + k·run, x0 + (k+1)·run], x0 = -1/2, run = rise = 1;
   // a point foot at tread position 1/2 of tread 0 is (0, 0), of tread 1 (1, 1); a flat foot of length 3/10
   // centred on tread 1 (default at = run/2) has ends 1 ∓ 3/20 at height 1
@@ -59,7 +59,7 @@ TEST_CASE("stance_builder: stairs with point and flat feet", "[viz]") {
 }
 
 
-TEST_CASE("stance_builder: steep stairs give the closed-form strip of T15f", "[viz]") {
+TEST_CASE("stance_builder: steep stairs give the closed-form strip of T15f", "[io]") {
   // statics.md §2.3: stairs C1 = (0,0), C2 = (L,H), equal μ with μH > L: X = [(L − μH)/2, (L + μH)/2];
   // L = H = 1, μ = 2 → [−1/2, 3/2]
   BuiltScene b = build(R"({"type": "stairs", "origin": [-0.5, 0], "rise": 1, "run": 1, "steps": 1})",
@@ -74,7 +74,7 @@ TEST_CASE("stance_builder: steep stairs give the closed-form strip of T15f", "[v
 }
 
 
-TEST_CASE("stance_builder: incline by rise/run, point and flat feet", "[viz]") {
+TEST_CASE("stance_builder: incline by rise/run, point and flat feet", "[io]") {
   // slope 3/4: the point at x = 1 is (1, 3/4); normal (−rise, run) = (−3, 4); a flat foot of length 1 centred at
   // x = 0 has its ends at ∓(1/2)(4, 3)/5 = ∓(2/5, 3/10) (|(4,3)| = 5 is rational, so the length is exact)
   BuiltScene b = build(R"({"type": "incline", "rise": 3, "run": 4})",
@@ -96,7 +96,7 @@ TEST_CASE("stance_builder: incline by rise/run, point and flat feet", "[viz]") {
 }
 
 
-TEST_CASE("stance_builder: incline with an irrational slope length keeps the feet on the line", "[viz]") {
+TEST_CASE("stance_builder: incline with an irrational slope length keeps the feet on the line", "[io]") {
   // rise/run = 2/1: |(1, 2)| = √5 is irrational, so the sole length is approximate (noted) but both ends lie
   // exactly on y = 2x and the normal is exactly perpendicular to the slope
   BuiltScene b = build(R"({"type": "incline", "rise": 2, "run": 1})", R"([{"type": "flat", "length": 1, "x": 0}])");
@@ -113,7 +113,7 @@ TEST_CASE("stance_builder: incline with an irrational slope length keeps the fee
 }
 
 
-TEST_CASE("stance_builder: incline by slope_deg", "[viz]") {
+TEST_CASE("stance_builder: incline by slope_deg", "[io]") {
   // the slope direction is the rational unit vector of 30°: the foot at x = 1 is at height s/c ≈ tan 30°
   BuiltScene b = build(R"({"type": "incline", "slope_deg": 30})", R"([{"type": "point", "x": 1}])");
   const auto& c = b.read.scene.contacts.at(0);
@@ -127,7 +127,7 @@ TEST_CASE("stance_builder: incline by slope_deg", "[viz]") {
 }
 
 
-TEST_CASE("stance_builder: arc foot on a circular hill (rocking stone)", "[viz]") {
+TEST_CASE("stance_builder: arc foot on a circular hill (rocking stone)", "[io]") {
   // hill of radius 2 centred at (0, −2), foot radius 1 at tilt 0: C = (0, 0), n = (0, 1);
   // signed radii along n (scene.hpp): body convex +1, ground convex −2 → k_m = 1, k_f = −1/2 as T2
   BuiltScene b = build(R"({"type": "circle", "side": "hill", "radius": 2, "center": [0, -2]})",
@@ -144,7 +144,7 @@ TEST_CASE("stance_builder: arc foot on a circular hill (rocking stone)", "[viz]"
 }
 
 
-TEST_CASE("stance_builder: circle through a point with a tilt (the authors' curve)", "[viz]") {
+TEST_CASE("stance_builder: circle through a point with a tilt (the authors' curve)", "[io]") {
   // through (1, 3/5) with the normal tilted 30° CCW from vertical: the foot placed without its own tilt touches
   // exactly at (1, 3/5), the hill's centre is C − R n̂ at distance exactly R = 1
   BuiltScene b = build(R"([{"id": "h", "type": "circle", "side": "hill", "radius": 1, "through": [1, 0.6], "tilt_deg": 30}])",
@@ -159,7 +159,7 @@ TEST_CASE("stance_builder: circle through a point with a tilt (the authors' curv
 }
 
 
-TEST_CASE("stance_builder: feet in a circular valley", "[viz]") {
+TEST_CASE("stance_builder: feet in a circular valley", "[io]") {
   // valley of radius 8 centred (0, 8): the normal points to the centre, C = centre − 8 n̂, ground concave +8;
   // at tilt 0 the contact is (0, 0)
   BuiltScene b = build(R"({"type": "circle", "side": "valley", "radius": 8, "center": [0, 8]})",
@@ -177,7 +177,7 @@ TEST_CASE("stance_builder: feet in a circular valley", "[viz]") {
 }
 
 
-TEST_CASE("stance_builder: piecewise terrain and bad input", "[viz]") {
+TEST_CASE("stance_builder: piecewise terrain and bad input", "[io]") {
   // two pieces: feet must say which; ids and indices both work
   BuiltScene b = build(R"([{"type": "flat"}, {"id": "up", "type": "flat", "height": 0.5}])",
                        R"([{"type": "point", "on": 0, "x": 0}, {"type": "point", "on": "up", "x": 1}])");
@@ -205,7 +205,7 @@ TEST_CASE("stance_builder: piecewise terrain and bad input", "[viz]") {
 }
 
 
-TEST_CASE("stance_builder: the reader accepts terrain + feet and the writer round-trips them", "[viz]") {
+TEST_CASE("stance_builder: the reader accepts terrain + feet and the writer round-trips them", "[io]") {
   std::string text = R"({"format": "poise-scene/1", "name": "n", "mass": 2,
     "terrain": {"type": "incline", "rise": 3, "run": 4},
     "feet": [{"type": "point", "x": 0, "friction": 0.5}, {"type": "arc", "radius": 0.25, "x": 1}],

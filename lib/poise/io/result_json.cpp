@@ -1,0 +1,242 @@
+#include "poise/io/result_json.hpp"
+
+#include <cmath>
+
+namespace poise::io {
+
+using geom::FT;
+
+nlohmann::json exact_json(const FT& x) { return geom::to_rational_string(x); }
+nlohmann::json decimal_json(const FT& x) { return geom::to_double(x); }
+nlohmann::json exact_json(const geom::Point2& p) { return {exact_json(p.x()), exact_json(p.y())}; }
+nlohmann::json decimal_json(const geom::Point2& p) { return {decimal_json(p.x()), decimal_json(p.y())}; }
+nlohmann::json exact_json(const geom::Vector2& v) { return {exact_json(v.x()), exact_json(v.y())}; }
+nlohmann::json decimal_json(const geom::Vector2& v) { return {decimal_json(v.x()), decimal_json(v.y())}; }
+
+namespace {
+
+nlohmann::json opt_exact(const std::optional<FT>& x) { return x ? exact_json(*x) : nlohmann::json(nullptr); }
+nlohmann::json opt_decimal(const std::optional<FT>& x) { return x ? decimal_json(*x) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+
+nlohmann::json equilibrium_region_json(const stability::EquilibriumRegion& r) {
+  using Kind = stability::EquilibriumRegion::Kind;
+  nlohmann::json j;
+  j["kind"] = stability::to_string(r.kind);
+  j["load"] = exact_json(r.L_W);
+  j["load_decimal"] = decimal_json(r.L_W);
+  j["coordinate"] = "s(G) = L x G = L_x*y_G - L_y*x_G [N m]; the region is s_lo <= s(G) <= s_hi";
+  auto bound = [&](const std::optional<FT>& s) -> nlohmann::json {
+    if (!s) {
+      return nullptr;
+    }
+    return exact_json(*s);
+  };
+  j["s_lo"] = bound(r.s_lo);
+  j["s_hi"] = bound(r.s_hi);
+  if (r.kind != Kind::Empty && r.is_vertical()) {
+    auto xl = r.x_lo(), xh = r.x_hi();
+    j["x_lo"] = xl ? nlohmann::json(exact_json(*xl)) : nlohmann::json(nullptr);
+    j["x_hi"] = xh ? nlohmann::json(exact_json(*xh)) : nlohmann::json(nullptr);
+    j["x_lo_decimal"] = xl ? decimal_json(*xl) : nlohmann::json(nullptr);
+    j["x_hi_decimal"] = xh ? decimal_json(*xh) : nlohmann::json(nullptr);
+  }
+  nlohmann::json lines = nlohmann::json::array();
+  if (r.kind != Kind::Empty && r.kind != Kind::Plane && !CGAL::is_zero(r.L_W.squared_length())) {
+    for (const auto& [side, s] : {std::pair{"lo", r.s_lo}, std::pair{"hi", r.s_hi}}) {
+      if (s) {
+        geom::Point2 p = r.point_on_bound(*s);
+        lines.push_back({{"side", side}, {"point", exact_json(p)}, {"point_decimal", decimal_json(p)},
+                         {"direction", exact_json(r.L_W)}});
+      }
+    }
+  }
+  j["bounding_lines"] = lines;
+  return j;
+}
+
+
+nlohmann::json witness_json(const stability::Scene& scene, const stability::EquilibriumVerdict& v) {
+  nlohmann::json arr = nlohmann::json::array();
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    nlohmann::json c;
+    c["id"] = scene.contacts[i].id;
+    c["active"] = v.active[i];
+    c["force"] = exact_json(v.f_W[i]);
+    c["force_decimal"] = decimal_json(v.f_W[i]);
+    c["nu"] = stability::nu_text(v.nu_squared[i]);
+    c["nu_decimal"] = std::sqrt(geom::to_double(v.nu_squared[i]));
+    arr.push_back(c);
+  }
+  return arr;
+}
+
+
+nlohmann::json motion_mode_json(const stability::Scene& scene, const stability::MotionMode& m) {
+  nlohmann::json j;
+  j["name"] = m.name;
+  nlohmann::json ids = nlohmann::json::array();
+  for (std::size_t i : m.persisting) {
+    ids.push_back(scene.contacts[i].id);
+  }
+  j["persisting"] = ids;
+  auto opt_point = [&](const char* key, const std::optional<geom::Point2>& p) {
+    j[key] = p ? exact_json(*p) : nlohmann::json(nullptr);
+    j[std::string(key) + "_decimal"] = p ? decimal_json(*p) : nlohmann::json(nullptr);
+  };
+  opt_point("pole", m.pole_W);
+  opt_point("inflection_pole", m.inflection_pole_W);
+  if (m.inflection_circle_W) {
+    const auto& c = *m.inflection_circle_W;
+    j["inflection_circle"] = {{"center", exact_json(c.center())},
+                              {"center_decimal", decimal_json(c.center())},
+                              {"squared_radius", exact_json(c.squared_radius())},
+                              {"radius_decimal", std::sqrt(geom::to_double(c.squared_radius()))}};
+  } else {
+    j["inflection_circle"] = nullptr;
+  }
+  opt_point("J_g", m.J_g_W);
+  return j;
+}
+
+
+nlohmann::json stability_verdict_json(const stability::Scene& scene, const stability::StabilityVerdict& v) {
+  nlohmann::json j;
+  j["stability"] = stability::to_string(v.stability);
+  j["reason"] = v.stability == stability::Stability::None ? v.equilibrium.reason : v.reason;
+  j["neutral"] = v.neutral;
+  nlohmann::json modes = nlohmann::json::array();
+  for (const auto& m : v.modes) {
+    modes.push_back(motion_mode_json(scene, m));
+  }
+  j["modes"] = modes;
+  j["deciding_mode"] = v.deciding_mode ? nlohmann::json(v.modes[*v.deciding_mode].name) : nlohmann::json(nullptr);
+  nlohmann::json mg;
+  if (v.strip_margin_squared) {
+    mg["strip_margin_squared"] = exact_json(*v.strip_margin_squared);
+    mg["strip_margin_decimal"] = std::sqrt(geom::to_double(*v.strip_margin_squared));
+  } else {
+    mg["strip_margin_squared"] = nullptr;
+    mg["strip_margin_decimal"] = nullptr;
+  }
+  mg["s_lim_minus_s"] = v.s_lim_minus_s ? exact_json(*v.s_lim_minus_s) : nlohmann::json(nullptr);
+  mg["s_lim_minus_s_decimal"] = v.s_lim_minus_s ? decimal_json(*v.s_lim_minus_s) : nlohmann::json(nullptr);
+  mg["min_eigenvalue_decimal"] = v.min_eigenvalue ? nlohmann::json(*v.min_eigenvalue) : nlohmann::json(nullptr);
+  mg["min_eigenvalue_note"] =
+      "smallest eigenvalue of the second-order form of y_G (V/W) on the examined modes, twist coordinates "
+      "(v of the body point at the W origin, omega); for people, never used for the verdict";
+  j["margins"] = mg;
+  return j;
+}
+
+
+nlohmann::json stability_region_json(const stability::Scene& scene, const stability::StabilityRegion& r) {
+  using K = stability::StabilityPiece::Kind;
+  nlohmann::json j;
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const auto& p : r.pieces) {
+    nlohmann::json q;
+    q["kind"] = stability::describe_kind(p);
+    if (p.kind == K::Band) {
+      q["s_lo"] = opt_exact(p.s_lo);
+      q["s_hi"] = opt_exact(p.s_hi);
+      q["x_lo"] = opt_exact(p.x_lo);
+      q["x_hi"] = opt_exact(p.x_hi);
+      q["x_lo_decimal"] = opt_decimal(p.x_lo);
+      q["x_hi_decimal"] = opt_decimal(p.x_hi);
+      q["ends"] = "open";
+    } else {
+      q["s"] = exact_json(p.s);
+      q["x"] = opt_exact(p.x);
+      q["x_decimal"] = opt_decimal(p.x);
+      q["direction"] = exact_json(p.up_W);
+      q["from"] = p.from_W ? exact_json(*p.from_W) : nlohmann::json(nullptr);
+      q["from_decimal"] = p.from_W ? decimal_json(*p.from_W) : nlohmann::json(nullptr);
+      q["from_closed"] = p.from_W ? nlohmann::json(p.from_closed) : nlohmann::json(nullptr);
+      q["to"] = p.to_W ? exact_json(*p.to_W) : nlohmann::json(nullptr);
+      q["to_decimal"] = p.to_W ? decimal_json(*p.to_W) : nlohmann::json(nullptr);
+      q["to_closed"] = p.to_W ? nlohmann::json(p.to_closed) : nlohmann::json(nullptr);
+    }
+    pieces.push_back(q);
+  }
+  j["pieces"] = pieces;
+  j["empty"] = r.pieces.empty();
+  j["complete"] = r.complete;
+  j["notes"] = r.notes;
+  nlohmann::json modes = nlohmann::json::array();
+  for (const auto& m : r.modes) {
+    modes.push_back(motion_mode_json(scene, m));
+  }
+  j["modes"] = modes;
+  j["coordinate"] = "s(G) = L x G [N m]; line pieces run along 'direction' (against the load) from 'from' to 'to'";
+  return j;
+}
+
+
+nlohmann::json check_json(const SceneReadResult& read, const std::string& file, const geom::Point2& G,
+                          const stability::EquilibriumRegion& region, const stability::StabilityVerdict& sv) {
+  const stability::Scene& scene = read.scene;
+  const stability::EquilibriumVerdict& v = sv.equilibrium;
+  nlohmann::json j = stability_verdict_json(scene, sv);
+  j["scene"] = scene.name;
+  j["file"] = file;
+  j["cg"] = exact_json(G);
+  j["cg_decimal"] = decimal_json(G);
+  j["equilibrium"] = v.equilibrium;
+  j["equilibrium_reason"] = v.reason;
+  j["on_boundary"] = v.on_boundary;
+  j["friction_saturated"] = v.friction_saturated;
+  if (v.equilibrium) {
+    j["contacts"] = witness_json(scene, v);
+  }
+  j["equilibrium_region"] = equilibrium_region_json(region);
+  j["notes"] = read.notes;
+  return j;
+}
+
+
+nlohmann::json region_json(const SceneReadResult& read, const std::string& file,
+                           const stability::EquilibriumRegion& region, const stability::StabilityRegion& sr) {
+  nlohmann::json j;
+  j["scene"] = read.scene.name;
+  j["file"] = file;
+  j["weight"] = exact_json(read.scene.weight());
+  j["equilibrium_region"] = equilibrium_region_json(region);
+  j["stability_region"] = stability_region_json(read.scene, sr);
+  j["notes"] = read.notes;
+  return j;
+}
+
+
+nlohmann::json certificate_json(const std::vector<SceneReadResult>& reads, const std::vector<std::string>& files,
+                                const stability::CgBox& box, const stability::Certificate& c) {
+  nlohmann::json j;
+  j["certified"] = c.certified;
+  j["cg_box"] = {exact_json(box.x_min), exact_json(box.y_min), exact_json(box.x_max), exact_json(box.y_max)};
+  j["cg_box_decimal"] = {decimal_json(box.x_min), decimal_json(box.y_min), decimal_json(box.x_max),
+                         decimal_json(box.y_max)};
+  j["files"] = files;
+  j["explanation"] = c.explanation;
+  if (!c.certified) {
+    j["failing_file"] = files.at(c.scene_index);
+    j["failing_scene"] = reads.at(c.scene_index).scene.name;
+    if (c.counterexample) {
+      const auto& v = *c.counterexample;
+      j["counterexample"] = {{"cg", exact_json(v.p_WG)},
+                             {"cg_decimal", decimal_json(v.p_WG)},
+                             {"equilibrium", v.equilibrium.equilibrium},
+                             {"stability", stability::to_string(v.stability)},
+                             {"reason", v.reason}};
+    }
+  }
+  nlohmann::json notes = nlohmann::json::array();
+  for (const auto& in : reads) {
+    for (const std::string& n : in.notes) notes.push_back(n);
+  }
+  j["notes"] = notes;
+  return j;
+}
+
+}  // namespace poise::io
