@@ -1,2 +1,10 @@
 find_package(mujoco REQUIRED)
-poise_module(sim SOURCES mjcf.cpp mujoco_reference.cpp DEPS poise_dyn PRIVATE mujoco::mujoco)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM_SIM REQUIRED IMPORTED_TARGET urdfdom)
+poise_module(sim
+  SOURCES mjcf.cpp mujoco_reference.cpp collision_box.cpp plant.cpp statics_link.cpp push_scenario.cpp push_capacity.cpp
+          push_spec.cpp
+  DEPS poise_dyn poise_ctrl poise_stability PRIVATE mujoco::mujoco PkgConfig::URDFDOM_SIM nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(poise_sim PUBLIC Threads::Threads)

@@ -25,7 +25,7 @@ bool mergeable(const dyn::Model& model, int i) {
   return c.R_PL.isIdentity(0.0) && c.p_PL.isZero(0.0);
 }
 
-void emit(const dyn::Model& model, int i, std::ostringstream& os, int depth) {
+void emit(const dyn::Model& model, int i, std::ostringstream& os, int depth, const MjcfWorld* world) {
   const std::string ind(2 * depth, ' ');
   // the joints of this MuJoCo body: a run of mergeable massless links ending in a massive one
   std::vector<int> run{i};
@@ -51,26 +51,63 @@ void emit(const dyn::Model& model, int i, std::ostringstream& os, int depth) {
   os << ind << "  <inertial pos=\"" << vec(body.com_L) << "\" quat=\"" << num(qi.w()) << " " << num(qi.x()) << " "
      << num(qi.y()) << " " << num(qi.z()) << "\" mass=\"" << num(body.mass) << "\" diaginertia=\""
      << vec(eig.eigenvalues()) << "\"/>\n";
-  for (int c : model.children[last]) emit(model, c, os, depth + 1);
+  if (world) {
+    // robot geoms: contype 1, conaffinity 0 (no self-collision), zero friction (the planes' counts)
+    const auto boxes = [&](const std::vector<CollisionBox>& list, const char* prefix) {
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        if (list[k].link != last) continue;
+        os << ind << "  <geom name=\"" << prefix << k << "\" type=\"box\" pos=\"" << vec(list[k].center_L)
+           << "\" size=\"" << vec(list[k].half_L) << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\""
+           << " friction=\"0 0 0\" mass=\"0\"/>\n";
+      }
+    };
+    boxes(world->soles, "sole");
+    boxes(world->parts, "part");
+  }
+  for (int c : model.children[last]) emit(model, c, os, depth + 1, world);
   os << ind << "</body>\n";
 }
 
-}  // namespace
-
-std::string to_mjcf(const dyn::Model& model) {
+std::string mjcf(const dyn::Model& model, const MjcfWorld* world) {
   POISE_CHECK_ARG(model.children.size() == model.links.size(), "call dyn::finalize(model) first");
   std::ostringstream os;
   os << "<mujoco model=\"" << model.name << "\">\n"
      << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\"/>\n"
-     << "  <option gravity=\"" << vec(model.gravity_W) << "\" timestep=\"0.001\">\n"
-     << "    <flag contact=\"disable\" limit=\"disable\" passive=\"disable\" frictionloss=\"disable\"/>\n"
-     << "  </option>\n"
-     << "  <worldbody>\n";
+     << "  <option gravity=\"" << vec(model.gravity_W) << "\" timestep=\"" << num(world ? world->timestep : 0.001)
+     << "\">\n"
+     << "    <flag contact=\"" << (world ? "enable" : "disable")
+     << "\" limit=\"disable\" passive=\"disable\" frictionloss=\"disable\"/>\n"
+     << "  </option>\n";
+  if (world) os << "  <size nconmax=\"1000\" njmax=\"4000\"/>\n";
+  os << "  <worldbody>\n";
+  if (world) {
+    os << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 0\" size=\"10 10 0.1\" contype=\"0\" conaffinity=\"1\""
+       << " condim=\"3\" friction=\"" << num(world->floor_friction) << " 0 0\"/>\n";
+    if (world->box) {
+      const PlaneBox& b = *world->box;
+      const Eigen::Vector3d c(b.center_W.x(), b.center_W.y(), 0.5 * b.center_W.z());
+      const Eigen::Vector3d h(b.half_xy.x(), b.half_xy.y(), 0.5 * b.center_W.z());
+      os << "    <geom name=\"box\" type=\"box\" pos=\"" << vec(c) << "\" size=\"" << vec(h)
+         << "\" contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\"" << num(b.friction) << " 0 0\"/>\n";
+    }
+  }
   for (int i = 0; i < model.nv(); ++i) {
-    if (model.links[i].parent < 0) emit(model, i, os, 2);
+    if (model.links[i].parent < 0) emit(model, i, os, 2, world);
   }
   os << "  </worldbody>\n</mujoco>\n";
   return os.str();
+}
+
+}  // namespace
+
+std::string to_mjcf(const dyn::Model& model) { return mjcf(model, nullptr); }
+
+
+std::string to_mjcf(const dyn::Model& model, const MjcfWorld& world) {
+  POISE_CHECK_ARG(world.timestep > 0.0 && world.timestep <= 0.01, "plant step in (0, 0.01] s");
+  POISE_CHECK_ARG(world.floor_friction >= 0.0, "floor friction >= 0");
+  if (world.box) POISE_CHECK_ARG(world.box->center_W.z() > 0.0 && world.box->friction >= 0.0, "box top above the floor");
+  return mjcf(model, &world);
 }
 
 }  // namespace poise::sim

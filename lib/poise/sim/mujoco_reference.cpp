@@ -1,6 +1,7 @@
 #include "poise/sim/mujoco_reference.hpp"
 
 #include <cstring>
+#include <utility>
 
 #include <mujoco/mujoco.h>
 
@@ -9,7 +10,10 @@
 
 namespace poise::sim {
 
-MujocoReference::MujocoReference(const dyn::Model& model) : mjcf_(to_mjcf(model)), nv_(model.nv()) {
+MujocoReference::MujocoReference(const dyn::Model& model) : MujocoReference(model, to_mjcf(model)) {}
+
+
+MujocoReference::MujocoReference(const dyn::Model& model, std::string mjcf) : mjcf_(std::move(mjcf)), nv_(model.nv()) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "poise_model.xml";
@@ -46,6 +50,20 @@ void MujocoReference::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd&
     d_->qvel[dof_[i]] = qd[i];
   }
 }
+
+Eigen::VectorXd MujocoReference::q() const {
+  Eigen::VectorXd q(nv_);
+  for (int i = 0; i < nv_; ++i) q[i] = d_->qpos[qpos_[i]];
+  return q;
+}
+
+
+Eigen::VectorXd MujocoReference::qd() const {
+  Eigen::VectorXd qd(nv_);
+  for (int i = 0; i < nv_; ++i) qd[i] = d_->qvel[dof_[i]];
+  return qd;
+}
+
 
 void MujocoReference::set_acceleration(const Eigen::VectorXd& qdd) {
   POISE_CHECK_SIZE(qdd.size(), nv_);

@@ -21,6 +21,9 @@ class MujocoReference {
  public:
   /// Compiles to_mjcf(model). Throws poise::InvalidArgument with MuJoCo's message when it rejects it.
   explicit MujocoReference(const dyn::Model& model);
+  /// Compiles the given MJCF text of `model` (e.g. to_mjcf(model, world)); its joints must carry the model's
+  /// joint names. Throws poise::InvalidArgument with MuJoCo's message when it rejects it.
+  MujocoReference(const dyn::Model& model, std::string mjcf);
   ~MujocoReference();
   MujocoReference(const MujocoReference&) = delete;
   MujocoReference& operator=(const MujocoReference&) = delete;
@@ -39,6 +42,9 @@ class MujocoReference {
 
   /// Sets qpos/qvel from our q, qd (our joint order) without computing anything.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  /// qpos / qvel in our joint order (nv each).
+  Eigen::VectorXd q() const;
+  Eigen::VectorXd qd() const;
   /// Sets qacc from our qdd.
   void set_acceleration(const Eigen::VectorXd& qdd);
 

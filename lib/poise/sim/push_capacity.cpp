@@ -1,0 +1,101 @@
+#include "poise/sim/push_capacity.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "poise/core/check.hpp"
+#include "poise/ctrl/centroidal_momentum.hpp"
+
+namespace poise::sim {
+
+namespace {
+
+bool recovers(PushScenario sc, ctrl::ControllerKind kind, double phi, double impulse) {
+  sc.controller = kind;
+  sc.statics = false;
+  const double f = impulse / sc.push_duration;
+  sc.f_push_W = Eigen::Vector3d(f * std::cos(phi), f * std::sin(phi), 0.0);
+  return run_push(sc, false, true).recovered;
+}
+
+}  // namespace
+
+PushCapacity push_capacity(const PushScenario& sc, const std::vector<ctrl::ControllerKind>& controllers,
+                           int directions, unsigned threads, int bisection_steps,
+                           const std::function<void(int, int)>& progress) {
+  POISE_CHECK_ARG(directions >= 1 && directions <= 360, "1..360 directions");
+  POISE_CHECK_ARG(threads >= 1 && threads <= 64, "1..64 threads");
+  POISE_CHECK_ARG(bisection_steps >= 0 && bisection_steps <= 30, "0..30 bisection steps");
+  PushCapacity cap;
+  cap.name = sc.name;
+  cap.duration = sc.push_duration;
+  cap.mass = dyn::total_mass(sc.model);
+  {
+    const InitialStance st = initial_stance(sc);
+    dyn::Data data = dyn::make_data(sc.model);
+    cap.com_height = ctrl::center_of_mass(sc.model, data, st.q).z();
+  }
+  cap.reference = cap.mass * std::sqrt(sc.model.gravity_W.norm() * cap.com_height);
+  for (ctrl::ControllerKind k : controllers) {
+    for (int d = 0; d < directions; ++d) {
+      CapacityEntry e;
+      e.controller = k;
+      e.phi = 2.0 * M_PI * d / directions;
+      cap.entries.push_back(e);
+    }
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  std::exception_ptr error;
+  const auto work = [&]() {
+    for (std::size_t i = next++; i < cap.entries.size(); i = next++) {
+     try {
+      CapacityEntry& e = cap.entries[i];
+      // bracket [lo recovered, hi fell] from the reference impulse, then bisect
+      double lo = 0.0, hi = cap.reference;
+      if (!recovers(sc, e.controller, e.phi, 0.0)) {
+        hi = 0.0;
+        ++e.runs;
+      } else {
+        ++e.runs;
+        int grow = 0;
+        while (recovers(sc, e.controller, e.phi, hi) && grow < 6) {
+          ++e.runs;
+          lo = hi;
+          hi *= 2.0;
+          ++grow;
+        }
+        ++e.runs;
+        for (int s = 0; s < bisection_steps && hi > 0.0; ++s) {
+          const double mid = 0.5 * (lo + hi);
+          ++e.runs;
+          (recovers(sc, e.controller, e.phi, mid) ? lo : hi) = mid;
+        }
+      }
+      e.impulse = lo;
+      e.impulse_fail = hi;
+      e.ratio = lo / cap.reference;
+      const int n = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(n, static_cast<int>(cap.entries.size()));
+      }
+     } catch (...) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (!error) error = std::current_exception();
+      next = cap.entries.size();
+     }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return cap;
+}
+
+}  // namespace poise::sim

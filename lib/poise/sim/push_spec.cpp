@@ -1,0 +1,353 @@
+#include "poise/sim/push_spec.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "poise/core/check.hpp"
+#include "poise/dyn/model_io.hpp"
+
+namespace poise::sim {
+
+namespace {
+using nlohmann::json;
+
+// limits (README of the module): checked before the model is loaded or anything is simulated
+constexpr double kMaxDuration = 60.0;         // simulated time [s]
+constexpr double kMaxPlantSteps = 1e6;        // duration / plant step
+constexpr double kMaxForce = 1000.0;          // |push| [N]
+constexpr std::size_t kMaxKappaSteps = 100;
+constexpr std::size_t kMaxPosture = 64;
+constexpr std::size_t kMaxText = 4096;        // length of any string field
+
+std::string describe(const json& j) {
+  if (j.is_string()) {
+    const std::string s = j.get<std::string>();
+    return "string \"" + (s.size() > 60 ? s.substr(0, 60) + "..." : s) + "\"";
+  }
+  if (j.is_number() || j.is_boolean()) return std::string(j.type_name()) + " " + j.dump();
+  return j.type_name();
+}
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string idx(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+struct Reader {
+  std::string file;
+  std::vector<std::string>* warnings;
+
+  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
+    throw PushSpecError(file, path, expected, found);
+  }
+
+  void known(const json& obj, const std::string& path, const std::set<std::string>& keys) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      if (!keys.count(it.key())) warnings->push_back(file + ": " + join(path, it.key()) + ": unknown field (ignored)");
+    }
+  }
+
+  const json& object(const json& parent, const std::string& key, const std::string& path, bool required) const {
+    static const json empty = json::object();
+    if (!parent.contains(key)) {
+      if (required) fail(join(path, key), "an object", "nothing (missing field)");
+      return empty;
+    }
+    const json& j = parent.at(key);
+    if (!j.is_object()) fail(join(path, key), "an object", describe(j));
+    return j;
+  }
+
+  double number(const json& j, const std::string& path, double lo, double hi, bool open_lo = false) const {
+    const std::string range = (open_lo ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]";
+    if (!j.is_number()) fail(path, "a number in " + range, describe(j));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(path, "a finite number in " + range, j.dump());
+    if (v < lo || v > hi || (open_lo && v == lo)) fail(path, "a number in " + range, j.dump());
+    return v;
+  }
+
+  double number(const json& obj, const std::string& key, const std::string& path, double def, double lo, double hi,
+                bool open_lo = false) const {
+    if (!obj.contains(key)) return def;
+    return number(obj.at(key), join(path, key), lo, hi, open_lo);
+  }
+
+  std::string text(const json& j, const std::string& path) const {
+    if (!j.is_string()) fail(path, "a string", describe(j));
+    const std::string s = j.get<std::string>();
+    if (s.empty() || s.size() > kMaxText) fail(path, "a string of 1.." + std::to_string(kMaxText) + " characters",
+                                               std::to_string(s.size()) + " characters");
+    return s;
+  }
+
+  std::string text(const json& obj, const std::string& key, const std::string& path) const {
+    if (!obj.contains(key)) fail(join(path, key), "a string", "nothing (missing field)");
+    return text(obj.at(key), join(path, key));
+  }
+};
+
+bool exists(const std::string& p) { return static_cast<bool>(std::ifstream(p)); }
+
+// relative to the spec's directory; else under $POISE_MODELS (default /work/shared/models) by the part after
+// the last "models/"
+std::string resolve_model(const std::string& given, const std::string& base_dir) {
+  if (!given.empty() && given[0] == '/') return given;
+  const std::string local = (base_dir.empty() ? std::string(".") : base_dir) + "/" + given;
+  if (exists(local)) return local;
+  const std::size_t m = given.rfind("models/");
+  if (m != std::string::npos) {
+    const char* env = std::getenv("POISE_MODELS");
+    const std::string root = env && *env ? env : "/work/shared/models";
+    const std::string alt = root + "/" + given.substr(m + 7);
+    if (exists(alt)) return alt;
+  }
+  return local;
+}
+
+int joint_of(const dyn::Model& model, const std::string& name) {
+  for (int i = model.num_floating; i < model.nv(); ++i) {
+    if (model.links[i].joint_name == name) return i;
+  }
+  return -1;
+}
+
+}  // namespace
+
+PushSpecError::PushSpecError(std::string file, std::string json_path, std::string expected, std::string found)
+    : std::runtime_error(file + ": " + (json_path.empty() ? std::string("(document)") : json_path) + ": expected " +
+                         expected + ", found " + found),
+      file_(std::move(file)), json_path_(std::move(json_path)), expected_(std::move(expected)),
+      found_(std::move(found)) {}
+
+
+PushSpec read_push_spec_string(const std::string& text, const std::string& source, const std::string& base_dir) {
+  PushSpec spec;
+  Reader r{source, &spec.warnings};
+  if (text.size() > (1u << 24)) r.fail("", "a spec of at most 16 MiB", std::to_string(text.size()) + " bytes");
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    r.fail("", "valid JSON", e.what());
+  }
+  if (!doc.is_object()) r.fail("", "a JSON object", describe(doc));
+  r.known(doc, "", {"format", "name", "description", "model", "stance", "push", "controller", "simulation", "fall",
+                    "recovery", "statics"});
+  if (!doc.contains("format")) r.fail("format", "\"poise-push/1\"", "nothing (missing field)");
+  if (!doc.at("format").is_string() || doc.at("format").get<std::string>() != "poise-push/1") {
+    r.fail("format", "\"poise-push/1\"", describe(doc.at("format")));
+  }
+  PushScenario& sc = spec.scenario;
+  if (doc.contains("name")) sc.name = r.text(doc.at("name"), "name");
+  if (doc.contains("description") && !doc.at("description").is_string()) {
+    r.fail("description", "a string", describe(doc.at("description")));
+  }
+
+  // simulation first: the push is checked against its duration
+  const json& sim = r.object(doc, "simulation", "", false);
+  r.known(sim, "simulation", {"duration", "plant_step_max"});
+  sc.duration = r.number(sim, "duration", "simulation", 3.0, 0.0, kMaxDuration, true);
+  sc.plant_step_max = r.number(sim, "plant_step_max", "simulation", 0.001, 1e-5, 0.002);
+  if (sc.duration / sc.plant_step_max > kMaxPlantSteps) {
+    r.fail("simulation.plant_step_max", "at most " + fmt(kMaxPlantSteps) + " plant steps in the run",
+           fmt(sc.duration / sc.plant_step_max));
+  }
+
+  // controller
+  const json& c = r.object(doc, "controller", "", false);
+  r.known(c, "controller", {"kind", "kp", "kd", "kappa", "clamp", "friction_margin", "mu", "angular_gain",
+                            "active_time", "capture_gain", "rate"});
+  if (c.contains("kind")) {
+    const std::string k = r.text(c.at("kind"), "controller.kind");
+    if (!ctrl::parse_controller_kind(k, sc.controller)) {
+      r.fail("controller.kind", "\"momentum\", \"posture_hold\" or \"capture_point\"", describe(c.at("kind")));
+    }
+  }
+  ctrl::PushControlParams& p = sc.params;
+  p.ctc.kp = r.number(c, "kp", "controller", 10.0, 0.0, 1e4, true);
+  p.ctc.kd = r.number(c, "kd", "controller", 2.0 * std::sqrt(10.0), 0.0, 1e4);
+  if (c.contains("kappa")) {
+    const json& k = c.at("kappa");
+    if (!k.is_array() || k.empty() || k.size() > kMaxKappaSteps) {
+      r.fail("controller.kappa", "an array of 1.." + std::to_string(kMaxKappaSteps) + " [t_from, kappa] pairs",
+             describe(k) + (k.is_array() ? " of " + std::to_string(k.size()) : std::string()));
+    }
+    p.kappa.clear();
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      const std::string path = idx("controller.kappa", i);
+      if (!k[i].is_array() || k[i].size() != 2) r.fail(path, "a pair [t_from s, kappa rad/s]", describe(k[i]));
+      ctrl::KappaStep st;
+      st.t_from = r.number(k[i][0], idx(path, 0), 0.0, kMaxDuration);
+      st.kappa = r.number(k[i][1], idx(path, 1), -100.0, 100.0);
+      if (i > 0 && st.t_from <= p.kappa.back().t_from) {
+        r.fail(idx(path, 0), "t_from increasing (> " + fmt(p.kappa.back().t_from) + ")", fmt(st.t_from));
+      }
+      p.kappa.push_back(st);
+    }
+  }
+  p.clamp = r.number(c, "clamp", "controller", 0.2, 0.0, 100.0);
+  p.friction_margin = r.number(c, "friction_margin", "controller", 0.15, 0.0, 1000.0);
+  p.angular_gain = r.number(c, "angular_gain", "controller", 0.0, 0.0, 1.0);
+  p.active_time = r.number(c, "active_time", "controller", 10.0, 0.0, 1e4);
+  p.capture_gain = r.number(c, "capture_gain", "controller", 1.0, 0.0, 10.0);
+  const double rate = r.number(c, "rate", "controller", 240.0, 10.0, 10000.0);
+  p.control_period = 1.0 / rate;
+
+  // push
+  const json& push = r.object(doc, "push", "", true);
+  r.known(push, "push", {"force", "start", "duration"});
+  if (!push.contains("force")) r.fail("push.force", "[fx, fy, fz] in N (W)", "nothing (missing field)");
+  const json& f = push.at("force");
+  if (!f.is_array() || f.size() != 3) r.fail("push.force", "[fx, fy, fz] in N (W)", describe(f));
+  for (int i = 0; i < 3; ++i) sc.f_push_W[i] = r.number(f[i], idx("push.force", i), -kMaxForce, kMaxForce);
+  if (sc.f_push_W.norm() > kMaxForce) r.fail("push.force", "|F| <= " + fmt(kMaxForce) + " N", fmt(sc.f_push_W.norm()));
+  sc.push_duration = r.number(push, "duration", "push", 0.1, 0.0, kMaxDuration, true);
+  sc.push_start = r.number(push, "start", "push", 1.0, 0.0, kMaxDuration);
+  if (sc.push_start >= sc.duration) {
+    r.fail("push.start", "a start before the end of the simulation (< " + fmt(sc.duration) + " s)", fmt(sc.push_start));
+  }
+  if (sc.push_start + sc.push_duration > sc.duration) {
+    r.fail("push.duration", "a push that ends by the end of the simulation (<= " + fmt(sc.duration - sc.push_start) +
+           " s)", fmt(sc.push_duration));
+  }
+
+  // fall and recovery
+  const json& fall = r.object(doc, "fall", "", false);
+  r.known(fall, "fall", {"height_ratio", "max_tilt_deg"});
+  sc.fall_height_ratio = r.number(fall, "height_ratio", "fall", 0.6, 0.0, 1.0, true);
+  sc.fall_tilt = r.number(fall, "max_tilt_deg", "fall", 45.0, 0.0, 90.0, true) * M_PI / 180.0;
+  const json& rec = r.object(doc, "recovery", "", false);
+  r.known(rec, "recovery", {"momentum_threshold"});
+  sc.recovery_threshold = r.number(rec, "momentum_threshold", "recovery", 0.02, 0.0, 100.0, true);
+  if (doc.contains("statics")) {
+    if (!doc.at("statics").is_boolean()) r.fail("statics", "true or false", describe(doc.at("statics")));
+    sc.statics = doc.at("statics").get<bool>();
+  }
+
+  // stance (joint names checked after the model is loaded)
+  const json& stance = r.object(doc, "stance", "", true);
+  r.known(stance, "stance", {"kind", "posture", "lifted_foot", "delta_z", "ground_friction", "box_friction"});
+  const std::string kind = r.text(stance, "kind", "stance");
+  if (kind == "double") {
+    sc.stance = StanceKind::double_level;
+  } else if (kind == "single") {
+    sc.stance = StanceKind::single;
+  } else if (kind == "two_planes") {
+    sc.stance = StanceKind::two_planes;
+  } else {
+    r.fail("stance.kind", "\"double\", \"single\" or \"two_planes\"", describe(stance.at("kind")));
+  }
+  if (sc.stance != StanceKind::double_level) {
+    if (!stance.contains("lifted_foot")) r.fail("stance.lifted_foot", "0 or 1 (index into model.feet)", "nothing (missing field)");
+    const json& lf = stance.at("lifted_foot");
+    if (!lf.is_number_integer() || (lf.get<long long>() != 0 && lf.get<long long>() != 1)) {
+      r.fail("stance.lifted_foot", "0 or 1 (index into model.feet)", describe(lf));
+    }
+    sc.lifted_foot = static_cast<int>(lf.get<long long>());
+  }
+  sc.delta_z = r.number(stance, "delta_z", "stance", 0.05, 0.0, 0.3, true);
+  sc.ground_friction = r.number(stance, "ground_friction", "stance", 0.5, 0.0, 5.0);
+  sc.box_friction = r.number(stance, "box_friction", "stance", 0.7, 0.0, 5.0);
+  p.mu = sc.ground_friction;
+  std::vector<std::pair<std::string, std::string>> posture_paths;
+  if (stance.contains("posture")) {
+    const json& po = stance.at("posture");
+    if (!po.is_object() || po.size() > kMaxPosture) {
+      r.fail("stance.posture", "an object {joint name: angle rad} of at most " + std::to_string(kMaxPosture) + " joints",
+             describe(po));
+    }
+    for (auto it = po.begin(); it != po.end(); ++it) {
+      const std::string path = join("stance.posture", it.key());
+      sc.posture[it.key()] = r.number(it.value(), path, -M_PI, M_PI);
+      posture_paths.emplace_back(it.key(), path);
+    }
+  }
+
+  // model: URDF, feet (URDF links with a collision mesh) and ankle joints
+  const json& model = r.object(doc, "model", "", true);
+  r.known(model, "model", {"urdf", "feet", "ankles"});
+  const std::string urdf = r.text(model, "urdf", "model");
+  const auto names = [&](const std::string& key) {
+    const std::string path = join("model", key);
+    if (!model.contains(key)) r.fail(path, "an array of two names", "nothing (missing field)");
+    const json& a = model.at(key);
+    if (!a.is_array() || a.size() != 2) r.fail(path, "an array of two entries (two feet)", describe(a));
+    return path;
+  };
+  const std::string feet_path = names("feet");
+  std::vector<std::string> feet;
+  for (std::size_t i = 0; i < 2; ++i) feet.push_back(r.text(model.at("feet")[i], idx(feet_path, i)));
+  const std::string ankles_path = names("ankles");
+  std::vector<std::pair<std::string, std::string>> ankles;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const json& a = model.at("ankles")[i];
+    const std::string path = idx(ankles_path, i);
+    if (!a.is_object()) r.fail(path, "an object {\"pitch\": joint, \"roll\": joint}", describe(a));
+    r.known(a, path, {"pitch", "roll"});
+    ankles.emplace_back(r.text(a, "pitch", path), r.text(a, "roll", path));
+  }
+  spec.model_path = resolve_model(urdf, base_dir);
+  try {
+    sc.model = dyn::read_urdf(spec.model_path, true);
+  } catch (const dyn::ModelFileError& e) {
+    r.fail("model.urdf", "a readable URDF", std::string(e.what()));
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    try {
+      sc.soles.push_back(collision_boxes_from_urdf(spec.model_path, sc.model, {feet[i]}).at(0));
+    } catch (const poise::InvalidArgument& e) {
+      r.fail(idx(feet_path, i), "a URDF link with a mesh collision element (a foot)", e.what());
+    }
+    ctrl::FootJoints fj;
+    fj.link = sc.soles.back().link;
+    fj.sole_L = sc.soles.back().center_L - Eigen::Vector3d(0.0, 0.0, sc.soles.back().half_L.z());
+    fj.ankle_pitch = joint_of(sc.model, ankles[i].first);
+    fj.ankle_roll = joint_of(sc.model, ankles[i].second);
+    if (fj.ankle_pitch < 0) r.fail(idx(ankles_path, i) + ".pitch", "a joint of the model", "\"" + ankles[i].first + "\"");
+    if (fj.ankle_roll < 0) r.fail(idx(ankles_path, i) + ".roll", "a joint of the model", "\"" + ankles[i].second + "\"");
+    if (!dyn::is_ancestor(sc.model, fj.ankle_pitch, fj.link) || !dyn::is_ancestor(sc.model, fj.ankle_roll, fj.link)) {
+      r.fail(idx(ankles_path, i), "joints on the chain of " + feet[i], "joints of another chain");
+    }
+    sc.feet.push_back(fj);
+  }
+  if (sc.soles[0].link == sc.soles[1].link) r.fail(feet_path, "two different feet", "the same body twice");
+  for (const CollisionBox& b : collision_boxes_from_urdf(spec.model_path, sc.model)) {
+    if (b.urdf_link != feet[0] && b.urdf_link != feet[1] && b.link != sc.soles[0].link && b.link != sc.soles[1].link) {
+      sc.parts.push_back(b);
+    }
+  }
+  for (const auto& [name, path] : posture_paths) {
+    if (joint_of(sc.model, name) < 0) r.fail(path, "a joint name of the model", "\"" + name + "\"");
+  }
+  return spec;
+}
+
+
+PushSpec read_push_spec_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw PushSpecError(path, "", "a readable file", "cannot open");
+  std::ostringstream os;
+  os << f.rdbuf();
+  std::string dir = ".";
+  const std::size_t slash = path.find_last_of('/');
+  if (slash != std::string::npos) dir = path.substr(0, slash);
+  PushSpec spec = read_push_spec_string(os.str(), path, dir);
+  if (spec.scenario.name.empty()) {
+    std::string stem = slash == std::string::npos ? path : path.substr(slash + 1);
+    const std::size_t dot = stem.find_last_of('.');
+    spec.scenario.name = dot == std::string::npos ? stem : stem.substr(0, dot);
+  }
+  return spec;
+}
+
+}  // namespace poise::sim
