@@ -1,5 +1,7 @@
 #include "poise/ctrl/computed_torque.hpp"
 
+#include <algorithm>
+
 #include <Eigen/SVD>
 
 #include "poise/core/check.hpp"
@@ -61,7 +63,15 @@ Eigen::MatrixXd stance_rate_projector(const dyn::Model& model, dyn::Data& data, 
   const Eigen::MatrixXd Jb = J.leftCols(nb);
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(nc, nc) - Jb * Jb.completeOrthogonalDecomposition().pseudoInverse();
   const Eigen::MatrixXd C = Q * J.rightCols(nj);
-  return I - C.completeOrthogonalDecomposition().pseudoInverse() * C;
+  // P = I - (row space of C): an absolute rank cut (relative to |J|), since C is 0 up to rounding in single
+  // stance, where a relative cut would keep rounding noise as rank
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(C, Eigen::ComputeFullV);
+  const double cut = 1e-9 * std::max(1.0, J.norm());
+  Eigen::MatrixXd P = I;
+  for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) {
+    if (svd.singularValues()[k] > cut) P -= svd.matrixV().col(k) * svd.matrixV().col(k).transpose();
+  }
+  return P;
 }
 
 

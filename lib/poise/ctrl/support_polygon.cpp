@@ -60,7 +60,9 @@ double polygon_margin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vec
 
 Eigen::Vector2d vhp_projection(const Eigen::Vector3d& c, const Eigen::Vector3d& a, double z_V) {
   POISE_CHECK_ARG(a.z() != c.z(), "contact at the CoM height: no central projection");
-  const Eigen::Vector3d p = c + (z_V - c.z()) / (a.z() - c.z()) * (a - c);
+  // p = c + s (a - c), written as a + (s - 1)(a - c) so that a contact on the plane (s = 1) is exact
+  const double s = (z_V - c.z()) / (a.z() - c.z());
+  const Eigen::Vector3d p = a + (s - 1.0) * (a - c);
   return p.head<2>();
 }
 
