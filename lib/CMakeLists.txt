@@ -15,7 +15,7 @@ endfunction()
 
 # one target per module under lib/poise/<module>/ (its CMakeLists.txt defines poise_<module> and the alias
 # poise::<module>); each module is the only place where its third-party dependency is linked
-set(POISE_ALL_MODULES core geom stability io dyn gait viz ctrl sim)
+set(POISE_ALL_MODULES core geom stability io dyn gait ctrl sim viz)
 set(POISE_MODULES "")
 # developers working on one module may skip others' unfinished ones: -DPOISE_SKIP_MODULES="gait;dyn"
 set(POISE_SKIP_MODULES "" CACHE STRING "modules not to build (development only)")

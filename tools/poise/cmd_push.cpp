@@ -1,8 +1,10 @@
 // `poise push SPEC.json`: a push-recovery experiment of the 12-DoF biped (MuJoCo plant, poise::ctrl controller),
 // poise-module: sim
+// poise-module: viz
 // recovered or fell with recovery time, peak CoM excursion, minimum VZMP margin and friction violations; with
 // --capacity the largest recoverable push impulse per horizontal direction for each controller (bisection).
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -15,6 +17,7 @@
 #include "poise/sim/push_scenario.hpp"
 #include "poise/sim/push_spec.hpp"
 #include "poise/sim/push_capacity.hpp"
+#include "poise/viz/push_figures.hpp"
 
 namespace {
 
@@ -139,6 +142,11 @@ void run(const Options& o) {
   if (!o.controller.empty() && !ctrl::parse_controller_kind(o.controller, sc.controller)) {
     throw BadInput("--controller: expected momentum, posture_hold or capture_point, found '" + o.controller + "'");
   }
+  if (!o.plot.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.plot, ec);
+    if (ec) throw BadInput("--plot: cannot create directory '" + o.plot + "': " + ec.message());
+  }
   if (o.capacity) {
     if (o.directions < 1 || o.directions > 360) {
       throw BadInput("--directions: expected 1..360, found " + std::to_string(o.directions));
@@ -151,6 +159,9 @@ void run(const Options& o) {
       std::cerr << "\rpoise push --capacity: " << done << "/" << total << " directions x controllers" << std::flush;
       if (done == total) std::cerr << "\n";
     });
+    if (!o.plot.empty()) {
+      for (const std::string& f : poise::viz::write_capacity_figure(cap, o.plot)) std::cerr << "poise push: wrote " << f << "\n";
+    }
     if (o.json) {
       std::cout << capacity_json(cap).dump(2) << "\n";
     } else {
@@ -159,6 +170,9 @@ void run(const Options& o) {
     return;
   }
   const sim::PushResult res = sim::run_push(sc, true, true);
+  if (!o.plot.empty()) {
+    for (const std::string& f : poise::viz::write_push_figures(sc, res, o.plot)) std::cerr << "poise push: wrote " << f << "\n";
+  }
   if (o.json) {
     std::cout << result_json(res).dump(2) << "\n";
   } else {

@@ -78,7 +78,8 @@ std::string mjcf(const dyn::Model& model, const MjcfWorld* world) {
      << "    <flag contact=\"" << (world ? "enable" : "disable")
      << "\" limit=\"disable\" passive=\"disable\" frictionloss=\"disable\"/>\n"
      << "  </option>\n";
-  if (world) os << "  <size nconmax=\"1000\" njmax=\"4000\"/>\n";
+  // room for every sole corner and a fall onto many parts; njmax sizes dense njmax^2 buffers, keep it small
+  if (world) os << "  <size nconmax=\"150\" njmax=\"600\"/>\n";
   os << "  <worldbody>\n";
   if (world) {
     os << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 0\" size=\"10 10 0.1\" contype=\"0\" conaffinity=\"1\""

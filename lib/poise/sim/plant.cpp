@@ -45,6 +45,26 @@ void Plant::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
 }
 
 
+void Plant::step(const Eigen::VectorXd& tau, const Eigen::Vector3d& f_push_W, const Eigen::Vector3d& p_W) {
+  POISE_CHECK_SIZE(tau.size(), model_->nv());
+  const mjModel* m = mj_->mj_model();
+  mjData* d = mj_->mj_data();
+  mju_zero(d->qfrc_applied, m->nv);
+  for (int i = model_->num_floating; i < model_->nv(); ++i) d->qfrc_applied[mj_->dof(i)] = tau[i];
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
+  if (base_body_ >= 0) {
+    // xfrc_applied acts at the body's CoM (xipos): add the moment of the force about it
+    const Eigen::Map<const Eigen::Vector3d> c(d->xipos + 3 * base_body_);
+    const Eigen::Vector3d n = (p_W - c).cross(f_push_W);
+    for (int k = 0; k < 3; ++k) {
+      d->xfrc_applied[6 * base_body_ + k] = f_push_W[k];
+      d->xfrc_applied[6 * base_body_ + 3 + k] = n[k];
+    }
+  }
+  mj_step(m, d);
+}
+
+
 void Plant::step(const Eigen::VectorXd& tau, const Eigen::Vector3d& f_push_W) {
   POISE_CHECK_SIZE(tau.size(), model_->nv());
   const mjModel* m = mj_->mj_model();

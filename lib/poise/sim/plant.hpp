@@ -34,6 +34,8 @@ class Plant {
   /// One mj_step with joint torques `tau` (nv; floating-base entries ignored) [N m] and the force `f_push_W` [N]
   /// on the base body's CoM.
   void step(const Eigen::VectorXd& tau, const Eigen::Vector3d& f_push_W);
+  /// The same with the push acting at the point p_W [m] of the base body instead of its CoM.
+  void step(const Eigen::VectorXd& tau, const Eigen::Vector3d& f_push_W, const Eigen::Vector3d& p_W);
 
   Eigen::VectorXd q() const { return mj_->q(); }
   Eigen::VectorXd qd() const { return mj_->qd(); }

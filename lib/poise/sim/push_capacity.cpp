@@ -1,5 +1,6 @@
 #include "poise/sim/push_capacity.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -13,9 +14,15 @@ namespace poise::sim {
 
 namespace {
 
+constexpr double kCapacityWatch = 1.0;   // simulated time after the push end [s]
+constexpr double kCapacitySettle = 0.5;  // latest push start [s]
+
 bool recovers(PushScenario sc, ctrl::ControllerKind kind, double phi, double impulse) {
   sc.controller = kind;
   sc.statics = false;
+  // 0.5 s of standing settles the stance; a fall shows within a second of the push end here
+  sc.push_start = std::min(sc.push_start, kCapacitySettle);
+  sc.duration = std::min(sc.duration, sc.push_start + sc.push_duration + kCapacityWatch);
   const double f = impulse / sc.push_duration;
   sc.f_push_W = Eigen::Vector3d(f * std::cos(phi), f * std::sin(phi), 0.0);
   return run_push(sc, false, true).recovered;
@@ -47,6 +54,9 @@ PushCapacity push_capacity(const PushScenario& sc, const std::vector<ctrl::Contr
       cap.entries.push_back(e);
     }
   }
+  // without a push: does each controller keep the stance at all (direction-independent)
+  std::vector<bool> stands(3, false);
+  for (ctrl::ControllerKind k : controllers) stands[static_cast<std::size_t>(k)] = recovers(sc, k, 0.0, 0.0);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
@@ -57,11 +67,9 @@ PushCapacity push_capacity(const PushScenario& sc, const std::vector<ctrl::Contr
       CapacityEntry& e = cap.entries[i];
       // bracket [lo recovered, hi fell] from the reference impulse, then bisect
       double lo = 0.0, hi = cap.reference;
-      if (!recovers(sc, e.controller, e.phi, 0.0)) {
+      if (!stands[static_cast<std::size_t>(e.controller)]) {
         hi = 0.0;
-        ++e.runs;
       } else {
-        ++e.runs;
         int grow = 0;
         while (recovers(sc, e.controller, e.phi, hi) && grow < 6) {
           ++e.runs;

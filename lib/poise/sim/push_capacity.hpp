@@ -31,6 +31,8 @@ struct PushCapacity {
   std::vector<CapacityEntry> entries;                    ///< controller-major, then direction
 };
 
+/// Each run pushes at min(spec start, 0.5 s), lasts until 1 s after the push end (or the spec's end, if
+/// earlier) and stops at a fall; a controller that does not stand without a push gets capacity 0.
 /// Bisection of each (controller, direction) on its own thread pool of `threads` workers; `progress` (may be
 /// empty) is called after each finished entry with (done, total). `bisection_steps` halvings after the bracket.
 PushCapacity push_capacity(const PushScenario& scenario, const std::vector<ctrl::ControllerKind>& controllers,

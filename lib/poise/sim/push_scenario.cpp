@@ -260,7 +260,12 @@ PushResult run_push(const PushScenario& sc, bool log, bool stop_at_fall) {
       const double tp = t + i * world.timestep;
       const bool pushing = tp >= sc.push_start - 1e-9 && tp < push_end - 1e-9;
       if (pushing) ++push_steps;
-      plant.step(out.tau, pushing ? sc.f_push_W : Eigen::Vector3d::Zero());
+      if (pushing && sc.push_point == PushScenario::PushPoint::base_origin) {
+        dyn::forward_kinematics(model, data, plant.q());
+        plant.step(out.tau, sc.f_push_W, data.p_WO[5]);
+      } else {
+        plant.step(out.tau, pushing ? sc.f_push_W : Eigen::Vector3d::Zero());
+      }
     }
   }
   res.impulse = sc.f_push_W.norm() * push_steps * world.timestep;

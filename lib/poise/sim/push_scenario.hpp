@@ -36,10 +36,13 @@ struct PushScenario {
   double ground_friction = 0.5, box_friction = 0.7;  ///< [-]
   Eigen::Vector3d f_push_W = Eigen::Vector3d::Zero();  ///< push force on the base CoM [N]
   double push_start = 1.0, push_duration = 0.1;         ///< [s]
+  /// Where the push acts: the base body's CoM, or the origin of the base link frame (where PyBullet's
+  /// applyExternalForce in LINK_FRAME at position 0 puts it; in biped12 that origin is at sole height).
+  enum class PushPoint { base_com, base_origin } push_point = PushPoint::base_com;
   ctrl::ControllerKind controller = ctrl::ControllerKind::momentum;
   ctrl::PushControlParams params;              ///< gains, schedule (params.control_period = 1 / rate)
   double duration = 3.0;                       ///< simulated time [s]
-  double plant_step_max = 0.001;               ///< plant step bound [s]; the step is period / ceil(period / bound)
+  double plant_step_max = 0.002;               ///< plant step bound [s]; the step is period / ceil(period / bound)
   double fall_height_ratio = 0.6;              ///< fell: base-body CoM below this fraction of its initial height
   double fall_tilt = 0.785398163397448;        ///< fell: base tilt above this [rad]
   double recovery_threshold = 0.02;            ///< recovered momentum: |L_xy| below this [kg m/s]

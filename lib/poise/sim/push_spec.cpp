@@ -157,7 +157,7 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
   const json& sim = r.object(doc, "simulation", "", false);
   r.known(sim, "simulation", {"duration", "plant_step_max"});
   sc.duration = r.number(sim, "duration", "simulation", 3.0, 0.0, kMaxDuration, true);
-  sc.plant_step_max = r.number(sim, "plant_step_max", "simulation", 0.001, 1e-5, 0.002);
+  sc.plant_step_max = r.number(sim, "plant_step_max", "simulation", 0.002, 1e-5, 0.002);
   if (sc.duration / sc.plant_step_max > kMaxPlantSteps) {
     r.fail("simulation.plant_step_max", "at most " + fmt(kMaxPlantSteps) + " plant steps in the run",
            fmt(sc.duration / sc.plant_step_max));
@@ -205,7 +205,17 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
 
   // push
   const json& push = r.object(doc, "push", "", true);
-  r.known(push, "push", {"force", "start", "duration"});
+  r.known(push, "push", {"force", "start", "duration", "at"});
+  if (push.contains("at")) {
+    const std::string at = r.text(push.at("at"), "push.at");
+    if (at == "base_com") {
+      sc.push_point = PushScenario::PushPoint::base_com;
+    } else if (at == "base_origin") {
+      sc.push_point = PushScenario::PushPoint::base_origin;
+    } else {
+      r.fail("push.at", "\"base_com\" or \"base_origin\"", describe(push.at("at")));
+    }
+  }
   if (!push.contains("force")) r.fail("push.force", "[fx, fy, fz] in N (W)", "nothing (missing field)");
   const json& f = push.at("force");
   if (!f.is_array() || f.size() != 3) r.fail("push.force", "[fx, fy, fz] in N (W)", describe(f));
