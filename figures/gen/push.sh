@@ -16,13 +16,14 @@ for spec in examples/push/*.json; do
   done
 done
 # the same level double stance with the push scaled to 10 % (0.106 N s)
-small=$(mktemp --suffix=.json)
+# (written next to the examples so that the relative model path resolves the same way)
+small=examples/push/.double_level_forward_10pct.json
 sed -e 's/"name": "double_level_forward"/"name": "double_level_forward_10pct"/' \
-    -e 's|"urdf": "../../../shared|"urdf": "'"$PWD"'/../shared|' examples/push/double_level_forward.json > "$small"
-python3 - "$small" <<'PY' || true
+    -e 's/"force": \[/"force_a8": [/' examples/push/double_level_forward.json > "$small"
+python3 - "$small" <<'PY'
 import json, sys
 p = sys.argv[1]; d = json.load(open(p))
-d["push"]["force"] = [0.1 * f for f in d["push"]["force"]]
+d["push"]["force"] = [round(0.1 * f, 6) for f in d["push"].pop("force_a8")]
 json.dump(d, open(p, "w"), indent=2)
 PY
 for c in momentum posture_hold; do
