@@ -13,7 +13,7 @@ namespace {
 
 using poise::geom::FT;
 using poise::geom::Point2;
-using poise::viz::CgClass;
+using CgClass = poise::stability::Stability;
 
 poise::stability::Scene example(const std::string& name) {
   return poise::io::read_scene_with_builders_file(std::string(POISE_SOURCE_DIR) + "/examples/" + name + ".json")
@@ -88,7 +88,7 @@ TEST_CASE("sweep_cg: classes agree with stability_at at every grid point (thread
     for (std::size_t j = 0; j < gy.n; ++j) {
       for (std::size_t i = 0; i < gx.n; ++i) {
         auto v = poise::stability::stability_at(s, Point2(gx.at(i), gy.at(j)));
-        CHECK(poise::viz::to_string(r.at(i, j)) == poise::stability::to_string(v.stability));
+        CHECK(poise::stability::to_string(r.at(i, j)) == poise::stability::to_string(v.stability));
       }
     }
   }

@@ -56,7 +56,7 @@ void run_sweep(const SweepOptions& o) {
     for (std::size_t j = 0; j < gy.n; ++j) {
       for (std::size_t i = 0; i < gx.n; ++i) {
         f << poise::geom::to_rational_string(gx.at(i)) << "," << poise::geom::to_rational_string(gy.at(j)) << ","
-          << poise::viz::to_string(r.at(i, j)) << "\n";
+          << poise::stability::to_string(r.at(i, j)) << "\n";
       }
     }
     if (!f) {
@@ -80,11 +80,9 @@ void run_sweep(const SweepOptions& o) {
   po.title = in.read.scene.name + " — CG map";
   poise::viz::plot_scene(in.read.scene, in.geometry, po, {o.svg, o.png});
   std::cout << o.svg << "\n";
-  for (auto c : {poise::viz::CgClass::Stable, poise::viz::CgClass::Critical, poise::viz::CgClass::Unstable,
-                 poise::viz::CgClass::None, poise::viz::CgClass::Equilibrium}) {
-    if (r.count(c) || c != poise::viz::CgClass::Equilibrium) {
-      std::cout << poise::viz::to_string(c) << ": " << r.count(c) << "\n";
-    }
+  using poise::stability::Stability;
+  for (Stability c : {Stability::Stable, Stability::Critical, Stability::Unstable, Stability::None}) {
+    std::cout << poise::stability::to_string(c) << ": " << r.count(c) << "\n";
   }
 }
 

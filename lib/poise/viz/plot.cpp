@@ -57,13 +57,12 @@ const Rgb kMode{0.45, 0.30, 0.10};
 const Rgb kText{0.10, 0.10, 0.10};
 const Rgb kGrid{0.88, 0.88, 0.88};
 
-Rgb class_colour(CgClass c) {
+Rgb class_colour(stability::Stability c) {
   switch (c) {
-    case CgClass::Stable: return {0.15, 0.70, 0.30};
-    case CgClass::Critical: return {0.95, 0.75, 0.10};
-    case CgClass::Unstable: return {0.90, 0.25, 0.20};
-    case CgClass::None: return {0.70, 0.70, 0.70};
-    case CgClass::Equilibrium: return {0.25, 0.45, 0.90};
+    case stability::Stability::Stable: return {0.15, 0.70, 0.30};
+    case stability::Stability::Critical: return {0.95, 0.75, 0.10};
+    case stability::Stability::Unstable: return {0.90, 0.25, 0.20};
+    case stability::Stability::None: return {0.70, 0.70, 0.70};
   }
   return {0.5, 0.5, 0.5};
 }
@@ -86,7 +85,7 @@ struct Data {
   P L;  // load direction (vertical for gravity alone)
   std::optional<double> s_lo, s_hi;
   std::optional<P> cg;
-  CgClass cg_class = CgClass::None;
+  stability::Stability cg_class = stability::Stability::None;
   std::string cg_reason;
   std::vector<ModeD> modes;
   std::string region_text;
@@ -534,7 +533,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     double x0 = to_double(s.x.a), x1 = to_double(s.x.b), y0 = to_double(s.y.a), y1 = to_double(s.y.b);
     double dx = s.x.n > 1 ? (x1 - x0) / double(s.x.n - 1) : (v.xmax - v.xmin);
     double dy = s.y.n > 1 ? (y1 - y0) / double(s.y.n - 1) : (v.ymax - v.ymin);
-    for (CgClass c : {CgClass::None, CgClass::Unstable, CgClass::Critical, CgClass::Stable, CgClass::Equilibrium}) {
+    for (stability::Stability c : {stability::Stability::None, stability::Stability::Unstable, stability::Stability::Critical, stability::Stability::Stable}) {
       bool any = false;
       // one rectangle per run of equal cells in a row (small SVGs for fine grids)
       for (std::size_t j = 0; j < s.y.n; ++j) {
@@ -557,7 +556,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
         }
       }
       if (any) {
-        pt.fill(class_colour(c), c == CgClass::None ? 0.35 : 0.6);
+        pt.fill(class_colour(c), c == stability::Stability::None ? 0.35 : 0.6);
       }
     }
   }
@@ -1098,15 +1097,9 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     pt.text_page({lx, ly}, "CG map (" + std::to_string(o.sweep->x.n) + " x " + std::to_string(o.sweep->y.n) + ")",
                  12, kText, 0, 0.5, true);
     ly += 21;
-    for (CgClass c : {CgClass::Stable, CgClass::Critical, CgClass::Unstable, CgClass::None, CgClass::Equilibrium}) {
+    for (stability::Stability c : {stability::Stability::Stable, stability::Stability::Critical, stability::Stability::Unstable, stability::Stability::None}) {
       std::size_t n = o.sweep->count(c);
-      if (n == 0 && c == CgClass::Equilibrium) {
-        continue;
-      }
-      if (n == 0 && c != CgClass::None && !sweep_decides_stability()) {
-        continue;
-      }
-      entry(to_string(c) + ": " + std::to_string(n), box(class_colour(c), c == CgClass::None ? 0.35 : 0.6));
+      entry(to_string(c) + ": " + std::to_string(n), box(class_colour(c), c == stability::Stability::None ? 0.35 : 0.6));
     }
   }
   // exact results in words (decimals for people), wrapped to the legend column
@@ -1148,9 +1141,6 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     if (m.jg) {
       para(m.name + ": J_g = (" + fmt(m.jg->x) + ", " + fmt(m.jg->y) + ")", 0);
     }
-  }
-  if (!sweep_decides_stability()) {
-    pt.text_page({lx, ly}, "(stability core not built in)", 11, {0.5, 0.5, 0.5}, 0, 0.5);
   }
 
   // title
@@ -1209,7 +1199,7 @@ std::string layer_colour_svg(const std::string& layer) {
   if (it != colours.end()) {
     return text(it->second);
   }
-  for (CgClass c : {CgClass::Stable, CgClass::Critical, CgClass::Unstable, CgClass::None, CgClass::Equilibrium}) {
+  for (stability::Stability c : {stability::Stability::Stable, stability::Stability::Critical, stability::Stability::Unstable, stability::Stability::None}) {
     if (layer == "cg:" + to_string(c)) {
       return text(class_colour(c));
     }

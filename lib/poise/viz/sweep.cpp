@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <optional>
 #include <chrono>
 #include <thread>
 
 #include "poise/core/check.hpp"
 #include "poise/geom/exact_input.hpp"
-#include "poise/stability/equilibrium_region.hpp"
-#include "poise/stability/stability_at.hpp"
+#include "poise/stability/analysis.hpp"
 
 namespace poise::viz {
 
@@ -48,18 +48,6 @@ stability::Scene deep_copy(const stability::Scene& s) {
 }  // namespace
 
 
-std::string to_string(CgClass c) {
-  switch (c) {
-    case CgClass::Stable: return "stable";
-    case CgClass::Critical: return "critical";
-    case CgClass::Unstable: return "unstable";
-    case CgClass::None: return "none";
-    case CgClass::Equilibrium: return "equilibrium";
-  }
-  return "none";
-}
-
-
 FT GridAxis::at(std::size_t i) const {
   if (n <= 1) {
     return a;
@@ -95,22 +83,11 @@ GridAxis parse_grid_axis(const std::string& text, const std::string& option) {
 }
 
 
-std::size_t SweepResult::count(CgClass c) const { return static_cast<std::size_t>(std::count(cls.begin(), cls.end(), c)); }
+std::size_t SweepResult::count(stability::Stability c) const { return static_cast<std::size_t>(std::count(cls.begin(), cls.end(), c)); }
 
 
-bool sweep_decides_stability() {
-  return true;
-}
-
-
-CgClass classify_cg(const stability::Scene& scene, const Point2& p_WG) {
-  switch (stability::stability_at(scene, p_WG).stability) {
-    case stability::Stability::Stable: return CgClass::Stable;
-    case stability::Stability::Critical: return CgClass::Critical;
-    case stability::Stability::Unstable: return CgClass::Unstable;
-    case stability::Stability::None: return CgClass::None;
-  }
-  return CgClass::None;
+stability::Stability classify_cg(const stability::Scene& scene, const Point2& p_WG) {
+  return stability::stability_at(scene, p_WG).stability;
 }
 
 
@@ -121,12 +98,14 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
   r.x = x;
   r.y = y;
   const std::size_t total = x.n * y.n;
-  r.cls.assign(total, CgClass::None);
+  r.cls.assign(total, stability::Stability::None);
   if (threads == 0) {
     threads = std::max(1u, std::thread::hardware_concurrency());
   }
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
-  // rows are handed out one at a time; each worker has its own scene copy
+  // one analysis; rows are handed out one at a time; each worker has its own scene copy and grid axes
+  const stability::SceneAnalysis analysis = stability::analyse(scene);
+  const stability::StabilityClassifier& classifier = analysis.stability;
   std::atomic<std::size_t> next_row{0}, done{0};
   std::atomic<bool> failed{false};
   std::vector<std::exception_ptr> errors(threads);
@@ -135,23 +114,31 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
   for (unsigned t = 0; t < threads; ++t) {
     copies.push_back(deep_copy(scene));
   }
-  GridAxis gx = x, gy = y;
+  const std::string ax_text[2] = {geom::to_rational_string(x.a), geom::to_rational_string(x.b)};
+  const std::string ay_text[2] = {geom::to_rational_string(y.a), geom::to_rational_string(y.b)};
   auto work = [&](unsigned t) {
     try {
       const stability::Scene& s = copies[t];
-      GridAxis ax{fresh(gx.a), fresh(gx.b), gx.n}, ay{fresh(gy.a), fresh(gy.b), gy.n};
+      GridAxis ax{*geom::parse_exact(ax_text[0]), *geom::parse_exact(ax_text[1]), x.n};
+      GridAxis ay{*geom::parse_exact(ay_text[0]), *geom::parse_exact(ay_text[1]), y.n};
+      std::vector<FT> xs;
+      xs.reserve(ax.n);
+      for (std::size_t i = 0; i < ax.n; ++i) {
+        xs.push_back(ax.at(i));
+      }
       for (std::size_t j = next_row++; j < ay.n; j = next_row++) {
-        FT yj = ay.at(j);
+        const FT yj = ay.at(j);
         for (std::size_t i = 0; i < ax.n; ++i) {
-          Point2 G(ax.at(i), yj);
-          r.cls[j * ax.n + i] = classify_cg(s, G);
-          ++done;
+          const Point2 G(xs[i], yj);
+          std::optional<stability::Stability> c = classifier.classify(G);
+          r.cls[j * ax.n + i] = c ? *c : stability::stability_at(s, G).stability;
         }
+        done += ax.n;
       }
     } catch (...) {
       errors[t] = std::current_exception();
       failed = true;
-      next_row = gy.n;  // the others stop at their next row
+      next_row = y.n;  // the others stop at their next row
     }
   };
   std::vector<std::thread> pool;
