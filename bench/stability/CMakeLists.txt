@@ -4,6 +4,6 @@
 find_library(POISE_BENCH_GLPK_LIBRARY glpk REQUIRED)
 find_path(POISE_BENCH_GLPK_INCLUDE_DIR glpk.h REQUIRED)
 add_executable(bench_stability bench_stability.cpp)
-target_link_libraries(bench_stability PRIVATE poise::stability poise::io benchmark::benchmark poise_warnings
+target_link_libraries(bench_stability PRIVATE poise::stability poise::io poise::viz benchmark::benchmark poise_warnings
   ${POISE_BENCH_GLPK_LIBRARY})
 target_include_directories(bench_stability PRIVATE ${POISE_BENCH_GLPK_INCLUDE_DIR})

@@ -22,6 +22,7 @@
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/stability_at.hpp"
 #include "poise/stability/stability_region.hpp"
+#include "poise/viz/sweep.hpp"
 
 namespace {
 
@@ -64,7 +65,7 @@ void BM_EquilibriumRegion(benchmark::State& state) {
     benchmark::DoNotOptimize(r.kind);
   }
 }
-BENCHMARK(BM_EquilibriumRegion)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquilibriumRegion)->RangeMultiplier(2)->Range(1, 1024)->Unit(benchmark::kMicrosecond);
 
 void BM_EquilibriumSideOf(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
@@ -141,7 +142,7 @@ void BM_LpEquilibrium(benchmark::State& state) {
   benchmark::DoNotOptimize(inside);
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_LpEquilibrium)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+BENCHMARK(BM_LpEquilibrium)->RangeMultiplier(2)->Range(1, 1024);
 
 // a kinder baseline: one LP object per scene, only the moment row's bound changes per CG (warm start)
 void BM_LpEquilibriumWarm(benchmark::State& state) {
@@ -246,6 +247,73 @@ void BM_CheckTwoContacts(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_CheckTwoContacts)->Unit(benchmark::kMicrosecond);
+
+// the full verdict (equilibrium region, witness, every motion mode, second order, margins) from a parsed
+// scene, with the CG inside the strip
+void BM_StabilityAt(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  const Point2 G(FT(1) / FT(2) + FT(1) / FT(1000), FT(1) / FT(2));
+  std::size_t stable = 0;
+  for (auto _ : state) {
+    st::StabilityVerdict v = st::stability_at(s, G);
+    stable += v.stability == st::Stability::Stable;
+  }
+  benchmark::DoNotOptimize(stable);
+}
+BENCHMARK(BM_StabilityAt)->RangeMultiplier(2)->Range(2, 1024)->Unit(benchmark::kMillisecond);
+
+// the degenerate stance: two flat soles of k/2 corners each on one straight line (all corners collinear,
+// all normals parallel), μ = 1/2
+st::Scene flat_soles(int k) {
+  st::Scene s;
+  for (int i = 0; i < k; ++i) {
+    st::Contact c;
+    c.id = "c" + std::to_string(i + 1);
+    const int foot = i < k / 2 ? 0 : 1, j = i < k / 2 ? i : i - k / 2;
+    c.p_WC = Point2(FT(foot * 6 + j) / FT(k / 2 + 6), FT(0));
+    c.n_W = Vector2(FT(0), FT(1));
+    c.mu = FT(1) / FT(2);
+    c.body = st::Curve::corner();
+    c.ground = st::Curve::line();
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+void BM_StabilityAtFlatSoles(benchmark::State& state) {
+  const st::Scene s = flat_soles(static_cast<int>(state.range(0)));
+  const Point2 G(FT(1) / FT(2) + FT(1) / FT(1000), FT(1) / FT(2));
+  std::size_t stable = 0;
+  for (auto _ : state) {
+    stable += st::stability_at(s, G).stability == st::Stability::Stable;
+  }
+  benchmark::DoNotOptimize(stable);
+}
+BENCHMARK(BM_StabilityAtFlatSoles)->RangeMultiplier(2)->Range(2, 1024)->Unit(benchmark::kMillisecond);
+
+void BM_StabilityRegion(benchmark::State& state) {
+  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    st::StabilityRegion r = st::stability_region(s);
+    benchmark::DoNotOptimize(r.pieces.size());
+  }
+}
+BENCHMARK(BM_StabilityRegion)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+
+// a 1000 × 1000 CG sweep on one thread, the analysis (regions, classifiers) included
+void sweep_bench(benchmark::State& state, const st::Scene& s) {
+  const poise::viz::GridAxis x = poise::viz::parse_grid_axis("-0.5:1.5:1000", "x");
+  const poise::viz::GridAxis y = poise::viz::parse_grid_axis("-0.2:1.3:1000", "y");
+  for (auto _ : state) {
+    poise::viz::SweepResult r = poise::viz::sweep_cg(s, x, y, 1);
+    benchmark::DoNotOptimize(r.cls.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 1000000);
+}
+void BM_SweepTwoContacts(benchmark::State& state) { sweep_bench(state, two_contacts()); }
+BENCHMARK(BM_SweepTwoContacts)->Unit(benchmark::kMillisecond)->Iterations(1);
+void BM_SweepFeet(benchmark::State& state) { sweep_bench(state, feet_scene(static_cast<int>(state.range(0)))); }
+BENCHMARK(BM_SweepFeet)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

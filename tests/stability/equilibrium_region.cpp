@@ -66,7 +66,7 @@ TEST_CASE("equilibrium_region: T15a two point feet on flat ground", "[stability]
   CHECK(v.active[1]);
   // frictionless vertical supports: ν = lever-rule shares 0.7, 0.3 (the interior witness may add a squeeze, so
   // only the sum of normal forces is fixed: ν1 + ν2 = 1 for vertical normals)
-  CHECK(v.a[0] + v.a[1] == FT(1));
+  CHECK(v.normal_part[0] + v.normal_part[1] == FT(1));
   CHECK_FALSE(equilibrium_at(s, equilibrium_region(s), Point2(q("-0.01"), 0)).equilibrium);
   auto b = equilibrium_at(s, equilibrium_region(s), Point2(1, 0));
   CHECK(b.equilibrium);
@@ -189,7 +189,7 @@ TEST_CASE("equilibrium_region: T15k single tilted contact with friction", "[stab
   CHECK(v.equilibrium);
   CHECK_FALSE(v.friction_saturated);
   // f = R = ŷ: a = f·n/|n|² = 3/10, ν² = a²|n|² = 9/10
-  CHECK(v.a[0] == q("3/10"));
+  CHECK(v.normal_part[0] == q("3/10"));
   CHECK(v.nu_squared[0] == q("9/10"));
   CHECK(poise::stability::nu_text(v.nu_squared[0]) == "sqrt(9/10)");
   // μ = tan β exactly: equilibrium with the force on the cone edge

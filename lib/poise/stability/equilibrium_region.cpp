@@ -225,10 +225,15 @@ class ExactSimplex {
 
   enum class Result { Optimal, Unbounded };
 
-  // maximize α_j from the current feasible basis; on Unbounded, `ray` is a recession direction with ray_j > 0
-  Result maximize(std::size_t j, std::vector<ET>& ray) {
+  // maximize Σ_{j ∈ U} α_j from the current feasible basis; on Unbounded, `ray` is a recession direction
+  // with Σ_{j ∈ U} ray_j > 0
+  Result maximize(const std::vector<bool>& U, std::vector<ET>& ray) {
     std::vector<ET> c(k_ + 3, ET(0));
-    c[j] = ET(1);
+    for (std::size_t j = 0; j < k_; ++j) {
+      if (U[j]) {
+        c[j] = ET(1);
+      }
+    }
     Result r = optimize(c, k_);
     if (r == Result::Unbounded) {
       ray.assign(k_, ET(0));
@@ -323,8 +328,9 @@ class ExactSimplex {
   std::size_t entering_ = 0;
 };
 
-// maximal-support point by LP: a feasible point, then max α_j for every j not yet in the support; the mean
-// of the points found plus the sum of the rays found has every possible generator positive
+// maximal-support point by LP: a feasible point, then max Σ α_j over the generators U not yet in the support
+// until that maximum is 0 (no point or ray has any of U positive); each round adds at least one generator.
+// The mean of the points found plus the sum of the rays found has every possible generator positive.
 bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<bool>& allowed, const Vector2& R,
                           const FT& v, std::vector<FT>& alpha) {
   using ET = FT::ET;
@@ -353,25 +359,36 @@ bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<
   };
   mark(sum);
   std::vector<ET> ray;
-  for (std::size_t j = 0; j < k; ++j) {
-    if (in_support[j]) {
-      continue;
+  while (true) {
+    std::vector<bool> U(k);
+    bool any = false;
+    for (std::size_t j = 0; j < k; ++j) {
+      U[j] = !in_support[j];
+      any = any || U[j];
     }
-    if (lp.maximize(j, ray) == ExactSimplex::Result::Unbounded) {
+    if (!any) {
+      break;
+    }
+    if (lp.maximize(U, ray) == ExactSimplex::Result::Unbounded) {
       mark(ray);
       for (std::size_t i = 0; i < k; ++i) {
         raysum[i] += ray[i];
       }
-    } else {
-      std::vector<ET> x = lp.point();
-      if (x[j] > 0) {
-        mark(x);
-        for (std::size_t i = 0; i < k; ++i) {
-          sum[i] += x[i];
-        }
-        ++npoints;
-      }
+      continue;
     }
+    std::vector<ET> x = lp.point();
+    bool grew = false;
+    for (std::size_t j = 0; j < k; ++j) {
+      grew = grew || (U[j] && x[j] > 0);
+    }
+    if (!grew) {
+      break;  // max Σ_U α = 0: no generator of U is positive in any equilibrium
+    }
+    mark(x);
+    for (std::size_t i = 0; i < k; ++i) {
+      sum[i] += x[i];
+    }
+    ++npoints;
   }
   alpha.assign(edges.size(), FT(0));
   for (std::size_t i = 0; i < k; ++i) {
@@ -526,39 +543,47 @@ End strip_end(const std::vector<ConeEdge>& E, const Vector2& R, int sign) {
     rows.push_back({-e.e_W.x(), -e.e_W.y(), sign > 0 ? FT(-e.m) : e.m});
   }
   Lp2Result lp = lp2_minimise({-R.x(), -R.y()}, rows);
-  std::vector<std::size_t> all(E.size());
-  for (std::size_t j = 0; j < E.size(); ++j) {
-    all[j] = j;
-  }
   switch (lp.status) {
     case Lp2Result::Status::Unbounded: return out;  // the primal is infeasible: R is not in the cone
-    case Lp2Result::Status::Infeasible:
+    case Lp2Result::Status::Infeasible: {
       // the primal is infeasible or unbounded below
+      std::vector<std::size_t> all(E.size());
+      for (std::size_t j = 0; j < E.size(); ++j) {
+        all[j] = j;
+      }
       out.feasible = in_cone(R, E, all, out.comb);
       out.comb.clear();
       return out;
+    }
     case Lp2Result::Status::Optimal: break;
   }
   out.feasible = true;
   out.value = -lp.value;
-  // a primal solution from the dual optimum: the generators tight at y* carry it (complementary slackness)
-  std::vector<std::size_t> tight;
-  if (lp.x) {
+  // a primal solution from the dual optimum: the generators tight at y* carry it (complementary slackness);
+  // the two defining the optimum do unless the vertex is degenerate, then all tight ones are searched
+  bool ok = in_cone(R, E, lp.basis, out.comb);
+  if (!ok && lp.x) {
+    std::vector<std::size_t> tight;
     const FT &y0 = (*lp.x)[0], &y1 = (*lp.x)[1];
     for (std::size_t j = 0; j < E.size(); ++j) {
       if (y0 * rows[j].ax + y1 * rows[j].ay == rows[j].b) {
         tight.push_back(j);
       }
     }
-  } else {
-    tight = lp.basis;
+    ok = in_cone(R, E, tight, out.comb);
   }
-  const bool ok = in_cone(R, E, tight, out.comb);
+  for (std::size_t j = 0; j < E.size() && !ok; ++j) {
+    // the optimal dual face reaches infinity: a single generator along R attains the minimum
+    const Vector2& e = E[j].e_W;
+    if (CGAL::is_zero(cross(R, e)) && CGAL::is_positive(R * e)) {
+      const FT a = (R * e) / e.squared_length();
+      if (a * (sign > 0 ? E[j].m : FT(-E[j].m)) == *out.value) {
+        out.comb = {{j, a}};
+        ok = true;
+      }
+    }
+  }
   POISE_ASSERT(ok);
-  for (auto& [j, a] : out.comb) {
-    (void)j;
-    POISE_ASSERT(!CGAL::is_negative(a));
-  }
   out.comb.erase(std::remove_if(out.comb.begin(), out.comb.end(),
                                 [](const std::pair<std::size_t, FT>& x) { return CGAL::is_zero(x.second); }),
                  out.comb.end());
@@ -618,8 +643,8 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   EquilibriumVerdict out;
   const std::size_t n = scene.contacts.size();
   out.f_W.assign(n, Vector2(0, 0));
-  out.a.assign(n, FT(0));
-  out.b.assign(n, FT(0));
+  out.normal_part.assign(n, FT(0));
+  out.tangent_part.assign(n, FT(0));
   out.nu_squared.assign(n, FT(0));
   out.active.assign(n, false);
   CGAL::Bounded_side side = region.side_of(p_WG);
@@ -692,14 +717,14 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
     }
     const Contact& c = scene.contacts[e.contact];
     out.f_W[e.contact] = out.f_W[e.contact] + alpha[j] * e.e_W;
-    out.a[e.contact] += alpha[j];
-    out.b[e.contact] += alpha[j] * FT(e.side) * c.mu;
+    out.normal_part[e.contact] += alpha[j];
+    out.tangent_part[e.contact] += alpha[j] * FT(e.side) * c.mu;
     out.active[e.contact] = true;
   }
   const FT W2 = scene.weight() * scene.weight();
   for (std::size_t i = 0; i < n; ++i) {
     // (f·n̂)² = (a |n|²)² / |n|² = a² |n|²
-    out.nu_squared[i] = out.a[i] * out.a[i] * scene.contacts[i].n_W.squared_length() / W2;
+    out.nu_squared[i] = out.normal_part[i] * out.normal_part[i] * scene.contacts[i].n_W.squared_length() / W2;
   }
   out.reason = out.friction_saturated ? "in equilibrium only with a contact force on a friction-cone edge"
                                       : "in equilibrium";

@@ -86,8 +86,9 @@ struct EquilibriumVerdict {
   /// (every contact that can carry load in some equilibrium carries load here) unless friction_saturated is
   /// false because a witness without saturated contacts was found, which is then the one reported.
   std::vector<Vector2> f_W;
-  /// f_i = a_i n_i + b_i t_i on the scene's (not necessarily unit) normal n_i and tangent t_i [N/|n|].
-  std::vector<FT> a, b;
+  /// Components of f_i = normal_part_i n_i + tangent_part_i t_i on the scene's (not necessarily unit) normal
+  /// n_i and tangent t_i [N/|n|].
+  std::vector<FT> normal_part, tangent_part;
   /// ν_i² = (f_i · n̂_i)² / W² (exact; ν_i itself is irrational when |n_i| is).
   std::vector<FT> nu_squared;
   /// f_i ≠ 0 in the witness.

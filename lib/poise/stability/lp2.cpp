@@ -194,42 +194,44 @@ Lp2Result lp2_minimise(const std::array<FT, 2>& c, const std::vector<Lp2Row>& ro
   if (!comb.feasible) {
     return out;
   }
-  // the optimum, exactly: the meeting point of the two defining lines, as P + Q M
+  // the optimum, exactly (GMP, no lazy nodes): the meeting point of the two defining lines, as P + Q M
+  using ET = FT::ET;
   const std::size_t m = real.size();
-  auto line = [&](std::size_t k, std::array<FT, 2>& a, Lin<FT>& b) {
+  auto line = [&](std::size_t k, std::array<ET, 2>& a, Lin<ET>& b) {
     if (k < m) {
       const Lp2Row& r = rows[real[k]];
-      a = {r.ax, r.ay};
-      b = {r.b, FT(0)};
+      a = {CGAL::exact(r.ax), CGAL::exact(r.ay)};
+      b = {CGAL::exact(r.b), ET(0)};
       return;
     }
     const int sgn = (k - m) % 2 == 0 ? 1 : -1;
-    a = (k - m) < 2 ? std::array<FT, 2>{FT(sgn), FT(0)} : std::array<FT, 2>{FT(0), FT(sgn)};
-    b = {FT(0), FT(-1)};
+    a = (k - m) < 2 ? std::array<ET, 2>{ET(sgn), ET(0)} : std::array<ET, 2>{ET(0), ET(sgn)};
+    b = {ET(0), ET(-1)};
   };
-  std::array<FT, 2> a1, a2;
-  Lin<FT> b1, b2;
+  std::array<ET, 2> a1, a2;
+  Lin<ET> b1, b2;
   line(comb.def[0], a1, b1);
   line(comb.def[1], a2, b2);
-  const FT det = a1[0] * a2[1] - a1[1] * a2[0];
-  POISE_ASSERT(!CGAL::is_zero(det));
-  const Lin<FT> x = div(sub(Lin<FT>{b1.c * a2[1], b1.m * a2[1]}, Lin<FT>{b2.c * a1[1], b2.m * a1[1]}), det);
-  const Lin<FT> y = div(sub(Lin<FT>{a1[0] * b2.c, a1[0] * b2.m}, Lin<FT>{a2[0] * b1.c, a2[0] * b1.m}), det);
-  const Lin<FT> value{c[0] * x.c + c[1] * y.c, c[0] * x.m + c[1] * y.m};
-  if (CGAL::is_negative(value.m)) {
+  const ET det = a1[0] * a2[1] - a1[1] * a2[0];
+  POISE_ASSERT(det != 0);
+  const Lin<ET> x = div(sub(Lin<ET>{b1.c * a2[1], b1.m * a2[1]}, Lin<ET>{b2.c * a1[1], b2.m * a1[1]}), det);
+  const Lin<ET> y = div(sub(Lin<ET>{a1[0] * b2.c, a1[0] * b2.m}, Lin<ET>{a2[0] * b1.c, a2[0] * b1.m}), det);
+  const ET cx = CGAL::exact(c[0]), cy = CGAL::exact(c[1]);
+  const Lin<ET> value{cx * x.c + cy * y.c, cx * x.m + cy * y.m};
+  if (value.m < 0) {
     out.status = Lp2Result::Status::Unbounded;
     return out;
   }
-  POISE_ASSERT(CGAL::is_zero(value.m));
+  POISE_ASSERT(value.m == 0);
   out.status = Lp2Result::Status::Optimal;
-  out.value = value.c;
+  out.value = FT(value.c);
   for (std::size_t k : comb.def) {
     if (k < m) {
       out.basis.push_back(real[k]);
     }
   }
-  if (CGAL::is_zero(x.m) && CGAL::is_zero(y.m)) {
-    out.x = std::array<FT, 2>{x.c, y.c};
+  if (x.m == 0 && y.m == 0) {
+    out.x = std::array<FT, 2>{FT(x.c), FT(y.c)};
   }
   return out;
 }
