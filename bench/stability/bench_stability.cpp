@@ -65,7 +65,7 @@ void BM_EquilibriumRegion(benchmark::State& state) {
     benchmark::DoNotOptimize(r.kind);
   }
 }
-BENCHMARK(BM_EquilibriumRegion)->RangeMultiplier(2)->Range(1, 1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquilibriumRegion)->RangeMultiplier(2)->Range(1, 1024)->Arg(31)->Arg(33)->Unit(benchmark::kMicrosecond);
 
 void BM_EquilibriumSideOf(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));

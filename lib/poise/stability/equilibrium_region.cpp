@@ -4,6 +4,8 @@
 #include <array>
 #include <functional>
 
+#include <CGAL/Interval_nt.h>
+
 #include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
@@ -468,9 +470,10 @@ CGAL::Bounded_side EquilibriumRegion::side_of(const Point2& p_WG) const {
 
 std::vector<ConeEdge> cone_edges(const Scene& scene) {
   std::vector<ConeEdge> edges;
+  edges.reserve(2 * scene.contacts.size());
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
     const Contact& c = scene.contacts[i];
-    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
+    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.x()) || !CGAL::is_zero(c.n_W.y()), "contact " + c.id + ": zero normal");
     POISE_CHECK_ARG(!CGAL::is_negative(c.mu), "contact " + c.id + ": negative friction");
     Vector2 C = c.p_WC - CGAL::ORIGIN;
     if (c.is_frictionless()) {
@@ -488,46 +491,83 @@ std::vector<ConeEdge> cone_edges(const Scene& scene) {
 
 namespace {
 
-// R ∈ cone{e_j : j ∈ ids}, with a certificate R = Σ α e over at most two generators (exact, O(|ids|)):
-// a generator along R, or the generators nearest to R on either side when they span less than π
-bool in_cone(const Vector2& R, const std::vector<ConeEdge>& E, const std::vector<std::size_t>& ids,
-             EdgeCombination& comb) {
+// the cone edges as interval enclosures (from the contacts' approximations, no lazy node evaluated) and,
+// on demand, exactly on GMP rationals from the contacts' exact data
+struct EdgeData {
+  using ET = FT::ET;
+  using Interval = CGAL::Interval_nt<false>;
+  const Scene& scene;
+  const std::vector<ConeEdge>& E;
+  std::vector<std::array<Interval, 3>> approx;  // e_x, e_y, m
+  std::vector<std::optional<std::array<ET, 3>>> exact;
+
+  EdgeData(const Scene& s, const std::vector<ConeEdge>& edges) : scene(s), E(edges), exact(edges.size()) {
+    CGAL::Protect_FPU_rounding<true> guard;
+    approx.reserve(E.size());
+    for (const ConeEdge& e : E) {
+      const Contact& c = scene.contacts[e.contact];
+      const auto& C = CGAL::approx(c.p_WC);
+      const auto& n = CGAL::approx(c.n_W);
+      const Interval mu = Interval(CGAL::to_interval(c.mu)) * double(e.side);
+      const Interval ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
+      approx.push_back({ex, ey, C.x() * ey - C.y() * ex});
+    }
+  }
+  const std::array<ET, 3>& at(std::size_t j) {
+    if (!exact[j]) {
+      const Contact& c = scene.contacts[E[j].contact];
+      const auto C = CGAL::exact(c.p_WC);
+      const auto n = CGAL::exact(c.n_W);
+      const ET mu = CGAL::exact(c.mu) * E[j].side;
+      const ET ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
+      exact[j] = std::array<ET, 3>{ex, ey, ET(C.x() * ey - C.y() * ex)};
+    }
+    return *exact[j];
+  }
+};
+
+// R ∈ cone{e_j : j ∈ ids} exactly, with a certificate R = Σ α e over at most two generators, O(|ids|): a
+// generator along R, or the generators nearest to R on either side when they span less than π
+bool in_cone_exact(const std::array<FT::ET, 2>& R, EdgeData& D, const std::vector<std::size_t>& ids,
+                   EdgeCombination& comb) {
+  using ET = FT::ET;
   comb.clear();
-  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y())) {
+  if (R[0] == 0 && R[1] == 0) {
     return true;
   }
+  auto crs = [](const ET& ax, const ET& ay, const ET& bx, const ET& by) { return ET(ax * by - ay * bx); };
   std::optional<std::size_t> left, right;
   for (std::size_t j : ids) {
-    const Vector2& e = E[j].e_W;
-    CGAL::Sign side = CGAL::sign(cross(R, e));
-    if (side == CGAL::ZERO) {
-      if (CGAL::is_positive(R * e)) {
-        comb.push_back({j, (R * e) / e.squared_length()});
+    const auto& e = D.at(j);
+    const ET side = crs(R[0], R[1], e[0], e[1]);
+    if (side == 0) {
+      const ET d = R[0] * e[0] + R[1] * e[1];
+      if (d > 0) {
+        comb.push_back({j, FT(ET(d / ET(e[0] * e[0] + e[1] * e[1])))});
         return true;
       }
-    } else if (side == CGAL::POSITIVE) {
-      if (!left || CGAL::is_positive(cross(e, E[*left].e_W))) {
+    } else if (side > 0) {
+      if (!left || crs(e[0], e[1], D.at(*left)[0], D.at(*left)[1]) > 0) {
         left = j;
       }
-    } else if (!right || CGAL::is_negative(cross(e, E[*right].e_W))) {
+    } else if (!right || crs(e[0], e[1], D.at(*right)[0], D.at(*right)[1]) < 0) {
       right = j;
     }
   }
   if (!left || !right) {
     return false;
   }
-  const Vector2 &l = E[*left].e_W, &r = E[*right].e_W;
-  const FT d = cross(r, l);
-  if (!CGAL::is_positive(d)) {
+  const auto &l = D.at(*left), &r = D.at(*right);
+  const ET d = crs(r[0], r[1], l[0], l[1]);
+  if (d <= 0) {
     return false;
   }
-  // R = a r + b l
-  comb.push_back({*right, cross(R, l) / d});
-  comb.push_back({*left, cross(r, R) / d});
+  comb.push_back({*right, FT(ET(crs(R[0], R[1], l[0], l[1]) / d))});
+  comb.push_back({*left, FT(ET(crs(r[0], r[1], R[0], R[1]) / d))});
   return true;
 }
 
-// one strip end: min Σ α_j w_j s.t. Σ α_j e_j = R, α ≥ 0 (w_j = ±m_j), by its dual
+// one strip end: min Σ α_j w_j s.t. Σ α_j e_j = R, α ≥ 0 (w_j = sign m_j), by its dual
 // max y·R s.t. y·e_j ≤ w_j, a 2-variable LP. nullopt: unbounded below (−∞); `comb` attains the minimum.
 struct End {
   bool feasible = false;
@@ -535,50 +575,58 @@ struct End {
   EdgeCombination comb;
 };
 
-End strip_end(const std::vector<ConeEdge>& E, const Vector2& R, int sign) {
+End strip_end(EdgeData& D, const std::array<FT::ET, 2>& R, int sign) {
+  using ET = FT::ET;
   End out;
-  std::vector<Lp2Row> rows;
-  rows.reserve(E.size());
-  for (const ConeEdge& e : E) {
-    rows.push_back({-e.e_W.x(), -e.e_W.y(), sign > 0 ? FT(-e.m) : e.m});
+  const std::size_t k = D.E.size();
+  Lp2Source src;
+  src.approx.reserve(k);
+  for (const auto& a : D.approx) {
+    src.approx.push_back({-a[0], -a[1], sign > 0 ? Lp2Source::Interval(-a[2]) : a[2]});
   }
-  Lp2Result lp = lp2_minimise({-R.x(), -R.y()}, rows);
+  src.exact = [&D, sign](std::size_t j) {
+    const auto& e = D.at(j);
+    return std::array<ET, 3>{ET(-e[0]), ET(-e[1]), sign > 0 ? ET(-e[2]) : e[2]};
+  };
+  const Lp2Result lp = lp2_minimise({ET(-R[0]), ET(-R[1])}, src);
   switch (lp.status) {
     case Lp2Result::Status::Unbounded: return out;  // the primal is infeasible: R is not in the cone
     case Lp2Result::Status::Infeasible: {
       // the primal is infeasible or unbounded below
-      std::vector<std::size_t> all(E.size());
-      for (std::size_t j = 0; j < E.size(); ++j) {
+      std::vector<std::size_t> all(k);
+      for (std::size_t j = 0; j < k; ++j) {
         all[j] = j;
       }
-      out.feasible = in_cone(R, E, all, out.comb);
+      out.feasible = in_cone_exact(R, D, all, out.comb);
       out.comb.clear();
       return out;
     }
     case Lp2Result::Status::Optimal: break;
   }
   out.feasible = true;
-  out.value = -lp.value;
+  out.value = FT(ET(-lp.value_exact));
   // a primal solution from the dual optimum: the generators tight at y* carry it (complementary slackness);
   // the two defining the optimum do unless the vertex is degenerate, then all tight ones are searched
-  bool ok = in_cone(R, E, lp.basis, out.comb);
-  if (!ok && lp.x) {
+  bool ok = in_cone_exact(R, D, lp.basis, out.comb);
+  if (!ok && lp.x_exact) {
     std::vector<std::size_t> tight;
-    const FT &y0 = (*lp.x)[0], &y1 = (*lp.x)[1];
-    for (std::size_t j = 0; j < E.size(); ++j) {
-      if (y0 * rows[j].ax + y1 * rows[j].ay == rows[j].b) {
+    const ET &y0 = (*lp.x_exact)[0], &y1 = (*lp.x_exact)[1];
+    for (std::size_t j = 0; j < k; ++j) {
+      const auto& e = D.at(j);
+      if (y0 * e[0] + y1 * e[1] == (sign > 0 ? e[2] : ET(-e[2]))) {
         tight.push_back(j);
       }
     }
-    ok = in_cone(R, E, tight, out.comb);
+    ok = in_cone_exact(R, D, tight, out.comb);
   }
-  for (std::size_t j = 0; j < E.size() && !ok; ++j) {
+  for (std::size_t j = 0; j < k && !ok; ++j) {
     // the optimal dual face reaches infinity: a single generator along R attains the minimum
-    const Vector2& e = E[j].e_W;
-    if (CGAL::is_zero(cross(R, e)) && CGAL::is_positive(R * e)) {
-      const FT a = (R * e) / e.squared_length();
-      if (a * (sign > 0 ? E[j].m : FT(-E[j].m)) == *out.value) {
-        out.comb = {{j, a}};
+    const auto& e = D.at(j);
+    const ET d = R[0] * e[0] + R[1] * e[1];
+    if (R[0] * e[1] - R[1] * e[0] == 0 && d > 0) {
+      const ET a = d / ET(e[0] * e[0] + e[1] * e[1]);
+      if (a * (sign > 0 ? e[2] : ET(-e[2])) == -lp.value_exact) {
+        out.comb = {{j, FT(a)}};
         ok = true;
       }
     }
@@ -604,12 +652,15 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   region.m_F = ld.m_F;
   region.edges = cone_edges(scene);
   // s_lo − m_F = min Σ α m, s_hi − m_F = max Σ α m = −min Σ α (−m)
-  End lo = strip_end(region.edges, ld.R_W, +1);
+  EdgeData D(scene, region.edges);
+  const auto R_exact = CGAL::exact(ld.R_W);
+  const std::array<FT::ET, 2> R{R_exact.x(), R_exact.y()};
+  End lo = strip_end(D, R, +1);
   if (!lo.feasible) {
     region.kind = EquilibriumRegion::Kind::Empty;
     return region;
   }
-  End hi = strip_end(region.edges, ld.R_W, -1);
+  End hi = strip_end(D, R, -1);
   if (lo.value) {
     region.s_lo = *lo.value + ld.m_F;
     region.at_lo = std::move(lo.comb);

@@ -12,6 +12,7 @@ namespace poise::stability {
 namespace {
 
 using geom::FT;
+using Interval = CGAL::Interval_nt<false>;
 
 // a + b M, M larger than any number: compared lexicographically (b first)
 template <class NT>
@@ -149,13 +150,42 @@ std::vector<std::size_t> shuffled(std::size_t n) {
 
 
 Lp2Result lp2_minimise(const std::array<FT, 2>& c, const std::vector<Lp2Row>& rows) {
+  Lp2Source src;
+  src.approx.reserve(rows.size());
+  for (const Lp2Row& r : rows) {
+    src.approx.push_back({Interval(CGAL::to_interval(r.ax)), Interval(CGAL::to_interval(r.ay)),
+                          Interval(CGAL::to_interval(r.b))});
+  }
+  src.exact = [&rows](std::size_t j) {
+    return std::array<FT::ET, 3>{CGAL::exact(rows[j].ax), CGAL::exact(rows[j].ay), CGAL::exact(rows[j].b)};
+  };
+  return lp2_minimise({CGAL::exact(c[0]), CGAL::exact(c[1])}, src);
+}
+
+
+Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
+  using ET = FT::ET;
   Lp2Result out;
+  const std::size_t n = rows.approx.size();
+  std::vector<std::optional<std::array<ET, 3>>> exact_rows(n);
+  auto exact_row = [&](std::size_t j) -> const std::array<ET, 3>& {
+    if (!exact_rows[j]) {
+      exact_rows[j] = rows.exact(j);
+    }
+    return *exact_rows[j];
+  };
   // rows with a = 0 hold or fail on their own
   std::vector<std::size_t> real;
-  real.reserve(rows.size());
-  for (std::size_t j = 0; j < rows.size(); ++j) {
-    if (CGAL::is_zero(rows[j].ax) && CGAL::is_zero(rows[j].ay)) {
-      if (CGAL::is_positive(rows[j].b)) {
+  real.reserve(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& r = rows.approx[j];
+    if (!r[0].do_overlap(0) || !r[1].do_overlap(0)) {
+      real.push_back(j);
+      continue;
+    }
+    const auto& e = exact_row(j);
+    if (e[0] == 0 && e[1] == 0) {
+      if (e[2] > 0) {
         return out;
       }
       continue;
@@ -166,42 +196,38 @@ Lp2Result lp2_minimise(const std::array<FT, 2>& c, const std::vector<Lp2Row>& ro
   Combinatorial comb;
   bool decided = false;
   {
-    using IT = CGAL::Interval_nt<false>;
     CGAL::Protect_FPU_rounding<true> guard;
     try {
-      Problem<IT> P;
+      Problem<Interval> P;
       P.rows.reserve(real.size());
       for (std::size_t j : real) {
-        P.rows.push_back({IT(CGAL::to_interval(rows[j].ax)), IT(CGAL::to_interval(rows[j].ay)),
-                          IT(CGAL::to_interval(rows[j].b))});
+        P.rows.push_back(rows.approx[j]);
       }
-      P.c = {IT(CGAL::to_interval(c[0])), IT(CGAL::to_interval(c[1]))};
+      P.c = {Interval(CGAL::to_interval(c[0])), Interval(CGAL::to_interval(c[1]))};
       comb = seidel(P, order);
       decided = true;
     } catch (CGAL::Uncertain_conversion_exception&) {
     }
   }
   if (!decided) {
-    using ET = FT::ET;
     Problem<ET> P;
     P.rows.reserve(real.size());
     for (std::size_t j : real) {
-      P.rows.push_back({CGAL::exact(rows[j].ax), CGAL::exact(rows[j].ay), CGAL::exact(rows[j].b)});
+      P.rows.push_back(exact_row(j));
     }
-    P.c = {CGAL::exact(c[0]), CGAL::exact(c[1])};
+    P.c = c;
     comb = seidel(P, order);
   }
   if (!comb.feasible) {
     return out;
   }
   // the optimum, exactly (GMP, no lazy nodes): the meeting point of the two defining lines, as P + Q M
-  using ET = FT::ET;
   const std::size_t m = real.size();
   auto line = [&](std::size_t k, std::array<ET, 2>& a, Lin<ET>& b) {
     if (k < m) {
-      const Lp2Row& r = rows[real[k]];
-      a = {CGAL::exact(r.ax), CGAL::exact(r.ay)};
-      b = {CGAL::exact(r.b), ET(0)};
+      const auto& r = exact_row(real[k]);
+      a = {r[0], r[1]};
+      b = {r[2], ET(0)};
       return;
     }
     const int sgn = (k - m) % 2 == 0 ? 1 : -1;
@@ -216,7 +242,7 @@ Lp2Result lp2_minimise(const std::array<FT, 2>& c, const std::vector<Lp2Row>& ro
   POISE_ASSERT(det != 0);
   const Lin<ET> x = div(sub(Lin<ET>{b1.c * a2[1], b1.m * a2[1]}, Lin<ET>{b2.c * a1[1], b2.m * a1[1]}), det);
   const Lin<ET> y = div(sub(Lin<ET>{a1[0] * b2.c, a1[0] * b2.m}, Lin<ET>{a2[0] * b1.c, a2[0] * b1.m}), det);
-  const ET cx = CGAL::exact(c[0]), cy = CGAL::exact(c[1]);
+  const ET &cx = c[0], &cy = c[1];
   const Lin<ET> value{cx * x.c + cy * y.c, cx * x.m + cy * y.m};
   if (value.m < 0) {
     out.status = Lp2Result::Status::Unbounded;
@@ -232,7 +258,9 @@ Lp2Result lp2_minimise(const std::array<FT, 2>& c, const std::vector<Lp2Row>& ro
   }
   if (x.m == 0 && y.m == 0) {
     out.x = std::array<FT, 2>{FT(x.c), FT(y.c)};
+    out.x_exact = std::array<ET, 2>{x.c, y.c};
   }
+  out.value_exact = value.c;
   return out;
 }
 

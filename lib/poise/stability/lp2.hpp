@@ -13,8 +13,11 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
+
+#include <CGAL/Interval_nt.h>
 
 #include "poise/geom/kernel.hpp"
 
@@ -34,10 +37,23 @@ struct Lp2Result {
   std::vector<std::size_t> basis;
   /// The optimum point when Optimal and the optimum is a vertex (both defining constraints real).
   std::optional<std::array<geom::FT, 2>> x;
+  /// The same as GMP rationals.
+  geom::FT::ET value_exact;
+  std::optional<std::array<geom::FT::ET, 2>> x_exact;
+};
+
+/// The constraints given by enclosing intervals (for the filtered run) and, on demand, exactly.
+struct Lp2Source {
+  using Interval = CGAL::Interval_nt<false>;
+  std::vector<std::array<Interval, 3>> approx;                         ///< enclosures of ax, ay, b
+  std::function<std::array<geom::FT::ET, 3>(std::size_t)> exact;       ///< the exact row j
 };
 
 /// Solves min c·x s.t. rows[j].ax x + rows[j].ay y ≥ rows[j].b, exactly. Rows with a = 0 are allowed
 /// (0 ≥ b: infeasible when b > 0, else ignored).
 Lp2Result lp2_minimise(const std::array<geom::FT, 2>& c, const std::vector<Lp2Row>& rows);
+
+/// Same, with the constraints as enclosures plus exact rows on demand (no lazy numbers evaluated).
+Lp2Result lp2_minimise(const std::array<geom::FT::ET, 2>& c, const Lp2Source& rows);
 
 }  // namespace poise::stability
