@@ -1,5 +1,5 @@
-// Benchmarks of the exact statics core (issues 2 and 3), all in one run so the ratios compare like with like:
-//  * BM_EquilibriumRegion/k      exact region of k contacts (k = 1 … 32), theory §2.4 enumeration
+// Benchmarks of the exact statics core, all in one run so the ratios compare like with like:
+//  * BM_EquilibriumRegion/k      exact region of k contacts (k = 1 … 1024), the dual 2-variable LPs
 //  * BM_EquilibriumSideOf/k      per-CG equilibrium verdict against the computed region (region.side_of)
 //  * BM_EquilibriumClassify/k    the same verdict through certify.hpp's EquilibriumClassifier (interval filter,
 //                                exact fallback)
@@ -9,6 +9,10 @@
 //  * BM_StabilityContains        per-CG stability verdict against a precomputed stability region (contains)
 //  * BM_StabilityClassify        the same through certify.hpp's classify() (interval filter + exact fallback)
 //  * BM_CheckTwoContacts         full `check`: stability_at from a parsed scene with 2 contacts
+//  * BM_StabilityAt/k            full verdict from a parsed scene, k feet (modes, second order, margins)
+//  * BM_StabilityAtFlatSoles/k   the same on two flat soles: all corners collinear, parallel normals
+//  * BM_StabilityRegion/k        the exact stability region (with the verdict map)
+//  * BM_SweepTwoContacts, BM_SweepFeet/32   10^6-CG sweep on one thread, the analysis included
 // Scenes: k point feet (corners) with friction on gently tilted straight ground, deterministic.
 #include <glpk.h>
 
@@ -260,7 +264,7 @@ void BM_StabilityAt(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(stable);
 }
-BENCHMARK(BM_StabilityAt)->RangeMultiplier(2)->Range(2, 1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StabilityAt)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
 
 // the degenerate stance: two flat soles of k/2 corners each on one straight line (all corners collinear,
 // all normals parallel), μ = 1/2
@@ -289,7 +293,7 @@ void BM_StabilityAtFlatSoles(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(stable);
 }
-BENCHMARK(BM_StabilityAtFlatSoles)->RangeMultiplier(2)->Range(2, 1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StabilityAtFlatSoles)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
 
 void BM_StabilityRegion(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
@@ -298,7 +302,7 @@ void BM_StabilityRegion(benchmark::State& state) {
     benchmark::DoNotOptimize(r.pieces.size());
   }
 }
-BENCHMARK(BM_StabilityRegion)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StabilityRegion)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // a 1000 × 1000 CG sweep on one thread, the analysis (regions, classifiers) included
 void sweep_bench(benchmark::State& state, const st::Scene& s) {

@@ -33,7 +33,9 @@
 #include <array>
 #include <limits>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <map>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -43,6 +45,8 @@
 #include "glpk_lp.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/analysis.hpp"
+#include "poise/stability/certify.hpp"
 #include "poise/stability/stability_at.hpp"
 
 namespace {
@@ -660,7 +664,8 @@ std::string name(Verdict v) {
   return "?";
 }
 
-// per-CG equilibrium: 1 in equilibrium with unsaturated forces, 0 not, −1 in the band
+// per-CG equilibrium: 1 in equilibrium with unsaturated forces, 2 clearly only with friction on a cone edge
+// (balanced with the cones, clearly not with the cones shrunk by 1e-5), 0 not, −1 in the band
 int equilibrium(const OScene& s, V2 G) {
   auto edges = [&](Real shrink) {
     std::vector<poise::test::LpEdge> e;
@@ -692,6 +697,7 @@ int equilibrium(const OScene& s, V2 G) {
   if (res > 1e-9 * s.W) return -1;
   const double res_shrunk = poise::test::lp_moment_residual(edges(1 - 1e-5L), double(R.x), double(R.y), target);
   if (res_shrunk >= 0.0 && res_shrunk <= 1e-9 * s.W) return 1;
+  if (res <= 1e-12 * s.W && (res_shrunk == -1.0 || res_shrunk > 1e-8 * s.W)) return 2;
   return -1;  // needs (almost) saturated friction: in the band
 }
 
@@ -702,6 +708,8 @@ Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
     if (why) *why = "band: equilibrium";
     return Verdict::Skip;
   }
+  // an equilibrium only with friction on a cone edge is at most critical (scene-format.md)
+  const bool saturated = eq == 2;
   std::vector<Outcome> outs;
   std::vector<std::string> names;
   const std::size_t n = s.c.size();
@@ -712,17 +720,17 @@ Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
     outs.push_back(analyse_1d(s, G, Motion{[&c](Real t) { return std::optional<Pose>(rolling_pose(c, t)); }, {i}}));
     names.push_back("rolling on c" + std::to_string(i + 1));
   }
-  // (ii) frictionless contacts kept by solving g_P = 0
-  for (unsigned mask = 1; mask < (1u << n); ++mask) {
+  // (ii) frictionless contacts kept by solving g_P = 0 (every nonempty set of frictionless contacts)
+  std::vector<std::size_t> frictionless_ids;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!s.c[i].frictional()) frictionless_ids.push_back(i);
+  }
+  REQUIRE(frictionless_ids.size() <= 12);
+  for (unsigned mask = 1; mask < (1u << frictionless_ids.size()); ++mask) {
     std::vector<std::size_t> P;
-    bool frictionless = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (mask & (1u << i)) {
-        P.push_back(i);
-        frictionless = frictionless && !s.c[i].frictional();
-      }
+    for (std::size_t b = 0; b < frictionless_ids.size(); ++b) {
+      if (mask & (1u << b)) P.push_back(frictionless_ids[b]);
     }
-    if (!frictionless) continue;
     Family F = make_family(s, P);
     if (!F.ok) {
       if (why) *why = "band: motion";
@@ -754,6 +762,10 @@ Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
   if (band) {
     if (why) *why = "band: motion";
     return Verdict::Skip;
+  }
+  if (saturated) {
+    if (why) *why = "friction on a cone edge: at most critical";
+    return Verdict::Critical;
   }
   return zero ? Verdict::Critical : Verdict::Stable;
 }
@@ -815,6 +827,52 @@ class Gen {
     const Real kf = g.shape == Shape::Arc ? 1 / g.rho.r() : 0;
     return km - kf > 1e-9L;
   }
+  // 4–32 corners of flat or uneven soles on straight ground: collinear corners, parallel normals, several
+  // contacts on one normal line, mixed friction (at most 3 frictionless), sometimes an applied force
+  RawScene many_scene() {
+    RawScene s;
+    s.weight = Rat{1, 1};
+    const long k = uni(4, 32);
+    const int style = static_cast<int>(uni(0, 3));  // 0 collinear flat soles, 1 uneven, 2 one normal line, 3 mixed
+    long frictionless = 0;
+    for (long i = 0; i < k; ++i) {
+      RawContact c;
+      if (style == 2 && i > 0 && chance(50)) {
+        c = s.contacts[0];  // on the normal line of contact 1, higher up
+        const long t = uni(1, 4);
+        c.x = Rat{c.x.p * 4 + t * c.nx * c.x.q, 4 * c.x.q};
+        c.y = Rat{c.y.p * 4 + t * c.ny * c.y.q, 4 * c.y.q};
+      } else {
+        c.x = rat(-2, 2, 4);
+        c.y = style == 0 ? Rat{0, 1} : rat(-1, 1, 8);
+        auto [nx, ny] = style == 0 ? std::pair<long, long>{0, 1} : normal(0);
+        if (ny < 0) ny = -ny;
+        c.nx = nx;
+        c.ny = ny;
+      }
+      c.mu = Rat{1, 2};
+      if (style == 3 && frictionless < 3 && chance(20)) {
+        c.mu = Rat{0, 1};
+        ++frictionless;
+      } else if (style == 3) {
+        c.mu = Rat{uni(1, 12), 10};
+      }
+      c.body.shape = Shape::Corner;
+      c.ground.shape = Shape::Line;
+      s.contacts.push_back(c);
+    }
+    if (chance(15)) {
+      RawForce f;
+      f.fx = Rat{uni(-20, 20), 100};
+      f.fy = Rat{uni(-20, 20), 100};
+      f.px = rat(-1, 1, 4);
+      f.py = rat(0, 1, 4);
+      f.at_cg = chance(40);
+      s.applied.push_back(f);
+    }
+    return s;
+  }
+
   RawScene scene() {
     RawScene s;
     s.weight = chance(50) ? Rat{1, 1} : Rat{981, 100};
@@ -937,16 +995,35 @@ TEST_CASE("oracle: theory section 5 cases", "[tools][oracle]") {
   CHECK(oracle_at(t16, 1.6L, 2.0L) == Verdict::None);
 }
 
-TEST_CASE("stability_at: agrees with an independent numerical oracle on random scenes", "[tools][random][oracle]") {
-  Gen g(3141592653);
-  const int n_scenes = 10000;
-  long agree = 0, skipped = 0, disagree = 0, threw = 0, skipped_equilibrium = 0;
+namespace {
+
+struct OracleCounts {
+  long agree = 0, skipped = 0, disagree = 0, threw = 0, skipped_equilibrium = 0, saturated = 0;
   long by_verdict[4] = {0, 0, 0, 0};
-  std::ostringstream failures;
+  long region_agree = 0, region_disagree = 0, certified_boxes = 0, certify_disagree = 0;
+  std::map<std::string, long> by_reason;
+};
+
+// the oracle against stability_at (every CG), and against the stability region's verdict map and certify
+// (scenes with `region_every`-th index and at most `region_max_k` contacts)
+OracleCounts run_oracle(Gen& g, int n_scenes, bool many, int region_every, std::size_t region_max_k,
+                        std::ostringstream& failures) {
+  OracleCounts k;
+  long& agree = k.agree;
+  long& skipped = k.skipped;
+  long& disagree = k.disagree;
+  long& threw = k.threw;
+  long& skipped_equilibrium = k.skipped_equilibrium;
+  long* by_verdict = k.by_verdict;
   int n_fail_printed = 0;
+
   for (int sc = 0; sc < n_scenes; ++sc) {
-    RawScene raw = g.scene();
+    RawScene raw = many ? g.many_scene() : g.scene();
     st::Scene scene = lib_scene(raw);
+    std::optional<st::SceneAnalysis> analysis;
+    if (sc % region_every == 0 && scene.contacts.size() <= region_max_k) {
+      analysis = st::analyse(scene);
+    }
     OScene os = oracle_scene(raw);
     st::EquilibriumRegion region = st::equilibrium_region(scene);
     // CGs: on the equilibrium set's interesting lines (as a sampling aid), plus random ones
@@ -978,6 +1055,9 @@ TEST_CASE("stability_at: agrees with an independent numerical oracle on random s
       V2 Go{static_cast<Real>(CGAL::to_double(G.x())), static_cast<Real>(CGAL::to_double(G.y()))};
       std::string why;
       Verdict want = oracle(os, Go, &why);
+      const bool saturated_why = why.rfind("friction on a cone edge", 0) == 0;
+      ++k.by_reason[want == Verdict::Skip || saturated_why ? why
+                                                           : (why.empty() ? name(want) : why.substr(0, why.find(" c")))];
       if (want == Verdict::Skip) {
         ++skipped;
         skipped_equilibrium += why == "band: equilibrium";
@@ -993,6 +1073,18 @@ TEST_CASE("stability_at: agrees with an independent numerical oracle on random s
         ++threw;
         if (n_fail_printed++ < 5) failures << "scene " << sc << ": stability_at threw: " << e.what() << "\n";
         continue;
+      }
+      k.saturated += why == "friction on a cone edge: at most critical";
+      if (analysis) {
+        // the verdict map of the stability region, and certify on the degenerate box {G}
+        const bool region_ok = library_verdict(analysis->classify(G)) == want;
+        (region_ok ? k.region_agree : k.region_disagree)++;
+        const st::Certificate cert = st::certify(scene, analysis->region, st::CgBox{G.x(), G.y(), G.x(), G.y()});
+        k.certified_boxes += cert.certified;
+        k.certify_disagree += cert.certified != (want == Verdict::Stable);
+        if (!region_ok && n_fail_printed++ < 25) {
+          failures << "scene " << sc << ": region verdict map disagrees with the oracle (" << name(want) << ")\n";
+        }
       }
       if (got == want) {
         ++agree;
@@ -1014,18 +1106,54 @@ TEST_CASE("stability_at: agrees with an independent numerical oracle on random s
       }
     }
   }
+  return k;
+}
+
+std::string counts_text(const OracleCounts& k, int n_scenes) {
   std::ostringstream counts;
-  counts << n_scenes << " random scenes, " << (agree + skipped + disagree + threw) << " CGs: agree " << agree
-         << " (none " << by_verdict[0] << ", stable " << by_verdict[1] << ", unstable " << by_verdict[2]
-         << ", critical " << by_verdict[3] << "), in-band skipped " << skipped << " (equilibrium band: friction "
-         << "saturated or CG within the LP margin of a bound " << skipped_equilibrium << ", motion band "
-         << skipped - skipped_equilibrium << "), disagree " << disagree
-         << ", library threw " << threw;
-  WARN(counts.str());
+  counts << n_scenes << " random scenes, " << (k.agree + k.skipped + k.disagree + k.threw) << " CGs: agree "
+         << k.agree << " (none " << k.by_verdict[0] << ", stable " << k.by_verdict[1] << ", unstable "
+         << k.by_verdict[2] << ", critical " << k.by_verdict[3] << "; friction-saturated " << k.saturated
+         << "), in-band skipped " << k.skipped << " (equilibrium band: friction saturated or CG within the LP "
+         << "margin of a bound " << k.skipped_equilibrium << ", motion band " << k.skipped - k.skipped_equilibrium
+         << "), disagree " << k.disagree << ", library threw " << k.threw << "; stability region verdict map: agree "
+         << k.region_agree << ", disagree " << k.region_disagree << "; certify (boxes {G}): certified "
+         << k.certified_boxes << ", disagree " << k.certify_disagree << "; by reason:";
+  for (const auto& [r, n] : k.by_reason) counts << " [" << r << ": " << n << "]";
+  return counts.str();
+}
+
+}  // namespace
+
+TEST_CASE("stability_at: agrees with an independent numerical oracle on random scenes", "[tools][random][oracle]") {
+  Gen g(3141592653);
+  const int n_scenes = 10000;
+  std::ostringstream failures;
+  const OracleCounts k = run_oracle(g, n_scenes, false, 10, 3, failures);
+  WARN(counts_text(k, n_scenes));
   INFO(failures.str());
-  CHECK(disagree == 0);
-  CHECK(threw == 0);
-  CHECK(agree >= 10000);
-  CHECK(by_verdict[1] >= 500);
-  CHECK(by_verdict[2] >= 500);
+  CHECK(k.disagree == 0);
+  CHECK(k.threw == 0);
+  CHECK(k.region_disagree == 0);
+  CHECK(k.certify_disagree == 0);
+  CHECK(k.agree >= 10000);
+  CHECK(k.by_verdict[1] >= 500);
+  CHECK(k.by_verdict[2] >= 500);
+}
+
+TEST_CASE("stability_at: the oracle on 4-32 contacts, degenerate arrangements, friction-saturated CGs",
+          "[tools][random][oracle]") {
+  // POISE_ORACLE_SCENES sets the number of scenes for a reported run (CI: the default)
+  const char* env = std::getenv("POISE_ORACLE_SCENES");
+  const int n_scenes = env ? std::atoi(env) : 150;
+  Gen g(271828182);
+  std::ostringstream failures;
+  const OracleCounts k = run_oracle(g, n_scenes, true, 1, 8, failures);
+  WARN(counts_text(k, n_scenes));
+  INFO(failures.str());
+  CHECK(k.disagree == 0);
+  CHECK(k.threw == 0);
+  CHECK(k.region_disagree == 0);
+  CHECK(k.certify_disagree == 0);
+  CHECK(k.agree >= n_scenes);
 }

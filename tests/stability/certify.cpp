@@ -10,7 +10,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/testing.hpp"
-#include "stability/scene_builders.hpp"
+#include "scene_builders.hpp"
 
 using namespace poise::test;
 using poise::stability::CgBox;
@@ -58,7 +58,7 @@ void check_counterexample(const Scene& s, const CgBox& b, const Certificate& c) 
 
 }  // namespace
 
-TEST_CASE("certify: rolling disc, the segment of the stable half-line below J_g", "[tools][certify]") {
+TEST_CASE("certify: rolling disc, the segment of the stable half-line below J_g", "[stability][certify]") {
   const Scene s = disc_on_floor();
   CHECK(certify(s, box("0", "-3", "0", "0.99")).certified);
   CHECK(certify(s, box("0", "1/2", "0", "1/2")).certified);  // a point box
@@ -75,7 +75,7 @@ TEST_CASE("certify: rolling disc, the segment of the stable half-line below J_g"
   CHECK(c.counterexample->stability == Stability::Unstable);
 }
 
-TEST_CASE("certify: a box of positive area around a 1-D stability region is never certified", "[tools][certify]") {
+TEST_CASE("certify: a box of positive area around a 1-D stability region is never certified", "[stability][certify]") {
   const Scene s = disc_on_floor();
   const CgBox b = box("-0.001", "0.2", "0.001", "0.3");
   Certificate c = certify(s, b);
@@ -86,7 +86,7 @@ TEST_CASE("certify: a box of positive area around a 1-D stability region is neve
   check_counterexample(s, seg, certify(s, seg));
 }
 
-TEST_CASE("certify: frictional stairs (T16), boxes inside and across the first-order strip (0, 1)", "[tools][certify]") {
+TEST_CASE("certify: frictional stairs (T16), boxes inside and across the first-order strip (0, 1)", "[stability][certify]") {
   const Scene s = stairs_mu2();
   CHECK(certify(s, box("0.01", "-2", "0.99", "5")).certified);
   for (const CgBox& b : {box("-0.4", "0", "0.5", "2"),   // tips about c1
@@ -97,7 +97,7 @@ TEST_CASE("certify: frictional stairs (T16), boxes inside and across the first-o
   }
 }
 
-TEST_CASE("certify: parallel vertical normals (T13), stable iff x_G < 1 at every height", "[tools][certify]") {
+TEST_CASE("certify: parallel vertical normals (T13), stable iff x_G < 1 at every height", "[stability][certify]") {
   const Scene s = parallel_normals();
   CHECK(certify(s, box("0.1", "-10", "0.9", "10")).certified);
   const CgBox b = box("0.5", "0", "1", "1");
@@ -106,7 +106,7 @@ TEST_CASE("certify: parallel vertical normals (T13), stable iff x_G < 1 at every
   CHECK(c.counterexample->p_WG.x() == FT(1));  // where the box leaves the region
 }
 
-TEST_CASE("certify: over a list of scenes, all must hold", "[tools][certify]") {
+TEST_CASE("certify: over a list of scenes, all must hold", "[stability][certify]") {
   const std::vector<Scene> ok{stairs_mu2(), parallel_normals()};
   CHECK(certify(ok, box("0.1", "0", "0.9", "1")).certified);
   const std::vector<Scene> bad{stairs_mu2(), parallel_normals(), disc_on_floor()};
@@ -119,7 +119,7 @@ TEST_CASE("certify: over a list of scenes, all must hold", "[tools][certify]") {
   CHECK_THROWS_AS(certify(ok[0], box("1", "0", "0", "1")), poise::InvalidArgument);
 }
 
-TEST_CASE("testing.hpp: matchers pass and fail with the reason in the message", "[tools][certify]") {
+TEST_CASE("testing.hpp: matchers pass and fail with the reason in the message", "[stability][certify]") {
   const Scene disc = disc_on_floor();
   REQUIRE_THAT(disc, poise::IsStableAt(poise::cg("0", "0.5")));
   REQUIRE_THAT(disc, !poise::IsStableAt(poise::cg("0", "1.5")));
@@ -138,7 +138,7 @@ TEST_CASE("testing.hpp: matchers pass and fail with the reason in the message", 
   CHECK_THROWS_AS(poise::cg("x", "1"), std::invalid_argument);
 }
 
-TEST_CASE("StabilityClassifier, EquilibriumClassifier: the exact answers, also exactly on the bounds", "[tools][certify]") {
+TEST_CASE("StabilityClassifier, EquilibriumClassifier: the exact answers, also exactly on the bounds", "[stability][certify]") {
   // the filtered classifiers must give exactly contains() / side_of(); CGs on a grid of 1/8 hit the bounds
   // x = 0, 1/2, 1, 3/2 of these regions exactly (the exact fallback), the others are decided by intervals
   for (const Scene& s : {stairs_mu2(), parallel_normals(), disc_on_floor()}) {
