@@ -46,6 +46,22 @@ TEST_CASE("unit_vector_from_deg: exact unit length, angle within 1e-15 rad", "[g
   CHECK(poise::geom::unit_vector_from_deg(FT(90)) == poise::geom::Vector2(0, 1));
 }
 
+TEST_CASE("unit_vector_from_deg: the smallest denominators the 1e-15 rad bound allows", "[geom]") {
+  // Independent bound (Dirichlet's approximation theorem): within δ = 0.2e-15 (1 + t²) ≥ 2e-16 of t = tan(θ/2)
+  // there is a rational a/b with b ≤ 1/δ, so the simplest one gives components with denominator
+  // ≤ a² + b² ≤ 2/δ² ≈ 5·10^31; a fixed 2^-64 grid gives 2^128 ≈ 3.4·10^38 instead.
+  for (const char* d : {"10", "30", "-25", "-155", "36.87", "179.999", "0.001", "100", "120"}) {
+    poise::geom::Vector2 u = poise::geom::unit_vector_from_deg(*parse_exact(d));
+    for (const FT& x : {u.x(), u.y()}) {
+      const std::string text = poise::geom::to_rational_string(x);
+      const std::size_t slash = text.find('/');
+      const std::string den = slash == std::string::npos ? "1" : text.substr(slash + 1);
+      INFO(d << " deg: " << text);
+      CHECK(den.size() <= 32);  // < 10^32
+    }
+  }
+}
+
 TEST_CASE("unit_vector_from_deg: huge angles reduce exactly modulo 360", "[geom]") {
   // 10^300 mod 360 = 280 (10^k mod 360 = 280 for every k ≥ 3: 1000 = 2·360 + 280 and 280·10 = 7·360 + 280)
   CHECK(poise::geom::unit_vector_from_deg(*parse_exact("1e300")) ==

@@ -125,6 +125,39 @@ std::optional<FT> parse_exact(const std::string& text) {
 }
 
 
+namespace {
+
+// floor of a rational ≥ 0
+Integer floor_nonnegative(const ET& x) {
+  Integer n, d;
+  FracTraits::Decompose()(x, n, d);
+  return n / d;  // truncation = floor for x ≥ 0, d > 0
+}
+
+// the rational with the smallest denominator in [lo, hi] (lo ≤ hi), by continued fractions
+ET simplest_rational(const ET& lo, const ET& hi) {
+  if (lo <= 0 && 0 <= hi) {
+    return ET(0);
+  }
+  if (hi < 0) {
+    return -simplest_rational(-hi, -lo);
+  }
+  const Integer fl = floor_nonnegative(lo);
+  const ET f = FracTraits::Compose()(fl, Integer(1));
+  if (f == lo) {
+    return lo;
+  }
+  const ET c = f + 1;
+  if (c <= hi) {
+    return c;
+  }
+  // fl < lo ≤ hi < fl + 1: x = fl + 1/y with y ∈ [1/(hi − fl), 1/(lo − fl)]
+  return f + ET(1) / simplest_rational(ET(1) / (hi - f), ET(1) / (lo - f));
+}
+
+}  // namespace
+
+
 Vector2 unit_vector_from_deg(const FT& deg_in) {
   // reduce exactly to (-180, 180]: deg − 360·floor(deg/360) ∈ [0, 360), then shift the upper half
   Integer tn, td;
@@ -167,37 +200,48 @@ Vector2 unit_vector_from_deg(const FT& deg_in) {
   mpfr_mul(t, t, pi, MPFR_RNDN);
   mpfr_div_ui(t, t, 360, MPFR_RNDN);
   mpfr_tan(t, t, MPFR_RNDN);
-  // q = round(t·2^64)/2^64: |Δθ| ≤ 2|Δt| ≤ 2^-64 ≈ 5.4e-20 rad
-  mpfr_mul_2ui(t, t, 64, MPFR_RNDN);
-  mpfr_rint(t, t, MPFR_RNDN);
-  mpfr_exp_t ex;
-  char* s = mpfr_get_str(nullptr, &ex, 10, 0, t, MPFR_RNDN);
-  // mpfr_get_str gives digits d1d2... with value 0.d1d2...·10^ex; t is an integer here
-  std::string digits(s);
-  mpfr_free_str(s);
-  mpfr_clears(t, d, pi, static_cast<mpfr_ptr>(nullptr));
-  bool neg = !digits.empty() && digits[0] == '-';
-  if (neg) {
-    digits.erase(0, 1);
-  }
-  long nd = static_cast<long>(digits.size());
-  if (ex >= nd) {
-    digits += std::string(static_cast<std::size_t>(ex - nd), '0');
-  } else {
-    digits = digits.substr(0, static_cast<std::size_t>(ex > 0 ? ex : 0));
-    if (digits.empty()) {
-      digits = "0";
+  // θ = 2 atan t, dθ/dt = 2/(1 + t²): every q with |q − t| ≤ δ = 0.2e-15 (1 + t²) is within 0.4e-15 rad
+  // (plus the 2^-80 of the rounding below); of those, the one with the smallest denominator (continued
+  // fractions), so that the unit vector ((1 − q²), 2q)/(1 + q²) has small terms
+  mpfr_t delta, lo, hi;
+  mpfr_inits2(256, delta, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_sqr(delta, t, MPFR_RNDN);
+  mpfr_add_ui(delta, delta, 1, MPFR_RNDN);
+  mpfr_mul_d(delta, delta, 0.2e-15, MPFR_RNDD);
+  mpfr_sub(lo, t, delta, MPFR_RNDU);
+  mpfr_add(hi, t, delta, MPFR_RNDD);
+  // the bounds as rationals with denominator 2^80, rounded inwards
+  auto scaled_integer = [](mpfr_t x, mpfr_rnd_t rnd) {
+    mpfr_mul_2ui(x, x, 80, MPFR_RNDN);  // exact: a power of two
+    mpfr_rint(x, x, rnd);
+    mpfr_exp_t ex;
+    char* str = mpfr_get_str(nullptr, &ex, 10, 0, x, MPFR_RNDN);
+    std::string digits(str);
+    mpfr_free_str(str);
+    bool neg = !digits.empty() && digits[0] == '-';
+    if (neg) {
+      digits.erase(0, 1);
     }
+    long nd = static_cast<long>(digits.size());
+    if (ex >= nd) {
+      digits += std::string(static_cast<std::size_t>(ex - nd), '0');
+    } else {
+      digits = digits.substr(0, static_cast<std::size_t>(ex > 0 ? ex : 0));
+      if (digits.empty()) {
+        digits = "0";
+      }
+    }
+    Integer z = decimal_integer(digits);
+    return neg ? Integer(-z) : z;
+  };
+  Integer two80(1);
+  for (int i = 0; i < 80; ++i) {
+    two80 *= Integer(2);
   }
-  Integer qn = decimal_integer(digits);
-  if (neg) {
-    qn = -qn;
-  }
-  Integer two64(1);
-  for (int i = 0; i < 64; ++i) {
-    two64 *= Integer(2);
-  }
-  FT q = make_fraction(qn, two64);
+  const ET q_lo = CGAL::exact(make_fraction(scaled_integer(lo, MPFR_RNDU), two80));
+  const ET q_hi = CGAL::exact(make_fraction(scaled_integer(hi, MPFR_RNDD), two80));
+  mpfr_clears(t, d, pi, delta, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  const FT q = FT(simplest_rational(q_lo, q_hi));
   FT one_q2 = FT(1) + q * q;
   Vector2 u((FT(1) - q * q) / one_q2, FT(2) * q / one_q2);
   return flip ? -u : u;

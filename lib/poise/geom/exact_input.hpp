@@ -13,8 +13,9 @@ namespace poise::geom {
 /// \return nullopt when the text is not such a number (or the denominator is zero).
 std::optional<FT> parse_exact(const std::string& text);
 
-/// Rational unit vector (c, s) with c² + s² = 1 exactly, within 1e-15 rad of the angle `deg` [°],
-/// from the rational parametrisation of the circle at tan(θ/2) rounded to a rational.
+/// Rational unit vector (c, s) with c² + s² = 1 exactly, within 1e-15 rad of the angle `deg` [°]: the
+/// rational parametrisation of the circle at q ≈ tan(θ/2), q the rational with the smallest denominator
+/// within 0.4e-15 rad (so the components have the smallest denominators the bound allows).
 /// \param[in] deg  angle in degrees, exact (read from text), CCW from +x.
 /// \return  (cos, sin) as exact rationals; the error |atan2(s,c) − θ| < 1e-15 rad.
 Vector2 unit_vector_from_deg(const FT& deg);
