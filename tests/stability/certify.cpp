@@ -10,7 +10,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/testing.hpp"
-#include "stability/scene_builders.hpp"
+#include "scene_builders.hpp"
 
 using namespace poise::test;
 using poise::stability::CgBox;

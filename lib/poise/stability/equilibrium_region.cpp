@@ -4,6 +4,8 @@
 #include <array>
 #include <functional>
 
+#include <CGAL/Interval_nt.h>
+
 #include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
@@ -225,10 +227,15 @@ class ExactSimplex {
 
   enum class Result { Optimal, Unbounded };
 
-  // maximize α_j from the current feasible basis; on Unbounded, `ray` is a recession direction with ray_j > 0
-  Result maximize(std::size_t j, std::vector<ET>& ray) {
+  // maximize Σ_{j ∈ U} α_j from the current feasible basis; on Unbounded, `ray` is a recession direction
+  // with Σ_{j ∈ U} ray_j > 0
+  Result maximize(const std::vector<bool>& U, std::vector<ET>& ray) {
     std::vector<ET> c(k_ + 3, ET(0));
-    c[j] = ET(1);
+    for (std::size_t j = 0; j < k_; ++j) {
+      if (U[j]) {
+        c[j] = ET(1);
+      }
+    }
     Result r = optimize(c, k_);
     if (r == Result::Unbounded) {
       ray.assign(k_, ET(0));
@@ -323,8 +330,9 @@ class ExactSimplex {
   std::size_t entering_ = 0;
 };
 
-// maximal-support point by LP: a feasible point, then max α_j for every j not yet in the support; the mean
-// of the points found plus the sum of the rays found has every possible generator positive
+// maximal-support point by LP: a feasible point, then max Σ α_j over the generators U not yet in the support
+// until that maximum is 0 (no point or ray has any of U positive); each round adds at least one generator.
+// The mean of the points found plus the sum of the rays found has every possible generator positive.
 bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<bool>& allowed, const Vector2& R,
                           const FT& v, std::vector<FT>& alpha) {
   using ET = FT::ET;
@@ -353,25 +361,36 @@ bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<
   };
   mark(sum);
   std::vector<ET> ray;
-  for (std::size_t j = 0; j < k; ++j) {
-    if (in_support[j]) {
-      continue;
+  while (true) {
+    std::vector<bool> U(k);
+    bool any = false;
+    for (std::size_t j = 0; j < k; ++j) {
+      U[j] = !in_support[j];
+      any = any || U[j];
     }
-    if (lp.maximize(j, ray) == ExactSimplex::Result::Unbounded) {
+    if (!any) {
+      break;
+    }
+    if (lp.maximize(U, ray) == ExactSimplex::Result::Unbounded) {
       mark(ray);
       for (std::size_t i = 0; i < k; ++i) {
         raysum[i] += ray[i];
       }
-    } else {
-      std::vector<ET> x = lp.point();
-      if (x[j] > 0) {
-        mark(x);
-        for (std::size_t i = 0; i < k; ++i) {
-          sum[i] += x[i];
-        }
-        ++npoints;
-      }
+      continue;
     }
+    std::vector<ET> x = lp.point();
+    bool grew = false;
+    for (std::size_t j = 0; j < k; ++j) {
+      grew = grew || (U[j] && x[j] > 0);
+    }
+    if (!grew) {
+      break;  // max Σ_U α = 0: no generator of U is positive in any equilibrium
+    }
+    mark(x);
+    for (std::size_t i = 0; i < k; ++i) {
+      sum[i] += x[i];
+    }
+    ++npoints;
   }
   alpha.assign(edges.size(), FT(0));
   for (std::size_t i = 0; i < k; ++i) {
@@ -451,9 +470,10 @@ CGAL::Bounded_side EquilibriumRegion::side_of(const Point2& p_WG) const {
 
 std::vector<ConeEdge> cone_edges(const Scene& scene) {
   std::vector<ConeEdge> edges;
+  edges.reserve(2 * scene.contacts.size());
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
     const Contact& c = scene.contacts[i];
-    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
+    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.x()) || !CGAL::is_zero(c.n_W.y()), "contact " + c.id + ": zero normal");
     POISE_CHECK_ARG(!CGAL::is_negative(c.mu), "contact " + c.id + ": negative friction");
     Vector2 C = c.p_WC - CGAL::ORIGIN;
     if (c.is_frictionless()) {
@@ -471,46 +491,83 @@ std::vector<ConeEdge> cone_edges(const Scene& scene) {
 
 namespace {
 
-// R ∈ cone{e_j : j ∈ ids}, with a certificate R = Σ α e over at most two generators (exact, O(|ids|)):
-// a generator along R, or the generators nearest to R on either side when they span less than π
-bool in_cone(const Vector2& R, const std::vector<ConeEdge>& E, const std::vector<std::size_t>& ids,
-             EdgeCombination& comb) {
+// the cone edges as interval enclosures (from the contacts' approximations, no lazy node evaluated) and,
+// on demand, exactly on GMP rationals from the contacts' exact data
+struct EdgeData {
+  using ET = FT::ET;
+  using Interval = CGAL::Interval_nt<false>;
+  const Scene& scene;
+  const std::vector<ConeEdge>& E;
+  std::vector<std::array<Interval, 3>> approx;  // e_x, e_y, m
+  std::vector<std::optional<std::array<ET, 3>>> exact;
+
+  EdgeData(const Scene& s, const std::vector<ConeEdge>& edges) : scene(s), E(edges), exact(edges.size()) {
+    CGAL::Protect_FPU_rounding<true> guard;
+    approx.reserve(E.size());
+    for (const ConeEdge& e : E) {
+      const Contact& c = scene.contacts[e.contact];
+      const auto& C = CGAL::approx(c.p_WC);
+      const auto& n = CGAL::approx(c.n_W);
+      const Interval mu = Interval(CGAL::to_interval(c.mu)) * double(e.side);
+      const Interval ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
+      approx.push_back({ex, ey, C.x() * ey - C.y() * ex});
+    }
+  }
+  const std::array<ET, 3>& at(std::size_t j) {
+    if (!exact[j]) {
+      const Contact& c = scene.contacts[E[j].contact];
+      const auto C = CGAL::exact(c.p_WC);
+      const auto n = CGAL::exact(c.n_W);
+      const ET mu = CGAL::exact(c.mu) * E[j].side;
+      const ET ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
+      exact[j] = std::array<ET, 3>{ex, ey, ET(C.x() * ey - C.y() * ex)};
+    }
+    return *exact[j];
+  }
+};
+
+// R ∈ cone{e_j : j ∈ ids} exactly, with a certificate R = Σ α e over at most two generators, O(|ids|): a
+// generator along R, or the generators nearest to R on either side when they span less than π
+bool in_cone_exact(const std::array<FT::ET, 2>& R, EdgeData& D, const std::vector<std::size_t>& ids,
+                   EdgeCombination& comb) {
+  using ET = FT::ET;
   comb.clear();
-  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y())) {
+  if (R[0] == 0 && R[1] == 0) {
     return true;
   }
+  auto crs = [](const ET& ax, const ET& ay, const ET& bx, const ET& by) { return ET(ax * by - ay * bx); };
   std::optional<std::size_t> left, right;
   for (std::size_t j : ids) {
-    const Vector2& e = E[j].e_W;
-    CGAL::Sign side = CGAL::sign(cross(R, e));
-    if (side == CGAL::ZERO) {
-      if (CGAL::is_positive(R * e)) {
-        comb.push_back({j, (R * e) / e.squared_length()});
+    const auto& e = D.at(j);
+    const ET side = crs(R[0], R[1], e[0], e[1]);
+    if (side == 0) {
+      const ET d = R[0] * e[0] + R[1] * e[1];
+      if (d > 0) {
+        comb.push_back({j, FT(ET(d / ET(e[0] * e[0] + e[1] * e[1])))});
         return true;
       }
-    } else if (side == CGAL::POSITIVE) {
-      if (!left || CGAL::is_positive(cross(e, E[*left].e_W))) {
+    } else if (side > 0) {
+      if (!left || crs(e[0], e[1], D.at(*left)[0], D.at(*left)[1]) > 0) {
         left = j;
       }
-    } else if (!right || CGAL::is_negative(cross(e, E[*right].e_W))) {
+    } else if (!right || crs(e[0], e[1], D.at(*right)[0], D.at(*right)[1]) < 0) {
       right = j;
     }
   }
   if (!left || !right) {
     return false;
   }
-  const Vector2 &l = E[*left].e_W, &r = E[*right].e_W;
-  const FT d = cross(r, l);
-  if (!CGAL::is_positive(d)) {
+  const auto &l = D.at(*left), &r = D.at(*right);
+  const ET d = crs(r[0], r[1], l[0], l[1]);
+  if (d <= 0) {
     return false;
   }
-  // R = a r + b l
-  comb.push_back({*right, cross(R, l) / d});
-  comb.push_back({*left, cross(r, R) / d});
+  comb.push_back({*right, FT(ET(crs(R[0], R[1], l[0], l[1]) / d))});
+  comb.push_back({*left, FT(ET(crs(r[0], r[1], R[0], R[1]) / d))});
   return true;
 }
 
-// one strip end: min Σ α_j w_j s.t. Σ α_j e_j = R, α ≥ 0 (w_j = ±m_j), by its dual
+// one strip end: min Σ α_j w_j s.t. Σ α_j e_j = R, α ≥ 0 (w_j = sign m_j), by its dual
 // max y·R s.t. y·e_j ≤ w_j, a 2-variable LP. nullopt: unbounded below (−∞); `comb` attains the minimum.
 struct End {
   bool feasible = false;
@@ -518,47 +575,63 @@ struct End {
   EdgeCombination comb;
 };
 
-End strip_end(const std::vector<ConeEdge>& E, const Vector2& R, int sign) {
+End strip_end(EdgeData& D, const std::array<FT::ET, 2>& R, int sign) {
+  using ET = FT::ET;
   End out;
-  std::vector<Lp2Row> rows;
-  rows.reserve(E.size());
-  for (const ConeEdge& e : E) {
-    rows.push_back({-e.e_W.x(), -e.e_W.y(), sign > 0 ? FT(-e.m) : e.m});
+  const std::size_t k = D.E.size();
+  Lp2Source src;
+  src.approx.reserve(k);
+  for (const auto& a : D.approx) {
+    src.approx.push_back({-a[0], -a[1], sign > 0 ? Lp2Source::Interval(-a[2]) : a[2]});
   }
-  Lp2Result lp = lp2_minimise({-R.x(), -R.y()}, rows);
-  std::vector<std::size_t> all(E.size());
-  for (std::size_t j = 0; j < E.size(); ++j) {
-    all[j] = j;
-  }
+  src.exact = [&D, sign](std::size_t j) {
+    const auto& e = D.at(j);
+    return std::array<ET, 3>{ET(-e[0]), ET(-e[1]), sign > 0 ? ET(-e[2]) : e[2]};
+  };
+  const Lp2Result lp = lp2_minimise({ET(-R[0]), ET(-R[1])}, src);
   switch (lp.status) {
     case Lp2Result::Status::Unbounded: return out;  // the primal is infeasible: R is not in the cone
-    case Lp2Result::Status::Infeasible:
+    case Lp2Result::Status::Infeasible: {
       // the primal is infeasible or unbounded below
-      out.feasible = in_cone(R, E, all, out.comb);
+      std::vector<std::size_t> all(k);
+      for (std::size_t j = 0; j < k; ++j) {
+        all[j] = j;
+      }
+      out.feasible = in_cone_exact(R, D, all, out.comb);
       out.comb.clear();
       return out;
+    }
     case Lp2Result::Status::Optimal: break;
   }
   out.feasible = true;
-  out.value = -lp.value;
-  // a primal solution from the dual optimum: the generators tight at y* carry it (complementary slackness)
-  std::vector<std::size_t> tight;
-  if (lp.x) {
-    const FT &y0 = (*lp.x)[0], &y1 = (*lp.x)[1];
-    for (std::size_t j = 0; j < E.size(); ++j) {
-      if (y0 * rows[j].ax + y1 * rows[j].ay == rows[j].b) {
+  out.value = FT(ET(-lp.value_exact));
+  // a primal solution from the dual optimum: the generators tight at y* carry it (complementary slackness);
+  // the two defining the optimum do unless the vertex is degenerate, then all tight ones are searched
+  bool ok = in_cone_exact(R, D, lp.basis, out.comb);
+  if (!ok && lp.x_exact) {
+    std::vector<std::size_t> tight;
+    const ET &y0 = (*lp.x_exact)[0], &y1 = (*lp.x_exact)[1];
+    for (std::size_t j = 0; j < k; ++j) {
+      const auto& e = D.at(j);
+      if (y0 * e[0] + y1 * e[1] == (sign > 0 ? e[2] : ET(-e[2]))) {
         tight.push_back(j);
       }
     }
-  } else {
-    tight = lp.basis;
+    ok = in_cone_exact(R, D, tight, out.comb);
   }
-  const bool ok = in_cone(R, E, tight, out.comb);
+  for (std::size_t j = 0; j < k && !ok; ++j) {
+    // the optimal dual face reaches infinity: a single generator along R attains the minimum
+    const auto& e = D.at(j);
+    const ET d = R[0] * e[0] + R[1] * e[1];
+    if (R[0] * e[1] - R[1] * e[0] == 0 && d > 0) {
+      const ET a = d / ET(e[0] * e[0] + e[1] * e[1]);
+      if (a * (sign > 0 ? e[2] : ET(-e[2])) == -lp.value_exact) {
+        out.comb = {{j, FT(a)}};
+        ok = true;
+      }
+    }
+  }
   POISE_ASSERT(ok);
-  for (auto& [j, a] : out.comb) {
-    (void)j;
-    POISE_ASSERT(!CGAL::is_negative(a));
-  }
   out.comb.erase(std::remove_if(out.comb.begin(), out.comb.end(),
                                 [](const std::pair<std::size_t, FT>& x) { return CGAL::is_zero(x.second); }),
                  out.comb.end());
@@ -579,12 +652,15 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   region.m_F = ld.m_F;
   region.edges = cone_edges(scene);
   // s_lo − m_F = min Σ α m, s_hi − m_F = max Σ α m = −min Σ α (−m)
-  End lo = strip_end(region.edges, ld.R_W, +1);
+  EdgeData D(scene, region.edges);
+  const auto R_exact = CGAL::exact(ld.R_W);
+  const std::array<FT::ET, 2> R{R_exact.x(), R_exact.y()};
+  End lo = strip_end(D, R, +1);
   if (!lo.feasible) {
     region.kind = EquilibriumRegion::Kind::Empty;
     return region;
   }
-  End hi = strip_end(region.edges, ld.R_W, -1);
+  End hi = strip_end(D, R, -1);
   if (lo.value) {
     region.s_lo = *lo.value + ld.m_F;
     region.at_lo = std::move(lo.comb);
@@ -618,8 +694,8 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   EquilibriumVerdict out;
   const std::size_t n = scene.contacts.size();
   out.f_W.assign(n, Vector2(0, 0));
-  out.a.assign(n, FT(0));
-  out.b.assign(n, FT(0));
+  out.normal_part.assign(n, FT(0));
+  out.tangent_part.assign(n, FT(0));
   out.nu_squared.assign(n, FT(0));
   out.active.assign(n, false);
   CGAL::Bounded_side side = region.side_of(p_WG);
@@ -692,14 +768,14 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
     }
     const Contact& c = scene.contacts[e.contact];
     out.f_W[e.contact] = out.f_W[e.contact] + alpha[j] * e.e_W;
-    out.a[e.contact] += alpha[j];
-    out.b[e.contact] += alpha[j] * FT(e.side) * c.mu;
+    out.normal_part[e.contact] += alpha[j];
+    out.tangent_part[e.contact] += alpha[j] * FT(e.side) * c.mu;
     out.active[e.contact] = true;
   }
   const FT W2 = scene.weight() * scene.weight();
   for (std::size_t i = 0; i < n; ++i) {
     // (f·n̂)² = (a |n|²)² / |n|² = a² |n|²
-    out.nu_squared[i] = out.a[i] * out.a[i] * scene.contacts[i].n_W.squared_length() / W2;
+    out.nu_squared[i] = out.normal_part[i] * out.normal_part[i] * scene.contacts[i].n_W.squared_length() / W2;
   }
   out.reason = out.friction_saturated ? "in equilibrium only with a contact force on a friction-cone edge"
                                       : "in equilibrium";
