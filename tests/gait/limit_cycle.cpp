@@ -113,3 +113,37 @@ TEST_CASE("find_limit_cycle: not applicable on a circular ground", "[gait]") {
   CHECK_FALSE(lc.applicable);
   CHECK_FALSE(lc.converged);
 }
+
+
+TEST_CASE("cycle_statistics: sums, means and extremes of a two-step cycle", "[gait]") {
+  // two hand-made steps; every expected value below is the arithmetic done by hand
+  LimitCycle lc;
+  StepRecord a, b;
+  a.time = 0.5;
+  a.length = 0.3;
+  a.clearance = 0.02;
+  a.hip_vx_min = -0.1;
+  a.hip_vx_max = 0.4;
+  a.work_repo = 1.0;
+  a.work_hip_abs = 2.0;
+  a.work_hip = 0.5;
+  b = a;
+  b.time = 1.5;
+  b.length = 0.5;
+  b.clearance = 0.05;
+  b.hip_vx_min = -0.2;
+  b.work_hip = -0.1;
+  lc.steps = {a, b};
+  lc.period = 2.0;
+  const CycleStatistics t = cycle_statistics(lc);
+  CHECK_THAT(t.length, WithinAbs(0.8, 1e-15));
+  CHECK_THAT(t.mean_step_length, WithinAbs(0.4, 1e-15));
+  CHECK_THAT(t.mean_speed, WithinAbs(0.4, 1e-15));       // 0.8 m / 2 s
+  CHECK_THAT(t.power_repo, WithinAbs(1.0, 1e-15));       // (1 + 1) J / 2 s
+  CHECK_THAT(t.power_hip, WithinAbs(2.0, 1e-15));        // (2 + 2) J / 2 s
+  CHECK_THAT(t.hip_work_per_step, WithinAbs(0.2, 1e-15));  // (0.5 − 0.1) J / 2 steps
+  CHECK(t.clearance == 0.05);
+  CHECK(t.hip_vx_min == -0.2);
+  CHECK(t.hip_vx_max == 0.4);
+  CHECK_THROWS(cycle_statistics(LimitCycle{}));
+}

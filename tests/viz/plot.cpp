@@ -164,7 +164,8 @@ TEST_CASE("plot_scene: every example renders, is well-formed and has its layers"
     poise::viz::PlotOptions o;
     o.p_WG = scene.p_WG;
     std::string svg = (out_dir() / (f.stem().string() + ".svg")).string();
-    poise::viz::PlotReport r = poise::viz::plot_scene(scene, in.geometry, o, {svg, ""});
+    poise::viz::PlotReport r = poise::viz::plot_scene(scene, in.geometry,
+                           poise::viz::analyse_for_plot(scene, o.p_WG), o, {svg, ""});
     std::string text = slurp(svg);
     // XML well-formed (our checker, and xmllint where installed) and drawable by librsvg (its own parser)
     CHECK(xml_problem(text) == "");
@@ -212,7 +213,8 @@ TEST_CASE("plot_scene: V-groove shows the four-bar's pole, inflection circle and
   poise::viz::PlotOptions o;
   o.p_WG = in.read.scene.p_WG;
   std::string svg = (out_dir() / "v_groove_modes.svg").string();
-  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, o, {svg, ""});
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, o.p_WG), o, {svg, ""});
   CHECK(r.count("modes") >= 3);  // circle, pole, J_g
   CHECK(r.has("stability"));
   CHECK(occurrences(slurp(svg), poise::viz::layer_colour_svg("modes")) >= 1);
@@ -244,13 +246,15 @@ TEST_CASE("plot_scene: the view option and bad arguments", "[viz]") {
   poise::viz::PlotOptions o;
   o.view = poise::viz::View{-1, -1, 2, 2};
   std::string svg = (out_dir() / "stairs_view.svg").string();
-  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, o, {svg, ""});
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, o.p_WG), o, {svg, ""});
   CHECK(r.view.xmin == -1);
   CHECK(r.view.ymax == 2);
   CHECK(r.width_px == 1000);
   // equal scales: height of the plot area over its width equals the view's aspect
   CHECK((r.height_px - 46 - 56) / (1000 - 70 - 300) == Approx(1.0));
-  CHECK_THROWS(poise::viz::plot_scene(in.read.scene, in.geometry, o, {"", ""}));
+  CHECK_THROWS(poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, o.p_WG), o, {"", ""}));
   CHECK_THROWS(poise::viz::parse_view("0,0,1", "--view"));
   CHECK_THROWS(poise::viz::parse_view("1,0,0,1", "--view"));
   poise::viz::View v = poise::viz::parse_view("-1/2,0,2,1.5", "--view");

@@ -30,7 +30,8 @@ void run_demo(const DemoOptions& o) {
   std::string svg = o.out_dir + "/" + stem + ".svg", png = o.out_dir + "/" + stem + ".png";
   poise::viz::PlotOptions po;
   po.p_WG = in.read.scene.p_WG;
-  poise::viz::plot_scene(in.read.scene, in.geometry, po, {svg, png});
+  poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG), po, {svg, png});
   std::cout << svg << "\n" << png << "\n";
 }
 

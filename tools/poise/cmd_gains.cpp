@@ -17,6 +17,7 @@
 #include "cli_input.hpp"
 #include "command.hpp"
 #include "poise/core/check.hpp"
+#include "poise/core/parallel.hpp"
 #include "poise/gait/gains_search.hpp"
 #include "poise/viz/chart.hpp"
 #include "poise/gait/walker_spec.hpp"
@@ -102,7 +103,7 @@ void run_gains(const GainsCliOptions& o) {
   if (steps < 1) {
     throw poise::cli::BadInput(o.spec + ": steps: expected at least 1 step for a gain search, found 0");
   }
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = static_cast<int>(poise::resolve_threads(static_cast<unsigned>(std::max(0, o.threads))));
   const gait::GainsResult res =
       gait::gains_search(spec.walker, gait::initial_state(spec), grid, steps, spec.options, threads,
                          o.quiet ? std::function<void(int, int)>() : [](int done, int total) {

@@ -31,7 +31,8 @@ void run_plot(const PlotCliOptions& o) {
   if (!o.view.empty()) {
     po.view = poise::viz::parse_view(o.view, "--view");
   }
-  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, po, {o.svg, o.png});
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG), po, {o.svg, o.png});
   for (const std::string& w : r.warnings) {
     std::cerr << "poise: warning: " << w << "\n";
   }

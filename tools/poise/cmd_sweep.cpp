@@ -58,7 +58,8 @@ void run_sweep(const SweepOptions& o) {
     po.p_WG = poise::cli::parse_point_option(o.cg, "--cg");
   }
   po.title = in.read.scene.name + " — CG map";
-  poise::viz::plot_scene(in.read.scene, in.geometry, po, {o.svg, o.png});
+  poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG), po, {o.svg, o.png});
   std::cout << o.svg << "\n";
   for (auto c : {poise::viz::CgClass::Stable, poise::viz::CgClass::Critical, poise::viz::CgClass::Unstable,
                  poise::viz::CgClass::None, poise::viz::CgClass::Equilibrium}) {

@@ -54,25 +54,6 @@ std::string num(double v, int prec = 6) {
   return os.str();
 }
 
-// sums and extremes over the k steps of a cycle
-struct CycleTotals {
-  double length = 0, work_repo = 0, work_hip_abs = 0, work_hip = 0, clearance = 0, vx_min = 1e300, vx_max = -1e300;
-};
-
-CycleTotals totals(const gait::LimitCycle& lc) {
-  CycleTotals t;
-  for (const auto& s : lc.steps) {
-    t.length += s.length;
-    t.work_repo += s.work_repo;
-    t.work_hip_abs += s.work_hip_abs;
-    t.work_hip += s.work_hip;
-    t.clearance = std::max(t.clearance, s.clearance);
-    t.vx_min = std::min(t.vx_min, s.hip_vx_min);
-    t.vx_max = std::max(t.vx_max, s.hip_vx_max);
-  }
-  return t;
-}
-
 nlohmann::json limit_cycle_json(const gait::LimitCycle& lc) {
   nlohmann::json j;
   j["applicable"] = lc.applicable;
@@ -81,15 +62,14 @@ nlohmann::json limit_cycle_json(const gait::LimitCycle& lc) {
     j["message"] = lc.message;
     return j;
   }
-  double length = 0;
+  const gait::CycleStatistics t = gait::cycle_statistics(lc);
   j["steps_per_cycle"] = lc.steps.size();
   j["cycle_steps"] = nlohmann::json::array();
   for (const auto& s : lc.steps) {
-    length += s.length / static_cast<double>(lc.steps.size());
     j["cycle_steps"].push_back({{"time", s.time}, {"length", s.length}});
   }
   j["period"] = lc.period;
-  j["step_length"] = length;
+  j["step_length"] = t.mean_step_length;
   if (!std::isnan(lc.step.knee_strike)) {
     j["knee_strike"] = lc.step.knee_strike;
   }
@@ -100,14 +80,13 @@ nlohmann::json limit_cycle_json(const gait::LimitCycle& lc) {
   for (const auto& l : lc.floquet) {
     j["floquet"].push_back({{"re", l.real()}, {"im", l.imag()}, {"abs", std::abs(l)}});
   }
-  const CycleTotals t = totals(lc);
   j["clearance"] = t.clearance;
-  j["hip_vx"] = {t.vx_min, t.vx_max};
-  j["mean_speed"] = t.length / lc.period;
+  j["hip_vx"] = {t.hip_vx_min, t.hip_vx_max};
+  j["mean_speed"] = t.mean_speed;
   if (!std::isnan(lc.step.knee_strike)) {
-    j["power_repo"] = t.work_repo / lc.period;
-    j["power_hip"] = t.work_hip_abs / lc.period;
-    j["hip_work_per_step"] = t.work_hip / static_cast<double>(lc.steps.size());
+    j["power_repo"] = t.power_repo;
+    j["power_hip"] = t.power_hip;
+    j["hip_work_per_step"] = t.hip_work_per_step;
   }
   j["max_abs"] = lc.max_abs;
   j["stable"] = lc.stable;
@@ -230,15 +209,14 @@ void run_walk(const WalkCliOptions& o) {
         if (!std::isnan(lc.step.knee_strike)) {
           std::cout << ", knee strike " << num(lc.step.knee_strike) << tu;
         }
-        const CycleTotals t = totals(lc);
-        const double k = static_cast<double>(lc.steps.size());
-        std::cout << "\n  mean speed " << num(t.length / lc.period, 4) << (simplest ? "" : " m/s")
-                  << ", max clearance " << num(t.clearance, 5) << lu << ", hip vx " << num(t.vx_min, 4) << " .. "
-                  << num(t.vx_max, 4);
+        const gait::CycleStatistics t = gait::cycle_statistics(lc);
+        std::cout << "\n  mean speed " << num(t.mean_speed, 4) << (simplest ? "" : " m/s")
+                  << ", max clearance " << num(t.clearance, 5) << lu << ", hip vx " << num(t.hip_vx_min, 4)
+                  << " .. " << num(t.hip_vx_max, 4);
         if (!std::isnan(lc.step.knee_strike)) {
-          std::cout << "\n  actuation power " << num(t.work_repo / lc.period, 4) << " W (thesis formula), "
-                    << num(t.work_hip_abs / lc.period, 4) << " W (physical), net hip work "
-                    << num(t.work_hip / k, 4) << " J/step";
+          std::cout << "\n  actuation power " << num(t.power_repo, 4) << " W (thesis formula), "
+                    << num(t.power_hip, 4) << " W (physical), net hip work " << num(t.hip_work_per_step, 4)
+                    << " J/step";
         }
         std::cout << "\n  Floquet multipliers |λ|:";
         for (const auto& l : lc.floquet) {

@@ -1,1 +1,2 @@
-poise_module(core SOURCES check.cpp)
+find_package(Threads REQUIRED)
+poise_module(core SOURCES check.cpp parallel.cpp DEPS PRIVATE Threads::Threads)

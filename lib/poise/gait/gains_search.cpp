@@ -1,12 +1,11 @@
 #include "poise/gait/gains_search.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <thread>
+#include <vector>
 
 #include "poise/core/check.hpp"
+#include "poise/core/parallel.hpp"
 
 namespace poise::gait {
 
@@ -15,7 +14,7 @@ GainsResult gains_search(const Walker& walker, const WalkState& initial, const G
                          const std::function<void(int done, int total)>& progress) {
   POISE_CHECK_ARG(walker.model == ModelType::Kneed, "the gains search is for the kneed walker");
   POISE_CHECK_ARG(grid.kp.n >= 1 && grid.kd.n >= 1, "grid sizes must be >= 1");
-  POISE_CHECK_ARG(threads >= 1, "at least one thread");
+  POISE_CHECK_ARG(threads >= 0, "the number of threads must be >= 0 (0: all hardware threads)");
   POISE_CHECK_ARG(steps >= 1, "at least one step");
   const std::vector<double> rates =
       grid.hip_rates.empty() ? std::vector<double>{initial.theta_dot(0)} : grid.hip_rates;
@@ -26,54 +25,43 @@ GainsResult gains_search(const Walker& walker, const WalkState& initial, const G
   StepOptions o = opt;
   o.record = false;
 
-  // workers take the next cell index from a shared counter
-  std::atomic<int> next{0}, done{0};
-  auto worker = [&]() {
-    Walker w = walker;
-    for (int idx = next++; idx < total; idx = next++) {
-      const int ir = idx % nr, ikd = (idx / nr) % grid.kd.n, ikp = idx / (nr * grid.kd.n);
-      GainsCell& c = res.cells[idx];
-      c.kp = grid.kp.value(ikp);
-      c.kd = grid.kd.value(ikd);
-      c.hip_rate = rates[ir];
-      w.gains = HipGains{c.kp, c.kd};
-      WalkState s = initial;
-      s.theta_dot(0) = c.hip_rate;
-      const WalkResult r = walk(w, s, steps, o);
-      c.steps_walked = static_cast<int>(r.steps.size());
-      c.walked = !r.fell;
-      c.fall = r.fall;
-      c.power_repo = r.power_repo;
-      c.power_hip = r.power_hip;
-      if (!r.steps.empty()) {
-        c.last_step_time = r.steps.back().time;
-        double t = 0;
-        for (const auto& st : r.steps) {
-          t += st.time;
-        }
-        c.mean_speed = (r.contacts.back() - r.contacts.front()).norm() / t;
+  // one walker copy per worker (the gains are set per cell)
+  const unsigned nw = worker_count(static_cast<unsigned>(threads), static_cast<std::size_t>(total));
+  std::vector<Walker> walkers(nw, walker);
+  auto cell = [&](unsigned worker, std::size_t index) {
+    const int idx = static_cast<int>(index);
+    Walker& w = walkers[worker];
+    const int ir = idx % nr, ikd = (idx / nr) % grid.kd.n, ikp = idx / (nr * grid.kd.n);
+    GainsCell& c = res.cells[idx];
+    c.kp = grid.kp.value(ikp);
+    c.kd = grid.kd.value(ikd);
+    c.hip_rate = rates[ir];
+    w.gains = HipGains{c.kp, c.kd};
+    WalkState s = initial;
+    s.theta_dot(0) = c.hip_rate;
+    const WalkResult r = walk(w, s, steps, o);
+    c.steps_walked = static_cast<int>(r.steps.size());
+    c.walked = !r.fell;
+    c.fall = r.fall;
+    c.power_repo = r.power_repo;
+    c.power_hip = r.power_hip;
+    if (!r.steps.empty()) {
+      c.last_step_time = r.steps.back().time;
+      double t = 0;
+      for (const auto& st : r.steps) {
+        t += st.time;
       }
-      if (r.steps.size() >= 2) {
-        c.step_time_change = std::abs(r.steps.back().time - r.steps[r.steps.size() - 2].time);
-      }
-      ++done;
+      c.mean_speed = (r.contacts.back() - r.contacts.front()).norm() / t;
+    }
+    if (r.steps.size() >= 2) {
+      c.step_time_change = std::abs(r.steps.back().time - r.steps[r.steps.size() - 2].time);
     }
   };
-  std::vector<std::thread> pool;
-  const int nt = std::min(threads, total);
-  for (int i = 0; i < nt; ++i) {
-    pool.emplace_back(worker);
-  }
+  std::function<void(std::size_t, std::size_t)> report;
   if (progress) {
-    while (done.load() < total) {
-      progress(done.load(), total);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    progress(total, total);
+    report = [&](std::size_t done, std::size_t all) { progress(static_cast<int>(done), static_cast<int>(all)); };
   }
-  for (auto& t : pool) {
-    t.join();
-  }
+  parallel_for(static_cast<std::size_t>(total), static_cast<unsigned>(threads), cell, report);
 
   // bounding box of the feasible region
   bool first = true;

@@ -43,7 +43,7 @@ struct GainsResult {
   double kp_min = 0, kp_max = 0, kd_min = 0, kd_max = 0;  ///< bounding box of the feasible cells
 };
 
-/// Runs the search on `threads` threads (≥ 1). `progress(done, total)` is called from the calling thread
+/// Runs the search on `threads` threads (0: all hardware threads; poise::parallel_for). `progress(done, total)` is called from the calling thread
 /// while the workers run (may be empty).
 /// \pre walker.model == ModelType::Kneed.
 GainsResult gains_search(const Walker& walker, const WalkState& initial, const GainsGrid& grid, int steps,

@@ -124,4 +124,26 @@ LimitCycle find_limit_cycle(const Walker& walker, const WalkState& guess, const 
   return lc;
 }
 
+CycleStatistics cycle_statistics(const LimitCycle& lc) {
+  POISE_CHECK_ARG(!lc.steps.empty() && lc.period > 0, "cycle statistics need a cycle with steps");
+  CycleStatistics t;
+  const double k = static_cast<double>(lc.steps.size());
+  double work_repo = 0, work_hip_abs = 0, work_hip = 0;
+  for (const auto& s : lc.steps) {
+    t.length += s.length;
+    t.mean_step_length += s.length / k;
+    work_repo += s.work_repo;
+    work_hip_abs += s.work_hip_abs;
+    work_hip += s.work_hip;
+    t.clearance = std::max(t.clearance, s.clearance);
+    t.hip_vx_min = std::min(t.hip_vx_min, s.hip_vx_min);
+    t.hip_vx_max = std::max(t.hip_vx_max, s.hip_vx_max);
+  }
+  t.mean_speed = t.length / lc.period;
+  t.power_repo = work_repo / lc.period;
+  t.power_hip = work_hip_abs / lc.period;
+  t.hip_work_per_step = work_hip / k;
+  return t;
+}
+
 }  // namespace poise::gait

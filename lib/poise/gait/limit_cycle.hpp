@@ -44,6 +44,22 @@ struct LimitCycle {
   bool stable = false;      ///< max_abs < 1
 };
 
+/// Sums, means and extremes over the k steps of a converged cycle (units of the walker: m, s, W, J; the
+/// simplest walker's are nondimensional).
+struct CycleStatistics {
+  double length = 0;              ///< Σ step lengths of the cycle
+  double mean_step_length = 0;    ///< Σ (step length / k)
+  double mean_speed = 0;          ///< length / period
+  double power_repo = 0;          ///< Σ ∫|u θ̇2| dt / period (the thesis' formula)
+  double power_hip = 0;           ///< Σ ∫|u (θ̇1 − θ̇2)| dt / period (physical hip power)
+  double hip_work_per_step = 0;   ///< Σ net hip work / k
+  double clearance = 0;           ///< largest swing-foot clearance of the steps
+  double hip_vx_min = 1e300, hip_vx_max = -1e300;  ///< range of the hip velocity along x
+};
+
+/// The statistics of `cycle` (its steps and period). \throws poise::InvalidArgument when it has no steps.
+CycleStatistics cycle_statistics(const LimitCycle& cycle);
+
 /// k-step map on the section: x → x after k steps (false when the walker falls); records the k steps.
 bool step_map(const Walker& walker, const Eigen::VectorXd& x, const StepOptions& opt, int k,
               Eigen::VectorXd& x_next, std::vector<StepRecord>& records);

@@ -30,7 +30,7 @@ std::string pair_text(const FT& x, const FT& y, const TextOptions& o) {
 // the two-parameter family of one frictionless contact has no single pole (its poles lie on the normal);
 // other modes without a pole are translations
 bool is_two_parameter_family(const stability::MotionMode& m) {
-  return !m.pole_W && m.name.find("two-parameter family") != std::string::npos;
+  return m.key.family == stability::ModeKey::Family::TwoParameter;
 }
 
 // ν_i: decimal, and with exact the exact text ("p/q" or "sqrt(p/q)")

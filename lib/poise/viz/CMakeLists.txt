@@ -5,5 +5,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 poise_module(viz
-  SOURCES page.cpp axes.cpp chart.cpp stick_figure.cpp plot.cpp sweep.cpp walk_figures.cpp
+  SOURCES page.cpp axes.cpp chart.cpp stick_figure.cpp view.cpp plot.cpp sweep.cpp walk_figures.cpp
   DEPS poise_io poise_stability poise_geom poise_gait PRIVATE PkgConfig::CAIRO Threads::Threads)

@@ -17,6 +17,7 @@
 #include "poise/stability/stability_region.hpp"
 #include "poise/viz/axes.hpp"
 #include "poise/viz/page.hpp"
+#include "poise/viz/view.hpp"
 
 namespace poise::viz {
 
@@ -63,6 +64,16 @@ Rgb class_colour(CgClass c) {
     case CgClass::Equilibrium: return {0.25, 0.45, 0.90};
   }
   return {0.5, 0.5, 0.5};
+}
+
+CgClass cg_class_of(stability::Stability s) {
+  switch (s) {
+    case stability::Stability::Stable: return CgClass::Stable;
+    case stability::Stability::Critical: return CgClass::Critical;
+    case stability::Stability::Unstable: return CgClass::Unstable;
+    case stability::Stability::None: return CgClass::None;
+  }
+  return CgClass::None;
 }
 
 // one motion mode, in doubles
@@ -243,7 +254,7 @@ ModeD mode_d(const stability::MotionMode& m) {
   return md;
 }
 
-Data prepare(const stability::Scene& scene, const PlotOptions& o) {
+Data prepare(const stability::Scene& scene, const PlotResults& results, const PlotOptions& o) {
   Data d;
   for (const auto& c : scene.contacts) {
     P n = unit(dbl(c.n_W));
@@ -256,7 +267,7 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
     double mu = to_double(c.mu);
     d.cone.push_back({unit(n + mu * t), unit(n - mu * t)});
   }
-  d.region = stability::equilibrium_region(scene);
+  d.region = results.equilibrium;
   d.L = dbl(d.region.L_W);
   if (d.region.s_lo) {
     d.s_lo = to_double(*d.region.s_lo);
@@ -280,8 +291,8 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
   if (o.p_WG) {
     d.cg = dbl(*o.p_WG);
   }
-  try {
-    stability::StabilityRegion sr = stability::stability_region(scene);
+  if (results.stability) {
+    const stability::StabilityRegion& sr = *results.stability;
     d.have_region = true;
     for (const auto& pc : sr.pieces) {
       Data::PieceD q;
@@ -328,14 +339,15 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
     if (!sr.complete) {
       d.stability_text.push_back("(stability region incomplete)");
     }
-  } catch (const InvalidArgument& e) {
+  } else {
     // the equilibrium picture is still worth drawing; say why the stability layers are missing
     d.stability_text.push_back("stability not computed (see warning)");
-    d.warnings.push_back(std::string("stability region not computed: ") + e.what());
+    d.warnings.push_back("stability region not computed: " + results.stability_missing);
   }
   if (o.p_WG) {
-    stability::StabilityVerdict v = stability::stability_at(scene, d.region, *o.p_WG);
-    d.cg_class = classify_cg(scene, *o.p_WG);
+    POISE_CHECK_ARG(results.cg.has_value(), "plot_scene: a CG to mark needs its verdict in PlotResults::cg");
+    const stability::StabilityVerdict& v = *results.cg;
+    d.cg_class = cg_class_of(v.stability);
     d.cg_reason = v.reason;
     // the mode that decided the verdict, when it has an inflection circle the region did not already show
     if (v.deciding_mode && *v.deciding_mode < v.modes.size()) {
@@ -352,41 +364,39 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
   return d;
 }
 
-View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const Data& d) {
-  std::vector<P> pts = d.contact_p;
+// what the automatic window must show (contacts, CG, feet, applied points) and would like to (strip bounds at
+// the contacts' heights, ends of region pieces, poles, J_g, inflection circles)
+ViewHints view_hints(const stability::Scene& scene, const io::StanceGeometry& g, const Data& d) {
+  ViewHints h;
+  auto vp = [](P p) { return ViewPoint{p.x, p.y}; };
+  for (P p : d.contact_p) {
+    h.required.push_back(vp(p));
+  }
   if (d.cg) {
-    pts.push_back(*d.cg);
+    h.required.push_back(vp(*d.cg));
   }
   for (const auto& f : g.feet) {
-    pts.push_back(dbl(f.p_W));
+    h.required.push_back(vp(dbl(f.p_W)));
     if (f.kind == io::FootShape::Kind::Flat) {
-      pts.push_back(dbl(f.heel_W));
-      pts.push_back(dbl(f.toe_W));
+      h.required.push_back(vp(dbl(f.heel_W)));
+      h.required.push_back(vp(dbl(f.toe_W)));
     }
   }
   for (const auto& a : scene.applied) {
     if (!a.at_cg) {
-      pts.push_back(dbl(a.p_WP));
+      h.required.push_back(vp(dbl(a.p_WP)));
     }
   }
-  if (pts.empty()) {
-    pts.push_back({0, 0});
+  double ylo = h.required.empty() ? 0 : h.required[0].y, yhi = ylo;
+  for (ViewPoint q : h.required) {
+    ylo = std::min(ylo, q.y);
+    yhi = std::max(yhi, q.y);
   }
-  P lo = pts[0], hi = pts[0];
-  for (P p : pts) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
-  double span = std::max({hi.x - lo.x, hi.y - lo.y, 0.5});
-  P mid = 0.5 * (lo + hi);
-  auto near = [&](P p) { return std::fabs(p.x - mid.x) < 2.5 * span && std::fabs(p.y - mid.y) < 2.5 * span; };
-  std::vector<P> extra;
-  // the strip's bounds at the contacts' heights, and the interesting points of the modes
   if (d.region.is_vertical()) {
-    for (double y : {lo.y, hi.y}) {
+    for (double y : {ylo, yhi}) {
       for (const auto& s : {d.s_lo, d.s_hi}) {
         if (s && std::fabs(d.L.y) > 0) {
-          extra.push_back({*s / (-d.L.y), y});
+          h.optional.push_back({*s / (-d.L.y), y});
         }
       }
     }
@@ -394,57 +404,51 @@ View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const
   for (const auto& pc : d.pieces) {
     for (const auto& q : {pc.from, pc.to}) {
       if (q) {
-        extra.push_back(*q);
+        h.optional.push_back(vp(*q));
       }
     }
   }
   for (const auto& m : d.modes) {
     for (const auto& q : {m.pole, m.jg, m.infl_pole}) {
       if (q) {
-        extra.push_back(*q);
+        h.optional.push_back(vp(*q));
       }
     }
-    // the whole inflection circle when it is not much larger than the stance
-    if (m.centre && m.radius > 0 && m.radius < 1.5 * span) {
-      for (P off : {P{m.radius, 0}, P{-m.radius, 0}, P{0, m.radius}, P{0, -m.radius}}) {
-        extra.push_back(*m.centre + off);
-      }
+    if (m.centre) {
+      h.circles.push_back({vp(*m.centre), m.radius});
     }
   }
-  for (P p : extra) {
-    if (near(p)) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    }
-  }
-  double w = std::max(hi.x - lo.x, 0.6), h = std::max(hi.y - lo.y, 0.6);
-  double pad = std::max(0.2 * std::max(w, h), 0.12);
-  View v{lo.x - pad, lo.y - pad, hi.x + pad, hi.y + pad};
-  // keep the picture between 1:2.2 and 2:1 (height:width)
-  w = v.xmax - v.xmin;
-  h = v.ymax - v.ymin;
-  if (h > 1.25 * w) {
-    double add = (h / 1.25 - w) / 2;
-    v.xmin -= add;
-    v.xmax += add;
-  } else if (h < 0.45 * w) {
-    double add = (0.45 * w - h) / 2;
-    v.ymin -= add;
-    v.ymax += add;
-  }
-  return v;
+  return h;
 }
 
-void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeometry& g, const PlotOptions& o,
-              const Data& d, PlotReport& rep) {
-  const Figure& f = pt.fig();
-  const View& v = f.view();
-  Page& pg = pt.page();
-  const double scale_w = (v.xmax - v.xmin);  // world size of the view
+// what every layer group draws from
+struct Layers {
+  Painter& pt;
+  const stability::Scene& scene;
+  const io::StanceGeometry& g;
+  const PlotOptions& o;
+  const Data& d;
+  PlotReport& rep;
+  const Figure& f;
+  const View& v;  // the world window
+  Page& pg;
+  double scale_w;  // world width of the view [m]
+};
 
+using K = stability::EquilibriumRegion::Kind;
+
+// the tick spacing of grid and axes
+double grid_step(const View& v) { return nice_step(std::max(v.xmax - v.xmin, v.ymax - v.ymin), 8); }
+
+// the normal a = (−L_y, L_x) of the load lines: L × q = a·q
+P load_normal(const Data& d) { return {-d.L.y, d.L.x}; }
+
+// the light grid at the tick spacing
+void draw_grid(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
   // grid lines
   pt.layer("grid");
-  double step = nice_step(std::max(v.xmax - v.xmin, v.ymax - v.ymin), 8);
+  const double step = grid_step(v);
   for (double x = std::ceil(v.xmin / step) * step; x <= v.xmax + 1e-12; x += step) {
     pt.move({x, v.ymin});
     pt.line({x, v.ymax});
@@ -456,7 +460,12 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     pt.bump();
   }
   pt.stroke(kGrid, 1);
+}
 
+// the CG map, the equilibrium strip and the hatched stability bands (clipped to the plot)
+void draw_regions(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  const P a = load_normal(d);
   pt.clip_plot();
   // sweep map
   if (o.sweep) {
@@ -494,9 +503,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   }
 
   // equilibrium strip: {q : s_lo ≤ L × q ≤ s_hi}, L × q = L_x q_y − L_y q_x = a·q with a = (−L_y, L_x)
-  using K = stability::EquilibriumRegion::Kind;
   pt.layer("strip");
-  P a{-d.L.y, d.L.x};
   if (d.region.kind == K::Plane) {
     pt.polygon(view_poly(v));
     pt.fill(kStrip, o.sweep ? 0.25 : 0.45);
@@ -566,7 +573,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     pg.pop();
     pt.bump();
   }
+}
 
+// terrain, feet (or the curves at the contacts) and the body
+void draw_stance(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
   // terrain (from the builder), else the local ground curve at each contact
   pt.layer("terrain");
   std::vector<P> vp = view_poly(v);
@@ -742,7 +753,12 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       pt.bump();
     }
   }
+}
 
+// the one-dimensional pieces of the stability region, on top of the stance
+void draw_stability_lines(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  const P a = load_normal(d);
   // stability region, line pieces: thick lines with end markers (filled: the end is stable, open: not)
   pt.layer("stability");
   {
@@ -772,6 +788,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       pt.bump();
     }
   }
+}
+
+// friction cones, normals, applied forces, contact points with ids
+void draw_contacts(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
   // friction cones
   pt.layer("cones");
   for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
@@ -828,6 +849,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     pt.label(d.contact_p[i], d.ids[i], off, kContact, 12);
     pt.bump();
   }
+}
+
+// motion modes (pole, inflection circle, J_g) and the CG marker; ends the plot clip
+void draw_modes_and_cg(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
   // motion modes: pole O, inflection circle, J_g
   pt.layer("modes");
   for (const auto& m : d.modes) {
@@ -887,7 +913,12 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     rep.cg_verdict = to_string(d.cg_class);
   }
   pt.unclip();
+}
 
+// the frame with ticks and axis labels
+void draw_frame(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  const double step = grid_step(v);
   // axes: frame, ticks, labels
   pt.layer("axes");
   pg.rectangle({Figure::kLeft, Figure::kTop, f.plot_w(), f.plot_h()});
@@ -913,7 +944,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   pg.push_transform({18, Figure::kTop + f.plot_h() / 2}, -kPi / 2);
   pt.text_page({0, 0}, "y [m]", 13, kText, 0.5);
   pg.pop();
+}
 
+// the legend column and the results in words
+void draw_legend(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
   // legend (outside the plot, right)
   pt.layer("legend");
   double lx = Figure::kLeft + f.plot_w() + 18, ly = Figure::kTop + 8;
@@ -1066,7 +1101,11 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
   if (!sweep_decides_stability()) {
     pt.text_page({lx, ly}, "(stability core not built in)", 11, {0.5, 0.5, 0.5}, 0, 0.5);
   }
+}
 
+// the title
+void draw_title(Layers& L) {
+  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
   // title
   pt.layer("title");
   {
@@ -1076,6 +1115,18 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
     pt.text_page({Figure::kLeft, 28}, title, size, kText, 0, 0, true);
   }
   pt.bump();
+}
+
+void draw_all(Layers& L) {
+  draw_grid(L);
+  draw_regions(L);
+  draw_stance(L);
+  draw_stability_lines(L);
+  draw_contacts(L);
+  draw_modes_and_cg(L);
+  draw_frame(L);
+  draw_legend(L);
+  draw_title(L);
 }
 
 }  // namespace
@@ -1116,44 +1167,37 @@ std::string layer_colour_svg(const std::string& layer) {
 }
 
 
-View parse_view(const std::string& text, const std::string& option) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    auto x = geom::parse_exact(part);
-    POISE_CHECK_ARG(x.has_value(), option + ": expected numbers xmin,ymin,xmax,ymax, found '" + text + "'");
-    v.push_back(to_double(*x));
+
+
+PlotResults analyse_for_plot(const stability::Scene& scene, const std::optional<geom::Point2>& p_WG) {
+  PlotResults r;
+  r.equilibrium = stability::equilibrium_region(scene);
+  try {
+    r.stability = stability::stability_region(scene);
+  } catch (const InvalidArgument& e) {
+    r.stability_missing = e.what();
   }
-  POISE_CHECK_ARG(v.size() == 4, option + ": expected 4 numbers xmin,ymin,xmax,ymax, found '" + text + "'");
-  POISE_CHECK_ARG(v[0] < v[2] && v[1] < v[3], option + ": expected xmin < xmax and ymin < ymax, found '" + text + "'");
-  return View{v[0], v[1], v[2], v[3]};
+  if (p_WG) {
+    r.cg = stability::stability_at(scene, r.equilibrium, *p_WG);
+  }
+  return r;
 }
 
 
-PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& geometry, const PlotOptions& options,
-                      const PlotFiles& files) {
+PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& geometry, const PlotResults& results,
+                      const PlotOptions& options, const PlotFiles& files) {
   POISE_CHECK_ARG(!files.svg.empty() || !files.png.empty(), "plot_scene needs an SVG or a PNG path");
   POISE_CHECK_ARG(options.width_px >= 400 && options.width_px <= 8000, "the page width must be in [400, 8000] px");
-  Data d = prepare(scene, options);
-  View view = options.view ? *options.view : auto_view(scene, geometry, d);
+  const Data d = prepare(scene, results, options);
   // equal scales on both axes; a very flat or very tall window is widened to a readable page
-  {
-    double w = view.xmax - view.xmin, h = view.ymax - view.ymin;
-    if (h > 1.6 * w) {
-      view.xmin -= (h / 1.6 - w) / 2;
-      view.xmax += (h / 1.6 - w) / 2;
-    } else if (h < 0.3 * w) {
-      view.ymin -= (0.3 * w - h) / 2;
-      view.ymax += (0.3 * w - h) / 2;
-    }
-  }
+  const View view = page_shape(options.view ? *options.view : fit_view(view_hints(scene, geometry, d)));
   Figure fig(view, options.width_px);
   PlotReport report;
   auto render = [&](Format format, const std::string& path, PlotReport& rep) {
     Page page(fig.width(), fig.height(), format);
     Painter painter(page, fig, rep);
-    draw_all(painter, scene, geometry, options, d, rep);
+    Layers layers{painter, scene, geometry, options, d, rep, fig, fig.view(), page, fig.view().xmax - fig.view().xmin};
+    draw_all(layers);
     page.write(path);
   };
   if (!files.svg.empty()) {

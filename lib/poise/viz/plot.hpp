@@ -1,11 +1,11 @@
 #pragma once
-// The region plotter: a picture of the stance (terrain, feet, contacts with ids, normals, friction cones) with
+// The stance plotter: a picture of the stance (terrain, feet, contacts with ids, normals, friction cones) with
 // the exact equilibrium strip, the stability region and the motion modes (pole O, inflection circle, J_g) on
 // it, the CG coloured by its verdict, and optionally a CG sweep map underneath. Cairo, SVG or PNG, axes in
 // metres. Doubles only from here on: every exact value passes through geom::to_double.
 //
 // Output is deterministic: the same input gives the same bytes (drawing order is fixed, no clocks, no
-// randomness; Cairo's SVG ids depend only on the order of surfaces created in the process).
+// randomness; the page renumbers Cairo's SVG ids).
 
 #include <cstddef>
 #include <optional>
@@ -13,18 +13,30 @@
 #include <vector>
 
 #include "poise/io/stance_builder.hpp"
+#include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/scene.hpp"
+#include "poise/stability/stability_at.hpp"
+#include "poise/stability/stability_region.hpp"
 #include "poise/viz/sweep.hpp"
+#include "poise/viz/view.hpp"
 
 namespace poise::viz {
 
-/// A rectangle of the world frame W [m].
-struct View {
-  double xmin = 0, ymin = 0, xmax = 1, ymax = 1;
+/// What the figure shows, computed by the caller: the plotter draws results, it does not analyse.
+struct PlotResults {
+  stability::EquilibriumRegion equilibrium;
+  /// The stability region; absent when it could not be computed (`stability_missing` says why, and the
+  /// report carries it as a warning): the equilibrium picture is still drawn.
+  std::optional<stability::StabilityRegion> stability;
+  std::string stability_missing;
+  /// The verdict at PlotOptions::p_WG (required when a CG is marked).
+  std::optional<stability::StabilityVerdict> cg;
 };
 
-/// Parses "xmin,ymin,xmax,ymax" [m]. \throws poise::InvalidArgument naming `option` unless xmin < xmax, ymin < ymax.
-View parse_view(const std::string& text, const std::string& option);
+/// The analysis plot_scene shows: the equilibrium region, the stability region (an InvalidArgument from it is
+/// kept in `stability_missing`) and the verdict at p_WG when given. Callers that already have these (a sweep,
+/// a SceneAnalysis) fill PlotResults themselves.
+PlotResults analyse_for_plot(const stability::Scene& scene, const std::optional<geom::Point2>& p_WG);
 
 /// What to draw besides the scene itself.
 struct PlotOptions {
@@ -65,11 +77,12 @@ struct PlotFiles {
 /// "contacts", "modes", and "cg:<class>" for the CG marker of each class; "" for other names.
 std::string layer_colour_svg(const std::string& layer);
 
-/// Draws the scene (with its builder geometry, possibly empty) to the SVG and/or PNG files.
+/// Draws the scene (with its builder geometry, possibly empty) and `results` to the SVG and/or PNG files.
 /// Layers: "sweep", "grid", "strip", "stability", "terrain", "feet", "body", "cones", "normals", "applied",
 /// "contacts", "modes", "cg", "axes", "legend", "title".
-/// \throws poise::InvalidArgument when no file is asked for or a file cannot be written.
-PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& geometry,
+/// \throws poise::InvalidArgument when no file is asked for, a file cannot be written, or a CG is marked
+///         without its verdict.
+PlotReport plot_scene(const stability::Scene& scene, const io::StanceGeometry& geometry, const PlotResults& results,
                       const PlotOptions& options, const PlotFiles& files);
 
 }  // namespace poise::viz
