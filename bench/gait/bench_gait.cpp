@@ -5,13 +5,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include "poise/core/constants.hpp"
 #include "poise/gait/gains_search.hpp"
 #include "poise/gait/limit_cycle.hpp"
 
 namespace {
 
 using namespace poise::gait;
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 WalkState thesis_start() {
   WalkState s;

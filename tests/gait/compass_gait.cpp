@@ -2,6 +2,8 @@
 // explicit sums, and the per-step energy balance of its period-one cycle on a slope.
 #include "poise/gait/compass_gait.hpp"
 
+#include "poise/core/constants.hpp"
+
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -12,7 +14,7 @@ using namespace poise::gait;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 Walker compass_walker() {
   Walker w;

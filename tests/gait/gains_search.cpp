@@ -1,6 +1,8 @@
 // Gains search: the multithreaded grid equals cell-by-cell serial walks.
 #include "poise/gait/gains_search.hpp"
 
+#include "poise/core/constants.hpp"
+
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -8,7 +10,7 @@
 using namespace poise::gait;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 WalkState thesis_start() {
   WalkState s;

@@ -3,6 +3,8 @@
 // use a different route than the code (explicit angular momenta, energy, work integrals).
 #include "poise/gait/kneed_walker.hpp"
 
+#include "poise/core/constants.hpp"
+
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -13,7 +15,7 @@ using namespace poise::gait;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 VecN v3(double a, double b, double c) {
   VecN v(3);

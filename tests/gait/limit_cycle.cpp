@@ -2,6 +2,8 @@
 // by the observed step-to-step contraction of a long walk.
 #include "poise/gait/limit_cycle.hpp"
 
+#include "poise/core/constants.hpp"
+
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -10,7 +12,7 @@ using namespace poise::gait;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 Walker level_walker() {
   Walker w;

@@ -4,6 +4,8 @@
 // θ* ∝ γ^(1/3) for small γ).
 #include "poise/gait/simplest_walker.hpp"
 
+#include "poise/core/constants.hpp"
+
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -16,7 +18,7 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 Walker simplest(double slope) {
   Walker w;

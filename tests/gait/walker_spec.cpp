@@ -1,6 +1,8 @@
 // The walker spec reader: every bundled example parses; bad input names file, JSON path, expected, found.
 #include "poise/gait/walker_spec.hpp"
 
+#include "poise/core/constants.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -12,7 +14,7 @@ using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using poise::kPi;
 
 SpecError error_of(const std::string& text) {
   try {

@@ -1,6 +1,6 @@
 // `poise gains SPEC.json --kp a:b:n --kd c:d:m`: the thesis' gain search (Fig. 4.4 flow chart; Tables 4.3,
 // 4.4) for the kneed walker of the spec: every (kp, kd) — and optionally every initial hip rate — is walked
-// for a number of steps on std::thread workers; prints the feasible region and the actuation powers (issue 6).
+// for a number of steps on std::thread workers; prints the feasible region and the actuation powers.
 // poise-module: gait
 // poise-module: viz
 #include <algorithm>

@@ -1,5 +1,5 @@
 // `poise plot SCENE -o FIG.svg [--png FIG.png] [--cg x,y] [--view xmin,ymin,xmax,ymax]`: the stance with its
-// equilibrium strip, stability region, motion modes and the CG coloured by its verdict (issue 4).
+// equilibrium strip, stability region, motion modes and the CG coloured by its verdict.
 // poise-module: io
 // poise-module: viz
 #include <iostream>

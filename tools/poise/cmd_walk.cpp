@@ -1,6 +1,6 @@
 // `poise walk SPEC.json [--steps N] [--limit-cycle] [--json] [--svg DIR]`: simulates a walker spec (kneed
 // biped of thesis ch. 4, compass gait, simplest walker) step by step; optionally finds its period-one limit
-// cycle and Floquet multipliers, and writes the gait figures (issue 6).
+// cycle and Floquet multipliers, and writes the gait figures.
 // poise-module: gait
 // poise-module: viz
 #include <algorithm>
