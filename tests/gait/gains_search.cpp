@@ -1,26 +1,14 @@
 // Gains search: the multithreaded grid equals cell-by-cell serial walks.
 #include "poise/gait/gains_search.hpp"
 
-#include "poise/core/constants.hpp"
-
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
+#include "gait/thesis_start.hpp"
+
 using namespace poise::gait;
-
-namespace {
-using poise::kPi;
-
-WalkState thesis_start() {
-  WalkState s;
-  s.theta = VecN(3);
-  s.theta << kPi - 0.14, 0.14, 0.14;
-  s.theta_dot = VecN(3);
-  s.theta_dot << 1.0542, 0, 0;
-  return s;
-}
-}  // namespace
+using poise::test::thesis_start;
 
 
 TEST_CASE("gains_search: threads give the same cells as serial walks", "[gait]") {

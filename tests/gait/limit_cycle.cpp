@@ -2,17 +2,17 @@
 // by the observed step-to-step contraction of a long walk.
 #include "poise/gait/limit_cycle.hpp"
 
-#include "poise/core/constants.hpp"
-
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
+#include "gait/thesis_start.hpp"
+
 using namespace poise::gait;
+using poise::test::thesis_start;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-using poise::kPi;
 
 Walker level_walker() {
   Walker w;
@@ -22,14 +22,6 @@ Walker level_walker() {
   return w;
 }
 
-WalkState thesis_start() {
-  WalkState s;
-  s.theta = VecN(3);
-  s.theta << kPi - 0.14, 0.14, 0.14;
-  s.theta_dot = VecN(3);
-  s.theta_dot << 1.0542, 0, 0;
-  return s;
-}
 }  // namespace
 
 

@@ -1,7 +1,6 @@
 // Gait figures (viz draws what gait computes): the SVG files are complete and byte-for-byte reproducible.
 #include "poise/viz/walk_figures.hpp"
 
-#include "poise/core/constants.hpp"
 #include "poise/viz/chart.hpp"
 
 #include <cmath>
@@ -11,20 +10,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "gait/thesis_start.hpp"
+
 using namespace poise::gait;
-using poise::kPi;
+using poise::test::thesis_start;
 using poise::viz::write_walk_figures;
 
 namespace {
-
-WalkState thesis_start() {
-  WalkState s;
-  s.theta = VecN(3);
-  s.theta << kPi - 0.14, 0.14, 0.14;
-  s.theta_dot = VecN(3);
-  s.theta_dot << 1.0542, 0, 0;
-  return s;
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
