@@ -5,20 +5,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "gait/thesis_start.hpp"
+
 using namespace poise::gait;
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-WalkState thesis_start() {
-  WalkState s;
-  s.theta = VecN(3);
-  s.theta << kPi - 0.14, 0.14, 0.14;
-  s.theta_dot = VecN(3);
-  s.theta_dot << 1.0542, 0, 0;
-  return s;
-}
-}  // namespace
+using poise::test::thesis_start;
 
 
 TEST_CASE("gains_search: threads give the same cells as serial walks", "[gait]") {

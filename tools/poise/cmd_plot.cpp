@@ -1,5 +1,5 @@
 // `poise plot SCENE -o FIG.svg [--png FIG.png] [--cg x,y] [--view xmin,ymin,xmax,ymax]`: the stance with its
-// equilibrium strip, stability region, motion modes and the CG coloured by its verdict (issue 4).
+// equilibrium strip, stability region, motion modes and the CG coloured by its verdict.
 // poise-module: io
 // poise-module: viz
 #include <iostream>
@@ -31,7 +31,8 @@ void run_plot(const PlotCliOptions& o) {
   if (!o.view.empty()) {
     po.view = poise::viz::parse_view(o.view, "--view");
   }
-  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, po, {o.svg, o.png});
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry,
+                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG), po, {o.svg, o.png});
   for (const std::string& w : r.warnings) {
     std::cerr << "poise: warning: " << w << "\n";
   }
