@@ -236,7 +236,7 @@ class Reader : public JsonChecker {
     if (format->kind != Kind::String || format->text != kFormatTag) {
       fail("format", tag, describe_json(*format));
     }
-    warn_unknown(root, "", {"format", "name", "mass", "gravity", "contacts", "applied", "cg"});
+    warn_unknown(root, "", {"format", "name", "mass", "gravity", "inertia", "contacts", "applied", "cg"});
     Scene s;
     s.name = default_name;
     if (const JsonValue* name = root.find("name")) {
@@ -250,6 +250,9 @@ class Reader : public JsonChecker {
     }
     if (const JsonValue* g = root.find("gravity")) {
       s.gravity = positive(*g, "gravity");
+    }
+    if (const JsonValue* in = root.find("inertia")) {
+      s.inertia = positive(*in, "inertia");  // rotational inertia about the CG [kg m²], dynamic criterion
     }
     const JsonValue& contacts = require(root, "", "contacts", "an array of contacts (may be empty)");
     if (contacts.kind != Kind::Array) {

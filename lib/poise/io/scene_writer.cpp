@@ -38,6 +38,9 @@ std::string scene_to_json(const stability::Scene& scene) {
   doc["name"] = scene.name;
   doc["mass"] = to_rational_string(scene.mass);
   doc["gravity"] = to_rational_string(scene.gravity);
+  if (scene.inertia) {
+    doc["inertia"] = to_rational_string(*scene.inertia);
+  }
   ojson contacts = ojson::array();
   for (const stability::Contact& c : scene.contacts) {
     ojson jc;

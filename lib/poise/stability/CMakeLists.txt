@@ -1,5 +1,6 @@
 poise_module(stability
   SOURCES equilibrium_region.cpp kinematic_disturbance.cpp inflection_circle.cpp stability_at.cpp
+          dynamic_realizability.cpp
           stability_region.cpp certify.cpp
   DEPS poise_geom)
 # Catch2 matchers for users' tests (header-only; Catch2 is the user's): installed beside the module headers

@@ -67,6 +67,7 @@ struct Scene {
   std::string name;                    ///< shown in figures; defaults to the file name
   FT mass = FT(1);                     ///< body mass [kg], > 0
   FT gravity = FT(981) / FT(100);      ///< gravitational acceleration [m/s²] along −y, > 0
+  std::optional<FT> inertia;           ///< rotational inertia about the CG [kg m²], > 0, if given (dynamic criterion)
   std::vector<Contact> contacts;       ///< may be empty
   std::vector<AppliedForce> applied;   ///< external forces besides gravity
   std::optional<Point2> p_WG;          ///< a query CG in W [m], if given

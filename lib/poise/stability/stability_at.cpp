@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/dynamic_realizability.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
@@ -630,15 +631,42 @@ StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG) {
 }
 
 
+std::string to_string(Criterion c) { return c == Criterion::Dynamic ? "dynamic" : "kinematic"; }
+
+
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG) {
+  return stability_at(scene, region, p_WG, Criterion::Kinematic);
+}
+
+
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion) {
   StabilityVerdict out;
   out.p_WG = p_WG;
+  out.criterion = criterion;
   out.equilibrium = equilibrium_at(scene, region, p_WG);
   const Ctx c = make_ctx(scene, p_WG);
+  const bool dynamic = criterion == Criterion::Dynamic;
+  if (dynamic) {
+    out.inertia_basis = scene.inertia ? "the scene's inertia I_G = " + geom::to_rational_string(*scene.inertia) + " kg m^2"
+                                      : "every positive mass and rotational inertia";
+  }
   if (!out.equilibrium.equilibrium) {
     out.stability = Stability::None;
     out.reason = out.equilibrium.reason;
     return out;
+  }
+  if (dynamic) {
+    // a start from rest that some admissible forces realize lowers the potential at first order
+    std::vector<DynamicStart> starts = realizable_starts(scene, p_WG, inertia_of(scene), true);
+    if (!starts.empty()) {
+      out.stability = Stability::Unstable;
+      out.reason = starts.front().name + " starts from rest (dynamically realizable for " +
+                   (scene.inertia ? "the given inertia" : "I_G = " + geom::to_rational_string(starts.front().I_G) +
+                                                              " kg m^2") +
+                   ")";
+      return out;
+    }
   }
   if (c.quotient) {
     out.neutral.push_back(c.neutral_text);
@@ -756,7 +784,11 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
       std::size_t mi = record_mode(S, xi, rr);
       std::string name = out.modes[mi].name;
       switch (rr.kind) {
-        case RayKind::LowersFirst: consider(rr.kind, name + " lowers the CG at first order", mi); break;
+        case RayKind::LowersFirst:
+          if (!dynamic) {  // dynamically such a motion cannot start from rest (none was realizable above)
+            consider(rr.kind, name + " lowers the CG at first order", mi);
+          }
+          break;
         case RayKind::LowersSecond: consider(rr.kind, name + " lowers the CG at second order", mi); break;
         case RayKind::FlatSecond:
           consider(rr.kind,
@@ -977,6 +1009,10 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   out.stability = Stability::Stable;
   out.reason = out.modes.empty() ? "no admissible motion: the body is immobilised at first order"
                                  : "every admissible motion raises the CG";
+  if (dynamic) {
+    out.reason = "no motion can start from rest (none is dynamically realizable) and every admissible motion "
+                 "that does not lower the CG at first order raises it at second order";
+  }
   if (!out.neutral.empty()) {
     out.reason += " (modulo the neutral slide)";
   }

@@ -15,6 +15,17 @@ namespace poise::stability {
 /// The verdicts of scene-format.md ("What tools must answer").
 enum class Stability { Stable, Unstable, Critical, None };
 
+/// Which lowering motions count.
+enum class Criterion {
+  Kinematic,  ///< every admissible motion of scene-format.md (the thesis' criterion; the default)
+  Dynamic,    ///< a motion lowering the CG at first order counts only if it is dynamically realizable from
+              ///< rest (dynamic_realizability.hpp), including frictional slips; first-order neutral motions
+              ///< keep the second-order test
+};
+
+/// "kinematic", "dynamic".
+std::string to_string(Criterion c);
+
 /// "stable", "unstable", "critical", "none".
 std::string to_string(Stability s);
 
@@ -56,6 +67,11 @@ struct StabilityVerdict {
   std::vector<SecondOrderSample> second_order;
   /// (added) Index into `modes` of the motion named in `reason` (lowering, or limiting at second order).
   std::optional<std::size_t> deciding_mode;
+  /// The criterion that decided the verdict.
+  Criterion criterion = Criterion::Kinematic;
+  /// Dynamic criterion: for which inertia it decided ("every positive mass and rotational inertia", or the
+  /// scene's I_G); empty for the kinematic criterion.
+  std::string inertia_basis;
 };
 
 /// Second-order stability verdict at the CG p_WG [m, W] (scene.p_WG is ignored).
@@ -73,6 +89,13 @@ StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 
 /// Same, with a precomputed equilibrium region of the scene.
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
+
+/// The verdict under the chosen criterion (Kinematic: the overloads above). Dynamic: `unstable` when some
+/// start from rest is realizable (for the scene's `inertia`, or for some positive inertia when it has none),
+/// else the kinematic verdict without the first-order lowering motions (none of them can start).
+/// 	hrows poise::InvalidArgument as above; Dynamic also for more than max_dynamic_contacts contacts.
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion);
 
 /// (added) Values of s(G) = L × G [N m] at which the first-order part of some motion mode changes sign or
 /// vanishes identically (candidate boundaries of the stability region inside the equilibrium region; the

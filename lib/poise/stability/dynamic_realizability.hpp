@@ -1,0 +1,101 @@
+#pragma once
+// Dynamic realizability of a motion start from rest: the acceleration-level rigid-contact problem (Pang &
+// Trinkle 2000, "strong stability"; Trinkle, Pang, Sudarsky & Lo 1997). Frame W, SI units, exact.
+//
+// At rest every velocity vanishes, so the body's twist rate ζ_G = (a_G, α) (acceleration of the CG and
+// angular acceleration) is the first-order direction of the motion that starts, and the contacts see
+// a_C = a_G + α k×(C − G). A start is a status per contact:
+//   separates      a_C·n > 0, no force;
+//   slides         frictionless, a_C·n = 0, force ν n (ν ≥ 0);
+//   sticks         frictional, a_C = 0 (it rolls, or a corner pivots), force inside the friction cone;
+//   slips ±t       frictional, a_C·n = 0, ±a_C·t > 0, force ν (n ∓ μ t) on the cone edge opposing the slip;
+// and it is realizable when such forces and the loads satisfy Newton–Euler, m a_G = F, I_G α = τ_G.
+// For given m and I_G this is an exact LP feasibility problem in the force multipliers (strict sign
+// conditions become one extra variable t ≤ 1 to be maximised: strictly feasible iff max t > 0).
+//
+// Unknown inertia (every m > 0, I_G > 0): the status cone K of ζ_G is a cone, so ζ_G = (F/m, τ_G/I_G) ∈ K
+// iff (F, κ τ_G) ∈ K with κ = m/I_G > 0: the inertia enters only as a positive scaling κ of the moment. The
+// union over κ > 0 of these conditions is exactly three convex ones (K splits by the sign of its ω
+// component, and scaling ω by κ > 0 sweeps each open half ω ≷ 0 of K onto its projection times ℝ_{≷0}):
+//   τ_G > 0 and (F, ω) ∈ K for some ω > 0;   τ_G < 0 and (F, ω) ∈ K for some ω < 0;   τ_G = 0 and (F, 0) ∈ K.
+// Each is one exact LP (ω an extra variable), so "some inertia realizes it" is a finite exact test.
+//
+// Every realizable start lowers the potential at first order: ζᵀ M ζ = (loads)·ζ + Σ f·a_C and f·a_C ≤ 0
+// (normal forces do no work, friction opposes the slip), so the loads' power (loads)·ζ is positive.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "poise/stability/kinematic_disturbance.hpp"
+#include "poise/stability/scene.hpp"
+
+namespace poise::stability {
+
+/// How one contact takes part in a motion start from rest.
+enum class ContactStart {
+  Separates,      ///< a_C·n > 0: carries nothing
+  Slides,         ///< frictionless contact kept (a_C·n = 0): pushes along n
+  Sticks,         ///< frictional contact kept without slip (a_C = 0): force inside its cone
+  SlipsPositive,  ///< frictional, a_C·n = 0, a_C·t > 0: force on the cone edge n − μ t
+  SlipsNegative,  ///< frictional, a_C·n = 0, a_C·t < 0: force on the cone edge n + μ t
+};
+
+/// "separates", "slides", "sticks", "slips +t", "slips -t".
+std::string to_string(ContactStart s);
+
+/// A candidate motion start: one status per scene contact (same order).
+struct MotionStart {
+  std::vector<ContactStart> contacts;
+};
+
+/// A realizable motion start with an exact witness.
+struct DynamicStart {
+  MotionStart start;
+  std::array<FT, 3> zeta_G{};  ///< (a_Gx, a_Gy) [m/s²] of the CG and α [rad/s²], in W
+  std::vector<Vector2> f_W;    ///< contact forces in W [N], one per contact (zero when separating)
+  FT I_G = FT(0);              ///< rotational inertia about the CG [kg m²] of the witness: the given one, or
+                               ///< one that realizes the start when the inertia is unknown
+  std::string name;            ///< the start for people ("slip on c1 (+t), lifting c2")
+};
+
+/// Which inertia the dynamic criterion decides for.
+struct InertiaModel {
+  std::optional<FT> I_G;  ///< rotational inertia about the CG [kg m²] (> 0); nullopt: every positive value
+  bool known() const { return I_G.has_value(); }
+};
+
+/// Decides whether the given start is realizable from rest at CG p_WG.
+/// \param[in] scene    contacts, loads, mass (m = weight/g) in W.
+/// \param[in] p_WG     the CG in W [m].
+/// \param[in] inertia  I_G [kg m²], or every positive inertia (then: realizable for some inertia).
+/// \param[in] start    one status per contact; Slides only for frictionless contacts, Sticks/Slips only for
+///                     frictional ones.
+/// \return  a witness, or nullopt when no admissible forces realize it.
+/// \throws  poise::InvalidArgument for a status that does not fit its contact, a wrong count, I_G ≤ 0.
+/// \note    exact (rational simplex, Bland's rule).
+std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                          const MotionStart& start);
+
+/// Decides whether the body can start from rest with acceleration along the given twist direction: the
+/// statuses follow from ξ (v_C·n > 0 separates, < 0 is inadmissible, = 0 keeps the contact and v_C·t picks
+/// stick or slip) and ζ must be a positive multiple of ξ.
+/// \param[in] xi  the direction: v of the body point at the W origin [m/s] and ω [rad/s]; nonzero.
+/// \return  a witness, or nullopt (penetrating or not realizable).
+std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                              const Twist& xi);
+
+/// Every realizable start from rest at p_WG (all status patterns of the contacts whose kept normals leave a
+/// motion; includes the free fall clear of every contact), or only the first one found.
+/// \throws  poise::InvalidArgument for more than max_dynamic_contacts contacts or I_G ≤ 0.
+std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                            bool first_only = false);
+
+/// Largest number of contacts the start enumeration accepts (3 statuses per kept frictional contact).
+inline constexpr std::size_t max_dynamic_contacts = 12;
+
+/// The inertia the scene gives (`inertia` field), as a model.
+inline InertiaModel inertia_of(const Scene& scene) { return InertiaModel{scene.inertia}; }
+
+}  // namespace poise::stability

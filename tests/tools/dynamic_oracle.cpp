@@ -1,0 +1,296 @@
+// An independent time-stepping oracle for the dynamic criterion, sharing no code with the library (it calls
+// only the public verdict API on the scenes it builds). It simulates the rigid body from rest, slightly
+// perturbed, with its own compliant rigid-contact model in double precision:
+//
+//  * each contact is its pair of full primitives (a body corner, circle or line moving with the body; a ground
+//    point, circle or line), with the exact signed gap and normal of the pair (no linearisation);
+//  * normal force k δ − c v_n ≥ 0 on penetration δ (k = W / 1e-4 m, c critical for the mass), Coulomb friction
+//    through a tangential spring (same k, c) capped at μ F_n (stick below the cap, slip on it);
+//  * semi-implicit Euler, dt = 2e-5 s, for T = 2 s, starting at rest in exact contact (no preload) with a
+//    random velocity kick of 1e-3 (m/s, rad/s per component);
+//  * "stays": the largest excursion max |G − G0| + r |θ| (r the largest CG-to-contact distance) stays below
+//    5e-3 m; "leaves": it exceeds 5e-2 m; in between is the band (not counted as agreement or disagreement).
+//
+// Compared against stability_at(..., Criterion::Dynamic) for the inertia the simulation uses (scene
+// `inertia`), on random 2–4 contact scenes; verdicts `critical` and `none` are skipped. Scenes:
+// POISE_DYNAMIC_ORACLE_SCENES (default 40 in CI; the reported run uses 1000).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "poise/geom/exact_input.hpp"
+#include "poise/geom/kernel.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/stability_at.hpp"
+
+namespace {
+
+namespace st = poise::stability;
+using poise::geom::FT;
+using poise::geom::Point2;
+using poise::geom::Vector2;
+
+struct V2 {
+  double x = 0, y = 0;
+};
+V2 operator+(V2 a, V2 b) { return {a.x + b.x, a.y + b.y}; }
+V2 operator-(V2 a, V2 b) { return {a.x - b.x, a.y - b.y}; }
+V2 operator*(double s, V2 a) { return {s * a.x, s * a.y}; }
+double dot(V2 a, V2 b) { return a.x * b.x + a.y * b.y; }
+double crs(V2 a, V2 b) { return a.x * b.y - a.y * b.x; }
+double norm(V2 a) { return std::sqrt(dot(a, a)); }
+V2 rot(double th, V2 a) { return {std::cos(th) * a.x - std::sin(th) * a.y, std::sin(th) * a.x + std::cos(th) * a.y}; }
+double d(const FT& x) { return CGAL::to_double(x); }
+
+enum class Shape { Corner, Line, Arc };
+
+// one contact as two full primitives; rho signed along the initial unit normal (centre C + rho n)
+struct SimContact {
+  Shape body, ground;
+  double rho_m = 0, rho_f = 0, mu = 0;
+  V2 C0, n0;
+  double spring = 0;  // tangential elastic displacement
+};
+
+struct Sim {
+  std::vector<SimContact> contacts;
+  double m = 1, I = 1, g = 9.81;
+  V2 G0;
+};
+
+double rho_of(const st::Curve& c) { return c.is_arc() ? d(c.rho) : 0.0; }
+
+Sim make_sim(const st::Scene& s, const Point2& G) {
+  Sim out;
+  out.m = d(s.mass);
+  out.g = d(s.gravity);
+  out.I = d(*s.inertia);
+  out.G0 = {d(G.x()), d(G.y())};
+  for (const st::Contact& c : s.contacts) {
+    SimContact k;
+    V2 n{d(c.n_W.x()), d(c.n_W.y())};
+    k.n0 = (1.0 / norm(n)) * n;
+    k.C0 = {d(c.p_WC.x()), d(c.p_WC.y())};
+    k.body = c.body.is_corner() ? Shape::Corner : c.body.is_line() ? Shape::Line : Shape::Arc;
+    k.ground = c.ground.is_corner() ? Shape::Corner : c.ground.is_line() ? Shape::Line : Shape::Arc;
+    k.rho_m = rho_of(c.body);
+    k.rho_f = rho_of(c.ground);
+    k.mu = d(c.mu);
+    out.contacts.push_back(k);
+  }
+  return out;
+}
+
+// gap, unit normal into the body and the contact point (world) at pose (G, θ)
+struct Pair {
+  double gap;
+  V2 n, P;
+};
+
+Pair geometry(const SimContact& k, V2 G0, V2 G, double th) {
+  auto body_point = [&](V2 X0) { return G + rot(th, X0 - G0); };
+  if (k.ground == Shape::Line) {
+    V2 M = body_point(k.C0 + k.rho_m * k.n0);
+    return {dot(M - k.C0, k.n0) - k.rho_m, k.n0, M - k.rho_m * k.n0};
+  }
+  V2 F0 = k.C0 + k.rho_f * k.n0;
+  if (k.body == Shape::Line) {
+    V2 nw = rot(th, k.n0);
+    V2 P = body_point(k.C0);
+    return {dot(P - F0, nw) + k.rho_f, nw, F0 - k.rho_f * nw};
+  }
+  V2 M = body_point(k.C0 + k.rho_m * k.n0);
+  V2 dv = M - F0;
+  double dist = norm(dv);
+  double sg = k.rho_m > k.rho_f ? 1.0 : -1.0;
+  V2 n = (sg / dist) * dv;
+  return {sg * (dist - std::abs(k.rho_m - k.rho_f)), n, M - k.rho_m * n};
+}
+
+enum class Outcome { Stays, Leaves, Band };
+
+Outcome simulate(Sim sim, std::mt19937_64& rng, double* excursion) {
+  std::uniform_real_distribution<double> kick(-1e-3, 1e-3);
+  const double W = sim.m * sim.g, k = W / 1e-4, c = 2 * std::sqrt(k * sim.m);
+  const double dt = 2e-5, T = 2.0;
+  V2 G = sim.G0, v{kick(rng), kick(rng)};
+  double th = 0, w = kick(rng);
+  double r = 0;
+  for (const SimContact& s : sim.contacts) {
+    r = std::max(r, norm(s.C0 - sim.G0));
+  }
+  double worst = 0;
+  for (double t = 0; t < T; t += dt) {
+    V2 F{0, -W};
+    double tau = 0;
+    for (SimContact& s : sim.contacts) {
+      Pair p = geometry(s, sim.G0, G, th);
+      if (p.gap >= 0) {
+        s.spring = 0;
+        continue;
+      }
+      V2 rel = p.P - G;
+      V2 vP = v + w * V2{-rel.y, rel.x};
+      V2 tn{p.n.y, -p.n.x};
+      double vn = dot(vP, p.n), vt = dot(vP, tn);
+      double Fn = std::max(0.0, -k * p.gap - c * vn);
+      double Ft = 0;
+      if (s.mu > 0) {
+        s.spring += vt * dt;
+        Ft = -k * s.spring - c * vt;
+        if (std::abs(Ft) > s.mu * Fn) {
+          Ft = std::copysign(s.mu * Fn, Ft);
+          s.spring = -Ft / k;
+        }
+      }
+      V2 f = Fn * p.n + Ft * tn;
+      F = F + f;
+      tau += crs(rel, f);
+    }
+    v = v + (dt / sim.m) * F;
+    w += dt * tau / sim.I;
+    G = G + dt * v;
+    th += dt * w;
+    worst = std::max(worst, norm(G - sim.G0) + r * std::abs(th));
+    if (worst > 5e-2) {
+      break;
+    }
+  }
+  *excursion = worst;
+  return worst < 5e-3 ? Outcome::Stays : worst > 5e-2 ? Outcome::Leaves : Outcome::Band;
+}
+
+// --- random scenes: rational data, unit normals of rational length (Pythagorean directions) ---
+
+struct Gen {
+  std::mt19937_64 rng;
+  explicit Gen(unsigned long seed) : rng(seed) {}
+  long uni(long a, long b) { return std::uniform_int_distribution<long>(a, b)(rng); }
+  FT frac(long a, long b, long den) { return FT(uni(a, b)) / FT(den); }
+
+  st::Scene scene() {
+    static const int dirs[][2] = {{0, 1}, {3, 4}, {-3, 4}, {4, 3}, {-4, 3}, {5, 12}, {-5, 12}, {1, 0}, {-1, 0},
+                                  {12, 5}, {-12, 5}, {0, 1}, {0, 1}};
+    static const char* mus[] = {"0", "1/10", "1/4", "1/2", "1", "2"};
+    st::Scene s;
+    s.mass = FT(1);
+    s.gravity = FT(981) / FT(100);
+    s.inertia = frac(2, 20, 40);  // 1/20 … 1/2 kg m²
+    const long n = uni(2, 4);
+    for (long i = 0; i < n; ++i) {
+      st::Contact c;
+      c.id = "c" + std::to_string(i + 1);
+      c.p_WC = Point2(frac(-8, 8, 8), frac(-4, 4, 8));
+      const auto& dd = dirs[uni(0, 12)];
+      c.n_W = Vector2(dd[0], dd[1]);
+      c.mu = *poise::geom::parse_exact(mus[uni(0, 5)]);
+      // body: corner or convex arc; ground: line, convex or concave arc (local non-penetration)
+      long b = uni(0, 3), gnd = uni(0, 3);
+      FT rm = FT(uni(1, 5)) / FT(5), rf = FT(uni(1, 6)) / FT(2);
+      c.body = b == 0 ? st::Curve::arc(rm) : st::Curve::corner();
+      if (gnd <= 1) {
+        c.ground = st::Curve::line();
+      } else if (gnd == 2) {
+        c.ground = st::Curve::arc(-rf);  // convex ground (a fingertip, a hump)
+        if (b == 3) {
+          c.body = st::Curve::line();  // a flat face of the body on it
+        }
+      } else {
+        c.ground = c.body.is_arc() && !(rm < rf) ? st::Curve::line() : st::Curve::arc(rf);
+      }
+      s.contacts.push_back(c);
+    }
+    return s;
+  }
+};
+
+long env_scenes(long dflt) {
+  const char* e = std::getenv("POISE_DYNAMIC_ORACLE_SCENES");
+  return e ? std::max(1L, std::atol(e)) : dflt;
+}
+
+}  // namespace
+
+TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper on random scenes",
+          "[tools][random][oracle][dynamic]") {
+  Gen g(27182818);
+  std::mt19937_64 kick_rng(1618);
+  const long n_scenes = env_scenes(40);
+  long stable_stays = 0, stable_leaves = 0, stable_band = 0, unstable_leaves = 0, unstable_stays = 0,
+       unstable_band = 0, skipped = 0, kinematic_unstable_dynamic_stable = 0, scenes_used = 0;
+  std::ostringstream failures;
+  int printed = 0;
+  for (long sc = 0; sc < n_scenes; ++sc) {
+    // draw until the scene has an equilibrium strip with room inside
+    st::Scene scene;
+    st::EquilibriumRegion region;
+    for (int tries = 0; tries < 200; ++tries) {
+      scene = g.scene();
+      region = st::equilibrium_region(scene);
+      if (region.kind != st::EquilibriumRegion::Kind::Empty && region.kind != st::EquilibriumRegion::Kind::Line) {
+        break;
+      }
+    }
+    if (region.kind == st::EquilibriumRegion::Kind::Empty || region.kind == st::EquilibriumRegion::Kind::Line) {
+      continue;
+    }
+    ++scenes_used;
+    // a CG strictly inside: s between the bounds (or near the contacts when unbounded), height −0.5 … 1.5
+    const FT lo = region.s_lo ? *region.s_lo : region.s_of(scene.contacts.front().p_WC) - FT(2);
+    const FT hi = region.s_hi ? *region.s_hi : lo + FT(4);
+    const FT sG = lo + (hi - lo) * g.frac(1, 19, 20);
+    const Point2 G = region.point_on_bound(sG) + Vector2(0, g.frac(-4, 12, 8));
+    st::StabilityVerdict dyn = st::stability_at(scene, region, G, st::Criterion::Dynamic);
+    if (dyn.stability != st::Stability::Stable && dyn.stability != st::Stability::Unstable) {
+      ++skipped;
+      continue;
+    }
+    double excursion = 0;
+    Outcome o = simulate(make_sim(scene, G), kick_rng, &excursion);
+    const bool stable = dyn.stability == st::Stability::Stable;
+    if (stable) {
+      (o == Outcome::Stays ? stable_stays : o == Outcome::Leaves ? stable_leaves : stable_band)++;
+      if (o == Outcome::Stays &&
+          st::stability_at(scene, region, G, st::Criterion::Kinematic).stability == st::Stability::Unstable) {
+        ++kinematic_unstable_dynamic_stable;
+      }
+    } else {
+      (o == Outcome::Leaves ? unstable_leaves : o == Outcome::Stays ? unstable_stays : unstable_band)++;
+    }
+    const bool disagree = (stable && o == Outcome::Leaves) || (!stable && o == Outcome::Stays);
+    if (disagree && printed++ < 20) {
+      failures << "scene " << sc << " G (" << poise::geom::to_rational_string(G.x()) << ", "
+               << poise::geom::to_rational_string(G.y()) << ") I_G " << poise::geom::to_rational_string(*scene.inertia)
+               << ": dynamic " << st::to_string(dyn.stability) << " (" << dyn.reason << "), excursion " << excursion
+               << "; contacts:";
+      for (const auto& c : scene.contacts) {
+        failures << " [C=(" << poise::geom::to_rational_string(c.p_WC.x()) << ","
+                 << poise::geom::to_rational_string(c.p_WC.y()) << ") n=(" << poise::geom::to_rational_string(c.n_W.x())
+                 << "," << poise::geom::to_rational_string(c.n_W.y()) << ") mu=" << poise::geom::to_rational_string(c.mu)
+                 << " body=" << (c.body.is_corner() ? "corner" : "arc " + poise::geom::to_rational_string(c.body.rho))
+                 << " ground="
+                 << (c.ground.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.ground.rho)) << "]";
+      }
+      failures << "\n";
+    }
+  }
+  std::ostringstream counts;
+  counts << n_scenes << " random scenes (" << scenes_used << " with an equilibrium strip), one CG each: dynamic "
+         << "stable & stays " << stable_stays << ", stable & leaves " << stable_leaves << ", stable in band "
+         << stable_band << "; unstable & leaves " << unstable_leaves << ", unstable & stays " << unstable_stays
+         << ", unstable in band " << unstable_band << "; critical/none skipped " << skipped
+         << "; kinematically unstable but dynamically stable and staying " << kinematic_unstable_dynamic_stable
+         << " (band: excursion 5e-3 … 5e-2 m over 2 s)";
+  WARN(counts.str());
+  INFO(failures.str());
+  CHECK(stable_leaves == 0);
+  CHECK(unstable_stays == 0);
+  CHECK(stable_stays + unstable_leaves >= n_scenes / 4);
+}
