@@ -103,10 +103,11 @@ std::optional<FT> first_uncovered(std::vector<Interval> pieces, const FT& a, con
   return std::nullopt;
 }
 
-Certificate fail(const Scene& scene, const Point2& G, const std::string& where) {
+Certificate fail(const Scene& scene, const Point2& G, const std::string& where,
+                 Criterion criterion = Criterion::Kinematic) {
   Certificate c;
   c.certified = false;
-  StabilityVerdict v = stability_at(scene, G);
+  StabilityVerdict v = stability_at(scene, equilibrium_region(scene), G, criterion);
   if (v.stability == Stability::Stable) {
     throw InternalError("certify: the stability region excludes " + point_text(G) +
                         " but stability_at calls it stable (" + where + ")");
@@ -126,12 +127,28 @@ Certificate certify(const Scene& scene, const CgBox& box) {
   return certify(scene, stability_region(scene), box);
 }
 
+Certificate certify(const Scene& scene, const CgBox& box, Criterion criterion) {
+  POISE_CHECK_ARG(box.x_min <= box.x_max && box.y_min <= box.y_max,
+                  "the CG box needs x_min <= x_max and y_min <= y_max");
+  return certify(scene, stability_region(scene, criterion), box);
+}
+
 Certificate certify(const Scene& scene, const StabilityRegion& region, const CgBox& box) {
   POISE_CHECK_ARG(box.x_min <= box.x_max && box.y_min <= box.y_max,
                   "the CG box needs x_min <= x_max and y_min <= y_max");
   const EquilibriumRegion& R = region.equilibrium;
   const auto C = corners(box);
 
+  if (region.criterion == Criterion::Dynamic) {
+    // an exact counterexample when a corner or the centre is not dynamically stable; no claim otherwise
+    std::vector<Point2> probe(C.begin(), C.end());
+    probe.push_back(Point2((box.x_min + box.x_max) / FT(2), (box.y_min + box.y_max) / FT(2)));
+    for (const Point2& G : probe) {
+      if (stability_at(scene, R, G, Criterion::Dynamic).stability != Stability::Stable) {
+        return fail(scene, G, "dynamic criterion, checked at the box corners and centre", Criterion::Dynamic);
+      }
+    }
+  }
   if (!region.complete) {
     Certificate c;
     c.explanation = "the stability region could not be resolved exactly, so the box is not certified:";
@@ -328,13 +345,13 @@ CGAL::Bounded_side EquilibriumClassifier::side_of(const Point2& p_WG) const {
   return region_.side_of(p_WG);  // undecided by the intervals, or Empty/Plane (trivial)
 }
 
-Certificate certify(const std::vector<Scene>& scenes, const CgBox& box) {
+Certificate certify(const std::vector<Scene>& scenes, const CgBox& box, Criterion criterion) {
   POISE_CHECK_ARG(!scenes.empty(), "certify needs at least one scene");
   if (scenes.size() == 1) {
-    return certify(scenes[0], box);
+    return certify(scenes[0], box, criterion);
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    Certificate c = certify(scenes[i], box);
+    Certificate c = certify(scenes[i], box, criterion);
     if (!c.certified) {
       c.scene_index = i;
       c.explanation = "scene " + std::to_string(i + 1) + " (" + scenes[i].name + "): " + c.explanation;

@@ -53,6 +53,11 @@ struct Certificate {
 ///          poise::InternalError if the region and stability_at disagree at the counterexample.
 Certificate certify(const Scene& scene, const CgBox& box);
 
+/// Same under the chosen criterion. Dynamic: the dynamic region is not resolved in closed form
+/// (stability_region), so a box is never certified; a counterexample (a box corner or the centre that is
+/// not dynamically stable) is returned when one is found, else the explanation says why nothing is claimed.
+Certificate certify(const Scene& scene, const CgBox& box, Criterion criterion);
+
 /// Same, with the stability region already computed (stability_region(scene) of the same scene).
 Certificate certify(const Scene& scene, const StabilityRegion& region, const CgBox& box);
 
@@ -104,6 +109,7 @@ class EquilibriumClassifier {
 /// Over a list of scenes (terrain variants): certified iff certified in every scene; otherwise the first
 /// failing scene's index and counterexample.
 /// \pre scenes is nonempty.
-Certificate certify(const std::vector<Scene>& scenes, const CgBox& box);
+Certificate certify(const std::vector<Scene>& scenes, const CgBox& box,
+                    Criterion criterion = Criterion::Kinematic);
 
 }  // namespace poise::stability

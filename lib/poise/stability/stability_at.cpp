@@ -631,9 +631,6 @@ StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG) {
 }
 
 
-std::string to_string(Criterion c) { return c == Criterion::Dynamic ? "dynamic" : "kinematic"; }
-
-
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG) {
   return stability_at(scene, region, p_WG, Criterion::Kinematic);
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/stability/dynamic_criterion.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 
 namespace poise::stability {
@@ -15,16 +16,6 @@ namespace poise::stability {
 /// The verdicts of scene-format.md ("What tools must answer").
 enum class Stability { Stable, Unstable, Critical, None };
 
-/// Which lowering motions count.
-enum class Criterion {
-  Kinematic,  ///< every admissible motion of scene-format.md (the thesis' criterion; the default)
-  Dynamic,    ///< a motion lowering the CG at first order counts only if it is dynamically realizable from
-              ///< rest (dynamic_realizability.hpp), including frictional slips; first-order neutral motions
-              ///< keep the second-order test
-};
-
-/// "kinematic", "dynamic".
-std::string to_string(Criterion c);
 
 /// "stable", "unstable", "critical", "none".
 std::string to_string(Stability s);

@@ -15,12 +15,13 @@ struct Frame {
   const Scene& scene;
   const EquilibriumRegion& region;
   Vector2 up;  // −L
+  Criterion criterion = Criterion::Kinematic;
 };
 
 Point2 at(const Frame& f, const FT& s, const FT& tau) { return f.region.point_on_bound(s) + tau * f.up; }
 
 StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
-  return stability_at(f.scene, f.region, at(f, s, tau));
+  return stability_at(f.scene, f.region, at(f, s, tau), f.criterion);
 }
 
 std::map<std::string, Sample> samples(const StabilityVerdict& v) {
@@ -227,8 +228,9 @@ std::string describe_kind(const StabilityPiece& p) {
 }
 
 
-StabilityRegion stability_region(const Scene& scene) {
+StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
   StabilityRegion out;
+  out.criterion = criterion;
   out.equilibrium = equilibrium_region(scene);
   const EquilibriumRegion& R = out.equilibrium;
   if (R.kind == EquilibriumRegion::Kind::Empty) {
@@ -240,7 +242,14 @@ StabilityRegion stability_region(const Scene& scene) {
                         "load line; use stability_at for a given CG");
     return out;
   }
-  const Frame f{scene, R, -R.L_W};
+  const Frame f{scene, R, -R.L_W, criterion};
+  const bool dynamic = criterion == Criterion::Dynamic;
+  if (dynamic) {
+    out.complete = false;
+    out.notes.push_back("dynamic criterion: whether a motion can start from rest is decided exactly at each "
+                        "sampled CG, but its boundaries inside a band or along a line are not computed in closed "
+                        "form; bands and lines are sampled at more CGs and any variation found is reported");
+  }
   if (R.kind == EquilibriumRegion::Kind::Line) {
     out.pieces = analyse_line(f, *R.s_lo, out);
     return out;
@@ -311,8 +320,14 @@ StabilityRegion stability_region(const Scene& scene) {
     FT a, b;
     band_mid(i, cuts, a, b);
     std::vector<Stability> seen;
-    for (const FT& s : {a, b}) {
-      for (const FT& tau : {FT(0), FT(1), FT(-1), FT(7)}) {
+    std::vector<FT> heights{FT(0), FT(1), FT(-1), FT(7)};
+    std::vector<FT> across{a, b};
+    if (dynamic) {
+      heights.insert(heights.end(), {FT(1) / FT(3), FT(-5) / FT(2), FT(3), FT(-20), FT(30)});
+      across.push_back((a + b) / FT(2));
+    }
+    for (const FT& s : across) {
+      for (const FT& tau : heights) {
         seen.push_back(verdict(f, s, tau).stability);
       }
     }

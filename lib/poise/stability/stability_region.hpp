@@ -51,14 +51,20 @@ struct StabilityRegion {
   std::vector<std::string> notes;      ///< limits of the computation (e.g. an unresolved band)
   /// True unless a note says a part could not be resolved exactly.
   bool complete = true;
+  /// The criterion of the verdicts.
+  Criterion criterion = Criterion::Kinematic;
 };
 
 /// The exact stability region of the scene.
 /// \param[in] scene  contacts and loads in W.
 /// \return  pieces with exact parameters, the modes with their inflection circles, and notes.
 /// \throws  poise::InvalidArgument as stability_at.
+/// \param[in] criterion  Kinematic (default) or Dynamic. Under Dynamic the realizability of motion starts is
+///          decided exactly at every sampled CG, but its boundaries inside a band are not computed in closed
+///          form (they are algebraic in the CG): the bands are sampled at more CGs, `complete` is false and a
+///          note says so.
 /// \note    exact; verdicts are those of stability_at at exact rational CGs.
-StabilityRegion stability_region(const Scene& scene);
+StabilityRegion stability_region(const Scene& scene, Criterion criterion = Criterion::Kinematic);
 
 /// Whether the CG lies in one of the pieces (exact).
 bool contains(const StabilityRegion& region, const Point2& p_WG);

@@ -345,7 +345,7 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
     d.cg = dbl(*o.p_WG);
   }
   try {
-    stability::StabilityRegion sr = stability::stability_region(scene);
+    stability::StabilityRegion sr = stability::stability_region(scene, o.criterion);
     d.have_region = true;
     for (const auto& pc : sr.pieces) {
       Data::PieceD q;
@@ -398,8 +398,8 @@ Data prepare(const stability::Scene& scene, const PlotOptions& o) {
     d.warnings.push_back(std::string("stability region not computed: ") + e.what());
   }
   if (o.p_WG) {
-    stability::StabilityVerdict v = stability::stability_at(scene, d.region, *o.p_WG);
-    d.cg_class = classify_cg(scene, *o.p_WG);
+    stability::StabilityVerdict v = stability::stability_at(scene, d.region, *o.p_WG, o.criterion);
+    d.cg_class = classify_cg(scene, *o.p_WG, o.criterion);
     d.cg_reason = v.reason;
     // the mode that decided the verdict, when it has an inflection circle the region did not already show
     if (v.deciding_mode && *v.deciding_mode < v.modes.size()) {

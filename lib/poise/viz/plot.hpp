@@ -33,6 +33,7 @@ struct PlotOptions {
   std::string title;                     ///< default: the scene name
   const SweepResult* sweep = nullptr;    ///< a CG map to draw under the stance (not owned)
   double width_px = 1000;                ///< page width [px] (SVG user units / PNG pixels)
+  stability::Criterion criterion = stability::Criterion::Kinematic;  ///< of the region and the CG's verdict
 };
 
 /// One drawn layer and how many elements (paths, markers, labels) it holds.

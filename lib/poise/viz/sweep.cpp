@@ -27,6 +27,9 @@ stability::Scene deep_copy(const stability::Scene& s) {
   stability::Scene c = s;
   c.mass = fresh(s.mass);
   c.gravity = fresh(s.gravity);
+  if (c.inertia) {
+    c.inertia = fresh(*s.inertia);
+  }
   for (auto& k : c.contacts) {
     k.p_WC = fresh(k.p_WC);
     k.n_W = fresh(k.n_W);
@@ -103,8 +106,8 @@ bool sweep_decides_stability() {
 }
 
 
-CgClass classify_cg(const stability::Scene& scene, const Point2& p_WG) {
-  switch (stability::stability_at(scene, p_WG).stability) {
+CgClass classify_cg(const stability::Scene& scene, const Point2& p_WG, stability::Criterion criterion) {
+  switch (stability::stability_at(scene, stability::equilibrium_region(scene), p_WG, criterion).stability) {
     case stability::Stability::Stable: return CgClass::Stable;
     case stability::Stability::Critical: return CgClass::Critical;
     case stability::Stability::Unstable: return CgClass::Unstable;
@@ -115,7 +118,7 @@ CgClass classify_cg(const stability::Scene& scene, const Point2& p_WG) {
 
 
 SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const GridAxis& y, unsigned threads,
-                     const std::function<void(std::size_t, std::size_t)>& progress) {
+                     const std::function<void(std::size_t, std::size_t)>& progress, stability::Criterion criterion) {
   POISE_CHECK_ARG(x.n >= 1 && y.n >= 1, "the grid needs at least one sample per axis");
   SweepResult r;
   r.x = x;
@@ -144,7 +147,7 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
         FT yj = ay.at(j);
         for (std::size_t i = 0; i < ax.n; ++i) {
           Point2 G(ax.at(i), yj);
-          r.cls[j * ax.n + i] = classify_cg(s, G);
+          r.cls[j * ax.n + i] = classify_cg(s, G, criterion);
           ++done;
         }
       }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/stability/dynamic_criterion.hpp"
 #include "poise/stability/scene.hpp"
 
 namespace poise::viz {
@@ -44,7 +45,8 @@ struct SweepResult {
 };
 
 /// The exact verdict at one CG (stability_at when the stability core is built in, else equilibrium_at).
-CgClass classify_cg(const stability::Scene& scene, const geom::Point2& p_WG);
+CgClass classify_cg(const stability::Scene& scene, const geom::Point2& p_WG,
+                    stability::Criterion criterion = stability::Criterion::Kinematic);
 
 /// Whether classify_cg decides stability (built with the stability core) or only equilibrium.
 bool sweep_decides_stability();
@@ -52,7 +54,9 @@ bool sweep_decides_stability();
 /// Classifies every grid point with `threads` worker threads (0: hardware concurrency). Each thread works on
 /// its own deep copy of the scene (CGAL's lazy numbers are not shared across threads).
 /// \param[in] progress  called from the calling thread about every 0.1 s with (done, total); may be empty.
+/// \param[in] criterion  the stability criterion of every verdict (stability_at).
 SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const GridAxis& y, unsigned threads = 0,
-                     const std::function<void(std::size_t, std::size_t)>& progress = {});
+                     const std::function<void(std::size_t, std::size_t)>& progress = {},
+                     stability::Criterion criterion = stability::Criterion::Kinematic);
 
 }  // namespace poise::viz
