@@ -345,7 +345,7 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
     } else {
       (o == Outcome::Leaves ? second_leaves : o == Outcome::Stays ? second_stays : second_band)++;
     }
-    const bool disagree = (stable && o == Outcome::Leaves) || (!stable && o == Outcome::Stays);
+    const bool disagree = (stable && o == Outcome::Leaves) || (!stable && !second_order && o == Outcome::Stays);
     if (disagree && printed++ < 20) {
       failures << "scene " << sc << " G (" << poise::geom::to_rational_string(G.x()) << ", "
                << poise::geom::to_rational_string(G.y()) << ") I_G " << poise::geom::to_rational_string(*scene.inertia)

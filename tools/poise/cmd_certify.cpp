@@ -17,6 +17,7 @@ using poise::geom::to_rational_string;
 struct CertifyOptions {
   std::vector<std::string> scenes;
   std::string box;
+  std::string criterion;
   bool json = false;
 };
 
@@ -49,12 +50,14 @@ void run_certify(const CertifyOptions& o) {
     inputs.push_back(poise::cli::load_scene(f));  // BadInput (exit 2) names the file and JSON path
     scenes.push_back(inputs.back().scene);
   }
-  const poise::stability::Certificate c = poise::stability::certify(scenes, box);
+  const poise::stability::Certificate c =
+      poise::stability::certify(scenes, box, poise::cli::criterion_of(o.criterion));
   const std::string& failing_file = o.scenes[c.scene_index];
 
   if (o.json) {
     nlohmann::json j;
     j["certified"] = c.certified;
+    j["criterion"] = o.criterion;
     j["cg_box"] = {poise::cli::exact(box.x_min), poise::cli::exact(box.y_min), poise::cli::exact(box.x_max),
                    poise::cli::exact(box.y_max)};
     j["cg_box_decimal"] = {poise::cli::decimal(box.x_min), poise::cli::decimal(box.y_min),
@@ -117,6 +120,7 @@ void setup_certify(CLI::App& app) {
                   "e.g. --cg-box -0.1,0.7,0.1,0.9")
       ->required();
   cmd->add_flag("--json", o->json, "print the certificate as JSON (exact rationals as strings)");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_certify(*o); });
 }
 

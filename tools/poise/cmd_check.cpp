@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/dynamic_realizability.hpp"
 
 #include "command.hpp"
 #include "report.hpp"
@@ -12,6 +13,7 @@ namespace {
 struct CheckOptions {
   std::string scene;
   std::string cg;
+  std::string criterion;
   bool json = false;
 };
 
@@ -39,9 +41,19 @@ void run_check(const CheckOptions& o) {
   auto region = poise::stability::equilibrium_region(scene);
   poise::stability::StabilityVerdict sv;
   try {
-    sv = poise::stability::stability_at(scene, region, G);
+    sv = poise::stability::stability_at(scene, region, G, poise::cli::criterion_of(o.criterion));
   } catch (const poise::InvalidArgument& e) {
     throw poise::cli::BadInput(o.scene + ": " + e.what());
+  }
+  // a kinematic `unstable` whose lowering motions cannot start from rest: say so and point to the other one
+  std::string hint;
+  if (sv.criterion == poise::stability::Criterion::Kinematic && sv.stability == poise::stability::Stability::Unstable &&
+      scene.contacts.size() <= poise::stability::max_dynamic_contacts) {
+    auto dyn = poise::stability::stability_at(scene, region, G, poise::stability::Criterion::Dynamic);
+    if (dyn.stability != poise::stability::Stability::Unstable) {
+      hint = "note: no lowering motion here can start from rest (not dynamically realizable); "
+             "`--criterion dynamic` calls it " + poise::stability::to_string(dyn.stability);
+    }
   }
   const auto& v = sv.equilibrium;
   if (o.json) {
@@ -66,6 +78,9 @@ void run_check(const CheckOptions& o) {
   std::cout << "scene: " << scene.name << "\ncg: (" << poise::geom::to_rational_string(G.x()) << ", "
             << poise::geom::to_rational_string(G.y()) << ")\nequilibrium: " << (v.equilibrium ? "yes" : "no")
             << equilibrium_note(region, v) << "\n" << poise::cli::verdict_text(scene, sv) << "\n";
+  if (!hint.empty()) {
+    std::cout << hint << "\n";
+  }
   if (v.equilibrium) {
     for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
       std::cout << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded")
@@ -87,6 +102,7 @@ void setup_check(CLI::App& app) {
   cmd->add_option("--cg", o->cg, "CG position x,y in the world frame [m] (exact: 0.1 or 1/3); "
                                  "default: the scene's `cg` field");
   cmd->add_flag("--json", o->json, "print the verdict as JSON (exact rationals as strings)");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_check(*o); });
 }
 

@@ -14,7 +14,7 @@
 namespace {
 
 struct PlotCliOptions {
-  std::string scene, svg, png, cg, view, title;
+  std::string scene, svg, png, cg, view, title, criterion;
   double width = 1000;
 };
 
@@ -35,6 +35,7 @@ void run_plot(const PlotCliOptions& o) {
   poise::viz::PlotOptions po;
   po.width_px = o.width;
   po.title = o.title;
+  po.criterion = poise::cli::criterion_of(o.criterion);
   if (!o.cg.empty()) {
     po.p_WG = poise::cli::parse_point_option(o.cg, "--cg");
   } else if (in.read.scene.p_WG) {
@@ -70,6 +71,7 @@ void setup_plot(CLI::App& app) {
   cmd->add_option("--view", o->view,
                   "world window xmin,ymin,xmax,ymax [m]; default: contacts, CG, poles and J_g with a margin");
   cmd->add_option("--title", o->title, "figure title; default: the scene name");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->add_option("--width", o->width, "page width in pixels (400..8000)")->capture_default_str();
   cmd->callback([o] { run_plot(*o); });
 }

@@ -18,6 +18,7 @@ namespace {
 
 struct SweepOptions {
   std::string scene, x, y, svg, png, csv, view, cg;
+  std::string criterion;
   unsigned threads = 0;
   bool quiet = false;
 };
@@ -49,7 +50,8 @@ void run_sweep(const SweepOptions& o) {
       std::cerr << "\n";
     }
   };
-  poise::viz::SweepResult r = poise::viz::sweep_cg(in.read.scene, gx, gy, o.threads, progress);
+  poise::viz::SweepResult r = poise::viz::sweep_cg(in.read.scene, gx, gy, o.threads, progress,
+                                                     poise::cli::criterion_of(o.criterion));
   if (!o.csv.empty()) {
     std::ofstream f(o.csv, std::ios::binary);
     f << "x,y,class\n";
@@ -65,6 +67,7 @@ void run_sweep(const SweepOptions& o) {
   }
   poise::viz::PlotOptions po;
   po.sweep = &r;
+  po.criterion = poise::cli::criterion_of(o.criterion);
   if (!o.view.empty()) {
     po.view = poise::viz::parse_view(o.view, "--view");
   } else {
@@ -101,6 +104,7 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--cg", o->cg, "also mark this CG x,y [m]");
   cmd->add_option("-j,--threads", o->threads, "worker threads (0: one per core)")->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "no progress bar on stderr");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_sweep(*o); });
 }
 

@@ -200,7 +200,28 @@ std::string mode_text(const stability::Scene&, const stability::MotionMode& m) {
 }
 
 
+void add_criterion_option(CLI::App* cmd, std::string& criterion) {
+  criterion = "kinematic";
+  cmd->add_option("--criterion", criterion,
+                  "kinematic: every admissible motion of the scene format (the thesis' criterion); dynamic: a "
+                  "motion that lowers the CG at first order counts only if it can start from rest (Newton-Euler "
+                  "with admissible contact forces, for the scene's `inertia` or for every positive inertia), "
+                  "frictional slips included")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}))
+      ->capture_default_str();
+}
+
+
+stability::Criterion criterion_of(const std::string& text) {
+  return text == "dynamic" ? stability::Criterion::Dynamic : stability::Criterion::Kinematic;
+}
+
+
 void add_verdict_json(nlohmann::json& j, const stability::Scene& scene, const stability::StabilityVerdict& v) {
+  j["criterion"] = stability::to_string(v.criterion);
+  if (v.criterion == stability::Criterion::Dynamic) {
+    j["inertia_basis"] = v.inertia_basis;
+  }
   j["stability"] = stability::to_string(v.stability);
   j["reason"] = v.stability == stability::Stability::None ? v.equilibrium.reason : v.reason;
   j["neutral"] = v.neutral;
@@ -230,7 +251,9 @@ void add_verdict_json(nlohmann::json& j, const stability::Scene& scene, const st
 
 std::string verdict_text(const stability::Scene& scene, const stability::StabilityVerdict& v) {
   std::ostringstream os;
-  os << "stability: " << stability::to_string(v.stability) << "\nreason: "
+  os << "stability: " << stability::to_string(v.stability)
+     << (v.criterion == stability::Criterion::Dynamic ? " (dynamic criterion, for " + v.inertia_basis + ")" : "")
+     << "\nreason: "
      << (v.stability == stability::Stability::None ? v.equilibrium.reason : v.reason);
   for (const std::string& n : v.neutral) {
     os << "\nneutral: " << n;

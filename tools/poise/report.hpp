@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "poise/io/scene_reader.hpp"
@@ -46,6 +47,11 @@ nlohmann::json witness_json(const stability::Scene& scene, const stability::Equi
 nlohmann::json mode_json(const stability::Scene& scene, const stability::MotionMode& m);
 /// Text lines for one motion mode (indented by two spaces).
 std::string mode_text(const stability::Scene& scene, const stability::MotionMode& m);
+
+/// Adds `--criterion kinematic|dynamic` (default kinematic) to a command, writing into `criterion`.
+void add_criterion_option(CLI::App* cmd, std::string& criterion);
+/// The criterion named by the option's text (already validated by CLI11).
+stability::Criterion criterion_of(const std::string& text);
 
 /// The stability part of `check`: stability, reason, neutral, modes, margins (exact and decimal).
 void add_verdict_json(nlohmann::json& j, const stability::Scene& scene, const stability::StabilityVerdict& v);
