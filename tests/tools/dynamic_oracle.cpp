@@ -6,8 +6,9 @@
 //    point, circle or line), with the exact signed gap and normal of the pair (no linearisation);
 //  * normal force k δ − c v_n ≥ 0 on penetration δ (k = W / 1e-4 m, c critical for the mass), Coulomb friction
 //    through a tangential spring (same k, c) capped at μ F_n (stick below the cap, slip on it);
-//  * semi-implicit Euler, dt = 2e-5 s, for T = 2 s, starting at rest in exact contact (no preload) with a
-//    random velocity kick of 1e-3 (m/s, rad/s per component);
+//  * semi-implicit Euler, dt = 2e-5 s, for T = 2 s, starting at rest with the contacts compressed so that
+//    their forces are those of the state the verdict claims (the equilibrium witness; for a realizable start,
+//    its forces), then kicked (below);
 //  * "stays": the largest excursion max |G − G0| + r |θ| (r the largest CG-to-contact distance) stays below
 //    5e-3 m; "leaves": it exceeds 5e-2 m; in between is the band (not counted as agreement or disagreement).
 //
@@ -62,6 +63,7 @@ struct SimContact {
   double rho_m = 0, rho_f = 0, mu = 0;
   V2 C0, n0;
   double spring = 0;  // tangential elastic displacement
+  double preload_n = 0, preload_t = 0;  // contact force at t = 0 along n0 and t0 = (n0_y, −n0_x) [N]
 };
 
 struct Sim {
@@ -138,9 +140,23 @@ Kick kick_along(V2 v, double w, double size = 1e-3) {
   return {(size / n) * v, size * w / n};
 }
 
+// the contacts start compressed so that their forces at t = 0 are f_W (the state the verdict claims: the
+// equilibrium witness, or a realizable start's forces); without it every contact starts unloaded
+void preload(Sim& sim, const std::vector<Vector2>& f_W) {
+  for (std::size_t i = 0; i < sim.contacts.size() && i < f_W.size(); ++i) {
+    SimContact& k = sim.contacts[i];
+    V2 f{d(f_W[i].x()), d(f_W[i].y())};
+    k.preload_n = dot(f, k.n0);
+    k.preload_t = dot(f, V2{k.n0.y, -k.n0.x});
+  }
+}
+
 Outcome simulate(Sim sim, const Kick& kick, double T, double* excursion) {
   const double W = sim.m * sim.g, k = W / 1e-4, c = 2 * std::sqrt(k * sim.m);
   const double dt = 2e-5;
+  for (SimContact& s : sim.contacts) {
+    s.spring = -s.preload_t / k;
+  }
   V2 G = sim.G0, v = kick.v;
   double th = 0, w = kick.w;
   double r = 0;
@@ -153,6 +169,7 @@ Outcome simulate(Sim sim, const Kick& kick, double T, double* excursion) {
     double tau = 0;
     for (SimContact& s : sim.contacts) {
       Pair p = geometry(s, sim.G0, G, th);
+      p.gap -= s.preload_n / k;  // the initial compression
       if (p.gap >= 0) {
         s.spring = 0;
         continue;
@@ -274,7 +291,8 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
       ++skipped;
       continue;
     }
-    const Sim sim = make_sim(scene, G);
+    Sim sim = make_sim(scene, G);
+    preload(sim, dyn.equilibrium.f_W);
     double excursion = 0;
     std::string how;
     Outcome o = Outcome::Stays;
@@ -311,6 +329,7 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
         // first order: kick along the realizable start's acceleration; the stick spring captures a 1e-3 slip
         // where the rigid problem also has the static solution (non-unique), so a 5e-2 kick is tried next
         const auto& z = starts.front().zeta_G;
+        preload(sim, starts.front().f_W);
         o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2])), 2.0, &excursion);
         how = "kick 1e-3 along the realizable start";
         if (o != Outcome::Leaves) {
