@@ -398,15 +398,14 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
          << " (band: excursion 5e-3 … 5e-2 m; 2 s, 4 s at second order)";
   WARN(counts.str());
   INFO(failures.str());
-  // The reported 1000-scene run (README) is not free of disagreements: about 1.4 % of the `stable` verdicts
-  // leave under a 1e-3 kick and about 8 % of the realizable starts stay even under the 5e-2 kick (examples
-  // are printed above; unexplained so far: the compliant model or the rigid one). The bounds below are
-  // those rates with a margin, so a regression of either side fails; second-order verdicts (the thesis'
-  // test kept for first-order neutral motions) are reported only.
+  // The reported 1000-scene run (README) has one disagreement each way (1 of 800 `stable` verdicts leaves,
+  // 1 of 182 realizable starts stays even under the 5e-2 kick; the failure message lists such scenes). The
+  // bounds allow that rate with a margin, so a regression of either side fails; second-order verdicts (the
+  // thesis' test kept for first-order neutral motions) are reported only.
   const long stable_all = stable_stays + stable_leaves + stable_band;
   const long start_all = unstable_leaves + unstable_stays + unstable_band;
-  CHECK(stable_leaves * 40 <= stable_all);
-  CHECK(unstable_stays * 8 <= start_all);
+  CHECK(stable_leaves * 100 <= stable_all);
+  CHECK(unstable_stays * 50 <= start_all);
   CHECK(stable_stays + unstable_leaves >= n_scenes / 4);
 }
 
