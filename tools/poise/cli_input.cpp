@@ -95,4 +95,20 @@ void ProgressBar::operator()(std::size_t done, std::size_t total) const {
   }
 }
 
+void add_criterion_option(CLI::App* cmd, std::string& criterion) {
+  criterion = "kinematic";
+  cmd->add_option("--criterion", criterion,
+                  "kinematic: every admissible motion of the scene format (the thesis' criterion); dynamic: a "
+                  "motion that lowers the CG at first order counts only if it can start from rest (Newton-Euler "
+                  "with admissible contact forces, for the scene's `inertia` or for every positive inertia), "
+                  "frictional slips included")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}))
+      ->capture_default_str();
+}
+
+
+stability::Criterion criterion_of(const std::string& text) {
+  return text == "dynamic" ? stability::Criterion::Dynamic : stability::Criterion::Kinematic;
+}
+
 }  // namespace poise::cli

@@ -7,6 +7,8 @@
 #include <utility>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "poise/io/scene_reader.hpp"
 #include "poise/io/stance_builder.hpp"
 #include "poise/stability/certify.hpp"
@@ -24,6 +26,11 @@ geom::Point2 parse_point_option(const std::string& text, const std::string& opti
 
 /// Parses the closed box "xmin,ymin,xmax,ymax" (exact numbers, xmin <= xmax, ymin <= ymax) or throws BadInput.
 stability::CgBox parse_box_option(const std::string& text, const std::string& option);
+
+/// Adds `--criterion kinematic|dynamic` (default kinematic) to a command, writing into `criterion`.
+void add_criterion_option(CLI::App* cmd, std::string& criterion);
+/// The criterion named by the option's text (already validated by CLI11).
+stability::Criterion criterion_of(const std::string& text);
 
 /// The CG to examine: --cg if given, else the scene's `cg`, else BadInput naming the file.
 geom::Point2 query_cg(const io::SceneReadResult& scene, const std::string& cg_option, const std::string& file);

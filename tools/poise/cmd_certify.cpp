@@ -16,6 +16,7 @@ namespace {
 struct CertifyOptions {
   std::vector<std::string> scenes;
   std::string box;
+  std::string criterion;
   bool json = false;
   bool exact = false;
 };
@@ -28,9 +29,12 @@ void run_certify(const CertifyOptions& o) {
     inputs.push_back(poise::cli::load_scene(f));  // BadInput (exit 2) names the file and JSON path
     scenes.push_back(inputs.back().scene);
   }
-  const poise::stability::Certificate c = poise::stability::certify(scenes, box);
+  const poise::stability::Certificate c =
+      poise::stability::certify(scenes, box, poise::cli::criterion_of(o.criterion));
   if (o.json) {
-    std::cout << poise::io::certificate_json(inputs, o.scenes, box, c).dump(2) << "\n";
+    nlohmann::json j = poise::io::certificate_json(inputs, o.scenes, box, c);
+    j["criterion"] = o.criterion;
+    std::cout << j.dump(2) << "\n";
   } else {
     std::cout << poise::io::certificate_text(inputs, o.scenes, box, c, {o.exact});
   }
@@ -54,6 +58,7 @@ void setup_certify(CLI::App& app) {
       ->required();
   cmd->add_flag("--json", o->json, "print the certificate as JSON (exact rationals as strings, decimals beside them)");
   cmd->add_flag("--exact", o->exact, "text output: print the exact rationals after the decimals");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_certify(*o); });
 }
 

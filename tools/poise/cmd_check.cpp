@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/dynamic_realizability.hpp"
 
 #include "command.hpp"
 #include "cli_input.hpp"
@@ -14,6 +15,7 @@ namespace {
 struct CheckOptions {
   std::string scene;
   std::string cg;
+  std::string criterion;
   bool json = false;
   bool exact = false;
 };
@@ -24,14 +26,24 @@ void run_check(const CheckOptions& o) {
   const auto region = poise::stability::equilibrium_region(in.scene);
   poise::stability::StabilityVerdict sv;
   try {
-    sv = poise::stability::stability_at(in.scene, region, G);
+    sv = poise::stability::stability_at(in.scene, region, G, poise::cli::criterion_of(o.criterion));
   } catch (const poise::InvalidArgument& e) {
     throw poise::cli::BadInput(o.scene + ": " + e.what());
   }
   if (o.json) {
     std::cout << poise::io::check_json(in, o.scene, G, region, sv).dump(2) << "\n";
-  } else {
-    std::cout << poise::io::check_text(in, G, region, sv, {o.exact});
+    return;
+  }
+  std::cout << poise::io::check_text(in, G, region, sv, {o.exact});
+  // a kinematic `unstable` whose lowering motions cannot start from rest: say so and point to the other one
+  if (sv.criterion == poise::stability::Criterion::Kinematic && sv.stability == poise::stability::Stability::Unstable &&
+      in.scene.contacts.size() <= poise::stability::max_dynamic_contacts) {
+    auto dyn = poise::stability::stability_at(in.scene, region, G, poise::stability::Criterion::Dynamic);
+    if (dyn.stability != poise::stability::Stability::Unstable) {
+      std::cout << "note: no lowering motion here can start from rest (not dynamically realizable); "
+                   "`--criterion dynamic` calls it "
+                << poise::stability::to_string(dyn.stability) << "\n";
+    }
   }
 }
 
@@ -43,6 +55,7 @@ void setup_check(CLI::App& app) {
                                  "default: the scene's `cg` field");
   cmd->add_flag("--json", o->json, "print the verdict as JSON (exact rationals as strings, decimals beside them)");
   cmd->add_flag("--exact", o->exact, "text output: print the exact rationals after the decimals");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_check(*o); });
 }
 

@@ -14,6 +14,7 @@ namespace {
 
 struct RegionOptions {
   std::string scene;
+  std::string criterion;
   bool json = false;
   bool exact = false;
 };
@@ -23,7 +24,7 @@ void run_region(const RegionOptions& o) {
   const auto region = poise::stability::equilibrium_region(in.scene);
   poise::stability::StabilityRegion sr;
   try {
-    sr = poise::stability::stability_region(in.scene);
+    sr = poise::stability::stability_region(in.scene, poise::cli::criterion_of(o.criterion));
   } catch (const poise::InvalidArgument& e) {
     throw poise::cli::BadInput(o.scene + ": " + e.what());
   }
@@ -40,6 +41,7 @@ void setup_region(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "scene file (poise-scene/1 JSON)")->required();
   cmd->add_flag("--json", o->json, "print JSON: exact rationals as strings, decimals beside them");
   cmd->add_flag("--exact", o->exact, "text output: print the exact rationals after the decimals");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_region(*o); });
 }
 

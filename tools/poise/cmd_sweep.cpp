@@ -17,7 +17,7 @@
 namespace {
 
 struct SweepOptions {
-  std::string scene, x, y, svg, png, csv, view, cg;
+  std::string scene, x, y, svg, png, csv, view, cg, criterion;
   unsigned threads = 0;
   bool quiet = false;
 };
@@ -29,7 +29,8 @@ void run_sweep(const SweepOptions& o) {
   std::size_t total = gx.n * gy.n;
   // a progress bar for runs long enough to need one
   const poise::cli::ProgressBar progress("sweep", !o.quiet && total >= 2000);
-  poise::viz::SweepResult r = poise::viz::sweep_cg(in.read.scene, gx, gy, o.threads, progress);
+  poise::viz::SweepResult r = poise::viz::sweep_cg(in.read.scene, gx, gy, o.threads, progress,
+                                                     poise::cli::criterion_of(o.criterion));
   if (!o.csv.empty()) {
     std::ofstream f(o.csv, std::ios::binary);
     f << "x,y,class\n";
@@ -45,6 +46,7 @@ void run_sweep(const SweepOptions& o) {
   }
   poise::viz::PlotOptions po;
   po.sweep = &r;
+  po.criterion = poise::cli::criterion_of(o.criterion);
   if (!o.view.empty()) {
     po.view = poise::viz::parse_view(o.view, "--view");
   } else {
@@ -59,7 +61,7 @@ void run_sweep(const SweepOptions& o) {
   }
   po.title = in.read.scene.name + " — CG map";
   poise::viz::plot_scene(in.read.scene, in.geometry,
-                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG), po, {o.svg, o.png});
+                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG, po.criterion), po, {o.svg, o.png});
   std::cout << o.svg << "\n";
   using poise::stability::Stability;
   for (Stability c : {Stability::Stable, Stability::Critical, Stability::Unstable, Stability::None}) {
@@ -80,6 +82,7 @@ void setup_sweep(CLI::App& app) {
   cmd->add_option("--cg", o->cg, "also mark this CG x,y [m]");
   cmd->add_option("-j,--threads", o->threads, "worker threads (0: one per core)")->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "no progress bar on stderr");
+  poise::cli::add_criterion_option(cmd, o->criterion);
   cmd->callback([o] { run_sweep(*o); });
 }
 

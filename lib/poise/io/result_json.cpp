@@ -104,6 +104,10 @@ nlohmann::json motion_mode_json(const stability::Scene& scene, const stability::
 
 nlohmann::json stability_verdict_json(const stability::Scene& scene, const stability::StabilityVerdict& v) {
   nlohmann::json j;
+  j["criterion"] = stability::to_string(v.criterion);
+  if (v.criterion == stability::Criterion::Dynamic) {
+    j["inertia_basis"] = v.inertia_basis;
+  }
   j["stability"] = stability::to_string(v.stability);
   j["reason"] = v.stability == stability::Stability::None ? v.equilibrium.reason : v.reason;
   j["neutral"] = v.neutral;
@@ -203,6 +207,7 @@ nlohmann::json region_json(const SceneReadResult& read, const std::string& file,
   j["scene"] = read.scene.name;
   j["file"] = file;
   j["weight"] = exact_json(read.scene.weight());
+  j["criterion"] = stability::to_string(sr.criterion);
   j["equilibrium_region"] = equilibrium_region_json(region);
   j["stability_region"] = stability_region_json(read.scene, sr);
   j["notes"] = read.notes;

@@ -92,8 +92,9 @@ std::string motion_mode_text(const stability::Scene&, const stability::MotionMod
 std::string stability_verdict_text(const stability::Scene& scene, const stability::StabilityVerdict& v,
                                    const TextOptions& o) {
   std::ostringstream os;
-  os << "stability: " << stability::to_string(v.stability) << "\nreason: "
-     << (v.stability == stability::Stability::None ? v.equilibrium.reason : v.reason);
+  os << "stability: " << stability::to_string(v.stability)
+     << (v.criterion == stability::Criterion::Dynamic ? " (dynamic criterion, for " + v.inertia_basis + ")" : "")
+     << "\nreason: " << (v.stability == stability::Stability::None ? v.equilibrium.reason : v.reason);
   for (const std::string& n : v.neutral) {
     os << "\nneutral: " << n;
   }
@@ -204,7 +205,8 @@ std::string region_text(const SceneReadResult& read, const std::string& file, co
                         const stability::StabilityRegion& sr, const TextOptions& o) {
   std::ostringstream os;
   os << "scene: " << read.scene.name << " (" << file << "), " << read.scene.contacts.size() << " contact(s), weight "
-     << number_text(read.scene.weight(), o) << " N\n"
+     << number_text(read.scene.weight(), o) << " N"
+     << (sr.criterion == stability::Criterion::Dynamic ? ", dynamic criterion" : "") << "\n"
      << equilibrium_region_text(region, o) << "\n"
      << stability_region_text(read.scene, sr, o) << "\n";
   for (const std::string& n : read.notes) {

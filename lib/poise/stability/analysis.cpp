@@ -11,15 +11,15 @@ Stability SceneAnalysis::classify(const Point2& p_WG) const {
 
 
 StabilityVerdict SceneAnalysis::verdict(const Point2& p_WG) const {
-  return stability_at(scene, region.equilibrium, p_WG);
+  return stability_at(scene, region.equilibrium, p_WG, criterion);
 }
 
 
-SceneAnalysis analyse(const Scene& scene) {
-  StabilityRegion region = stability_region(scene);
+SceneAnalysis analyse(const Scene& scene, Criterion criterion) {
+  StabilityRegion region = stability_region(scene, criterion);
   EquilibriumClassifier eq(region.equilibrium);
   StabilityClassifier st(region);
-  return SceneAnalysis{scene, std::move(region), std::move(eq), std::move(st)};
+  return SceneAnalysis{scene, std::move(region), std::move(eq), std::move(st), criterion};
 }
 
 }  // namespace poise::stability

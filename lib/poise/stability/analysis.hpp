@@ -16,6 +16,7 @@ struct SceneAnalysis {
   StabilityRegion region;              ///< region.equilibrium is the equilibrium region
   EquilibriumClassifier equilibrium;   ///< filtered equilibrium verdicts
   StabilityClassifier stability;       ///< filtered stability membership and verdict classes
+  Criterion criterion = Criterion::Kinematic;  ///< of every verdict
 
   /// The verdict class at a CG [m, W] (exact): the verdict map, or stability_at where it is unresolved.
   Stability classify(const Point2& p_WG) const;
@@ -25,6 +26,7 @@ struct SceneAnalysis {
 
 /// Analyses the scene: equilibrium region, stability region, classifiers.
 /// \throws poise::InvalidArgument as stability_at (checked before any heavy work).
-SceneAnalysis analyse(const Scene& scene);
+/// \param[in] criterion  Kinematic (default) or Dynamic (then the classifiers defer to stability_at).
+SceneAnalysis analyse(const Scene& scene, Criterion criterion = Criterion::Kinematic);
 
 }  // namespace poise::stability

@@ -9,6 +9,7 @@
 #include "poise/core/limits.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
+#include "poise/stability/dynamic_realizability.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
@@ -158,6 +159,7 @@ struct Ctx {
   FT W = FT(1);
   std::optional<Vec3> quotient;         // row removing the exact symmetry (neutral slide), if any
   std::string neutral_text;
+  bool dynamic = false;                 // Criterion::Dynamic
 
   Ctx(const Scene& s, const Point2& p) : scene(s), G(p) {}
 };
@@ -332,7 +334,7 @@ struct RayResult {
   std::string undecided_why;
 };
 
-RayResult eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
+RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   RayResult r;
   std::vector<std::size_t> tight;
   for (std::size_t j = 0; j < c.n; ++j) {
@@ -418,6 +420,41 @@ RayResult eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
     case CGAL::POSITIVE: r.kind = RayKind::RisesSecond; break;
     case CGAL::NEGATIVE: r.kind = RayKind::LowersSecond; break;
     default: r.kind = RayKind::FlatSecond; break;
+  }
+  return r;
+}
+
+// whether the contacts kept along ξ (S and the tight ones that may persist) hold the body alone: an exact
+// equilibrium of the sub-scene at the CG
+bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& tight) {
+  Scene sub = c.scene;
+  sub.contacts.clear();
+  for (std::size_t i = 0; i < c.n; ++i) {
+    bool kept = in(S, i);
+    if (!kept && std::find(tight.begin(), tight.end(), i) != tight.end()) {
+      kept = c.scene.contacts[i].is_frictionless() || CGAL::is_zero(dot3(c.rt[i], xi));
+    }
+    if (kept) {
+      sub.contacts.push_back(c.scene.contacts[i]);
+    }
+  }
+  return equilibrium_at(sub, equilibrium_region(sub), c.G).equilibrium;
+}
+
+// Dynamic criterion: a direction lowering the CG at first order cannot start from rest (the caller has
+// found no realizable start), and a first-order neutral direction along which a contact separates that
+// every equilibrium needs loaded is not a motion either (at rest its force cannot vanish without an O(1)
+// acceleration, which would be a realizable start): such directions are dropped before the second order
+RayResult eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
+  RayResult r = eval_ray_kinematic(c, S, xi);
+  if (!c.dynamic) {
+    return r;
+  }
+  if (r.kind == RayKind::LowersFirst) {
+    r.kind = RayKind::Inadmissible;
+  } else if ((r.kind == RayKind::LowersSecond || r.kind == RayKind::FlatSecond || r.kind == RayKind::Undecided) &&
+             !held_by_kept(c, S, xi, r.tight)) {
+    r.kind = RayKind::Inadmissible;
   }
   return r;
 }
@@ -639,14 +676,43 @@ StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG) {
 
 
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG) {
+  return stability_at(scene, region, p_WG, Criterion::Kinematic);
+}
+
+
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion) {
   StabilityVerdict out;
   out.p_WG = p_WG;
+  out.criterion = criterion;
   out.equilibrium = equilibrium_at(scene, region, p_WG);
-  const Ctx c = make_ctx(scene, p_WG);
+  const bool dynamic = criterion == Criterion::Dynamic;
+  const Ctx c = [&] {
+    Ctx k = make_ctx(scene, p_WG);
+    k.dynamic = dynamic;
+    return k;
+  }();
+  if (dynamic) {
+    out.inertia_basis = scene.inertia ? "the scene's inertia I_G = " + geom::to_rational_string(*scene.inertia) +
+                                            " kg m^2"
+                                      : "every positive mass and rotational inertia";
+  }
   if (!out.equilibrium.equilibrium) {
     out.stability = Stability::None;
     out.reason = out.equilibrium.reason;
     return out;
+  }
+  if (dynamic) {
+    // a start from rest that admissible forces realize lowers the potential at first order
+    std::vector<DynamicStart> starts = realizable_starts(scene, p_WG, inertia_of(scene), true);
+    if (!starts.empty()) {
+      out.stability = Stability::Unstable;
+      out.reason = starts.front().name + " starts from rest (dynamically realizable for " +
+                   (scene.inertia ? "the given inertia"
+                                  : "I_G = " + geom::to_rational_string(starts.front().I_G) + " kg m^2") +
+                   ")";
+      return out;
+    }
   }
   if (c.quotient) {
     out.neutral.push_back(c.neutral_text);
@@ -976,6 +1042,10 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   out.stability = Stability::Stable;
   out.reason = out.modes.empty() ? "no admissible motion: the body is immobilised at first order"
                                  : "every admissible motion raises the CG";
+  if (dynamic) {
+    out.reason = "no motion can start from rest (none is dynamically realizable), and every first-order "
+                 "neutral motion that the loaded contacts allow raises the CG at second order";
+  }
   if (!out.neutral.empty()) {
     out.reason += " (modulo the neutral slide)";
   }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/stability/dynamic_criterion.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 
 namespace poise::stability {
@@ -102,6 +103,11 @@ struct StabilityVerdict {
   std::vector<SecondOrderSample> second_order;
   /// Index into `modes` of the motion named in `reason` (lowering, or limiting at second order).
   std::optional<std::size_t> deciding_mode;
+  /// The criterion that decided the verdict.
+  Criterion criterion = Criterion::Kinematic;
+  /// Dynamic criterion: for which inertia it decided ("every positive mass and rotational inertia", or the
+  /// scene's I_G); empty for the kinematic criterion.
+  std::string inertia_basis;
 };
 
 /// Second-order stability verdict at the CG p_WG [m, W] (scene.p_WG is ignored).
@@ -119,6 +125,15 @@ StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 
 /// Same, with a precomputed equilibrium region of the scene.
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG);
+
+/// The verdict under the chosen criterion (Kinematic: the overloads above). Dynamic: `unstable` when some
+/// start from rest is realizable (dynamic_realizability.hpp; for the scene's `inertia`, or for some positive
+/// inertia when it has none); otherwise the second-order test of the first-order neutral motions whose
+/// separating contacts can be unloaded (the kept contacts alone hold the body), the first-order lowering
+/// motions being unable to start.
+/// \throws poise::InvalidArgument as above; Dynamic also for more than max_dynamic_contacts contacts.
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion);
 
 bool operator<(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);
 bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);

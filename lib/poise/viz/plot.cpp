@@ -1149,16 +1149,17 @@ std::string layer_colour_svg(const std::string& layer) {
 
 
 
-PlotResults analyse_for_plot(const stability::Scene& scene, const std::optional<geom::Point2>& p_WG) {
+PlotResults analyse_for_plot(const stability::Scene& scene, const std::optional<geom::Point2>& p_WG,
+                             stability::Criterion criterion) {
   PlotResults r;
   r.equilibrium = stability::equilibrium_region(scene);
   try {
-    r.stability = stability::stability_region(scene);
+    r.stability = stability::stability_region(scene, criterion);
   } catch (const InvalidArgument& e) {
     r.stability_missing = e.what();
   }
   if (p_WG) {
-    r.cg = stability::stability_at(scene, r.equilibrium, *p_WG);
+    r.cg = stability::stability_at(scene, r.equilibrium, *p_WG, criterion);
   }
   return r;
 }

@@ -36,7 +36,8 @@ struct PlotResults {
 /// The analysis plot_scene shows: the equilibrium region, the stability region (an InvalidArgument from it is
 /// kept in `stability_missing`) and the verdict at p_WG when given. Callers that already have these (a sweep,
 /// a SceneAnalysis) fill PlotResults themselves.
-PlotResults analyse_for_plot(const stability::Scene& scene, const std::optional<geom::Point2>& p_WG);
+PlotResults analyse_for_plot(const stability::Scene& scene, const std::optional<geom::Point2>& p_WG,
+                             stability::Criterion criterion = stability::Criterion::Kinematic);
 
 /// What to draw besides the scene itself.
 struct PlotOptions {
@@ -45,6 +46,7 @@ struct PlotOptions {
   std::string title;                     ///< default: the scene name
   const SweepResult* sweep = nullptr;    ///< a CG map to draw under the stance (not owned)
   double width_px = 1000;                ///< page width [px] (SVG user units / PNG pixels)
+  stability::Criterion criterion = stability::Criterion::Kinematic;  ///< of the region and the CG's verdict
 };
 
 /// One drawn layer and how many elements (paths, markers, labels) it holds.

@@ -27,6 +27,9 @@ stability::Scene deep_copy(const stability::Scene& s) {
   stability::Scene c = s;
   c.mass = fresh(s.mass);
   c.gravity = fresh(s.gravity);
+  if (c.inertia) {
+    c.inertia = fresh(*s.inertia);
+  }
   for (auto& k : c.contacts) {
     k.p_WC = fresh(k.p_WC);
     k.n_W = fresh(k.n_W);
@@ -86,13 +89,13 @@ GridAxis parse_grid_axis(const std::string& text, const std::string& option) {
 std::size_t SweepResult::count(stability::Stability c) const { return static_cast<std::size_t>(std::count(cls.begin(), cls.end(), c)); }
 
 
-stability::Stability classify_cg(const stability::Scene& scene, const Point2& p_WG) {
-  return stability::stability_at(scene, p_WG).stability;
+stability::Stability classify_cg(const stability::Scene& scene, const Point2& p_WG, stability::Criterion criterion) {
+  return stability::stability_at(scene, stability::equilibrium_region(scene), p_WG, criterion).stability;
 }
 
 
 SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const GridAxis& y, unsigned threads,
-                     const std::function<void(std::size_t, std::size_t)>& progress) {
+                     const std::function<void(std::size_t, std::size_t)>& progress, stability::Criterion criterion) {
   POISE_CHECK_ARG(x.n >= 1 && y.n >= 1, "the grid needs at least one sample per axis");
   SweepResult r;
   r.x = x;
@@ -119,6 +122,8 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
   auto work = [&](unsigned t) {
     try {
       const stability::Scene& s = copies[t];
+      // this worker's own equilibrium region (lazy exact numbers are never shared across threads)
+      const stability::EquilibriumRegion region = stability::equilibrium_region(s);
       GridAxis ax{*geom::parse_exact(ax_text[0]), *geom::parse_exact(ax_text[1]), x.n};
       GridAxis ay{*geom::parse_exact(ay_text[0]), *geom::parse_exact(ay_text[1]), y.n};
       std::vector<FT> xs;
@@ -130,8 +135,12 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
         const FT yj = ay.at(j);
         for (std::size_t i = 0; i < ax.n; ++i) {
           const Point2 G(xs[i], yj);
-          std::optional<stability::Stability> c = classifier.classify(G);
-          r.cls[j * ax.n + i] = c ? *c : stability::stability_at(s, G).stability;
+          // the filtered verdict map decides the kinematic criterion; the dynamic one is decided per CG
+          std::optional<stability::Stability> c;
+          if (criterion == stability::Criterion::Kinematic) {
+            c = classifier.classify(G);
+          }
+          r.cls[j * ax.n + i] = c ? *c : stability::stability_at(s, region, G, criterion).stability;
         }
         done += ax.n;
       }

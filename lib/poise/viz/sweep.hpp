@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/stability/dynamic_criterion.hpp"
 #include "poise/stability/stability_at.hpp"
 
 namespace poise::viz {
@@ -34,12 +35,15 @@ struct SweepResult {
   std::size_t count(stability::Stability c) const;
 };
 
-/// The exact verdict at one CG (stability_at).
-stability::Stability classify_cg(const stability::Scene& scene, const geom::Point2& p_WG);
+/// The exact verdict at one CG (stability_at) under the criterion.
+stability::Stability classify_cg(const stability::Scene& scene, const geom::Point2& p_WG,
+                                 stability::Criterion criterion = stability::Criterion::Kinematic);
 
 /// Classifies every grid point with `threads` worker threads (0: hardware concurrency).
 /// \param[in] progress  called from the calling thread about every 0.1 s with (done, total); may be empty.
+/// \param[in] criterion  the stability criterion of every verdict (stability_at).
 SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const GridAxis& y, unsigned threads = 0,
-                     const std::function<void(std::size_t, std::size_t)>& progress = {});
+                     const std::function<void(std::size_t, std::size_t)>& progress = {},
+                     stability::Criterion criterion = stability::Criterion::Kinematic);
 
 }  // namespace poise::viz

@@ -1,0 +1,440 @@
+// An independent time-stepping oracle for the dynamic criterion, sharing no code with the library (it calls
+// only the public verdict API on the scenes it builds). It simulates the rigid body from rest, slightly
+// perturbed, with its own compliant rigid-contact model in double precision:
+//
+//  * each contact is its pair of full primitives (a body corner, circle or line moving with the body; a ground
+//    point, circle or line), with the exact signed gap and normal of the pair (no linearisation);
+//  * normal force k δ − c v_n ≥ 0 on penetration δ (k = W / 1e-4 m, c critical for the mass), Coulomb friction
+//    through a tangential spring (same k, c) capped at μ F_n (stick below the cap, slip on it);
+//  * semi-implicit Euler, dt = 2e-5 s, for T = 2 s, starting at rest with the contacts compressed so that
+//    their forces are those of the state the verdict claims (the equilibrium witness; for a realizable start,
+//    its forces), then kicked (below);
+//  * "stays": the largest excursion max |G − G0| + r |θ| (r the largest CG-to-contact distance) stays below
+//    5e-3 m; "leaves": it exceeds 5e-2 m; in between is the band (not counted as agreement or disagreement).
+//
+// Compared against stability_at(..., Criterion::Dynamic) for the inertia the simulation uses (scene
+// `inertia`), on random 2–4 contact scenes; verdicts `critical` and `none` are skipped. A `stable` verdict
+// must stay under three random kicks; a realizable start must leave when kicked along its acceleration
+// (1e-3, then 5e-2: the stick spring captures small slips where the rigid problem also has the static
+// solution); a second-order `unstable` is kicked along its mode for 4 s and only reported. Scenes:
+// POISE_DYNAMIC_ORACLE_SCENES (default 40 in CI; the reported run uses 1000).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "poise/geom/exact_input.hpp"
+#include "poise/io/scene_reader.hpp"
+#include "poise/geom/kernel.hpp"
+#include "poise/stability/dynamic_realizability.hpp"
+#include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/stability_at.hpp"
+
+namespace {
+
+namespace st = poise::stability;
+using poise::geom::FT;
+using poise::geom::Point2;
+using poise::geom::Vector2;
+
+struct V2 {
+  double x = 0, y = 0;
+};
+V2 operator+(V2 a, V2 b) { return {a.x + b.x, a.y + b.y}; }
+V2 operator-(V2 a, V2 b) { return {a.x - b.x, a.y - b.y}; }
+V2 operator*(double s, V2 a) { return {s * a.x, s * a.y}; }
+double dot(V2 a, V2 b) { return a.x * b.x + a.y * b.y; }
+double crs(V2 a, V2 b) { return a.x * b.y - a.y * b.x; }
+double norm(V2 a) { return std::sqrt(dot(a, a)); }
+V2 rot(double th, V2 a) { return {std::cos(th) * a.x - std::sin(th) * a.y, std::sin(th) * a.x + std::cos(th) * a.y}; }
+double d(const FT& x) { return CGAL::to_double(x); }
+
+enum class Shape { Corner, Line, Arc };
+
+// one contact as two full primitives; rho signed along the initial unit normal (centre C + rho n)
+struct SimContact {
+  Shape body, ground;
+  double rho_m = 0, rho_f = 0, mu = 0;
+  V2 C0, n0;
+  double spring = 0;  // tangential elastic displacement
+  double preload_n = 0, preload_t = 0;  // contact force at t = 0 along n0 and t0 = (n0_y, −n0_x) [N]
+};
+
+struct Sim {
+  std::vector<SimContact> contacts;
+  double m = 1, I = 1, g = 9.81;
+  V2 G0;
+};
+
+double rho_of(const st::Curve& c) { return c.is_arc() ? d(c.rho) : 0.0; }
+
+Sim make_sim(const st::Scene& s, const Point2& G) {
+  Sim out;
+  out.m = d(s.mass);
+  out.g = d(s.gravity);
+  out.I = d(*s.inertia);
+  out.G0 = {d(G.x()), d(G.y())};
+  for (const st::Contact& c : s.contacts) {
+    SimContact k;
+    V2 n{d(c.n_W.x()), d(c.n_W.y())};
+    k.n0 = (1.0 / norm(n)) * n;
+    k.C0 = {d(c.p_WC.x()), d(c.p_WC.y())};
+    k.body = c.body.is_corner() ? Shape::Corner : c.body.is_line() ? Shape::Line : Shape::Arc;
+    k.ground = c.ground.is_corner() ? Shape::Corner : c.ground.is_line() ? Shape::Line : Shape::Arc;
+    k.rho_m = rho_of(c.body);
+    k.rho_f = rho_of(c.ground);
+    k.mu = d(c.mu);
+    out.contacts.push_back(k);
+  }
+  return out;
+}
+
+// gap, unit normal into the body and the contact point (world) at pose (G, θ)
+struct Pair {
+  double gap;
+  V2 n, P;
+};
+
+Pair geometry(const SimContact& k, V2 G0, V2 G, double th) {
+  auto body_point = [&](V2 X0) { return G + rot(th, X0 - G0); };
+  if (k.ground == Shape::Line) {
+    V2 M = body_point(k.C0 + k.rho_m * k.n0);
+    return {dot(M - k.C0, k.n0) - k.rho_m, k.n0, M - k.rho_m * k.n0};
+  }
+  V2 F0 = k.C0 + k.rho_f * k.n0;
+  if (k.body == Shape::Line) {
+    V2 nw = rot(th, k.n0);
+    V2 P = body_point(k.C0);
+    return {dot(P - F0, nw) + k.rho_f, nw, F0 - k.rho_f * nw};
+  }
+  V2 M = body_point(k.C0 + k.rho_m * k.n0);
+  V2 dv = M - F0;
+  double dist = norm(dv);
+  double sg = k.rho_m > k.rho_f ? 1.0 : -1.0;
+  V2 n = (sg / dist) * dv;
+  return {sg * (dist - std::abs(k.rho_m - k.rho_f)), n, M - k.rho_m * n};
+}
+
+enum class Outcome { Stays, Leaves, Band };
+
+// initial velocity of the CG [m/s] and angular velocity [rad/s]
+struct Kick {
+  V2 v;
+  double w = 0;
+};
+
+Kick random_kick(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  return {{u(rng), u(rng)}, u(rng)};
+}
+
+// a kick of the given size along a twist at the CG (v_G, ω)
+Kick kick_along(V2 v, double w, double size = 1e-3) {
+  double n = std::sqrt(dot(v, v) + w * w);
+  return {(size / n) * v, size * w / n};
+}
+
+// the contacts start compressed so that their forces at t = 0 are f_W (the state the verdict claims: the
+// equilibrium witness, or a realizable start's forces); without it every contact starts unloaded
+void preload(Sim& sim, const std::vector<Vector2>& f_W) {
+  for (std::size_t i = 0; i < sim.contacts.size() && i < f_W.size(); ++i) {
+    SimContact& k = sim.contacts[i];
+    V2 f{d(f_W[i].x()), d(f_W[i].y())};
+    k.preload_n = dot(f, k.n0);
+    k.preload_t = dot(f, V2{k.n0.y, -k.n0.x});
+  }
+}
+
+Outcome simulate(Sim sim, const Kick& kick, double T, double* excursion) {
+  const double W = sim.m * sim.g, k = W / 1e-4, c = 2 * std::sqrt(k * sim.m);
+  const double dt = 2e-5;
+  for (SimContact& s : sim.contacts) {
+    s.spring = -s.preload_t / k;
+  }
+  V2 G = sim.G0, v = kick.v;
+  double th = 0, w = kick.w;
+  double r = 0;
+  for (const SimContact& s : sim.contacts) {
+    r = std::max(r, norm(s.C0 - sim.G0));
+  }
+  double worst = 0;
+  for (double t = 0; t < T; t += dt) {
+    V2 F{0, -W};
+    double tau = 0;
+    for (SimContact& s : sim.contacts) {
+      Pair p = geometry(s, sim.G0, G, th);
+      p.gap -= s.preload_n / k;  // the initial compression
+      if (p.gap >= 0) {
+        s.spring = 0;
+        continue;
+      }
+      V2 rel = p.P - G;
+      V2 vP = v + w * V2{-rel.y, rel.x};
+      V2 tn{p.n.y, -p.n.x};
+      double vn = dot(vP, p.n), vt = dot(vP, tn);
+      double Fn = std::max(0.0, -k * p.gap - c * vn);
+      double Ft = 0;
+      if (s.mu > 0) {
+        s.spring += vt * dt;
+        Ft = -k * s.spring - c * vt;
+        if (std::abs(Ft) > s.mu * Fn) {
+          Ft = std::copysign(s.mu * Fn, Ft);
+          s.spring = -Ft / k;
+        }
+      }
+      V2 f = Fn * p.n + Ft * tn;
+      F = F + f;
+      tau += crs(rel, f);
+    }
+    v = v + (dt / sim.m) * F;
+    w += dt * tau / sim.I;
+    G = G + dt * v;
+    th += dt * w;
+    worst = std::max(worst, norm(G - sim.G0) + r * std::abs(th));
+    if (worst > 5e-2) {
+      break;
+    }
+  }
+  *excursion = worst;
+  return worst < 5e-3 ? Outcome::Stays : worst > 5e-2 ? Outcome::Leaves : Outcome::Band;
+}
+
+// --- random scenes: rational data, unit normals of rational length (Pythagorean directions) ---
+
+struct Gen {
+  std::mt19937_64 rng;
+  explicit Gen(unsigned long seed) : rng(seed) {}
+  long uni(long a, long b) { return std::uniform_int_distribution<long>(a, b)(rng); }
+  FT frac(long a, long b, long den) { return FT(uni(a, b)) / FT(den); }
+
+  st::Scene scene() {
+    static const int dirs[][2] = {{0, 1}, {3, 4}, {-3, 4}, {4, 3}, {-4, 3}, {5, 12}, {-5, 12}, {1, 0}, {-1, 0},
+                                  {12, 5}, {-12, 5}, {0, 1}, {0, 1}};
+    static const char* mus[] = {"0", "1/10", "1/4", "1/2", "1", "2"};
+    st::Scene s;
+    s.mass = FT(1);
+    s.gravity = FT(981) / FT(100);
+    s.inertia = frac(2, 20, 40);  // 1/20 … 1/2 kg m²
+    const long n = uni(2, 4);
+    for (long i = 0; i < n; ++i) {
+      st::Contact c;
+      c.id = "c" + std::to_string(i + 1);
+      c.p_WC = Point2(frac(-8, 8, 8), frac(-4, 4, 8));
+      const auto& dd = dirs[uni(0, 12)];
+      c.n_W = Vector2(dd[0], dd[1]);
+      c.mu = *poise::geom::parse_exact(mus[uni(0, 5)]);
+      // body: corner or convex arc; ground: line, convex or concave arc (local non-penetration)
+      long b = uni(0, 3), gnd = uni(0, 3);
+      FT rm = FT(uni(1, 5)) / FT(5), rf = FT(uni(1, 6)) / FT(2);
+      c.body = b == 0 ? st::Curve::arc(rm) : st::Curve::corner();
+      if (gnd <= 1) {
+        c.ground = st::Curve::line();
+      } else if (gnd == 2) {
+        c.ground = st::Curve::arc(-rf);  // convex ground (a fingertip, a hump)
+        if (b == 3) {
+          c.body = st::Curve::line();  // a flat face of the body on it
+        }
+      } else {
+        c.ground = c.body.is_arc() && !(rm < rf) ? st::Curve::line() : st::Curve::arc(rf);
+      }
+      s.contacts.push_back(c);
+    }
+    return s;
+  }
+};
+
+long env_scenes(long dflt) {
+  const char* e = std::getenv("POISE_DYNAMIC_ORACLE_SCENES");
+  return e ? std::max(1L, std::atol(e)) : dflt;
+}
+
+}  // namespace
+
+TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper on random scenes",
+          "[tools][random][oracle][dynamic]") {
+  Gen g(27182818);
+  std::mt19937_64 kick_rng(1618);
+  const long n_scenes = env_scenes(40);
+  long stable_stays = 0, stable_leaves = 0, stable_band = 0, unstable_leaves = 0, unstable_stays = 0,
+       unstable_band = 0, second_leaves = 0, second_stays = 0, second_band = 0, skipped = 0,
+       kinematic_unstable_dynamic_stable = 0, kinematic_mode_kicked = 0, needed_big_kick = 0, scenes_used = 0;
+  std::ostringstream failures;
+  int printed = 0;
+  for (long sc = 0; sc < n_scenes; ++sc) {
+    // draw until the scene has an equilibrium strip with room inside
+    st::Scene scene;
+    st::EquilibriumRegion region;
+    for (int tries = 0; tries < 200; ++tries) {
+      scene = g.scene();
+      region = st::equilibrium_region(scene);
+      if (region.kind != st::EquilibriumRegion::Kind::Empty && region.kind != st::EquilibriumRegion::Kind::Line) {
+        break;
+      }
+    }
+    if (region.kind == st::EquilibriumRegion::Kind::Empty || region.kind == st::EquilibriumRegion::Kind::Line) {
+      continue;
+    }
+    ++scenes_used;
+    // a CG strictly inside: s between the bounds (or near the contacts when unbounded), height −0.5 … 1.5
+    const FT lo = region.s_lo ? *region.s_lo : region.s_of(scene.contacts.front().p_WC) - FT(2);
+    const FT hi = region.s_hi ? *region.s_hi : lo + FT(4);
+    const FT sG = lo + (hi - lo) * g.frac(1, 19, 20);
+    const Point2 G = region.point_on_bound(sG) + Vector2(0, g.frac(-4, 12, 8));
+    st::StabilityVerdict dyn = st::stability_at(scene, region, G, st::Criterion::Dynamic);
+    if (dyn.stability != st::Stability::Stable && dyn.stability != st::Stability::Unstable) {
+      ++skipped;
+      continue;
+    }
+    Sim sim = make_sim(scene, G);
+    preload(sim, dyn.equilibrium.f_W);
+    double excursion = 0;
+    std::string how;
+    Outcome o = Outcome::Stays;
+    bool second_order = false;
+    if (dyn.stability == st::Stability::Stable) {
+      // every one of three random kicks must stay
+      for (int r = 0; r < 3 && o == Outcome::Stays; ++r) {
+        double e = 0;
+        o = simulate(sim, random_kick(kick_rng), 2.0, &e);
+        excursion = std::max(excursion, e);
+      }
+      how = "3 random kicks";
+      st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
+      if (o == Outcome::Stays && kin.stability == st::Stability::Unstable) {
+        // the kinematic criterion's lowering motion as the kick (rotation about its pole, both senses)
+        if (kin.deciding_mode && kin.modes[*kin.deciding_mode].pole_W) {
+          const Point2& O = *kin.modes[*kin.deciding_mode].pole_W;
+          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
+          for (double sg : {1.0, -1.0}) {
+            double e = 0;
+            Outcome ok = simulate(sim, kick_along(sg * V2{-r.y, r.x}, sg), 2.0, &e);
+            excursion = std::max(excursion, e);
+            o = ok == Outcome::Stays ? o : ok;
+          }
+          how += " and the kinematic lowering motion about its pole";
+          kinematic_mode_kicked += o == Outcome::Stays;
+        }
+        kinematic_unstable_dynamic_stable += o == Outcome::Stays;
+      }
+    } else {
+      std::vector<st::DynamicStart> starts = st::realizable_starts(scene, G, st::inertia_of(scene), true);
+      if (!starts.empty()) {
+        // first order: kick along the realizable start's acceleration
+        // first order: kick along the realizable start's acceleration; the stick spring captures a 1e-3 slip
+        // where the rigid problem also has the static solution (non-unique), so a 5e-2 kick is tried next
+        const auto& z = starts.front().zeta_G;
+        preload(sim, starts.front().f_W);
+        o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2])), 2.0, &excursion);
+        how = "kick 1e-3 along the realizable start";
+        if (o != Outcome::Leaves) {
+          o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2]), 5e-2), 2.0, &excursion);
+          how = "kick 5e-2 along the realizable start";
+          needed_big_kick += o == Outcome::Leaves;
+        }
+      } else {
+        // second order: along the deciding mode (rotation about its pole, both senses), else random kicks
+        second_order = true;
+        o = Outcome::Stays;
+        std::vector<Kick> kicks;
+        if (dyn.deciding_mode && dyn.modes[*dyn.deciding_mode].pole_W) {
+          const Point2& O = *dyn.modes[*dyn.deciding_mode].pole_W;
+          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
+          kicks = {kick_along(V2{-r.y, r.x}, 1), kick_along(V2{r.y, -r.x}, -1)};
+        } else {
+          kicks = {random_kick(kick_rng), random_kick(kick_rng), random_kick(kick_rng)};
+        }
+        for (const Kick& kk : kicks) {
+          double e = 0;
+          Outcome ok = simulate(sim, kk, 4.0, &e);
+          excursion = std::max(excursion, e);
+          if (ok == Outcome::Leaves || (ok == Outcome::Band && o == Outcome::Stays)) {
+            o = ok;
+          }
+        }
+        how = "kicks along the second-order lowering mode, 4 s";
+      }
+    }
+    const bool stable = dyn.stability == st::Stability::Stable;
+    if (stable) {
+      (o == Outcome::Stays ? stable_stays : o == Outcome::Leaves ? stable_leaves : stable_band)++;
+    } else if (!second_order) {
+      (o == Outcome::Leaves ? unstable_leaves : o == Outcome::Stays ? unstable_stays : unstable_band)++;
+    } else {
+      (o == Outcome::Leaves ? second_leaves : o == Outcome::Stays ? second_stays : second_band)++;
+    }
+    const bool disagree = (stable && o == Outcome::Leaves) || (!stable && !second_order && o == Outcome::Stays);
+    if (disagree && printed++ < 20) {
+      failures << "scene " << sc << " G (" << poise::geom::to_rational_string(G.x()) << ", "
+               << poise::geom::to_rational_string(G.y()) << ") I_G " << poise::geom::to_rational_string(*scene.inertia)
+               << ": dynamic " << st::to_string(dyn.stability) << " (" << dyn.reason << "), " << how << ", excursion "
+               << excursion << "; contacts:";
+      for (const auto& c : scene.contacts) {
+        failures << " [C=(" << poise::geom::to_rational_string(c.p_WC.x()) << ","
+                 << poise::geom::to_rational_string(c.p_WC.y()) << ") n=(" << poise::geom::to_rational_string(c.n_W.x())
+                 << "," << poise::geom::to_rational_string(c.n_W.y()) << ") mu=" << poise::geom::to_rational_string(c.mu)
+                 << " body=" << (c.body.is_corner() ? "corner" : c.body.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.body.rho))
+                 << " ground="
+                 << (c.ground.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.ground.rho)) << "]";
+      }
+      failures << "\n";
+    }
+  }
+  std::ostringstream counts;
+  counts << n_scenes << " random scenes (" << scenes_used << " with an equilibrium strip), one CG each: dynamic "
+         << "stable & stays " << stable_stays << ", stable & leaves " << stable_leaves << ", stable in band "
+         << stable_band << "; unstable (realizable start) & leaves " << unstable_leaves << ", & stays "
+         << unstable_stays << ", in band " << unstable_band << " (" << needed_big_kick
+         << " of the leaving ones only with the 5e-2 kick); unstable at second order & leaves "
+         << second_leaves << ", & stays " << second_stays << ", in band " << second_band
+         << "; critical/none skipped " << skipped << "; kinematically unstable but dynamically stable and staying "
+         << kinematic_unstable_dynamic_stable << " (" << kinematic_mode_kicked
+         << " of them also kicked along the kinematic lowering motion)"
+         << " (band: excursion 5e-3 … 5e-2 m; 2 s, 4 s at second order)";
+  WARN(counts.str());
+  INFO(failures.str());
+  // The reported 1000-scene run (README) has one disagreement each way (1 of 800 `stable` verdicts leaves,
+  // 1 of 182 realizable starts stays even under the 5e-2 kick; the failure message lists such scenes). The
+  // bounds allow that rate with a margin, so a regression of either side fails; second-order verdicts (the
+  // thesis' test kept for first-order neutral motions) are reported only.
+  const long stable_all = stable_stays + stable_leaves + stable_band;
+  const long start_all = unstable_leaves + unstable_stays + unstable_band;
+  CHECK(stable_leaves * 100 <= stable_all);
+  CHECK(unstable_stays * 50 <= start_all);
+  CHECK(stable_stays + unstable_leaves >= n_scenes / 4);
+}
+
+
+TEST_CASE("dynamic criterion: the examples/ladder scenes (file reading, inertia, both criteria)", "[tools][dynamic]") {
+  auto read = [](const char* name) {
+    return poise::io::read_scene_file(std::string(POISE_SOURCE_DIR) + "/examples/ladder/" + name).scene;
+  };
+  auto verdict = [](const st::Scene& s, st::Criterion c) {
+    return st::stability_at(s, st::equilibrium_region(s), *s.p_WG, c).stability;
+  };
+  // the ladder (tests/stability/dynamic_realizability.cpp derives both): unstable by the rock on the top,
+  // stable dynamically
+  st::Scene ladder = read("ladder.json");
+  CHECK_FALSE(ladder.inertia.has_value());
+  CHECK(verdict(ladder, st::Criterion::Kinematic) == st::Stability::Unstable);
+  CHECK(verdict(ladder, st::Criterion::Dynamic) == st::Stability::Stable);
+  // the rod between walls: the free slide, under both
+  st::Scene rod = read("rod_between_walls.json");
+  CHECK(verdict(rod, st::Criterion::Kinematic) == st::Stability::Unstable);
+  CHECK(verdict(rod, st::Criterion::Dynamic) == st::Stability::Unstable);
+  // the box on the incline carries its inertia 1/6 kg m² (a unit square about its centre)
+  st::Scene box = read("box_on_incline.json");
+  REQUIRE(box.inertia.has_value());
+  CHECK(*box.inertia == FT(1) / FT(6));
+  CHECK(st::stability_at(box, st::equilibrium_region(box), *box.p_WG, st::Criterion::Dynamic).inertia_basis ==
+        "the scene's inertia I_G = 1/6 kg m^2");
+  CHECK(verdict(box, st::Criterion::Dynamic) == st::Stability::Stable);
+  // the pinched blocks: parallel fingers let it slide out; the converging ones hold it
+  CHECK(verdict(read("pinched_parallel.json"), st::Criterion::Dynamic) == st::Stability::Unstable);
+  CHECK(verdict(read("pinched_converging.json"), st::Criterion::Dynamic) == st::Stability::Stable);
+}
