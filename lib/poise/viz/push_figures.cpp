@@ -191,7 +191,7 @@ std::vector<std::string> write_push_figures(const sim::PushScenario& sc, const s
     c.equal_aspect = true;
     c.note = note;
     Series poly;
-    poly.label = "support polygon at the push";
+    poly.label = "support at push";
     poly.colour = kBlack;
     for (const auto& p : r.initial_support) {
       poly.x.push_back(p.x());
