@@ -1,7 +1,7 @@
 find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-# same imported target as dyn's, so that poiseConfig's find_dependency block provides it to consumers
+# the same imported target as dyn's, which the installed package config recreates for consumers
 if(NOT TARGET PkgConfig::URDFDOM)
   pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 endif()
