@@ -65,16 +65,6 @@ Rgb class_colour(stability::Stability c) {
   return {0.5, 0.5, 0.5};
 }
 
-CgClass cg_class_of(stability::Stability s) {
-  switch (s) {
-    case stability::Stability::Stable: return CgClass::Stable;
-    case stability::Stability::Critical: return CgClass::Critical;
-    case stability::Stability::Unstable: return CgClass::Unstable;
-    case stability::Stability::None: return CgClass::None;
-  }
-  return CgClass::None;
-}
-
 // one motion mode, in doubles
 struct ModeD {
   std::string name;
@@ -346,7 +336,7 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
   if (o.p_WG) {
     POISE_CHECK_ARG(results.cg.has_value(), "plot_scene: a CG to mark needs its verdict in PlotResults::cg");
     const stability::StabilityVerdict& v = *results.cg;
-    d.cg_class = cg_class_of(v.stability);
+    d.cg_class = v.stability;
     d.cg_reason = v.reason;
     // the mode that decided the verdict, when it has an inflection circle the region did not already show
     if (v.deciding_mode && *v.deciding_mode < v.modes.size()) {
