@@ -1,12 +1,10 @@
 #include "poise/viz/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <optional>
-#include <chrono>
-#include <thread>
 
 #include "poise/core/check.hpp"
+#include "poise/core/parallel.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/analysis.hpp"
 
@@ -99,69 +97,46 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
   r.y = y;
   const std::size_t total = x.n * y.n;
   r.cls.assign(total, stability::Stability::None);
-  if (threads == 0) {
-    threads = std::max(1u, std::thread::hardware_concurrency());
-  }
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
-  // one analysis; rows are handed out one at a time; each worker has its own scene copy and grid axes
+  // one analysis; rows are the tasks of the worker pool. Worker threads touch no shared lazy number: each
+  // worker w has its own deep copy of the scene and its own grid axes, rebuilt from the axes' exact text
   const stability::SceneAnalysis analysis = stability::analyse(scene);
   const stability::StabilityClassifier& classifier = analysis.stability;
-  std::atomic<std::size_t> next_row{0}, done{0};
-  std::atomic<bool> failed{false};
-  std::vector<std::exception_ptr> errors(threads);
+  const unsigned workers = worker_count(threads, y.n);
   std::vector<stability::Scene> copies;
-  copies.reserve(threads);
-  for (unsigned t = 0; t < threads; ++t) {
+  copies.reserve(workers);
+  for (unsigned w = 0; w < workers; ++w) {
     copies.push_back(deep_copy(scene));
   }
   const std::string ax_text[2] = {geom::to_rational_string(x.a), geom::to_rational_string(x.b)};
   const std::string ay_text[2] = {geom::to_rational_string(y.a), geom::to_rational_string(y.b)};
-  auto work = [&](unsigned t) {
-    try {
-      const stability::Scene& s = copies[t];
+  struct Axes {
+    GridAxis ay;
+    std::vector<FT> xs;
+  };
+  std::vector<std::optional<Axes>> axes(workers);  // built by the worker itself on its first row
+  auto row = [&](unsigned w, std::size_t j) {
+    if (!axes[w]) {
       GridAxis ax{*geom::parse_exact(ax_text[0]), *geom::parse_exact(ax_text[1]), x.n};
-      GridAxis ay{*geom::parse_exact(ay_text[0]), *geom::parse_exact(ay_text[1]), y.n};
-      std::vector<FT> xs;
-      xs.reserve(ax.n);
+      Axes a{GridAxis{*geom::parse_exact(ay_text[0]), *geom::parse_exact(ay_text[1]), y.n}, {}};
+      a.xs.reserve(ax.n);
       for (std::size_t i = 0; i < ax.n; ++i) {
-        xs.push_back(ax.at(i));
+        a.xs.push_back(ax.at(i));
       }
-      for (std::size_t j = next_row++; j < ay.n; j = next_row++) {
-        const FT yj = ay.at(j);
-        for (std::size_t i = 0; i < ax.n; ++i) {
-          const Point2 G(xs[i], yj);
-          std::optional<stability::Stability> c = classifier.classify(G);
-          r.cls[j * ax.n + i] = c ? *c : stability::stability_at(s, G).stability;
-        }
-        done += ax.n;
-      }
-    } catch (...) {
-      errors[t] = std::current_exception();
-      failed = true;
-      next_row = y.n;  // the others stop at their next row
+      axes[w] = std::move(a);
+    }
+    const stability::Scene& s = copies[w];
+    const FT yj = axes[w]->ay.at(j);
+    for (std::size_t i = 0; i < x.n; ++i) {
+      const Point2 G(axes[w]->xs[i], yj);
+      std::optional<stability::Stability> c = classifier.classify(G);
+      r.cls[j * x.n + i] = c ? *c : stability::stability_at(s, G).stability;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) {
-    pool.emplace_back(work, t);
-  }
+  std::function<void(std::size_t, std::size_t)> rows_done;
   if (progress) {
-    while (done.load() < total && !failed.load()) {
-      progress(done.load(), total);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    rows_done = [&](std::size_t done, std::size_t) { progress(done * x.n, total); };
   }
-  for (auto& th : pool) {
-    th.join();
-  }
-  for (const auto& e : errors) {
-    if (e) {
-      std::rethrow_exception(e);
-    }
-  }
-  if (progress) {
-    progress(total, total);
-  }
+  parallel_for(y.n, threads, row, rows_done);
   return r;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // CG sweep: the verdict of scene-format.md (stable / critical / unstable / none) on a grid of CG positions,
 // exact at every grid point. The scene is analysed once (stability/analysis.hpp); every grid point is then
-// classified by the filtered verdict map, in parallel (std::thread). Worker threads touch no shared lazy
+// classified by the filtered verdict map, on core/parallel's worker pool. Worker threads touch no shared lazy
 // CGAL number: the classifier's exact path reads GMP copies, and the grid coordinates and any fallback
 // verdict (stability_at where the map is unresolved) use the thread's own deep copy of the scene.
 
@@ -37,7 +37,7 @@ struct SweepResult {
 /// The exact verdict at one CG (stability_at).
 stability::Stability classify_cg(const stability::Scene& scene, const geom::Point2& p_WG);
 
-/// Classifies every grid point with `threads` worker threads (0: hardware concurrency).
+/// Classifies every grid point on the worker pool, one grid row per task (threads = 0: all hardware threads).
 /// \param[in] progress  called from the calling thread about every 0.1 s with (done, total); may be empty.
 SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const GridAxis& y, unsigned threads = 0,
                      const std::function<void(std::size_t, std::size_t)>& progress = {});
