@@ -11,7 +11,7 @@
 
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
-#include "poise/io/stance_builder.hpp"
+#include "poise/io/scene_document.hpp"
 
 namespace poise::io {
 
@@ -236,7 +236,7 @@ class Reader : public JsonChecker {
     if (format->kind != Kind::String || format->text != kFormatTag) {
       fail("format", tag, describe_json(*format));
     }
-    warn_unknown(root, "", {"format", "name", "mass", "gravity", "contacts", "applied", "cg"});
+    warn_unknown(root, "", {"format", "name", "mass", "gravity", "contacts", "applied", "cg", "terrain", "feet"});
     Scene s;
     s.name = default_name;
     if (const JsonValue* name = root.find("name")) {
@@ -251,7 +251,16 @@ class Reader : public JsonChecker {
     if (const JsonValue* g = root.find("gravity")) {
       s.gravity = positive(*g, "gravity");
     }
-    const JsonValue& contacts = require(root, "", "contacts", "an array of contacts (may be empty)");
+    // with terrain + feet the builder derives the contacts, so the given ones may be left out
+    static const JsonValue no_contacts = [] {
+      JsonValue v;
+      v.kind = Kind::Array;
+      return v;
+    }();
+    const bool builders = root.find("terrain") || root.find("feet");
+    const JsonValue& contacts = builders && !root.find("contacts")
+                                    ? no_contacts
+                                    : require(root, "", "contacts", "an array of contacts (may be empty)");
     if (contacts.kind != Kind::Array) {
       fail("contacts", "an array of contacts (may be empty)", describe_json(contacts));
     }
@@ -292,18 +301,19 @@ std::string default_scene_name(const std::string& source_name) {
 }  // namespace
 
 
-SceneReadResult read_scene_string(const std::string& text, const std::string& source_name) {
-  JsonValue root = parse_json_exact(text, source_name);
-  // terrain + feet (stance_builder.hpp): the builder reads its fields and hands the rest back to this reader
-  if (root.kind == Kind::Object && (root.find("terrain") || root.find("feet"))) {
-    return read_scene_with_builders_string(text, source_name).read;
-  }
+SceneReadResult read_scene_document(const JsonValue& root, const std::string& source_name) {
   Reader reader(source_name);
   SceneReadResult r;
   r.scene = reader.scene(root, default_scene_name(source_name));
   r.warnings = std::move(reader.warnings);
   r.notes = std::move(reader.notes);
   return r;
+}
+
+
+SceneReadResult read_scene_string(const std::string& text, const std::string& source_name) {
+  // terrain + feet (stance_builder.hpp) are read on the same parsed document
+  return build_scene_document(parse_json_exact(text, source_name), source_name).read;
 }
 
 

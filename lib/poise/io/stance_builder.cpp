@@ -8,6 +8,7 @@
 
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
+#include "poise/io/scene_document.hpp"
 
 namespace poise::io {
 
@@ -24,7 +25,7 @@ using Kind = JsonValue::Kind;
 std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
 std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
 
-// JSON string literal with escapes (full length: this text is re-read, not shown)
+// JSON string literal with escapes, in full (a contact id in a message)
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (unsigned char ch : s) {
@@ -46,31 +47,6 @@ std::string json_string(const std::string& s) {
     }
   }
   return out + "\"";
-}
-
-// the document back as JSON text; numbers keep their literal text, so nothing is rounded
-std::string to_text(const JsonValue& v) {
-  switch (v.kind) {
-    case Kind::Null: return "null";
-    case Kind::Bool: return v.boolean ? "true" : "false";
-    case Kind::Number: return v.text;
-    case Kind::String: return json_string(v.text);
-    case Kind::Array: {
-      std::string out = "[";
-      for (std::size_t i = 0; i < v.items.size(); ++i) {
-        out += (i ? "," : "") + to_text(v.items[i]);
-      }
-      return out + "]";
-    }
-    case Kind::Object: {
-      std::string out = "{";
-      for (std::size_t i = 0; i < v.members.size(); ++i) {
-        out += (i ? "," : "") + json_string(v.members[i].first) + ":" + to_text(v.members[i].second);
-      }
-      return out + "}";
-    }
-  }
-  return "null";
 }
 
 // a rational within ~1e-16 (relative) of sqrt(x), x > 0; exact when x is a rational square
@@ -439,12 +415,11 @@ void finish_lines(std::vector<Piece>& pieces, const StanceGeometry& g) {
 }  // namespace
 
 
-BuiltScene read_scene_with_builders_string(const std::string& text, const std::string& source_name) {
-  JsonValue root = parse_json_exact(text, source_name);
+BuiltScene build_scene_document(const JsonValue& root, const std::string& source_name) {
   const JsonValue* terrain = root.kind == Kind::Object ? root.find("terrain") : nullptr;
   const JsonValue* feet = root.kind == Kind::Object ? root.find("feet") : nullptr;
   if (!terrain && !feet) {
-    return BuiltScene{read_scene_string(text, source_name), {}};
+    return BuiltScene{read_scene_document(root, source_name), {}};
   }
   Builder b(source_name);
   if (!terrain) {
@@ -453,22 +428,8 @@ BuiltScene read_scene_with_builders_string(const std::string& text, const std::s
   if (!feet) {
     b.fail("feet", "an array of feet (terrain needs feet)", "missing");
   }
-  // the core fields go through the reader; the builder's fields are taken out first
-  JsonValue core = root;
-  core.members.clear();
-  bool has_contacts = false;
-  for (const auto& m : root.members) {
-    if (m.first != "terrain" && m.first != "feet") {
-      core.members.push_back(m);
-      has_contacts = has_contacts || m.first == "contacts";
-    }
-  }
-  if (!has_contacts) {
-    JsonValue empty;
-    empty.kind = Kind::Array;
-    core.members.emplace_back("contacts", empty);
-  }
-  BuiltScene out{read_scene_string(to_text(core), source_name), {}};
+  // the core fields first (the given contacts come before the derived ones)
+  BuiltScene out{read_scene_document(root, source_name), {}};
   // terrain: one piece or an array of pieces
   std::vector<Piece> pieces;
   if (terrain->kind == Kind::Array) {
@@ -502,6 +463,11 @@ BuiltScene read_scene_with_builders_string(const std::string& text, const std::s
     out.read.notes.push_back(std::move(n));
   }
   return out;
+}
+
+
+BuiltScene read_scene_with_builders_string(const std::string& text, const std::string& source_name) {
+  return build_scene_document(parse_json_exact(text, source_name), source_name);
 }
 
 
