@@ -16,7 +16,8 @@ JOBS=${POISE_JOBS:-$(nproc)}
 # names /usr/include/libqhull_r as an include directory without depending on it
 PACKAGES=(cmake g++ make pkg-config ccache
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
-  libbenchmark-dev libcairo2-dev libmujoco-dev libqhull-dev liburdfdom-dev libglpk-dev librsvg2-bin)
+  libbenchmark-dev libcairo2-dev libmujoco-dev libqhull-dev liburdfdom-dev libglpk-dev librsvg2-bin
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 
 install_missing() {
   local missing=()

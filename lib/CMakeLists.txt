@@ -30,6 +30,13 @@ foreach(m IN LISTS POISE_ALL_MODULES)
 endforeach()
 set(POISE_MODULES ${POISE_MODULES} PARENT_SCOPE)
 
+# Python bindings (lib/poise/python: the package poise in build/python/), needing the statics and dynamics
+option(POISE_BUILD_PYTHON "build the Python bindings (pybind11)" ON)
+if(POISE_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/poise/python/CMakeLists.txt
+   AND io IN_LIST POISE_MODULES AND dyn IN_LIST POISE_MODULES AND gait IN_LIST POISE_MODULES)
+  add_subdirectory(poise/python)
+endif()
+
 # umbrella target
 add_library(poise_poise INTERFACE)
 add_library(poise::poise ALIAS poise_poise)
