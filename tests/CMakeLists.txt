@@ -33,7 +33,7 @@ foreach(m IN LISTS POISE_MODULES)
 endforeach()
 
 # suites that are not one module's: CLI end-to-end tests, installed-package consumer
-foreach(d IN ITEMS tools cli install)
+foreach(d IN ITEMS tools cli install python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

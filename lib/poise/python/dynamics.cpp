@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -120,7 +121,7 @@ void bind_dynamics(py::module_& m) {
     Eigen::VectorXd tau = floating ? dyn::floating_base_inverse_dynamics(md, d, q, qd, qdd)
                                    : dyn::inverse_dynamics(md, d, q, qd, qdd);
     Eigen::VectorXd acc = floating ? d.qdd : qdd;
-    return py::make_tuple(tau, Eigen::VectorXd(d.joint_reaction), acc);
+    return std::make_tuple(tau, Eigen::VectorXd(d.joint_reaction), acc);  // converted after the GIL is back
   });
   m.def("_gravity_torque", [](const dyn::Model& md, const Eigen::VectorXd& q) {
     check_size(q, md, "q");

@@ -177,7 +177,7 @@ void bind_statics(py::module_& m) {
   });
   m.def("_certify_json", [](const std::vector<std::shared_ptr<PyScene>>& scenes, const std::vector<std::string>& box) {
     if (scenes.empty()) {
-      throw py::value_error("scenes: expected at least one scene, found none");
+      throw InvalidArgument("scenes: expected at least one scene, found none");
     }
     if (box.size() != 4) {
       throw py::value_error("box: expected four numbers (x_min, y_min, x_max, y_max), found " +
