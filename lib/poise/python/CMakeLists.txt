@@ -12,6 +12,12 @@ pybind11_add_module(poise_python NO_EXTRAS module.cpp statics.cpp dynamics.cpp)
 target_link_libraries(poise_python PRIVATE poise_io poise_stability poise_dyn poise_gait poise_warnings)
 set_target_properties(poise_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${POISE_PYTHON_DIR}/poise)
+# push recovery needs the MuJoCo plant (module sim)
+if(TARGET poise_sim)
+  target_sources(poise_python PRIVATE push.cpp)
+  target_link_libraries(poise_python PRIVATE poise_sim)
+  target_compile_definitions(poise_python PRIVATE POISE_PYTHON_PUSH)
+endif()
 # the pure-Python layer next to the extension (copied at build time so edits reach build/python)
 add_custom_command(TARGET poise_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/poise/__init__.py

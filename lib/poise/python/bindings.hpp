@@ -11,5 +11,7 @@ std::mutex& engine_mutex();
 
 void bind_statics(pybind11::module_& m);
 void bind_dynamics(pybind11::module_& m);
+/// Push recovery (when the sim module is built: POISE_PYTHON_PUSH).
+void bind_push(pybind11::module_& m);
 
 }  // namespace poise::python

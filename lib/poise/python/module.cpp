@@ -6,6 +6,9 @@
 #include "poise/dyn/model_io.hpp"
 #include "poise/gait/walker_spec.hpp"
 #include "poise/io/scene_reader.hpp"
+#ifdef POISE_PYTHON_PUSH
+#include "poise/sim/push_spec.hpp"
+#endif
 
 namespace py = pybind11;
 
@@ -46,6 +49,10 @@ PYBIND11_MODULE(_core, m) {
       raise_input(e.what(), e.file(), e.json_path(), e.expected(), e.found());
     } catch (const poise::gait::SpecError& e) {
       raise_input(e.what(), e.file(), e.json_path(), e.expected(), e.found());
+#ifdef POISE_PYTHON_PUSH
+    } catch (const poise::sim::PushSpecError& e) {
+      raise_input(e.what(), e.file(), e.json_path(), e.expected(), e.found());
+#endif
     } catch (const poise::dyn::ModelFileError& e) {
       raise_input(e.what(), e.file, e.field, e.expected, e.found);
     } catch (const poise::InvalidArgument& e) {
@@ -56,4 +63,10 @@ PYBIND11_MODULE(_core, m) {
   });
   poise::python::bind_statics(m);
   poise::python::bind_dynamics(m);
+#ifdef POISE_PYTHON_PUSH
+  poise::python::bind_push(m);
+  m.attr("has_push") = true;
+#else
+  m.attr("has_push") = false;
+#endif
 }

@@ -40,7 +40,7 @@ __all__ = [
     "flat", "stairs", "incline", "circle", "point_foot", "flat_foot", "arc_foot",
     "equilibrium_region", "stability_region", "region", "check", "certify", "classify", "Verdict",
     "exact", "to_exact_text", "Model", "inverse_dynamics", "forward_dynamics", "gravity_torque",
-    "generalized_inertia", "walk", "limit_cycle",
+    "generalized_inertia", "walk", "limit_cycle", "push", "has_push",
     "InputError", "InvalidArgument", "InexactInputError",
 ]
 
@@ -542,3 +542,37 @@ def limit_cycle(spec, period=1, warmup_steps=10):
     ``warmup_steps`` steps) and its Floquet multipliers, as ``poise walk --limit-cycle``."""
     text, is_path = _spec_arg(spec)
     return LimitCycle(_core._limit_cycle(text, is_path, int(period), int(warmup_steps)))
+
+
+# ------------------------------------------------------------------------------------------ push recovery
+has_push = _core.has_push  # False when poise was built without the MuJoCo plant (module sim)
+
+
+class PushResult:
+    """A push-recovery run (``poise push --json`` fields, SI units, W): ``recovered``, ``fall_reason``,
+    ``fall_time`` [s] or None, ``recovery_time`` [s after the push start] or None, ``peak_com_excursion`` [m],
+    ``min_vzmp_margin`` [m], ``friction_violations``, ``statics_left_at`` [s] or None (first time the CoM
+    left the exact equilibrium strip), ``impulse`` [N s], ``mass`` [kg], ``com_height`` [m]; logged samples
+    (one per control step) as NumPy arrays: ``t`` [s], ``p_WG``/``v_WG`` (N x 3) [m, m/s], ``L_W`` (N x 3)
+    [kg m/s], ``vzmp`` (N x 2) [m], ``vzmp_margin`` (N, NaN without normal force) [m], ``f_contact_W``
+    (N x 3) [N], ``tau`` (N x joints) [N m]."""
+
+    def __init__(self, d):
+        self.__dict__.update(d)
+
+    def __repr__(self):
+        return f"<poise.PushResult {self.name!r} {self.controller}: recovered={self.recovered}>"
+
+
+def push(spec, controller=None):
+    """Runs a push-recovery experiment of the biped (poise-push/1 spec: file path, JSON text or dict; the
+    MuJoCo plant and a poise::ctrl controller), as ``poise push``. ``controller`` overrides the spec's:
+    "momentum", "posture_hold" or "capture_point". Raises InputError on a bad spec. Relative model paths in
+    text/dict specs resolve against the current directory."""
+    if not has_push:
+        raise RuntimeError("poise was built without push recovery (module sim / MuJoCo)")
+    if isinstance(spec, dict):
+        text, is_path = json.dumps(spec), False
+    else:
+        text, is_path = _spec_arg(spec)
+    return PushResult(_core._push(text, is_path, os.getcwd(), controller or ""))
