@@ -4,6 +4,7 @@
 // touch them at once. Frame W, metres, newtons.
 #include "bindings.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -204,6 +205,35 @@ void bind_statics(py::module_& m) {
     }
     const stability::Certificate c = stability::certify(list, b);
     return dump(io::certificate_json(reads, files, b, c));
+  });
+  // C++ baselines of bench/python (the same library calls as check_json/classify, timed inside C++)
+  m.def("_cpp_check_seconds", [](PyScene& s, const std::string& x, const std::string& y, int n) {
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lock(engine_mutex());
+    const geom::Point2 G(exact_arg(x, "cg[0]"), exact_arg(y, "cg[1]"));
+    const auto& region = s.equilibrium_region();
+    std::size_t bytes = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      const auto v = stability::stability_at(s.built.read.scene, region, G);
+      bytes += io::check_json(s.built.read, s.source, G, region, v).dump().size();
+    }
+    const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
+    return bytes > 0 ? dt.count() : -1.0;
+  });
+  m.def("_cpp_classify_seconds", [](PyScene& s, py::array_t<double, py::array::c_style | py::array::forcecast> cgs) {
+    const py::ssize_t n = cgs.shape(0);
+    const double* in = cgs.data();
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lock(engine_mutex());
+    const stability::SceneAnalysis& a = s.analysed();
+    std::vector<stability::Stability> out(static_cast<std::size_t>(n));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (py::ssize_t i = 0; i < n; ++i) {
+      out[static_cast<std::size_t>(i)] = a.classify(geom::Point2{geom::FT{in[2 * i]}, geom::FT{in[2 * i + 1]}});
+    }
+    const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
+    return dt.count();
   });
   m.def("_parse_exact", [](const std::string& text) -> std::optional<std::string> {
     py::gil_scoped_release nogil;
