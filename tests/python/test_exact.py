@@ -68,3 +68,12 @@ def test_decimal_text_is_the_decimal():
     got = [poise.contacts(poise.scene(contacts=[dict(base, friction=mu)]))[0]["friction"]
            for mu in ("0.1", F(1, 10), decimal.Decimal("0.1"), "1/10")]
     assert got == [F(1, 10)] * 4
+
+
+def test_every_public_function_is_documented():
+    for name in poise.__all__:
+        obj = getattr(poise, name)
+        if callable(obj):
+            assert obj.__doc__ and len(obj.__doc__) > 40, name
+    # help(poise.check) names the frame, the units and the float trap
+    assert "[m, W]" in poise.check.__doc__ and "Floats are refused" in poise.check.__doc__

@@ -18,10 +18,12 @@ if(TARGET poise_sim)
   target_link_libraries(poise_python PRIVATE poise_sim)
   target_compile_definitions(poise_python PRIVATE POISE_PYTHON_PUSH)
 endif()
-# the pure-Python layer next to the extension (copied at build time so edits reach build/python)
-add_custom_command(TARGET poise_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/poise/__init__.py
-          ${POISE_PYTHON_DIR}/poise/__init__.py)
+# the pure-Python layer next to the extension (copied whenever it changes, so edits reach build/python)
+add_custom_command(OUTPUT ${POISE_PYTHON_DIR}/poise/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/poise/__init__.py ${POISE_PYTHON_DIR}/poise/__init__.py
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/poise/__init__.py)
+add_custom_target(poise_python_files ALL DEPENDS ${POISE_PYTHON_DIR}/poise/__init__.py)
+add_dependencies(poise_python poise_python_files)
 
 # install into the prefix's Python path (lib/python3.X/site-packages, or dist-packages on Debian's layout)
 if(NOT DEFINED POISE_PYTHON_INSTALL_DIR)

@@ -328,7 +328,7 @@ def check(scene, cg=None):
     squared_radius}, J_g; points in W [m]), ``deciding_mode``, ``margins`` (strip_margin_squared [m^2],
     s_lim_minus_s [N m], float ``min_eigenvalue_decimal``), ``cg``, ``equilibrium``, ``equilibrium_reason``,
     ``on_boundary``, ``friction_saturated``, ``contacts`` (witness forces [N, W] per contact: id, active,
-    force, nu), ``equilibrium_region``, ``notes``. Exact values are Fractions; ``*_decimal`` keys are
+    force, and ``nu`` as exact text: a rational or "sqrt(a/b)"), ``equilibrium_region``, ``notes``. Exact values are Fractions; ``*_decimal`` keys are
     floats for plotting only.
     """
     s = _as_scene(scene)
