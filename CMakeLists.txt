@@ -11,6 +11,7 @@ endif()
 option(POISE_WERROR "treat warnings as errors" OFF)
 option(POISE_BUILD_TESTS "build the test suite" ON)
 option(POISE_BUILD_BENCH "build the benchmarks" ON)
+option(POISE_FUZZ "build the libFuzzer harnesses of tests/fuzz (clang; ./build.sh fuzz)" OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -35,6 +36,9 @@ if(POISE_BUILD_TESTS)
 endif()
 if(POISE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(POISE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # package config so that other projects can find_package(poise) and link poise::poise

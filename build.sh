@@ -6,6 +6,9 @@
 #   ./build.sh figures   regenerate every figure in figures/
 #   ./build.sh bench     run the benchmarks (Google Benchmark), results on stdout
 #   ./build.sh build     only set up and build
+#   ./build.sh fuzz [S]  libFuzzer harnesses (clang, ASan+UBSan) in build-fuzz/, each run S seconds (default 60)
+#   ./build.sh test-asan the test suite built with ASan+UBSan in build-asan/
+#   ./build.sh test-tsan the threaded tests (POISE_TSAN_TESTS, a ctest regex) with ThreadSanitizer in build-tsan/
 set -euo pipefail
 cd "$(dirname "$0")"
 job=${1:-build}
@@ -16,7 +19,8 @@ JOBS=${POISE_JOBS:-$(nproc)}
 # names /usr/include/libqhull_r as an include directory without depending on it
 PACKAGES=(cmake g++ make pkg-config ccache
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev catch2 nlohmann-json3-dev libcli11-dev
-  libbenchmark-dev libcairo2-dev libmujoco-dev libqhull-dev liburdfdom-dev libglpk-dev librsvg2-bin)
+  libbenchmark-dev libcairo2-dev libmujoco-dev libqhull-dev liburdfdom-dev libglpk-dev librsvg2-bin
+  clang-14 libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -42,6 +46,23 @@ configure_and_build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
+# a sanitizer tree: configure_sanitized DIR "FLAGS" [cmake args...]; built with -O1 -g, separate from build/
+configure_sanitized() {
+  local dir=$1 flags=$2
+  shift 2
+  local werror=OFF
+  [[ "${CI:-}" == "true" ]] && werror=ON
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOISE_WERROR=$werror \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags -fno-omit-frame-pointer" \
+    -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" "$@" >/dev/null
+}
+
+# ASan+UBSan: every UB report is fatal; leaks are reported (LeakSanitizer is part of ASan)
+ASAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+FUZZERS=(scene walker_spec dh_json urdf)
+
 case "$job" in
   build)
     install_missing; configure_and_build ;;
@@ -64,8 +85,46 @@ case "$job" in
     for b in "$BUILD_DIR"/bench/*/bench_*; do
       [[ -x "$b" ]] && "$b" --benchmark_min_time=0.2
     done ;;
+  fuzz)
+    # ./build.sh fuzz [SECONDS]: one harness at a time (the machine's cores are shared); findings (crash-*,
+    # leak-*, timeout-*, oom-*) land in build-fuzz/findings/ and make the job fail
+    install_missing
+    seconds=${2:-60}
+    CC=clang-14 CXX=clang++-14 configure_sanitized build-fuzz "$ASAN_FLAGS -fsanitize=fuzzer-no-link" \
+      -DPOISE_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF -DPOISE_SKIP_MODULES="viz;sim"
+    cmake --build build-fuzz -j "$JOBS" --target "${FUZZERS[@]/#/fuzz_}"
+    mkdir -p build-fuzz/findings
+    status=0
+    for h in "${FUZZERS[@]}"; do
+      corpus=build-fuzz/corpus/$h
+      mkdir -p "$corpus"
+      case "$h" in
+        scene) cp examples/*.json examples/theory/*.json examples/consumer/stance.json "$corpus"/ ;;
+        walker_spec) cp examples/walkers/*.json "$corpus"/ ;;
+        dh_json) cp examples/models/*.json "$corpus"/ ;;
+        urdf) cp tests/fuzz/seeds/urdf/*.urdf "$corpus"/ ;;
+      esac
+      echo "build.sh: fuzz_$h for ${seconds}s" >&2
+      ASAN_OPTIONS=detect_leaks=1 build-fuzz/tests/fuzz/fuzz_$h "$corpus" -max_total_time="$seconds" \
+        -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+        -artifact_prefix=build-fuzz/findings/$h- 2>&1 | tee build-fuzz/fuzz_$h.log | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)" || true
+      [[ ${PIPESTATUS[0]} -eq 0 ]] || { echo "build.sh: fuzz_$h found a problem (build-fuzz/findings/)" >&2; status=1; }
+    done
+    exit $status ;;
+  test-asan)
+    install_missing
+    configure_sanitized build-asan "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
+    cmake --build build-asan -j "$JOBS"
+    (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"}) ;;
+  test-tsan)
+    # the paths that run threads: sweep workers, gains workers, the --capacity sweep of plot/region
+    install_missing
+    configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF
+    cmake --build build-tsan -j "$JOBS"
+    export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -R "${POISE_TSAN_TESTS:-sweep|gains|capacity|thread}") ;;
   -h|--help|help)
-    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//' ;;
+    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' ;;
   *)
-    echo "build.sh: unknown job '$job' (demo, test, figures, bench, build)" >&2; exit 2 ;;
+    echo "build.sh: unknown job '$job' (demo, test, figures, bench, build, fuzz, test-asan, test-tsan)" >&2; exit 2 ;;
 esac

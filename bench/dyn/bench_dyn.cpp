@@ -35,7 +35,7 @@ Case& get_case(int which) {
   static std::unique_ptr<Case> cases[2];
   if (!cases[which]) {
     auto c = std::make_unique<Case>();
-    c->model = which == 0 ? read_urdf(biped12_path()) : read_dh_json(std::string(POISE_SOURCE_DIR) + "/examples/models/arm7.json");
+    c->model = which == 0 ? read_urdf(biped12_path(), false, InertiaPolicy::allow_triangle_violation) : read_dh_json(std::string(POISE_SOURCE_DIR) + "/examples/models/arm7.json");
     c->data = make_data(c->model);
     c->mj = std::make_unique<poise::sim::MujocoReference>(c->model);
     const int n = c->model.nv();

@@ -9,6 +9,7 @@
 #include "poise/dyn/model_io.hpp"
 
 using namespace poise::dyn;
+using poise::InputError;
 
 namespace {
 const std::string kBiped12 = "/work/shared/models/biped12/Biped_12DOF_210923.urdf";
@@ -38,23 +39,25 @@ TEST_CASE("read_dh_json: errors name file, field, expected and found", "[dyn]") 
   try {
     parse_dh_json(R"({"links": [{"parent": 3}]})", "m.json");
     FAIL("no throw");
-  } catch (const ModelFileError& e) {
-    CHECK(e.file == "m.json");
-    CHECK(e.field == "links[0].parent");
-    CHECK(e.found == "3");
+  } catch (const InputError& e) {
+    CHECK(e.file() == "m.json");
+    CHECK(e.json_path() == "links[0].parent");
+    CHECK(e.found() == "3");
   }
-  CHECK_THROWS_AS(parse_dh_json(R"({"dh": "craig", "links": [{"parent": 0}]})"), ModelFileError);
-  CHECK_THROWS_AS(parse_dh_json(R"({"links": [{"parent": 0, "alpha": "two"}]})"), ModelFileError);
-  CHECK_THROWS_AS(parse_dh_json(R"({"links": [{"parent": 0, "inertia": [1, 1, 5]}]})"), ModelFileError);
-  CHECK_THROWS_AS(parse_dh_json("{not json"), ModelFileError);
-  CHECK_THROWS_AS(read_model("/nonexistent/model.json"), ModelFileError);
+  CHECK_THROWS_AS(parse_dh_json(R"({"dh": "craig", "links": [{"parent": 0}]})"), InputError);
+  CHECK_THROWS_AS(parse_dh_json(R"({"links": [{"parent": 0, "alpha": "two"}]})"), InputError);
+  CHECK_THROWS_AS(parse_dh_json(R"({"links": [{"parent": 0, "inertia": [1, 1, 5]}]})"), InputError);
+  CHECK_THROWS_AS(parse_dh_json("{not json"), InputError);
+  CHECK_THROWS_AS(read_model("/nonexistent/model.json"), InputError);
 }
 
 TEST_CASE("read_urdf: biped12 has 12 revolute joints and keeps the total mass when floating", "[dyn]") {
   const std::string path = biped12_path();
-  const Model fixed = read_urdf(path);
+  // its CAD-exported inertias violate the triangle inequality (side_attach_L_hip1: 0, 5e-6, 1.2e-5 kg m^2)
+  CHECK_THROWS_WITH(read_urdf(path), Catch::Matchers::Contains("link side_attach_L_hip1 inertial inertia"));
+  const Model fixed = read_urdf(path, false, InertiaPolicy::allow_triangle_violation);
   CHECK(fixed.nv() == 12);
-  const Model floating = read_urdf(path, true);
+  const Model floating = read_urdf(path, true, InertiaPolicy::allow_triangle_violation);
   CHECK(floating.nv() == 18);
   // total mass: sum over every URDF link straight from urdfdom (independent of the merging)
   const auto urdf = urdf::parseURDFFile(path);
@@ -66,4 +69,90 @@ TEST_CASE("read_urdf: biped12 has 12 revolute joints and keeps the total mass wh
   CHECK(std::abs(total_mass(floating) - m) < 1e-12);
   CHECK(std::abs(m - 1.40) < 0.02);  // "about 1.40 kg" (models/biped12/README.md)
   for (const Link& l : fixed.links) CHECK(l.mass > 0.0);
+}
+
+namespace {
+// writes a URDF under the build tree and returns its path
+std::string urdf_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string(POISE_BINARY_DIR) + "/tests/dyn_" + name + ".urdf";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string urdf_error(const std::string& path) {
+  try {
+    read_model(path);
+  } catch (const InputError& e) {
+    CHECK(e.file() == path);
+    return std::string(e.what()).substr(path.size());  // what() starts with the file
+  }
+  FAIL("no InputError for " << path);
+  return "";
+}
+
+std::string one_link(const std::string& mass, const std::string& inertia) {
+  return "<robot name=\"r\"><link name=\"base\"/><link name=\"a\"><inertial><mass value=\"" + mass + "\"/><inertia " +
+         inertia +
+         "/></inertial></link><joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"a\"/>"
+         "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+}
+const std::string kUnit = R"(ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1")";
+}  // namespace
+
+TEST_CASE("read_urdf: cycles, deep XML, unphysical mass properties are InputErrors", "[dyn]") {
+  using Catch::Matchers::Contains;
+  using Catch::Matchers::StartsWith;
+  const std::string joint = R"(<joint name="J" type="revolute"><parent link="P"/><child link="C"/><axis xyz="0 0 1"/>)"
+                            R"(<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)";
+  auto j = [&](const std::string& name, const std::string& p, const std::string& c) {
+    std::string s = joint;
+    s.replace(s.find("\"J\""), 3, "\"" + name + "\"");
+    s.replace(s.find("\"P\""), 3, "\"" + p + "\"");
+    s.replace(s.find("\"C\""), 3, "\"" + c + "\"");
+    return s;
+  };
+  // base -> a -> b -> a: urdfdom builds the tree, the walk meets link a twice
+  const std::string cycle = urdf_file("cycle", "<robot name=\"r\"><link name=\"base\"/><link name=\"a\"/><link name=\"b\"/>" +
+                                                   j("j1", "base", "a") + j("j2", "a", "b") + j("j3", "b", "a") + "</robot>");
+  CHECK_THAT(urdf_error(cycle), StartsWith(": "));
+  // 50,000 nested elements: refused on the text, before the XML parser recurses
+  std::string deep = "<robot name=\"r\">";
+  for (int i = 0; i < 50000; ++i) deep += "<a x='>/'>";
+  CHECK(urdf_error(urdf_file("deep", deep)) == ": expected XML elements nested at most 64 deep, found deeper nesting");
+  // comments, CDATA and self-closing elements do not count as nesting
+  std::string flat = one_link("1", kUnit);
+  flat.insert(flat.find("<link"), "<!-- <a><a><a> --><![CDATA[<b><b>]]>" + std::string(100, ' ') + "<c/><c/>");
+  CHECK(read_model(urdf_file("flat", flat)).nv() == 1);
+  CHECK(urdf_error(urdf_file("neg_mass", one_link("-1", kUnit))) ==
+        ": link a inertial mass: expected a mass >= 0 kg, found -1");
+  CHECK_THAT(urdf_error(urdf_file("nan_mass", one_link("nan", kUnit))), Contains("expected a valid URDF, found Inertial: mass [nan] is not a float"));
+  // positive diagonal, indefinite: eigenvalues 0.1 ± 0.2 (a diagonal-only check would pass it)
+  CHECK_THAT(urdf_error(urdf_file("indefinite", one_link("1", R"(ixx="0.1" ixy="0.2" ixz="0" iyy="0.1" iyz="0" izz="0.1")"))),
+             Contains("negative principal moment -0.1"));
+  CHECK_THAT(urdf_error(urdf_file("triangle", one_link("1", R"(ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.3")"))),
+             Contains("triangle inequality"));
+  CHECK_THAT(urdf_error(urdf_file("huge", one_link("1e300", kUnit))), Contains("magnitude at most 1e+09"));
+  CHECK_THAT(urdf_error(urdf_file("not_xml", "<robot name=\"r\"><link name=\"a\"></robot>")),
+             StartsWith(": expected a valid URDF, found "));
+}
+
+TEST_CASE("read_dh_json: finite numbers within the limit, physical inertia, bounded nesting", "[dyn]") {
+  using Catch::Matchers::Contains;
+  auto error_of = [](const std::string& text) {
+    try {
+      parse_dh_json(text, "m.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    FAIL("no InputError for " << text);
+    return std::string();
+  };
+  CHECK(error_of(R"({"links": [{"parent": 0, "a": 1e308}]})") ==
+        "m.json: links[0].a: expected a finite number of magnitude at most 1e+09, found 1e+308");
+  CHECK_THAT(error_of(R"({"links": [{"parent": 0, "mass": 1, "inertia": [0.1, 0.1, 0.1, 0.2, 0, 0]}]})"),
+             Contains("links[0].inertia: expected a physical inertia"));
+  CHECK_THAT(error_of(R"({"links": [{"parent": 0, "mass": -1}]})"), Contains("links[0].mass: expected a mass >= 0 kg"));
+  CHECK_THAT(error_of(R"({"links": [{"parent": 18446744073709551615}]})"), Contains("links[0].parent: expected 0 (base)"));
+  CHECK_THAT(error_of(std::string(100000, '[')), Contains("nested at most 64 deep"));
+  CHECK_THAT(error_of("{not json"), Contains("m.json: expected valid JSON, found parse error"));
 }

@@ -8,20 +8,21 @@
 #include <catch2/catch.hpp>
 
 using namespace poise::gait;
+using poise::InputError;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-SpecError error_of(const std::string& text) {
+InputError error_of(const std::string& text) {
   try {
     read_walker_spec_string(text, "t.json");
-  } catch (const SpecError& e) {
+  } catch (const InputError& e) {
     return e;
   }
-  FAIL("no SpecError for: " << text);
-  return SpecError("", "", "", "");
+  FAIL("no InputError for: " << text);
+  return InputError("", "", "", "");
 }
 }  // namespace
 
@@ -60,12 +61,12 @@ TEST_CASE("read_walker_spec_string: fields, units and presets", "[gait]") {
   CHECK_THAT(s.initial->theta(0), WithinAbs(170 * kPi / 180, 1e-15));
   CHECK(s.steps == 4);
 
-  CHECK_THROWS_AS(read_walker_spec_string(R"({"format": "poise-walker/1", "model": "hexapod"})", "x"), SpecError);
+  CHECK_THROWS_AS(read_walker_spec_string(R"({"format": "poise-walker/1", "model": "hexapod"})", "x"), InputError);
 }
 
 
 TEST_CASE("read_walker_spec_string: errors name the path, the expectation and the finding", "[gait]") {
-  SpecError e = error_of(R"({"model": "kneed"})");
+  InputError e = error_of(R"({"model": "kneed"})");
   CHECK(e.file() == "t.json");
   CHECK(e.json_path() == "format");
 
@@ -97,7 +98,7 @@ TEST_CASE("read_walker_spec_string: errors name the path, the expectation and th
   CHECK(e.json_path().empty());
   CHECK(e.expected() == "valid JSON");
 
-  CHECK_THROWS_AS(read_walker_spec_file("/nonexistent/walker.json"), SpecError);
+  CHECK_THROWS_AS(read_walker_spec_file("/nonexistent/walker.json"), InputError);
 }
 
 
@@ -108,4 +109,46 @@ TEST_CASE("read_walker_spec_string: unknown fields are warnings", "[gait]") {
   REQUIRE(s.warnings.size() == 2);
   CHECK_THAT(s.warnings[0] + s.warnings[1], Contains("params.colour: unknown field"));
   CHECK_THAT(s.warnings[0] + s.warnings[1], Contains("speed: unknown field"));
+}
+
+TEST_CASE("read_walker_spec: integrator options and work within the documented limits", "[gait]") {
+  const std::string head = R"({"format": "poise-walker/1", "model": "kneed", "gains": {"kp": 6, "kd": 0}, )";
+  auto opts = [&](const std::string& o) { return head + R"("options": )" + o + "}"; };
+  InputError e = error_of(opts(R"({"max_dt": 1e-12})"));
+  CHECK(e.json_path() == "options.max_dt");
+  CHECK(std::string(e.what()) == "t.json: options.max_dt: expected a number >= 1e-06 s (limit), found 1e-12");
+  for (const char* key : {"abs_tol", "rel_tol", "event_tol"}) {
+    INFO(key);
+    e = error_of(opts(std::string(R"({")") + key + R"(": 1e-300})"));
+    CHECK(e.json_path() == std::string("options.") + key);
+    CHECK_THAT(e.expected(), Contains("1e-14"));
+  }
+  CHECK(error_of(opts(R"({"t_max": 1e6})")).json_path() == "options.t_max");
+  // t_max / max_dt beyond the integrator-step limit
+  CHECK(error_of(opts(R"({"t_max": 100, "max_dt": 1e-6})")).json_path() == "options.max_dt");
+  CHECK(error_of(head + R"("steps": 100001})").json_path() == "steps");
+  CHECK(error_of(head + R"("steps": 18446744073709551615})").json_path() == "steps");
+  // the limits themselves are accepted
+  CHECK_NOTHROW(read_walker_spec_string(opts(R"({"abs_tol": 1e-14, "rel_tol": 1e-14, "max_dt": 1e-6})"), "t.json"));
+  CHECK_THAT(error_of(std::string(100000, '[')).expected(), Contains("nested at most 64 deep"));
+}
+
+TEST_CASE("check_walk_budget: recorded samples bounded before the walk runs", "[gait]") {
+  const std::string text = R"({"format": "poise-walker/1", "model": "kneed", "gains": {"kp": 6, "kd": 0},
+                               "options": {"sample_dt": 1e-12}})";
+  const WalkerSpec spec = read_walker_spec_string(text, "t.json");
+  CHECK_NOTHROW(check_walk_budget(spec, 10, false));  // nothing recorded: no sample bound
+  try {
+    check_walk_budget(spec, 10, true);
+    FAIL("no InputError");
+  } catch (const InputError& err) {
+    CHECK(err.file() == "t.json");
+    CHECK(err.json_path() == "options.sample_dt");
+    // 10 steps x 2 phases x t_max 3 s / 1e6 samples = 6e-5 s
+    CHECK_THAT(err.expected(), Contains("sample_dt >= 6e-05 s for 10 steps"));
+  }
+  const WalkerSpec ok = read_walker_spec_string(R"({"format": "poise-walker/1", "model": "compass"})", "t.json");
+  CHECK_NOTHROW(check_walk_budget(ok, 100, true));  // 100 x 2 x 3 s / 0.005 s = 1.2e5 samples
+  CHECK_THROWS_AS(check_walk_budget(ok, 1000, true), InputError);  // 1.2e6 > 1e6
+  CHECK_THROWS_AS(check_walk_budget(ok, 100001, false), InputError);
 }

@@ -16,7 +16,7 @@ using poise::geom::Vector2;
 using poise::geom::to_rational_string;
 using poise::io::read_scene_file;
 using poise::io::read_scene_string;
-using poise::io::SceneError;
+using poise::InputError;
 using poise::io::SceneReadResult;
 
 namespace {
@@ -31,21 +31,21 @@ std::string one_contact(const std::string& contact_fields, const std::string& to
 const std::string kCornerOnLine = R"("body": {"shape": "corner"}, "ground": {"shape": "line"})";
 const std::string kPointNormal = R"("point": [0, 0], "normal": [0, 1])";
 
-SceneError error_of(const std::string& text, const std::string& file = "t.json") {
+InputError error_of(const std::string& text, const std::string& file = "t.json") {
   try {
     read_scene_string(text, file);
-  } catch (const SceneError& e) {
+  } catch (const InputError& e) {
     return e;
   }
-  FAIL("no SceneError for: " << text);
-  return SceneError("", "", "", "");
+  FAIL("no InputError for: " << text);
+  return InputError("", "", "", "");
 }
 
 // the four fields each compared, and what() = "FILE: PATH: expected EXPECTED, found FOUND"
 void check_error(const std::string& text, const std::string& path, const std::string& expected,
                  const std::string& found) {
   INFO(text);
-  SceneError e = error_of(text);
+  InputError e = error_of(text);
   CHECK(e.file() == "t.json");
   CHECK(e.json_path() == path);
   CHECK(e.expected() == expected);
@@ -244,7 +244,7 @@ TEST_CASE("read_scene_string: bad documents name file and path and what was expe
   const std::string num = "a number or a rational string \"a/b\"";
   const std::string valid_json = "valid JSON";
   SECTION("not JSON") {
-    SceneError e = error_of("{\"format\": \"poise-scene/1\",\n \"contacts\": [}");
+    InputError e = error_of("{\"format\": \"poise-scene/1\",\n \"contacts\": [}");
     CHECK(e.file() == "t.json");
     CHECK(e.json_path() == "");
     CHECK(e.expected() == valid_json);
@@ -255,7 +255,7 @@ TEST_CASE("read_scene_string: bad documents name file and path and what was expe
     CHECK(error_of("").found().rfind("invalid JSON at line 1, column 1 (byte offset 0): ", 0) == 0);
     CHECK(error_of("{}\n\n x").found().rfind("invalid JSON at line 3, column 2 (byte offset 5): ", 0) == 0);
     CHECK(error_of("{} x").expected() == valid_json);                  // trailing garbage
-    CHECK(error_of("{\"a\": 1e400}").expected() == valid_json);        // beyond double range: nlohmann refuses
+    CHECK(error_of("{\"a\": 1e400}").json_path() == "format");  // beyond the double range, still a number
     CHECK(error_of("{\"a\": \"\xff\"}").expected() == valid_json);     // not UTF-8
     CHECK(error_of("{\"a\": 1, // c\n}").expected() == valid_json);    // no comments
   }
@@ -296,7 +296,7 @@ TEST_CASE("read_scene_string: bad documents name file and path and what was expe
     check_error(one_contact(R"("point": ["1/0", 0], "normal": [0, 1], )" + kCornerOnLine), "contacts[0].point[0]",
                 num, "\"1/0\"");
     check_error(one_contact(R"("point": [1e-999, 0], "normal": [0, 1], )" + kCornerOnLine),
-                "contacts[0].point[0]", "a number with a decimal exponent within +-400", "1e-999");
+                "contacts[0].point[0]", "a number of at most 1000 significant digits and a decimal exponent within +-400", "1e-999");
     check_error(one_contact(R"("point": [0, 0, 0], "normal": [0, 1], )" + kCornerOnLine), "contacts[0].point",
                 "[x, y]: an array of 2 numbers", "an array of 3 elements");
     check_error(one_contact(R"("point": {"x": 0}, "normal": [0, 1], )" + kCornerOnLine), "contacts[0].point",
@@ -424,7 +424,7 @@ TEST_CASE("read_scene_file: unreadable files", "[io]") {
   try {
     read_scene_file(missing);
     FAIL("no error");
-  } catch (const SceneError& e) {
+  } catch (const InputError& e) {
     CHECK(e.file() == missing);
     CHECK(e.json_path() == "");
     CHECK(e.expected() == "a readable scene file");
@@ -433,7 +433,7 @@ TEST_CASE("read_scene_file: unreadable files", "[io]") {
   try {
     read_scene_file(POISE_SOURCE_DIR "/examples");
     FAIL("no error");
-  } catch (const SceneError& e) {
+  } catch (const InputError& e) {
     CHECK(e.expected() == "a readable scene file");
     CHECK(e.found() == "a directory");
   }
@@ -471,17 +471,17 @@ bool scene_is_valid(const poise::stability::Scene& s) {
   return true;
 }
 
-// reads `text`; returns "" when it gave a SceneError or a valid scene, else what went wrong
+// reads `text`; returns "" when it gave a InputError or a valid scene, else what went wrong
 std::string robust_outcome(const std::string& text, int& accepted, int& refused) {
   try {
     SceneReadResult r = read_scene_string(text, "fuzz.json");
     ++accepted;
     return scene_is_valid(r.scene) ? "" : "an invalid scene was accepted";
-  } catch (const SceneError& e) {
+  } catch (const InputError& e) {
     ++refused;
     return std::string(e.what()).rfind("fuzz.json: ", 0) == 0 ? "" : "a message without the file name";
   } catch (const std::exception& e) {
-    return std::string("exception other than SceneError: ") + e.what();
+    return std::string("exception other than InputError: ") + e.what();
   } catch (...) {
     return "a non-std exception";
   }
@@ -514,12 +514,12 @@ TEST_CASE("read_scene_string: truncated and garbled input never crashes and is n
         if (!complete) {
           problems.push_back("a truncated document was accepted: " + prefix);
         }
-      } catch (const SceneError&) {
+      } catch (const InputError&) {
         if (complete) {
           problems.push_back("a complete document was refused: " + prefix);
         }
       } catch (...) {
-        problems.push_back("exception other than SceneError for prefix: " + prefix);
+        problems.push_back("exception other than InputError for prefix: " + prefix);
       }
     }
     // single-byte replacements, deletions, insertions

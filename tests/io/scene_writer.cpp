@@ -1,11 +1,17 @@
 #include "poise/io/scene_writer.hpp"
 
+#include <cstdlib>
+#include <filesystem>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/core/input_error.hpp"
 #include "poise/io/scene_reader.hpp"
+#include "poise/io/stance_builder.hpp"
 
 using poise::geom::FT;
 using poise::io::read_scene_file;
@@ -79,14 +85,130 @@ TEST_CASE("scene_to_json: read(write(read(x))) equals read(x) field by field", "
   CHECK(scene_to_json(second.scene) == written);
 }
 
-TEST_CASE("scene_to_json: the examples survive a round trip", "[io]") {
-  for (const char* name : {"stairs", "incline", "disc_on_floor"}) {
-    INFO(name);
-    auto first = read_scene_file(std::string(POISE_SOURCE_DIR) + "/examples/" + name + ".json");
-    auto second = read_scene_string(scene_to_json(first.scene), "written.json");
-    CHECK(second.warnings.empty());
-    check_same_scene(first.scene, second.scene);
+TEST_CASE("scene_to_json: every example survives a round trip", "[io]") {
+  // every scene file shipped (builders included: the derived low-level scene is what is written)
+  std::vector<std::string> files;
+  for (const char* dir : {"/examples", "/examples/theory", "/examples/consumer"}) {
+    for (const auto& e : std::filesystem::directory_iterator(std::string(POISE_SOURCE_DIR) + dir)) {
+      if (e.path().extension() == ".json") {
+        files.push_back(e.path().string());
+      }
+    }
   }
+  REQUIRE(files.size() >= 50);
+  for (const std::string& f : files) {
+    INFO(f);
+    const Scene first = poise::io::read_scene_with_builders_file(f).read.scene;
+    const std::string written = scene_to_json(first);
+    auto second = read_scene_string(written, "written.json");
+    CHECK(second.warnings.empty());
+    check_same_scene(first, second.scene);
+    CHECK(scene_to_json(second.scene) == written);
+  }
+}
+
+namespace {
+
+// random scene text in every number spelling the reader accepts; many are invalid (conforming curves, zero
+// normals, ...) and are skipped by the caller
+class RandomSceneText {
+ public:
+  explicit RandomSceneText(unsigned seed) : rng_(seed) {}
+
+  std::string operator()() {
+    std::string t = R"({"format": "poise-scene/1")";
+    if (coin()) t += R"(, "mass": )" + positive();
+    if (coin()) t += R"(, "gravity": )" + positive();
+    if (coin()) t += R"(, "cg": [)" + number() + ", " + number() + "]";
+    t += R"(, "contacts": [)";
+    const int n = pick(0, 6);
+    for (int i = 0; i < n; ++i) {
+      t += (i ? ", " : "") + contact();
+    }
+    t += "]";
+    if (coin()) {
+      t += R"(, "applied": [{"force": [)" + number() + ", " + number() + R"(], "at": )" +
+           (coin() ? std::string(R"("cg")") : "[" + number() + ", " + number() + "]") + "}]";
+    }
+    return t + "}";
+  }
+
+ private:
+  std::mt19937 rng_;
+  int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+  bool coin() { return pick(0, 1) == 1; }
+
+  // an integer, a decimal, an exponent form, a rational string, or a magnitude beyond the double range
+  std::string number() {
+    const int sign = coin() ? -1 : 1;
+    switch (pick(0, 5)) {
+      case 0:
+        return std::to_string(sign * pick(0, 50));
+      case 1:
+        return (sign < 0 ? "-" : "") + std::to_string(pick(0, 9)) + "." + std::to_string(pick(0, 999));
+      case 2:
+        return (sign < 0 ? "-" : "") + std::to_string(pick(1, 99)) + "e" + std::to_string(pick(-5, 2));
+      case 3:
+        return "\"" + std::to_string(sign * pick(0, 99)) + "/" + std::to_string(pick(1, 99)) + "\"";
+      case 4:
+        return (sign < 0 ? "-" : "") + std::to_string(pick(1, 9)) + "e" + std::to_string(pick(309, 400));
+      default:
+        return (sign < 0 ? "-" : "") + std::to_string(pick(1, 9)) + "e-" + std::to_string(pick(309, 400));
+    }
+  }
+  std::string positive() {
+    std::string x = number();
+    return x[0] == '-' ? x.substr(1) : (x.rfind("\"-", 0) == 0 ? "\"" + x.substr(2) : x);
+  }
+  std::string curve() {
+    switch (pick(0, 2)) {
+      case 0:
+        return R"({"shape": "corner"})";
+      case 1:
+        return R"({"shape": "line"})";
+      default:
+        return R"({"shape": "arc", "radius": )" + positive() + R"(, "side": ")" + (coin() ? "convex" : "concave") +
+               "\"}";
+    }
+  }
+  std::string contact() {
+    std::string c = R"({"point": [)" + number() + ", " + number() + "]";
+    c += coin() ? R"(, "normal": [)" + number() + ", " + number() + "]" : R"(, "normal_deg": )" + number();
+    if (coin()) c += R"(, "friction": )" + positive();
+    if (coin()) {
+      c += R"(, "kappa_m": )" + number() + R"(, "kappa_f": )" + number();
+    } else {
+      c += R"(, "body": )" + curve() + R"(, "ground": )" + curve();
+    }
+    return c + "}";
+  }
+};
+
+}  // namespace
+
+TEST_CASE("scene_to_json: random scenes survive a round trip exactly", "[io]") {
+  // POISE_ROUNDTRIP_SCENES raises the count for a long run (CI: 300 texts)
+  const char* env = std::getenv("POISE_ROUNDTRIP_SCENES");
+  const int n = env ? std::atoi(env) : 300;
+  RandomSceneText gen(20261216);
+  int valid = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::string text = gen();
+    poise::io::SceneReadResult first;
+    try {
+      first = read_scene_string(text, "random.json");
+    } catch (const poise::InputError&) {
+      continue;  // an invalid random scene: the reader's business, tested elsewhere
+    }
+    ++valid;
+    INFO(text);
+    const std::string written = scene_to_json(first.scene);
+    const auto second = read_scene_string(written, "random.json");
+    check_same_scene(first.scene, second.scene);
+    CHECK(scene_to_json(second.scene) == written);
+  }
+  // the generator must exercise the writer, not only the reader's errors
+  CHECK(valid >= n / 5);
 }
 
 TEST_CASE("scene_to_json: numbers are exact rational strings", "[io]") {

@@ -61,8 +61,9 @@ TEST_CASE("MujocoReference: RR-A, planar 2R, 7-DoF arm and nine-link biped agree
 }
 
 TEST_CASE("MujocoReference: 12-DoF biped URDF (fixed and floating base) agrees with MuJoCo", "[sim]") {
-  compare(read_urdf(biped12_path(), false), 10, 99u);
-  compare(read_urdf(biped12_path(), true), 10, 98u);
+  // biped12's CAD inertias violate the triangle inequality; the dynamics are compared as written
+  compare(read_urdf(biped12_path(), false, poise::dyn::InertiaPolicy::allow_triangle_violation), 10, 99u);
+  compare(read_urdf(biped12_path(), true, poise::dyn::InertiaPolicy::allow_triangle_violation), 10, 98u);
 }
 
 TEST_CASE("MujocoReference: random trees of 1-30 links agree with MuJoCo", "[sim]") {

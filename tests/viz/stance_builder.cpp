@@ -173,7 +173,7 @@ TEST_CASE("stance_builder: feet in a circular valley", "[viz]") {
   // an arc foot as large as the valley would conform: rejected
   CHECK_THROWS_AS(build(R"({"type": "circle", "side": "valley", "radius": 8, "center": [0, 8]})",
                         R"([{"type": "arc", "radius": 8, "tilt_deg": 0}])"),
-                  poise::io::SceneError);
+                  poise::InputError);
 }
 
 
@@ -184,15 +184,15 @@ TEST_CASE("stance_builder: piecewise terrain and bad input", "[viz]") {
   CHECK(b.read.scene.contacts[1].p_WC == Point2(1, FT(1) / 2));
   try {
     build(R"([{"type": "flat"}, {"type": "flat"}])", R"([{"type": "point", "x": 0}])");
-    FAIL("expected a SceneError");
-  } catch (const poise::io::SceneError& e) {
+    FAIL("expected a InputError");
+  } catch (const poise::InputError& e) {
     CHECK(e.json_path() == "feet[0].on");
   }
   // a flat foot that does not fit on its tread
   try {
     build(R"({"type": "stairs", "rise": 1, "run": 1, "steps": 1})", R"([{"type": "flat", "length": 0.5, "step": 0, "at": 0.1}])");
-    FAIL("expected a SceneError");
-  } catch (const poise::io::SceneError& e) {
+    FAIL("expected a InputError");
+  } catch (const poise::InputError& e) {
     CHECK(e.json_path() == "feet[0].at");
   }
   // unknown fields inside the builder's objects warn; the builder's own top-level fields do not
@@ -201,7 +201,7 @@ TEST_CASE("stance_builder: piecewise terrain and bad input", "[viz]") {
   CHECK(w.read.warnings[0].find("terrain.colour") != std::string::npos);
   // a contact id used twice
   CHECK_THROWS_AS(build(R"({"type": "flat"})", R"([{"id": "a", "type": "point", "x": 0}, {"id": "a", "type": "point", "x": 1}])"),
-                  poise::io::SceneError);
+                  poise::InputError);
 }
 
 

@@ -20,7 +20,7 @@ void run_contacts(const ContactsOptions& o) {
   poise::io::BuiltScene in;
   try {
     in = poise::io::read_scene_with_builders_file(o.scene);
-  } catch (const poise::io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw poise::cli::BadInput(e.what());
   }
   for (const std::string& w : in.read.warnings) {

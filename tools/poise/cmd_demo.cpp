@@ -22,7 +22,7 @@ void run_demo(const DemoOptions& o) {
   poise::io::BuiltScene in;
   try {
     in = poise::io::read_scene_with_builders_file(scene);
-  } catch (const poise::io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw poise::cli::BadInput(e.what());
   }
   std::error_code ec;

@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "poise/core/check.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/dyn/forward_dynamics.hpp"
 #include "poise/dyn/inertia_matrix.hpp"
 #include "poise/dyn/inverse_dynamics.hpp"
@@ -23,30 +24,34 @@ namespace dyn = poise::dyn;
 struct Options {
   std::string model;
   std::string q, qd, qdd, tau, gravity;
-  bool json = false, matrices = false, joints = false, floating = false;
+  bool json = false, matrices = false, joints = false, floating = false, unphysical_inertia = false;
 };
 
-// "a,b,c" -> n doubles, or BadInput naming the option, the expected count and what was found
-Eigen::VectorXd parse_list(const std::string& text, const std::string& option, int n) {
+// "a,b,c" -> n finite doubles, or BadInput naming the option, the expected count (`what`) and what was found
+Eigen::VectorXd parse_list(const std::string& text, const std::string& option, int n, const std::string& what) {
   const std::vector<std::string> parts = poise::cli::split_commas(text);
   if (static_cast<int>(parts.size()) != n) {
-    throw BadInput("--" + option + ": expected " + std::to_string(n) +
-                   " comma-separated numbers (one per joint, in the order of --joints), found " +
-                   std::to_string(parts.size()) + " in '" + text + "'");
+    throw BadInput("--" + option + ": expected " + std::to_string(n) + " comma-separated numbers (" + what +
+                   "), found " + std::to_string(parts.size()) + " in '" + text + "'");
   }
   Eigen::VectorXd v(n);
   for (int i = 0; i < n; ++i) {
-    std::size_t used = 0;
-    try {
-      v[i] = std::stod(parts[i], &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != parts[i].size()) {
-      throw BadInput("--" + option + ": entry " + std::to_string(i + 1) + ": expected a number, found '" + parts[i] + "'");
-    }
+    v[i] = poise::cli::parse_finite(parts[i], "--" + option + ": entry " + std::to_string(i + 1),
+                                    poise::limits::max_model_abs);
   }
   return v;
+}
+
+Eigen::VectorXd parse_joint_list(const std::string& text, const std::string& option, int n) {
+  return parse_list(text, option, n, "one per joint, in the order of --joints");
+}
+
+// results beyond the double range mean the inputs were too large together: say so instead of printing inf
+void check_finite(const Eigen::MatrixXd& m, const std::string& what, const std::string& model) {
+  if (!m.allFinite()) {
+    throw BadInput(model + ": expected " + what + " within the double range, found an overflow (each input is "
+                   "limited in magnitude, their products are not: reduce the model's or the options' values)");
+  }
 }
 
 const char* type_name(const dyn::Link& l) {
@@ -77,12 +82,14 @@ void print_matrix(const std::string& title, const Eigen::MatrixXd& m) {
 void run(const Options& o) {
   dyn::Model model;
   try {
-    model = dyn::read_model(o.model, o.floating);
-  } catch (const dyn::ModelFileError& e) {
-    throw BadInput(e.file + ": field " + e.field + ": expected " + e.expected + ", found " + e.found);
+    model = dyn::read_model(o.model, o.floating,
+                            o.unphysical_inertia ? dyn::InertiaPolicy::allow_triangle_violation
+                                                 : dyn::InertiaPolicy::physical);
+  } catch (const poise::InputError& e) {
+    throw BadInput(e.what());
   }
   const int n = model.nv();
-  if (!o.gravity.empty()) model.gravity_W = parse_list(o.gravity, "gravity", 3);
+  if (!o.gravity.empty()) model.gravity_W = parse_list(o.gravity, "gravity", 3, "gx,gy,gz [m/s^2]");
   if (o.joints) {
     if (o.json) {
       nlohmann::json j = nlohmann::json::array();
@@ -106,15 +113,15 @@ void run(const Options& o) {
   if (o.qdd.empty() == o.tau.empty())
     throw BadInput("expected exactly one of --qdd (inverse dynamics) or --tau (forward dynamics), found " +
                    std::string(o.qdd.empty() ? "neither" : "both"));
-  const Eigen::VectorXd q = parse_list(o.q, "q", n);
-  const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(n) : parse_list(o.qd, "qd", n);
+  const Eigen::VectorXd q = parse_joint_list(o.q, "q", n);
+  const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(n) : parse_joint_list(o.qd, "qd", n);
   dyn::Data data = dyn::make_data(model);
   Eigen::VectorXd tau, qdd;
   if (!o.qdd.empty()) {
-    qdd = parse_list(o.qdd, "qdd", n);
+    qdd = parse_joint_list(o.qdd, "qdd", n);
     tau = dyn::inverse_dynamics(model, data, q, qd, qdd);
   } else {
-    tau = parse_list(o.tau, "tau", n);
+    tau = parse_joint_list(o.tau, "tau", n);
     try {
       qdd = dyn::forward_dynamics(model, data, q, qd, tau);
     } catch (const poise::InvalidArgument& e) {
@@ -122,7 +129,9 @@ void run(const Options& o) {
     }
     dyn::inverse_dynamics(model, data, q, qd, qdd);
   }
+  check_finite(o.qdd.empty() ? qdd : tau, o.qdd.empty() ? "accelerations" : "torques", o.model);
   const Eigen::VectorXd jarf = data.jarf;
+  check_finite(jarf, "reaction forces", o.model);
   nlohmann::json out{{"model", model.name}, {"gravity", to_json(Eigen::VectorXd(model.gravity_W))}};
   if (!o.qdd.empty()) {
     out["tau"] = to_json(tau);
@@ -141,6 +150,8 @@ void run(const Options& o) {
     rvci = data.jarf;
     grav = dyn::gravity_torque(model, data, q);
     grav_r = data.jarf;
+    for (const Eigen::MatrixXd* m : {&gim, &rim, &mci, &rmci}) check_finite(*m, "matrices", o.model);
+    for (const Eigen::VectorXd* v : {&vci, &rvci, &grav, &grav_r}) check_finite(*v, "matrices", o.model);
     out["gim"] = to_json(gim);
     out["mci"] = to_json(mci);
     out["vci"] = to_json(vci);
@@ -196,6 +207,9 @@ void setup_dynamics(CLI::App& app) {
   cmd->add_flag("--joints", opt->joints, "list the joints (generalized coordinates) of MODEL in order and exit");
   cmd->add_flag("--floating-base", opt->floating,
                 "URDF only: put a 6-dof floating base (x, y, z, ZYX Euler angles) under the root link");
+  cmd->add_flag("--allow-unphysical-inertia", opt->unphysical_inertia,
+                "URDF only: accept inertias whose principal moments violate the triangle inequality I1 + I2 >= I3 "
+                "(frequent in CAD exports); positive semi-definiteness and masses >= 0 are still required");
   cmd->callback([opt] { run(*opt); });
 }
 

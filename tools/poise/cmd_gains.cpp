@@ -86,7 +86,7 @@ void run_gains(const GainsCliOptions& o) {
   gait::WalkerSpec spec;
   try {
     spec = gait::read_walker_spec_file(o.spec);
-  } catch (const gait::SpecError& e) {
+  } catch (const poise::InputError& e) {
     throw poise::cli::BadInput(e.what());
   }
   for (const std::string& w : spec.warnings) {

@@ -25,7 +25,7 @@ poise::io::BuiltScene load_built(const std::string& path) {
       std::cerr << "poise: warning: " << w << "\n";
     }
     return b;
-  } catch (const poise::io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw poise::cli::BadInput(e.what());
   }
 }

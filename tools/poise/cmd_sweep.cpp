@@ -26,7 +26,7 @@ void run_sweep(const SweepOptions& o) {
   poise::io::BuiltScene in;
   try {
     in = poise::io::read_scene_with_builders_file(o.scene);
-  } catch (const poise::io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw poise::cli::BadInput(e.what());
   }
   for (const std::string& w : in.read.warnings) {

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -28,9 +29,7 @@ struct WalkCliOptions {
   std::string spec, svg_dir, prefix, title;
   int steps = -1;
   bool limit_cycle = false, json = false;
-  double hip_rate = std::numeric_limits<double>::quiet_NaN();
-  double kp = std::numeric_limits<double>::quiet_NaN();
-  double kd = std::numeric_limits<double>::quiet_NaN();
+  std::string hip_rate, kp, kd;  // empty: not given
   int phase_step = 1;
   int period = 1;
 };
@@ -42,9 +41,18 @@ gait::WalkerSpec load_spec(const std::string& path) {
       std::cerr << "poise: warning: " << w << "\n";
     }
     return s;
-  } catch (const gait::SpecError& e) {
+  } catch (const poise::InputError& e) {
     throw poise::cli::BadInput(e.what());
   }
+}
+
+// an optional numeric option: nullopt when not given, else finite and of magnitude <= 1e6 (gains [N m/rad],
+// rates [rad/s]: far beyond any walking gait)
+std::optional<double> option_number(const std::string& text, const std::string& option) {
+  if (text.empty()) {
+    return std::nullopt;
+  }
+  return poise::cli::parse_finite(text, option, 1e6);
 }
 
 std::string num(double v, int prec = 6) {
@@ -118,19 +126,26 @@ void run_walk(const WalkCliOptions& o) {
   gait::WalkerSpec spec = load_spec(o.spec);
   const int steps = o.steps >= 0 ? o.steps : spec.steps;
   gait::WalkState init = gait::initial_state(spec);
-  if (!std::isnan(o.hip_rate)) {
-    init.theta_dot(0) = o.hip_rate;
+  const std::optional<double> hip_rate = option_number(o.hip_rate, "--hip-rate"), kp = option_number(o.kp, "--kp"),
+                              kd = option_number(o.kd, "--kd");
+  if (hip_rate) {
+    init.theta_dot(0) = *hip_rate;
   }
-  if (!std::isnan(o.kp) || !std::isnan(o.kd)) {
+  if (kp || kd) {
     if (spec.walker.model != gait::ModelType::Kneed) {
       throw poise::cli::BadInput("--kp/--kd: expected a kneed walker spec, found model \"" +
                                  gait::to_string(spec.walker.model) + "\"");
     }
-    spec.walker.gains.kp = std::isnan(o.kp) ? spec.walker.gains.kp : o.kp;
-    spec.walker.gains.kd = std::isnan(o.kd) ? spec.walker.gains.kd : o.kd;
+    spec.walker.gains.kp = kp.value_or(spec.walker.gains.kp);
+    spec.walker.gains.kd = kd.value_or(spec.walker.gains.kd);
   }
   gait::StepOptions opt = spec.options;
   opt.record = !o.svg_dir.empty();
+  try {
+    gait::check_walk_budget(spec, steps, opt.record);
+  } catch (const poise::InputError& e) {
+    throw poise::cli::BadInput(e.what());
+  }
   const gait::WalkResult w = gait::walk(spec.walker, init, steps, opt);
   const bool simplest = spec.walker.model == gait::ModelType::Simplest;
 

@@ -37,6 +37,10 @@ std::vector<std::pair<std::string, CommandSetup>>& registered_commands();
 /// Parses "x,y" (exact rational text per component) — the CLI's way to give points.
 std::vector<std::string> split_commas(const std::string& text);
 
+/// The number an option's text spells as a double: finite, |x| <= max_abs; otherwise BadInput
+/// "OPTION: expected a finite number ..., found 'TEXT'" (nan, inf, 1e999 and trailing text included).
+double parse_finite(const std::string& text, const std::string& option, double max_abs);
+
 }  // namespace poise::cli
 
 #define POISE_CONCAT_INNER(a, b) a##b

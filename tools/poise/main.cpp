@@ -2,11 +2,16 @@
 // pipeline). Subcommands register themselves (command.hpp).
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <sstream>
 
 #include "command.hpp"
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 
 namespace poise::cli {
 
@@ -36,6 +41,24 @@ std::vector<std::string> split_commas(const std::string& text) {
   return parts;
 }
 
+
+double parse_finite(const std::string& text, const std::string& option, double max_abs) {
+  std::ostringstream lim;
+  lim << max_abs;
+  const std::string expected = option + ": expected a finite number of magnitude at most " + lim.str();
+  // strtod: overflow gives ±HUGE_VAL (not finite, refused below), underflow the nearest tiny double
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  const std::size_t used = static_cast<std::size_t>(end - text.c_str());
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || used != text.size()) {
+    throw BadInput(expected + ", found '" + text + "'");
+  }
+  if (!std::isfinite(v) || std::abs(v) > max_abs) {
+    throw BadInput(expected + ", found " + text);
+  }
+  return v;
+}
+
 }  // namespace poise::cli
 
 
@@ -49,6 +72,7 @@ int main(int argc, char** argv) {
   for (auto& [name, setup] : commands) {
     setup(app);
   }
+  poise::install_interrupt_handler();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -63,6 +87,9 @@ int main(int argc, char** argv) {
   } catch (const poise::InvalidArgument& e) {
     std::cerr << "poise: error: " << e.what() << "\n";
     return 2;
+  } catch (const poise::Interrupted&) {
+    std::cerr << "poise: interrupted\n";
+    return 130;  // the shell's status for death by SIGINT
   } catch (const std::exception& e) {
     std::cerr << "poise: internal error: " << e.what() << "\n";
     return 3;

@@ -25,7 +25,7 @@ io::SceneReadResult load_scene(const std::string& path) {
       std::cerr << "poise: warning: " << w << "\n";
     }
     return r;
-  } catch (const io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw BadInput(e.what());
   }
 }

@@ -24,7 +24,7 @@ nlohmann::json decimal_point(const geom::Point2& p);
 nlohmann::json exact_vector(const geom::Vector2& v);
 nlohmann::json decimal_vector(const geom::Vector2& v);
 
-/// Reads a scene, turning SceneError into BadInput (exit 2) and printing warnings to stderr.
+/// Reads a scene, turning InputError into BadInput (exit 2) and printing warnings to stderr.
 io::SceneReadResult load_scene(const std::string& path);
 
 /// Parses "x,y" (exact text per component) or throws BadInput naming the option.

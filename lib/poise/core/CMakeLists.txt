@@ -1,1 +1,1 @@
-poise_module(core SOURCES check.cpp)
+poise_module(core SOURCES check.cpp input_error.cpp input_file.cpp interrupt.cpp)

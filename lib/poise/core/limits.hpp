@@ -1,5 +1,5 @@
 #pragma once
-// Documented limits on every input dimension, checked before any heavy work (README "Limits").
+// Documented limits on every input dimension, checked before any heavy work (README "Limits and hardening").
 // One place, so that readers, builders, engines and the CLI agree and the README can list them.
 
 #include <cstddef>
@@ -8,5 +8,52 @@ namespace poise::limits {
 
 /// Contacts of one scene (given plus derived from terrain + feet).
 inline constexpr std::size_t max_contacts = 4096;
+
+/// Size of any input file (scene, walker spec, model) [bytes], checked before it is read.
+inline constexpr std::size_t max_input_bytes = 16u << 20;
+
+/// Nesting depth of JSON arrays/objects (deeper input is an error, never a stack overflow).
+inline constexpr std::size_t max_json_depth = 64;
+
+/// Significant digits of one exact number in a scene (integer + fraction digits of a decimal, or of each
+/// side of "a/b").
+inline constexpr std::size_t max_number_digits = 1000;
+
+/// |decimal exponent| of an exact number after moving the point to the end of its digits (1e400 and 1e-400
+/// are accepted, 1e401 is not).
+inline constexpr long max_decimal_exponent = 400;
+
+/// Element nesting depth of a URDF (XML) file, checked on the text before the XML parser sees it.
+inline constexpr std::size_t max_xml_depth = 64;
+
+/// Links (URDF <link> elements, DH table rows) of one model.
+inline constexpr std::size_t max_model_links = 1024;
+
+/// |x| of every number of a model file and of the dynamics options (q, qd, qdd, tau, gravity), so that the
+/// recursions cannot overflow a double (products of a few such numbers stay below 1e308).
+inline constexpr double max_model_abs = 1e9;
+
+/// Steps of one walk (spec "steps", --steps).
+inline constexpr int max_walk_steps = 100000;
+
+/// Smallest integrator tolerances abs_tol, rel_tol and event_tol (below, double rounding makes the
+/// adaptive step shrink without end).
+inline constexpr double min_ode_tolerance = 1e-14;
+
+/// Smallest integrator step cap max_dt [s].
+inline constexpr double min_ode_max_dt = 1e-6;
+
+/// Largest time limit t_max of one walking phase [s].
+inline constexpr double max_ode_t_max = 1000.0;
+
+/// Trajectory samples of one recorded walk (--svg): steps × 2 phases × t_max / sample_dt must not exceed it.
+inline constexpr double max_walk_samples = 1e6;
+
+/// Integrator steps of one walking phase (t_max / max_dt must not exceed it, and the adaptive integrator
+/// gives up there).
+inline constexpr double max_ode_steps = 1e7;
+
+/// Cells of one gains search (kp values × kd values × hip rates).
+inline constexpr double max_gains_cells = 1e6;
 
 }  // namespace poise::limits

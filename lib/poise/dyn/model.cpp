@@ -1,19 +1,54 @@
 #include "poise/dyn/model.hpp"
 
 #include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
 
 #include "poise/core/check.hpp"
 
 namespace poise::dyn {
+
+namespace {
+std::string show(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+std::string inertia_problem(const Eigen::Matrix3d& I, bool triangle) {
+  if (!I.allFinite()) {
+    return "an inertia with a non-finite entry";
+  }
+  const double scale = I.cwiseAbs().maxCoeff();
+  const double tol = 1e-9 * scale;
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > tol) {
+    return "a non-symmetric inertia";
+  }
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (I + I.transpose()),
+                                                                           Eigen::EigenvaluesOnly)
+                                .eigenvalues();  // ascending
+  if (e[0] < -tol) {
+    return "an inertia with a negative principal moment " + show(e[0]) + " kg m^2 (not positive semi-definite)";
+  }
+  if (triangle && e[0] + e[1] < e[2] - tol) {
+    return "principal moments " + show(e[0]) + ", " + show(e[1]) + ", " + show(e[2]) +
+           " kg m^2 violating the triangle inequality I1 + I2 >= I3";
+  }
+  return "";
+}
 
 int add_link(Model& model, Link link) {
   const int index = model.nv();
   POISE_CHECK_ARG(link.parent >= -1 && link.parent < index,
                   "link '" + link.name + "': parent index must name an earlier link (or -1 for the base)");
   POISE_CHECK_ARG(std::abs(link.axis_L.norm() - 1.0) < 1e-9, "link '" + link.name + "': joint axis must be a unit vector");
-  POISE_CHECK_ARG(link.mass >= 0.0, "link '" + link.name + "': mass must be >= 0");
-  POISE_CHECK_ARG((link.inertia_C_L - link.inertia_C_L.transpose()).norm() <= 1e-12 * (1.0 + link.inertia_C_L.norm()),
-                  "link '" + link.name + "': inertia must be symmetric");
+  POISE_CHECK_ARG(std::isfinite(link.mass) && link.mass >= 0.0, "link '" + link.name + "': mass must be finite and >= 0");
+  const std::string inertia = inertia_problem(link.inertia_C_L, false);
+  POISE_CHECK_ARG(inertia.empty(), "link '" + link.name + "': " + inertia);
+  POISE_CHECK_ARG(link.p_PL.allFinite() && link.com_L.allFinite() && link.R_PL.allFinite(),
+                  "link '" + link.name + "': placement and COM must be finite");
   POISE_CHECK_ARG((link.R_PL.transpose() * link.R_PL - Eigen::Matrix3d::Identity()).norm() < 1e-9,
                   "link '" + link.name + "': R_PL must be a rotation");
   if (link.joint_name.empty()) link.joint_name = link.name + "_joint";

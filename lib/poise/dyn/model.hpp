@@ -50,8 +50,16 @@ struct Model {
   int nv() const { return static_cast<int>(links.size()); }
 };
 
+/// What is unphysical about a rotational inertia about the COM [kg m^2] — not finite, not symmetric, a
+/// negative principal moment (not positive semi-definite), or principal moments violating the triangle
+/// inequalities I1 + I2 >= I3 — or "" when it is physical (tolerance 1e-9 of the largest moment).
+/// `triangle` = false skips the triangle inequalities (positive semi-definiteness is always required).
+std::string inertia_problem(const Eigen::Matrix3d& I_C, bool triangle = true);
+
 /// Appends a link; its parent must already exist (parent < index). Returns the index. Throws
-/// poise::InvalidArgument on a bad parent, a non-unit axis, a negative mass or a non-symmetric inertia.
+/// poise::InvalidArgument on a bad parent, a non-unit axis, a negative or non-finite mass, an inertia that is
+/// not positive semi-definite (inertia_problem without the triangle inequalities: readers check those with
+/// their policy) or a non-finite placement.
 int add_link(Model& model, Link link);
 
 /// Appends a 6-dof floating base (prismatic x, y, z along W, then revolute z, y', x'' — intrinsic ZYX Euler

@@ -1,21 +1,17 @@
 // JSON DH model reader (format: lib/poise/dyn/README.md).
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/core/input_file.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/dyn/model_io.hpp"
 
 namespace poise::dyn {
-
-ModelFileError::ModelFileError(std::string file_, std::string field_, std::string expected_, std::string found_)
-    : std::runtime_error(file_ + ": " + field_ + ": expected " + expected_ + ", found " + found_),
-      file(std::move(file_)),
-      field(std::move(field_)),
-      expected(std::move(expected_)),
-      found(std::move(found_)) {}
 
 namespace {
 
@@ -26,14 +22,23 @@ struct Reader {
   std::string file;
 
   [[noreturn]] void fail(const std::string& field, const std::string& expected, const std::string& found) const {
-    throw ModelFileError(file, field, expected, found);
+    throw InputError(file, field, expected, found);
   }
   static std::string shown(const json& j) {
     std::string s = j.dump();
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
   }
-  // a number, or a string "[-][k*]pi[/m]" for angles
+  // a number, or a string "[-][k*]pi[/m]" for angles; finite, |x| <= limits::max_model_abs
   double number(const json& j, const std::string& field) const {
+    const double x = any_number(j, field);
+    if (!std::isfinite(x) || std::abs(x) > limits::max_model_abs) {
+      std::ostringstream lim;
+      lim << limits::max_model_abs;
+      fail(field, "a finite number of magnitude at most " + lim.str(), shown(j));
+    }
+    return x;
+  }
+  double any_number(const json& j, const std::string& field) const {
     if (j.is_number()) return j.get<double>();
     if (j.is_string()) {
       std::string s = j.get<std::string>();
@@ -83,9 +88,10 @@ struct Reader {
     } else {
       fail(f, "[Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] in kg m^2", shown(j));
     }
-    const Eigen::Vector3d d = I.diagonal();
-    if (d.minCoeff() < 0.0 || d[0] + d[1] < d[2] - 1e-12 || d[1] + d[2] < d[0] - 1e-12 || d[0] + d[2] < d[1] - 1e-12)
-      fail(f, "a physical inertia (non-negative, triangle inequality)", shown(j));
+    const std::string problem = inertia_problem(I);
+    if (!problem.empty())
+      fail(f, "a physical inertia (positive semi-definite, principal moments satisfying the triangle inequalities)",
+           problem);
     return I;
   }
 };
@@ -99,12 +105,18 @@ Eigen::Matrix3d rot_z(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::U
 Model parse_dh_json(const std::string& text, const std::string& source) {
   Reader rd{source};
   json root;
+  // nesting beyond the limit stops the parser at once (the callback sees every depth first)
+  const json::parser_callback_t depth_limit = [&rd](int depth, json::parse_event_t, json&) {
+    if (depth > static_cast<int>(limits::max_json_depth))
+      rd.fail("", "arrays/objects nested at most " + std::to_string(limits::max_json_depth) + " deep", "deeper nesting");
+    return true;
+  };
   try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    rd.fail("(document)", "valid JSON", e.what());
+    root = json::parse(text, depth_limit);
+  } catch (const json::exception& e) {
+    rd.fail("", "valid JSON", without_library_tag(e.what()));
   }
-  if (!root.is_object()) rd.fail("(document)", "a JSON object", Reader::shown(root));
+  if (!root.is_object()) rd.fail("", "a JSON object", Reader::shown(root));
   Model model;
   model.name = root.value("name", std::string("model"));
   std::string conv = "modified";
@@ -125,6 +137,8 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
   if (!root.contains("links") || !root["links"].is_array() || root["links"].empty())
     rd.fail("links", "a non-empty array of link objects", root.contains("links") ? Reader::shown(root["links"]) : "nothing");
   const json& links = root["links"];
+  if (links.size() > limits::max_model_links)
+    rd.fail("links", "at most " + std::to_string(limits::max_model_links) + " links", std::to_string(links.size()));
   const int nl = static_cast<int>(links.size());
   // per JSON link: model index, and (standard DH) the distal transform in its link frame
   std::vector<int> index(nl, -1);
@@ -140,9 +154,11 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
     if (!L.contains("parent") || !L["parent"].is_number_integer())
       rd.fail(path + ".parent", "an integer 0 (base) or 1..k (an earlier link, 1-based)",
               L.contains("parent") ? Reader::shown(L["parent"]) : "nothing");
-    const int parent = L["parent"].get<int>();
-    if (parent < 0 || parent > k)
-      rd.fail(path + ".parent", "0 (base) or 1.." + std::to_string(k) + " (an earlier link)", std::to_string(parent));
+    const json& P = L["parent"];
+    if ((P.is_number_unsigned() && P.get<std::uint64_t>() > static_cast<std::uint64_t>(k)) || P.get<long long>() < 0 ||
+        P.get<long long>() > k)
+      rd.fail(path + ".parent", "0 (base) or 1.." + std::to_string(k) + " (an earlier link)", Reader::shown(P));
+    const int parent = P.get<int>();
     std::string joint = L.value("joint", std::string("revolute"));
     if (joint != "revolute" && joint != "prismatic" && joint != "floating")
       rd.fail(path + ".joint", "\"revolute\", \"prismatic\" or \"floating\"", "\"" + joint + "\"");
@@ -200,23 +216,19 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
 }
 
 Model read_dh_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ModelFileError(path, "(file)", "a readable JSON DH model file", "cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_dh_json(ss.str(), path);
+  return parse_dh_json(read_input_file(path, "a readable JSON DH model file"), path);
 }
 
-Model read_model(const std::string& path, bool floating_base) {
+Model read_model(const std::string& path, bool floating_base, InertiaPolicy policy) {
   auto ends_with = [&](const std::string& s) {
     return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
   };
-  if (ends_with(".urdf") || ends_with(".URDF")) return read_urdf(path, floating_base);
+  if (ends_with(".urdf") || ends_with(".URDF")) return read_urdf(path, floating_base, policy);
   if (ends_with(".json")) {
-    if (floating_base) throw ModelFileError(path, "(file)", "a URDF when a floating base is requested (JSON models say \"base\")", "a .json file");
+    if (floating_base) throw InputError(path, "", "a URDF when a floating base is requested (JSON models say \"base\")", "a .json file");
     return read_dh_json(path);
   }
-  throw ModelFileError(path, "(file name)", "a .urdf or .json model file", path);
+  throw InputError(path, "", "a .urdf or .json model file", "another file name ending");
 }
 
 }  // namespace poise::dyn

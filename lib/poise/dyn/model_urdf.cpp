@@ -1,10 +1,18 @@
 // URDF reader on urdfdom: moving joints become links, fixed joints are merged into the moving parent body.
-#include <fstream>
+// Before urdfdom sees the text: size and XML nesting limits (its XML parser recurses per element); after:
+// a tree (no link reached twice), finite numbers within limits::max_model_abs, physical mass properties.
+#include <cmath>
 #include <functional>
+#include <sstream>
+#include <mutex>
+#include <set>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "poise/core/check.hpp"
+#include "poise/core/input_file.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/dyn/model_io.hpp"
 
 namespace poise::dyn {
@@ -16,6 +24,77 @@ Eigen::Matrix3d rotation(const urdf::Rotation& r) {
 }
 Eigen::Vector3d vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
+// Depth of element nesting of an XML text, an upper bound of what the XML parser will recurse through:
+// comments, CDATA, declarations and processing instructions are skipped, quoted attribute values may hold
+// '>' and '/'. Stops counting once `limit` is exceeded.
+std::size_t xml_depth(const std::string& t, std::size_t limit) {
+  std::size_t depth = 0, deepest = 0;
+  const std::size_t n = t.size();
+  auto skip_past = [&](std::size_t from, const char* end) {
+    const std::size_t k = t.find(end, from);
+    return k == std::string::npos ? n : k + std::char_traits<char>::length(end);
+  };
+  for (std::size_t i = t.find('<'); i < n && deepest <= limit; i = t.find('<', i)) {
+    if (t.compare(i, 4, "<!--") == 0) {
+      i = skip_past(i + 4, "-->");
+    } else if (t.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_past(i + 9, "]]>");
+    } else if (t.compare(i, 2, "<?") == 0) {
+      i = skip_past(i + 2, "?>");
+    } else if (t.compare(i, 2, "<!") == 0 || t.compare(i, 2, "</") == 0) {
+      depth -= (t.compare(i, 2, "</") == 0 && depth > 0) ? 1 : 0;
+      i = skip_past(i + 2, ">");
+    } else {
+      // a start tag: to its '>' outside quotes; "/>" closes it at once
+      char quote = 0;
+      std::size_t k = i + 1;
+      for (; k < n && (quote || t[k] != '>'); ++k) {
+        if (quote ? t[k] == quote : (t[k] == '"' || t[k] == '\'')) {
+          quote = quote ? 0 : t[k];
+        }
+      }
+      if (!(k < n && t[k - 1] == '/')) {
+        deepest = std::max(deepest, ++depth);
+      }
+      i = k < n ? k + 1 : n;
+    }
+  }
+  return deepest;
+}
+
+// urdfdom reports its errors through console_bridge; collect them for the message instead of the console
+class CollectErrors : public console_bridge::OutputHandler {
+ public:
+  std::string text;
+  void log(const std::string& msg, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      text += (text.empty() ? "" : "; ") + msg;
+    }
+  }
+};
+
+urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& xml, std::string& errors) {
+  static std::mutex m;  // console_bridge's handler is process-wide
+  std::lock_guard<std::mutex> lock(m);
+  CollectErrors collect;
+  console_bridge::useOutputHandler(&collect);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    collect.text += (collect.text.empty() ? "" : "; ") + std::string(e.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  errors = collect.text.size() > 300 ? collect.text.substr(0, 300) + "..." : collect.text;
+  return model;
+}
+
+std::string show(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
 // mass properties accumulated about the body-frame origin
 struct MassSum {
   double m = 0.0;
@@ -26,14 +105,36 @@ struct MassSum {
 }  // namespace
 
 Model read_urdf(const std::string& path, bool floating_base) {
-  if (!std::ifstream(path)) throw ModelFileError(path, "(file)", "a readable URDF file", "cannot open");
-  urdf::ModelInterfaceSharedPtr urdf;
-  try {
-    urdf = urdf::parseURDFFile(path);
-  } catch (const std::exception& e) {
-    throw ModelFileError(path, "(document)", "a valid URDF", e.what());
+  return read_urdf(path, floating_base, InertiaPolicy::physical);
+}
+
+Model read_urdf(const std::string& path, bool floating_base, InertiaPolicy policy) {
+  const std::string xml = read_input_file(path, "a readable URDF file");
+  const std::size_t depth = xml_depth(xml, limits::max_xml_depth);
+  if (depth > limits::max_xml_depth) {
+    throw InputError(path, "", "XML elements nested at most " + std::to_string(limits::max_xml_depth) + " deep",
+                     "deeper nesting");
   }
-  if (!urdf) throw ModelFileError(path, "(document)", "a readable, valid URDF", "a parse error (see the console output)");
+  std::string errors;
+  const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_text(xml, errors);
+  // urdfdom may log an error and go on with a default (a mass "nan" becomes 0): any error refuses the file
+  if (!urdf || !errors.empty()) throw InputError(path, "", "a valid URDF", errors.empty() ? "a URDF parse error" : errors);
+  if (urdf->links_.size() > limits::max_model_links) {
+    throw InputError(path, "", "at most " + std::to_string(limits::max_model_links) + " links",
+                     std::to_string(urdf->links_.size()));
+  }
+  auto finite = [&](const std::string& where, std::initializer_list<double> xs) {
+    for (double x : xs) {
+      if (!std::isfinite(x) || std::abs(x) > limits::max_model_abs) {
+        throw InputError(path, where, "finite numbers of magnitude at most " + show(limits::max_model_abs), show(x));
+      }
+    }
+  };
+  auto finite_pose = [&](const std::string& where, const urdf::Pose& p) {
+    finite(where + " origin xyz", {p.position.x, p.position.y, p.position.z});
+    finite(where + " origin rpy", {p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w});
+  };
+  std::set<std::string> visited;
   Model model;
   model.name = urdf->getName();
   model.gravity_W = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -50,6 +151,27 @@ Model read_urdf(const std::string& path, bool floating_base) {
   // depth-first walk: (link, body index, placement of the link frame in the body frame)
   std::function<void(const urdf::LinkConstSharedPtr&, int, const Eigen::Matrix3d&, const Eigen::Vector3d&)> walk;
   walk = [&](const urdf::LinkConstSharedPtr& ul, int body, const Eigen::Matrix3d& R_BL, const Eigen::Vector3d& p_BL) {
+    if (!visited.insert(ul->name).second) {
+      throw InputError(path, "link " + ul->name, "a tree (every link the child of at most one joint, no cycle)",
+                       "a link reached twice");
+    }
+    if (ul->inertial) {
+      const urdf::Inertial& in = *ul->inertial;
+      const std::string where = "link " + ul->name + " inertial";
+      finite_pose(where, in.origin);
+      finite(where + " mass", {in.mass});
+      if (in.mass < 0.0) throw InputError(path, where + " mass", "a mass >= 0 kg", show(in.mass));
+      finite(where + " inertia", {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz});
+      Eigen::Matrix3d I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const std::string problem = inertia_problem(I, policy == InertiaPolicy::physical);
+      if (!problem.empty()) {
+        throw InputError(path, where + " inertia",
+                         "a physical inertia (positive semi-definite, principal moments satisfying the triangle "
+                         "inequalities)",
+                         problem);
+      }
+    }
     if (ul->inertial && body >= 0) {
       const urdf::Inertial& in = *ul->inertial;
       const Eigen::Matrix3d R_LI = rotation(in.origin.rotation);
@@ -64,7 +186,9 @@ Model read_urdf(const std::string& path, bool floating_base) {
     }
     for (const urdf::JointSharedPtr& uj : ul->child_joints) {
       const urdf::LinkConstSharedPtr child = urdf->getLink(uj->child_link_name);
-      if (!child) throw ModelFileError(path, "joint " + uj->name, "a child link that exists", uj->child_link_name);
+      if (!child) throw InputError(path, "joint " + uj->name, "a child link that exists", uj->child_link_name);
+      finite_pose("joint " + uj->name, uj->parent_to_joint_origin_transform);
+      finite("joint " + uj->name + " axis", {uj->axis.x, uj->axis.y, uj->axis.z});
       const Eigen::Matrix3d R_LJ = rotation(uj->parent_to_joint_origin_transform.rotation);
       const Eigen::Vector3d p_LJ = vec(uj->parent_to_joint_origin_transform.position);
       const Eigen::Matrix3d R_BJ = R_BL * R_LJ;
@@ -82,11 +206,11 @@ Model read_urdf(const std::string& path, bool floating_base) {
       } else if (uj->type == urdf::Joint::PRISMATIC) {
         link.type = JointType::prismatic;
       } else {
-        throw ModelFileError(path, "joint " + uj->name + " type", "revolute, continuous, prismatic or fixed",
+        throw InputError(path, "joint " + uj->name + " type", "revolute, continuous, prismatic or fixed",
                              "a floating or planar joint");
       }
       const Eigen::Vector3d axis = vec(uj->axis);
-      if (axis.norm() < 1e-12) throw ModelFileError(path, "joint " + uj->name + " axis", "a non-zero axis", "0 0 0");
+      if (axis.norm() < 1e-12) throw InputError(path, "joint " + uj->name + " axis", "a non-zero axis", "0 0 0");
       link.axis_L = axis.normalized();
       link.R_PL = R_BJ;
       link.p_PL = p_BJ;
@@ -94,7 +218,7 @@ Model read_urdf(const std::string& path, bool floating_base) {
       try {
         index = add_link(model, link);
       } catch (const poise::InvalidArgument& e) {
-        throw ModelFileError(path, "joint " + uj->name, "a consistent joint", e.what());
+        throw InputError(path, "joint " + uj->name, "a consistent joint", e.what());
       }
       sums.resize(model.links.size());
       walk(child, index, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
@@ -112,7 +236,7 @@ Model read_urdf(const std::string& path, bool floating_base) {
       l.inertia_C_L = 0.5 * (I + I.transpose());
     }
   }
-  if (model.links.empty()) throw ModelFileError(path, "(robot)", "at least one moving joint", "none");
+  if (model.links.empty()) throw InputError(path, "robot", "at least one moving joint", "none");
   finalize(model);
   return model;
 }

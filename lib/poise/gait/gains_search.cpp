@@ -6,7 +6,12 @@
 #include <cmath>
 #include <thread>
 
+#include <exception>
+#include <mutex>
+
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
+#include "poise/core/limits.hpp"
 
 namespace poise::gait {
 
@@ -20,6 +25,9 @@ GainsResult gains_search(const Walker& walker, const WalkState& initial, const G
   const std::vector<double> rates =
       grid.hip_rates.empty() ? std::vector<double>{initial.theta_dot(0)} : grid.hip_rates;
   const int nr = static_cast<int>(rates.size());
+  POISE_CHECK_ARG(static_cast<double>(grid.kp.n) * grid.kd.n * nr <= limits::max_gains_cells,
+                  "at most " + std::to_string(static_cast<long long>(limits::max_gains_cells)) +
+                      " grid cells (kp values x kd values x hip rates)");
   const int total = grid.kp.n * grid.kd.n * nr;
   GainsResult res;
   res.cells.resize(total);
@@ -28,33 +36,46 @@ GainsResult gains_search(const Walker& walker, const WalkState& initial, const G
 
   // workers take the next cell index from a shared counter
   std::atomic<int> next{0}, done{0};
+  // the first exception of any worker (an interrupt, a limit) stops the others and is rethrown after the join
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
   auto worker = [&]() {
     Walker w = walker;
     for (int idx = next++; idx < total; idx = next++) {
-      const int ir = idx % nr, ikd = (idx / nr) % grid.kd.n, ikp = idx / (nr * grid.kd.n);
-      GainsCell& c = res.cells[idx];
-      c.kp = grid.kp.value(ikp);
-      c.kd = grid.kd.value(ikd);
-      c.hip_rate = rates[ir];
-      w.gains = HipGains{c.kp, c.kd};
-      WalkState s = initial;
-      s.theta_dot(0) = c.hip_rate;
-      const WalkResult r = walk(w, s, steps, o);
-      c.steps_walked = static_cast<int>(r.steps.size());
-      c.walked = !r.fell;
-      c.fall = r.fall;
-      c.power_repo = r.power_repo;
-      c.power_hip = r.power_hip;
-      if (!r.steps.empty()) {
-        c.last_step_time = r.steps.back().time;
-        double t = 0;
-        for (const auto& st : r.steps) {
-          t += st.time;
+      try {
+        const int ir = idx % nr, ikd = (idx / nr) % grid.kd.n, ikp = idx / (nr * grid.kd.n);
+        GainsCell& c = res.cells[idx];
+        c.kp = grid.kp.value(ikp);
+        c.kd = grid.kd.value(ikd);
+        c.hip_rate = rates[ir];
+        w.gains = HipGains{c.kp, c.kd};
+        WalkState s = initial;
+        s.theta_dot(0) = c.hip_rate;
+        const WalkResult r = walk(w, s, steps, o);
+        c.steps_walked = static_cast<int>(r.steps.size());
+        c.walked = !r.fell;
+        c.fall = r.fall;
+        c.power_repo = r.power_repo;
+        c.power_hip = r.power_hip;
+        if (!r.steps.empty()) {
+          c.last_step_time = r.steps.back().time;
+          double t = 0;
+          for (const auto& st : r.steps) {
+            t += st.time;
+          }
+          c.mean_speed = (r.contacts.back() - r.contacts.front()).norm() / t;
         }
-        c.mean_speed = (r.contacts.back() - r.contacts.front()).norm() / t;
-      }
-      if (r.steps.size() >= 2) {
-        c.step_time_change = std::abs(r.steps.back().time - r.steps[r.steps.size() - 2].time);
+        if (r.steps.size() >= 2) {
+          c.step_time_change = std::abs(r.steps.back().time - r.steps[r.steps.size() - 2].time);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) {
+          failure = std::current_exception();
+        }
+        next = total;
+        done = total;
+        return;
       }
       ++done;
     }
@@ -73,6 +94,9 @@ GainsResult gains_search(const Walker& walker, const WalkState& initial, const G
   }
   for (auto& t : pool) {
     t.join();
+  }
+  if (failure) {
+    std::rethrow_exception(failure);
   }
 
   // bounding box of the feasible region

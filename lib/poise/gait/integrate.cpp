@@ -7,6 +7,10 @@
 #include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint.hpp>
 
+#include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
+#include "poise/core/limits.hpp"
+
 namespace poise::gait {
 
 namespace odeint = boost::numeric::odeint;
@@ -50,6 +54,11 @@ OdeResult integrate_until_event(
   while (true) {
     const auto [t_old, t_new] = dense.do_step(system);
     ++res.steps;
+    check_interrupt();  // one relaxed atomic load per step
+    // the adaptive step may shrink far below max_dt where the tolerances cannot be met
+    POISE_CHECK_ARG(res.steps <= limits::max_ode_steps,
+                    "integrator: more than " + std::to_string(static_cast<long long>(limits::max_ode_steps)) +
+                        " steps in one phase (tolerances abs_tol/rel_tol too tight for this motion)");
     const OdeState& x_new = dense.current_state();
 
     // earliest event in this step, located on the interpolant

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 #include "poise/core/constants.hpp"
+#include "poise/core/input_file.hpp"
+#include "poise/core/limits.hpp"
 
 namespace poise::gait {
 
@@ -26,13 +28,19 @@ std::string type_name(const json& j) {
 
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
+std::string show(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
 // reader context: the file name and the warnings
 struct Reader {
   std::string file;
   std::vector<std::string>* warnings;
 
   [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
-    throw SpecError(file, path, expected, found);
+    throw InputError(file, path, expected, found);
   }
 
   void check_fields(const json& obj, const std::string& path, const std::set<std::string>& known) const {
@@ -222,23 +230,22 @@ Ground read_ground(const Reader& rd, const json& doc) {
 }  // namespace
 
 
-SpecError::SpecError(std::string file, std::string json_path, std::string expected, std::string found)
-    : std::runtime_error(file + ": " + (json_path.empty() ? std::string("(document)") : json_path) +
-                         ": expected " + expected + ", found " + found),
-      file_(std::move(file)),
-      json_path_(std::move(json_path)),
-      expected_(std::move(expected)),
-      found_(std::move(found)) {}
-
-
 WalkerSpec read_walker_spec_string(const std::string& text, const std::string& source_name) {
   WalkerSpec spec;
+  spec.source = source_name;
   Reader rd{source_name, &spec.warnings};
   json doc;
+  // nesting beyond the limit stops the parser at once (the callback sees every depth first)
+  const json::parser_callback_t depth_limit = [&rd](int depth, json::parse_event_t, json&) {
+    if (depth > static_cast<int>(limits::max_json_depth)) {
+      rd.fail("", "arrays/objects nested at most " + std::to_string(limits::max_json_depth) + " deep", "deeper nesting");
+    }
+    return true;
+  };
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    rd.fail("", "valid JSON", std::string("a syntax error (") + e.what() + ")");
+    doc = json::parse(text, depth_limit);
+  } catch (const json::exception& e) {
+    rd.fail("", "valid JSON", std::string("a syntax error (") + without_library_tag(e.what()) + ")");
   }
   if (!doc.is_object()) {
     rd.fail("", "a JSON object", type_name(doc));
@@ -339,8 +346,9 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
   }
   if (doc.contains("steps")) {
     const json& j = doc.at("steps");
-    if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > 100000) {
-      rd.fail("steps", "an integer in [0, 100000]", type_name(j));
+    if (!j.is_number_integer() || (j.is_number_unsigned() && j.get<unsigned long long>() > limits::max_walk_steps) ||
+        j.get<long long>() < 0 || j.get<long long>() > limits::max_walk_steps) {
+      rd.fail("steps", "an integer in [0, " + std::to_string(limits::max_walk_steps) + "]", type_name(j));
     }
     spec.steps = j.get<int>();
   }
@@ -356,19 +364,48 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
     o.ode.t_max = rd.positive(j, "t_max", "options", o.ode.t_max);
     o.hip_min_fraction = rd.positive(j, "hip_min_fraction", "options", o.hip_min_fraction, true);
     o.sample_dt = rd.positive(j, "sample_dt", "options", o.sample_dt);
+    // below these the adaptive integrator cannot finish a phase in bounded work
+    auto at_least = [&](const char* key, double value, double min, const char* unit) {
+      if (j.contains(key) && value < min) {
+        rd.fail(join("options", key), "a number >= " + show(min) + unit + " (limit)", j.at(key).dump());
+      }
+    };
+    at_least("abs_tol", o.ode.abs_tol, limits::min_ode_tolerance, "");
+    at_least("rel_tol", o.ode.rel_tol, limits::min_ode_tolerance, "");
+    at_least("event_tol", o.ode.event_tol, limits::min_ode_tolerance, " s");
+    at_least("max_dt", o.ode.max_dt, limits::min_ode_max_dt, " s");
+    if (j.contains("t_max") && o.ode.t_max > limits::max_ode_t_max) {
+      rd.fail("options.t_max", "a number <= " + show(limits::max_ode_t_max) + " s (limit)", j.at("t_max").dump());
+    }
+    if (o.ode.t_max / o.ode.max_dt > limits::max_ode_steps) {
+      rd.fail(j.contains("max_dt") ? "options.max_dt" : "options.t_max",
+              "t_max / max_dt <= " + show(limits::max_ode_steps) + " integrator steps per phase (limit)",
+              show(o.ode.t_max) + " s / " + show(o.ode.max_dt) + " s");
+    }
   }
   return spec;
 }
 
 
 WalkerSpec read_walker_spec_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw SpecError(path, "", "a readable file", "it cannot be opened");
+  return read_walker_spec_string(read_input_file(path, "a readable walker spec file"), path);
+}
+
+
+void check_walk_budget(const WalkerSpec& spec, int steps, bool record) {
+  if (steps < 0 || steps > limits::max_walk_steps) {
+    throw InputError(spec.source, "steps", "an integer in [0, " + std::to_string(limits::max_walk_steps) + "]",
+                     std::to_string(steps));
   }
-  std::ostringstream os;
-  os << in.rdbuf();
-  return read_walker_spec_string(os.str(), path);
+  // a phase ends by t_max at the latest: two phases per step bound the recorded model time
+  const double samples = 2.0 * steps * spec.options.ode.t_max / spec.options.sample_dt;
+  if (record && samples > limits::max_walk_samples) {
+    throw InputError(spec.source, "options.sample_dt",
+                     "at most " + show(limits::max_walk_samples) + " recorded samples (steps x 2 x t_max / sample_dt "
+                     "with --svg): sample_dt >= " + show(2.0 * steps * spec.options.ode.t_max / limits::max_walk_samples) +
+                         " s for " + std::to_string(steps) + " steps",
+                     show(spec.options.sample_dt) + " s");
+  }
 }
 
 

@@ -1,5 +1,7 @@
 #include "poise/geom/exact_input.hpp"
 
+#include "poise/core/limits.hpp"
+
 #include <cctype>
 #include <cstdlib>
 #include <sstream>
@@ -15,7 +17,7 @@ using FracTraits = CGAL::Fraction_traits<ET>;
 using Integer = FracTraits::Numerator_type;
 
 // bound on decimal exponents: anything larger is not a physical quantity and would only blow up memory
-constexpr long kMaxExponent = 400;
+constexpr long kMaxExponent = limits::max_decimal_exponent;
 
 bool all_digits(const std::string& s) {
   if (s.empty()) {

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "poise/core/input_error.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/geom/exact_input.hpp"
-#include "poise/io/scene_reader.hpp"
 
 namespace poise::io {
 
@@ -24,6 +27,85 @@ namespace {
 
 using json = nlohmann::json;
 
+// -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(const std::string& t) {
+  std::size_t i = 0, n = t.size();
+  auto digits = [&]() {
+    std::size_t s = i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(t[i]))) {
+      ++i;
+    }
+    return i - s;
+  };
+  if (i < n && t[i] == '-') {
+    ++i;
+  }
+  if (i < n && t[i] == '0') {
+    ++i;
+  } else if (digits() == 0) {
+    return false;
+  }
+  if (i < n && t[i] == '.') {
+    ++i;
+    if (digits() == 0) {
+      return false;
+    }
+  }
+  if (i < n && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < n && (t[i] == '+' || t[i] == '-')) {
+      ++i;
+    }
+    if (digits() == 0) {
+      return false;
+    }
+  }
+  return i == n;
+}
+
+// One number literal of the document, in document order.
+struct NumberLiteral {
+  std::string text;
+  bool replaced = false;  // overflowed a double: the parser saw "0" padded with blanks instead
+};
+
+// nlohmann-json's lexer turns every non-integer (and every integer beyond 64 bits) into a double and stops
+// with "number overflow" beyond ±1.8e308, although the exact reader needs only the text. So literals that
+// overflow are replaced by "0" and blanks (same length: byte offsets in messages stay right) before
+// parsing, and the SAX handler puts their text back: the k-th number event is the k-th literal.
+std::vector<NumberLiteral> hide_overflowing_numbers(std::string& text) {
+  std::vector<NumberLiteral> literals;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const char c = text[i];
+    if (c == '"') {
+      for (++i; i < n && text[i] != '"'; ++i) {
+        if (text[i] == '\\') {
+          ++i;
+        }
+      }
+      ++i;
+    } else if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) {
+      std::size_t j = i;
+      while (j < n && std::strchr("+-0123456789.eE", text[j]) && text[j] != '\0') {
+        ++j;
+      }
+      NumberLiteral lit{text.substr(i, j - i), false};
+      if (is_json_number(lit.text) && !std::isfinite(std::strtod(lit.text.c_str(), nullptr))) {
+        lit.replaced = true;
+        text[i] = '0';
+        std::fill(text.begin() + static_cast<std::ptrdiff_t>(i) + 1, text.begin() + static_cast<std::ptrdiff_t>(j),
+                  ' ');
+      }
+      literals.push_back(std::move(lit));
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return literals;
+}
+
 // SAX handler that builds the exact document; stops (returns false) at the first problem and keeps it
 class ExactDomBuilder : public nlohmann::json_sax<json> {
  public:
@@ -31,7 +113,8 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
     std::string path, expected, found;
   };
 
-  explicit ExactDomBuilder(const std::string& text) : text_(text) {}
+  ExactDomBuilder(const std::string& text, std::vector<NumberLiteral> literals)
+      : text_(text), literals_(std::move(literals)) {}
 
   std::optional<JsonValue> root;
   std::optional<Problem> problem;
@@ -134,6 +217,8 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   };
   std::vector<Frame> stack_;
   const std::string& text_;
+  std::vector<NumberLiteral> literals_;
+  std::size_t numbers_seen_ = 0;
 
   // JSON path of the value being read now (or of the container on top when it is complete)
   std::string path() const {
@@ -148,11 +233,13 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
     return p;
   }
 
-  bool add_number(const std::string& text) {
+  bool add_number(const std::string& parsed_text) {
+    const std::size_t k = numbers_seen_++;
+    const bool replaced = k < literals_.size() && literals_[k].replaced;
     JsonValue v;
     v.kind = JsonValue::Kind::Number;
-    v.text = text;
-    v.number = geom::parse_exact(text);  // nullopt only for absurd exponents (|e| > 400)
+    v.text = replaced ? literals_[k].text : parsed_text;
+    v.number = exact_number(v.text);  // nullopt beyond the digit/exponent limits
     return add(std::move(v));
   }
 
@@ -171,8 +258,8 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
   }
 
   bool open(JsonValue v) {
-    if (stack_.size() >= kMaxJsonDepth) {
-      problem = Problem{path(), "arrays/objects nested at most " + std::to_string(kMaxJsonDepth) + " deep",
+    if (stack_.size() >= limits::max_json_depth) {
+      problem = Problem{path(), "arrays/objects nested at most " + std::to_string(limits::max_json_depth) + " deep",
                         "deeper nesting"};
       return false;
     }
@@ -190,20 +277,42 @@ class ExactDomBuilder : public nlohmann::json_sax<json> {
 }  // namespace
 
 
-JsonValue parse_json_exact(const std::string& text, const std::string& file) {
-  ExactDomBuilder builder(text);
+std::optional<geom::FT> exact_number(const std::string& text) {
+  // significant digits of each side of "a/b" (of the mantissa of a decimal; the exponent has its own limit)
+  std::size_t digits = 0;
+  bool in_exponent = false;
+  for (char c : text) {
+    if (c == '/') {
+      digits = 0;
+      in_exponent = false;
+      continue;
+    }
+    in_exponent = in_exponent || c == 'e' || c == 'E';
+    digits += !in_exponent && std::isdigit(static_cast<unsigned char>(c)) ? 1 : 0;
+    if (digits > limits::max_number_digits) {
+      return std::nullopt;
+    }
+  }
+  return geom::parse_exact(text);
+}
+
+
+JsonValue parse_json_exact(const std::string& text_in, const std::string& file) {
+  std::string text = text_in;
+  std::vector<NumberLiteral> literals = hide_overflowing_numbers(text);
+  ExactDomBuilder builder(text, std::move(literals));
   bool ok = false;
   try {
     ok = json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true);
   } catch (const json::exception& e) {
     // not expected from the SAX parser, but never let a library exception escape untranslated
-    throw SceneError(file, "", "valid JSON", std::string("invalid JSON: ") + e.what());
+    throw InputError(file, "", "valid JSON", std::string("invalid JSON: ") + e.what());
   }
   if (builder.problem) {
-    throw SceneError(file, builder.problem->path, builder.problem->expected, builder.problem->found);
+    throw InputError(file, builder.problem->path, builder.problem->expected, builder.problem->found);
   }
   if (!ok || !builder.root) {
-    throw SceneError(file, "", "valid JSON",
+    throw InputError(file, "", "valid JSON",
                      builder.syntax_error.empty() ? std::string("invalid JSON") : builder.syntax_error);
   }
   return std::move(*builder.root);
@@ -256,7 +365,7 @@ std::string json_path_index(const std::string& path, std::size_t i) { return pat
 
 
 void JsonChecker::fail(const std::string& path, const std::string& expected, const std::string& found) const {
-  throw SceneError(file_, path, expected, found);
+  throw InputError(file_, path, expected, found);
 }
 
 
@@ -306,16 +415,25 @@ void JsonChecker::require_object(const JsonValue& v, const std::string& path, co
 }
 
 
+std::string number_limits() {
+  return "a number of at most " + std::to_string(limits::max_number_digits) +
+         " significant digits and a decimal exponent within +-" + std::to_string(limits::max_decimal_exponent);
+}
+
+
 geom::FT JsonChecker::number(const JsonValue& v, const std::string& path) const {
   if (v.kind == JsonValue::Kind::Number) {
     if (!v.number) {
-      fail(path, "a number with a decimal exponent within +-400", describe_json(v));
+      fail(path, number_limits(), describe_json(v));
     }
     return *v.number;
   }
   if (v.kind == JsonValue::Kind::String) {
-    if (std::optional<geom::FT> x = geom::parse_exact(v.text)) {
+    if (std::optional<geom::FT> x = exact_number(v.text)) {
       return *x;
+    }
+    if (v.text.size() <= 8 * limits::max_number_digits && geom::parse_exact(v.text)) {
+      fail(path, number_limits(), describe_json(v));  // a well-formed number beyond the limits
     }
   }
   fail(path, "a number or a rational string \"a/b\"", describe_json(v));

@@ -27,13 +27,18 @@ struct JsonValue {
   const JsonValue* find(const std::string& key) const;
 };
 
-/// Largest nesting depth of arrays/objects accepted (deeper input is rejected, never a stack overflow).
-constexpr std::size_t kMaxJsonDepth = 64;
+/// The exact rational a number text spells (a JSON number or "a/b"), or nullopt when it is not one or is beyond
+/// limits::max_number_digits significant digits (per side of "a/b") or limits::max_decimal_exponent.
+std::optional<geom::FT> exact_number(const std::string& text);
 
-/// Parses JSON text into an exact document.
+/// "a number of at most N significant digits and a decimal exponent within +-E", for messages.
+std::string number_limits();
+
+/// Parses JSON text into an exact document. Numbers of any magnitude are their text (1e400 included: never
+/// through a double); arrays/objects nest at most limits::max_json_depth deep (never a stack overflow).
 /// \param[in] text  the whole document (strict: one value, nothing after it but whitespace)
 /// \param[in] file  the file name used in error messages
-/// \throws SceneError (path "" for a syntax error, with line/column/byte; the member's path for a duplicate
+/// \throws InputError (path "" for a syntax error, with line/column/byte; the member's path for a duplicate
 ///         key or too deep nesting).
 JsonValue parse_json_exact(const std::string& text, const std::string& file);
 
@@ -52,7 +57,7 @@ std::string quote_json(const std::string& s);
 std::string json_path_index(const std::string& path, std::size_t i);
 
 /// The checks that the scene reader and the stance builder share: typed access to an exact document that throws
-/// SceneError(file, path, expected, found) on bad input, and collects warnings and notes prefixed "FILE: PATH: ".
+/// InputError(file, path, expected, found) on bad input, and collects warnings and notes prefixed "FILE: PATH: ".
 class JsonChecker {
  public:
   explicit JsonChecker(std::string file) : file_(std::move(file)) {}

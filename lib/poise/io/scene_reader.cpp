@@ -9,29 +9,13 @@
 #include <sstream>
 
 
+#include "poise/core/input_file.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/stance_builder.hpp"
 
 namespace poise::io {
-
-namespace {
-std::string scene_error_message(const std::string& file, const std::string& path, const std::string& expected,
-                                const std::string& found) {
-  std::string m = file + ": ";
-  if (!path.empty()) {
-    m += path + ": ";
-  }
-  return m + "expected " + expected + ", found " + found;
-}
-}  // namespace
-
-SceneError::SceneError(std::string file, std::string json_path, std::string expected, std::string found)
-    : std::runtime_error(scene_error_message(file, json_path, expected, found)),
-      file_(std::move(file)),
-      json_path_(std::move(json_path)),
-      expected_(std::move(expected)),
-      found_(std::move(found)) {}
 
 namespace {
 
@@ -255,6 +239,10 @@ class Reader : public JsonChecker {
     if (contacts.kind != Kind::Array) {
       fail("contacts", "an array of contacts (may be empty)", describe_json(contacts));
     }
+    if (contacts.items.size() > limits::max_contacts) {
+      fail("contacts", "at most " + std::to_string(limits::max_contacts) + " contacts",
+           std::to_string(contacts.items.size()));
+    }
     std::map<std::string, std::string> id_paths;
     for (std::size_t i = 0; i < contacts.items.size(); ++i) {
       s.contacts.push_back(contact(contacts.items[i], index("contacts", i), i, id_paths));
@@ -308,24 +296,7 @@ SceneReadResult read_scene_string(const std::string& text, const std::string& so
 
 
 SceneReadResult read_scene_file(const std::string& path) {
-  const std::string expected = "a readable scene file";
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw SceneError(path, "", expected, "a directory");
-  }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    int e = errno;
-    throw SceneError(path, "", expected,
-                     std::string("a file that cannot be opened (") + (e ? std::strerror(e) : "unknown error") + ")");
-  }
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) {
-    throw SceneError(path, "", expected, "a read error");
-  }
-  return read_scene_string(buf.str(), path);
+  return read_scene_string(read_input_file(path, "a readable scene file"), path);
 }
 
 }  // namespace poise::io

@@ -1,6 +1,6 @@
 #pragma once
 // Reader for scene files, version 1 (shared spec scene-format.md). Numbers are read from their JSON text into
-// exact rationals (never through a double). Bad input throws SceneError naming the file, the JSON path, what
+// exact rationals (never through a double). Bad input throws InputError naming the file, the JSON path, what
 // was expected and what was found. Decisions beyond the spec's wording are listed in lib/poise/io/README.md
 // (conforming contacts are errors, unknown fields are warnings, limits on number size and nesting).
 
@@ -8,23 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "poise/core/input_error.hpp"
 #include "poise/stability/scene.hpp"
 
 namespace poise::io {
-
-/// Bad scene input; what() is "FILE: PATH: expected EXPECTED, found FOUND".
-class SceneError : public std::runtime_error {
- public:
-  SceneError(std::string file, std::string json_path, std::string expected, std::string found);
-  const std::string& file() const { return file_; }
-  /// JSON path in dotted/indexed form, e.g. "contacts[1].friction"; "" for the whole document.
-  const std::string& json_path() const { return json_path_; }
-  const std::string& expected() const { return expected_; }
-  const std::string& found() const { return found_; }
-
- private:
-  std::string file_, json_path_, expected_, found_;
-};
 
 /// A parsed scene plus what the reader has to say about it.
 struct SceneReadResult {
@@ -36,7 +23,7 @@ struct SceneReadResult {
 };
 
 /// Reads and validates a scene file.
-/// \throws SceneError on any bad input (unreadable file, not JSON, wrong format tag, missing/mistyped field,
+/// \throws InputError on any bad input (unreadable file, not JSON, wrong format tag, missing/mistyped field,
 ///         duplicate key or contact id, zero normal, both or neither of normal/normal_deg, negative friction,
 ///         non-positive radius/mass/gravity, interpenetrating or conforming curvatures (k_m − k_f ≤ 0 with
 ///         k = 1/rho along n, line on line included), corner on corner, a curve given twice (body and

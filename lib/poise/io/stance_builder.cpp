@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "poise/core/input_file.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
 
@@ -354,6 +356,10 @@ class Builder : public JsonChecker {
       if (!ids.insert(id).second) {
         fail(join(path, "id"), "a contact id no other contact has", json_string(id) + ", already used");
       }
+      if (scene.contacts.size() >= limits::max_contacts) {
+        fail(path, "at most " + std::to_string(limits::max_contacts) + " contacts (given plus derived from feet)",
+             "more");
+      }
       Contact ct;
       ct.id = id;
       ct.p_WC = c;
@@ -506,14 +512,7 @@ BuiltScene read_scene_with_builders_string(const std::string& text, const std::s
 
 
 BuiltScene read_scene_with_builders_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    // the reader words the failure (directory, missing file, ...) the same way for every command
-    return BuiltScene{read_scene_file(path), {}};
-  }
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return read_scene_with_builders_string(buf.str(), path);
+  return read_scene_with_builders_string(read_input_file(path, "a readable scene file"), path);
 }
 
 }  // namespace poise::io

@@ -56,7 +56,7 @@ struct BuiltScene {
 
 /// Reads a scene whose JSON may give `terrain` + `feet` instead of (or besides) `contacts`: the builder
 /// fields are read here, everything else by read_scene_string; the derived contacts follow the given ones.
-/// \throws SceneError (file, JSON path, expected, found) on bad input, as the reader does.
+/// \throws InputError (file, JSON path, expected, found) on bad input, as the reader does.
 BuiltScene read_scene_with_builders_string(const std::string& text, const std::string& source_name);
 
 /// Same, from a file.
