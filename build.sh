@@ -102,7 +102,7 @@ case "$job" in
         scene) cp examples/*.json examples/theory/*.json examples/consumer/stance.json "$corpus"/ ;;
         walker_spec) cp examples/walkers/*.json "$corpus"/ ;;
         dh_json) cp examples/models/*.json "$corpus"/ ;;
-        urdf) cp tests/fuzz/seeds/urdf/*.urdf "$corpus"/ ;;
+        urdf) cp tests/fuzz/seeds/urdf/*.urdf tests/sim/data/*.urdf "$corpus"/ ;;
       esac
       echo "build.sh: fuzz_$h for ${seconds}s" >&2
       ASAN_OPTIONS=detect_leaks=1 build-fuzz/tests/fuzz/fuzz_$h "$corpus" -max_total_time="$seconds" \

@@ -12,17 +12,18 @@
 #include "poise/dyn/model_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = "/tmp/poise-fuzz-" + std::to_string(getpid()) + ".urdf";
+  static const std::string path = "/dev/shm/poise-fuzz-" + std::to_string(getpid()) + ".urdf";
   {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
+  // the floating base only when the file reads at all: it changes nothing before the tree walk
   for (bool floating : {false, true}) {
     poise::dyn::Model model;
     try {
       model = poise::dyn::read_model(path, floating);
     } catch (const poise::InputError&) {
-      continue;
+      break;
     }
     poise::dyn::Data d = poise::dyn::make_data(model);
     const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());

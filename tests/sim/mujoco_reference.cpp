@@ -2,8 +2,11 @@
 // (qfrc_bias = h + gamma), JARF (joint-axis projection of cfrc_int after mj_rnePostConstraint) and
 // accelerations (mj_forward), all to 1e-9 relative, on random states.
 #include <fstream>
+#include <random>
+#include <vector>
 
 #include <catch2/catch.hpp>
+#include <mujoco/mujoco.h>
 
 #include "dyn/random_model.hpp"
 #include "poise/core/check.hpp"
@@ -96,4 +99,55 @@ TEST_CASE("to_mjcf: a massless link that cannot be merged is rejected", "[sim]")
   add_link(model, b);
   finalize(model);
   CHECK_THROWS_AS(poise::sim::to_mjcf(model), poise::InvalidArgument);
+}
+
+TEST_CASE("read_urdf agrees with MuJoCo's own URDF import: rpy, inertial frames, merged fixed joints", "[sim]") {
+  // the reference is MuJoCo parsing the URDF itself (mj_loadXML), not MJCF written from our parsed model
+  const std::string path = std::string(POISE_SOURCE_DIR) + "/tests/sim/data/conventions.urdf";
+  const Model model = read_urdf(path);
+  REQUIRE(model.nv() == 3);
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+  INFO(err);
+  REQUIRE(m != nullptr);
+  mjData* d = mj_makeData(m);
+  REQUIRE(m->nv == model.nv());
+  // our joint i is MuJoCo's joint of the same name
+  std::vector<int> qadr(model.nv()), dadr(model.nv());
+  for (int i = 0; i < model.nv(); ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, model.links[i].joint_name.c_str());
+    REQUIRE(j >= 0);
+    qadr[i] = m->jnt_qposadr[j];
+    dadr[i] = m->jnt_dofadr[j];
+  }
+  // the merged mass: every URDF mass except the base plate's moves (1.5 + 0.8 + 0.25 + 0.4)
+  CHECK(std::abs(total_mass(model) - 2.95) < 1e-12);
+  Data data = make_data(model);
+  std::mt19937 rng(4242u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<mjtNum> M(static_cast<std::size_t>(m->nv * m->nv));
+  for (int k = 0; k < 10; ++k) {
+    Eigen::VectorXd q(3), qd(3), qdd(3);
+    for (int i = 0; i < 3; ++i) {
+      q[i] = (i == 1 ? 0.3 : 1.0) * u(rng);  // inside the joint limits: no constraint force in mj_inverse
+      qd[i] = u(rng);
+      qdd[i] = u(rng);
+    }
+    for (int i = 0; i < 3; ++i) {
+      d->qpos[qadr[i]] = q[i];
+      d->qvel[dadr[i]] = qd[i];
+      d->qacc[dadr[i]] = qdd[i];
+    }
+    mj_inverse(m, d);
+    Eigen::VectorXd tau_mj(3);
+    for (int i = 0; i < 3; ++i) tau_mj[i] = d->qfrc_inverse[dadr[i]];
+    CHECK(rel_diff(inverse_dynamics(model, data, q, qd, qdd), tau_mj) < 1e-9);
+    mj_fullM(m, M.data(), d->qM);
+    Eigen::MatrixXd M_mj(3, 3);
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) M_mj(i, c) = M[static_cast<std::size_t>(dadr[i] * m->nv + dadr[c])];
+    CHECK(rel_diff(generalized_inertia(model, data, q), M_mj) < 1e-9);
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
