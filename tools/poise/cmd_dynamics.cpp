@@ -130,7 +130,7 @@ void run(const Options& o) {
     dyn::inverse_dynamics(model, data, q, qd, qdd);
   }
   check_finite(o.qdd.empty() ? qdd : tau, o.qdd.empty() ? "accelerations" : "torques", o.model);
-  const Eigen::VectorXd jarf = data.jarf;
+  const Eigen::VectorXd jarf = data.joint_reaction;
   check_finite(jarf, "reaction forces", o.model);
   nlohmann::json out{{"model", model.name}, {"gravity", to_json(Eigen::VectorXd(model.gravity_W))}};
   if (!o.qdd.empty()) {
@@ -143,13 +143,13 @@ void run(const Options& o) {
   Eigen::VectorXd vci, rvci, grav, grav_r;
   if (o.matrices) {
     gim = dyn::generalized_inertia(model, data, q);
-    rim = data.rim;
+    rim = data.reaction_inertia_matrix;
     mci = dyn::convective_inertia(model, data, q, qd);
-    rmci = data.rmci;
+    rmci = data.reaction_convective_inertia_matrix;
     vci = dyn::convective_torque(model, data, q, qd);
-    rvci = data.jarf;
+    rvci = data.joint_reaction;
     grav = dyn::gravity_torque(model, data, q);
-    grav_r = data.jarf;
+    grav_r = data.joint_reaction;
     for (const Eigen::MatrixXd* m : {&gim, &rim, &mci, &rmci}) check_finite(*m, "matrices", o.model);
     for (const Eigen::VectorXd* v : {&vci, &rvci, &grav, &grav_r}) check_finite(*v, "matrices", o.model);
     out["gim"] = to_json(gim);
