@@ -104,6 +104,7 @@ case "$job" in
         dh_json) cp examples/models/*.json "$corpus"/ ;;
         urdf) cp tests/fuzz/seeds/urdf/*.urdf tests/sim/data/*.urdf "$corpus"/ ;;
       esac
+      cp tests/fuzz/regressions/"$h"-* "$corpus"/ 2>/dev/null || true  # former findings
       echo "build.sh: fuzz_$h for ${seconds}s" >&2
       ASAN_OPTIONS=detect_leaks=1 build-fuzz/tests/fuzz/fuzz_$h "$corpus" -max_total_time="$seconds" \
         -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
@@ -113,14 +114,17 @@ case "$job" in
     exit $status ;;
   test-asan)
     install_missing
+    # POISE_ASAN_TARGETS (build targets) and POISE_ASAN_TESTS (a ctest regex) pick a subset
     configure_sanitized build-asan "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
-    cmake --build build-asan -j "$JOBS"
+    # shellcheck disable=SC2086
+    cmake --build build-asan -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
     (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"}) ;;
   test-tsan)
     # the paths that run threads: sweep workers, gains workers, the --capacity sweep of plot/region
     install_missing
     configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF
-    cmake --build build-tsan -j "$JOBS"
+    # shellcheck disable=SC2086
+    cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_viz test_gait poise_cli}
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
     (cd build-tsan && ctest --output-on-failure -j "$JOBS" -R "${POISE_TSAN_TESTS:-sweep|gains|capacity|thread}") ;;
   -h|--help|help)

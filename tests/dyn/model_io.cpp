@@ -155,4 +155,11 @@ TEST_CASE("read_dh_json: finite numbers within the limit, physical inertia, boun
   CHECK_THAT(error_of(R"({"links": [{"parent": 18446744073709551615}]})"), Contains("links[0].parent: expected 0 (base)"));
   CHECK_THAT(error_of(std::string(100000, '[')), Contains("nested at most 64 deep"));
   CHECK_THAT(error_of("{not json"), Contains("m.json: expected valid JSON, found parse error"));
+  // fuzzing finding: a number where a name string belongs escaped as a library type_error (exit 3)
+  CHECK(error_of(R"({"links": [{"name": 0, "parent": 0}]})") == "m.json: links[0].name: expected a string, found 0");
+  CHECK_THAT(error_of(R"({"name": [1], "links": [{"parent": 0}]})"), Contains("m.json: name: expected a string"));
+  CHECK_THAT(error_of(R"({"links": [{"parent": 0, "joint_name": {}}]})"), Contains("links[0].joint_name"));
+  CHECK_THAT(error_of(R"({"links": [{"parent": 0, "joint": 1}]})"), Contains("links[0].joint: expected a string"));
+  CHECK_THAT(error_of(R"({"links": [{"parent": 0, "actuated": "yes"}]})"),
+             Contains("links[0].actuated: expected true or false"));
 }

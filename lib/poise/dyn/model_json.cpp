@@ -66,6 +66,17 @@ struct Reader {
     }
     fail(field, "a number or \"[-][k*]pi[/m]\"", shown(j));
   }
+  // member `key` of the given JSON type, or `dflt` when absent (json::value would throw a library type_error)
+  std::string string_or(const json& obj, const char* key, const std::string& dflt, const std::string& path) const {
+    if (!obj.contains(key)) return dflt;
+    if (!obj.at(key).is_string()) fail(path.empty() ? key : path + "." + key, "a string", shown(obj.at(key)));
+    return obj.at(key).get<std::string>();
+  }
+  bool bool_or(const json& obj, const char* key, bool dflt, const std::string& path) const {
+    if (!obj.contains(key)) return dflt;
+    if (!obj.at(key).is_boolean()) fail(path + "." + key, "true or false", shown(obj.at(key)));
+    return obj.at(key).get<bool>();
+  }
   double number_or(const json& obj, const char* key, double dflt, const std::string& path) const {
     return obj.contains(key) ? number(obj.at(key), path + "." + key) : dflt;
   }
@@ -118,7 +129,7 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
   }
   if (!root.is_object()) rd.fail("", "a JSON object", Reader::shown(root));
   Model model;
-  model.name = root.value("name", std::string("model"));
+  model.name = rd.string_or(root, "name", "model", "");
   std::string conv = "modified";
   if (root.contains("dh")) {
     if (!root["dh"].is_string()) rd.fail("dh", "\"standard\" or \"modified\"", Reader::shown(root["dh"]));
@@ -149,8 +160,8 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
     const std::string path = "links[" + std::to_string(k) + "]";
     if (!L.is_object()) rd.fail(path, "a link object", Reader::shown(L));
     Link link;
-    link.name = L.value("name", "link" + std::to_string(k + 1));
-    link.joint_name = L.value("joint_name", link.name + "_joint");
+    link.name = rd.string_or(L, "name", "link" + std::to_string(k + 1), path);
+    link.joint_name = rd.string_or(L, "joint_name", link.name + "_joint", path);
     if (!L.contains("parent") || !L["parent"].is_number_integer())
       rd.fail(path + ".parent", "an integer 0 (base) or 1..k (an earlier link, 1-based)",
               L.contains("parent") ? Reader::shown(L["parent"]) : "nothing");
@@ -159,7 +170,7 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
         P.get<long long>() > k)
       rd.fail(path + ".parent", "0 (base) or 1.." + std::to_string(k) + " (an earlier link)", Reader::shown(P));
     const int parent = P.get<int>();
-    std::string joint = L.value("joint", std::string("revolute"));
+    std::string joint = rd.string_or(L, "joint", "revolute", path);
     if (joint != "revolute" && joint != "prismatic" && joint != "floating")
       rd.fail(path + ".joint", "\"revolute\", \"prismatic\" or \"floating\"", "\"" + joint + "\"");
     if (joint == "floating" && (!floating || parent != 0 || k != 0))
@@ -176,7 +187,7 @@ Model parse_dh_json(const std::string& text, const std::string& source) {
     if (link.mass < 0.0) rd.fail(path + ".mass", "a mass >= 0 kg", std::to_string(link.mass));
     Eigen::Vector3d com = rd.vec3(L, "com", path);
     Eigen::Matrix3d I = rd.inertia(L, path);
-    link.actuated = L.value("actuated", true);
+    link.actuated = rd.bool_or(L, "actuated", true, path);
     link.type = joint == "prismatic" ? JointType::prismatic : JointType::revolute;
     link.axis_L = Eigen::Vector3d::UnitZ();
     if (standard) {
