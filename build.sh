@@ -106,7 +106,7 @@ case "$job" in
       esac
       cp tests/fuzz/regressions/"$h"-* "$corpus"/ 2>/dev/null || true  # former findings
       echo "build.sh: fuzz_$h for ${seconds}s" >&2
-      ASAN_OPTIONS=detect_leaks=1 build-fuzz/tests/fuzz/fuzz_$h "$corpus" -max_total_time="$seconds" \
+      LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp ASAN_OPTIONS=detect_leaks=1 build-fuzz/tests/fuzz/fuzz_$h "$corpus" -max_total_time="$seconds" \
         -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
         -artifact_prefix=build-fuzz/findings/$h- 2>&1 | tee build-fuzz/fuzz_$h.log | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)" || true
       [[ ${PIPESTATUS[0]} -eq 0 ]] || { echo "build.sh: fuzz_$h found a problem (build-fuzz/findings/)" >&2; status=1; }

@@ -117,6 +117,18 @@ Model read_urdf(const std::string& path, bool floating_base, InertiaPolicy polic
   }
   std::string errors;
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_text(xml, errors);
+  // urdfdom links own their children by shared_ptr: a joint cycle is an ownership cycle that would leak the
+  // whole model, so the child lists are cleared on every way out of this function
+  struct BreakCycles {
+    const urdf::ModelInterfaceSharedPtr& m;
+    ~BreakCycles() {
+      if (!m) return;
+      for (auto& named : m->links_) {
+        named.second->child_links.clear();
+        named.second->child_joints.clear();
+      }
+    }
+  } break_cycles{urdf};
   // urdfdom may log an error and go on with a default (a mass "nan" becomes 0): any error refuses the file
   if (!urdf || !errors.empty()) throw InputError(path, "", "a valid URDF", errors.empty() ? "a URDF parse error" : errors);
   if (urdf->links_.size() > limits::max_model_links) {
