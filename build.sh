@@ -120,7 +120,7 @@ case "$job" in
     cmake --build build-asan -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
     (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"}) ;;
   test-tsan)
-    # the paths that run threads: sweep workers, gains workers, the --capacity sweep of plot/region
+    # the paths that run threads: sweep workers and gains workers (test_viz, test_gait, the CLI)
     install_missing
     configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF
     # shellcheck disable=SC2086
