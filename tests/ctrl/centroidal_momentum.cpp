@@ -43,7 +43,7 @@ void check_model(const dyn::Model& model, int states, unsigned seed) {
 }  // namespace
 
 TEST_CASE("centroidal_momentum: 12-DoF biped (floating base) against CoM finite differences and link sums", "[ctrl]") {
-  check_model(dyn::read_urdf(poise::testing::biped12_urdf(), true), 20, 11u);
+  check_model(dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation), 20, 11u);
 }
 
 TEST_CASE("centroidal_momentum: random trees with prismatic joints and floating bases", "[ctrl]") {
@@ -53,7 +53,7 @@ TEST_CASE("centroidal_momentum: random trees with prismatic joints and floating 
 }
 
 TEST_CASE("centroidal_momentum: a pure base translation gives L = M v (closed form)", "[ctrl]") {
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   dyn::Data data = dyn::make_data(model);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv()), qd = Eigen::VectorXd::Zero(model.nv());
   qd.head<3>() << 0.3, -0.2, 0.1;

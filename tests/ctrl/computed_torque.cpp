@@ -17,7 +17,7 @@ using namespace poise;
 using Catch::Matchers::WithinAbs;
 
 TEST_CASE("contact_jacobian_transpose: J qd is the point's velocity (finite differences) and the link's omega", "[ctrl]") {
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   dyn::Data data = dyn::make_data(model);
   std::mt19937 rng(3);
   const Eigen::Vector3d p_L(0.01, -0.02, -0.035);
@@ -39,7 +39,7 @@ TEST_CASE("contact_jacobian_transpose: J qd is the point's velocity (finite diff
 }
 
 TEST_CASE("computed_torque: without stance it is the inverse dynamics of a_bar (fixed base)", "[ctrl]") {
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), false);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), false, dyn::InertiaPolicy::allow_triangle_violation);
   dyn::Data data = dyn::make_data(model);
   std::mt19937 rng(5);
   for (int k = 0; k < 10; ++k) {
@@ -52,7 +52,7 @@ TEST_CASE("computed_torque: without stance it is the inverse dynamics of a_bar (
 }
 
 TEST_CASE("stance_rate_projector: projected joint rates keep both soles still for some base twist", "[ctrl]") {
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   dyn::Data data = dyn::make_data(model);
   std::mt19937 rng(9);
   const std::vector<ctrl::StanceFoot> feet{{11, {0.006, -0.025, -0.036}}, {17, {0.006, -0.025, -0.036}}};

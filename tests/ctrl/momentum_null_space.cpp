@@ -14,7 +14,7 @@
 using namespace poise;
 
 TEST_CASE("momentum_null_space: rank 3 and J_h V = 0 for the 12-DoF biped at random states", "[ctrl]") {
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   dyn::Data data = dyn::make_data(model);
   std::mt19937 rng(7);
   for (int k = 0; k < 20; ++k) {

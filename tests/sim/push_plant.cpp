@@ -25,7 +25,7 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 TEST_CASE("centroidal_momentum: A_lin / M equals MuJoCo's mj_jacSubtreeCom of the root body", "[sim]") {
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   sim::MujocoReference mj(model);
   dyn::Data data = dyn::make_data(model);
   std::mt19937 rng(21);
@@ -57,7 +57,7 @@ TEST_CASE("centroidal_momentum: A_lin / M equals MuJoCo's mj_jacSubtreeCom of th
 }
 
 TEST_CASE("computed_torque: tracking error on a fixed-base, contact-free MuJoCo plant decays as omega_n = sqrt(10)", "[sim]") {
-  dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), false);
+  dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), false, dyn::InertiaPolicy::allow_triangle_violation);
   sim::MujocoReference mj(model);  // contacts disabled, gravity on, step 1 ms
   dyn::Data data = dyn::make_data(model);
   const mjModel* m = mj.mj_model();
@@ -87,7 +87,7 @@ TEST_CASE("computed_torque: tracking error on a fixed-base, contact-free MuJoCo 
 }
 
 TEST_CASE("Plant: a push in free flight without gravity changes the CoM velocity by I/M", "[sim]") {
-  dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   model.gravity_W.setZero();
   sim::MjcfWorld world;  // floor far below: the robot starts 1 m up
   sim::Plant plant(model, world);
@@ -128,7 +128,7 @@ TEST_CASE("read_stl_vertices / collision_boxes_from_urdf: a written cube and the
   REQUIRE(v.size() == 3);
   CHECK(v[1].x() == -1.0);
   CHECK(v[2].y() == -2.0);
-  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true);
+  const dyn::Model model = dyn::read_urdf(poise::testing::biped12_urdf(), true, dyn::InertiaPolicy::allow_triangle_violation);
   const auto soles = sim::collision_boxes_from_urdf(poise::testing::biped12_urdf(), model, {"Foot_L1", "Foot_R1"});
   REQUIRE(soles.size() == 2);
   // the feet are carried by the ankle-roll bodies; the sole is 72 x 112.5 mm (the foot mesh's bounding box)

@@ -25,7 +25,7 @@ io::SceneReadResult load_scene(const std::string& path) {
     io::SceneReadResult r = io::read_scene_file(path);
     print_warnings(r);
     return r;
-  } catch (const io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw BadInput(e.what());
   }
 }
@@ -35,7 +35,7 @@ io::BuiltScene load_built_scene(const std::string& path) {
     io::BuiltScene b = io::read_scene_with_builders_file(path);
     print_warnings(b.read);
     return b;
-  } catch (const io::SceneError& e) {
+  } catch (const poise::InputError& e) {
     throw BadInput(e.what());
   }
 }

@@ -15,7 +15,7 @@
 
 namespace poise::cli {
 
-/// Reads a scene; SceneError becomes BadInput, warnings go to stderr.
+/// Reads a scene; InputError becomes BadInput, warnings go to stderr.
 io::SceneReadResult load_scene(const std::string& path);
 
 /// Reads a scene with its terrain/feet builders (the drawing geometry too); errors and warnings as load_scene.

@@ -134,7 +134,7 @@ void run(const Options& o) {
   sim::PushSpec spec;
   try {
     spec = sim::read_push_spec_file(o.spec);
-  } catch (const sim::PushSpecError& e) {
+  } catch (const poise::InputError& e) {
     throw BadInput(e.what());
   }
   for (const std::string& w : spec.warnings) std::cerr << "poise push: warning: " << w << "\n";

@@ -6,6 +6,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/core/parallel.hpp"
+#include "poise/core/limits.hpp"
 
 namespace poise::gait {
 
@@ -19,6 +20,9 @@ GainsResult gains_search(const Walker& walker, const WalkState& initial, const G
   const std::vector<double> rates =
       grid.hip_rates.empty() ? std::vector<double>{initial.theta_dot(0)} : grid.hip_rates;
   const int nr = static_cast<int>(rates.size());
+  POISE_CHECK_ARG(static_cast<double>(grid.kp.n) * grid.kd.n * nr <= limits::max_gains_cells,
+                  "at most " + std::to_string(static_cast<long long>(limits::max_gains_cells)) +
+                      " grid cells (kp values x kd values x hip rates)");
   const int total = grid.kp.n * grid.kd.n * nr;
   GainsResult res;
   res.cells.resize(total);

@@ -47,7 +47,7 @@ struct Reader {
   std::vector<std::string>* warnings;
 
   [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
-    throw PushSpecError(file, path, expected, found);
+    throw InputError(file, path, expected, found);
   }
 
   void known(const json& obj, const std::string& path, const std::set<std::string>& keys) const {
@@ -122,13 +122,6 @@ int joint_of(const dyn::Model& model, const std::string& name) {
 }
 
 }  // namespace
-
-PushSpecError::PushSpecError(std::string file, std::string json_path, std::string expected, std::string found)
-    : std::runtime_error(file + ": " + (json_path.empty() ? std::string("(document)") : json_path) + ": expected " +
-                         expected + ", found " + found),
-      file_(std::move(file)), json_path_(std::move(json_path)), expected_(std::move(expected)),
-      found_(std::move(found)) {}
-
 
 PushSpec read_push_spec_string(const std::string& text, const std::string& source, const std::string& base_dir) {
   PushSpec spec;
@@ -308,8 +301,9 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
   }
   spec.model_path = resolve_model(urdf, base_dir);
   try {
-    sc.model = dyn::read_urdf(spec.model_path, true);
-  } catch (const dyn::ModelFileError& e) {
+    // CAD-exported robots (biped12) violate the inertia triangle inequality; accepted as the push model
+    sc.model = dyn::read_urdf(spec.model_path, true, dyn::InertiaPolicy::allow_triangle_violation);
+  } catch (const poise::InputError& e) {
     r.fail("model.urdf", "a readable URDF", std::string(e.what()));
   }
   for (std::size_t i = 0; i < 2; ++i) {
@@ -345,7 +339,7 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
 
 PushSpec read_push_spec_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw PushSpecError(path, "", "a readable file", "cannot open");
+  if (!f) throw InputError(path, "", "a readable file", "cannot open");
   std::ostringstream os;
   os << f.rdbuf();
   std::string dir = ".";
