@@ -9,7 +9,7 @@ find_library(POISE_GMP_LIBRARY gmp REQUIRED)
 if(NOT "stability" IN_LIST POISE_MODULES OR NOT "io" IN_LIST POISE_MODULES)
   return()  # development builds that skip the statics modules
 endif()
-set(_tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_random.cpp)
+set(_tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_random.cpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle_curves.cpp)
 list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/oracle_random.cpp ${CMAKE_CURRENT_SOURCE_DIR}/certify.cpp)
 add_executable(test_tools ${_tools_sources} $<TARGET_OBJECTS:poise_test_main>)
 target_link_libraries(test_tools PRIVATE poise::poise Catch2::Catch2 poise_warnings ${POISE_GLPK_LIBRARY} ${POISE_GMPXX_LIBRARY}

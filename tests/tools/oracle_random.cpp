@@ -1029,3 +1029,25 @@ TEST_CASE("stability_at: agrees with an independent numerical oracle on random s
   CHECK(by_verdict[1] >= 500);
   CHECK(by_verdict[2] >= 500);
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// the oracle on floating-point contact data (oracle_ld.hpp)
+#include "oracle_ld.hpp"
+
+std::string poise_test_oracle::verdict(long double weight, const std::vector<Contact>& contacts, long double gx,
+                                       long double gy, std::string* why) {
+  auto side = [](Side s) { return s == Side::Corner ? Shape::Corner : s == Side::Line ? Shape::Line : Shape::Arc; };
+  OScene s;
+  s.W = weight;
+  for (const Contact& c : contacts) {
+    OContact o;
+    o.C = {c.cx, c.cy};
+    o.n = {c.nx, c.ny};
+    o.t = {o.n.y, -o.n.x};
+    o.mu = c.mu;
+    o.body = {side(c.body), c.rho_body};
+    o.ground = {side(c.ground), c.rho_ground};
+    s.c.push_back(o);
+  }
+  return name(oracle(s, V2{gx, gy}, why));
+}

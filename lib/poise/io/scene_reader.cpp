@@ -55,11 +55,11 @@ class Reader : public JsonChecker {
   using JsonChecker::JsonChecker;
 
   // one side's curve object; `body`: the m-curve (convex → +r), else the f-curve (convex → −r)
-  Curve curve(const JsonValue& v, const std::string& path, bool body) {
+  Curve curve(const JsonValue& v, const std::string& path, bool body, const Contact& c) {
     const std::string expected_curve =
         "a curve {\"shape\": \"corner\" | \"line\" | \"arc\", ...}";
     require_object(v, path, expected_curve);
-    warn_unknown(v, path, {"shape", "radius", "side"});
+    warn_unknown(v, path, {"shape", "radius", "side", "centre", "kappa"});
     const JsonValue& shape = require(v, path, "shape", "\"corner\", \"line\" or \"arc\"");
     std::string spath = join(path, "shape");
     if (shape.kind != Kind::String ||
@@ -67,14 +67,43 @@ class Reader : public JsonChecker {
       fail(spath, "\"corner\", \"line\" or \"arc\"", describe_json(shape));
     }
     if (shape.text != "arc") {
-      for (const char* k : {"radius", "side"}) {
+      for (const char* k : {"radius", "side", "centre", "kappa"}) {
         if (v.find(k)) {
           warn(join(path, k), std::string("field '") + k + "' is ignored for shape " + quote_json(shape.text));
         }
       }
       return shape.text == "corner" ? Curve::corner() : Curve::line();
     }
-    FT r = positive(require(v, path, "radius", "a number > 0"), join(path, "radius"));
+    // generic side description (any curve's osculating circle): its centre of curvature, or a signed curvature
+    const JsonValue* centre = v.find("centre");
+    const JsonValue* kappa = v.find("kappa");
+    const int forms = (centre != nullptr) + (kappa != nullptr) + (v.find("radius") != nullptr);
+    if (forms > 1) {
+      fail(path, "exactly one of radius (with side), centre and kappa", "several");
+    }
+    if (centre) {
+      std::string cpath = join(path, "centre");
+      Point2 q = point(*centre, cpath);
+      Vector2 d = q - c.p_WC;
+      if (d == CGAL::NULL_VECTOR || !CGAL::is_zero(geom::cross(d, c.n_W))) {
+        fail(cpath, "a centre of curvature on the contact's normal line, other than the contact point",
+             "[" + geom::to_rational_string(q.x()) + ", " + geom::to_rational_string(q.y()) + "]" +
+                 (d == CGAL::NULL_VECTOR ? " (the contact point)" : " (off the normal line)"));
+      }
+      Curve cv = Curve::centred((d * c.n_W) / c.n_W.squared_length());
+      FT len;
+      if (geom::exact_sqrt(c.n_W.squared_length(), len)) {
+        cv.rho = *cv.sigma * len;
+      }
+      return cv;
+    }
+    if (kappa) {
+      if (v.find("side")) {
+        warn(join(path, "side"), "field 'side' is ignored with kappa (its sign gives the side)");
+      }
+      return curve_from_kappa(*kappa, join(path, "kappa"));
+    }
+    FT r = positive(require(v, path, "radius", "a number > 0 (or centre, or kappa)"), join(path, "radius"));
     const JsonValue& side = require(v, path, "side", "\"convex\" or \"concave\"");
     if (side.kind != Kind::String || (side.text != "convex" && side.text != "concave")) {
       fail(join(path, "side"), "\"convex\" or \"concave\"", describe_json(side));
@@ -148,8 +177,8 @@ class Reader : public JsonChecker {
       }
     }
     // curves: body or kappa_m, ground or kappa_f
-    c.body = side_curve(v, path, "body", "kappa_m", true);
-    c.ground = side_curve(v, path, "ground", "kappa_f", false);
+    c.body = side_curve(v, path, "body", "kappa_m", true, c);
+    c.ground = side_curve(v, path, "ground", "kappa_f", false, c);
     bool kappa_given = v.find("kappa_m") || v.find("kappa_f");
     if (kappa_given && (c.body.is_corner() || c.ground.is_corner())) {
       const char* kfield = v.find("kappa_m") ? "kappa_m" : "kappa_f";
@@ -162,7 +191,7 @@ class Reader : public JsonChecker {
   }
 
   Curve side_curve(const JsonValue& v, const std::string& path, const char* curve_key, const char* kappa_key,
-                   bool body) {
+                   bool body, const Contact& c) {
     const JsonValue* cv = v.find(curve_key);
     const JsonValue* kv = v.find(kappa_key);
     if (cv && kv) {
@@ -177,7 +206,20 @@ class Reader : public JsonChecker {
            std::string("a curve {\"shape\": \"corner\" | \"line\" | \"arc\", ...} (or ") + kappa_key + ")",
            "missing");
     }
-    return curve(*cv, join(path, curve_key), body);
+    return curve(*cv, join(path, curve_key), body, c);
+  }
+
+  // σ = ρ/|n| of an arc side (centre form as given; a radius needs a rational |n| next to a centre-form side)
+  FT sigma_of(const Contact& c, const Curve& cv, const std::string& path) const {
+    if (cv.sigma) {
+      return *cv.sigma;
+    }
+    FT len;
+    if (!geom::exact_sqrt(c.n_W.squared_length(), len)) {
+      fail(path, "a normal of rational length for an arc given by its radius (or give its centre)",
+           "|n|^2 = " + geom::to_rational_string(c.n_W.squared_length()));
+    }
+    return cv.rho / len;
   }
 
   // local non-penetration: k_m − k_f > 0 with k = 1/rho (line 0, body corner +inf, ground corner −inf)
@@ -190,6 +232,17 @@ class Reader : public JsonChecker {
     }
     if (c.body.is_corner() || c.ground.is_corner()) {
       return;
+    }
+    if (c.body.sigma || c.ground.sigma) {
+      // centre form: k = 1/(σ|n|), so sign(k_m − k_f) = sign(1/σ_m − 1/σ_f) without |n|
+      FT s_m = c.body.is_line() ? FT(0) : FT(1) / sigma_of(c, c.body, path);
+      FT s_f = c.ground.is_line() ? FT(0) : FT(1) / sigma_of(c, c.ground, path);
+      FT d = s_m - s_f;
+      if (CGAL::is_positive(d)) {
+        return;
+      }
+      std::string ks = "k_m|n| = " + geom::to_rational_string(s_m) + ", k_f|n| = " + geom::to_rational_string(s_f);
+      fail(path, expected, std::string(CGAL::is_zero(d) ? "conforming" : "interpenetrating") + " curves, " + ks);
     }
     FT k_m = c.body.is_line() ? FT(0) : FT(1) / c.body.rho;
     FT k_f = c.ground.is_line() ? FT(0) : FT(1) / c.ground.rho;

@@ -15,12 +15,17 @@ using ojson = nlohmann::ordered_json;
 ojson pair(const FT& a, const FT& b) { return ojson::array({to_rational_string(a), to_rational_string(b)}); }
 
 // inverse of the reader's sign convention: body convex → rho = +r, ground convex → rho = −r
-ojson curve(const stability::Curve& c, bool body) {
+ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
   if (c.is_corner()) {
     return ojson{{"shape", "corner"}};
   }
   if (c.is_line()) {
     return ojson{{"shape", "line"}};
+  }
+  if (c.sigma) {
+    // centre form: exact even where |n| (so the radius) is irrational
+    const geom::Point2 q = k.p_WC + *c.sigma * k.n_W;
+    return ojson{{"shape", "arc"}, {"centre", pair(q.x(), q.y())}};
   }
   POISE_CHECK_ARG(!CGAL::is_zero(c.rho), "an arc curve needs a nonzero signed radius rho");
   bool convex = CGAL::is_positive(c.rho) == body;
@@ -45,8 +50,8 @@ std::string scene_to_json(const stability::Scene& scene) {
     jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
     jc["normal"] = pair(c.n_W.x(), c.n_W.y());
     jc["friction"] = to_rational_string(c.mu);
-    jc["body"] = curve(c.body, true);
-    jc["ground"] = curve(c.ground, false);
+    jc["body"] = curve(c, c.body, true);
+    jc["ground"] = curve(c, c.ground, false);
     contacts.push_back(std::move(jc));
   }
   doc["contacts"] = std::move(contacts);

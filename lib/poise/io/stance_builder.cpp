@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "poise/geom/exact_input.hpp"
+#include "poise/io/curve_builders.hpp"
 #include "poise/io/json_exact.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
 
@@ -99,6 +101,8 @@ struct Piece {
   std::optional<FT> from, to;
   // circle given by a point on it: default placement tilt
   std::optional<FT> through_tilt_deg;
+  // curve pieces (curve_builders.hpp)
+  std::shared_ptr<const CurveTerrain> curve;
 };
 
 class Builder : public JsonChecker {
@@ -135,7 +139,8 @@ class Builder : public JsonChecker {
 
   Piece piece(const JsonValue& v, const std::string& path, std::size_t i) {
     const std::string expected_piece =
-        "a terrain piece {\"type\": \"flat\" | \"stairs\" | \"incline\" | \"circle\", ...}";
+        "a terrain piece {\"type\": \"flat\" | \"stairs\" | \"incline\" | \"circle\" | \"polynomial\" | "
+        "\"spline\" | \"conic\" | \"ellipse\", ...}";
     if (v.kind != Kind::Object) {
       fail(path, expected_piece, describe_json(v));
     }
@@ -226,8 +231,11 @@ class Builder : public JsonChecker {
         p.draw.centre = p.draw.hill ? q - p.draw.radius * n : q + p.draw.radius * n;
         p.through_tilt_deg = tilt;
       }
+    } else if (is_curve_piece_type(type)) {
+      p.curve = read_curve_piece(*this, v, path, p.draw);
     } else {
-      fail(join(path, "type"), "\"flat\", \"stairs\", \"incline\" or \"circle\"", describe_json(tv));
+      fail(join(path, "type"), "\"flat\", \"stairs\", \"incline\", \"circle\", \"polynomial\", \"spline\", "
+                               "\"conic\" or \"ellipse\"", describe_json(tv));
     }
     return p;
   }
@@ -239,23 +247,29 @@ class Builder : public JsonChecker {
 
   void foot(const JsonValue& v, const std::string& path, std::size_t i, std::vector<Piece>& pieces,
             stability::Scene& scene, StanceGeometry& geometry, std::set<std::string>& ids) {
-    const std::string expected_foot = "a foot {\"type\": \"point\" | \"flat\" | \"arc\", \"on\": ..., ...}";
+    const std::string expected_foot =
+        "a foot {\"type\": \"point\" | \"flat\" | \"arc\" | \"ellipse\" | \"polynomial\" | \"spline\", \"on\": ...}";
     if (v.kind != Kind::Object) {
       fail(path, expected_foot, describe_json(v));
     }
-    warn_unknown(v, path, {"id", "type", "on", "friction", "length", "radius", "x", "step", "at", "tilt_deg"});
+    warn_unknown(v, path, {"id", "type", "on", "friction", "length", "radius", "x", "step", "at", "tilt_deg", "t",
+                           "at_deg", "semi_axes", "center", "coefficients", "from", "to", "points", "csv", "ends",
+                           "slopes", "sole", "sole_deg", "sole_t", "sole_x", "tangency", "angle_deg"});
     FootShape f;
     f.id = "f" + std::to_string(i + 1);
     if (const JsonValue* id = v.find("id")) {
       f.id = text(*id, join(path, "id"), "a nonempty string");
     }
-    const JsonValue& tv = require(v, path, "type", "\"point\", \"flat\" or \"arc\"");
-    if (tv.kind != Kind::String || (tv.text != "point" && tv.text != "flat" && tv.text != "arc")) {
-      fail(join(path, "type"), "\"point\", \"flat\" or \"arc\"", describe_json(tv));
+    const char* foot_types = "\"point\", \"flat\", \"arc\", \"ellipse\", \"polynomial\" or \"spline\"";
+    const JsonValue& tv = require(v, path, "type", foot_types);
+    if (tv.kind != Kind::String ||
+        (tv.text != "point" && tv.text != "flat" && tv.text != "arc" && !is_curve_sole_type(tv.text))) {
+      fail(join(path, "type"), foot_types, describe_json(tv));
     }
     f.kind = tv.text == "point" ? FootShape::Kind::Point
              : tv.text == "flat" ? FootShape::Kind::Flat
-                                 : FootShape::Kind::Arc;
+             : tv.text == "arc"  ? FootShape::Kind::Arc
+                                 : FootShape::Kind::Sole;
     FT mu = opt_number(v, path, "friction").value_or(FT(0));
     if (CGAL::is_negative(mu)) {
       fail(join(path, "friction"), "a number >= 0", describe_json(*v.find("friction")));
@@ -308,7 +322,18 @@ class Builder : public JsonChecker {
     Curve ground = Curve::line();
     bool from_deg = p.normal_from_deg;
     Vector2 n = p.n_W, u = p.u_W;
-    if (type == "flat" || type == "incline") {
+    if (p.curve) {
+      if (f.kind == FootShape::Kind::Flat) {
+        fail(join(path, "type"), "a point, arc or curve-sole foot on a curve piece (a flat sole's contacts are its "
+                                 "two ends: give them as two point feet)", "\"flat\"");
+      }
+      GroundPlacement g = place_on_curve(*this, *p.curve, v, path);
+      f.p_W = g.p_W;
+      n = g.n_W;
+      u = Vector2(n.y(), -n.x());
+      ground = g.ground;
+      from_deg = false;
+    } else if (type == "flat" || type == "incline") {
       forbid({"step", "at", "tilt_deg"});
       FT x = number(require(v, path, "x", "a number (the placement abscissa [m])"), join(path, "x"));
       f.p_W = Point2(x, line_y(p, x));
@@ -365,8 +390,34 @@ class Builder : public JsonChecker {
       f.contacts.push_back(scene.contacts.size());
       scene.contacts.push_back(ct);
     };
-    if (f.kind == FootShape::Kind::Point) {
+    // curve sides: the builder checks local non-penetration itself (k_m − k_f > 0 on the centre form)
+    auto check_curvature = [&]() {
+      const Contact& ct = scene.contacts.back();
+      if (stability::contact_curvature(ct) != stability::ContactCurvature::Admissible) {
+        fail(path, "a foot that touches the terrain without interpenetrating it locally (k_m - k_f > 0)",
+             "conforming or interpenetrating curvatures at the contact point");
+      }
+    };
+    if (f.kind == FootShape::Kind::Sole) {
+      add(f.id, f.p_W, place_sole(*this, v, path, GroundPlacement{f.p_W, n, ground}, f));
+      check_curvature();
+    } else if (f.kind == FootShape::Kind::Point) {
       add(f.id, f.p_W, Curve::corner());
+    } else if (f.kind == FootShape::Kind::Arc && p.curve) {
+      // centre C + (r/|n|) n: rational when |n| is, else σ rounded (the sole radius then within 1e-15 relative)
+      bool exact = false;
+      FT len = sqrt_near(n.squared_length(), exact);
+      Curve body = Curve::centred(radius / len);
+      if (exact) {
+        body.rho = radius;
+      } else {
+        note(join(path, "radius"), "foot " + f.id + ": |n| is irrational, so the arc sole's centre is rounded to a "
+                                   "rational on the normal: its radius is within 1e-15 (relative) of " +
+                                   geom::to_rational_string(radius));
+      }
+      add(f.id, f.p_W, body);
+      f.centre_W = f.p_W + (radius / len) * n;
+      check_curvature();
     } else if (f.kind == FootShape::Kind::Arc) {
       if (ground.is_arc() && !p.draw.hill && !(radius < p.draw.radius)) {
         fail(join(path, "radius"), "an arc foot smaller than the valley (radius < " +

@@ -43,19 +43,19 @@ struct K {
   bool infinite = false;  // corner
   FT k = FT(0);
 };
-K curvature(const Curve& cv, bool body) {
+K curvature(const Contact& c, const Curve& cv, bool body) {
   if (cv.is_corner()) {
     return {true, FT(body ? 1 : -1)};
   }
   if (cv.is_line()) {
     return {false, FT(0)};
   }
-  return {false, FT(1) / cv.rho};
+  return {false, FT(1) / arc_rho(c, cv)};
 }
 
 // q = k_m k_f/(k_m − k_f): ÿ_G-contribution per unit sliding speed² (statics.md §4.4 degenerate case 1)
 FT sliding_q(const Contact& c) {
-  K km = curvature(c.body, true), kf = curvature(c.ground, false);
+  K km = curvature(c, c.body, true), kf = curvature(c, c.ground, false);
   if (km.infinite) {
     return kf.k;  // m corner: q → k_f
   }
@@ -121,7 +121,7 @@ DenFamily den_family(const Contact& c, const FT& h) {
                   "den_family: the normal must be vertical, pointing up");
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
-  K km = curvature(c.body, true), kf = curvature(c.ground, false);
+  K km = curvature(c, c.body, true), kf = curvature(c, c.ground, false);
   // Den(λ) = (k_m k_f λ² − 2 k_f λ + 1)/(k_m − k_f) − h, with the corner limits
   if (km.infinite) {
     return {kf.k, FT(0), -h};  // k_m → ∞: k_f λ² − h
@@ -154,16 +154,16 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
     // §4.3: stable iff k_m k_f > 0 and h < ρ_m; flat ground: sliding is neutral, stable iff h < ρ_m
     const FT h = G.y() - c1.p_WC.y();
     if (c1.ground.is_line()) {
-      FT rho_m = c1.body.is_arc() ? c1.body.rho : FT(0);
+      FT rho_m = c1.body.is_arc() ? arc_rho(c1, c1.body) : FT(0);
       return compare_below(h, rho_m, false);
     }
     DenFamily den = den_family(c1, h);
-    K km = curvature(c1.body, true), kf = curvature(c1.ground, false);
+    K km = curvature(c1, c1.body, true), kf = curvature(c1, c1.ground, false);
     if (CGAL::sign(km.k) * CGAL::sign(kf.k) != CGAL::POSITIVE) {
       return Stability::Unstable;
     }
     (void)den;
-    FT rho_m = km.infinite ? FT(0) : c1.body.rho;
+    FT rho_m = km.infinite ? FT(0) : arc_rho(c1, c1.body);
     return compare_below(h, rho_m, false);
   }
   const Contact& c2 = scene.contacts[1];

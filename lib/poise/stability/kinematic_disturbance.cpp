@@ -15,7 +15,8 @@ FT norm_of_normal(const Contact& c) {
   FT r;
   POISE_CHECK_ARG(geom::exact_sqrt(c.n_W.squared_length(), r),
                   "contact " + c.id +
-                      ": arc contacts need a normal of rational length, e.g. (3,4) or normal_deg");
+                      ": an arc given by its radius needs a normal of rational length, e.g. (3,4) or normal_deg; "
+                      "give the arc by its centre of curvature instead (scene-format.md)");
   return r;
 }
 
@@ -33,8 +34,14 @@ std::string to_string(GapClass g) {
 
 
 FT arc_sigma(const Contact& c, const Curve& curve) {
-  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.rho), "contact " + c.id + ": not an arc");
-  return curve.rho / norm_of_normal(c);
+  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+  return curve.sigma ? *curve.sigma : curve.rho / norm_of_normal(c);
+}
+
+
+FT arc_rho(const Contact& c, const Curve& curve) {
+  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+  return curve.sigma ? *curve.sigma * norm_of_normal(c) : curve.rho;
 }
 
 

@@ -77,8 +77,13 @@ enum class ContactCurvature { Admissible, Conforming, Invalid };
 /// \throws  poise::InvalidArgument for an arc whose normal has irrational length.
 ContactCurvature contact_curvature(const Contact& c);
 
-/// σ = ρ/|n| for an arc (centre of curvature C + σ n, n the scene's normal).
-/// \pre curve.is_arc(); \throws poise::InvalidArgument if |n| is irrational.
+/// σ = ρ/|n| for an arc (centre of curvature C + σ n, n the scene's normal): the curve's own σ when it is
+/// given in centre form (always rational), else ρ/|n|.
+/// \pre curve.is_arc(); \throws poise::InvalidArgument if only ρ is given and |n| is irrational.
 FT arc_sigma(const Contact& c, const Curve& curve);
+
+/// ρ = σ|n| for an arc: the curve's ρ, or σ|n| for the centre form.
+/// \pre curve.is_arc(); \throws poise::InvalidArgument for the centre form with an irrational |n|.
+FT arc_rho(const Contact& c, const Curve& curve);
 
 }  // namespace poise::stability

@@ -27,14 +27,22 @@ enum class CurveShape {
 /// from the fixed curve into the body): the centre of curvature is C + rho·n̂.
 /// Body (m-curve): convex → rho = +r, concave → rho = −r.  Ground (f-curve): convex → rho = −r,
 /// concave → rho = +r.  (Signed curvature k = 1/rho, the thesis' k_m, k_f of statics.md §2.1.)
+///
+/// An arc may instead be given by its centre of curvature C + σ·n along the contact's own normal n (any
+/// length): σ = ρ/|n| is rational for any polynomial or rational curve at a rational parameter, even where
+/// |n| (and so ρ) is irrational, and the analysis only ever needs σ (kinematic_disturbance.hpp).
 struct Curve {
   CurveShape shape = CurveShape::Line;
-  FT rho = FT(0);  ///< signed radius along n [m]; meaningful for Arc only (nonzero)
+  FT rho = FT(0);  ///< signed radius along n [m]; meaningful for Arc only (nonzero) unless sigma is given
+  std::optional<FT> sigma;  ///< centre-of-curvature form σ = ρ/|n| [m per unit of |n|]; Arc only, nonzero
 
-  static Curve corner() { return {CurveShape::Corner, FT(0)}; }
-  static Curve line() { return {CurveShape::Line, FT(0)}; }
+  static Curve corner() { return {CurveShape::Corner, FT(0), std::nullopt}; }
+  static Curve line() { return {CurveShape::Line, FT(0), std::nullopt}; }
   /// \pre rho ≠ 0
-  static Curve arc(const FT& rho_signed) { return {CurveShape::Arc, rho_signed}; }
+  static Curve arc(const FT& rho_signed) { return {CurveShape::Arc, rho_signed, std::nullopt}; }
+  /// The arc whose centre of curvature is C + sigma·n (rho left 0: use arc_rho where a radius is needed).
+  /// \pre sigma ≠ 0
+  static Curve centred(const FT& sigma_along_n) { return {CurveShape::Arc, FT(0), sigma_along_n}; }
   bool is_corner() const { return shape == CurveShape::Corner; }
   bool is_line() const { return shape == CurveShape::Line; }
   bool is_arc() const { return shape == CurveShape::Arc; }

@@ -22,6 +22,14 @@ namespace poise::viz {
 
 namespace {
 
+// the signed radius ρ along the unit normal, for drawing (the centre form gives σ = ρ/|n|)
+double signed_radius_double(const stability::Contact& c, const stability::Curve& cv) {
+  if (cv.sigma) {
+    return geom::to_double(*cv.sigma) * std::sqrt(geom::to_double(c.n_W.squared_length()));
+  }
+  return geom::to_double(cv.rho);
+}
+
 using geom::to_double;
 
 struct P {
@@ -363,6 +371,9 @@ View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const
       pts.push_back(dbl(f.heel_W));
       pts.push_back(dbl(f.toe_W));
     }
+    for (const auto& q : f.outline_W) {
+      pts.push_back({q[0], q[1]});
+    }
   }
   for (const auto& a : scene.applied) {
     if (!a.at_cg) {
@@ -433,6 +444,52 @@ View auto_view(const stability::Scene& scene, const io::StanceGeometry& g, const
     v.ymax += add;
   }
   return v;
+}
+
+// a closed terrain outline (an ellipse): the ground is its inside (hill) or its outside (valley)
+void draw_outline(Painter& pt, Page& pg, const View& v, const io::TerrainPiece& piece) {
+  std::vector<P> pts;
+  for (const auto& q : piece.points) {
+    pts.push_back(dbl(q));
+  }
+  if (pts.size() < 3) {
+    return;
+  }
+  if (piece.hill) {
+    pt.polygon(pts);
+    pt.fill(kGround);
+  } else {
+    pg.set_even_odd(true);
+    P lo = pts[0], hi = pts[0];
+    for (P q : pts) {
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    }
+    lo = {std::min(v.xmin, lo.x) - 1, std::min(v.ymin, lo.y) - 1};
+    hi = {std::max(v.xmax, hi.x) + 1, std::max(v.ymax, hi.y) + 1};
+    pt.polygon({lo, {hi.x, lo.y}, hi, {lo.x, hi.y}});
+    pt.polygon(pts);
+    pt.fill(kGround);
+    pg.set_even_odd(false);
+  }
+  pt.polygon(pts);
+  pt.stroke(kGroundEdge, 2);
+  pt.bump();
+}
+
+// a curve sole as placed (the true curve, sampled): translucent fill, dark rim
+void draw_sole(Painter& pt, const io::FootShape& ft) {
+  std::vector<P> pts;
+  for (const auto& q : ft.outline_W) {
+    pts.push_back({q[0], q[1]});
+  }
+  if (pts.size() < 2) {
+    return;
+  }
+  pt.polygon(pts);
+  pt.fill(kFoot, 0.25);
+  pt.polygon(pts);
+  pt.stroke(kFoot, 2.5);
 }
 
 void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeometry& g, const PlotOptions& o,
@@ -591,6 +648,8 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       }
       pt.stroke(kGroundEdge, 2);
       pt.bump();
+    } else if (piece.kind == io::TerrainPiece::Kind::Outline) {
+      draw_outline(pt, pg, v, piece);
     } else {
       P c = dbl(piece.centre);
       double r = to_double(piece.radius);
@@ -617,7 +676,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       const auto& c = scene.contacts[i];
       P p = d.contact_p[i], n = d.contact_n[i], t{n.y, -n.x};
       if (c.ground.is_arc()) {
-        double rho = to_double(c.ground.rho);
+        double rho = signed_radius_double(c, c.ground);
         P centre = p + rho * n;
         double r = std::fabs(rho);
         double phi = std::atan2(p.y - centre.y, p.x - centre.x);
@@ -667,6 +726,8 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       P h = dbl(ft.heel_W), t = dbl(ft.toe_W);
       pt.polygon({h, t, t + foot_h * n, h + foot_h * n});
       pt.fill(kFoot);
+    } else if (ft.kind == io::FootShape::Kind::Sole) {
+      draw_sole(pt, ft);
     } else if (ft.kind == io::FootShape::Kind::Arc) {
       // the sole circle: a translucent disc with a dark rim
       double r = to_double(ft.radius);
@@ -692,7 +753,7 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
         pt.fill(kFoot);
       } else {
         // a thick stroke along the body's osculating circle near the contact
-        double rho = to_double(c.body.rho);
+        double rho = signed_radius_double(c, c.body);
         P centre = p + rho * n;
         double r = std::fabs(rho);
         double phi = std::atan2(p.y - centre.y, p.x - centre.x);
@@ -712,7 +773,9 @@ void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeomet
       for (const auto& ft : g.feet) {
         P n = unit(dbl(ft.n_W));
         P base = dbl(ft.p_W);
-        if (ft.kind == io::FootShape::Kind::Arc) {
+        if (ft.kind == io::FootShape::Kind::Sole && ft.centre_W) {
+          base = dbl(*ft.centre_W);
+        } else if (ft.kind == io::FootShape::Kind::Arc) {
           base = base + to_double(ft.radius) * n;
         } else if (ft.kind == io::FootShape::Kind::Flat) {
           base = base + foot_h * n;

@@ -33,6 +33,11 @@ stability::Scene deep_copy(const stability::Scene& s) {
     k.mu = fresh(k.mu);
     k.body.rho = fresh(k.body.rho);
     k.ground.rho = fresh(k.ground.rho);
+    for (auto* cv : {&k.body, &k.ground}) {
+      if (cv->sigma) {
+        cv->sigma = fresh(*cv->sigma);
+      }
+    }
   }
   for (auto& a : c.applied) {
     a.f_W = fresh(a.f_W);

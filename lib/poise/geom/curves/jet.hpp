@@ -1,0 +1,44 @@
+#pragma once
+// Second-order data of a planar parametrised curve r(t) at one parameter, and the osculating data derived
+// from it exactly. For a polynomial or rational curve at a rational parameter r, r', r'' are rational, so
+// the tangent, the (unnormalised) normal and the centre of curvature C = r + |r'|²/(r' × r'') · N are too:
+// no square root is needed anywhere (statics.md §2.1: the verdict depends on a curve only through its
+// contact point, normal and curvature there). Frame: the curve's own (W for terrain, F for a sole), metres.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "poise/geom/kernel.hpp"
+
+namespace poise::geom::curves {
+
+/// r(t), r'(t), r''(t) at one parameter, exact.
+struct Jet {
+  Point2 r;
+  Vector2 d1;  ///< r'(t), nonzero for a regular curve
+  Vector2 d2;  ///< r''(t)
+};
+
+/// Osculating data at one point of a curve, exact and rational when the jet is.
+struct Osculating {
+  Point2 p;                       ///< the point r(t)
+  Vector2 tangent;                ///< r'(t) (direction of increasing t), any length
+  Vector2 normal_left;            ///< N = k × r' = (−r'_y, r'_x): the left normal, |N| = |r'|
+  /// Centre of curvature C = p + lambda·N, lambda = |r'|²/(r' × r''); none where the curvature is zero.
+  std::optional<Point2> centre;
+  std::optional<FT> lambda;
+};
+
+/// The osculating data of a jet. \throws poise::InvalidArgument if r'(t) = 0 (singular point).
+Osculating osculating(const Jet& j);
+
+/// σ with centre = p + σ·n for a normal n parallel to the left normal (either orientation), n ≠ 0:
+/// the form in which the stability analysis takes a side (centre of curvature C + σ n, rational).
+/// \return nullopt where the curvature is zero (a straight side).
+std::optional<FT> sigma_along(const Osculating& o, const Vector2& n);
+
+/// A point for drawing, metres (double: drawing only).
+using Sample = std::array<double, 2>;
+
+}  // namespace poise::geom::curves

@@ -1,0 +1,144 @@
+// Osculating data of the curve types against closed forms (evolutes), exactly where the closed form is
+// rational, and a spline against the circle it samples.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "poise/core/check.hpp"
+#include "poise/core/constants.hpp"
+#include "poise/geom/curves/conic_bezier.hpp"
+#include "poise/geom/curves/cubic_spline.hpp"
+#include "poise/geom/curves/ellipse.hpp"
+#include "poise/geom/curves/polynomial.hpp"
+
+using namespace poise::geom;
+using namespace poise::geom::curves;
+
+namespace {
+FT q(long n, long d = 1) { return FT(n) / FT(d); }
+}  // namespace
+
+TEST_CASE("polynomial graph: parabola y = x^2 has the evolute C = (-4x^3, 3x^2 + 1/2)", "[curves]") {
+  PolynomialGraph g = make_polynomial_graph({0, 0, 1}, -3, 3);
+  for (FT x : {q(0), q(1, 3), q(-2), q(7, 5)}) {
+    Osculating o = osculating(jet(g, x));
+    CHECK(o.p == Point2(x, x * x));
+    CHECK(CGAL::is_zero(cross(o.normal_left, Vector2(-2 * x, 1))));  // normal ∥ (−p', 1)
+    REQUIRE(o.centre);
+    // closed form of the parabola's evolute (independent of the jet formula)
+    CHECK(*o.centre == Point2(FT(-4) * x * x * x, FT(3) * x * x + q(1, 2)));
+  }
+}
+
+TEST_CASE("polynomial graph: cubic, the issue's C = P + (1 + p'^2)/p'' (-p', 1), inflection has no centre", "[curves]") {
+  // p = 1 − x + 2x³/3: p' = −1 + 2x², p'' = 4x
+  PolynomialGraph g = make_polynomial_graph({1, -1, 0, q(2, 3)}, -1, 1);
+  FT x = q(1, 2);
+  FT p = 1 - x + q(2, 3) * x * x * x, p1 = -1 + 2 * x * x, p2 = 4 * x;
+  Osculating o = osculating(jet(g, x));
+  CHECK(o.p == Point2(x, p));
+  REQUIRE(o.centre);
+  CHECK(*o.centre == Point2(x, p) + ((1 + p1 * p1) / p2) * Vector2(-p1, 1));
+  CHECK_FALSE(osculating(jet(g, FT(0))).centre);  // p''(0) = 0
+  CHECK_THROWS_AS(make_polynomial_graph({1}, 1, 1), poise::InvalidArgument);
+}
+
+TEST_CASE("ellipse: vertices and a generic point against the evolute", "[curves]") {
+  const FT a = 3, b = 2;
+  Ellipse e = make_ellipse(Point2(1, -1), a, b);
+  // vertex (a, 0): radius b²/a, centre at distance b²/a inside
+  Osculating v0 = osculating(jet_at(e, Vector2(1, 0)));
+  CHECK(v0.p == Point2(4, -1));
+  CHECK(*v0.centre == Point2(1 + a - b * b / a, -1));
+  // vertex (0, b): radius a²/b
+  Osculating v1 = osculating(jet_at(e, Vector2(0, 1)));
+  CHECK(*v1.centre == Point2(1, -1 + b - a * a / b));
+  // generic (cos, sin) = (3/5, 4/5): evolute ((a²−b²)/a cos³, (b²−a²)/b sin³) about the centre
+  const FT c = q(3, 5), s = q(4, 5);
+  Osculating g = osculating(jet_at(e, Vector2(c, s)));
+  CHECK(g.p == Point2(1 + a * c, -1 + b * s));
+  CHECK(*g.centre == Point2(1 + (a * a - b * b) / a * c * c * c, -1 + (b * b - a * a) / b * s * s * s));
+  // the outward normal (b cos, a sin) is minus the left normal (CCW parametrisation)
+  CHECK(CGAL::is_zero(cross(g.normal_left, Vector2(b * c, a * s))));
+  CHECK(CGAL::is_negative(g.normal_left * Vector2(b * c, a * s)));
+  // half-angle parametrisation: t = 1/2 → (3/5, 4/5)
+  CHECK(unit_from_half_tangent(q(1, 2)) == Vector2(c, s));
+  CHECK_THROWS_AS(jet_at(e, Vector2(1, 1)), poise::InvalidArgument);
+}
+
+TEST_CASE("conic Bezier: a parabola (w = 1) and a circular arc (w = cos of the half angle)", "[curves]") {
+  // (−1,1), (0,−1), (1,1), w = 1 is y = x², x = 2t − 1: same evolute as the parabola
+  ConicBezier p = make_conic_bezier(Point2(-1, 1), Point2(0, -1), Point2(1, 1), 1);
+  for (FT t : {q(0), q(1, 4), q(1, 2), q(5, 7)}) {
+    Osculating o = osculating(jet(p, t));
+    FT x = 2 * t - 1;
+    CHECK(o.p == Point2(x, x * x));
+    CHECK(*o.centre == Point2(FT(-4) * x * x * x, FT(3) * x * x + q(1, 2)));
+  }
+  // unit circle arc of half angle θ, cos θ = 3/5: every point on the circle, every centre the origin
+  ConicBezier c = make_conic_bezier(Point2(q(3, 5), q(-4, 5)), Point2(q(5, 3), 0), Point2(q(3, 5), q(4, 5)), q(3, 5));
+  for (FT t : {q(0), q(1, 3), q(1, 2), q(9, 10), q(1)}) {
+    Osculating o = osculating(jet(c, t));
+    CHECK((o.p - CGAL::ORIGIN).squared_length() == FT(1));
+    CHECK(*o.centre == Point2(0, 0));
+  }
+  // hyperbola branch (w > 1): the osculating circle is tangent (its centre on the normal line)
+  ConicBezier h = make_conic_bezier(Point2(0, 0), Point2(1, 2), Point2(2, 0), 3);
+  Osculating o = osculating(jet(h, q(1, 3)));
+  CHECK(CGAL::is_zero(cross(*o.centre - o.p, o.normal_left)));
+  CHECK_THROWS_AS(make_conic_bezier(Point2(0, 0), Point2(1, 1), Point2(2, 2), 1), poise::InvalidArgument);
+}
+
+TEST_CASE("cubic spline: reproduces a cubic exactly with clamped ends; natural ends have s'' = 0", "[curves]") {
+  // s through 5 points of p = x³ − x with p' at both ends: the spline is p itself (uniqueness)
+  auto p = [](const FT& x) { return x * x * x - x; };
+  std::vector<FT> xs{-2, q(-1, 2), 0, q(1, 3), 2}, ys;
+  for (const FT& x : xs) ys.push_back(p(x));
+  CubicSpline s = make_cubic_spline(xs, ys, FT(11), FT(11));  // p'(±2) = 3·4 − 1
+  for (FT x : {q(-3, 2), q(1, 7), q(3, 2)}) {
+    Jet j = jet(s, x);
+    CHECK(j.r == Point2(x, p(x)));
+    CHECK(j.d1 == Vector2(1, 3 * x * x - 1));
+    CHECK(j.d2 == Vector2(0, 6 * x));
+  }
+  CubicSpline n = make_cubic_spline(xs, ys);
+  CHECK(CGAL::is_zero(jet(n, FT(-2)).d2.y()));
+  CHECK(CGAL::is_zero(jet(n, FT(2)).d2.y()));
+  CHECK(jet(n, q(1, 3)).r == Point2(q(1, 3), p(q(1, 3))));  // interpolates
+  CHECK_THROWS_AS(jet(n, FT(3)), poise::InvalidArgument);
+  CHECK_THROWS_AS(make_cubic_spline({0, 0}, {1, 2}), poise::InvalidArgument);
+}
+
+TEST_CASE("cubic spline through points on the unit circle approaches the circle", "[curves]") {
+  // 41 rational points (x, y) = ((1−t²)/(1+t²), 2t/(1+t²)) of the upper half circle, x within about ±0.8
+  std::vector<FT> xs, ys;
+  for (int k = 0; k <= 40; ++k) {
+    // θ ∈ [0.2π, 0.8π]: t = tan(θ/2) over [tan 0.1π, tan 0.4π], rounded to rationals (points stay on the circle)
+    double th = poise::kPi * (0.8 - 0.6 * k / 40.0);
+    Vector2 u = unit_from_half_tangent(FT(std::tan(th / 2)));
+    xs.push_back(u.x());
+    ys.push_back(u.y());
+  }
+  CubicSpline s = make_cubic_spline(xs, ys);
+  for (double x : {-0.5, -0.1, 0.3, 0.55}) {
+    Osculating o = osculating(jet(s, FT(x)));
+    REQUIRE(o.centre);
+    // closed form: the circle y = sqrt(1 − x²), normal (x, y), centre (0, 0)
+    CHECK(to_double(o.p.y()) == Approx(std::sqrt(1 - x * x)).margin(1e-5));
+    double nx = to_double(o.normal_left.x()), ny = to_double(o.normal_left.y()), l = std::hypot(nx, ny);
+    // the left normal (−s', 1) of a left-to-right graph points up, as the circle's outward normal does
+    CHECK(nx / l == Approx(x).margin(1e-3));
+    CHECK(ny / l == Approx(std::sqrt(1 - x * x)).margin(1e-3));
+    CHECK(std::hypot(to_double(o.centre->x()), to_double(o.centre->y())) == Approx(0).margin(2e-2));
+  }
+}
+
+TEST_CASE("sigma_along: centre = p + sigma n for either orientation of n", "[curves]") {
+  PolynomialGraph g = make_polynomial_graph({0, 0, 1}, -1, 1);
+  Osculating o = osculating(jet(g, q(1, 2)));
+  Vector2 n(-1, 1);  // (−p', 1) at x = 1/2
+  FT s = *sigma_along(o, n), s2 = *sigma_along(o, -3 * n);
+  CHECK(o.p + s * n == *o.centre);
+  CHECK(o.p + s2 * (-3 * n) == *o.centre);
+  CHECK_THROWS_AS(sigma_along(o, Vector2(1, 0)), poise::InvalidArgument);
+}

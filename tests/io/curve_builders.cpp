@@ -1,0 +1,232 @@
+// Curve terrain pieces and curve soles in the scene builders: derived contacts against closed forms, the
+// same verdicts as the osculating circles given by hand, CSV profiles, and bad input.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "poise/io/scene_reader.hpp"
+#include "poise/io/scene_writer.hpp"
+#include "poise/io/stance_builder.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
+#include "poise/stability/stability_at.hpp"
+
+using namespace poise;
+using geom::FT;
+using geom::Point2;
+using geom::Vector2;
+
+namespace {
+
+io::BuiltScene build(const std::string& body) {
+  return io::read_scene_with_builders_string("{\"format\": \"poise-scene/1\", " + body + "}", "test.json");
+}
+
+bool any_note_contains(const io::BuiltScene& b, const std::string& s) {
+  for (const auto& n : b.read.notes) {
+    if (n.find(s) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// y = (3/8) x² at x = ±1: slope ±3/4, |n| = 5/4 rational; ellipse sole a = 3/10, b = 1/5 at its bottom vertex
+const char* kValley =
+    "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, \"3/8\"], \"from\": -2, \"to\": 2},"
+    "\"feet\": [{\"id\": \"L\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": -1, \"friction\": 0.5},"
+    "          {\"id\": \"R\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": 1, \"friction\": 0.5}]";
+
+}  // namespace
+
+TEST_CASE("curve builders: polynomial valley and elliptical soles, against closed forms", "[io][curves]") {
+  io::BuiltScene b = build(kValley);
+  const auto& cs = b.read.scene.contacts;
+  REQUIRE(cs.size() == 2);
+  const stability::Contact& R = cs[1];
+  CHECK(R.p_WC == Point2(1, FT(3) / FT(8)));
+  CHECK(CGAL::is_zero(geom::cross(R.n_W, Vector2(FT(-3) / FT(4), 1))));  // (−p', 1)
+  CHECK(CGAL::is_positive(R.n_W.y()));
+  // ground: the evolute of y = c x² is (−4c² x³, 1/(2c) + 3c x²) (closed form), here (−9/16, 59/24)
+  REQUIRE(R.ground.is_arc());
+  CHECK(R.p_WC + stability::arc_sigma(R, R.ground) * R.n_W == Point2(FT(-9) / FT(16), FT(59) / FT(24)));
+  // radius of curvature (1 + p'²)^{3/2}/p'' = 125/48, concave ground: ρ_f = +125/48
+  CHECK(stability::arc_rho(R, R.ground) == FT(125) / FT(48));
+  // body: the ellipse's bottom vertex has radius a²/b = 9/20, convex: ρ_m = +9/20 (rotation exact: |n| = 5/4)
+  REQUIRE(R.body.is_arc());
+  CHECK(stability::arc_rho(R, R.body) == FT(9) / FT(20));
+  CHECK_FALSE(any_note_contains(b, "rotation"));
+  // the foot frame origin (the ellipse centre) lies on the normal at distance b from the contact
+  const auto& fR = b.geometry.feet[1];
+  REQUIRE(fR.centre_W);
+  CHECK(CGAL::is_zero(geom::cross(*fR.centre_W - R.p_WC, R.n_W)));
+  CHECK((*fR.centre_W - R.p_WC).squared_length() == FT(4) / FT(100));
+  CHECK(fR.kind == io::FootShape::Kind::Sole);
+  CHECK(fR.outline_W.size() > 100);
+}
+
+TEST_CASE("curve builders: the real curves and their osculating circles give the same verdicts, modes, J_g",
+          "[io][curves]") {
+  io::BuiltScene b = build(kValley);
+  // the same contacts by hand with the closed-form radii (9/20 body, 125/48 ground)
+  stability::Scene hand = io::read_scene_string(R"({"format": "poise-scene/1", "contacts": [
+    {"id": "L", "point": [-1, "3/8"], "normal": ["3/4", 1], "friction": 0.5,
+     "body": {"shape": "arc", "radius": "9/20", "side": "convex"}, "ground": {"shape": "arc", "radius": "125/48", "side": "concave"}},
+    {"id": "R", "point": [1, "3/8"], "normal": ["-3/4", 1], "friction": 0.5,
+     "body": {"shape": "arc", "radius": "9/20", "side": "convex"}, "ground": {"shape": "arc", "radius": "125/48", "side": "concave"}}]})",
+                                                "hand.json").scene;
+  int decided = 0;
+  for (const Point2& G : {Point2(0, 1), Point2(FT(1) / FT(10), FT(1) / FT(2)), Point2(0, 3), Point2(FT(-1) / FT(4), 2),
+                          Point2(2, 1)}) {
+    auto v1 = stability::stability_at(b.read.scene, G);
+    auto v2 = stability::stability_at(hand, G);
+    CHECK(v1.stability == v2.stability);
+    REQUIRE(v1.modes.size() == v2.modes.size());
+    for (std::size_t i = 0; i < v1.modes.size(); ++i) {
+      CHECK(v1.modes[i].key == v2.modes[i].key);
+      CHECK(v1.modes[i].J_g_W == v2.modes[i].J_g_W);
+      CHECK(v1.modes[i].inflection_pole_W == v2.modes[i].inflection_pole_W);
+    }
+    decided += v1.stability != stability::Stability::None;
+  }
+  CHECK(decided >= 3);
+}
+
+TEST_CASE("curve builders: irrational |n| keeps the sides rational (centre form), with a note on the rotation",
+          "[io][curves]") {
+  // y = x²/2 at x = 1/2: n ∥ (−1/2, 1), |n| irrational; evolute (−x³, 1 + 3x²/2) = (−1/8, 11/8)
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -1, \"to\": 1},"
+      "\"feet\": [{\"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": 0.5, \"friction\": 1}]");
+  const auto& c = b.read.scene.contacts.at(0);
+  CHECK(c.p_WC + stability::arc_sigma(c, c.ground) * c.n_W == Point2(FT(-1) / FT(8), FT(11) / FT(8)));
+  CHECK(c.ground.sigma);
+  CHECK(c.body.sigma);
+  // the body radius is a²/b = 9/20 up to the rational rotation (within 1e-14 rad)
+  double rho_m = geom::to_double(*c.body.sigma) * std::sqrt(geom::to_double(c.n_W.squared_length()));
+  CHECK(rho_m == Approx(0.45).epsilon(1e-12));
+  CHECK(any_note_contains(b, "rotation"));
+  // the analysis runs (no refusal) and `poise contacts` writes the centre form, which reads back the same
+  // one frictional contact: equilibrium with the CG above the contact point (friction 1 > tan of the tilt)
+  auto v = stability::stability_at(b.read.scene, Point2(FT(1) / FT(2), 1));
+  CHECK(v.stability != stability::Stability::None);
+  stability::Scene back = io::read_scene_string(io::scene_to_json(b.read.scene), "back.json").scene;
+  REQUIRE(back.contacts.size() == 1);
+  CHECK(*back.contacts[0].body.sigma == *c.body.sigma);
+  CHECK(*back.contacts[0].ground.sigma == *c.ground.sigma);
+  CHECK(stability::stability_at(back, Point2(FT(1) / FT(2), 1)).stability == v.stability);
+}
+
+TEST_CASE("curve builders: polynomial and spline soles, tangency, conic and ellipse pieces", "[io][curves]") {
+  // a sole y = x² in the foot frame on flat ground at x = 2: radius 1/2 at its vertex, foot origin on the ground
+  io::BuiltScene p = build(
+      "\"terrain\": {\"type\": \"flat\"}, \"feet\": [{\"type\": \"polynomial\", \"coefficients\": [0, 0, 1], "
+      "\"from\": -0.5, \"to\": 0.5, \"x\": 2}]");
+  const auto& cp = p.read.scene.contacts.at(0);
+  CHECK(cp.p_WC == Point2(2, 0));
+  CHECK(stability::arc_rho(cp, cp.body) == FT(1) / FT(2));
+  CHECK(*p.geometry.feet[0].centre_W == Point2(2, 0));
+  // the same sole as a clamped spline through points of y = x² (a cubic spline reproduces it exactly)
+  io::BuiltScene s = build(
+      "\"terrain\": {\"type\": \"flat\"}, \"feet\": [{\"type\": \"spline\", \"points\": [[-0.5, 0.25], [0, 0], "
+      "[0.25, 0.0625], [0.5, 0.25]], \"ends\": \"clamped\", \"slopes\": [-1, 1], \"x\": 2}]");
+  CHECK(stability::arc_rho(s.read.scene.contacts.at(0), s.read.scene.contacts.at(0).body) == FT(1) / FT(2));
+  // tangency: the same sole on an incline 3:4 touches where p'(x) = 3/4, x = 3/8 (rounded within 1e-12)
+  io::BuiltScene t = build(
+      "\"terrain\": {\"type\": \"incline\", \"rise\": 3, \"run\": 4}, \"feet\": [{\"type\": \"polynomial\", "
+      "\"coefficients\": [0, 0, 1], \"from\": -1, \"to\": 1, \"x\": 0, \"tangency\": true}]");
+  const auto& ct = t.read.scene.contacts.at(0);
+  // radius of curvature of y = x² at x = 3/8: (1 + 4x²)^{3/2}/2 = (25/16)^{3/2}/2 = 125/128
+  CHECK(geom::to_double(stability::arc_rho(ct, ct.body)) == Approx(125.0 / 128).epsilon(1e-10));
+  CHECK(any_note_contains(t, "tangent sole point"));
+  // conic piece: the unit circle arc of half angle θ (cos θ = 3/5) as a hill; t = 1/2 is its top (1, 0)·R
+  io::BuiltScene c = build(
+      "\"terrain\": {\"type\": \"conic\", \"control\": [[\"-4/5\", \"3/5\"], [0, \"5/3\"], [\"4/5\", \"3/5\"]], "
+      "\"weight\": 0.6}, \"feet\": [{\"type\": \"point\", \"t\": 0.5}]");
+  const auto& cc = c.read.scene.contacts.at(0);
+  CHECK(cc.p_WC == Point2(0, 1));
+  CHECK(CGAL::is_positive(cc.n_W.y()));
+  CHECK(cc.p_WC + stability::arc_sigma(cc, cc.ground) * cc.n_W == Point2(0, 0));  // convex, centre the origin
+  // ellipse hill: at its top (t = 1, θ = 90°) the radius is a²/b, convex
+  io::BuiltScene e = build(
+      "\"terrain\": {\"type\": \"ellipse\", \"center\": [0, 0], \"semi_axes\": [2, 1], \"side\": \"hill\"}, "
+      "\"feet\": [{\"type\": \"point\", \"t\": 1}]");
+  const auto& ce = e.read.scene.contacts.at(0);
+  CHECK(ce.p_WC == Point2(0, 1));
+  CHECK(stability::arc_rho(ce, ce.ground) == FT(-4));
+  CHECK(e.geometry.terrain[0].kind == io::TerrainPiece::Kind::Outline);
+}
+
+TEST_CASE("curve builders: spline from a CSV profile; bad CSV and bad curves are errors", "[io][curves]") {
+  const std::string dir = POISE_BINARY_DIR;
+  const std::string csv = dir + "/curve_builders_profile.csv";
+  {
+    std::ofstream f(csv);
+    f << "x,y\n# a measured profile\n-1,0.1\n-0.5,0.05\n\n0,0\n0.5,0.08\n1,0.02\n";
+  }
+  const std::string scene_path = dir + "/curve_builders_scene.json";
+  auto built = io::read_scene_with_builders_string(
+      R"({"format": "poise-scene/1", "terrain": {"type": "spline", "csv": "curve_builders_profile.csv"},
+          "feet": [{"type": "point", "x": 0.25}]})",
+      scene_path);
+  auto inline_pts = build(
+      "\"terrain\": {\"type\": \"spline\", \"points\": [[-1, 0.1], [-0.5, 0.05], [0, 0], [0.5, 0.08], [1, 0.02]]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 0.25}]");
+  const auto &a = built.read.scene.contacts.at(0), &b = inline_pts.read.scene.contacts.at(0);
+  CHECK(a.p_WC == b.p_WC);
+  CHECK(a.n_W == b.n_W);
+  CHECK(*a.ground.sigma == *b.ground.sigma);
+  {
+    std::ofstream f(csv);
+    f << "x,y\n0,0\n1,abc\n";
+  }
+  CHECK_THROWS_WITH(io::read_scene_with_builders_string(
+                        R"({"format": "poise-scene/1", "terrain": {"type": "spline", "csv": "curve_builders_profile.csv"},
+                            "feet": [{"type": "point", "x": 0.5}]})",
+                        scene_path),
+                    Catch::Contains("terrain.csv") && Catch::Contains(":3:"));
+  std::remove(csv.c_str());
+  CHECK_THROWS_WITH(build("\"terrain\": {\"type\": \"spline\", \"csv\": \"nope.csv\"}, \"feet\": [{\"type\": \"point\", \"x\": 0}]"),
+                    Catch::Contains("no such file"));
+  // x not increasing
+  CHECK_THROWS_AS(build("\"terrain\": {\"type\": \"spline\", \"points\": [[0, 0], [0, 1]]}, \"feet\": [{\"type\": \"point\", \"x\": 0}]"),
+                  io::SceneError);
+  // placement outside the piece
+  CHECK_THROWS_WITH(build("\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 1], \"from\": 0, \"to\": 1},"
+                          "\"feet\": [{\"type\": \"point\", \"x\": 2}]"),
+                    Catch::Contains("feet[0].x"));
+  // too many coefficients (limits.hpp)
+  std::string many = "[";
+  for (int i = 0; i < 40; ++i) many += std::string(i ? "," : "") + "1";
+  CHECK_THROWS_WITH(build("\"terrain\": {\"type\": \"polynomial\", \"coefficients\": " + many +
+                          "], \"from\": 0, \"to\": 1}, \"feet\": [{\"type\": \"point\", \"x\": 0.5}]"),
+                    Catch::Contains("coefficients"));
+  // an ellipse sole flatter than a narrow valley interpenetrates locally: radius a²/b = 4.5 > 1/4
+  CHECK_THROWS_WITH(build("\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 2], \"from\": -1, \"to\": 1},"
+                          "\"feet\": [{\"type\": \"ellipse\", \"semi_axes\": [0.3, 0.02], \"x\": 0}]"),
+                    Catch::Contains("interpenetrating"));
+  // a flat foot on a curve piece
+  CHECK_THROWS_AS(build("\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 1], \"from\": -1, \"to\": 1},"
+                        "\"feet\": [{\"type\": \"flat\", \"length\": 0.2, \"x\": 0}]"),
+                  io::SceneError);
+}
+
+TEST_CASE("scene reader: a side given by its centre of curvature (generic side description)", "[io][curves]") {
+  auto read = [](const std::string& ground) {
+    return io::read_scene_string(R"({"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": [1, 2],
+      "body": {"shape": "arc", "centre": ["1/10", "1/5"]}, "ground": )" + ground + "}]}",
+                                 "c.json");
+  };
+  auto r = read(R"({"shape": "line"})");
+  const auto& c = r.scene.contacts.at(0);
+  CHECK(*c.body.sigma == FT(1) / FT(10));  // C + σ n = (1/10, 2/10)
+  CHECK(CGAL::is_zero(c.body.rho));         // |n| = √5: no rational radius
+  CHECK_THROWS_WITH(read(R"({"shape": "arc", "centre": [1, 0]})"), Catch::Contains("off the normal line"));
+  CHECK_THROWS_WITH(read(R"({"shape": "arc", "centre": ["1/20", "1/10"]})"), Catch::Contains("interpenetrating"));
+  // a concave ground farther out than the body's centre is fine; signed curvature per side too
+  CHECK_NOTHROW(read(R"({"shape": "arc", "centre": [1, 2]})"));
+  // a signed curvature per side (1/rho along n): kappa 5 on the body, −1 on the ground
+  auto k = io::read_scene_string(R"({"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": [0, 2],
+      "body": {"shape": "arc", "kappa": 5}, "ground": {"shape": "arc", "kappa": -1}}]})",
+                                 "k.json");
+  CHECK(k.scene.contacts.at(0).body.rho == FT(1) / FT(5));
+  CHECK(k.scene.contacts.at(0).ground.rho == FT(-1));
+}

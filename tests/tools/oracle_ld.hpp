@@ -1,0 +1,25 @@
+#pragma once
+// The long-double stability oracle of oracle_random.cpp (its own gap model of osculating curves, finite
+// differences, GLPK equilibrium), callable on contacts given in floating point, for oracles that derive
+// the contact data from real curves with their own code (oracle_curves.cpp). Shares nothing with lib/.
+
+#include <string>
+#include <vector>
+
+namespace poise_test_oracle {
+
+enum class Side { Corner, Line, Arc };
+
+struct Contact {
+  long double cx = 0, cy = 0;  ///< contact point [m]
+  long double nx = 0, ny = 1;  ///< unit normal, ground into body
+  long double mu = 0;
+  Side body = Side::Line, ground = Side::Line;
+  long double rho_body = 0, rho_ground = 0;  ///< signed radii along n (scene.hpp convention), Arc only
+};
+
+/// "none", "stable", "unstable", "critical", or "skip" (in the declared band; `why` says which).
+std::string verdict(long double weight, const std::vector<Contact>& contacts, long double gx, long double gy,
+                    std::string* why = nullptr);
+
+}  // namespace poise_test_oracle
