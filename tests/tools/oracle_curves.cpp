@@ -288,7 +288,7 @@ Case irrational_case(Gen& g) {
 }
 
 struct Tally {
-  long agree = 0, skipped = 0, disagree = 0, threw = 0, by[4] = {0, 0, 0, 0};
+  long agree = 0, skipped = 0, disagree = 0, threw = 0, rejected = 0, by[4] = {0, 0, 0, 0};
   std::ostringstream failures;
   int printed = 0;
 };
@@ -298,6 +298,16 @@ void run(const Case& c, Gen& g, Tally& t) {
   try {
     scene = poise::io::read_scene_with_builders_string(c.json, "random.json").read.scene;
   } catch (const std::exception& e) {
+    // the builder refuses locally interpenetrating or conforming curves: the oracle must find k_m − k_f ≤ 0
+    bool invalid = false;
+    for (const auto& k : c.oracle) {
+      const Real km = k.body == orc::Side::Arc ? 1 / k.rho_body : 0, kf = k.ground == orc::Side::Arc ? 1 / k.rho_ground : 0;
+      invalid = invalid || km - kf < 1e-9L;
+    }
+    if (invalid && std::string(e.what()).find("interpenetrat") != std::string::npos) {
+      ++t.rejected;
+      return;
+    }
     ++t.threw;
     if (t.printed++ < 10) t.failures << "builder threw: " << e.what() << "\n  " << c.json << "\n";
     return;
@@ -349,7 +359,8 @@ int scenes_from_env(int fallback) {
 std::string summary(const std::string& what, int n, const Tally& t) {
   std::ostringstream s;
   s << what << ": " << n << " scenes, agree " << t.agree << " (none " << t.by[0] << ", stable " << t.by[1]
-    << ", unstable " << t.by[2] << ", critical " << t.by[3] << "), in-band skipped " << t.skipped << ", disagree "
+    << ", unstable " << t.by[2] << ", critical " << t.by[3] << "), in-band skipped " << t.skipped << ", interpenetrating (refused by both) "
+    << t.rejected << ", disagree "
     << t.disagree << ", threw " << t.threw;
   return s.str();
 }
