@@ -112,6 +112,7 @@ std::string points(const std::vector<Rat>& x, const std::vector<Rat>& y) {
 struct Case {
   std::string json;                  // the scene for the library (terrain + feet)
   std::vector<orc::Contact> oracle;  // the oracle's own contact data
+  std::vector<Rat> exact_x;          // contact abscissas known exactly (CGs right above a contact)
 };
 
 // graph terrain y = g(x): (y, y', y'') at x
@@ -167,6 +168,7 @@ Case random_case(Gen& g) {
         k.rho_ground = 1 / kappa;
       }
       place = "\"x\":" + at.s();
+      c.exact_x.push_back(at);
     } else {
       // hill point at θ = 2 atan t about (0, −b): outward normal, centre of curvature inside
       Rat t{at.p / 2, 100};
@@ -255,6 +257,7 @@ Case irrational_case(Gen& g) {
     const auto& d = dirs[g.uni(0, 5)];
     long nx = (n == 1 ? (g.chance(50) ? 1 : -1) : (i == 0 ? 1 : -1)) * d[0], ny = d[1];
     Rat px = i == 0 ? g.rat(-100, 0, 100) : g.rat(0, 100, 100), py = g.rat(-20, 20, 100);
+    c.exact_x.push_back(px);
     Rat sm = g.rat(2, 60, 100);                               // body convex: centre inside the body
     Rat sf = g.chance(30) ? Rat{0, 1} : g.rat(-100, 200, 100);  // ground: line, convex or concave
     if (sf.p != 0 && sf.r() > 0 && sf.r() <= sm.r()) sf = Rat{0, 1};
@@ -319,18 +322,26 @@ void run(const Case& c, Gen& g, Tally& t) {
     ylo = std::min(ylo, k.cy);
   }
   for (int i = 0; i < 3; ++i) {
-    // a CG over the feet, dyadic so that the library and the oracle see the same point
-    double gx = static_cast<double>(xlo) + (static_cast<double>(xhi - xlo) + 0.4) * g.uni(0, 64) / 64.0 - 0.2;
+    // a CG over the feet (a double: the library reads it exactly), or right above a contact (exact rational)
+    double gx = static_cast<double>(xlo) + (static_cast<double>(xhi - xlo) + 0.4) * g.uni(0, 63) / 63.0 - 0.2;
     double gy = static_cast<double>(ylo) + 0.05 + 1.5 * g.uni(0, 64) / 64.0;
+    FT gx_exact(gx);
+    Real gx_oracle = gx;
+    if (!c.exact_x.empty() && g.chance(40)) {
+      const Rat& x = c.exact_x[static_cast<std::size_t>(g.uni(0, static_cast<long>(c.exact_x.size()) - 1))];
+      gx_exact = FT(x.p) / FT(x.q);
+      gx_oracle = x.r();
+      gx = static_cast<double>(gx_oracle);
+    }
     std::string why;
-    std::string want = orc::verdict(1, c.oracle, gx, gy, &why);
+    std::string want = orc::verdict(1, c.oracle, gx_oracle, gy, &why);
     if (want == "skip") {
       ++t.skipped;
       continue;
     }
     std::string got, reason;
     try {
-      auto v = poise::stability::stability_at(scene, Point2(FT(gx), FT(gy)));
+      auto v = poise::stability::stability_at(scene, Point2(gx_exact, FT(gy)));
       got = poise::stability::to_string(v.stability);
       reason = v.reason;
     } catch (const std::exception& e) {

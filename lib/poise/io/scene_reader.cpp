@@ -103,7 +103,7 @@ class Reader : public JsonChecker {
       }
       return curve_from_kappa(*kappa, join(path, "kappa"));
     }
-    FT r = positive(require(v, path, "radius", "a number > 0 (or centre, or kappa)"), join(path, "radius"));
+    FT r = positive(require(v, path, "radius", "a number > 0"), join(path, "radius"));
     const JsonValue& side = require(v, path, "side", "\"convex\" or \"concave\"");
     if (side.kind != Kind::String || (side.text != "convex" && side.text != "concave")) {
       fail(join(path, "side"), "\"convex\" or \"concave\"", describe_json(side));
