@@ -58,4 +58,13 @@ inline constexpr double max_ode_steps = 1e7;
 /// Cells of one gains search (kp values × kd values × hip rates).
 inline constexpr double max_gains_cells = 1e6;
 
+/// Coefficients of a polynomial curve (terrain piece or sole) minus one.
+inline constexpr std::size_t max_polynomial_degree = 32;
+
+/// Points of a cubic spline (terrain piece or sole), inline or from a CSV file.
+inline constexpr std::size_t max_spline_points = 2000;
+
+/// Size of a CSV profile file (x,y rows) read by the spline builder [bytes].
+inline constexpr std::size_t max_csv_bytes = 1 << 20;
+
 }  // namespace poise::limits
