@@ -188,7 +188,7 @@ TEST_CASE("curve builders: spline from a CSV profile; bad CSV and bad curves are
                     Catch::Contains("no such file"));
   // x not increasing
   CHECK_THROWS_AS(build("\"terrain\": {\"type\": \"spline\", \"points\": [[0, 0], [0, 1]]}, \"feet\": [{\"type\": \"point\", \"x\": 0}]"),
-                  io::SceneError);
+                  InputError);
   // placement outside the piece
   CHECK_THROWS_WITH(build("\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 1], \"from\": 0, \"to\": 1},"
                           "\"feet\": [{\"type\": \"point\", \"x\": 2}]"),
@@ -206,7 +206,7 @@ TEST_CASE("curve builders: spline from a CSV profile; bad CSV and bad curves are
   // a flat foot on a curve piece
   CHECK_THROWS_AS(build("\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 1], \"from\": -1, \"to\": 1},"
                         "\"feet\": [{\"type\": \"flat\", \"length\": 0.2, \"x\": 0}]"),
-                  io::SceneError);
+                  InputError);
 }
 
 TEST_CASE("scene reader: a side given by its centre of curvature (generic side description)", "[io][curves]") {

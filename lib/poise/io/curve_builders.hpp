@@ -33,7 +33,7 @@ struct CurveTerrain {
 bool is_curve_piece_type(const std::string& type);
 
 /// Reads a curve terrain piece (its `type` already known to be a curve type) and fills its drawing.
-/// \throws SceneError (via j.fail) on bad input.
+/// \throws InputError (via j.fail) on bad input.
 std::shared_ptr<const CurveTerrain> read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path,
                                                      TerrainPiece& draw);
 
@@ -45,7 +45,7 @@ struct GroundPlacement {
 };
 
 /// The placement on a curve piece given by the foot's `x` (graphs), `t` (conic, ellipse) or `at_deg`
-/// (ellipse). \throws SceneError.
+/// (ellipse). \throws InputError.
 GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const JsonValue& foot, const std::string& path);
 
 /// "ellipse", "polynomial", "spline": the curve soles.
@@ -54,7 +54,7 @@ bool is_curve_sole_type(const std::string& type);
 /// Places a curve sole (its `type` a curve sole type) at the placement g: by its `sole_deg`/`sole_t`
 /// (ellipse) or `sole_x` (graphs), or by tangency (`tangency: true`, foot frame at `angle_deg`, default 0).
 /// Sets f.outline_W, f.centre_W (foot frame origin in W) and returns the body side at the contact.
-/// \throws SceneError (bad input, or a sole that interpenetrates the terrain locally).
+/// \throws InputError (bad input, or a sole that interpenetrates the terrain locally).
 stability::Curve place_sole(JsonChecker& j, const JsonValue& foot, const std::string& path, const GroundPlacement& g,
                             FootShape& f);
 

@@ -3,6 +3,7 @@
 
 #include "bindings.hpp"
 #include "poise/core/check.hpp"
+#include "poise/core/input_error.hpp"
 #include "poise/dyn/model_io.hpp"
 #include "poise/gait/walker_spec.hpp"
 #include "poise/io/scene_reader.hpp"
@@ -45,16 +46,9 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const poise::io::SceneError& e) {
+    } catch (const poise::InputError& e) {
+      // scenes, walker specs, push specs and models share the one input-error type
       raise_input(e.what(), e.file(), e.json_path(), e.expected(), e.found());
-    } catch (const poise::gait::SpecError& e) {
-      raise_input(e.what(), e.file(), e.json_path(), e.expected(), e.found());
-#ifdef POISE_PYTHON_PUSH
-    } catch (const poise::sim::PushSpecError& e) {
-      raise_input(e.what(), e.file(), e.json_path(), e.expected(), e.found());
-#endif
-    } catch (const poise::dyn::ModelFileError& e) {
-      raise_input(e.what(), e.file, e.field, e.expected, e.found);
     } catch (const poise::InvalidArgument& e) {
       PyErr_SetString(invalid_argument() ? invalid_argument().ptr() : PyExc_ValueError, e.what());
     } catch (const poise::InternalError& e) {
