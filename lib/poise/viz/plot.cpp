@@ -379,7 +379,7 @@ ViewHints view_hints(const stability::Scene& scene, const io::StanceGeometry& g,
       h.required.push_back(vp(dbl(f.toe_W)));
     }
     for (const auto& q : f.outline_W) {
-      pts.push_back({q[0], q[1]});
+      h.required.push_back(ViewPoint{q[0], q[1]});
     }
   }
   for (const auto& a : scene.applied) {
@@ -466,13 +466,6 @@ void draw_sole(Painter& pt, const io::FootShape& ft) {
   pt.polygon(pts);
   pt.stroke(kFoot, 2.5);
 }
-
-void draw_all(Painter& pt, const stability::Scene& scene, const io::StanceGeometry& g, const PlotOptions& o,
-              const Data& d, PlotReport& rep) {
-  const Figure& f = pt.fig();
-  const View& v = f.view();
-  Page& pg = pt.page();
-  const double scale_w = (v.xmax - v.xmin);  // world size of the view
 
 // what every layer group draws from
 struct Layers {
