@@ -16,7 +16,7 @@ DEFAULT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "
 
 
 def main(path):
-    model = poise.Model.from_urdf(path)
+    model = poise.Model.from_urdf(path, allow_unphysical_inertia=True)  # CAD inertias break the triangle rule
     print(f"{model.name}: {model.nv} joints, moving mass {model.total_mass:.5f} kg")
     q = np.zeros(model.nv)
     hold = poise.inverse_dynamics(model, q, np.zeros(model.nv), np.zeros(model.nv))

@@ -20,15 +20,16 @@ def fmt(v):
 
 @pytest.mark.parametrize("path", MODELS, ids=os.path.basename)
 def test_inverse_and_forward_dynamics_match_cli(cli, path):
-    m = poise.Model.from_file(path)
+    # the biped12 CAD export breaks the inertia triangle inequality; both routes accept it explicitly
+    m = poise.Model.from_file(path, allow_unphysical_inertia=True)
     rng = np.random.default_rng(7)
     q, qd, qdd = (rng.uniform(-1, 1, m.nv) for _ in range(3))
-    rc, out, err = cli("dynamics", path, "--q", fmt(q), "--qd", fmt(qd), "--qdd", fmt(qdd), "--json")
+    rc, out, err = cli("dynamics", path, "--allow-unphysical-inertia", "--q", fmt(q), "--qd", fmt(qd), "--qdd", fmt(qdd), "--json")
     assert rc == 0, err
     r = poise.inverse_dynamics(m, q, qd, qdd)
     np.testing.assert_allclose(r.tau, out["tau"], rtol=1e-14, atol=1e-14)
     np.testing.assert_allclose(r.jarf, out["jarf"], rtol=1e-14, atol=1e-14)
-    rc, out, err = cli("dynamics", path, "--q", fmt(q), "--qd", fmt(qd), "--tau", fmt(r.tau), "--json")
+    rc, out, err = cli("dynamics", path, "--allow-unphysical-inertia", "--q", fmt(q), "--qd", fmt(qd), "--tau", fmt(r.tau), "--json")
     assert rc == 0, err
     acc = poise.forward_dynamics(m, q, qd, r.tau)
     np.testing.assert_allclose(acc, out["qdd"], rtol=1e-14, atol=1e-14)
@@ -45,9 +46,9 @@ def test_inverse_and_forward_dynamics_match_cli(cli, path):
 
 @pytest.mark.skipif(not os.path.exists(BIPED12), reason="biped12 URDF not available")
 def test_biped_urdf_model():
-    m = poise.Model.from_urdf(BIPED12)
+    m = poise.Model.from_urdf(BIPED12, allow_unphysical_inertia=True)
     assert m.nv == 12 and len(m.joint_names) == 12
-    f = poise.Model.from_urdf(BIPED12, floating_base=True)
+    f = poise.Model.from_urdf(BIPED12, floating_base=True, allow_unphysical_inertia=True)
     assert f.nv == 18 and f.num_floating == 6
     # the same moving mass either way (fixed joints merged, base included when floating)
     assert f.total_mass >= m.total_mass > 0

@@ -33,7 +33,7 @@ CASES = [
     (one_contact('"point": [0, "abc"], "normal": [0, 1], ' + CORNER_ON_LINE), "contacts[0].point[1]", NUM, '"abc"'),
     (one_contact('"point": ["1/0", 0], "normal": [0, 1], ' + CORNER_ON_LINE), "contacts[0].point[0]", NUM, '"1/0"'),
     (one_contact('"point": [1e-999, 0], "normal": [0, 1], ' + CORNER_ON_LINE), "contacts[0].point[0]",
-     "a number with a decimal exponent within +-400", "1e-999"),
+     "a number of at most 1000 significant digits and a decimal exponent within +-400", "1e-999"),
     (one_contact('"point": [0, 0], "normal": [0, 1], ' + CORNER_ON_LINE, '"mass": 0, '), "mass", "a number > 0", "0"),
     (one_contact('"point": [0, 0], "normal": [0, 0.0], ' + CORNER_ON_LINE), "contacts[0].normal",
      "a nonzero vector [nx, ny]", "[0, 0.0]"),

@@ -95,13 +95,18 @@ void bind_dynamics(py::module_& m) {
         return v;
       });
 
-  m.def("_read_model", [](const std::string& path, bool floating_base) {
+  // allow_unphysical: accept inertias that break the triangle inequalities (poise dynamics
+  // --allow-unphysical-inertia); masses >= 0 and positive semi-definite inertias are always required
+  auto policy = [](bool allow_unphysical) {
+    return allow_unphysical ? dyn::InertiaPolicy::allow_triangle_violation : dyn::InertiaPolicy::physical;
+  };
+  m.def("_read_model", [policy](const std::string& path, bool floating_base, bool allow_unphysical) {
     py::gil_scoped_release nogil;
-    return dyn::read_model(path, floating_base);
+    return dyn::read_model(path, floating_base, policy(allow_unphysical));
   });
-  m.def("_read_urdf", [](const std::string& path, bool floating_base) {
+  m.def("_read_urdf", [policy](const std::string& path, bool floating_base, bool allow_unphysical) {
     py::gil_scoped_release nogil;
-    return dyn::read_urdf(path, floating_base);
+    return dyn::read_urdf(path, floating_base, policy(allow_unphysical));
   });
   m.def("_parse_dh_json", [](const std::string& text, const std::string& source) {
     py::gil_scoped_release nogil;

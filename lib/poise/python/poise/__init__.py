@@ -364,7 +364,9 @@ def certify(scenes, box):
     if len(b) != 4:
         raise InvalidArgument(f"box: expected four numbers (x_min, y_min, x_max, y_max), found {len(b)}")
     texts = [to_exact_text(v, f"box[{i}]") for i, v in enumerate(b)]
-    return _results(_core._certify_json(cores, texts))
+    result = _results(_core._certify_json(cores, texts))
+    result["criterion"] = "kinematic"  # as ``poise certify --json`` (the only criterion bound here)
+    return result
 
 
 class Verdict(enum.IntEnum):
@@ -413,15 +415,19 @@ class Model:
         self._core = core
 
     @classmethod
-    def from_urdf(cls, path, floating_base=False):
+    def from_urdf(cls, path, floating_base=False, allow_unphysical_inertia=False):
         """Reads a URDF (urdfdom): revolute/continuous and prismatic joints become links, fixed joints are
-        merged into their parent; ``floating_base`` adds a 6-dof base. Raises InputError."""
-        return cls(_core._read_urdf(os.fspath(path), bool(floating_base)))
+        merged into their parent; ``floating_base`` adds a 6-dof base. Inertias must be physical (positive
+        semi-definite, principal moments satisfying the triangle inequalities); ``allow_unphysical_inertia``
+        accepts triangle violations (as ``poise dynamics --allow-unphysical-inertia``; CAD exports such as
+        the biped12 model need it). Raises InputError."""
+        return cls(_core._read_urdf(os.fspath(path), bool(floating_base), bool(allow_unphysical_inertia)))
 
     @classmethod
-    def from_file(cls, path, floating_base=False):
-        """Reads a model by extension: ``.urdf`` or ``.json`` (JSON DH, lib/poise/dyn/README.md)."""
-        return cls(_core._read_model(os.fspath(path), bool(floating_base)))
+    def from_file(cls, path, floating_base=False, allow_unphysical_inertia=False):
+        """Reads a model by extension: ``.urdf`` or ``.json`` (JSON DH, lib/poise/dyn/README.md);
+        ``allow_unphysical_inertia`` as in ``from_urdf``."""
+        return cls(_core._read_model(os.fspath(path), bool(floating_base), bool(allow_unphysical_inertia)))
 
     @classmethod
     def from_dh_json(cls, text, source="<string>"):
