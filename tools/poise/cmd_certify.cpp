@@ -29,12 +29,10 @@ void run_certify(const CertifyOptions& o) {
     inputs.push_back(poise::cli::load_scene(f));  // BadInput (exit 2) names the file and JSON path
     scenes.push_back(inputs.back().scene);
   }
-  const poise::stability::Certificate c =
-      poise::stability::certify(scenes, box, poise::cli::criterion_of(o.criterion));
+  const poise::stability::Criterion criterion = poise::cli::criterion_of(o.criterion);
+  const poise::stability::Certificate c = poise::stability::certify(scenes, box, criterion);
   if (o.json) {
-    nlohmann::json j = poise::io::certificate_json(inputs, o.scenes, box, c);
-    j["criterion"] = o.criterion;
-    std::cout << j.dump(2) << "\n";
+    std::cout << poise::io::certificate_json(inputs, o.scenes, box, c, criterion).dump(2) << "\n";
   } else {
     std::cout << poise::io::certificate_text(inputs, o.scenes, box, c, {o.exact});
   }

@@ -216,9 +216,11 @@ nlohmann::json region_json(const SceneReadResult& read, const std::string& file,
 
 
 nlohmann::json certificate_json(const std::vector<SceneReadResult>& reads, const std::vector<std::string>& files,
-                                const stability::CgBox& box, const stability::Certificate& c) {
+                                const stability::CgBox& box, const stability::Certificate& c,
+                                stability::Criterion criterion) {
   nlohmann::json j;
   j["certified"] = c.certified;
+  j["criterion"] = stability::to_string(criterion);
   j["cg_box"] = {exact_json(box.x_min), exact_json(box.y_min), exact_json(box.x_max), exact_json(box.y_max)};
   j["cg_box_decimal"] = {decimal_json(box.x_min), decimal_json(box.y_min), decimal_json(box.x_max),
                          decimal_json(box.y_max)};

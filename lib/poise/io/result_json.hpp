@@ -52,8 +52,10 @@ nlohmann::json check_json(const SceneReadResult& read, const std::string& file, 
 nlohmann::json region_json(const SceneReadResult& read, const std::string& file,
                            const stability::EquilibriumRegion& region, const stability::StabilityRegion& sr);
 
-/// What `poise certify --json` prints for the scenes read from `files` (same order) and the box.
+/// What `poise certify --json` prints for the scenes read from `files` (same order) and the box, certified
+/// under `criterion`.
 nlohmann::json certificate_json(const std::vector<SceneReadResult>& reads, const std::vector<std::string>& files,
-                                const stability::CgBox& box, const stability::Certificate& c);
+                                const stability::CgBox& box, const stability::Certificate& c,
+                                stability::Criterion criterion = stability::Criterion::Kinematic);
 
 }  // namespace poise::io

@@ -364,9 +364,7 @@ def certify(scenes, box):
     if len(b) != 4:
         raise InvalidArgument(f"box: expected four numbers (x_min, y_min, x_max, y_max), found {len(b)}")
     texts = [to_exact_text(v, f"box[{i}]") for i, v in enumerate(b)]
-    result = _results(_core._certify_json(cores, texts))
-    result["criterion"] = "kinematic"  # as ``poise certify --json`` (the only criterion bound here)
-    return result
+    return _results(_core._certify_json(cores, texts))
 
 
 class Verdict(enum.IntEnum):
