@@ -120,14 +120,16 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
   struct Axes {
     GridAxis ay;
     std::vector<FT> xs;
-    stability::EquilibriumRegion region;  // this worker's own (lazy exact numbers are never shared)
+    std::optional<stability::EquilibriumRegion> region;  // this worker's own, for the dynamic criterion only
   };
   std::vector<std::optional<Axes>> axes(workers);  // built by the worker itself on its first row
   auto row = [&](unsigned w, std::size_t j) {
     if (!axes[w]) {
       GridAxis ax{*geom::parse_exact(ax_text[0]), *geom::parse_exact(ax_text[1]), x.n};
-      Axes a{GridAxis{*geom::parse_exact(ay_text[0]), *geom::parse_exact(ay_text[1]), y.n}, {},
-              stability::equilibrium_region(copies[w])};
+      Axes a{GridAxis{*geom::parse_exact(ay_text[0]), *geom::parse_exact(ay_text[1]), y.n}, {}, {}};
+      if (criterion == stability::Criterion::Dynamic) {
+        a.region = stability::equilibrium_region(copies[w]);  // lazy exact numbers are never shared
+      }
       a.xs.reserve(ax.n);
       for (std::size_t i = 0; i < ax.n; ++i) {
         a.xs.push_back(ax.at(i));
@@ -143,7 +145,11 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
       if (criterion == stability::Criterion::Kinematic) {
         c = classifier.classify(G);
       }
-      r.cls[j * x.n + i] = c ? *c : stability::stability_at(s, axes[w]->region, G, criterion).stability;
+      if (!c) {
+        c = axes[w]->region ? stability::stability_at(s, *axes[w]->region, G, criterion).stability
+                            : stability::stability_at(s, G).stability;  // kinematic, undecided by the filter
+      }
+      r.cls[j * x.n + i] = *c;
     }
   };
   std::function<void(std::size_t, std::size_t)> rows_done;
