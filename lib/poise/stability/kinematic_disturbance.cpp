@@ -65,7 +65,7 @@ ContactCurvature contact_curvature(const Contact& c) {
 }
 
 
-FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& N) {
+RequiredAcceleration required_acceleration(const Contact& c) {
   ContactCurvature k = contact_curvature(c);
   POISE_CHECK_ARG(k != ContactCurvature::Invalid,
                   "contact " + c.id + ": the body and ground curves interpenetrate (need k_m - k_f > 0; " +
@@ -74,28 +74,36 @@ FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& 
                   "contact " + c.id + ": conforming curves (equal curvatures): second order is inconclusive");
   const FT nn = c.n_W.squared_length();
   const Curve &m = c.body, &f = c.ground;
+  RequiredAcceleration q;
   // statics.md §3, radius form scaled by |n| with ρ = σ|n|, P = p/|n|
   if (m.is_arc() && f.is_arc()) {
-    FT sm = arc_sigma(c, m), sf = arc_sigma(c, f);
-    return (p * p / nn - FT(2) * sm * p * N + sm * sf * nn * N * N) / (sf - sm);
+    FT sm = arc_sigma(c, m), sf = arc_sigma(c, f), d = sf - sm;
+    q.pp = FT(1) / (nn * d);
+    q.pN = FT(-2) * sm / d;
+    q.NN = sm * sf * nn / d;
+  } else if (m.is_arc() && f.is_line()) {
+    q.NN = arc_sigma(c, m) * nn;  // f flat: ρ_m N²
+  } else if (m.is_line() && f.is_arc()) {
+    q.pN = FT(2);  // m flat: 2PN − ρ_f N²
+    q.NN = -arc_sigma(c, f) * nn;
+  } else if (m.is_corner() && f.is_arc()) {
+    q.pp = FT(1) / (nn * arc_sigma(c, f));  // m corner: P²/ρ_f
+  } else if (m.is_corner() && f.is_line()) {
+    // zero
+  } else if (m.is_arc() && f.is_corner()) {
+    q.pN = FT(2);  // f corner: 2PN − P²/ρ_m
+    q.pp = FT(-1) / (nn * arc_sigma(c, m));
+  } else {
+    POISE_ASSERT(m.is_line() && f.is_corner());
+    q.pN = FT(2);
   }
-  if (m.is_arc() && f.is_line()) {
-    return arc_sigma(c, m) * nn * N * N;  // f flat: ρ_m N²
-  }
-  if (m.is_line() && f.is_arc()) {
-    return FT(2) * p * N - arc_sigma(c, f) * nn * N * N;  // m flat: 2PN − ρ_f N²
-  }
-  if (m.is_corner() && f.is_arc()) {
-    return p * p / (nn * arc_sigma(c, f));  // m corner: P²/ρ_f
-  }
-  if (m.is_corner() && f.is_line()) {
-    return FT(0);
-  }
-  if (m.is_arc() && f.is_corner()) {
-    return FT(2) * p * N - p * p / (nn * arc_sigma(c, m));  // f corner: 2PN − P²/ρ_m
-  }
-  POISE_ASSERT(m.is_line() && f.is_corner());
-  return FT(2) * p * N;
+  return q;
+}
+
+
+FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& N) {
+  const RequiredAcceleration q = required_acceleration(c);
+  return q.pp * p * p + q.pN * p * N + q.NN * N * N;
 }
 
 

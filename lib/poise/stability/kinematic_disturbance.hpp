@@ -68,6 +68,18 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
 /// \note    exact.
 FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& omega);
 
+/// The curvature terms of one contact as a quadratic form: |n| a_req(p, N) = pp p² + pN p N + NN N²
+/// (p = v_C·t, N = ω), from the contact's point, normal and the centres of curvature C + σ n of its two
+/// sides (statics.md §3, with the flat and corner limits). The second-order form of the stability core
+/// takes the curves only through these coefficients (once per contact).
+struct RequiredAcceleration {
+  FT pp = FT(0), pN = FT(0), NN = FT(0);
+};
+
+/// The coefficients of contact c.
+/// \throws poise::InvalidArgument as scaled_required_normal_acceleration.
+RequiredAcceleration required_acceleration(const Contact& c);
+
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order
 /// inconclusive), or invalid (the curves interpenetrate, or corner on corner / line on line).
 enum class ContactCurvature { Admissible, Conforming, Invalid };

@@ -6,275 +6,24 @@
 #include <tuple>
 
 #include "poise/core/check.hpp"
-#include "poise/core/limits.hpp"
-#include "poise/stability/loads.hpp"
-#include "poise/stability/lp2.hpp"
 #include "poise/stability/dynamic_realizability.hpp"
-#include "poise/stability/exact_rref.hpp"
-#include "poise/stability/kinematic_disturbance.hpp"
+#include "poise/stability/mode_enumeration.hpp"
+#include "poise/stability/second_order.hpp"
+#include "poise/stability/twist_model.hpp"
 
-// The core routine (statics.md §4.5 generalised to the admissible motions of scene-format.md).
-//
-// Twist ξ = (v_x, v_y, ω) of the body point at the W origin; twist rate ζ = (a_x, a_y, α). The body point X
-// has v_X = v + ω k×X and a_X = a + α k×X − ω² X. Per contact i with (non-unit) normal n and tangent t:
-//   normal row  r_i·ξ = v_C·n,   tangent row  t_i·ξ = v_C·t,     r = (n_x, n_y, C×n), t = (t_x, t_y, C×t)
-//   second order: a_C·n = r_i·ζ − ω² C·n;  persistence needs a_C·n = |n| a_req(v_C·t, ω)   (§3)
-//   rolling (frictional, persisting) adds v_C·t = 0 and a_C·t = 0 (the contact point of pure rolling has a
-//   normal acceleration only).
-// Potential V = −L·G − Σ F·P (gravity −W ŷ and CG forces in L, fixed-point forces F at P):
-//   V̇ = g·ξ with g = −(L + ΣF, L·(k×G) + ΣF·(k×P)),    V̈ = g·ζ + ω² (L·G + ΣF·P).
-// For a persisting set S (a motion mode) the first-order motions are T_S = null(rows of S); the other
-// contacts must not penetrate: r_j·ξ ≥ 0, and where r_j·ξ = 0, r_j·ζ ≥ ω² C·n + |n| a_req (second order).
-// The second-order value along ξ is min_ζ V̈ over these conditions: an exact LP in ζ ∈ ℝ³.
+// The verdict assembly of the core routine (statics.md §4.5 generalised to the admissible motions of
+// scene-format.md): every direction ξ of every persisting set (mode_enumeration.hpp) is classified by its
+// first order V̇ = g·ξ (twist_model.hpp) and, where that vanishes, by its second order (second_order.hpp):
+// the other contacts must not penetrate, r_j·ξ ≥ 0, and where r_j·ξ = 0, r_j·ζ ≥ ω² C·n + |n| a_req; the
+// second-order value along ξ is min_ζ V̈ over these conditions, an exact LP in ζ ∈ ℝ³.
 
 namespace poise::stability {
 
 namespace {
 
 using geom::cross;
-using Vec3 = std::array<FT, 3>;
-using Vec2 = std::array<FT, 2>;
-
-FT dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 add3(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 scale3(const FT& s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-FT dot2(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
-FT cross2(const Vec2& a, const Vec2& b) { return a[0] * b[1] - a[1] * b[0]; }
-Vec2 perp2(const Vec2& a) { return {-a[1], a[0]}; }
-Vec2 neg2(const Vec2& a) { return {-a[0], -a[1]}; }
-Vec2 comb2(const FT& s, const Vec2& a, const FT& t, const Vec2& b) {
-  return {s * a[0] + t * b[0], s * a[1] + t * b[1]};
-}
-bool is_zero2(const Vec2& a) { return CGAL::is_zero(a[0]) && CGAL::is_zero(a[1]); }
-bool same_direction2(const Vec2& a, const Vec2& b) {
-  return CGAL::is_zero(cross2(a, b)) && CGAL::is_positive(dot2(a, b));
-}
-Vec3 row_of(const Vector2& n, const Point2& C) { return {n.x(), n.y(), cross(C - CGAL::ORIGIN, n)}; }
-
-// --- exact dense linear algebra (3 columns) ---
-
-using detail::rref;
-
-std::size_t rank_of(const std::vector<Vec3>& rows) {
-  std::vector<std::vector<FT>> M;
-  for (const Vec3& r : rows) {
-    M.push_back({r[0], r[1], r[2]});
-  }
-  return rref(M, 3).size();
-}
-
-// basis of {x : rows·x = 0} (rref nullspace: free variable 1, the others solved)
-std::vector<Vec3> nullspace(const std::vector<Vec3>& rows) {
-  std::vector<std::vector<FT>> M;
-  for (const Vec3& r : rows) {
-    M.push_back({r[0], r[1], r[2]});
-  }
-  std::vector<std::size_t> piv = rref(M, 3);
-  std::vector<Vec3> basis;
-  for (std::size_t f = 0; f < 3; ++f) {
-    if (std::find(piv.begin(), piv.end(), f) != piv.end()) {
-      continue;
-    }
-    Vec3 x{FT(0), FT(0), FT(0)};
-    x[f] = FT(1);
-    for (std::size_t i = 0; i < piv.size(); ++i) {
-      x[piv[i]] = -M[i][f];
-    }
-    basis.push_back(x);
-  }
-  return basis;
-}
-
-// a particular solution of rows·x = rhs (free variables 0), if consistent
-std::optional<Vec3> solve_particular(const std::vector<Vec3>& rows, const std::vector<FT>& rhs) {
-  std::vector<std::vector<FT>> M;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    M.push_back({rows[i][0], rows[i][1], rows[i][2], rhs[i]});
-  }
-  std::vector<std::size_t> piv = rref(M, 3);
-  for (std::size_t i = piv.size(); i < M.size(); ++i) {
-    if (!CGAL::is_zero(M[i][3])) {
-      return std::nullopt;
-    }
-  }
-  Vec3 x{FT(0), FT(0), FT(0)};
-  for (std::size_t i = 0; i < piv.size(); ++i) {
-    x[piv[i]] = M[i][3];
-  }
-  return x;
-}
-
-// --- tiny exact LP in ζ ∈ ℝ³: equalities E ζ = e, inequalities I ζ ≥ h ---
-
-struct LinSys {
-  std::vector<Vec3> E, I;
-  std::vector<FT> e, h;
-};
-
-enum class LpStatus { Infeasible, Unbounded, Optimal };
-struct LpResult {
-  LpStatus status = LpStatus::Infeasible;
-  FT value = FT(0);
-};
-
-// min g·ζ over the system: ζ = ζ0 + Σ c_k N_k on the solutions of E ζ = e (E has rank ≥ 1, so at most two
-// free coordinates), then the exact 2-variable LP in c over the inequalities
-LpResult lp_min(const LinSys& s, const Vec3& g) {
-  LpResult out;
-  std::optional<Vec3> z0 = solve_particular(s.E, s.e);
-  if (!z0) {
-    return out;
-  }
-  const std::vector<Vec3> N = nullspace(s.E);
-  POISE_ASSERT(N.size() <= 2);
-  auto coord = [&](const Vec3& a, std::size_t k) { return k < N.size() ? dot3(a, N[k]) : FT(0); };
-  std::vector<Lp2Row> rows;
-  rows.reserve(s.I.size());
-  for (std::size_t k = 0; k < s.I.size(); ++k) {
-    rows.push_back({coord(s.I[k], 0), coord(s.I[k], 1), s.h[k] - dot3(s.I[k], *z0)});
-  }
-  const Lp2Result r = lp2_minimise({coord(g, 0), coord(g, 1)}, rows);
-  switch (r.status) {
-    case Lp2Result::Status::Infeasible: return out;
-    case Lp2Result::Status::Unbounded: out.status = LpStatus::Unbounded; return out;
-    case Lp2Result::Status::Optimal: break;
-  }
-  out.status = LpStatus::Optimal;
-  out.value = dot3(g, *z0) + r.value;
-  return out;
-}
-
-bool feasible(const LinSys& s) { return lp_min(s, Vec3{FT(0), FT(0), FT(0)}).status != LpStatus::Infeasible; }
-
-// --- the scene in twist coordinates ---
-
-struct Ctx {
-  const Scene& scene;
-  Point2 G;
-  std::size_t n = 0;
-  std::vector<Vec3> rn, rt;             // normal and tangent rows
-  std::vector<ContactCurvature> curv;
-  Vec3 g{};                             // V̇ = g·ξ
-  FT c0 = FT(0);                        // V̈ = g·ζ + ω² c0
-  FT W = FT(1);
-  std::optional<Vec3> quotient;         // row removing the exact symmetry (neutral slide), if any
-  std::string neutral_text;
-  bool dynamic = false;                 // Criterion::Dynamic
-
-  Ctx(const Scene& s, const Point2& p) : scene(s), G(p) {}
-};
-
-Ctx make_ctx(const Scene& scene, const Point2& G) {
-  Ctx c(scene, G);
-  c.n = scene.contacts.size();
-  POISE_CHECK_ARG(c.n <= limits::max_contacts,
-                  "stability_at: " + std::to_string(c.n) + " contacts, more than the limit of " +
-                      std::to_string(limits::max_contacts));
-  POISE_CHECK_ARG(CGAL::is_positive(scene.weight()), "stability_at: the weight m g must be positive");
-  c.W = scene.weight();
-  for (const Contact& k : scene.contacts) {
-    POISE_CHECK_ARG(!CGAL::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
-    c.rn.push_back(row_of(k.n_W, k.p_WC));
-    c.rt.push_back(row_of(k.t_W(), k.p_WC));
-    ContactCurvature cc = contact_curvature(k);
-    POISE_CHECK_ARG(cc != ContactCurvature::Invalid,
-                    "contact " + k.id + ": the body and ground curves interpenetrate (need k_m - k_f > 0; " +
-                        "corner on corner and line on line are not point contacts)");
-    c.curv.push_back(cc);
-  }
-  // loads: L travels with the CG; fixed forces F at P
-  const LoadResultants ld = load_resultants(scene);
-  const Vector2& L = ld.L_W;
-  Vector2 Gv = G - CGAL::ORIGIN;
-  Vector2 T = L + ld.F_fixed_W;
-  const FT &mom = ld.m_F, &lin = ld.w_F;
-  c.g = {-T.x(), -T.y(), -(L * Vector2(-Gv.y(), Gv.x()) + mom)};
-  c.c0 = L * Gv + lin;
-  // exact symmetry: all contacts frictionless on straight ground with parallel normals, and the total load
-  // has no component along the common tangent (scene-format.md `neutral`)
-  if (c.n > 0) {
-    bool sym = CGAL::is_zero(T * scene.contacts[0].t_W());
-    std::string ids;
-    for (const Contact& k : scene.contacts) {
-      sym = sym && k.is_frictionless() && k.ground.is_line() &&
-            CGAL::is_zero(cross(k.n_W, scene.contacts[0].n_W));
-      ids += (ids.empty() ? "" : ", ") + k.id;
-    }
-    if (sym) {
-      c.quotient = c.rt[0];
-      bool horizontal = CGAL::is_zero(scene.contacts[0].n_W.x());
-      c.neutral_text = "slide along the " + std::string(horizontal ? "horizontal " : "") +
-                       "straight frictionless ground of " + ids;
-    }
-  }
-  return c;
-}
-
-// |n| a_req at contact i along ξ, plus ω² C·n: the value r_i·ζ must reach for persistence
-FT persist_rhs(const Ctx& c, std::size_t i, const Vec3& xi) {
-  const Contact& k = c.scene.contacts[i];
-  FT p = dot3(c.rt[i], xi);
-  FT w2 = xi[2] * xi[2];
-  return w2 * ((k.p_WC - CGAL::ORIGIN) * k.n_W) + scaled_required_normal_acceleration(k, p, xi[2]);
-}
-FT rolling_tangent_rhs(const Ctx& c, std::size_t i, const Vec3& xi) {
-  const Contact& k = c.scene.contacts[i];
-  return xi[2] * xi[2] * ((k.p_WC - CGAL::ORIGIN) * k.t_W());
-}
-
-// a persisting set: its contacts ascending, and membership by index
-struct Mask {
-  std::vector<std::size_t> ids;
-  std::vector<char> member;
-  Mask(std::size_t n, std::vector<std::size_t> sorted_ids) : ids(std::move(sorted_ids)), member(n, 0) {
-    for (std::size_t i : ids) {
-      member[i] = 1;
-    }
-  }
-  void insert(std::size_t i) {
-    if (!member[i]) {
-      member[i] = 1;
-      ids.insert(std::lower_bound(ids.begin(), ids.end(), i), i);
-    }
-  }
-};
-bool in(const Mask& S, std::size_t i) { return S.member[i] != 0; }
-
-std::vector<Vec3> first_order_rows(const Ctx& c, const Mask& S, bool with_quotient) {
-  std::vector<Vec3> rows;
-  for (std::size_t i : S.ids) {
-    rows.push_back(c.rn[i]);
-    if (!c.scene.contacts[i].is_frictionless()) {
-      rows.push_back(c.rt[i]);
-    }
-  }
-  if (with_quotient && c.quotient) {
-    rows.push_back(*c.quotient);
-  }
-  return rows;
-}
-
-// the second-order conditions on ζ along ξ for mode S (tight: the other contacts with r_j·ξ = 0)
-LinSys second_order_system(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& tight) {
-  LinSys s;
-  for (std::size_t i : S.ids) {
-    s.E.push_back(c.rn[i]);
-    s.e.push_back(persist_rhs(c, i, xi));
-    if (!c.scene.contacts[i].is_frictionless()) {
-      s.E.push_back(c.rt[i]);
-      s.e.push_back(rolling_tangent_rhs(c, i, xi));
-    }
-  }
-  if (c.quotient) {
-    s.E.push_back(*c.quotient);
-    s.e.push_back(FT(0));
-  }
-  for (std::size_t j : tight) {
-    s.I.push_back(c.rn[j]);
-    s.h.push_back(persist_rhs(c, j, xi));
-  }
-  return s;
-}
+using namespace detail;
+using Ctx = TwistModel;
 
 std::string ids_of(const Ctx& c, const std::vector<std::size_t>& idx) {
   std::string out;
@@ -287,9 +36,6 @@ std::string ids_of(const Ctx& c, const std::vector<std::size_t>& idx) {
 std::string point_text(const Point2& p) {
   return "(" + geom::to_rational_string(p.x()) + ", " + geom::to_rational_string(p.y()) + ")";
 }
-
-// pole of a twist with ω ≠ 0: v + ω k×O = 0
-Point2 pole_of(const Vec3& xi) { return Point2(-xi[1] / xi[2], xi[0] / xi[2]); }
 
 std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& lifting) {
   std::vector<std::size_t> rolling, sliding;
@@ -459,144 +205,6 @@ RayResult eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
   return r;
 }
 
-// --- 2-D cones {c : a_j·c ≥ 0} as rays and sectors (angle < π) ---
-
-struct Piece {
-  bool sector = false;
-  Vec2 u{}, w{};
-};
-
-std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints) {
-  std::vector<Vec2> a;
-  for (const Vec2& x : constraints) {
-    if (!is_zero2(x)) {
-      a.push_back(x);
-    }
-  }
-  auto feasible_dir = [&](const Vec2& d) {
-    for (const Vec2& x : a) {
-      if (CGAL::is_negative(dot2(x, d))) {
-        return false;
-      }
-    }
-    return true;
-  };
-  const Vec2 e1{FT(1), FT(0)}, e2{FT(0), FT(1)};
-  if (a.empty()) {
-    return {{true, e1, e2}, {true, e2, neg2(e1)}, {true, neg2(e1), neg2(e2)}, {true, neg2(e2), e1}};
-  }
-  std::vector<Vec2> rays;
-  for (const Vec2& x : a) {
-    for (const Vec2& d : {perp2(x), neg2(perp2(x))}) {
-      if (!feasible_dir(d)) {
-        continue;
-      }
-      bool dup = false;
-      for (const Vec2& r : rays) {
-        dup = dup || same_direction2(r, d);
-      }
-      if (!dup) {
-        rays.push_back(d);
-      }
-    }
-  }
-  POISE_ASSERT(rays.size() <= 2);
-  if (rays.empty()) {
-    return {};
-  }
-  if (rays.size() == 1) {
-    return {{false, rays[0], rays[0]}};
-  }
-  const Vec2 &u = rays[0], &w = rays[1];
-  if (CGAL::is_zero(cross2(u, w))) {
-    // opposite: a line or a half-plane
-    for (const Vec2& v : {perp2(u), neg2(perp2(u))}) {
-      if (feasible_dir(v)) {
-        return {{true, u, v}, {true, v, w}};
-      }
-    }
-    return {{false, u, u}, {false, w, w}};
-  }
-  return {{true, u, w}};
-}
-
-Vec3 lift(const std::vector<Vec3>& B, const Vec2& c) { return add3(scale3(c[0], B[0]), scale3(c[1], B[1])); }
-
-// V̈ along ξ from the equality multipliers μ (g = Σ μ_k rows_k): Σ μ_k rhs_k(ξ) + ω² c0
-struct MultiplierForm {
-  std::vector<FT> mu;
-  std::vector<std::size_t> S;  // the persisting contacts, ascending
-};
-
-FT form_value(const Ctx& c, const MultiplierForm& m, const Vec3& xi) {
-  FT v = xi[2] * xi[2] * c.c0;
-  std::size_t k = 0;
-  for (std::size_t i : m.S) {
-    v += m.mu[k++] * persist_rhs(c, i, xi);
-    if (!c.scene.contacts[i].is_frictionless()) {
-      v += m.mu[k++] * rolling_tangent_rhs(c, i, xi);
-    }
-  }
-  return v;  // the quotient row (if any) has a zero multiplier and a zero right-hand side
-}
-
-std::optional<MultiplierForm> multipliers(const Ctx& c, const Mask& S, bool with_quotient) {
-  std::vector<Vec3> rows = first_order_rows(c, S, with_quotient);
-  // solve Σ μ_k rows_k = g: the transposed system, 3 equations in rows.size() unknowns
-  std::vector<std::vector<FT>> M(3, std::vector<FT>(rows.size() + 1));
-  for (std::size_t a = 0; a < 3; ++a) {
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      M[a][k] = rows[k][a];
-    }
-    M[a][rows.size()] = c.g[a];
-  }
-  std::vector<std::size_t> piv = rref(M, rows.size());
-  if (piv.size() != rows.size()) {
-    return std::nullopt;
-  }
-  for (std::size_t a = piv.size(); a < 3; ++a) {
-    if (!CGAL::is_zero(M[a][rows.size()])) {
-      return std::nullopt;
-    }
-  }
-  MultiplierForm m;
-  m.S = S.ids;
-  m.mu.assign(rows.size(), FT(0));
-  for (std::size_t a = 0; a < piv.size(); ++a) {
-    m.mu[piv[a]] = M[a][rows.size()];
-  }
-  if (with_quotient && c.quotient) {
-    m.mu.pop_back();
-  }
-  return m;
-}
-
-// --- mode enumeration: the persisting sets with independent rows and a nonzero twist space ---
-
-// Every frictional or frictionless contact alone, and every pair of frictionless contacts with distinct
-// normal lines (independent rows); larger independent sets have three rows and no motion. Ordered as the
-// binary numbers of their membership masks (by the largest index, then the smaller one).
-template <class Visit>
-void for_each_persisting_set(const Ctx& c, Visit&& visit) {
-  std::vector<std::size_t> frictionless_before;
-  for (std::size_t hi = 0; hi < c.n; ++hi) {
-    visit(Mask(c.n, {hi}));
-    if (!c.scene.contacts[hi].is_frictionless()) {
-      continue;
-    }
-    for (std::size_t lo : frictionless_before) {
-      const Vec3 &a = c.rn[lo], &b = c.rn[hi];
-      const bool parallel_rows = CGAL::is_zero(a[0] * b[1] - a[1] * b[0]) &&
-                                 CGAL::is_zero(a[0] * b[2] - a[2] * b[0]) &&
-                                 CGAL::is_zero(a[1] * b[2] - a[2] * b[1]);
-      if (!parallel_rows) {
-        visit(Mask(c.n, {lo, hi}));
-      }
-    }
-    frictionless_before.push_back(hi);
-  }
-}
-
 // --- the verdict ---
 
 struct Found {
@@ -688,7 +296,7 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   out.equilibrium = equilibrium_at(scene, region, p_WG);
   const bool dynamic = criterion == Criterion::Dynamic;
   const Ctx c = [&] {
-    Ctx k = make_ctx(scene, p_WG);
+    Ctx k = twist_model(scene, p_WG);
     k.dynamic = dynamic;
     return k;
   }();
@@ -1053,8 +661,9 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 }
 
 
+
 std::vector<FT> first_order_breakpoints(const Scene& scene) {
-  const Ctx c = make_ctx(scene, Point2(0, 0));
+  const Ctx c = twist_model(scene, Point2(0, 0));
   std::vector<FT> out;
   // g(s) = g(0) + s e_ω for a CG with L × G = s
   const Vec3& g0 = c.g;
@@ -1080,46 +689,6 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
     }
   });
   return out;
-}
-
-
-SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG,
-                                  const std::vector<std::size_t>& persisting) {
-  Ctx c = make_ctx(scene, p_WG);
-  c.quotient.reset();
-  std::vector<std::size_t> ids = persisting;
-  for (std::size_t i : ids) {
-    POISE_CHECK_ARG(i < c.n, "second_order_form: contact index out of range");
-  }
-  std::sort(ids.begin(), ids.end());
-  POISE_CHECK_ARG(std::adjacent_find(ids.begin(), ids.end()) == ids.end(),
-                  "second_order_form: a contact is listed twice");
-  const Mask S(c.n, ids);
-  std::vector<Vec3> rows = first_order_rows(c, S, false);
-  POISE_CHECK_ARG(rank_of(rows) == rows.size(), "second_order_form: dependent persisting constraints");
-  SecondOrderForm f;
-  f.basis = nullspace(rows);
-  f.first_order_vanishes = true;
-  for (const Vec3& b : f.basis) {
-    f.first_order_vanishes = f.first_order_vanishes && CGAL::is_zero(dot3(c.g, b));
-  }
-  if (!f.first_order_vanishes) {
-    return f;
-  }
-  std::optional<MultiplierForm> mf = multipliers(c, S, false);
-  POISE_ASSERT(mf.has_value());
-  const std::size_t k = f.basis.size();
-  f.matrix.assign(k, std::vector<FT>(k, FT(0)));
-  for (std::size_t i = 0; i < k; ++i) {
-    f.matrix[i][i] = form_value(c, *mf, f.basis[i]) / c.W;
-  }
-  for (std::size_t i = 0; i < k; ++i) {
-    for (std::size_t j = i + 1; j < k; ++j) {
-      FT v = form_value(c, *mf, add3(f.basis[i], f.basis[j])) / c.W;
-      f.matrix[i][j] = f.matrix[j][i] = (v - f.matrix[i][i] - f.matrix[j][j]) / FT(2);
-    }
-  }
-  return f;
 }
 
 }  // namespace poise::stability

@@ -21,6 +21,7 @@
 
 #include "poise/stability/dynamic_criterion.hpp"
 #include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/second_order.hpp"
 
 namespace poise::stability {
 
@@ -143,18 +144,5 @@ bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::Sa
 /// gradient of V in twist coordinates is affine in s alone). Unsorted, may contain duplicates and values
 /// outside the equilibrium region.
 std::vector<FT> first_order_breakpoints(const Scene& scene);
-
-/// The general second-order form of statics.md §4.5 (the core routine's quadratic form), for tests and
-/// people: V̈/W on the twist subspace T = {ξ : the contacts in `persisting` persist to first order}
-/// (frictional ones rolling, frictionless ones sliding), ξ = (v_x, v_y, ω) of the body point at the W origin.
-struct SecondOrderForm {
-  std::vector<std::array<FT, 3>> basis;  ///< basis of T (reduced row echelon nullspace), [m/s, m/s, rad/s]
-  bool first_order_vanishes = false;     ///< V̇ = 0 on all of T (then `matrix` is set)
-  std::vector<std::vector<FT>> matrix;   ///< symmetric, V̈/W = cᵀ M c for ξ = Σ c_k basis_k [m]
-};
-
-/// The §4.5 form for the persisting set at CG p_WG (no symmetry quotient, no separating contacts).
-/// \throws poise::InvalidArgument if the persisting constraints are dependent or a contact is invalid.
-SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG, const std::vector<std::size_t>& persisting);
 
 }  // namespace poise::stability

@@ -1,0 +1,72 @@
+#pragma once
+// The second-order form of the stability core (statics.md §3, §4.5; the Euler–Savary / inflection-circle
+// curvature terms). Along a first-order motion ξ that keeps a contact, persistence needs the normal
+// acceleration of the body point at C to equal |n| a_req(v_C·t, ω):
+//   a_C·n = r·ζ − ω² C·n = |n| a_req,     and for a rolling (frictional) contact also a_C·t = 0.
+// |n| a_req is a quadratic form in p = v_C·t and N = ω whose coefficients depend only on the contact's
+// point, normal and the centre of curvature of each side (required_acceleration in kinematic_disturbance.hpp,
+// computed once per contact in the twist model): that is the one place where the curves enter. V̈ = g·ζ + ω² c0 minimised over the admissible ζ is an exact LP in ζ.
+// Frame W, SI units, exact.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "poise/stability/scene.hpp"
+#include "poise/stability/twist_model.hpp"
+
+namespace poise::stability {
+
+/// The general second-order form of statics.md §4.5 (the core routine's quadratic form), for tests and
+/// people: V̈/W on the twist subspace T = {ξ : the contacts in `persisting` persist to first order}
+/// (frictional ones rolling, frictionless ones sliding), ξ = (v_x, v_y, ω) of the body point at the W origin.
+struct SecondOrderForm {
+  std::vector<std::array<FT, 3>> basis;  ///< basis of T (reduced row echelon nullspace), [m/s, m/s, rad/s]
+  bool first_order_vanishes = false;     ///< V̇ = 0 on all of T (then `matrix` is set)
+  std::vector<std::vector<FT>> matrix;   ///< symmetric, V̈/W = cᵀ M c for ξ = Σ c_k basis_k [m]
+};
+
+/// The §4.5 form for the persisting set at CG p_WG (no symmetry quotient, no separating contacts).
+/// \throws poise::InvalidArgument if the persisting constraints are dependent or a contact is invalid.
+SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG, const std::vector<std::size_t>& persisting);
+
+namespace detail {
+
+/// |n| a_req + ω² C·n at contact i along ξ: the value r_i·ζ must reach for the contact to persist.
+FT persist_rhs(const TwistModel& c, std::size_t i, const Vec3& xi);
+/// ω² C·t: the value t_i·ζ must reach for a rolling contact (a_C·t = 0).
+FT rolling_tangent_rhs(const TwistModel& c, std::size_t i, const Vec3& xi);
+
+/// A linear system in ζ ∈ ℝ³: equalities E ζ = e, inequalities I ζ ≥ h.
+struct LinSys {
+  std::vector<Vec3> E, I;
+  std::vector<FT> e, h;
+};
+
+enum class LpStatus { Infeasible, Unbounded, Optimal };
+struct LpResult {
+  LpStatus status = LpStatus::Infeasible;
+  FT value = FT(0);
+};
+
+/// min g·ζ over the system (E of rank ≥ 1, so at most two free coordinates: the 2-variable exact LP).
+LpResult lp_min(const LinSys& s, const Vec3& g);
+inline bool feasible(const LinSys& s) {
+  return lp_min(s, Vec3{FT(0), FT(0), FT(0)}).status != LpStatus::Infeasible;
+}
+
+/// The second-order conditions on ζ along ξ for mode S: persistence of S (rolling for its frictional
+/// contacts), the symmetry quotient, and non-penetration of the `tight` contacts (r_j·ξ = 0).
+LinSys second_order_system(const TwistModel& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& tight);
+
+/// V̈ along ξ from the equality multipliers μ (g = Σ μ_k rows_k): Σ μ_k rhs_k(ξ) + ω² c0.
+struct MultiplierForm {
+  std::vector<FT> mu;
+  std::vector<std::size_t> S;  ///< the persisting contacts, ascending
+};
+std::optional<MultiplierForm> multipliers(const TwistModel& c, const Mask& S, bool with_quotient);
+FT form_value(const TwistModel& c, const MultiplierForm& m, const Vec3& xi);
+
+}  // namespace detail
+
+}  // namespace poise::stability
