@@ -5,6 +5,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/stability/exact_rref.hpp"
+#include "poise/stability/exact_simplex.hpp"
 
 namespace poise::stability {
 
@@ -15,168 +16,6 @@ using ET = FT::ET;
 using Vec3 = std::array<FT, 3>;
 
 FT dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-// --- a dense exact simplex: maximise c·x subject to rows (=, ≥, ≤) and x ≥ 0 (Bland's rule, two phases) ---
-
-enum class Rel { Eq, Ge, Le };
-struct LpRow {
-  std::vector<ET> a;
-  Rel rel = Rel::Eq;
-  ET b = ET(0);
-};
-enum class LpStatus { Infeasible, Unbounded, Optimal };
-struct LpSolution {
-  LpStatus status = LpStatus::Infeasible;
-  std::vector<ET> x;
-  ET value = ET(0);
-};
-
-class DenseSimplex {
- public:
-  DenseSimplex(std::size_t nvars, const std::vector<LpRow>& rows) : n_(nvars) {
-    std::size_t nslack = 0;
-    for (const LpRow& r : rows) {
-      nslack += r.rel == Rel::Eq ? 0 : 1;
-    }
-    art_ = n_ + nslack;
-    const std::size_t m = rows.size();
-    width_ = art_ + m + 1;
-    std::size_t s = n_;
-    for (std::size_t i = 0; i < m; ++i) {
-      std::vector<ET> row(width_, ET(0));
-      for (std::size_t j = 0; j < n_; ++j) {
-        row[j] = rows[i].a[j];
-      }
-      if (rows[i].rel != Rel::Eq) {
-        row[s++] = rows[i].rel == Rel::Ge ? ET(-1) : ET(1);
-      }
-      row.back() = rows[i].b;
-      if (row.back() < 0) {
-        for (ET& v : row) {
-          v = -v;
-        }
-      }
-      row[art_ + i] = ET(1);
-      T_.push_back(std::move(row));
-      basis_.push_back(art_ + i);
-    }
-  }
-
-  LpSolution maximize(const std::vector<ET>& c) {
-    LpSolution out;
-    // phase I: maximise −Σ artificials
-    std::vector<ET> c1(width_ - 1, ET(0));
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      c1[art_ + i] = ET(-1);
-    }
-    optimize(c1, width_ - 1);
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (basis_[i] >= art_ && T_[i].back() != 0) {
-        return out;  // infeasible
-      }
-    }
-    // drive zero-level artificials out, or drop their (redundant) rows
-    for (std::size_t i = 0; i < T_.size();) {
-      if (basis_[i] < art_) {
-        ++i;
-        continue;
-      }
-      std::size_t col = art_;
-      for (std::size_t j = 0; j < art_; ++j) {
-        if (T_[i][j] != 0) {
-          col = j;
-          break;
-        }
-      }
-      if (col == art_) {
-        T_.erase(T_.begin() + static_cast<long>(i));
-        basis_.erase(basis_.begin() + static_cast<long>(i));
-        continue;
-      }
-      pivot(i, col);
-      ++i;
-    }
-    std::vector<ET> c2(width_ - 1, ET(0));
-    for (std::size_t j = 0; j < n_; ++j) {
-      c2[j] = c[j];
-    }
-    out.status = optimize(c2, art_) ? LpStatus::Optimal : LpStatus::Unbounded;
-    out.x.assign(n_, ET(0));
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (basis_[i] < n_) {
-        out.x[basis_[i]] = T_[i].back();
-      }
-    }
-    for (std::size_t j = 0; j < n_; ++j) {
-      out.value += c[j] * out.x[j];
-    }
-    return out;
-  }
-
- private:
-  void pivot(std::size_t r, std::size_t col) {
-    ET inv = ET(1) / T_[r][col];
-    for (ET& v : T_[r]) {
-      if (v != 0) {
-        v *= inv;
-      }
-    }
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (i != r && T_[i][col] != 0) {
-        ET f = T_[i][col];
-        for (std::size_t j = 0; j < width_; ++j) {
-          if (T_[r][j] != 0) {
-            T_[i][j] -= f * T_[r][j];
-          }
-        }
-      }
-    }
-    basis_[r] = col;
-  }
-
-  // maximise c·x over the first ncols columns; false when unbounded
-  bool optimize(const std::vector<ET>& c, std::size_t ncols) {
-    while (true) {
-      std::size_t enter = ncols;
-      for (std::size_t j = 0; j < ncols && enter == ncols; ++j) {
-        if (std::find(basis_.begin(), basis_.end(), j) != basis_.end()) {
-          continue;
-        }
-        ET d = c[j];
-        for (std::size_t i = 0; i < T_.size(); ++i) {
-          if (T_[i][j] != 0) {
-            d -= c[basis_[i]] * T_[i][j];
-          }
-        }
-        if (d > 0) {
-          enter = j;
-        }
-      }
-      if (enter == ncols) {
-        return true;
-      }
-      std::size_t leave = T_.size();
-      ET best(0);
-      for (std::size_t i = 0; i < T_.size(); ++i) {
-        if (T_[i][enter] > 0) {
-          ET ratio = T_[i].back() / T_[i][enter];
-          if (leave == T_.size() || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
-            leave = i;
-            best = ratio;
-          }
-        }
-      }
-      if (leave == T_.size()) {
-        return false;
-      }
-      pivot(leave, enter);
-    }
-  }
-
-  std::size_t n_, art_ = 0, width_ = 0;
-  std::vector<std::vector<ET>> T_;
-  std::vector<std::size_t> basis_;
-};
 
 // --- the scene at the CG: rows in CG twist coordinates u = (a_Gx, a_Gy, α) ---
 
@@ -312,7 +151,8 @@ std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, co
     case OmegaCase::Negative: U[2][iw] = FT(-1); break;
     case OmegaCase::Zero: break;
   }
-  std::vector<LpRow> rows;
+  std::vector<SimplexRow> rows;
+  using Rel = SimplexRow::Rel;
   auto add_row = [&](const std::vector<FT>& a, Rel rel, const FT& b) { rows.push_back({ets(a), rel, CGAL::exact(b)}); };
   auto functional = [&](const Vec3& p) {  // coefficients and constant of p·u
     std::vector<FT> a(nv, FT(0));
@@ -351,8 +191,8 @@ std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, co
   add_row(tmax, Rel::Le, FT(1));
   std::vector<ET> c(nv, ET(0));
   c[it] = ET(1);
-  LpSolution sol = DenseSimplex(nv, rows).maximize(c);
-  if (sol.status != LpStatus::Optimal || !(sol.value > 0)) {
+  const SimplexSolution sol = simplex_maximize(nv, rows, c);
+  if (sol.status != SimplexSolution::Status::Optimal || !(sol.value > 0)) {
     return std::nullopt;
   }
   // the witness: u = m ζ_G for κ = m / I_G

@@ -9,6 +9,7 @@
 #include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
+#include "poise/stability/exact_simplex.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
 
@@ -158,178 +159,6 @@ bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<boo
 }
 
 
-// --- a small exact simplex for the per-CG witness (3 equality rows, k ≥ 0 columns) ---
-// CGAL's exact LP solver is GPL-only and GLPK is floating point, so the witness uses this dense exact
-// tableau (Bland's rule: no cycling); rows ≤ 3 keep each pivot O(k).
-class ExactSimplex {
- public:
-  using ET = FT::ET;
-
-  // A: rows × k (column-major input: cols[j][i]), b: rows
-  ExactSimplex(const std::vector<std::array<ET, 3>>& cols, const std::array<ET, 3>& b) : k_(cols.size()) {
-    // tableau rows: [A | I_art | b], with rows negated where b < 0
-    for (std::size_t i = 0; i < 3; ++i) {
-      std::vector<ET> row(k_ + 3 + 1, ET(0));
-      bool neg = b[i] < 0;
-      for (std::size_t j = 0; j < k_; ++j) {
-        row[j] = neg ? ET(-cols[j][i]) : cols[j][i];
-      }
-      row[k_ + i] = ET(1);
-      row[k_ + 3] = neg ? ET(-b[i]) : b[i];
-      T_.push_back(std::move(row));
-      basis_.push_back(k_ + i);
-    }
-  }
-
-  // phase I; false when infeasible
-  bool find_feasible() {
-    std::vector<ET> c(k_ + 3, ET(0));
-    for (std::size_t i = 0; i < 3; ++i) {
-      c[k_ + i] = ET(-1);  // maximize −Σ artificials
-    }
-    if (optimize(c, k_ + 3) != Result::Optimal) {
-      return false;  // cannot happen: bounded by 0
-    }
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (basis_[i] >= k_ && T_[i].back() != 0) {
-        return false;
-      }
-    }
-    // drive zero-level artificials out of the basis, or drop redundant rows
-    for (std::size_t i = 0; i < T_.size();) {
-      if (basis_[i] < k_) {
-        ++i;
-        continue;
-      }
-      std::size_t col = k_;
-      for (std::size_t j = 0; j < k_; ++j) {
-        if (T_[i][j] != 0) {
-          col = j;
-          break;
-        }
-      }
-      if (col == k_) {
-        T_.erase(T_.begin() + static_cast<long>(i));
-        basis_.erase(basis_.begin() + static_cast<long>(i));
-        continue;
-      }
-      pivot(i, col);
-      ++i;
-    }
-    // forbid artificials from now on
-    for (auto& row : T_) {
-      for (std::size_t a = 0; a < 3; ++a) {
-        row[k_ + a] = ET(0);
-      }
-    }
-    return true;
-  }
-
-  enum class Result { Optimal, Unbounded };
-
-  // maximize Σ_{j ∈ U} α_j from the current feasible basis; on Unbounded, `ray` is a recession direction
-  // with Σ_{j ∈ U} ray_j > 0
-  Result maximize(const std::vector<bool>& U, std::vector<ET>& ray) {
-    std::vector<ET> c(k_ + 3, ET(0));
-    for (std::size_t j = 0; j < k_; ++j) {
-      if (U[j]) {
-        c[j] = ET(1);
-      }
-    }
-    Result r = optimize(c, k_);
-    if (r == Result::Unbounded) {
-      ray.assign(k_, ET(0));
-      ray[entering_] = ET(1);
-      for (std::size_t i = 0; i < T_.size(); ++i) {
-        if (basis_[i] < k_) {
-          ray[basis_[i]] = -T_[i][entering_];
-        }
-      }
-    }
-    return r;
-  }
-
-  std::vector<ET> point() const {
-    std::vector<ET> x(k_, ET(0));
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (basis_[i] < k_) {
-        x[basis_[i]] = T_[i].back();
-      }
-    }
-    return x;
-  }
-
- private:
-  void pivot(std::size_t r, std::size_t c) {
-    ET inv = ET(1) / T_[r][c];
-    for (ET& v : T_[r]) {
-      v *= inv;
-    }
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (i != r && T_[i][c] != 0) {
-        ET f = T_[i][c];
-        for (std::size_t j = 0; j < T_[i].size(); ++j) {
-          if (T_[r][j] != 0) {
-            T_[i][j] -= f * T_[r][j];
-          }
-        }
-      }
-    }
-    basis_[r] = c;
-  }
-
-  // maximize c·x over the first `ncols` columns (Bland's rule)
-  Result optimize(const std::vector<ET>& c, std::size_t ncols) {
-    while (true) {
-      // reduced cost of column j: c_j − Σ c_B(i) T[i][j]
-      std::size_t enter = ncols;
-      for (std::size_t j = 0; j < ncols && enter == ncols; ++j) {
-        bool basic = false;
-        for (std::size_t b : basis_) {
-          basic = basic || b == j;
-        }
-        if (basic) {
-          continue;
-        }
-        ET d = c[j];
-        for (std::size_t i = 0; i < T_.size(); ++i) {
-          if (T_[i][j] != 0) {
-            d -= c[basis_[i]] * T_[i][j];
-          }
-        }
-        if (d > 0) {
-          enter = j;
-        }
-      }
-      if (enter == ncols) {
-        return Result::Optimal;
-      }
-      // ratio test; ties broken by the smallest basic index (Bland)
-      std::size_t leave = T_.size();
-      ET best(0);
-      for (std::size_t i = 0; i < T_.size(); ++i) {
-        if (T_[i][enter] > 0) {
-          ET ratio = T_[i].back() / T_[i][enter];
-          if (leave == T_.size() || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
-            leave = i;
-            best = ratio;
-          }
-        }
-      }
-      if (leave == T_.size()) {
-        entering_ = enter;
-        return Result::Unbounded;
-      }
-      pivot(leave, enter);
-    }
-  }
-
-  std::size_t k_;
-  std::vector<std::vector<ET>> T_;
-  std::vector<std::size_t> basis_;
-  std::size_t entering_ = 0;
-};
-
 // maximal-support point by LP: a feasible point, then max Σ α_j over the generators U not yet in the support
 // until that maximum is 0 (no point or ray has any of U positive); each round adds at least one generator.
 // The mean of the points found plus the sum of the rays found has every possible generator positive.
@@ -344,11 +173,20 @@ bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<
       cols.push_back({CGAL::exact(edges[j].e_W.x()), CGAL::exact(edges[j].e_W.y()), CGAL::exact(edges[j].m)});
     }
   }
-  ExactSimplex lp(cols, {CGAL::exact(R.x()), CGAL::exact(R.y()), CGAL::exact(v)});
+  const std::size_t k = ids.size();
+  const std::array<ET, 3> b{CGAL::exact(R.x()), CGAL::exact(R.y()), CGAL::exact(v)};
+  std::vector<SimplexRow> rows(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    rows[i].a.resize(k);
+    for (std::size_t j = 0; j < k; ++j) {
+      rows[i].a[j] = cols[j][i];
+    }
+    rows[i].b = b[i];
+  }
+  ExactSimplex lp(k, rows);
   if (!lp.find_feasible()) {
     return false;
   }
-  const std::size_t k = ids.size();
   std::vector<ET> sum = lp.point(), raysum(k, ET(0));
   std::size_t npoints = 1;
   std::vector<bool> in_support(k, false);
@@ -363,15 +201,17 @@ bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<
   std::vector<ET> ray;
   while (true) {
     std::vector<bool> U(k);
+    std::vector<ET> c(k, ET(0));
     bool any = false;
     for (std::size_t j = 0; j < k; ++j) {
       U[j] = !in_support[j];
+      c[j] = U[j] ? 1 : 0;
       any = any || U[j];
     }
     if (!any) {
       break;
     }
-    if (lp.maximize(U, ray) == ExactSimplex::Result::Unbounded) {
+    if (lp.maximize(c, &ray) == ExactSimplex::Result::Unbounded) {
       mark(ray);
       for (std::size_t i = 0; i < k; ++i) {
         raysum[i] += ray[i];

@@ -1,0 +1,67 @@
+#pragma once
+// The exact linear program of the stability module: maximise c·x subject to rows a·x (=, ≥, ≤) b and
+// x ≥ 0, on GMP rationals (no rounding, no lazy numbers). A dense two-phase tableau with Bland's rule (no
+// cycling). CGAL's exact LP solver is GPL-only and GLPK is floating point, hence this one.
+//
+// Its users: the maximal-support equilibrium witness (3 equality rows, one column per cone edge: each pivot
+// O(k)) and the dynamic realizability of motion starts. The 2-variable LPs of the strip ends and of the
+// second-order values have their own expected-linear solver beside it (lp2.hpp: Seidel's algorithm behind
+// an interval filter), which is the fast special case for two free variables.
+
+#include <cstddef>
+#include <vector>
+
+#include "poise/geom/kernel.hpp"
+
+namespace poise::stability {
+
+/// One constraint row a·x (=, ≥, ≤) b of an exact LP.
+struct SimplexRow {
+  enum class Rel { Eq, Ge, Le };
+  std::vector<geom::FT::ET> a;  ///< one coefficient per variable
+  Rel rel = Rel::Eq;
+  geom::FT::ET b = 0;
+};
+
+/// The tableau; keeps its basis between solves, so several objectives can be optimised in turn over the
+/// same feasible set (each from the previous optimum).
+class ExactSimplex {
+ public:
+  using ET = geom::FT::ET;
+  enum class Result { Optimal, Unbounded };
+
+  /// Variables x_0 … x_{nvars−1} ≥ 0 and the rows.
+  ExactSimplex(std::size_t nvars, const std::vector<SimplexRow>& rows);
+
+  /// Phase I: a feasible basis; false when the rows have no solution x ≥ 0.
+  bool find_feasible();
+
+  /// Phase II from the current feasible basis (call find_feasible first): maximise c·x. On Unbounded, `ray`
+  /// (when given) is a recession direction over the variables with c·ray > 0, and the basis stays feasible.
+  Result maximize(const std::vector<ET>& c, std::vector<ET>* ray = nullptr);
+
+  /// The current basic solution over the variables.
+  std::vector<ET> point() const;
+
+ private:
+  void pivot(std::size_t r, std::size_t col);
+  bool optimize(const std::vector<ET>& c, std::size_t ncols);
+
+  std::size_t n_, art_ = 0, width_ = 0, entering_ = 0;
+  std::vector<std::vector<ET>> T_;
+  std::vector<std::size_t> basis_;
+};
+
+/// Solution of one LP.
+struct SimplexSolution {
+  enum class Status { Infeasible, Unbounded, Optimal };
+  Status status = Status::Infeasible;
+  std::vector<geom::FT::ET> x;  ///< an optimal vertex when Optimal (a feasible one when Unbounded)
+  geom::FT::ET value = 0;       ///< c·x
+};
+
+/// Maximises c·x over {x ≥ 0 : rows}, exactly.
+SimplexSolution simplex_maximize(std::size_t nvars, const std::vector<SimplexRow>& rows,
+                                 const std::vector<geom::FT::ET>& c);
+
+}  // namespace poise::stability
