@@ -1,12 +1,41 @@
 #include "poise/stability/exact_simplex.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "poise/core/check.hpp"
 
 namespace poise::stability {
 
-// columns: the variables, one slack per inequality, one artificial per row, then the right-hand side
+static_assert(std::is_same<ExactSimplex::ET, mpq_class>::value, "the exact simplex expects GMP's mpq_class");
+
+namespace {
+
+// the least positive integer λ with λ·v integral for every v (the lcm of the denominators)
+mpz_class common_denominator(const std::vector<mpq_class>& v) {
+  mpz_class l = 1;
+  for (const mpq_class& x : v) {
+    if (x.get_den() != 1) {
+      mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+    }
+  }
+  return l;
+}
+
+// the rational n / d in lowest terms
+mpq_class quotient(const mpz_class& n, const mpz_class& d) {
+  mpq_class q;
+  mpz_set(q.get_num_mpz_t(), n.get_mpz_t());
+  mpz_set(q.get_den_mpz_t(), d.get_mpz_t());
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace
+
+// columns: the variables, one slack per inequality, one artificial per row, then the right-hand side. Row i
+// (negated where b < 0) is scaled by λ_i to integers, its artificial's coefficient too; the initial basis
+// (the artificials) is diag(λ), so D = Π λ and M_i = (Π_{l≠i} λ_l) · (scaled row i).
 ExactSimplex::ExactSimplex(std::size_t nvars, const std::vector<SimplexRow>& rows) : n_(nvars) {
   std::size_t nslack = 0;
   for (const SimplexRow& r : rows) {
@@ -17,7 +46,8 @@ ExactSimplex::ExactSimplex(std::size_t nvars, const std::vector<SimplexRow>& row
   const std::size_t m = rows.size();
   width_ = art_ + m + 1;
   std::size_t s = n_;
-  T_.reserve(m);
+  std::vector<mpz_class> lambda(m);
+  std::vector<std::vector<ET>> Q(m);
   for (std::size_t i = 0; i < m; ++i) {
     std::vector<ET> row(width_, ET(0));
     for (std::size_t j = 0; j < n_; ++j) {
@@ -33,8 +63,25 @@ ExactSimplex::ExactSimplex(std::size_t nvars, const std::vector<SimplexRow>& row
       }
     }
     row[art_ + i] = ET(1);
-    T_.push_back(std::move(row));
+    lambda[i] = common_denominator(row);
+    Q[i] = std::move(row);
     basis_.push_back(art_ + i);
+  }
+  D_ = 1;
+  for (const mpz_class& l : lambda) {
+    D_ *= l;
+  }
+  M_.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const mpz_class f = D_ / lambda[i];  // Π_{l≠i} λ_l
+    M_[i].resize(width_);
+    for (std::size_t j = 0; j < width_; ++j) {
+      const mpq_class& q = Q[i][j];
+      if (q != 0) {
+        mpz_class v = q.get_num() * (lambda[i] / q.get_den());
+        M_[i][j] = v * f;
+      }
+    }
   }
 }
 
@@ -42,35 +89,28 @@ ExactSimplex::ExactSimplex(std::size_t nvars, const std::vector<SimplexRow>& row
 bool ExactSimplex::find_feasible() {
   // maximise −Σ artificials (bounded by 0)
   std::vector<ET> c1(width_ - 1, ET(0));
-  for (std::size_t i = 0; i < T_.size(); ++i) {
+  for (std::size_t i = 0; i < M_.size(); ++i) {
     c1[art_ + i] = ET(-1);
   }
   optimize(c1, width_ - 1);
-  for (std::size_t i = 0; i < T_.size(); ++i) {
-    if (basis_[i] >= art_ && T_[i].back() != 0) {
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (basis_[i] >= art_ && M_[i].back() != 0) {
       return false;
     }
   }
-  // drive zero-level artificials out of the basis, or drop their (redundant) rows
-  for (std::size_t i = 0; i < T_.size();) {
+  // drive zero-level artificials out of the basis where the row has a nonzero variable or slack entry (a
+  // degenerate pivot); a row without one is redundant: its artificial stays basic at zero and never leaves
+  // (its entries in the other columns stay zero)
+  for (std::size_t i = 0; i < M_.size(); ++i) {
     if (basis_[i] < art_) {
-      ++i;
       continue;
     }
-    std::size_t col = art_;
     for (std::size_t j = 0; j < art_; ++j) {
-      if (T_[i][j] != 0) {
-        col = j;
+      if (M_[i][j] != 0) {
+        pivot(i, j);
         break;
       }
     }
-    if (col == art_) {
-      T_.erase(T_.begin() + static_cast<long>(i));
-      basis_.erase(basis_.begin() + static_cast<long>(i));
-      continue;
-    }
-    pivot(i, col);
-    ++i;
   }
   return true;  // from now on only the columns before the artificials may enter
 }
@@ -89,9 +129,9 @@ ExactSimplex::Result ExactSimplex::maximize(const std::vector<ET>& c, std::vecto
     if (entering_ < n_) {
       (*ray)[entering_] = ET(1);
     }
-    for (std::size_t i = 0; i < T_.size(); ++i) {
+    for (std::size_t i = 0; i < M_.size(); ++i) {
       if (basis_[i] < n_) {
-        (*ray)[basis_[i]] = -T_[i][entering_];
+        (*ray)[basis_[i]] = -quotient(M_[i][entering_], D_);
       }
     }
   }
@@ -101,40 +141,76 @@ ExactSimplex::Result ExactSimplex::maximize(const std::vector<ET>& c, std::vecto
 
 std::vector<ExactSimplex::ET> ExactSimplex::point() const {
   std::vector<ET> x(n_, ET(0));
-  for (std::size_t i = 0; i < T_.size(); ++i) {
+  for (std::size_t i = 0; i < M_.size(); ++i) {
     if (basis_[i] < n_) {
-      x[basis_[i]] = T_[i].back();
+      x[basis_[i]] = quotient(M_[i].back(), D_);
     }
   }
   return x;
 }
 
 
+// Bareiss' exact-division pivot on (r, col): row r unchanged, the others (M_ij M_rc − M_ic M_rj)/D, D ← M_rc
 void ExactSimplex::pivot(std::size_t r, std::size_t col) {
-  ET inv = ET(1) / T_[r][col];
-  for (ET& v : T_[r]) {
-    if (v != 0) {
-      v *= inv;
+  const mpz_class p = M_[r][col];
+  POISE_ASSERT(p != 0);
+  mpz_class t;
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (i == r) {
+      continue;
     }
-  }
-  for (std::size_t i = 0; i < T_.size(); ++i) {
-    if (i != r && T_[i][col] != 0) {
-      ET f = T_[i][col];
-      for (std::size_t j = 0; j < width_; ++j) {
-        if (T_[r][j] != 0) {
-          T_[i][j] -= f * T_[r][j];
+    std::vector<IT>& row = M_[i];
+    const mpz_class f = row[col];
+    for (std::size_t j = 0; j < width_; ++j) {
+      if (f == 0) {
+        if (row[j] != 0) {
+          row[j] *= p;
+          mpz_divexact(row[j].get_mpz_t(), row[j].get_mpz_t(), D_.get_mpz_t());
         }
+        continue;
       }
+      const IT& rj = M_[r][j];
+      if (row[j] == 0 && rj == 0) {
+        continue;
+      }
+      t = row[j] * p;
+      if (rj != 0) {
+        t -= f * rj;
+      }
+      mpz_divexact(row[j].get_mpz_t(), t.get_mpz_t(), D_.get_mpz_t());
     }
   }
+  D_ = p;
   basis_[r] = col;
+}
+
+
+// the reduced cost c_j − Σ c_B(i) M_ij / D has the sign of (c_j D − Σ c_B(i) M_ij) · sign(D)
+int ExactSimplex::reduced_cost_sign(const std::vector<IT>& c, std::size_t j) const {
+  mpz_class d = c[j] * D_;
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    const IT& cb = c[basis_[i]];
+    if (cb != 0 && M_[i][j] != 0) {
+      d -= cb * M_[i][j];
+    }
+  }
+  return sgn(d) * sgn(D_);
 }
 
 
 // maximise c·x over the first ncols columns (Bland's rule: the first improving column enters, ratio ties go
 // to the smallest basic index); false when unbounded (entering_ is the unbounded column)
-bool ExactSimplex::optimize(const std::vector<ET>& c, std::size_t ncols) {
+bool ExactSimplex::optimize(const std::vector<ET>& c_q, std::size_t ncols) {
+  // a positive multiple of c with integer entries: the same optimum, the same signs
+  const mpz_class l = common_denominator(c_q);
+  std::vector<IT> c(width_, IT(0));
+  for (std::size_t j = 0; j < c_q.size() && j < width_; ++j) {
+    if (c_q[j] != 0) {
+      c[j] = c_q[j].get_num() * (l / c_q[j].get_den());
+    }
+  }
   std::vector<char> basic(width_, 0);
+  mpz_class lhs, rhs;
   while (true) {
     std::fill(basic.begin(), basic.end(), 0);
     for (std::size_t b : basis_) {
@@ -142,34 +218,33 @@ bool ExactSimplex::optimize(const std::vector<ET>& c, std::size_t ncols) {
     }
     std::size_t enter = ncols;
     for (std::size_t j = 0; j < ncols && enter == ncols; ++j) {
-      if (basic[j]) {
-        continue;
-      }
-      ET d = c[j];
-      for (std::size_t i = 0; i < T_.size(); ++i) {
-        if (T_[i][j] != 0 && c[basis_[i]] != 0) {
-          d -= c[basis_[i]] * T_[i][j];
-        }
-      }
-      if (d > 0) {
+      if (!basic[j] && reduced_cost_sign(c, j) > 0) {
         enter = j;
       }
     }
     if (enter == ncols) {
       return true;
     }
-    std::size_t leave = T_.size();
-    ET best(0);
-    for (std::size_t i = 0; i < T_.size(); ++i) {
-      if (T_[i][enter] > 0) {
-        ET ratio = T_[i].back() / T_[i][enter];
-        if (leave == T_.size() || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
-          leave = i;
-          best = ratio;
-        }
+    // ratio test over the rows with T_ie = M_ie / D > 0; ratios M_i,rhs / M_ie (denominators of one sign)
+    const int s = sgn(D_);
+    std::size_t leave = M_.size();
+    for (std::size_t i = 0; i < M_.size(); ++i) {
+      if (sgn(M_[i][enter]) * s <= 0) {
+        continue;
+      }
+      if (leave == M_.size()) {
+        leave = i;
+        continue;
+      }
+      // ratio_i < ratio_leave  ⇔  M_i,rhs M_leave,e < M_leave,rhs M_i,e  (the product of the denominators is > 0)
+      lhs = M_[i].back() * M_[leave][enter];
+      rhs = M_[leave].back() * M_[i][enter];
+      const int cmp_lr = cmp(lhs, rhs);
+      if (cmp_lr < 0 || (cmp_lr == 0 && basis_[i] < basis_[leave])) {
+        leave = i;
       }
     }
-    if (leave == T_.size()) {
+    if (leave == M_.size()) {
       entering_ = enter;
       return false;
     }

@@ -1,7 +1,10 @@
 #pragma once
 // The exact linear program of the stability module: maximise c·x subject to rows a·x (=, ≥, ≤) b and
-// x ≥ 0, on GMP rationals (no rounding, no lazy numbers). A dense two-phase tableau with Bland's rule (no
-// cycling). CGAL's exact LP solver is GPL-only and GLPK is floating point, hence this one.
+// x ≥ 0, exactly (no rounding, no lazy numbers). A dense two-phase tableau with Bland's rule (no cycling),
+// kept fraction-free: every row is scaled to integers once, and the tableau is stored as integers M over one
+// common denominator D = det(basis) (M = adj(basis)·A), updated by Bareiss' exact-division pivot
+// M'_ij = (M_ij M_rc − M_ic M_rj)/D — GMP integer products and exact divisions, no gcds. CGAL's exact LP
+// solver is GPL-only and GLPK is floating point, hence this one.
 //
 // Its users: the maximal-support equilibrium witness (3 equality rows, one column per cone edge: each pivot
 // O(k)) and the dynamic realizability of motion starts. The 2-variable LPs of the strip ends and of the
@@ -10,6 +13,8 @@
 
 #include <cstddef>
 #include <vector>
+
+#include <gmpxx.h>
 
 #include "poise/geom/kernel.hpp"
 
@@ -47,8 +52,13 @@ class ExactSimplex {
   void pivot(std::size_t r, std::size_t col);
   bool optimize(const std::vector<ET>& c, std::size_t ncols);
 
+  using IT = mpz_class;
+  /// sign of the reduced cost of column j for the integer objective c
+  int reduced_cost_sign(const std::vector<IT>& c, std::size_t j) const;
+
   std::size_t n_, art_ = 0, width_ = 0, entering_ = 0;
-  std::vector<std::vector<ET>> T_;
+  std::vector<std::vector<IT>> M_;  ///< the tableau times D (integers), last column the right-hand side
+  IT D_ = 1;                        ///< the common denominator, det of the basis (nonzero, any sign)
   std::vector<std::size_t> basis_;
 };
 
