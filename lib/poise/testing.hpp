@@ -13,9 +13,13 @@
 // box the exact counterexample CG. Frame W, SI units; CG coordinates are exact rationals (text "0.1" is
 // 1/10, "1/3" is a third).
 
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -35,6 +39,7 @@ using MatcherBase = Catch::MatcherBase<T>;
 #endif
 
 #include "poise/geom/exact_input.hpp"
+#include "poise/stability/analysis.hpp"
 #include "poise/stability/certify.hpp"
 #include "poise/stability/stability_at.hpp"
 
@@ -84,19 +89,63 @@ inline stability::CgBox cg_box(const std::string& x_min, const std::string& y_mi
           testing_detail::exact(y_max)};
 }
 
-/// Matches a scene whose verdict at the CG is `want` (stability_at, exact).
+namespace testing_detail {
+
+// the exact content of a scene (every field the analysis reads), as the key of the analysis cache
+inline std::string scene_key(const stability::Scene& s) {
+  auto q = [](const geom::FT& x) { return geom::to_rational_string(x); };
+  auto curve = [&](const stability::Curve& c) {
+    return std::to_string(static_cast<int>(c.shape)) + ":" + q(c.rho) + ":" + (c.sigma ? q(*c.sigma) : "-");
+  };
+  std::string k = q(s.mass) + "|" + q(s.gravity) + "|" + (s.inertia ? q(*s.inertia) : "-");
+  for (const stability::Contact& c : s.contacts) {
+    k += "|c " + c.id + " " + q(c.p_WC.x()) + " " + q(c.p_WC.y()) + " " + q(c.n_W.x()) + " " + q(c.n_W.y()) + " " +
+         q(c.mu) + " " + curve(c.body) + " " + curve(c.ground);
+  }
+  for (const stability::AppliedForce& f : s.applied) {
+    k += "|f " + q(f.f_W.x()) + " " + q(f.f_W.y()) + " " + (f.at_cg ? "cg" : q(f.p_WP.x()) + " " + q(f.p_WP.y()));
+  }
+  return k;
+}
+
+// One analysis per scene (content), shared by every matcher of the test run: the regions and classifiers
+// are computed on the first use and every later query is a classification.
+inline std::shared_ptr<const stability::SceneAnalysis> analysis_of(const stability::Scene& scene) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const stability::SceneAnalysis>> cache;
+  const std::string key = scene_key(scene);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(key);
+    if (it != cache.end()) {
+      return it->second;
+    }
+  }
+  auto a = std::make_shared<const stability::SceneAnalysis>(stability::analyse(scene));
+  std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(key, std::move(a)).first->second;
+}
+
+}  // namespace testing_detail
+
+/// Matches a scene whose verdict at the CG is `want` (exact: the scene's analysis, computed once per scene
+/// and shared by every matcher; the full verdict with its reason is computed for the message).
 class HasVerdictAtMatcher : public testing_detail::MatcherBase<stability::Scene> {
  public:
   HasVerdictAtMatcher(geom::Point2 p_WG, stability::Stability want) : p_WG_(std::move(p_WG)), want_(want) {}
 
   bool match(const stability::Scene& scene) const override {
-    verdict_ = stability::stability_at(scene, p_WG_);
-    return verdict_->stability == want_;
+    analysis_ = testing_detail::analysis_of(scene);
+    verdict_.reset();
+    return analysis_->classify(p_WG_) == want_;
   }
 
   std::string describe() const override {
     std::string s = "is " + stability::to_string(want_) + " with its CG at " + testing_detail::point_text(p_WG_);
-    if (verdict_) {
+    if (analysis_) {
+      if (!verdict_) {
+        verdict_ = analysis_->verdict(p_WG_);
+      }
       s += " (poise: " + stability::to_string(verdict_->stability) + ": " + verdict_->reason + ")";
     }
     return s;
@@ -105,6 +154,7 @@ class HasVerdictAtMatcher : public testing_detail::MatcherBase<stability::Scene>
  private:
   geom::Point2 p_WG_;
   stability::Stability want_;
+  mutable std::shared_ptr<const stability::SceneAnalysis> analysis_;
   mutable std::optional<stability::StabilityVerdict> verdict_;
 };
 
@@ -126,7 +176,12 @@ class StableOverMatcher : public testing_detail::MatcherBase<Arg> {
   StableOverMatcher(stability::CgBox box, const char* subject) : box_(std::move(box)), subject_(subject) {}
 
   bool match(const Arg& scenes) const override {
-    certificate_ = stability::certify(scenes, box_);
+    if constexpr (std::is_same<Arg, stability::Scene>::value) {
+      certificate_ = stability::certify(scenes, testing_detail::analysis_of(scenes)->region, box_);
+    } else {
+      certificate_ = stability::certify(
+          scenes, box_, [&](std::size_t i) { return testing_detail::analysis_of(scenes[i])->region; });
+    }
     return certificate_->certified;
   }
 

@@ -138,6 +138,21 @@ TEST_CASE("testing.hpp: matchers pass and fail with the reason in the message", 
   CHECK_THROWS_AS(poise::cg("x", "1"), std::invalid_argument);
 }
 
+TEST_CASE("testing.hpp: one analysis per scene content, shared by the matchers", "[stability][certify]") {
+  const Scene disc = disc_on_floor();
+  Scene copy = disc;
+  const auto a = poise::testing_detail::analysis_of(disc);
+  CHECK(poise::testing_detail::analysis_of(copy).get() == a.get());  // same content: the same analysis
+  copy.contacts[0].mu = FT(1) / FT(7);
+  CHECK(poise::testing_detail::analysis_of(copy).get() != a.get());  // changed content: a new one
+  // the matcher's verdicts are the analysis' and agree with stability_at (the independent per-CG route)
+  for (const char* y : {"1/2", "1", "3/2"}) {
+    const Point2 G = poise::cg("0", y);
+    CHECK(a->classify(G) == stability_at(disc, G).stability);
+    CHECK(poise::HasVerdictAt(G, stability_at(disc, G).stability).match(disc));
+  }
+}
+
 TEST_CASE("StabilityClassifier, EquilibriumClassifier: the exact answers, also exactly on the bounds", "[stability][certify]") {
   // the filtered classifiers must give exactly contains() / side_of(); CGs on a grid of 1/8 hit the bounds
   // x = 0, 1/2, 1, 3/2 of these regions exactly (the exact fallback), the others are decided by intervals

@@ -265,12 +265,19 @@ Certificate certify(const Scene& scene, const StabilityRegion& region, const CgB
 }
 
 Certificate certify(const std::vector<Scene>& scenes, const CgBox& box, Criterion criterion) {
+  return certify(scenes, box, [&](std::size_t i) { return stability_region(scenes[i], criterion); });
+}
+
+Certificate certify(const std::vector<Scene>& scenes, const CgBox& box,
+                    const std::function<StabilityRegion(std::size_t)>& region_of) {
   POISE_CHECK_ARG(!scenes.empty(), "certify needs at least one scene");
+  POISE_CHECK_ARG(box.x_min <= box.x_max && box.y_min <= box.y_max,
+                  "the CG box needs x_min <= x_max and y_min <= y_max");
   if (scenes.size() == 1) {
-    return certify(scenes[0], box, criterion);
+    return certify(scenes[0], region_of(0), box);
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    Certificate c = certify(scenes[i], box, criterion);
+    Certificate c = certify(scenes[i], region_of(i), box);
     if (!c.certified) {
       c.scene_index = i;
       c.explanation = "scene " + std::to_string(i + 1) + " (" + scenes[i].name + "): " + c.explanation;

@@ -12,6 +12,7 @@
 // leaves the region, or a point in a gap; each is verified with stability_at and returned with its verdict.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,5 +68,10 @@ Certificate certify(const Scene& scene, const StabilityRegion& region, const CgB
 /// \pre scenes is nonempty.
 Certificate certify(const std::vector<Scene>& scenes, const CgBox& box,
                     Criterion criterion = Criterion::Kinematic);
+
+/// Same, with the stability region of scene i given by region_of(i) (called at most once per scene, in
+/// order, until a scene fails; e.g. from a cache of analyses).
+Certificate certify(const std::vector<Scene>& scenes, const CgBox& box,
+                    const std::function<StabilityRegion(std::size_t)>& region_of);
 
 }  // namespace poise::stability

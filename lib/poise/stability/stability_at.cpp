@@ -290,10 +290,16 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                               Criterion criterion) {
+  return stability_at(scene, region, p_WG, criterion, equilibrium_at(scene, region, p_WG));
+}
+
+
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion, const EquilibriumVerdict& equilibrium) {
   StabilityVerdict out;
   out.p_WG = p_WG;
   out.criterion = criterion;
-  out.equilibrium = equilibrium_at(scene, region, p_WG);
+  out.equilibrium = equilibrium;
   const bool dynamic = criterion == Criterion::Dynamic;
   const Ctx c = [&] {
     Ctx k = twist_model(scene, p_WG);

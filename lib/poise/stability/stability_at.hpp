@@ -136,6 +136,12 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                               Criterion criterion);
 
+/// Same, with the equilibrium verdict already known: equilibrium_at(scene, region, G') for any G' on the
+/// same load line s(G') = s(p_WG) (the equilibrium verdict and its witness depend on the CG only through s).
+/// The stability region uses it to compute one witness per line instead of one per sampled CG.
+StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion, const EquilibriumVerdict& equilibrium);
+
 bool operator<(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);
 bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);
 

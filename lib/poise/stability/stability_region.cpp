@@ -11,17 +11,28 @@ namespace {
 
 using Sample = StabilityVerdict::SecondOrderSample;
 
+struct LessFT {
+  bool operator()(const FT& a, const FT& b) const { return a < b; }
+};
+
 struct Frame {
   const Scene& scene;
   const EquilibriumRegion& region;
   Vector2 up;  // −L
   Criterion criterion = Criterion::Kinematic;
+  // the equilibrium verdict (and its witness) per load line: it depends on the CG only through s(G)
+  mutable std::map<FT, EquilibriumVerdict, LessFT> equilibria{};
 };
 
 Point2 at(const Frame& f, const FT& s, const FT& tau) { return f.region.point_on_bound(s) + tau * f.up; }
 
 StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
-  return stability_at(f.scene, f.region, at(f, s, tau), f.criterion);
+  const Point2 G = at(f, s, tau);
+  auto it = f.equilibria.find(s);
+  if (it == f.equilibria.end()) {
+    it = f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G)).first;
+  }
+  return stability_at(f.scene, f.region, G, f.criterion, it->second);
 }
 
 std::map<StabilityVerdict::SampleKey, Sample> samples(const StabilityVerdict& v) {
