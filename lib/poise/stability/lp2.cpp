@@ -69,34 +69,61 @@ struct Problem {
   Lin<NT> b(std::size_t k) const { return k < rows.size() ? Lin<NT>{rows[k][2], NT(0)} : Lin<NT>{NT(0), NT(-1)}; }
 };
 
+// A parameter t = β/α along the current line, with β = β_c + β_m M (β_m ∈ {0, −1}: −1 for a box side) kept
+// beside its quotient: the M parts are compared by cross-multiplication of the exact small numbers β_m and α
+// (a quotient −1/α computed twice in intervals would overlap itself, leaving a tie undecided).
+template <class NT>
+struct Param {
+  Lin<NT> v;  // β/α
+  NT bm, alpha;
+};
+
+template <class NT>
+CGAL::Sign compare_params(const Param<NT>& a, const Param<NT>& b) {
+  CGAL::Sign s = CGAL::Sign(sign_of(NT(a.bm * b.alpha - b.bm * a.alpha)) * sign_of(a.alpha) * sign_of(b.alpha));
+  return s != CGAL::ZERO ? s : sign_of(NT(a.v.c - b.v.c));
+}
+
 template <class NT>
 Combinatorial seidel(const Problem<NT>& P, const std::vector<std::size_t>& order) {
   const std::size_t m = P.rows.size();
   Combinatorial out;
-  // optimum over the box alone (lexicographic: c·x, then x, then y)
-  Lin<NT> vx{NT(0), sign_of(P.c[0]) == CGAL::NEGATIVE ? NT(1) : NT(-1)};
-  Lin<NT> vy{NT(0), sign_of(P.c[1]) == CGAL::NEGATIVE ? NT(1) : NT(-1)};
-  out.def = {vx.m > NT(0) ? m + 1 : m, vy.m > NT(0) ? m + 3 : m + 2};
+  // optimum over the box alone (lexicographic: c·x, then x, then y): a corner of the box
+  const NT cx = sign_of(P.c[0]) == CGAL::NEGATIVE ? NT(1) : NT(-1);
+  const NT cy = sign_of(P.c[1]) == CGAL::NEGATIVE ? NT(1) : NT(-1);
+  out.def = {cx > NT(0) ? m + 1 : m, cy > NT(0) ? m + 3 : m + 2};
+  // later: the optimum is x0 + t d on the line of the last violated constraint, with the slack of a row a
+  // computed as a·x0 + t (a·d) − b (a·d is exactly 0 for a parallel row, in intervals too)
+  bool at_corner = true;
+  std::array<NT, 2> x0{NT(0), NT(0)}, d{NT(0), NT(0)};
+  Param<NT> t{{NT(0), NT(0)}, NT(0), NT(1)};
   std::vector<std::size_t> seen = {m, m + 1, m + 2, m + 3};
   seen.reserve(order.size() + 4);
   for (std::size_t k : order) {
     const auto ak = P.a(k);
     const Lin<NT> bk = P.b(k);
-    Lin<NT> slack{ak[0] * vx.c + ak[1] * vy.c - bk.c, ak[0] * vx.m + ak[1] * vy.m - bk.m};
+    Lin<NT> slack;
+    if (at_corner) {
+      slack = {-bk.c, ak[0] * cx + ak[1] * cy - bk.m};
+    } else {
+      const NT akd = ak[0] * d[0] + ak[1] * d[1];
+      slack = {ak[0] * x0[0] + ak[1] * x0[1] - bk.c + t.v.c * akd, t.bm * akd / t.alpha - bk.m};
+    }
     if (sign_of(slack) != CGAL::NEGATIVE) {
       seen.push_back(k);
       continue;
     }
     // the new optimum lies on the line a_k·x = b_k: x = x0 + t d
     const NT n2 = ak[0] * ak[0] + ak[1] * ak[1];
-    const std::array<NT, 2> x0{bk.c * ak[0] / n2, bk.c * ak[1] / n2};
-    const std::array<NT, 2> d{-ak[1], ak[0]};
-    std::optional<Lin<NT>> lo, hi;
+    x0 = {bk.c * ak[0] / n2, bk.c * ak[1] / n2};
+    d = {-ak[1], ak[0]};
+    std::optional<Param<NT>> lo, hi;
     std::size_t lo_id = 0, hi_id = 0;
     for (std::size_t j : seen) {
       const auto aj = P.a(j);
       const NT alpha = aj[0] * d[0] + aj[1] * d[1];
-      const Lin<NT> beta = sub(P.b(j), Lin<NT>{aj[0] * x0[0] + aj[1] * x0[1], NT(0)});
+      const Lin<NT> bj = P.b(j);
+      const Lin<NT> beta = sub(bj, Lin<NT>{aj[0] * x0[0] + aj[1] * x0[1], NT(0)});
       CGAL::Sign s = sign_of(alpha);
       if (s == CGAL::ZERO) {
         if (sign_of(beta) == CGAL::POSITIVE) {
@@ -104,19 +131,19 @@ Combinatorial seidel(const Problem<NT>& P, const std::vector<std::size_t>& order
         }
         continue;
       }
-      Lin<NT> t = div(beta, alpha);
+      const Param<NT> tj{div(beta, alpha), bj.m, alpha};
       if (s == CGAL::POSITIVE) {
-        if (!lo || sign_of(sub(t, *lo)) == CGAL::POSITIVE) {
-          lo = t;
+        if (!lo || compare_params(tj, *lo) == CGAL::POSITIVE) {
+          lo = tj;
           lo_id = j;
         }
-      } else if (!hi || sign_of(sub(t, *hi)) == CGAL::NEGATIVE) {
-        hi = t;
+      } else if (!hi || compare_params(tj, *hi) == CGAL::NEGATIVE) {
+        hi = tj;
         hi_id = j;
       }
     }
     POISE_ASSERT(lo && hi);  // the box bounds every line
-    if (sign_of(sub(*lo, *hi)) == CGAL::POSITIVE) {
+    if (compare_params(*lo, *hi) == CGAL::POSITIVE) {
       return out;
     }
     CGAL::Sign cd = sign_of(NT(P.c[0] * d[0] + P.c[1] * d[1]));
@@ -124,9 +151,8 @@ Combinatorial seidel(const Problem<NT>& P, const std::vector<std::size_t>& order
       cd = sign_of(d[0]) != CGAL::ZERO ? sign_of(d[0]) : sign_of(d[1]);  // then the smallest x, then y
     }
     const bool take_lo = cd == CGAL::POSITIVE;
-    const Lin<NT>& t = take_lo ? *lo : *hi;
-    vx = {x0[0] + t.c * d[0], t.m * d[0]};
-    vy = {x0[1] + t.c * d[1], t.m * d[1]};
+    t = take_lo ? *lo : *hi;
+    at_corner = false;
     out.def = {k, take_lo ? lo_id : hi_id};
     seen.push_back(k);
   }
