@@ -198,6 +198,30 @@ bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<
     }
   };
   mark(sum);
+  // from the first vertex x, every edge that a degenerate basic variable does not block reaches points with
+  // its generator positive (x + θ d for small θ > 0): at a nondegenerate vertex this decides every
+  // generator without a pivot; the rounds below handle the blocked ones
+  {
+    const std::vector<ET> x0 = sum;
+    std::size_t nx = 0;
+    std::vector<std::pair<std::size_t, ET>> delta;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (in_support[j] || !lp.edge_step(j, delta)) {
+        continue;
+      }
+      ++nx;
+      for (const auto& [i, d] : delta) {
+        sum[i] += d;
+        if (x0[i] + d > 0) {
+          in_support[i] = true;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < k && nx > 0; ++i) {
+      sum[i] += ET(static_cast<long>(nx)) * x0[i];
+    }
+    npoints += nx;
+  }
   std::vector<ET> ray;
   while (true) {
     std::vector<bool> U(k);

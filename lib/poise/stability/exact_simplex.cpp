@@ -1,6 +1,7 @@
 #include "poise/stability/exact_simplex.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <type_traits>
 
 #include "poise/core/check.hpp"
@@ -147,6 +148,36 @@ std::vector<ExactSimplex::ET> ExactSimplex::point() const {
     }
   }
   return x;
+}
+
+
+bool ExactSimplex::edge_step(std::size_t j, std::vector<std::pair<std::size_t, ET>>& delta) const {
+  delta.clear();
+  if (j >= n_ || std::find(basis_.begin(), basis_.end(), j) != basis_.end()) {
+    return false;
+  }
+  // θ_max = min over the rows with T_ij = M_ij / D > 0 of x_i / T_ij = M_i,rhs / M_ij
+  const int s = sgn(D_);
+  std::optional<std::size_t> arg;
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (sgn(M_[i][j]) * s <= 0) {
+      continue;
+    }
+    if (M_[i].back() == 0) {
+      return false;  // degenerate: blocked at θ = 0
+    }
+    if (!arg || cmp(M_[i].back() * M_[*arg][j], M_[*arg].back() * M_[i][j]) < 0) {
+      arg = i;
+    }
+  }
+  const ET theta = arg ? ET(quotient(M_[*arg].back(), M_[*arg][j]) / 2) : ET(1);
+  delta.emplace_back(j, theta);
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (basis_[i] < n_ && M_[i][j] != 0) {
+      delta.emplace_back(basis_[i], ET(-theta * quotient(M_[i][j], D_)));
+    }
+  }
+  return true;
 }
 
 

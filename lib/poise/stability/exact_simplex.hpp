@@ -12,6 +12,7 @@
 // an interval filter), which is the fast special case for two free variables.
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <gmpxx.h>
@@ -47,6 +48,12 @@ class ExactSimplex {
 
   /// The current basic solution over the variables.
   std::vector<ET> point() const;
+
+  /// The edge of the feasible set from the current basic solution x that raises the nonbasic variable j:
+  /// x + θ d (d_j = 1, the basic variables adjusted), feasible for θ ∈ [0, θ_max]. False when θ_max = 0 (a
+  /// degenerate vertex blocks the edge) or j is basic; otherwise `delta` = θ d, sparse (variable, value),
+  /// with θ = θ_max/2, or θ = 1 when the edge is a ray; x + delta is feasible and has x_j > 0.
+  bool edge_step(std::size_t j, std::vector<std::pair<std::size_t, ET>>& delta) const;
 
  private:
   void pivot(std::size_t r, std::size_t col);
