@@ -10,6 +10,14 @@ bool same_normal_line(const TwistModel& c, std::size_t lo, std::size_t hi) {
          CGAL::is_zero(a[1] * b[2] - a[2] * b[1]);
 }
 
+std::vector<PersistingSet> persisting_sets(const TwistModel& c) {
+  std::vector<PersistingSet> out;
+  for_each_persisting_set(c, [&](const Mask& S) {
+    out.push_back({S.ids, nullspace(first_order_rows(c, S, true))});
+  });
+  return out;
+}
+
 std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints) {
   std::vector<Vec2> a;
   for (const Vec2& x : constraints) {

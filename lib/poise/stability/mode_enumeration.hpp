@@ -39,6 +39,15 @@ void for_each_persisting_set(const TwistModel& c, Visit&& visit) {
   }
 }
 
+/// A persisting set with its first-order twist space (independent of the CG: computed once per scene).
+struct PersistingSet {
+  std::vector<std::size_t> ids;  ///< ascending
+  std::vector<Vec3> B;           ///< basis of its twists modulo the neutral symmetry (empty: immobile)
+};
+
+/// Every persisting set of for_each_persisting_set, in its order, with its twist space.
+std::vector<PersistingSet> persisting_sets(const TwistModel& c);
+
 /// A piece of a 2-D cone {c : a_j·c ≥ 0}: a ray u (sector false) or a sector from u to w (angle < π).
 struct Piece {
   bool sector = false;

@@ -296,16 +296,35 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                               Criterion criterion, const EquilibriumVerdict& equilibrium) {
+  VerdictContext ctx(scene);
+  return stability_at(ctx, region, p_WG, criterion, equilibrium);
+}
+
+
+struct VerdictContext::Impl {
+  detail::TwistModel model;
+  std::vector<detail::PersistingSet> sets;
+  explicit Impl(const Scene& s) : model(twist_model(s, Point2(0, 0))), sets(persisting_sets(model)) {}
+};
+
+VerdictContext::VerdictContext(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
+VerdictContext::~VerdictContext() = default;
+VerdictContext::VerdictContext(VerdictContext&&) noexcept = default;
+VerdictContext& VerdictContext::operator=(VerdictContext&&) noexcept = default;
+
+
+StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion, const EquilibriumVerdict& equilibrium) {
   StabilityVerdict out;
   out.p_WG = p_WG;
   out.criterion = criterion;
   out.equilibrium = equilibrium;
   const bool dynamic = criterion == Criterion::Dynamic;
-  const Ctx c = [&] {
-    Ctx k = twist_model(scene, p_WG);
-    k.dynamic = dynamic;
-    return k;
-  }();
+  Ctx& cm = context.impl_->model;
+  set_cg(cm, p_WG);
+  cm.dynamic = dynamic;
+  const Ctx& c = cm;
+  const Scene& scene = c.scene;
   if (dynamic) {
     out.inertia_basis = scene.inertia ? "the scene's inertia I_G = " + geom::to_rational_string(*scene.inertia) +
                                             " kg m^2"
@@ -419,12 +438,12 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
   };
 
   using Dir = StabilityVerdict::SampleKey::Direction;
-  for_each_persisting_set(c, [&](const Mask& S) {
-    std::vector<Vec3> rows_q = first_order_rows(c, S, true);
-    std::vector<Vec3> B = nullspace(rows_q);
+  for (const PersistingSet& P : context.impl_->sets) [&] {
+    const std::vector<Vec3>& B = P.B;
     if (B.empty()) {
       return;  // immobile in this mode
     }
+    const Mask S(c.n, P.ids);
     auto key_of = [&](Dir d, std::size_t piece = 0) { return StabilityVerdict::SampleKey{S.ids, d, piece}; };
     auto handle_ray = [&](const Vec3& xi, const StabilityVerdict::SampleKey& key) {
       RayResult rr = eval_ray(c, S, xi);
@@ -632,7 +651,7 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
         }
       }
     }
-  });
+  }();
 
   out.min_eigenvalue = min_eig;
   if (!found.empty()) {

@@ -15,6 +15,7 @@
 // 2-variable LP over the contacts tight along the motion (expected linear): O(k² + k_0² k) per CG.
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -140,6 +141,30 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 /// same load line s(G') = s(p_WG) (the equilibrium verdict and its witness depend on the CG only through s).
 /// The stability region uses it to compute one witness per line instead of one per sampled CG.
 StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion, const EquilibriumVerdict& equilibrium);
+
+/// The part of the verdict computation that does not depend on the CG, computed once per scene: the twist
+/// rows and curvature terms of the contacts, the persisting sets and their twist spaces. For verdicts at
+/// many CGs of one scene (the stability region); not thread-safe (one per thread). Keeps a reference to
+/// the scene, which must outlive it.
+class VerdictContext {
+ public:
+  /// \throws poise::InvalidArgument as stability_at.
+  explicit VerdictContext(const Scene& scene);
+  ~VerdictContext();
+  VerdictContext(VerdictContext&&) noexcept;
+  VerdictContext& operator=(VerdictContext&&) noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  friend StabilityVerdict stability_at(VerdictContext&, const EquilibriumRegion&, const Point2&, Criterion,
+                                       const EquilibriumVerdict&);
+};
+
+/// The verdict at p_WG from a prepared context of the scene (equal to stability_at(scene, region, p_WG,
+/// criterion) with `equilibrium` = equilibrium_at on the same load line).
+StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& region, const Point2& p_WG,
                               Criterion criterion, const EquilibriumVerdict& equilibrium);
 
 bool operator<(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b);

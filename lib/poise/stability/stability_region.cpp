@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 
 #include "poise/core/check.hpp"
 
@@ -22,6 +23,8 @@ struct Frame {
   Criterion criterion = Criterion::Kinematic;
   // the equilibrium verdict (and its witness) per load line: it depends on the CG only through s(G)
   mutable std::map<FT, EquilibriumVerdict, LessFT> equilibria{};
+  // the CG-independent part of every verdict (twist rows, persisting sets, twist spaces), once
+  mutable std::unique_ptr<VerdictContext> context{};
 };
 
 Point2 at(const Frame& f, const FT& s, const FT& tau) { return f.region.point_on_bound(s) + tau * f.up; }
@@ -32,7 +35,10 @@ StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
   if (it == f.equilibria.end()) {
     it = f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G)).first;
   }
-  return stability_at(f.scene, f.region, G, f.criterion, it->second);
+  if (!f.context) {
+    f.context = std::make_unique<VerdictContext>(f.scene);
+  }
+  return stability_at(*f.context, f.region, G, f.criterion, it->second);
 }
 
 std::map<StabilityVerdict::SampleKey, Sample> samples(const StabilityVerdict& v) {

@@ -86,12 +86,12 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   }
   // loads: L travels with the CG; fixed forces F at P
   const LoadResultants ld = load_resultants(scene);
-  const Vector2& L = ld.L_W;
-  Vector2 Gv = G - CGAL::ORIGIN;
-  Vector2 T = L + ld.F_fixed_W;
-  const FT &mom = ld.m_F, &lin = ld.w_F;
-  c.g = {-T.x(), -T.y(), -(L * Vector2(-Gv.y(), Gv.x()) + mom)};
-  c.c0 = L * Gv + lin;
+  c.L = ld.L_W;
+  c.T = ld.L_W + ld.F_fixed_W;
+  c.m_F = ld.m_F;
+  c.w_F = ld.w_F;
+  set_cg(c, G);
+  const Vector2& T = c.T;
   // exact symmetry: all contacts frictionless on straight ground with parallel normals, and the total load
   // has no component along the common tangent (scene-format.md `neutral`)
   if (c.n > 0) {
@@ -110,6 +110,13 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
     }
   }
   return c;
+}
+
+void set_cg(TwistModel& c, const Point2& G) {
+  c.G = G;
+  const Vector2 Gv = G - CGAL::ORIGIN;
+  c.g = {-c.T.x(), -c.T.y(), -(c.L * Vector2(-Gv.y(), Gv.x()) + c.m_F)};
+  c.c0 = c.L * Gv + c.w_F;
 }
 
 Mask::Mask(std::size_t n, std::vector<std::size_t> sorted_ids) : ids(std::move(sorted_ids)), member(n, 0) {

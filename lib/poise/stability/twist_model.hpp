@@ -57,6 +57,8 @@ struct TwistModel {
   std::vector<ContactCurvature> curv;
   std::vector<RequiredAcceleration> req;  ///< curvature terms of the admissible contacts (zero otherwise)
   std::vector<FT> C_n, C_t;             ///< C·n and C·t
+  Vector2 L = Vector2(0, 0), T = Vector2(0, 0);  ///< the CG load and the total load [N]
+  FT m_F = FT(0), w_F = FT(0);          ///< moment and Σ F·P of the fixed forces [N m]
   Vec3 g{};                             ///< V̇ = g·ξ
   FT c0 = FT(0);                        ///< V̈ = g·ζ + ω² c0
   FT W = FT(1);
@@ -71,6 +73,9 @@ struct TwistModel {
 /// \throws poise::InvalidArgument for too many contacts, a nonpositive weight, a zero normal or
 ///         interpenetrating curves.
 TwistModel twist_model(const Scene& scene, const Point2& G);
+
+/// Moves the model to the CG G [m, W]: only g and c0 depend on it (O(1)).
+void set_cg(TwistModel& c, const Point2& G);
 
 /// A persisting set: its contacts ascending, and membership by index.
 struct Mask {
