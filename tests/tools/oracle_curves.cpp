@@ -4,7 +4,8 @@
 // below (its own Horner, its own natural-spline solve, the ellipse's closed-form radius of curvature), never
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
 // normals of irrational length (formerly refused). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
-// saturated friction) — such CGs are skipped and counted; outside it, zero disagreements.
+// saturated friction), and a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
+// LP tolerance cannot tell its side) — such CGs are skipped and counted; outside it, zero disagreements.
 // POISE_ORACLE_SCENES=N sets the number of scenes (default: a CI-sized run).
 #include <catch2/catch.hpp>
 
@@ -291,10 +292,18 @@ Case irrational_case(Gen& g) {
 }
 
 struct Tally {
-  long agree = 0, skipped = 0, disagree = 0, threw = 0, rejected = 0, by[4] = {0, 0, 0, 0};
+  long agree = 0, skipped = 0, near_boundary = 0, disagree = 0, threw = 0, rejected = 0, by[4] = {0, 0, 0, 0};
   std::ostringstream failures;
   int printed = 0;
 };
+
+// A CG the oracle finds in equilibrium but within 1e-6 m of the equilibrium region's boundary (a CG shifted
+// by 1e-6 m is not clearly in): its LP (GLPK in doubles, feasibility tolerance 1e-7) cannot tell on the
+// boundary from just outside, so unless the CG is known to be exactly where a boundary may be (right above a
+// contact), it is in the band. The load is gravity only: the boundary lines are vertical, the shift is along x.
+bool boundary_band(const Case& c, Real gx, Real gy) {
+  return !orc::in_equilibrium(1, c.oracle, gx - 1e-6L, gy) || !orc::in_equilibrium(1, c.oracle, gx + 1e-6L, gy);
+}
 
 void run(const Case& c, Gen& g, Tally& t) {
   poise::stability::Scene scene;
@@ -327,14 +336,20 @@ void run(const Case& c, Gen& g, Tally& t) {
     double gy = static_cast<double>(ylo) + 0.05 + 1.5 * g.uni(0, 64) / 64.0;
     FT gx_exact(gx);
     Real gx_oracle = gx;
+    bool exact_cg = false;
     if (!c.exact_x.empty() && g.chance(40)) {
       const Rat& x = c.exact_x[static_cast<std::size_t>(g.uni(0, static_cast<long>(c.exact_x.size()) - 1))];
       gx_exact = FT(x.p) / FT(x.q);
       gx_oracle = x.r();
       gx = static_cast<double>(gx_oracle);
+      exact_cg = true;
     }
     std::string why;
     std::string want = orc::verdict(1, c.oracle, gx_oracle, gy, &why);
+    if (want != "skip" && want != "none" && !exact_cg && boundary_band(c, gx_oracle, gy)) {
+      want = "skip";
+      ++t.near_boundary;
+    }
     if (want == "skip") {
       ++t.skipped;
       continue;
@@ -356,7 +371,7 @@ void run(const Case& c, Gen& g, Tally& t) {
       ++t.disagree;
       if (t.printed++ < 10) {
         t.failures << "CG (" << gx << ", " << gy << "): library " << got << " (" << reason << "), oracle " << want
-                   << " (" << why << ")\n  " << c.json << "\n";
+                   << " (" << why << ")" << (exact_cg ? " [exact CG]" : "") << "\n  " << c.json << "\n";
       }
     }
   }
@@ -370,7 +385,8 @@ int scenes_from_env(int fallback) {
 std::string summary(const std::string& what, int n, const Tally& t) {
   std::ostringstream s;
   s << what << ": " << n << " scenes, agree " << t.agree << " (none " << t.by[0] << ", stable " << t.by[1]
-    << ", unstable " << t.by[2] << ", critical " << t.by[3] << "), in-band skipped " << t.skipped << ", interpenetrating (refused by both) "
+    << ", unstable " << t.by[2] << ", critical " << t.by[3] << "), in-band skipped " << t.skipped << " (of which within 1e-6 m of the "
+    << "equilibrium boundary " << t.near_boundary << "), interpenetrating (refused by both) "
     << t.rejected << ", disagree "
     << t.disagree << ", threw " << t.threw;
   return s.str();
@@ -402,4 +418,71 @@ TEST_CASE("arcs on normals of irrational length (centre form) agree with the ora
   CHECK(t.threw == 0);
   CHECK(t.by[1] > 0);
   CHECK(t.by[2] > 0);
+}
+
+namespace {
+// the two scenes of the 2,000-scene run that once disagreed
+const char* kNearlyConforming =
+    R"({"format":"poise-scene/1","gravity":1,"contacts":[{"point":["-85/100","-16/100"],"normal":[0,1],)"
+    R"("friction":"65/100","body":{"shape":"arc","centre":["-85/100","-6/100"]},"ground":{"shape":"arc",)"
+    R"("centre":["-85/100","-5/100"]}},{"point":["49/100","-20/100"],"normal":[-1,3],"friction":0,)"
+    R"("body":{"shape":"arc","centre":["5/100","112/100"]},"ground":{"shape":"line"}}]})";
+const char* kStripEnd =
+    R"({"format":"poise-scene/1","gravity":1,"contacts":[{"point":["-60/100","8/100"],"normal":[1,3],)"
+    R"("friction":"65/100","body":{"shape":"arc","centre":["-44/100","56/100"]},"ground":{"shape":"arc",)"
+    R"("centre":["11/100","221/100"]}},{"point":["5/100","-5/100"],"normal":[0,1],"friction":"55/100",)"
+    R"("body":{"shape":"arc","centre":["5/100","37/100"]},"ground":{"shape":"arc","centre":["5/100","-61/100"]}}]})";
+
+std::vector<orc::Contact> nearly_conforming_oracle() {
+  const Real l = std::sqrt(10.0L);
+  return {{-0.85L, -0.16L, 0, 1, 0.65L, orc::Side::Arc, orc::Side::Arc, 0.1L, 0.11L},
+          {0.49L, -0.2L, -1 / l, 3 / l, 0, orc::Side::Arc, orc::Side::Line, 0.44L * l, 0}};
+}
+}  // namespace
+
+TEST_CASE("regression: a nearly conforming arc pair under a CG right above it is stable", "[tools][curves]") {
+  // c1: body arc of radius 1/10 in a valley of radius 11/100 (k_m − k_f = 10 − 100/11 = 10/11 per m), the
+  // CG right above it at height h = 0.806875 m; c2 frictionless and unloaded (its moment about c1 is not
+  // zero, so λ2 = 0, λ1 = W). Hand computation (statics.md §2, the second-order form on the Lagrangian
+  // V − λ·g): rolling on c1 is stable iff h < 1/(k_m − k_f) = 11/10 m (s_lim − s = 11/10 − h = 0.293125 m);
+  // the one motion keeping both contacts at first order is the rotation about the meeting point of the two
+  // normal lines, Q = (−0.85, 3.82); it slips at c1, so c1 must separate at second order, and along it
+  // V'' ≥ W·|QG| + λ1·(−g1''_rot) = W·3.173125 + W·1501.6 > 0 (g1 along the pure rotation: the body centre
+  // moves 3.88·θ sideways from 1/100 below the valley's centre, g1 ≈ −750.8 θ²). So: stable. The oracle once
+  // said "unstable": its finite differences (step 1e-3) were too coarse for the 1/100 m scale of the pair,
+  // and a first-order rate that is zero came out −1.3e-6; its step is now a hundredth of |ρ_m − ρ_f|.
+  auto scene = poise::io::read_scene_with_builders_string(kNearlyConforming, "nearly_conforming.json").read.scene;
+  const Point2 G(FT(-85) / FT(100), FT(0.646875));
+  auto v = poise::stability::stability_at(scene, G);
+  CHECK(v.stability == poise::stability::Stability::Stable);
+  REQUIRE(v.s_lim_minus_s);
+  CHECK(*v.s_lim_minus_s == FT(11) / FT(10) - (FT(0.646875) + FT(16) / FT(100)));
+  CHECK(orc::verdict(1, nearly_conforming_oracle(), -0.85L, 0.646875L) == "stable");
+}
+
+TEST_CASE("regression: a CG a double's ulp beyond a strip end is out of equilibrium, on the end it is not",
+          "[tools][curves]") {
+  // c2's normal is vertical and the CG right above it: the load is carried by c2 alone. x_G·W = Σ C × F with
+  // F1 = (h, v1) in c1's cone (h ≥ −0.26·v1) gives x_G = 0.05 − (0.65·v1 + 0.13·h)/W ≤ 0.05: the strip's
+  // right end is x = 1/20 exactly. The random run's CG was the double 0.05000000000000009992 (the harness'
+  // −0.6 + 1.05·51/63 − 0.2), outside by 1e-16: the library's "none" is right, the oracle's LP (GLPK, tolerance
+  // 1e-7) cannot tell, so such CGs are now in its band. On the end itself (x = 1/20 exactly) the CG is in
+  // equilibrium and rolling on c2 (body radius 0.42 on a hill of radius 0.56) is stable only below
+  // 1/(1/0.42 + 1/0.56) = 0.24 m above c2, i.e. y < 0.19: at y = 0.84375 unstable.
+  auto scene = poise::io::read_scene_with_builders_string(kStripEnd, "strip_end.json").read.scene;
+  const double gx = 0x1.99999999999a8p-5;
+  REQUIRE(FT(gx) > FT(1) / FT(20));
+  auto out = poise::stability::stability_at(scene, Point2(FT(gx), FT(0.84375)));
+  CHECK(out.stability == poise::stability::Stability::None);
+  auto on = poise::stability::stability_at(scene, Point2(FT(1) / FT(20), FT(0.84375)));
+  CHECK(on.stability == poise::stability::Stability::Unstable);
+  REQUIRE(on.s_lim_minus_s);
+  CHECK(*on.s_lim_minus_s == FT(24) / FT(100) - (FT(0.84375) + FT(5) / FT(100)));
+  // the oracle's side: in equilibrium at both CGs to its tolerance, but not clearly so 1e-6 m to the right
+  const Real l = std::sqrt(10.0L);
+  std::vector<orc::Contact> k{{-0.6L, 0.08L, 1 / l, 3 / l, 0.65L, orc::Side::Arc, orc::Side::Arc, 0.16L * l, 0.71L * l},
+                              {0.05L, -0.05L, 0, 1, 0.55L, orc::Side::Arc, orc::Side::Arc, 0.42L, -0.56L}};
+  CHECK(orc::in_equilibrium(1, k, 0.05L - 1e-6L, 0.84375L));
+  CHECK_FALSE(orc::in_equilibrium(1, k, 0.05L + 1e-6L, 0.84375L));
+  CHECK(orc::verdict(1, k, 0.05L, 0.84375L) == "unstable");
 }

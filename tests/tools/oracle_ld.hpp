@@ -22,4 +22,7 @@ struct Contact {
 std::string verdict(long double weight, const std::vector<Contact>& contacts, long double gx, long double gy,
                     std::string* why = nullptr);
 
+/// Whether the CG is clearly in equilibrium to the oracle (not out, not in its equilibrium band).
+bool in_equilibrium(long double weight, const std::vector<Contact>& contacts, long double gx, long double gy);
+
 }  // namespace poise_test_oracle

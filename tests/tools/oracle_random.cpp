@@ -152,7 +152,21 @@ struct OScene {
   Real W;
   std::vector<OContact> c;
   std::vector<OForce> f;
+  // finite-difference step along motions: 1e-3, or a hundredth of the smallest length on which a gap is not
+  // close to its second-order expansion (|ρ_m − ρ_f| of a curved pair, nearly conforming arcs): the
+  // Richardson error, ~(h/scale)⁴ relative, then stays far below kZero
+  Real step = 1e-3L;
 };
+
+Real fd_step(const OScene& s) {
+  Real h = 1e-3L;
+  for (const OContact& c : s.c) {
+    if (c.ground.shape == Shape::Line || c.body.shape == Shape::Line) continue;
+    const Real rm = c.body.shape == Shape::Arc ? c.body.rho : 0, rf = c.ground.shape == Shape::Arc ? c.ground.rho : 0;
+    h = std::min(h, 1e-2L * std::abs(rm - rf));
+  }
+  return std::max(h, 1e-4L);  // below that, long double rounding in f'' (~1e-19/h², times 6) nears kZero
+}
 
 OScene oracle_scene(const RawScene& r) {
   OScene s;
@@ -240,7 +254,7 @@ Pose rolling_pose(const OContact& c, Real sigma) {
 struct Series {
   Real d1, d2;  // f'(0), f''(0)
 };
-Series series(const std::function<Real(Real)>& f, Real h = 1e-3L) {
+Series series(const std::function<Real(Real)>& f, Real h) {
   const Real f0 = f(0), fp = f(h), fm = f(-h), fp2 = f(h / 2), fm2 = f(-h / 2);
   const Real a1 = (fp - fm) / (2 * h), b1 = (fp2 - fm2) / h;
   const Real a2 = (fp - 2 * f0 + fm) / (h * h), b2 = (fp2 - 2 * f0 + fm2) / (h * h / 4);
@@ -413,11 +427,11 @@ Outcome analyse_1d(const OScene& s, V2 G, const Motion& m) {
       return q ? f(*q) : std::numeric_limits<Real>::quiet_NaN();
     };
   };
-  Series V = series(f_of([&](const Pose& q) { return dV(s, G, q); }));
+  Series V = series(f_of([&](const Pose& q) { return dV(s, G, q); }), s.step);
   if (std::isnan(V.d1) || std::isnan(V.d2)) return Outcome::Band;
   std::vector<Series> g(s.c.size());
   for (std::size_t k = 0; k < s.c.size(); ++k) {
-    if (!in(m.P, k)) g[k] = series(f_of([&, k](const Pose& q) { return gap(s.c[k], q); }));
+    if (!in(m.P, k)) g[k] = series(f_of([&, k](const Pose& q) { return gap(s.c[k], q); }), s.step);
   }
   Outcome worst = Outcome::Raises;
   auto combine = [&](Outcome o) {
@@ -448,7 +462,7 @@ Outcome analyse_1d(const OScene& s, V2 G, const Motion& m) {
       if (s.c[k].frictional()) {
         // a persisting frictional contact must roll: the body point at C_k must not slip
         const OContact& ck = s.c[k];
-        Series slip = series(f_of([&ck](const Pose& q) { return dot(body_point(q, ck.C) - ck.C, ck.t); }));
+        Series slip = series(f_of([&ck](const Pose& q) { return dot(body_point(q, ck.C) - ck.C, ck.t); }), s.step);
         Sign sl = sign_of(slip.d1);
         if (sl == Sign::Band) { band = true; continue; }
         if (sl != Sign::Zero) { admissible = false; break; }
@@ -536,7 +550,7 @@ Outcome analyse_2d(const OScene& s, V2 G, const Family& F) {
     return series([m, f](Real t) {
       auto q = m.q(t);
       return q ? f(*q) : std::numeric_limits<Real>::quiet_NaN();
-    });
+    }, s.step);
   };
   const Real pi = std::acos(-1.0L);
   auto Vf = [&](const Pose& q) { return dV(s, G, q); };
@@ -701,7 +715,9 @@ int equilibrium(const OScene& s, V2 G) {
   return -1;  // needs (almost) saturated friction: in the band
 }
 
-Verdict oracle(const OScene& s, V2 G, std::string* why = nullptr) {
+Verdict oracle(const OScene& scene, V2 G, std::string* why = nullptr) {
+  OScene s = scene;
+  s.step = fd_step(s);
   int eq = equilibrium(s, G);
   if (eq == 0) return Verdict::None;
   if (eq < 0) {
@@ -1162,8 +1178,10 @@ TEST_CASE("stability_at: the oracle on 4-32 contacts, degenerate arrangements, f
 // the oracle on floating-point contact data (oracle_ld.hpp)
 #include "oracle_ld.hpp"
 
-std::string poise_test_oracle::verdict(long double weight, const std::vector<Contact>& contacts, long double gx,
-                                       long double gy, std::string* why) {
+namespace {
+OScene scene_of(long double weight, const std::vector<poise_test_oracle::Contact>& contacts) {
+  using poise_test_oracle::Contact;
+  using poise_test_oracle::Side;
   auto side = [](Side s) { return s == Side::Corner ? Shape::Corner : s == Side::Line ? Shape::Line : Shape::Arc; };
   OScene s;
   s.W = weight;
@@ -1177,5 +1195,16 @@ std::string poise_test_oracle::verdict(long double weight, const std::vector<Con
     o.ground = {side(c.ground), c.rho_ground};
     s.c.push_back(o);
   }
-  return name(oracle(s, V2{gx, gy}, why));
+  return s;
+}
+}  // namespace
+
+std::string poise_test_oracle::verdict(long double weight, const std::vector<Contact>& contacts, long double gx,
+                                       long double gy, std::string* why) {
+  return name(oracle(scene_of(weight, contacts), V2{gx, gy}, why));
+}
+
+bool poise_test_oracle::in_equilibrium(long double weight, const std::vector<Contact>& contacts, long double gx,
+                                       long double gy) {
+  return equilibrium(scene_of(weight, contacts), V2{gx, gy}) > 0;
 }
