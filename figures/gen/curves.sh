@@ -20,3 +20,4 @@ fig ellipse_soles_sinusoid
 fig rock_profile_biped
 fig elliptic_wheel_parabolic_valley
 fig thesis_curved_ground_ellipse
+fig filleted_curb_biped

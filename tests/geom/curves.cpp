@@ -142,3 +142,100 @@ TEST_CASE("sigma_along: centre = p + sigma n for either orientation of n", "[cur
   CHECK(o.p + s2 * (-3 * n) == *o.centre);
   CHECK_THROWS_AS(sigma_along(o, Vector2(1, 0)), poise::InvalidArgument);
 }
+
+// ---- polyline with fillets ---------------------------------------------------------------------------------
+#include "poise/geom/curves/fillet_polyline.hpp"
+
+TEST_CASE("fillet polyline: a right-angle corner's fillet centre is at (r, r) from its legs", "[curves]") {
+  // legs along (3, 4) and (4, −3) (rational lengths 5): a convex right angle at V = (3, 4); and a concave one
+  // at V = (3, 0) between (3, −4) and (4, 3). Closed form: the square on the legs, C = V + r(d̂_out − d̂_in),
+  // tangent points V − r d̂_in and V + r d̂_out (tan 45° = 1).
+  for (bool convex : {true, false}) {
+    const Point2 a = convex ? Point2(0, 0) : Point2(0, 4), v = convex ? Point2(3, 4) : Point2(3, 0),
+                 b = convex ? Point2(7, 1) : Point2(7, 3);
+    const FT r = q(1, 2);
+    FilletPolyline p = make_fillet_polyline({a, v, b}, {r});
+    const Fillet& f = p.fillets[1];
+    const Vector2 din = (v - a) / FT(5), dout = (b - v) / FT(5);
+    CHECK(f.exact);
+    CHECK(f.convex == convex);
+    CHECK(f.tan_half == FT(1));
+    CHECK(f.t_in == v - r * din);
+    CHECK(f.t_out == v + r * dout);
+    CHECK(f.centre == v + r * (dout - din));
+    // (r, r) in the legs' frame: distance r from each leg's line, on the inside of the turn
+    CHECK(cross(din, f.centre - a) * cross(din, f.centre - a) == r * r);
+    CHECK(cross(dout, f.centre - v) * cross(dout, f.centre - v) == r * r);
+    CHECK(CGAL::is_negative(cross(din, f.centre - a)) == convex);
+  }
+}
+
+TEST_CASE("fillet polyline: a generic angle, tangent distance r tan(phi/2), centre r/cos(phi/2) from V", "[curves]") {
+  // legs (1, 0) then (7, 24)/25: cos φ = 7/25, tan(φ/2) = sin φ/(1 + cos φ) = (24/25)/(32/25) = 3/4
+  const FT r = 1;
+  FilletPolyline p = make_fillet_polyline({Point2(-2, 0), Point2(0, 0), Point2(7, 24)}, {r});
+  const Fillet& f = p.fillets[1];
+  CHECK(f.tan_half == q(3, 4));
+  CHECK(f.t_in == Point2(q(-3, 4), 0));
+  CHECK(f.centre == Point2(q(-3, 4), 1));
+  // |VC|² = r²/cos²(φ/2) = r²(1 + tan²(φ/2)) = 25/16
+  CHECK((f.centre - CGAL::ORIGIN).squared_length() == q(25, 16));
+  CHECK((f.t_out - f.centre).squared_length() == r * r);
+  // the bisector point: tan(φ/4) = 1/3 (2·(1/3)/(1 − 1/9) = 3/4), so s = (1/3)/(3/4) = 4/9 turns the normal by
+  // φ/2: the point lies on the line VC at distance r from C, P = C − r (C − V)/|C − V| = (−3/20, 1/5)
+  GroundPoint g = on_fillet(p, 1, q(4, 9));
+  CHECK(g.p == Point2(q(-3, 20), q(1, 5)));
+  CHECK(CGAL::is_zero(cross(g.n, f.centre - g.p)));
+  CHECK(CGAL::is_positive(g.n * (f.centre - g.p)));  // concave: the centre on the body side
+  REQUIRE(g.centre);
+  CHECK(g.radius == r);
+  for (FT s : {q(1, 100), q(1, 3), q(99, 100)}) {
+    GroundPoint h = on_fillet(p, 1, s);
+    CHECK((h.p - f.centre).squared_length() == r * r);
+    CHECK(h.n.squared_length() == FT(1));
+    CHECK(h.p.x() > f.t_in.x());
+    CHECK(h.p.x() < f.t_out.x());
+  }
+  // the legs: exact points and left normals
+  GroundPoint l = at_x(p, q(-3, 2));
+  CHECK(l.p == Point2(q(-3, 2), 0));
+  CHECK(!l.centre);
+  CHECK(CGAL::is_zero(cross(l.n, Vector2(0, 1))));
+  GroundPoint m = at_x(p, FT(5));
+  CHECK(m.p == Point2(5, FT(24) * 5 / 7));
+  CHECK(CGAL::is_zero(m.n * Vector2(7, 24)));
+}
+
+TEST_CASE("fillet polyline: legs of irrational length round the directions, the fillet stays a true circle", "[curves]") {
+  // the symmetric valley |x| with r = 1: closed form C = (0, √2) (r/cos 45°), tangent points (∓1/√2, 1/√2)
+  FilletPolyline p = make_fillet_polyline({Point2(-1, 1), Point2(0, 0), Point2(1, 1)}, {FT(1)});
+  const Fillet& f = p.fillets[1];
+  CHECK_FALSE(f.exact);
+  CHECK(to_double(f.centre.x()) == Approx(0).margin(1e-14));
+  CHECK(to_double(f.centre.y()) == Approx(std::sqrt(2.0)).epsilon(1e-14));
+  CHECK(to_double(f.t_in.x()) == Approx(-1 / std::sqrt(2.0)).epsilon(1e-14));
+  CHECK((f.t_in - f.centre).squared_length() == FT(1));
+  CHECK((f.t_out - f.centre).squared_length() == FT(1));
+  GroundPoint g = on_fillet(p, 1, q(1, 2));
+  CHECK((g.p - f.centre).squared_length() == FT(1));
+}
+
+TEST_CASE("fillet polyline: bad input", "[curves]") {
+  using poise::InvalidArgument;
+  // on the middle leg (length 1) the fillets need r·tan(φ/2) = 2·1/2 + 2·1/3 = 5/3 > 1 (cos φ = 3/5, 4/5);
+  // with r = 1 they need 5/6 and fit
+  CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(3, 4), Point2(4, 4), Point2(8, 1)}, {FT(2), FT(2)}),
+                  InvalidArgument);
+  CHECK_NOTHROW(make_fillet_polyline({Point2(0, 0), Point2(3, 4), Point2(4, 4), Point2(8, 1)}, {FT(1), FT(1)}));
+  CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(1, 1), Point2(2, 2)}, {FT(1)}), InvalidArgument);
+  CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(0, 1)}, {}), InvalidArgument);
+  CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(1, 1), Point2(2, 0)}, {FT(-1)}), InvalidArgument);
+  FilletPolyline sharp = make_fillet_polyline({Point2(-1, 0), Point2(0, 0), Point2(3, 4)}, {FT(0)});
+  CHECK_THROWS_AS(at_x(sharp, FT(0)), InvalidArgument);  // a ground corner has no normal
+  CHECK_THROWS_AS(on_fillet(sharp, 1, q(1, 2)), InvalidArgument);
+  FilletPolyline p = make_fillet_polyline({Point2(-2, 0), Point2(0, 0), Point2(7, 24)}, {FT(1)});
+  CHECK_THROWS_AS(at_x(p, q(-3, 4)), InvalidArgument);   // the tangent point: the curvature jumps
+  CHECK_THROWS_AS(at_x(p, q(-1, 10)), InvalidArgument);  // on the fillet
+  CHECK_THROWS_AS(on_fillet(p, 1, FT(1)), InvalidArgument);
+  CHECK_THROWS_AS(at_x(p, FT(8)), InvalidArgument);
+}

@@ -230,3 +230,107 @@ TEST_CASE("scene reader: a side given by its centre of curvature (generic side d
   CHECK(k.scene.contacts.at(0).body.rho == FT(1) / FT(5));
   CHECK(k.scene.contacts.at(0).ground.rho == FT(-1));
 }
+
+namespace {
+// a V valley |legs| = 5 with a fillet of radius 2 at its bottom: tan(φ/2) = 3/4 (cos φ = 7/25), centre (0, 5/2),
+// bottom point (0, 1/2) at t = tan(φ/4)/tan(φ/2) = (1/3)/(3/4) = 4/9; an arc foot of radius 1 there, and a point
+// foot on the right leg
+const char* kFilletValley =
+    "\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2]},"
+    "\"feet\": [{\"id\": \"W\", \"type\": \"arc\", \"radius\": 1, \"vertex\": 1, \"t\": \"4/9\", \"friction\": 0.5}]";
+}  // namespace
+
+TEST_CASE("curve builders: polyline with a fillet, against closed forms and the same circle given by hand",
+          "[io][curves]") {
+  io::BuiltScene b = build(kFilletValley);
+  REQUIRE(b.read.scene.contacts.size() == 1);
+  const stability::Contact& c = b.read.scene.contacts[0];
+  CHECK(c.p_WC == Point2(0, FT(1) / FT(2)));
+  CHECK(c.n_W == Vector2(0, 1));
+  REQUIRE(c.ground.is_arc());
+  CHECK(stability::arc_rho(c, c.ground) == FT(2));  // concave ground of radius 2
+  CHECK(stability::arc_rho(c, c.body) == FT(1));
+  REQUIRE(b.geometry.terrain.size() == 1);
+  CHECK(b.geometry.terrain[0].points.size() > 10);  // the legs and the sampled fillet
+  // rolling a disc of radius 1 in a circular valley of radius 2: stable iff the CG is less than
+  // 1/(k_m − k_f) = 1/(1 − 1/2) = 2 above the contact (closed form); the same contact given as a circle piece
+  stability::Scene hand = io::read_scene_with_builders_string(R"({"format": "poise-scene/1",
+    "terrain": {"type": "circle", "center": [0, 2.5], "radius": 2, "side": "valley"},
+    "feet": [{"id": "W", "type": "arc", "radius": 1, "tilt_deg": 0, "friction": 0.5}]})", "hand.json").read.scene;
+  for (const auto& [G, want] : {std::pair{Point2(0, 2), stability::Stability::Stable},
+                                std::pair{Point2(0, 3), stability::Stability::Unstable},
+                                std::pair{Point2(FT(1) / FT(10), FT(3) / FT(2)), stability::Stability::None}}) {
+    auto v1 = stability::stability_at(b.read.scene, G);
+    auto v2 = stability::stability_at(hand, G);
+    CHECK(v1.stability == want);
+    CHECK(v2.stability == want);
+    if (want != stability::Stability::None) {
+      REQUIRE(v1.s_lim_minus_s);
+      CHECK(*v1.s_lim_minus_s == FT(5) / FT(2) - G.y());
+      REQUIRE(v1.modes.size() == v2.modes.size());
+      for (std::size_t i = 0; i < v1.modes.size(); ++i) {
+        CHECK(v1.modes[i].key == v2.modes[i].key);
+        CHECK(v1.modes[i].J_g_W == v2.modes[i].J_g_W);
+      }
+    }
+  }
+  // two point feet on the legs: the left normal of each leg, exact points
+  io::BuiltScene legs = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": -2}, {\"type\": \"point\", \"x\": 2}]");
+  REQUIRE(legs.read.scene.contacts.size() == 2);
+  CHECK(legs.read.scene.contacts[1].p_WC == Point2(2, FT(3) / FT(2)));
+  CHECK(legs.read.scene.contacts[1].n_W == Vector2(-3, 4));
+  CHECK(legs.read.scene.contacts[1].ground.is_line());
+  CHECK(legs.read.notes.empty());
+}
+
+TEST_CASE("curve builders: a fillet between legs of irrational length says it is rounded; bad polylines",
+          "[io][curves]") {
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 1], [0, 0], [1, 1]], \"fillets\": [\"1/2\"]},"
+      "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": \"1/2\"}]");
+  CHECK(any_note_contains(b, "fillet at vertex 1: a leg has irrational length"));
+  CHECK(any_note_contains(b, "contacts on it are exact for that circle"));
+  const stability::Contact& c = b.read.scene.contacts[0];
+  REQUIRE(c.ground.is_arc());
+  CHECK(stability::arc_rho(c, c.ground) == FT(1) / FT(2));
+  auto err = [&](const std::string& body, const std::string& what) {
+    try {
+      build(body);
+      FAIL("no error for " << body);
+    } catch (const poise::InputError& e) {
+      CHECK_THAT(e.what(), Catch::Contains(what));
+    }
+  };
+  const std::string piece = "\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2]},";
+  err(piece + "\"feet\": [{\"type\": \"point\", \"x\": \"-1/2\"}]", "feet[0].x: expected an abscissa on a straight leg");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"x\": \"-6/5\"}]", "the curvature jumps there");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": 1}]", "feet[0].t");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"vertex\": 2, \"t\": 0.5}]", "feet[0].vertex");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"x\": 1, \"vertex\": 1}]", "exactly one of x");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2, 3]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "terrain.fillets: expected one fillet radius");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [20]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "fillets that fit on their legs");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[0, 3], [0, 0], [4, 3]]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "strictly increasing");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 0}]", "sharp vertex");
+}
+
+TEST_CASE("scene writer: centre-form sides are written as v1 radius + side where the radius is rational",
+          "[io][curves]") {
+  // a body arc given by its centre (0, 1/4) over the contact (0, 0) with n = (0, 2): σ = 1/8, ρ = σ|n| = 1/4;
+  // a second contact with n = (1, 1) (|n| = √2) keeps the centre form
+  stability::Scene s = io::read_scene_string(R"({"format": "poise-scene/1", "contacts": [
+    {"id": "a", "point": [0, 0], "normal": [0, 2], "body": {"shape": "arc", "centre": [0, "1/4"]}, "ground": {"shape": "line"}},
+    {"id": "b", "point": [1, 0], "normal": [1, 1], "body": {"shape": "arc", "centre": ["5/4", "1/4"]}, "ground": {"shape": "line"}}]})",
+                                             "w.json").scene;
+  const std::string out = io::scene_to_json(s);
+  CHECK_THAT(out, Catch::Contains("\"radius\": \"1/4\"") && Catch::Contains("\"side\": \"convex\""));
+  CHECK(out.find("\"centre\"") == out.rfind("\"centre\""));  // exactly one centre-form side left
+  stability::Scene back = io::read_scene_string(out, "back.json").scene;
+  CHECK(stability::arc_rho(back.contacts[0], back.contacts[0].body) == FT(1) / FT(4));
+  CHECK(*back.contacts[1].body.sigma == FT(1) / FT(4));
+}

@@ -231,7 +231,7 @@ std::optional<double> first_root(F f, double a, double b) {
 
 
 bool is_curve_piece_type(const std::string& t) {
-  return t == "polynomial" || t == "spline" || t == "conic" || t == "ellipse";
+  return t == "polynomial" || t == "spline" || t == "conic" || t == "ellipse" || t == "polyline";
 }
 
 bool is_curve_sole_type(const std::string& t) { return t == "ellipse" || t == "polynomial" || t == "spline"; }
@@ -266,6 +266,48 @@ std::shared_ptr<const CurveTerrain> read_curve_piece(JsonChecker& j, const JsonV
                       join(path, "weight"));
     t->conic = checked(j, cp, "non-collinear control points", [&] { return gc::make_conic_bezier(p0, p1, p2, w); });
     draw.points = exact_points(gc::sample(t->conic, kSamples));
+  } else if (type == "polyline") {
+    j.warn_unknown(v, path, {"id", "type", "points", "fillets"});
+    t->kind = CurveTerrain::Kind::Polyline;
+    std::string pp = join(path, "points");
+    const JsonValue& pv = j.require(v, path, "points", "[[x, y], ...]: 2 or more vertices, x increasing");
+    if (pv.kind != Kind::Array || pv.items.size() < 2 || pv.items.size() > limits::max_spline_points) {
+      j.fail(pp, "an array of 2 to " + std::to_string(limits::max_spline_points) + " points [x, y]",
+             pv.kind == Kind::Array ? std::to_string(pv.items.size()) + " points" : describe_json(pv));
+    }
+    std::vector<Point2> pts;
+    for (std::size_t i = 0; i < pv.items.size(); ++i) {
+      pts.push_back(j.point(pv.items[i], index(pp, i)));
+    }
+    std::vector<FT> radii(pts.size() - 2, FT(0));
+    std::string fp = join(path, "fillets");
+    if (const JsonValue* fv = v.find("fillets")) {
+      if (fv->kind != Kind::Array || fv->items.size() != radii.size()) {
+        j.fail(fp, "one fillet radius >= 0 per interior vertex (" + std::to_string(radii.size()) + " numbers)",
+               fv->kind == Kind::Array ? std::to_string(fv->items.size()) + " items" : describe_json(*fv));
+      }
+      for (std::size_t i = 0; i < radii.size(); ++i) {
+        radii[i] = j.number(fv->items[i], index(fp, i));
+        if (CGAL::is_negative(radii[i])) {
+          j.fail(index(fp, i), "a radius >= 0 (0: a sharp vertex)", describe_json(fv->items[i]));
+        }
+      }
+    }
+    t->polyline = checked(j, v.find("fillets") ? fp : pp,
+                          "vertices with x strictly increasing and fillets that fit on their legs",
+                          [&] { return gc::make_fillet_polyline(pts, radii); });
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      const gc::Fillet& f = t->polyline.fillets[i];
+      if (CGAL::is_positive(f.radius) && !f.exact) {
+        j.note(index(fp, i - 1),
+               "piece " + draw.id + ", fillet at vertex " + std::to_string(i) + ": a leg has irrational length, so "
+               "the legs' directions are rounded to rational unit vectors within 2e-15 rad and the fillet (radius " +
+               geom::to_rational_string(f.radius) + ", centre (" + geom::to_decimal_string(f.centre.x()) + ", " +
+               geom::to_decimal_string(f.centre.y()) + ")) is tangent to the legs so turned about the vertex; "
+               "contacts on it are exact for that circle");
+      }
+    }
+    draw.points = exact_points(gc::sample(t->polyline, 32));
   } else {
     POISE_ASSERT(type == "ellipse");
     j.warn_unknown(v, path, {"id", "type", "center", "semi_axes", "side"});
@@ -297,6 +339,41 @@ GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const Json
       }
     }
   };
+  if (t.kind == CurveTerrain::Kind::Polyline) {
+    forbid({"at_deg", "step", "tilt_deg"});
+    const JsonValue* xv = v.find("x");
+    const JsonValue* kv = v.find("vertex");
+    if ((xv != nullptr) == (kv != nullptr)) {
+      j.fail(join(path, "x"), "exactly one of x (on a straight leg) and vertex with t (on that vertex's fillet)",
+             xv ? "both" : "neither");
+    }
+    gc::GroundPoint q;
+    if (xv) {
+      if (v.find("t")) {
+        j.fail(join(path, "t"), "t only with vertex (the fillet parameter)", describe_json(*v.find("t")));
+      }
+      FT x = j.number(*xv, join(path, "x"));
+      q = checked(j, join(path, "x"), "an abscissa on a straight leg of the polyline", [&] { return gc::at_x(t.polyline, x); });
+    } else {
+      FT k = j.number(*kv, join(path, "vertex"));
+      const std::size_t n = t.polyline.points.size();
+      if (!geom::is_integer(k) || k < FT(1) || !(k < FT(static_cast<long>(n) - 1)) ||
+          !CGAL::is_positive(t.polyline.fillets[static_cast<std::size_t>(geom::to_double(k))].radius)) {
+        j.fail(join(path, "vertex"), "the index of an interior vertex with a fillet (1 to " + std::to_string(n - 2) + ")",
+               describe_json(*kv));
+      }
+      FT s = j.number(j.require(v, path, "t", "a number in (0, 1) (the position along the fillet)"), join(path, "t"));
+      q = checked(j, join(path, "t"), "a fillet parameter t in (0, 1) (its ends are the tangent points)",
+                  [&] { return gc::on_fillet(t.polyline, static_cast<std::size_t>(geom::to_double(k)), s); });
+    }
+    GroundPlacement g;
+    g.p_W = q.p;
+    g.n_W = q.n;
+    // on a fillet |n| = 1: concave (centre on the body side) ρ = +r, convex ρ = −r
+    g.ground = !q.centre ? stability::Curve::line()
+                         : stability::Curve::arc(CGAL::is_positive((*q.centre - q.p) * q.n) ? q.radius : -q.radius);
+    return g;
+  }
   if (t.kind == CurveTerrain::Kind::Polynomial || t.kind == CurveTerrain::Kind::Spline) {
     forbid({"t", "at_deg", "step", "tilt_deg"});
     std::string xp = join(path, "x");

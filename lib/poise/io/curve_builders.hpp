@@ -1,6 +1,6 @@
 #pragma once
 // Builders for generic curves: terrain pieces (polynomial graph, cubic spline through points or a CSV
-// profile, conic arc as a rational quadratic Bézier, ellipse) and curve soles (ellipse, polynomial, spline
+// profile, conic arc as a rational quadratic Bézier, ellipse, polyline with fillets) and curve soles (ellipse, polynomial, spline
 // in the foot frame F), placed on a terrain piece. The builder derives each contact's point, common normal
 // and both centres of curvature (the sides in centre form σ, Curve::centred: rational at rational
 // parameters, so the analysis stays rational even where |n| is irrational). Fields: README.md, sections
@@ -12,6 +12,7 @@
 #include "poise/geom/curves/conic_bezier.hpp"
 #include "poise/geom/curves/cubic_spline.hpp"
 #include "poise/geom/curves/ellipse.hpp"
+#include "poise/geom/curves/fillet_polyline.hpp"
 #include "poise/geom/curves/polynomial.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/stance_builder.hpp"
@@ -20,16 +21,17 @@ namespace poise::io {
 
 /// A terrain piece given by a curve, in W.
 struct CurveTerrain {
-  enum class Kind { Polynomial, Spline, Conic, Ellipse };
+  enum class Kind { Polynomial, Spline, Conic, Ellipse, Polyline };
   Kind kind = Kind::Polynomial;
   geom::curves::PolynomialGraph polynomial;
   geom::curves::CubicSpline spline;
   geom::curves::ConicBezier conic;
   geom::curves::Ellipse ellipse;
+  geom::curves::FilletPolyline polyline;
   bool hill = true;  ///< Ellipse: the ground is the ellipse's inside (hill) or its outside (valley)
 };
 
-/// "polynomial", "spline", "conic", "ellipse".
+/// "polynomial", "spline", "conic", "ellipse", "polyline".
 bool is_curve_piece_type(const std::string& type);
 
 /// Reads a curve terrain piece (its `type` already known to be a curve type) and fills its drawing.
@@ -44,8 +46,8 @@ struct GroundPlacement {
   stability::Curve ground;
 };
 
-/// The placement on a curve piece given by the foot's `x` (graphs), `t` (conic, ellipse) or `at_deg`
-/// (ellipse). \throws InputError.
+/// The placement on a curve piece given by the foot's `x` (graphs, polyline legs), `t` (conic, ellipse),
+/// `at_deg` (ellipse) or `vertex` + `t` (a polyline's fillet). \throws InputError.
 GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const JsonValue& foot, const std::string& path);
 
 /// "ellipse", "polynomial", "spline": the curve soles.

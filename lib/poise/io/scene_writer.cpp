@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/geom/kernel.hpp"
 
 namespace poise::io {
 
@@ -22,15 +23,20 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
   if (c.is_line()) {
     return ojson{{"shape", "line"}};
   }
+  FT rho = c.rho;
   if (c.sigma) {
-    // centre form: exact even where |n| (so the radius) is irrational
-    const geom::Point2 q = k.p_WC + *c.sigma * k.n_W;
-    return ojson{{"shape", "arc"}, {"centre", pair(q.x(), q.y())}};
+    FT len;
+    if (!geom::exact_sqrt(k.n_W.squared_length(), len)) {
+      // centre form (the extension of scene-format.md): exact where |n|, so the radius, is irrational
+      const geom::Point2 q = k.p_WC + *c.sigma * k.n_W;
+      return ojson{{"shape", "arc"}, {"centre", pair(q.x(), q.y())}};
+    }
+    rho = *c.sigma * len;  // a radius v1 can express: written as v1
   }
-  POISE_CHECK_ARG(!CGAL::is_zero(c.rho), "an arc curve needs a nonzero signed radius rho");
-  bool convex = CGAL::is_positive(c.rho) == body;
+  POISE_CHECK_ARG(!CGAL::is_zero(rho), "an arc curve needs a nonzero signed radius rho");
+  bool convex = CGAL::is_positive(rho) == body;
   return ojson{{"shape", "arc"},
-               {"radius", to_rational_string(CGAL::abs(c.rho))},
+               {"radius", to_rational_string(CGAL::abs(rho))},
                {"side", convex ? "convex" : "concave"}};
 }
 

@@ -118,7 +118,7 @@ class Builder : public JsonChecker {
   Piece piece(const JsonValue& v, const std::string& path, std::size_t i) {
     const std::string expected_piece =
         "a terrain piece {\"type\": \"flat\" | \"stairs\" | \"incline\" | \"circle\" | \"polynomial\" | "
-        "\"spline\" | \"conic\" | \"ellipse\", ...}";
+        "\"spline\" | \"conic\" | \"ellipse\" | \"polyline\", ...}";
     if (v.kind != Kind::Object) {
       fail(path, expected_piece, describe_json(v));
     }
@@ -213,7 +213,7 @@ class Builder : public JsonChecker {
       p.curve = read_curve_piece(*this, v, path, p.draw);
     } else {
       fail(join(path, "type"), "\"flat\", \"stairs\", \"incline\", \"circle\", \"polynomial\", \"spline\", "
-                               "\"conic\" or \"ellipse\"", describe_json(tv));
+                               "\"conic\", \"ellipse\" or \"polyline\"", describe_json(tv));
     }
     return p;
   }
@@ -232,7 +232,7 @@ class Builder : public JsonChecker {
     }
     warn_unknown(v, path, {"id", "type", "on", "friction", "length", "radius", "x", "step", "at", "tilt_deg", "t",
                            "at_deg", "semi_axes", "center", "coefficients", "from", "to", "points", "csv", "ends",
-                           "slopes", "sole", "sole_deg", "sole_t", "sole_x", "tangency", "angle_deg"});
+                           "slopes", "sole", "sole_deg", "sole_t", "sole_x", "tangency", "angle_deg", "vertex"});
     FootShape f;
     f.id = "f" + std::to_string(i + 1);
     if (const JsonValue* id = v.find("id")) {
