@@ -2,9 +2,11 @@
 // same verdicts as the osculating circles given by hand, CSV profiles, and bad input.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
+#include "poise/geom/exact_input.hpp"
 #include "poise/io/scene_reader.hpp"
 #include "poise/io/scene_writer.hpp"
 #include "poise/io/stance_builder.hpp"
@@ -333,4 +335,31 @@ TEST_CASE("scene writer: centre-form sides are written as v1 radius + side where
   stability::Scene back = io::read_scene_string(out, "back.json").scene;
   CHECK(stability::arc_rho(back.contacts[0], back.contacts[0].body) == FT(1) / FT(4));
   CHECK(*back.contacts[1].body.sigma == FT(1) / FT(4));
+}
+
+TEST_CASE("curve builders: a tangency at an irrational root says where the sole touches, with a certified bound",
+          "[io][curves]") {
+  // sole y = x² + x³ in F, upright, on an incline of slope 3/4: p'(x) = 2x + 3x² = 3/4 has the root
+  // x* = (−2 + √(4 + 9))/6 = (√13 − 2)/6 (closed form, irrational)
+  io::BuiltScene t = build(
+      "\"terrain\": {\"type\": \"incline\", \"rise\": 3, \"run\": 4}, \"feet\": [{\"id\": \"s\", \"type\": \"polynomial\", "
+      "\"coefficients\": [0, 0, 1, 1], \"from\": -0.3, \"to\": 0.5, \"x\": 0, \"tangency\": true}]");
+  CHECK(any_note_contains(t, "foot s: the tangent sole point is a root of a higher-degree equation; the sole touches "
+                             "instead at the rational x = "));
+  CHECK(any_note_contains(t, "certified within 1e-12 m of the exact tangent point"));
+  // the placed geometry is the one the note names: the body side is the sole's osculating circle at that x
+  std::string xs;
+  for (const auto& n : t.read.notes) {
+    auto a = n.find("rational x = ");
+    if (a != std::string::npos) xs = n.substr(a + 13, n.find(' ', a + 13) - a - 13);
+  }
+  auto xr = geom::parse_exact(xs);
+  REQUIRE(xr);
+  const long double xstar = (std::sqrt(13.0L) - 2) / 6;
+  CHECK(std::fabs(static_cast<long double>(geom::to_double(*xr)) - xstar) < 1e-12L);
+  const FT p1 = 2 * *xr + 3 * *xr * *xr, p2 = 2 + 6 * *xr;
+  // radius of curvature (1 + p'²)^{3/2}/p'' of the named point
+  const auto& c = t.read.scene.contacts.at(0);
+  CHECK(geom::to_double(stability::arc_rho(c, c.body)) ==
+        Approx(std::pow(1 + geom::to_double(p1 * p1), 1.5) / geom::to_double(p2)).epsilon(1e-12));
 }

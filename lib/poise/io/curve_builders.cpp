@@ -1,6 +1,7 @@
 #include "poise/io/curve_builders.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -193,6 +194,27 @@ Vector2 aligning_rotation(const Vector2& a, const Vector2& b, bool& exact) {
   exact = false;
   const double phi = std::atan2(geom::to_double(s), geom::to_double(c));
   return geom::unit_vector_from_deg(FT(phi * 180.0 / kPi));
+}
+
+FT geom_pow10(int k) {
+  FT p(1);
+  for (int i = 0; i < k; ++i) {
+    p *= FT(10);
+  }
+  return p;
+}
+
+// (10^−k)², the squared sine bound of a certified angle
+FT bound_sq(int k) {
+  const FT e = FT(1) / geom_pow10(k);
+  return e * e;
+}
+
+// the angle of a direction in degrees, for people
+std::string decimal_deg(const Vector2& u) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", std::atan2(geom::to_double(u.y()), geom::to_double(u.x())) * 180.0 / kPi);
+  return buf;
 }
 
 Vector2 rotate(const Vector2& R, const Vector2& v) {
@@ -487,8 +509,12 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
       } else {
         u = geom::unit_vector_from_deg(
             FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
-        j.note(join(path, "tangency"), "foot " + f.id + ": the tangent sole point is a rational point within 1e-14 rad "
-                                       "(ellipse angle) of the exact tangency");
+        // certificate: the angle between u and the exact direction d is below 1e-14 rad (sin² < 1e-28, same side)
+        POISE_ASSERT(CGAL::is_positive(u * d) && geom::cross(u, d) * geom::cross(u, d) < bound_sq(14) * d.squared_length());
+        j.note(join(path, "tangency"),
+               "foot " + f.id + ": the exact tangent sole point is irrational; the sole touches instead at the rational "
+               "ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " + geom::to_rational_string(u.y()) +
+               ") (ellipse angle " + decimal_deg(u) + " deg), certified within 1e-14 rad of the exact tangency");
       }
       sj = gc::jet_at(e, u);
     } else {
@@ -504,8 +530,34 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
                "none on [" + geom::to_decimal_string(glo) + ", " + geom::to_decimal_string(ghi) + "]");
       }
       FT xr = CGAL::min(ghi, CGAL::max(glo, FT(*x)));
-      j.note(join(path, "tangency"), "foot " + f.id + ": the tangent sole point x = " + geom::to_rational_string(xr) +
-                                     " (foot frame) is a rational within 1e-12 m of the exact tangency");
+      // certificate: p'(x) − s (exact, s = −m_x/m_y) changes sign on [xr − e, xr + e] (clipped to the sole), so the
+      // exact tangent point lies within e of xr; the smallest e of 1e-12, 1e-9, 1e-6 m that brackets it is stated
+      const FT sx = -m.x() / m.y();
+      auto f1x = [&](const FT& x0) { return graph_jet(x0).d1.y() - sx; };
+      std::string within;
+      if (CGAL::is_zero(f1x(xr))) {
+        within = "exactly at the tangency";
+      } else {
+        for (int k : {12, 9, 6}) {
+          const FT e = FT(1) / geom_pow10(k);
+          const FT a = CGAL::max(glo, xr - e), b = CGAL::min(ghi, xr + e);
+          if (CGAL::sign(f1x(a)) != CGAL::sign(f1x(b))) {
+            within = "certified within 1e-" + std::to_string(k) + " m of the exact tangent point";
+            break;
+          }
+        }
+      }
+      if (within.empty()) {
+        j.fail(join(path, "tangency"), "a sole point whose normal matches the terrain's at a simple root",
+               "no certified root near x = " + geom::to_decimal_string(xr) + " (give sole_x instead)");
+      }
+      j.note(join(path, "tangency"),
+             within == "exactly at the tangency"
+                 ? "foot " + f.id + ": the tangent sole point x = " + geom::to_rational_string(xr) +
+                       " (foot frame) is exact (a rational root)"
+                 : "foot " + f.id + ": the tangent sole point is a root of a higher-degree equation; the sole touches "
+                   "instead at the rational x = " + geom::to_rational_string(xr) + " (foot frame, " +
+                   geom::to_decimal_string(xr) + " m), " + within);
       sj = graph_jet(xr);
     }
   } else if (type == "ellipse") {
@@ -541,12 +593,21 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
   // the pose: R aligns the sole's inward normal N_F with the terrain normal n; S_F lands on the contact point
   bool exact = false;
   const Vector2 R = aligning_rotation(so.normal_left, g.n_W, exact);
-  if (!exact) {
-    j.note(path, "foot " + f.id + ": the foot's rotation is a rational rotation within 1e-14 rad of the one aligning "
-                 "the sole normal with the terrain normal; the contact uses the terrain normal and the sole's centre "
-                 "of curvature projected on it (the analysis is exact for that osculating circle)");
-  }
   const Vector2 p_WF = (g.p_W - CGAL::ORIGIN) - rotate(R, so.p - CGAL::ORIGIN);
+  if (!exact) {
+    // certificate: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
+    const Vector2 a = rotate(R, so.normal_left);
+    POISE_ASSERT(CGAL::is_positive(a * g.n_W) &&
+                 geom::cross(a, g.n_W) * geom::cross(a, g.n_W) <
+                     bound_sq(14) * a.squared_length() * g.n_W.squared_length());
+    j.note(path, "foot " + f.id + ": the rotation aligning the sole normal with the terrain normal is irrational; the "
+                 "foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
+                 geom::to_decimal_string(p_WF.y()) + ") m rotated by the rational rotation (cos, sin) = (" +
+                 geom::to_rational_string(R.x()) + ", " + geom::to_rational_string(R.y()) + ") (" + decimal_deg(R) +
+                 " deg), certified within 1e-14 rad of it; the contact keeps the terrain's point and normal and the "
+                 "sole's centre of curvature projected on that normal (the analysis is exact for that osculating "
+                 "circle)");
+  }
   f.centre_W = CGAL::ORIGIN + p_WF;
   stability::Curve body = stability::Curve::line();
   if (so.centre) {
