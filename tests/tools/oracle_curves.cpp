@@ -1,5 +1,5 @@
-// Random scenes with real curve sides (ellipse, polynomial and spline terrain and soles, placed by the
-// builders) against the long-double oracle of oracle_random.cpp (oracle_ld.hpp). The oracle derives each
+// Random scenes with real curve sides (ellipse, polynomial, spline and filleted polyline terrain, ellipse,
+// polynomial and spline soles, placed by the builders) against the long-double oracle of oracle_random.cpp (oracle_ld.hpp). The oracle derives each
 // contact's point, unit normal and radii of curvature from the curve descriptions with its own curve code
 // below (its own Horner, its own natural-spline solve, the ellipse's closed-form radius of curvature), never
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
@@ -119,6 +119,63 @@ struct Case {
 // graph terrain y = g(x): (y, y', y'') at x
 using GraphEval = std::function<std::array<Real, 3>(Real)>;
 
+// a random sole (ellipse by tangency or sole_t, polynomial, spline) placed at `place`: its JSON foot object
+// (foot f) and the oracle's body side and friction, from the oracle's own curve code
+void add_sole(Gen& g, orc::Contact& k, std::ostringstream& js, int f, const std::string& place) {
+  // the sole
+  const int sk = static_cast<int>(g.uni(0, 2));
+  std::string sole;
+  if (sk == 0) {
+    Rat a = g.rat(5, 30, 100), b = g.rat(3, 20, 100);
+    const Real A = a.r(), B = b.r();
+    Real th;
+    if (g.chance(50)) {
+      // by tangency (foot frame upright): (cos θ, sin θ) ∥ (a m_x, b m_y), m = −n
+      th = std::atan2(-B * k.ny, -A * k.nx);
+      sole = "\"tangency\":true";
+    } else {
+      Rat t = g.rat(-160, -60, 100);  // around the bottom vertex t = −1
+      th = 2 * std::atan(t.r());
+      sole = "\"sole_t\":" + t.s();
+    }
+    Real s = std::sin(th), co = std::cos(th);
+    k.body = orc::Side::Arc;
+    k.rho_body = std::pow(A * A * s * s + B * B * co * co, 1.5L) / (A * B);
+    js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"type\":\"ellipse\",\"semi_axes\":[" << a.s() << "," << b.s()
+       << "]," << place << "," << sole;
+  } else if (sk == 1) {
+    std::vector<Rat> co{{0, 1}, g.rat(-10, 10, 100), g.rat(100, 600, 100), g.rat(-50, 50, 100), g.rat(0, 400, 100)};
+    Rat sx = g.rat(-10, 10, 100);
+    Real y1 = horner(co, sx.r(), 1), y2 = horner(co, sx.r(), 2), l = std::sqrt(1 + y1 * y1);
+    k.body = orc::Side::Arc;
+    k.rho_body = l * l * l / y2;  // centre above the sole point: convex for y'' > 0
+    js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"type\":\"polynomial\",\"coefficients\":" << list(co)
+       << ",\"from\":\"-3/10\",\"to\":\"3/10\",\"sole_x\":" << sx.s() << "," << place;
+  } else {
+    std::vector<Rat> xs, ys;
+    const long kq = g.uni(100, 500);
+    for (int i = -2; i <= 2; ++i) {
+      xs.push_back({i, 10});
+      ys.push_back({kq * i * i + g.uni(-20, 20), 10000});  // about k x², convex
+    }
+    Spline s = natural_spline(xs, ys);
+    Rat sx = g.rat(-12, 12, 100);
+    auto y = eval(s, sx.r());
+    Real l = std::sqrt(1 + y[1] * y[1]);
+    if (y[2] == 0) {
+      k.body = orc::Side::Line;
+    } else {
+      k.body = orc::Side::Arc;
+      k.rho_body = l * l * l / y[2];
+    }
+    js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"type\":\"spline\",\"points\":" << points(xs, ys)
+       << ",\"sole_x\":" << sx.s() << "," << place;
+  }
+  Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
+  k.mu = mu.r();
+  js << ",\"friction\":" << mu.s() << "}";
+}
+
 Case random_case(Gen& g) {
   Case c;
   std::ostringstream js;
@@ -188,58 +245,90 @@ Case random_case(Gen& g) {
       Rat tt{t.p + t.q, t.q};
       place = "\"t\":" + tt.s();
     }
-    // the sole
-    const int sk = static_cast<int>(g.uni(0, 2));
-    std::string sole;
-    if (sk == 0) {
-      Rat a = g.rat(5, 30, 100), b = g.rat(3, 20, 100);
-      const Real A = a.r(), B = b.r();
-      Real th;
-      if (g.chance(50)) {
-        // by tangency (foot frame upright): (cos θ, sin θ) ∥ (a m_x, b m_y), m = −n
-        th = std::atan2(-B * k.ny, -A * k.nx);
-        sole = "\"tangency\":true";
-      } else {
-        Rat t = g.rat(-160, -60, 100);  // around the bottom vertex t = −1
-        th = 2 * std::atan(t.r());
-        sole = "\"sole_t\":" + t.s();
-      }
-      Real s = std::sin(th), co = std::cos(th);
-      k.body = orc::Side::Arc;
-      k.rho_body = std::pow(A * A * s * s + B * B * co * co, 1.5L) / (A * B);
-      js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"type\":\"ellipse\",\"semi_axes\":[" << a.s() << "," << b.s()
-         << "]," << place << "," << sole;
-    } else if (sk == 1) {
-      std::vector<Rat> co{{0, 1}, g.rat(-10, 10, 100), g.rat(100, 600, 100), g.rat(-50, 50, 100), g.rat(0, 400, 100)};
-      Rat sx = g.rat(-10, 10, 100);
-      Real y1 = horner(co, sx.r(), 1), y2 = horner(co, sx.r(), 2), l = std::sqrt(1 + y1 * y1);
-      k.body = orc::Side::Arc;
-      k.rho_body = l * l * l / y2;  // centre above the sole point: convex for y'' > 0
-      js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"type\":\"polynomial\",\"coefficients\":" << list(co)
-         << ",\"from\":\"-3/10\",\"to\":\"3/10\",\"sole_x\":" << sx.s() << "," << place;
+    add_sole(g, k, js, f, place);
+    c.oracle.push_back(k);
+  }
+  js << "]}";
+  c.json = js.str();
+  return c;
+}
+
+// polyline terrain with fillets: 4 vertices at x = −2, −2/3, 2/3, 2 with random heights (legs mostly of
+// irrational length: the rounded path) and fillet radii at the two interior vertices; feet on a fillet
+// (vertex, t) or on a leg (x). The oracle's own fillet: centre V + r/cos(φ/2) · (b̂ − â)/|b̂ − â| on the
+// inside bisector, tangent points V ∓ r tan(φ/2) â, b̂, and the point at t where the normal has turned by
+// θ = 2 atan(t tan(φ/2)) (the documented parametrisation), by trigonometry.
+Case fillet_case(Gen& g) {
+  Case c;
+  std::ostringstream js;
+  js << "{\"format\":\"poise-scene/1\",\"gravity\":1,\"terrain\":{\"type\":\"polyline\",\"points\":";
+  std::vector<Rat> xs{{-2, 1}, {-2, 3}, {2, 3}, {2, 1}}, ys{g.rat(-30, 30, 100), {0, 1}, g.rat(-30, 30, 100),
+                                                             g.rat(-30, 30, 100)};
+  // no straight vertex (collinear legs take no fillet): y_{i+1} − y_i ≠ y_i − y_{i−1} (equal x spacing)
+  while (ys[2].p == -ys[0].p || 2 * ys[2].p == ys[3].p) ys[2] = g.rat(-30, 30, 100);
+  std::vector<Rat> radii{g.rat(5, 40, 100), g.rat(5, 40, 100)};
+  js << points(xs, ys) << ",\"fillets\":" << list(radii) << "}";
+  struct OFillet {
+    Real r, tan_half, cx, cy, ux, uy, tin_x, tout_x;
+    bool convex;
+  };
+  std::vector<OFillet> fl;
+  for (int v = 1; v <= 2; ++v) {
+    Real ax = xs[v].r() - xs[v - 1].r(), ay = ys[v].r() - ys[v - 1].r(), bx = xs[v + 1].r() - xs[v].r(),
+         by = ys[v + 1].r() - ys[v].r();
+    Real la = std::hypot(ax, ay), lb = std::hypot(bx, by);
+    ax /= la, ay /= la, bx /= lb, by /= lb;
+    const Real phi = std::atan2(ax * by - ay * bx, ax * bx + ay * by);  // signed turning angle
+    OFillet o;
+    o.r = radii[static_cast<std::size_t>(v - 1)].r();
+    o.convex = phi < 0;
+    o.tan_half = std::tan(std::fabs(phi) / 2);
+    const Real dx = bx - ax, dy = by - ay, dl = std::hypot(dx, dy), dist = o.r / std::cos(std::fabs(phi) / 2);
+    o.cx = xs[v].r() + dist * dx / dl;
+    o.cy = ys[v].r() + dist * dy / dl;
+    o.ux = -ay, o.uy = ax;  // left normal of the incoming leg
+    o.tin_x = xs[v].r() - o.r * o.tan_half * ax;
+    o.tout_x = xs[v].r() + o.r * o.tan_half * bx;
+    fl.push_back(o);
+  }
+  js << ",\"feet\":[";
+  const int nf = g.chance(35) ? 1 : 2;
+  for (int f = 0; f < nf; ++f) {
+    orc::Contact k;
+    std::string place;
+    if (g.chance(50)) {
+      const int v = static_cast<int>(g.uni(1, 2));
+      const OFillet& o = fl[static_cast<std::size_t>(v - 1)];
+      Rat t = g.rat(5, 95, 100);
+      const Real th = 2 * std::atan(t.r() * o.tan_half) * (o.convex ? -1 : 1);
+      const Real ux = std::cos(th) * o.ux - std::sin(th) * o.uy, uy = std::sin(th) * o.ux + std::cos(th) * o.uy;
+      k.nx = ux;
+      k.ny = uy;
+      k.cx = o.convex ? o.cx + o.r * ux : o.cx - o.r * ux;
+      k.cy = o.convex ? o.cy + o.r * uy : o.cy - o.r * uy;
+      k.ground = orc::Side::Arc;
+      k.rho_ground = o.convex ? -o.r : o.r;
+      place = "\"vertex\":" + std::to_string(v) + ",\"t\":" + t.s();
     } else {
-      std::vector<Rat> xs, ys;
-      const long kq = g.uni(100, 500);
-      for (int i = -2; i <= 2; ++i) {
-        xs.push_back({i, 10});
-        ys.push_back({kq * i * i + g.uni(-20, 20), 10000});  // about k x², convex
+      // a leg point away from the fillets
+      Rat at{0, 1};
+      for (int tries = 0; tries < 20; ++tries) {
+        at = g.rat(-190, 190, 100);
+        bool inside = false;
+        for (const OFillet& o : fl) inside = inside || (at.r() > o.tin_x - 1e-6L && at.r() < o.tout_x + 1e-6L);
+        if (!inside) break;
       }
-      Spline s = natural_spline(xs, ys);
-      Rat sx = g.rat(-12, 12, 100);
-      auto y = eval(s, sx.r());
-      Real l = std::sqrt(1 + y[1] * y[1]);
-      if (y[2] == 0) {
-        k.body = orc::Side::Line;
-      } else {
-        k.body = orc::Side::Arc;
-        k.rho_body = l * l * l / y[2];
-      }
-      js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"type\":\"spline\",\"points\":" << points(xs, ys)
-         << ",\"sole_x\":" << sx.s() << "," << place;
+      const int leg = at.r() < xs[1].r() ? 0 : at.r() < xs[2].r() ? 1 : 2;
+      const Real dx = xs[leg + 1].r() - xs[leg].r(), dy = ys[leg + 1].r() - ys[leg].r(), l = std::hypot(dx, dy);
+      k.cx = at.r();
+      k.cy = ys[leg].r() + (at.r() - xs[leg].r()) * dy / dx;
+      k.nx = -dy / l;
+      k.ny = dx / l;
+      k.ground = orc::Side::Line;
+      place = "\"x\":" + at.s();
+      c.exact_x.push_back(at);
     }
-    Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
-    k.mu = mu.r();
-    js << ",\"friction\":" << mu.s() << "}";
+    add_sole(g, k, js, f, place);
     c.oracle.push_back(k);
   }
   js << "]}";
@@ -400,6 +489,20 @@ TEST_CASE("curve sides: the builders' contacts agree with an oracle on the real 
   Tally t;
   for (int i = 0; i < n; ++i) run(random_case(g), g, t);
   WARN(summary("real curves (ellipse, polynomial, spline)", n, t));
+  INFO(t.failures.str());
+  CHECK(t.disagree == 0);
+  CHECK(t.threw == 0);
+  CHECK(t.by[1] > 0);
+  CHECK(t.by[2] > 0);
+}
+
+TEST_CASE("polylines with fillets: the builders' contacts agree with the oracle's own fillet geometry",
+          "[tools][random][oracle][curves]") {
+  Gen g(141421);
+  const int n = scenes_from_env(300);
+  Tally t;
+  for (int i = 0; i < n; ++i) run(fillet_case(g), g, t);
+  WARN(summary("polylines with fillets", n, t));
   INFO(t.failures.str());
   CHECK(t.disagree == 0);
   CHECK(t.threw == 0);
