@@ -1,86 +1,34 @@
 #include "poise/gait/walker_spec.hpp"
 
-#include <cmath>
-#include <fstream>
-#include <set>
-#include <sstream>
+#include <initializer_list>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include "poise/core/constants.hpp"
 #include "poise/core/input_file.hpp"
 #include "poise/core/limits.hpp"
+#include "poise/core/spec_reader.hpp"
 
 namespace poise::gait {
 
 namespace {
 using nlohmann::json;
 
-std::string type_name(const json& j) {
-  std::string t = j.type_name();
-  if (j.is_string()) {
-    return "string \"" + j.get<std::string>() + "\"";
-  }
-  if (j.is_number() || j.is_boolean()) {
-    return t + " " + j.dump();
-  }
-  return t;
-}
+// the walker's own checks on top of the shared ones
+struct Reader : SpecReader {
+  using SpecReader::SpecReader;
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-
-std::string show(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
-// reader context: the file name and the warnings
-struct Reader {
-  std::string file;
-  std::vector<std::string>* warnings;
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
-    throw InputError(file, path, expected, found);
-  }
-
-  void check_fields(const json& obj, const std::string& path, const std::set<std::string>& known) const {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      if (!known.count(it.key())) {
-        warnings->push_back(file + ": " + join(path, it.key()) + ": unknown field (ignored)");
-      }
-    }
-  }
-
-  const json& object(const json& parent, const std::string& key, const std::string& path) const {
-    const json& j = parent.at(key);
-    if (!j.is_object()) {
-      fail(join(path, key), "an object", type_name(j));
-    }
-    return j;
-  }
-
-  double number(const json& j, const std::string& path) const {
-    if (!j.is_number()) {
-      fail(path, "a number", type_name(j));
-    }
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) {
-      fail(path, "a finite number", j.dump());
-    }
-    return v;
-  }
-
-  // a number field, with the alternative KEY_deg in degrees; `def` when both are absent
+  // a number field, with the alternative KEY_deg in degrees; nullopt when both are absent
   std::optional<double> angle(const json& obj, const std::string& key, const std::string& path) const {
     const bool has_rad = obj.contains(key), has_deg = obj.contains(key + "_deg");
     if (has_rad && has_deg) {
-      fail(join(path, key), "either " + key + " or " + key + "_deg", "both");
+      fail(spec_member(path, key), "either " + key + " or " + key + "_deg", "both");
     }
     if (has_rad) {
-      return number(obj.at(key), join(path, key));
+      return number(obj.at(key), spec_member(path, key));
     }
     if (has_deg) {
-      return number(obj.at(key + "_deg"), join(path, key + "_deg")) * kPi / 180;
+      return number(obj.at(key + "_deg"), spec_member(path, key + "_deg")) * kPi / 180;
     }
     return std::nullopt;
   }
@@ -90,46 +38,26 @@ struct Reader {
     if (!obj.contains(key)) {
       return def;
     }
-    const double v = number(obj.at(key), join(path, key));
+    const double v = number(obj.at(key), spec_member(path, key));
     if (allow_zero ? v < 0 : v <= 0) {
-      fail(join(path, key), allow_zero ? "a number >= 0" : "a positive number", obj.at(key).dump());
+      fail(spec_member(path, key), allow_zero ? "a number >= 0" : "a positive number", obj.at(key).dump());
     }
     return v;
-  }
-
-  bool boolean(const json& obj, const std::string& key, const std::string& path, bool def) const {
-    if (!obj.contains(key)) {
-      return def;
-    }
-    if (!obj.at(key).is_boolean()) {
-      fail(join(path, key), "true or false", type_name(obj.at(key)));
-    }
-    return obj.at(key).get<bool>();
-  }
-
-  std::string string(const json& obj, const std::string& key, const std::string& path) const {
-    if (!obj.contains(key)) {
-      fail(join(path, key), "a string", "nothing (missing field)");
-    }
-    if (!obj.at(key).is_string()) {
-      fail(join(path, key), "a string", type_name(obj.at(key)));
-    }
-    return obj.at(key).get<std::string>();
   }
 
   std::vector<double> vector(const json& obj, const std::string& key, const std::string& path, int size,
                              double scale) const {
     const json& j = obj.at(key);
-    const std::string p = join(path, key);
+    const std::string p = spec_member(path, key);
     if (!j.is_array()) {
-      fail(p, "an array of " + std::to_string(size) + " numbers", type_name(j));
+      fail(p, "an array of " + std::to_string(size) + " numbers", describe_spec_value(j));
     }
     if (static_cast<int>(j.size()) != size) {
       fail(p, "an array of " + std::to_string(size) + " numbers", "an array of " + std::to_string(j.size()));
     }
     std::vector<double> v;
     for (std::size_t i = 0; i < j.size(); ++i) {
-      v.push_back(number(j[i], p + "[" + std::to_string(i) + "]") * scale);
+      v.push_back(number(j[i], spec_index(p, i)) * scale);
     }
     return v;
   }
@@ -149,12 +77,12 @@ KneedParams read_kneed_params(const Reader& rd, const json& doc, std::string& pr
     if (preset == "table-4.1-curved") {
       return table41_curved();
     }
-    rd.fail("params", "\"table-4.1-normal\", \"table-4.1-curved\" or an object", type_name(j));
+    rd.fail("params", "\"table-4.1-normal\", \"table-4.1-curved\" or an object", describe_spec_value(j));
   }
   if (!j.is_object()) {
-    rd.fail("params", "\"table-4.1-normal\", \"table-4.1-curved\" or an object", type_name(j));
+    rd.fail("params", "\"table-4.1-normal\", \"table-4.1-curved\" or an object", describe_spec_value(j));
   }
-  rd.check_fields(j, "params", {"m1", "m2", "m3", "l1", "l2", "l3", "a1", "a2", "a3", "I1", "I2", "I3", "g",
+  rd.warn_unknown(j, "params", {"m1", "m2", "m3", "l1", "l2", "l3", "a1", "a2", "a3", "I1", "I2", "I3", "g",
                                 "knee_damping", "locked_m", "locked_I", "locked_b"});
   KneedParams d = table41_normal(), p;
   p.m1 = rd.positive(j, "m1", "params", d.m1);
@@ -183,12 +111,12 @@ Ground read_ground(const Reader& rd, const json& doc) {
   if (!doc.contains("ground")) {
     return g;
   }
-  const json& j = rd.object(doc, "ground", "");
+  const json& j = rd.object(doc, "ground", "", true);
   const std::string type = rd.string(j, "type", "ground");
   if (type == "level") {
-    rd.check_fields(j, "ground", {"type"});
+    rd.warn_unknown(j, "ground", {"type"});
   } else if (type == "incline") {
-    rd.check_fields(j, "ground", {"type", "slope", "slope_deg", "descending"});
+    rd.warn_unknown(j, "ground", {"type", "slope", "slope_deg", "descending"});
     g.type = GroundType::Incline;
     const auto s = rd.angle(j, "slope", "ground");
     if (!s) {
@@ -201,7 +129,7 @@ Ground read_ground(const Reader& rd, const json& doc) {
     g.slope = *s;
     g.descending = rd.boolean(j, "descending", "ground", true);
   } else if (type == "circle") {
-    rd.check_fields(j, "ground", {"type", "radius", "side", "thesis_event"});
+    rd.warn_unknown(j, "ground", {"type", "radius", "side", "thesis_event"});
     g.type = GroundType::Circle;
     if (!j.contains("radius")) {
       rd.fail("ground.radius", "a positive number [m]", "nothing (missing field)");
@@ -216,14 +144,14 @@ Ground read_ground(const Reader& rd, const json& doc) {
     } else if (side == "valley") {
       g.side = CircleSide::Valley;
     } else {
-      rd.fail("ground.side", "\"hill\" or \"valley\"", type_name(j.at("side")));
+      rd.fail("ground.side", "\"hill\" or \"valley\"", describe_spec_value(j.at("side")));
     }
     g.thesis_circle_event = rd.boolean(j, "thesis_event", "ground", false);
     if (g.thesis_circle_event && g.side != CircleSide::Hill) {
       rd.fail("ground.thesis_event", "false for a valley (the thesis' expression is a hill)", "true");
     }
   } else {
-    rd.fail("ground.type", "\"level\", \"incline\" or \"circle\"", type_name(j.at("type")));
+    rd.fail("ground.type", "\"level\", \"incline\" or \"circle\"", describe_spec_value(j.at("type")));
   }
   return g;
 }
@@ -234,35 +162,14 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
   WalkerSpec spec;
   spec.source = source_name;
   Reader rd{source_name, &spec.warnings};
-  json doc;
-  // nesting beyond the limit stops the parser at once (the callback sees every depth first)
-  const json::parser_callback_t depth_limit = [&rd](int depth, json::parse_event_t, json&) {
-    if (depth > static_cast<int>(limits::max_json_depth)) {
-      rd.fail("", "arrays/objects nested at most " + std::to_string(limits::max_json_depth) + " deep", "deeper nesting");
-    }
-    return true;
-  };
-  try {
-    doc = json::parse(text, depth_limit);
-  } catch (const json::exception& e) {
-    rd.fail("", "valid JSON", std::string("a syntax error (") + without_library_tag(e.what()) + ")");
-  }
-  if (!doc.is_object()) {
-    rd.fail("", "a JSON object", type_name(doc));
-  }
-  rd.check_fields(doc, "", {"format", "name", "model", "params", "ground", "gains", "initial", "steps", "options",
+  const json doc = rd.parse(text);
+  rd.warn_unknown(doc, "", {"format", "name", "model", "params", "ground", "gains", "initial", "steps", "options",
                             "comment"});
-  if (!doc.contains("format")) {
-    rd.fail("format", "\"poise-walker/1\"", "nothing (missing field)");
-  }
-  if (doc.at("format") != "poise-walker/1") {
-    rd.fail("format", "\"poise-walker/1\"", type_name(doc.at("format")));
-  }
+  rd.require_format(doc, "poise-walker/1");
   if (doc.contains("name")) {
     spec.name = rd.string(doc, "name", "");
   } else {
-    std::string stem = source_name.substr(source_name.find_last_of('/') + 1);
-    spec.name = stem.substr(0, stem.find_last_of('.'));
+    spec.name = spec_file_stem(source_name);
   }
   const std::string model = rd.string(doc, "model", "");
   Walker& w = spec.walker;
@@ -272,8 +179,8 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
     if (!doc.contains("gains")) {
       rd.fail("gains", "an object {\"kp\": ..., \"kd\": ...}", "nothing (missing field)");
     }
-    const json& g = rd.object(doc, "gains", "");
-    rd.check_fields(g, "gains", {"kp", "kd"});
+    const json& g = rd.object(doc, "gains", "", true);
+    rd.warn_unknown(g, "gains", {"kp", "kd"});
     for (const char* k : {"kp", "kd"}) {
       if (!g.contains(k)) {
         rd.fail(std::string("gains.") + k, "a number", "nothing (missing field)");
@@ -285,8 +192,8 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
     w.model = ModelType::Compass;
     CompassParams p;
     if (doc.contains("params")) {
-      const json& j = rd.object(doc, "params", "");
-      rd.check_fields(j, "params", {"m", "mH", "a", "b", "g"});
+      const json& j = rd.object(doc, "params", "", true);
+      rd.warn_unknown(j, "params", {"m", "mH", "a", "b", "g"});
       p.m = rd.positive(j, "m", "params", p.m, true);
       p.mH = rd.positive(j, "mH", "params", p.mH, true);
       p.a = rd.positive(j, "a", "params", p.a);
@@ -300,8 +207,8 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
   } else if (model == "simplest") {
     w.model = ModelType::Simplest;
     if (doc.contains("params")) {
-      const json& j = rd.object(doc, "params", "");
-      rd.check_fields(j, "params", {"slope", "slope_deg"});
+      const json& j = rd.object(doc, "params", "", true);
+      rd.warn_unknown(j, "params", {"slope", "slope_deg"});
       const auto s = rd.angle(j, "slope", "params");
       if (s) {
         if (!(*s > 0 && *s < 0.2)) {
@@ -312,21 +219,21 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
       }
     }
     if (doc.contains("ground")) {
-      spec.warnings.push_back(source_name + ": ground: ignored for the simplest walker (its slope is params.slope)");
+      rd.warn("ground", "ignored for the simplest walker (its slope is params.slope)");
     }
   } else {
-    rd.fail("model", "\"kneed\", \"compass\" or \"simplest\"", type_name(doc.at("model")));
+    rd.fail("model", "\"kneed\", \"compass\" or \"simplest\"", describe_spec_value(doc.at("model")));
   }
   if (w.model != ModelType::Simplest) {
     w.ground = read_ground(rd, doc);
   }
   if (w.model != ModelType::Kneed && doc.contains("gains")) {
-    spec.warnings.push_back(source_name + ": gains: ignored (kneed walker only)");
+    rd.warn("gains", "ignored (kneed walker only)");
   }
 
   if (doc.contains("initial")) {
-    const json& j = rd.object(doc, "initial", "");
-    rd.check_fields(j, "initial", {"theta", "theta_deg", "theta_dot", "theta_dot_deg"});
+    const json& j = rd.object(doc, "initial", "", true);
+    rd.warn_unknown(j, "initial", {"theta", "theta_deg", "theta_dot", "theta_dot_deg"});
     const int n = w.model == ModelType::Kneed ? 3 : 2;
     WalkState s;
     for (const std::string key : {"theta", "theta_dot"}) {
@@ -348,13 +255,13 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
     const json& j = doc.at("steps");
     if (!j.is_number_integer() || (j.is_number_unsigned() && j.get<unsigned long long>() > limits::max_walk_steps) ||
         j.get<long long>() < 0 || j.get<long long>() > limits::max_walk_steps) {
-      rd.fail("steps", "an integer in [0, " + std::to_string(limits::max_walk_steps) + "]", type_name(j));
+      rd.fail("steps", "an integer in [0, " + std::to_string(limits::max_walk_steps) + "]", describe_spec_value(j));
     }
     spec.steps = j.get<int>();
   }
   if (doc.contains("options")) {
-    const json& j = rd.object(doc, "options", "");
-    rd.check_fields(j, "options", {"abs_tol", "rel_tol", "max_dt", "event_tol", "t_max", "hip_min_fraction",
+    const json& j = rd.object(doc, "options", "", true);
+    rd.warn_unknown(j, "options", {"abs_tol", "rel_tol", "max_dt", "event_tol", "t_max", "hip_min_fraction",
                                    "sample_dt"});
     StepOptions& o = spec.options;
     o.ode.abs_tol = rd.positive(j, "abs_tol", "options", o.ode.abs_tol);
@@ -367,7 +274,7 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
     // below these the adaptive integrator cannot finish a phase in bounded work
     auto at_least = [&](const char* key, double value, double min, const char* unit) {
       if (j.contains(key) && value < min) {
-        rd.fail(join("options", key), "a number >= " + show(min) + unit + " (limit)", j.at(key).dump());
+        rd.fail(spec_member("options", key), "a number >= " + spec_number_text(min) + unit + " (limit)", j.at(key).dump());
       }
     };
     at_least("abs_tol", o.ode.abs_tol, limits::min_ode_tolerance, "");
@@ -375,12 +282,12 @@ WalkerSpec read_walker_spec_string(const std::string& text, const std::string& s
     at_least("event_tol", o.ode.event_tol, limits::min_ode_tolerance, " s");
     at_least("max_dt", o.ode.max_dt, limits::min_ode_max_dt, " s");
     if (j.contains("t_max") && o.ode.t_max > limits::max_ode_t_max) {
-      rd.fail("options.t_max", "a number <= " + show(limits::max_ode_t_max) + " s (limit)", j.at("t_max").dump());
+      rd.fail("options.t_max", "a number <= " + spec_number_text(limits::max_ode_t_max) + " s (limit)", j.at("t_max").dump());
     }
     if (o.ode.t_max / o.ode.max_dt > limits::max_ode_steps) {
       rd.fail(j.contains("max_dt") ? "options.max_dt" : "options.t_max",
-              "t_max / max_dt <= " + show(limits::max_ode_steps) + " integrator steps per phase (limit)",
-              show(o.ode.t_max) + " s / " + show(o.ode.max_dt) + " s");
+              "t_max / max_dt <= " + spec_number_text(limits::max_ode_steps) + " integrator steps per phase (limit)",
+              spec_number_text(o.ode.t_max) + " s / " + spec_number_text(o.ode.max_dt) + " s");
     }
   }
   return spec;
@@ -401,10 +308,10 @@ void check_walk_budget(const WalkerSpec& spec, int steps, bool record) {
   const double samples = 2.0 * steps * spec.options.ode.t_max / spec.options.sample_dt;
   if (record && samples > limits::max_walk_samples) {
     throw InputError(spec.source, "options.sample_dt",
-                     "at most " + show(limits::max_walk_samples) + " recorded samples (steps x 2 x t_max / sample_dt "
-                     "with --svg): sample_dt >= " + show(2.0 * steps * spec.options.ode.t_max / limits::max_walk_samples) +
+                     "at most " + spec_number_text(limits::max_walk_samples) + " recorded samples (steps x 2 x t_max / sample_dt "
+                     "with --svg): sample_dt >= " + spec_number_text(2.0 * steps * spec.options.ode.t_max / limits::max_walk_samples) +
                          " s for " + std::to_string(steps) + " steps",
-                     show(spec.options.sample_dt) + " s");
+                     spec_number_text(spec.options.sample_dt) + " s");
   }
 }
 

@@ -3,12 +3,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <set>
+#include <initializer_list>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/core/spec_reader.hpp"
 #include "poise/dyn/model_io.hpp"
 
 namespace poise::sim {
@@ -24,75 +25,28 @@ constexpr std::size_t kMaxKappaSteps = 100;
 constexpr std::size_t kMaxPosture = 64;
 constexpr std::size_t kMaxText = 4096;        // length of any string field
 
-std::string describe(const json& j) {
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    return "string \"" + (s.size() > 60 ? s.substr(0, 60) + "..." : s) + "\"";
+std::string join(const std::string& path, const std::string& key) { return spec_member(path, key); }
+std::string idx(const std::string& path, std::size_t i) { return spec_index(path, i); }
+std::string describe(const json& j) { return describe_spec_value(j); }
+std::string fmt(double x) { return spec_number_text(x); }
+
+// the shared checks under the names this reader uses; strings are of 1..kMaxText characters
+struct Reader : SpecReader {
+  using SpecReader::SpecReader;
+
+  void known(const json& obj, const std::string& path, std::initializer_list<const char*> keys) const {
+    warn_unknown(obj, path, keys);
   }
-  if (j.is_number() || j.is_boolean()) return std::string(j.type_name()) + " " + j.dump();
-  return j.type_name();
-}
-
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string idx(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-std::string fmt(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
-struct Reader {
-  std::string file;
-  std::vector<std::string>* warnings;
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
-    throw InputError(file, path, expected, found);
-  }
-
-  void known(const json& obj, const std::string& path, const std::set<std::string>& keys) const {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      if (!keys.count(it.key())) warnings->push_back(file + ": " + join(path, it.key()) + ": unknown field (ignored)");
-    }
-  }
-
-  const json& object(const json& parent, const std::string& key, const std::string& path, bool required) const {
-    static const json empty = json::object();
-    if (!parent.contains(key)) {
-      if (required) fail(join(path, key), "an object", "nothing (missing field)");
-      return empty;
-    }
-    const json& j = parent.at(key);
-    if (!j.is_object()) fail(join(path, key), "an object", describe(j));
-    return j;
-  }
-
   double number(const json& j, const std::string& path, double lo, double hi, bool open_lo = false) const {
-    const std::string range = (open_lo ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]";
-    if (!j.is_number()) fail(path, "a number in " + range, describe(j));
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(path, "a finite number in " + range, j.dump());
-    if (v < lo || v > hi || (open_lo && v == lo)) fail(path, "a number in " + range, j.dump());
-    return v;
+    return number_in(j, path, lo, hi, open_lo);
   }
-
   double number(const json& obj, const std::string& key, const std::string& path, double def, double lo, double hi,
                 bool open_lo = false) const {
-    if (!obj.contains(key)) return def;
-    return number(obj.at(key), join(path, key), lo, hi, open_lo);
+    return number_in(obj, key, path, def, lo, hi, open_lo);
   }
-
-  std::string text(const json& j, const std::string& path) const {
-    if (!j.is_string()) fail(path, "a string", describe(j));
-    const std::string s = j.get<std::string>();
-    if (s.empty() || s.size() > kMaxText) fail(path, "a string of 1.." + std::to_string(kMaxText) + " characters",
-                                               std::to_string(s.size()) + " characters");
-    return s;
-  }
-
+  std::string text(const json& j, const std::string& path) const { return string(j, path, kMaxText); }
   std::string text(const json& obj, const std::string& key, const std::string& path) const {
-    if (!obj.contains(key)) fail(join(path, key), "a string", "nothing (missing field)");
-    return text(obj.at(key), join(path, key));
+    return string(obj, key, path, kMaxText);
   }
 };
 
@@ -127,19 +81,10 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
   PushSpec spec;
   Reader r{source, &spec.warnings};
   if (text.size() > (1u << 24)) r.fail("", "a spec of at most 16 MiB", std::to_string(text.size()) + " bytes");
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    r.fail("", "valid JSON", e.what());
-  }
-  if (!doc.is_object()) r.fail("", "a JSON object", describe(doc));
+  const json doc = r.parse(text);
   r.known(doc, "", {"format", "name", "description", "model", "stance", "push", "controller", "simulation", "fall",
                     "recovery", "statics"});
-  if (!doc.contains("format")) r.fail("format", "\"poise-push/1\"", "nothing (missing field)");
-  if (!doc.at("format").is_string() || doc.at("format").get<std::string>() != "poise-push/1") {
-    r.fail("format", "\"poise-push/1\"", describe(doc.at("format")));
-  }
+  r.require_format(doc, "poise-push/1");
   PushScenario& sc = spec.scenario;
   if (doc.contains("name")) sc.name = r.text(doc.at("name"), "name");
   if (doc.contains("description") && !doc.at("description").is_string()) {
@@ -232,10 +177,7 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
   const json& rec = r.object(doc, "recovery", "", false);
   r.known(rec, "recovery", {"momentum_threshold"});
   sc.recovery_threshold = r.number(rec, "momentum_threshold", "recovery", 0.02, 0.0, 100.0, true);
-  if (doc.contains("statics")) {
-    if (!doc.at("statics").is_boolean()) r.fail("statics", "true or false", describe(doc.at("statics")));
-    sc.statics = doc.at("statics").get<bool>();
-  }
+  sc.statics = r.boolean(doc, "statics", "", sc.statics);
 
   // stance (joint names checked after the model is loaded)
   const json& stance = r.object(doc, "stance", "", true);
@@ -346,11 +288,7 @@ PushSpec read_push_spec_file(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   if (slash != std::string::npos) dir = path.substr(0, slash);
   PushSpec spec = read_push_spec_string(os.str(), path, dir);
-  if (spec.scenario.name.empty()) {
-    std::string stem = slash == std::string::npos ? path : path.substr(slash + 1);
-    const std::size_t dot = stem.find_last_of('.');
-    spec.scenario.name = dot == std::string::npos ? stem : stem.substr(0, dot);
-  }
+  if (spec.scenario.name.empty()) spec.scenario.name = spec_file_stem(path);
   return spec;
 }
 
