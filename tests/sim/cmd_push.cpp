@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -20,7 +22,9 @@ struct Run {
 };
 
 Run run_poise(const std::string& args) {
-  const std::string err_file = std::string(POISE_BINARY_DIR) + "/cmd_push_stderr.txt";
+  // one stderr file per test process: ctest runs the test cases of this file in parallel
+  const std::string err_file =
+      std::string(POISE_BINARY_DIR) + "/cmd_push_stderr_" + std::to_string(::getpid()) + ".txt";
   const std::string cmd = std::string(POISE_BINARY_DIR) + "/tools/poise/poise " + args + " 2>" + err_file;
   Run r;
   FILE* p = popen(cmd.c_str(), "r");
