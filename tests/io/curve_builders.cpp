@@ -363,3 +363,26 @@ TEST_CASE("curve builders: a tangency at an irrational root says where the sole 
   CHECK(geom::to_double(stability::arc_rho(c, c.body)) ==
         Approx(std::pow(1 + geom::to_double(p1 * p1), 1.5) / geom::to_double(p2)).epsilon(1e-12));
 }
+
+TEST_CASE("curve builders: the examples in examples/curves read without warnings", "[io][curves]") {
+  const std::string dir = std::string(POISE_SOURCE_DIR) + "/examples/curves/";
+  for (const char* name : {"ellipse_soles_sinusoid", "rock_profile_biped", "elliptic_wheel_parabolic_valley",
+                           "thesis_curved_ground_ellipse", "filleted_curb_biped"}) {
+    INFO(name);
+    io::BuiltScene b = io::read_scene_with_builders_file(dir + name + ".json");
+    CHECK(b.read.warnings.empty());
+    CHECK_FALSE(b.read.scene.contacts.empty());
+    CHECK(b.read.scene.p_WG);
+  }
+  // the curb: the elliptical sole (a = 0.12, b = 0.05) upright on the flat leg touches at its bottom vertex,
+  // radius a²/b = 0.288 (closed form); the arc foot of radius 0.06 on the convex fillet of radius 0.1
+  io::BuiltScene c = io::read_scene_with_builders_file(dir + "filleted_curb_biped.json");
+  const auto& L = c.read.scene.contacts.at(0);
+  CHECK(L.p_WC == Point2(FT(-35) / FT(100), 0));
+  CHECK(stability::arc_rho(L, L.body) == FT(288) / FT(1000));
+  CHECK(L.ground.is_line());
+  const auto& R = c.read.scene.contacts.at(1);
+  CHECK(stability::arc_rho(R, R.body) == FT(6) / FT(100));
+  CHECK(stability::arc_rho(R, R.ground) == FT(-1) / FT(10));
+  CHECK(c.read.notes.empty());  // legs of rational length, an exact tangency and an exact rotation
+}
