@@ -79,4 +79,8 @@ TEST_CASE("to_double: the nearest double, not a truncation", "[geom]") {
   // 1/3 and 2/3: nearest doubles of the exact values (long double route, 64-bit significand)
   CHECK(poise::geom::to_double(FT(1) / FT(3)) == static_cast<double>(1.0L / 3.0L));
   CHECK(poise::geom::to_double(FT(2) / FT(3)) == static_cast<double>(2.0L / 3.0L));
+  // beyond the double range (exact input allows 1e400): strtod's ±HUGE_VAL = ±∞, and ±DBL_MAX just above it
+  for (const char* d : {"1e400", "-1e400", "1.7976931348623158e308", "-1.7976931348623158e308", "1e-400"}) {
+    CHECK(poise::geom::to_double(*parse_exact(d)) == std::strtod(d, nullptr));
+  }
 }

@@ -386,3 +386,23 @@ TEST_CASE("curve builders: the examples in examples/curves read without warnings
   CHECK(stability::arc_rho(R, R.ground) == FT(-1) / FT(10));
   CHECK(c.read.notes.empty());  // legs of rational length, an exact tangency and an exact rotation
 }
+
+TEST_CASE("curve builders: numbers beyond double range give a scene or an input error, nothing else",
+          "[io][curves]") {
+  for (const std::string& body :
+       {std::string("\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, \"1e300\"], [0, 0], [1, \"1e-300\"]], "
+                    "\"fillets\": [\"1e-320\"]}, \"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": 0.5}]"),
+        std::string("\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, \"1e400\"], [0, 0], [\"1e-400\", 1]], "
+                    "\"fillets\": [1]}, \"feet\": [{\"type\": \"point\", \"x\": -0.5}]"),
+        std::string("\"terrain\": {\"type\": \"incline\", \"rise\": 1, \"run\": 2}, \"feet\": [{\"type\": \"ellipse\", "
+                    "\"semi_axes\": [\"1e-390\", \"1e390\"], \"x\": 0, \"tangency\": true}]"),
+        std::string("\"terrain\": {\"type\": \"incline\", \"rise\": 1, \"run\": 2}, \"feet\": [{\"type\": \"polynomial\", "
+                    "\"coefficients\": [0, 0, \"1e390\", 1], \"from\": \"-1e-390\", \"to\": \"1e390\", \"x\": 0, "
+                    "\"tangency\": true}]")}) {
+    INFO(body);
+    try {
+      build(body);
+    } catch (const poise::InputError&) {
+    }
+  }
+}

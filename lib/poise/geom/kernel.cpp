@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <utility>
 #include <sstream>
 
@@ -63,6 +64,16 @@ double to_double(const FT& x) {
   std::pair<double, double> iv = CGAL::to_interval(e);
   if (iv.first == iv.second) {
     return iv.first;
+  }
+  if (!std::isfinite(iv.first) || !std::isfinite(iv.second)) {
+    // beyond ±DBL_MAX: the nearest is ±DBL_MAX below the overflow threshold DBL_MAX + ulp/2 = DBL_MAX + 2^970,
+    // else ±∞ (ET(∞) would be a GMP floating-point exception)
+    const double max = std::numeric_limits<double>::max();
+    const ET threshold = ET(max) + ET(std::ldexp(1.0, 970));
+    if (CGAL::is_positive(e)) {
+      return e < threshold ? max : std::numeric_limits<double>::infinity();
+    }
+    return -e < threshold ? -max : -std::numeric_limits<double>::infinity();
   }
   ET mid = (ET(iv.first) + ET(iv.second)) / ET(2);
   if (e < mid) {

@@ -163,7 +163,9 @@ gc::PolynomialGraph read_polynomial(JsonChecker& j, const JsonValue& v, const st
 std::vector<Point2> exact_points(const std::vector<gc::Sample>& s) {
   std::vector<Point2> out;
   for (const auto& q : s) {
-    out.emplace_back(FT(q[0]), FT(q[1]));  // FT(double) is exact: drawing only
+    if (std::isfinite(q[0]) && std::isfinite(q[1])) {
+      out.emplace_back(FT(q[0]), FT(q[1]));  // FT(double) is exact: drawing only (beyond double range: not drawn)
+    }
   }
   return out;
 }
@@ -510,7 +512,10 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
         u = geom::unit_vector_from_deg(
             FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
         // certificate: the angle between u and the exact direction d is below 1e-14 rad (sin² < 1e-28, same side)
-        POISE_ASSERT(CGAL::is_positive(u * d) && geom::cross(u, d) * geom::cross(u, d) < bound_sq(14) * d.squared_length());
+        if (!(CGAL::is_positive(u * d) && geom::cross(u, d) * geom::cross(u, d) < bound_sq(14) * d.squared_length())) {
+          j.fail(join(path, "tangency"), "a tangent sole point within 1e-14 rad of the exact one (doubles suffice)",
+                 "a sole or normal beyond double range (give sole_t instead)");
+        }
         j.note(join(path, "tangency"),
                "foot " + f.id + ": the exact tangent sole point is irrational; the sole touches instead at the rational "
                "ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " + geom::to_rational_string(u.y()) +
@@ -522,10 +527,17 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
         j.fail(join(path, "tangency"), "a terrain normal the sole can face (pointing up in the foot frame)",
                "a sole normal that would point up");
       }
+      if (!std::isfinite(geom::to_double(glo)) || !std::isfinite(geom::to_double(ghi))) {
+        j.fail(join(path, "tangency"), "a sole whose extent is within double range (the tangent point is searched "
+                                       "in doubles)", "[" + geom::to_decimal_string(glo) + ", " +
+                                       geom::to_decimal_string(ghi) + "] (give sole_x instead)");
+      }
       const double s = geom::to_double(-m.x() / m.y());  // p'(x) = −m_x/m_y
-      auto f1 = [&](double x) { return geom::to_double(graph_jet(FT(x)).d1.y()) - s; };
+      auto f1 = [&](double x) {
+        return std::isfinite(x) ? geom::to_double(graph_jet(FT(x)).d1.y()) - s : std::nan("");
+      };
       std::optional<double> x = first_root(f1, geom::to_double(glo), geom::to_double(ghi));
-      if (!x) {
+      if (!x || !std::isfinite(*x)) {
         j.fail(join(path, "tangency"), "a sole point whose normal matches the terrain's",
                "none on [" + geom::to_decimal_string(glo) + ", " + geom::to_decimal_string(ghi) + "]");
       }
@@ -597,9 +609,11 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
   if (!exact) {
     // certificate: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
     const Vector2 a = rotate(R, so.normal_left);
-    POISE_ASSERT(CGAL::is_positive(a * g.n_W) &&
-                 geom::cross(a, g.n_W) * geom::cross(a, g.n_W) <
-                     bound_sq(14) * a.squared_length() * g.n_W.squared_length());
+    if (!(CGAL::is_positive(a * g.n_W) &&
+          geom::cross(a, g.n_W) * geom::cross(a, g.n_W) < bound_sq(14) * a.squared_length() * g.n_W.squared_length())) {
+      j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
+             "a sole or normal beyond double range");
+    }
     j.note(path, "foot " + f.id + ": the rotation aligning the sole normal with the terrain normal is irrational; the "
                  "foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
                  geom::to_decimal_string(p_WF.y()) + ") m rotated by the rational rotation (cos, sin) = (" +

@@ -13,14 +13,19 @@ namespace {
 
 Vector2 left(const Vector2& v) { return Vector2(-v.y(), v.x()); }
 
-// the unit direction of d: exact when |d| is rational, else a rational unit vector within 2e-15 rad
+// the unit direction of d (d_x > 0): exact when |d| is rational, else a rational unit vector within 2e-15 rad
+// (the angle from the exact slope d_y/d_x, finite as a double or ±∞; the bound is checked exactly)
 Vector2 unit_direction(const Vector2& d, bool& exact) {
   FT len;
   if (exact_sqrt(d.squared_length(), len)) {
     return d / len;
   }
   exact = false;
-  return unit_vector_from_deg(FT(std::atan2(to_double(d.y()), to_double(d.x())) * 180.0 / kPi));
+  const Vector2 u = unit_vector_from_deg(FT(std::atan(to_double(d.y() / d.x())) * 180.0 / kPi));
+  const FT bound = FT(2) / FT(1e15);  // 1e15 is an exact double
+  POISE_CHECK_ARG(CGAL::is_positive(u * d) && cross(u, d) * cross(u, d) < bound * bound * d.squared_length(),
+                  "a leg direction that a rational unit vector within 2e-15 rad can stand for");
+  return u;
 }
 
 // rotation by θ with tan(θ/2) = τ (sign: the sense), as (cos θ, sin θ), rational
