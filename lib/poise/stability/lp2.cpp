@@ -1,7 +1,9 @@
 #include "poise/stability/lp2.hpp"
 
+#include <functional>
 #include <optional>
 #include <random>
+#include <type_traits>
 
 #include <CGAL/Interval_nt.h>
 
@@ -67,7 +69,40 @@ struct Problem {
     }
   }
   Lin<NT> b(std::size_t k) const { return k < rows.size() ? Lin<NT>{rows[k][2], NT(0)} : Lin<NT>{NT(0), NT(-1)}; }
+  // the exact row k (real constraints only), for the interval run's undecided parallelism tests
+  std::function<const std::array<geom::FT::ET, 3>&(std::size_t)> exact;
 };
+
+// Whether row j is parallel to the line of row k: the sign of α = a_j·perp(a_k) = a_k × a_j, and, when it
+// is exactly zero, the sign of the c part of β = b_j − a_j·x0 (x0 = b_k a_k/|a_k|²): positive when row j
+// excludes the whole line. Parallel rows are common (equal normals), and their α is exactly zero while its
+// enclosure straddles 0 unless the data are dyadic; the interval run then decides exactly this test from
+// the exact rows instead of restarting on rationals.
+template <class NT>
+CGAL::Sign parallel_sign(const Problem<NT>& P, std::size_t j, std::size_t k, const NT& alpha) {
+  if constexpr (std::is_same<NT, Interval>::value) {
+    if (P.exact && j < P.rows.size() && k < P.rows.size() && alpha.inf() <= 0 && alpha.sup() >= 0 &&
+        !(alpha.inf() == 0 && alpha.sup() == 0)) {
+      const auto &ak = P.exact(k), &aj = P.exact(j);
+      return CGAL::sign(geom::FT::ET(ak[0] * aj[1] - ak[1] * aj[0]));
+    }
+  }
+  return sign_of(alpha);
+}
+
+template <class NT>
+CGAL::Sign parallel_excludes(const Problem<NT>& P, std::size_t j, std::size_t k, const Lin<NT>& beta) {
+  if constexpr (std::is_same<NT, Interval>::value) {
+    if (P.exact && j < P.rows.size() && k < P.rows.size() && beta.m.inf() == 0 && beta.m.sup() == 0 &&
+        beta.c.inf() <= 0 && beta.c.sup() >= 0) {
+      using ET = geom::FT::ET;
+      const auto &ak = P.exact(k), &aj = P.exact(j);
+      // β |a_k|² = b_j |a_k|² − b_k (a_j·a_k)
+      return CGAL::sign(ET(aj[2] * (ak[0] * ak[0] + ak[1] * ak[1]) - ak[2] * (aj[0] * ak[0] + aj[1] * ak[1])));
+    }
+  }
+  return sign_of(beta);
+}
 
 // A parameter t = β/α along the current line, with β = β_c + β_m M (β_m ∈ {0, −1}: −1 for a box side) kept
 // beside its quotient: the M parts are compared by cross-multiplication of the exact small numbers β_m and α
@@ -124,9 +159,9 @@ Combinatorial seidel(const Problem<NT>& P, const std::vector<std::size_t>& order
       const NT alpha = aj[0] * d[0] + aj[1] * d[1];
       const Lin<NT> bj = P.b(j);
       const Lin<NT> beta = sub(bj, Lin<NT>{aj[0] * x0[0] + aj[1] * x0[1], NT(0)});
-      CGAL::Sign s = sign_of(alpha);
+      CGAL::Sign s = parallel_sign(P, j, k, alpha);
       if (s == CGAL::ZERO) {
-        if (sign_of(beta) == CGAL::POSITIVE) {
+        if (parallel_excludes(P, j, k, beta) == CGAL::POSITIVE) {
           return out;  // parallel constraint excludes the whole line
         }
         continue;
@@ -230,6 +265,7 @@ Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
         P.rows.push_back(rows.approx[j]);
       }
       P.c = {Interval(CGAL::to_interval(c[0])), Interval(CGAL::to_interval(c[1]))};
+      P.exact = [&](std::size_t i) -> const std::array<ET, 3>& { return exact_row(real[i]); };
       comb = seidel(P, order);
       decided = true;
     } catch (CGAL::Uncertain_conversion_exception&) {
