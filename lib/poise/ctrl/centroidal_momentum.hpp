@@ -3,7 +3,8 @@
 // momentum L = M v_G = A_lin qd and the angular momentum about G, k_G = A_ang qd. Column j of A_lin is,
 //   revolute:  e_j x sum_{i distal to j} m_i (c_i - o_j) = e_j x M_j+ (c_j+ - o_j),   prismatic: M_j+ e_j,
 // summed over every coordinate, the floating base's six included, so that L = J_h theta-dot + b holds exactly
-// (b = the base columns times the base rates: no dropped omega_base x r terms, no rank-1 estimate).
+// (b = the base columns times the base rates: no dropped omega_base x r terms, no rank-1 estimate). Computed
+// from subtree sums of mass, first and second moments and inertia: O(n), no per-pair ancestor test.
 
 #include <Eigen/Core>
 

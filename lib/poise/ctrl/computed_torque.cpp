@@ -1,8 +1,11 @@
 #include "poise/ctrl/computed_torque.hpp"
 
 #include <algorithm>
+#include <cmath>
 
-#include <Eigen/SVD>
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include "poise/core/check.hpp"
 #include "poise/dyn/inertia_matrix.hpp"
@@ -45,33 +48,48 @@ Eigen::MatrixXd contact_jacobian_transpose(const dyn::Model& model, const dyn::D
 }
 
 
-Eigen::MatrixXd stance_rate_projector(const dyn::Model& model, dyn::Data& data, const Eigen::VectorXd& q,
-                                      const std::vector<StanceFoot>& stance) {
+StanceKinematics stance_kinematics(const dyn::Model& model, const dyn::Data& data,
+                                   const std::vector<StanceFoot>& stance) {
   const int nv = model.nv(), nb = model.num_floating, nj = nv - nb;
   POISE_CHECK_ARG(nb == 6, "a floating base");
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(nj, nj);
-  if (stance.empty()) return I;
+  StanceKinematics sk;
+  sk.P = Eigen::MatrixXd::Identity(nj, nj);
+  sk.B = Eigen::MatrixXd::Zero(nb, nj);
+  if (stance.empty()) return sk;
+  for (const StanceFoot& s : stance) POISE_CHECK_ARG(s.link >= 0 && s.link < nv, "stance link index out of range");
+  // every foot's twist at the first foot's wrench point: the base columns are then the same for all feet
+  const int l0 = stance[0].link;
+  const Eigen::Vector3d p = data.p_WO[l0] + data.R_WL[l0] * stance[0].p_L;
+  const Eigen::MatrixXd J0 = contact_jacobian_transpose(model, data, l0, p).transpose();
+  // the base block maps a base-rate vector to a twist at p: invertible away from the Euler singularity
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> Jb(J0.leftCols(nb));
+  sk.B = -Jb.solve(J0.rightCols(nj));
+  if (stance.size() == 1) return sk;
+  Eigen::MatrixXd C(6 * (stance.size() - 1), nj);
+  for (std::size_t k = 1; k < stance.size(); ++k) {
+    const Eigen::MatrixXd Jk = contact_jacobian_transpose(model, data, stance[k].link, p).transpose();
+    C.middleRows(6 * static_cast<Eigen::Index>(k - 1), 6) = J0.rightCols(nj) - Jk.rightCols(nj);
+  }
+  // P = I - C^+ C from the eigenvectors of C C^T; singular values below 1e-7 |C| (straight knees make C
+  // exactly rank-deficient; rounding then leaves ~1e-16 |C|^2 eigenvalues whose directions are noise)
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(C * C.transpose());
+  const double cut = 1e-14 * std::max(1.0, C.squaredNorm());
+  for (Eigen::Index k = 0; k < eig.eigenvalues().size(); ++k) {
+    const double lambda = eig.eigenvalues()[k];
+    if (lambda <= cut) continue;
+    const Eigen::VectorXd r = C.transpose() * eig.eigenvectors().col(k) / std::sqrt(lambda);  // unit row-space vector
+    sk.P.noalias() -= r * r.transpose();
+  }
+  return sk;
+}
+
+
+Eigen::MatrixXd stance_rate_projector(const dyn::Model& model, dyn::Data& data, const Eigen::VectorXd& q,
+                                      const std::vector<StanceFoot>& stance) {
+  POISE_CHECK_ARG(model.num_floating == 6, "a floating base");
+  if (stance.empty()) return Eigen::MatrixXd::Identity(model.nv() - 6, model.nv() - 6);
   dyn::forward_kinematics(model, data, q);
-  const int nc = 6 * static_cast<int>(stance.size());
-  Eigen::MatrixXd J(nc, nv);
-  for (std::size_t k = 0; k < stance.size(); ++k) {
-    const int l = stance[k].link;
-    const Eigen::Vector3d p = data.p_WO[l] + data.R_WL[l] * stance[k].p_L;
-    J.middleRows(6 * static_cast<Eigen::Index>(k), 6) = contact_jacobian_transpose(model, data, l, p).transpose();
-  }
-  // Q = I - J_b J_b^+ removes what a base twist can do; theta-dot must satisfy Q J_j theta-dot = 0
-  const Eigen::MatrixXd Jb = J.leftCols(nb);
-  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(nc, nc) - Jb * Jb.completeOrthogonalDecomposition().pseudoInverse();
-  const Eigen::MatrixXd C = Q * J.rightCols(nj);
-  // P = I - (row space of C): an absolute rank cut (relative to |J|), since C is 0 up to rounding in single
-  // stance, where a relative cut would keep rounding noise as rank
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(C, Eigen::ComputeFullV);
-  const double cut = 1e-9 * std::max(1.0, J.norm());
-  Eigen::MatrixXd P = I;
-  for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) {
-    if (svd.singularValues()[k] > cut) P -= svd.matrixV().col(k) * svd.matrixV().col(k).transpose();
-  }
-  return P;
+  return stance_kinematics(model, data, stance).P;
 }
 
 
@@ -82,10 +100,12 @@ Eigen::VectorXd computed_torque(const dyn::Model& model, dyn::Data& data, const 
   POISE_CHECK_SIZE(q.size(), nv);
   POISE_CHECK_SIZE(qd.size(), nv);
   POISE_CHECK_SIZE(a_bar.size(), nj);
-  const Eigen::MatrixXd M = dyn::generalized_inertia(model, data, q);
-  const Eigen::VectorXd h_conv = dyn::convective_torque(model, data, q, qd);
   POISE_CHECK_ARG(moment_scale > 0.0, "moment scale > 0");
-  // bias accelerations J-dot qd of the wrench points: the qdd = 0 pass just run (gravity-free)
+  const Eigen::MatrixXd& M = dyn::generalized_inertia(model, data, q);  // runs forward_kinematics
+  // h = C qd + gamma in one recursive pass (gravity enters as the base acceleration -g, so every a_W is offset
+  // by -g: the stance points' bias accelerations J-dot qd are a_W + g)
+  dyn::detail::rnea(model, data, qd, nullptr, model.gravity_W, nullptr);
+  const Eigen::VectorXd h = data.tau;
   std::vector<Vector6> bias;
   std::vector<Eigen::Vector3d> p_W;
   for (const StanceFoot& s : stance) {
@@ -94,16 +114,16 @@ Eigen::VectorXd computed_torque(const dyn::Model& model, dyn::Data& data, const 
     const Eigen::Vector3d r = data.R_WL[l] * s.p_L;
     const Eigen::Vector3d& w = data.w_W[l];
     Vector6 b;
-    b << data.wd_W[l], data.a_W[l] + data.wd_W[l].cross(r) + w.cross(w.cross(r));
+    b << data.wd_W[l], data.a_W[l] + model.gravity_W + data.wd_W[l].cross(r) + w.cross(w.cross(r));
     bias.push_back(b);
     p_W.push_back(data.p_WO[l] + r);
   }
-  const Eigen::VectorXd h = h_conv + dyn::gravity_torque(model, data, q);
   Eigen::VectorXd qdd = Eigen::VectorXd::Zero(nv);
   qdd.tail(nj) = a_bar;
   Eigen::VectorXd tau;
   if (nb > 0 && !stance.empty()) {
-    // stance feet do not accelerate: J_c,b qdd_b = -(J_c,j a_bar + J-dot qd) (least squares in double stance)
+    // stance feet do not accelerate: J_c,b qdd_b = -(J_c,j a_bar + J-dot qd) (least squares in double stance;
+    // J_c,b has full column rank: it maps base rates to the feet's twists)
     const int nc = 6 * static_cast<int>(stance.size());
     Eigen::MatrixXd Jt(nv, nc);
     Eigen::VectorXd jdqd(nc), scale(nc);
@@ -113,12 +133,13 @@ Eigen::VectorXd computed_torque(const dyn::Model& model, dyn::Data& data, const 
       jdqd.segment<6>(c) = bias[k];
       scale.segment<6>(c) << moment_scale, moment_scale, moment_scale, 1.0, 1.0, 1.0;
     }
-    const Eigen::MatrixXd J = Jt.transpose();
-    qdd.head(nb) = J.leftCols(nb).completeOrthogonalDecomposition().solve(-(J.rightCols(nj) * a_bar + jdqd));
+    const Eigen::MatrixXd JbT = Jt.topRows(nb);  // nb x nc
+    const Eigen::VectorXd rhs = -(Jt.bottomRows(nj).transpose() * a_bar + jdqd);
+    qdd.head(nb) = (JbT * JbT.transpose()).llt().solve(JbT * rhs);
     tau = M * qdd + h;
-    // weighted minimum-norm stance wrenches that balance the base rows: f = D (A D)^+ b
-    const Eigen::MatrixXd AD = Jt.topRows(nb) * scale.asDiagonal();
-    const Eigen::VectorXd f = scale.asDiagonal() * AD.completeOrthogonalDecomposition().solve(tau.head(nb));
+    // weighted minimum-norm stance wrenches that balance the base rows: f = D^2 A^T (A D^2 A^T)^-1 b, A = J_c,b^T
+    const Eigen::MatrixXd AD2 = JbT * scale.cwiseAbs2().asDiagonal();
+    const Eigen::VectorXd f = AD2.transpose() * (AD2 * JbT.transpose()).llt().solve(tau.head(nb));
     tau -= Jt * f;
   } else {
     tau = M * qdd + h;

@@ -43,6 +43,17 @@ Eigen::VectorXd computed_torque(const dyn::Model& model, dyn::Data& data, const 
                                 const Eigen::VectorXd& qd, const Eigen::VectorXd& a_bar,
                                 const std::vector<StanceFoot>& stance, double moment_scale = 0.01);
 
+/// Kinematics of a stance at the forward kinematics already in `data`: P (n_j x n_j) projects onto the joint
+/// rates theta-dot the stance feet allow (some base twist keeps every stance wrench point still); B (6 x n_j)
+/// maps such a rate to the base rates that keep the feet still, qd_b = B theta-dot (zero without stance: the
+/// base is then free). With both feet down the feet's twists, taken at one common point, have identical base
+/// columns, so the closed chain is (J_1,j - J_2,j) theta-dot = 0: six rows, a 6 x 6 eigenproblem.
+struct StanceKinematics {
+  Eigen::MatrixXd P;  ///< n_j x n_j
+  Eigen::MatrixXd B;  ///< 6 x n_j
+};
+StanceKinematics stance_kinematics(const dyn::Model& model, const dyn::Data& data, const std::vector<StanceFoot>& stance);
+
 /// Projector (n_j x n_j) onto the joint rates that the stance feet allow: theta-dot such that some base
 /// twist keeps every stance wrench point still, J_c,b V_b + J_c,j theta-dot = 0 (identity in single stance,
 /// rank n_j - 6 with both feet down: the closed chain). Needs a floating base; runs forward_kinematics.

@@ -99,19 +99,23 @@ ControllerOutput PushController::step(const ControllerInput& in) {
                                         : 0.0);
   }
 
-  // momentum Jacobian and its null space (A-2, SVD)
-  const Eigen::MatrixXd J_h = cm.A_lin.rightCols(nj);
-  const Eigen::Vector3d b = cm.A_lin.leftCols(nb) * in.qd.head(nb);
-  const MomentumNullSpace ns = momentum_null_space(J_h);
-  out.rank = ns.rank;
-  out.null_residual = ns.V.cols() > 0 ? (J_h * ns.V).cwiseAbs().maxCoeff() : 0.0;
-
-  const double t_rel = in.t - push_start_;
+  // momentum Jacobian and its null space (A-2, SVD). With feet on the ground the base rates follow from the
+  // joint rates, qd_b = B theta-dot, so b of is not independent of theta-dot: the controller uses the
+  // stance-consistent J_s = J_h + A_b B (L = J_s theta-dot + b_res, b_res the momentum the stance kinematics do not
+  // explain, e.g. a sliding sole); without stance J_s = J_h and b_res = b.
   out.v_d = Eigen::VectorXd::Zero(nj);
-  if (kind_ == ControllerKind::momentum && t_rel >= 0.0 && t_rel < params_.active_time) {
+  const double t_rel = in.t - push_start_;
+  const bool active = kind_ == ControllerKind::momentum && t_rel >= 0.0 && t_rel < params_.active_time;
+  if (active) {
+    const StanceKinematics sk = stance_kinematics(model, data_, stance_feet);
+    const Eigen::MatrixXd J_s = cm.A_lin.rightCols(nj) + cm.A_lin.leftCols(nb) * sk.B;
+    const Eigen::Vector3d b_res = cm.L_W - J_s * qd_j;
+    const MomentumNullSpace ns = momentum_null_space(J_s);
+    out.rank = ns.rank;
+    out.null_residual = ns.V.cols() > 0 ? (J_s * ns.V).cwiseAbs().maxCoeff() : 0.0;
     // L_d = 0; the null-space vector nearest the previous joint rate, either sign
     const Eigen::Vector3d L_d = Eigen::Vector3d::Zero();
-    Eigen::VectorXd theta_d = -ns.J_pinv * (b - L_d);
+    Eigen::VectorXd theta_d = -ns.J_pinv * (b_res - L_d);
     const double kappa = kappa_at(params_.kappa, t_rel);
     if (ns.V.cols() > 0 && kappa != 0.0) {
       Eigen::Index best = 0;
@@ -129,7 +133,7 @@ ControllerOutput PushController::step(const ControllerInput& in) {
       theta_d += best_s * kappa * ns.V.col(best);
     }
     // the box clamp in closed form
-    const Eigen::Vector3d L_joints = J_h * qd_j;
+    const Eigen::Vector3d L_joints = J_s * qd_j;
     Eigen::Vector3d X = Eigen::Vector3d::Zero();
     X.x() = std::clamp(L_joints.x(), -params_.clamp, params_.clamp);
     X.y() = std::clamp(L_joints.y(), -params_.clamp, params_.clamp);
@@ -137,24 +141,25 @@ ControllerOutput PushController::step(const ControllerInput& in) {
     // friction check (A4): cap the commanded horizontal momentum change on a violated axis
     if (out.friction_violation) {
       const double cap = std::max(muN - params_.friction_margin, 0.0) * params_.control_period;
-      const Eigen::Vector3d L_cmd = J_h * v_d + b;
+      const Eigen::Vector3d L_cmd = J_s * v_d + b_res;
       Eigen::Vector3d dL = L_cmd - cm.L_W;
       if (viol_x) dL.x() = std::clamp(dL.x(), -cap, cap);
       if (viol_y) dL.y() = std::clamp(dL.y(), -cap, cap);
       v_d += ns.J_pinv * (cm.L_W + dL - L_cmd);
     }
-    // angular momentum about G toward k_d = 0 inside null(J_h) (linear momentum keeps priority)
+    // angular momentum about G toward k_d = 0 inside null(J_s) (linear momentum keeps priority)
     if (params_.angular_gain > 0.0 && ns.V.cols() > 0) {
-      const Eigen::MatrixXd AV = cm.A_ang.rightCols(nj) * ns.V;
-      const Eigen::Vector3d k_cmd = cm.A_ang.leftCols(nb) * in.qd.head(nb) + cm.A_ang.rightCols(nj) * v_d;
+      const Eigen::MatrixXd K_s = cm.A_ang.rightCols(nj) + cm.A_ang.leftCols(nb) * sk.B;
+      const Eigen::MatrixXd AV = K_s * ns.V;
+      const Eigen::Vector3d k_cmd = cm.k_G_W + K_s * (v_d - qd_j);
       const Eigen::Vector3d k_target = (1.0 - params_.angular_gain) * cm.k_G_W;
-      // damped least squares: the angular rows seen through null(J_h) can be nearly singular
+      // damped least squares: the angular rows seen through null(J_s) can be nearly singular
       const double lambda2 = 1e-6;  // (1e-3 kg m^2)^2
       const Eigen::Matrix3d G = AV * AV.transpose() + lambda2 * Eigen::Matrix3d::Identity();
       v_d += ns.V * (AV.transpose() * G.ldlt().solve(k_target - k_cmd));
     }
     // joint rates the stance allows (with both feet down the closed chain admits only n_j - 6 of them)
-    out.v_d = stance_rate_projector(model, data_, in.q, stance_feet) * v_d;
+    out.v_d = sk.P * v_d;
   }
   qd_prev_ = qd_j;
 

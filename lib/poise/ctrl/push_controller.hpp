@@ -78,8 +78,8 @@ struct ControllerOutput {
   Eigen::VectorXd tau;          ///< nv joint torques (base entries 0) [N m]
   Eigen::VectorXd v_d;          ///< n_j desired joint rates [rad/s]
   CentroidalMomentum momentum;  ///< at the input state
-  int rank = 0;                 ///< rank of J_h
-  double null_residual = 0.0;   ///< max |J_h V| [kg m]
+  int rank = 0;                 ///< rank of the stance-consistent J_s (momentum controller while active, else 0)
+  double null_residual = 0.0;   ///< max |J_s V| [kg m]
   bool friction_violation = false;  ///< |F_x| or |F_y| > mu N this step
   std::vector<double> ankle_a6;     ///< A6 torque of each stance foot's ankle-pitch joint [N m] (0 in flight)
   std::vector<int> stance;          ///< feet measured in contact (indices into feet)

@@ -74,10 +74,12 @@ std::string mjcf(const dyn::Model& model, const MjcfWorld* world) {
   os << "<mujoco model=\"" << model.name << "\">\n"
      << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\"/>\n"
      << "  <option gravity=\"" << vec(model.gravity_W) << "\" timestep=\"" << num(world ? world->timestep : 0.001)
-     << "\">\n"
+     << "\"" << (world ? " cone=\"elliptic\"" : "") << ">\n"
      << "    <flag contact=\"" << (world ? "enable" : "disable")
      << "\" limit=\"disable\" passive=\"disable\" frictionloss=\"disable\"/>\n"
      << "  </option>\n";
+  // contacts: the exact Coulomb cone (elliptic), as the statics link and the friction check use it, not
+  // MuJoCo's default pyramid (which also costs 4 instead of 3 constraint rows per contact)
   // room for every sole corner and a fall onto many parts; njmax sizes dense njmax^2 buffers, keep it small
   if (world) os << "  <size nconmax=\"150\" njmax=\"600\"/>\n";
   os << "  <worldbody>\n";
