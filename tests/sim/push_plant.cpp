@@ -158,3 +158,46 @@ TEST_CASE("poise-push/1: the six A8 scenarios load with the table's forces and i
     }
   }
 }
+
+namespace {
+sim::PushResult run_scaled(const std::string& name, ctrl::ControllerKind kind, double scale) {
+  sim::PushSpec spec = sim::read_push_spec_file(std::string(POISE_SOURCE_DIR) + "/examples/push/" + name + ".json");
+  spec.scenario.controller = kind;
+  spec.scenario.f_push_W *= scale;
+  spec.scenario.statics = false;
+  return sim::run_push(spec.scenario, false, true);
+}
+}  // namespace
+
+TEST_CASE("push recovery: every A8 stance stands unpushed, and the momentum controller recovers each A8 push scaled "
+          "to what this model can take", "[sim]") {
+  // The full A8 impulses exceed this model's capacity without a step (README "Push recovery": a rigid statue of
+  // the same robot falls at 0.6-0.7 of them, the capture bound M h omega_0 d / z_push is 0.4 of them); the
+  // fractions here are below each scenario's measured momentum capacity (`poise push --capacity`, bisection).
+  const std::vector<std::pair<std::string, double>> cases{
+      {"double_level_forward", 0.15}, {"double_level_backward", 0.25}, {"single_forward", 0.25},
+      {"single_backward", 0.025},     {"two_planes_forward", 0.10},    {"two_planes_backward", 0.40}};
+  for (const auto& [name, scale] : cases) {
+    INFO(name);
+    for (ctrl::ControllerKind k : {ctrl::ControllerKind::momentum, ctrl::ControllerKind::posture_hold,
+                                   ctrl::ControllerKind::capture_point}) {
+      INFO(ctrl::to_string(k));
+      const sim::PushResult still = run_scaled(name, k, 0.0);
+      CHECK(still.recovered);
+      CHECK(still.final_time > 2.99);
+    }
+    const sim::PushResult r = run_scaled(name, ctrl::ControllerKind::momentum, scale);
+    CHECK(r.recovered);
+    CHECK(r.final_time > 2.99);
+    CHECK(r.fall_reason.empty());
+  }
+}
+
+TEST_CASE("push recovery: the momentum controller keeps a push that posture hold loses (double stance, backward)",
+          "[sim]") {
+  // 0.28125 of the A8 impulse: the last bisection point both were run at (`poise push --capacity` resolution 1/64)
+  const sim::PushResult m = run_scaled("double_level_backward", ctrl::ControllerKind::momentum, 0.28125);
+  const sim::PushResult p = run_scaled("double_level_backward", ctrl::ControllerKind::posture_hold, 0.28125);
+  CHECK(m.recovered);
+  CHECK_FALSE(p.recovered);
+}

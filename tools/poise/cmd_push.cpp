@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/sim/push_scenario.hpp"
 #include "poise/sim/push_spec.hpp"
 #include "poise/sim/push_capacity.hpp"
@@ -148,11 +149,15 @@ void run(const Options& o) {
     if (ec) throw BadInput("--plot: cannot create directory '" + o.plot + "': " + ec.message());
   }
   if (o.capacity) {
-    if (o.directions < 1 || o.directions > 360) {
-      throw BadInput("--directions: expected 1..360, found " + std::to_string(o.directions));
+    if (o.directions < 1 || o.directions > poise::limits::max_push_directions) {
+      throw BadInput("--directions: expected 1.." + std::to_string(poise::limits::max_push_directions) + ", found " +
+                     std::to_string(o.directions));
     }
     unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads) : std::max(1u, std::thread::hardware_concurrency());
-    if (threads > 64) throw BadInput("--threads: expected 1..64, found " + std::to_string(threads));
+    if (threads > poise::limits::max_push_threads) {
+      throw BadInput("--threads: expected 1.." + std::to_string(poise::limits::max_push_threads) + ", found " +
+                     std::to_string(threads));
+    }
     const std::vector<ctrl::ControllerKind> kinds{ctrl::ControllerKind::momentum, ctrl::ControllerKind::posture_hold,
                                                   ctrl::ControllerKind::capture_point};
     const sim::PushCapacity cap = sim::push_capacity(sc, kinds, o.directions, threads, 7, [](int done, int total) {

@@ -67,4 +67,23 @@ inline constexpr std::size_t max_spline_points = 2000;
 /// Size of a CSV profile file (x,y rows) read by the spline builder [bytes].
 inline constexpr std::size_t max_csv_bytes = 1 << 20;
 
+/// Push experiments (spec poise-push/1, `poise push`):
+/// simulated time of one run, and the push's start and duration [s];
+inline constexpr double max_push_sim_duration = 60.0;
+/// plant steps of one run (duration / plant step);
+inline constexpr double max_push_plant_steps = 1e6;
+/// each component and the norm of the push force [N];
+inline constexpr double max_push_force = 1000.0;
+/// controller rate [Hz] (at most this many control steps per simulated second) and its lower bound;
+inline constexpr double max_push_control_rate = 10000.0;
+inline constexpr double min_push_control_rate = 10.0;
+/// steps of the kappa schedule, joints of the stance posture, characters of a string field;
+inline constexpr std::size_t max_push_kappa_steps = 100;
+inline constexpr std::size_t max_push_posture_joints = 64;
+inline constexpr std::size_t max_push_text = 4096;
+/// horizontal directions and worker threads of one --capacity run (each run there is cut to at most 1.6 s
+/// simulated, so a capacity run is bounded by directions x 3 controllers x (bisection + bracketing) runs).
+inline constexpr int max_push_directions = 360;
+inline constexpr unsigned max_push_threads = 64;
+
 }  // namespace poise::limits

@@ -48,7 +48,10 @@ struct KappaStep {
 /// Controller configuration (all gains of ch. 6 are configuration, A11).
 struct PushControlParams {
   CtcGains ctc;                                     ///< K_p, K_d
-  std::vector<KappaStep> kappa{{0.0, 3.2}};         ///< null-space gain schedule (A3), increasing t_from
+  /// null-space gain schedule (A3), increasing t_from. Off by default: the thesis gains (3.2 ... 5.5 rad/s) make a
+  /// persistent null-space rate reference that the posture PD balances only at abs(theta - theta_hold) = K_d kappa / K_p
+  /// (2.0 rad for kappa = 3.2), which collapses even the unpushed stance.
+  std::vector<KappaStep> kappa{{0.0, 0.0}};
   double clamp = 0.2;                               ///< box of the A4 clamp [kg m/s]
   double friction_margin = 0.15;                    ///< margin below mu N (A4) [N]
   double mu = 0.5;                                  ///< friction coefficient the check uses [-]

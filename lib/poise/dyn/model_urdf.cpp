@@ -108,7 +108,10 @@ Model read_urdf(const std::string& path, bool floating_base) {
   return read_urdf(path, floating_base, InertiaPolicy::physical);
 }
 
-Model read_urdf(const std::string& path, bool floating_base, InertiaPolicy policy) {
+namespace {
+
+Model read_urdf_impl(const std::string& path, bool floating_base, InertiaPolicy policy,
+                     std::vector<UrdfCollisionMesh>* meshes) {
   const std::string xml = read_input_file(path, "a readable URDF file");
   const std::size_t depth = xml_depth(xml, limits::max_xml_depth);
   if (depth > limits::max_xml_depth) {
@@ -196,6 +199,23 @@ Model read_urdf(const std::string& path, bool floating_base, InertiaPolicy polic
       S.s += in.mass * c;
       S.J += I_C + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
     }
+    if (meshes) {
+      for (const urdf::CollisionSharedPtr& c : ul->collision_array) {
+        if (!c || !c->geometry || c->geometry->type != urdf::Geometry::MESH) continue;
+        const auto& mesh = static_cast<const urdf::Mesh&>(*c->geometry);
+        const std::string where = "link " + ul->name + " collision";
+        finite_pose(where, c->origin);
+        finite(where + " mesh scale", {mesh.scale.x, mesh.scale.y, mesh.scale.z});
+        UrdfCollisionMesh m;
+        m.urdf_link = ul->name;
+        m.link = body;
+        m.filename = mesh.filename;
+        m.scale = vec(mesh.scale);
+        m.R_BM = R_BL * rotation(c->origin.rotation);
+        m.p_BM = p_BL + R_BL * vec(c->origin.position);
+        meshes->push_back(m);
+      }
+    }
     for (const urdf::JointSharedPtr& uj : ul->child_joints) {
       const urdf::LinkConstSharedPtr child = urdf->getLink(uj->child_link_name);
       if (!child) throw InputError(path, "joint " + uj->name, "a child link that exists", uj->child_link_name);
@@ -251,6 +271,20 @@ Model read_urdf(const std::string& path, bool floating_base, InertiaPolicy polic
   if (model.links.empty()) throw InputError(path, "robot", "at least one moving joint", "none");
   finalize(model);
   return model;
+}
+
+}  // namespace
+
+Model read_urdf(const std::string& path, bool floating_base, InertiaPolicy policy) {
+  return read_urdf_impl(path, floating_base, policy, nullptr);
+}
+
+
+std::vector<UrdfCollisionMesh> read_urdf_collision_meshes(const std::string& path, bool floating_base,
+                                                          InertiaPolicy policy) {
+  std::vector<UrdfCollisionMesh> meshes;
+  read_urdf_impl(path, floating_base, policy, &meshes);
+  return meshes;
 }
 
 }  // namespace poise::dyn

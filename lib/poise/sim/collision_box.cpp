@@ -7,10 +7,9 @@
 #include <iterator>
 #include <sstream>
 
-#include <Eigen/Geometry>
-#include <urdf_parser/urdf_parser.h>
 
 #include "poise/core/check.hpp"
+#include "poise/dyn/model_io.hpp"
 
 namespace poise::sim {
 
@@ -18,13 +17,6 @@ namespace {
 
 // at most this many triangles in one mesh (a foot mesh has about a thousand)
 constexpr std::uint64_t kMaxTriangles = 5'000'000;
-
-Eigen::Isometry3d transform(const urdf::Pose& p) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
-  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return T;
-}
 
 std::string directory_of(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -81,68 +73,42 @@ std::vector<Eigen::Vector3d> read_stl_vertices(const std::string& path) {
 
 std::vector<CollisionBox> collision_boxes_from_urdf(const std::string& urdf_path, const dyn::Model& model,
                                                     const std::vector<std::string>& links) {
-  urdf::ModelInterfaceSharedPtr urdf;
-  try {
-    urdf = urdf::parseURDFFile(urdf_path);
-  } catch (const std::exception& e) {
-    POISE_CHECK_ARG(false, urdf_path + ": " + e.what());
-  }
-  POISE_CHECK_ARG(urdf != nullptr, "cannot parse URDF " + urdf_path);
+  // dyn's reader: its XML pre-checks and the same merge of fixed joints into the moving bodies as `model`
+  // (inertia policy irrelevant here: the model itself was read under its own)
+  const std::vector<dyn::UrdfCollisionMesh> meshes = dyn::read_urdf_collision_meshes(
+      urdf_path, model.num_floating == 6, dyn::InertiaPolicy::allow_triangle_violation);
   std::vector<std::string> names = links;
   if (names.empty()) {
-    std::vector<urdf::LinkSharedPtr> all;
-    urdf->getLinks(all);
-    for (const auto& l : all) {
-      for (const urdf::CollisionSharedPtr& c : l->collision_array) {
-        if (c && c->geometry && c->geometry->type == urdf::Geometry::MESH) {
-          names.push_back(l->name);
-          break;
-        }
-      }
-    }
+    for (const dyn::UrdfCollisionMesh& m : meshes) names.push_back(m.urdf_link);
     std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
   }
-  std::vector<CollisionBox> soles;
+  std::vector<CollisionBox> boxes;
   for (const std::string& name : names) {
-    const urdf::LinkConstSharedPtr foot = urdf->getLink(name);
-    POISE_CHECK_ARG(foot != nullptr, "link '" + name + "' is not in " + urdf_path);
-    // follow fixed joints up to the moving joint whose child carries the foot
-    Eigen::Isometry3d T_BF = Eigen::Isometry3d::Identity();
-    urdf::LinkConstSharedPtr l = foot;
-    while (l->parent_joint && l->parent_joint->type == urdf::Joint::FIXED) {
-      T_BF = transform(l->parent_joint->parent_to_joint_origin_transform) * T_BF;
-      l = urdf->getLink(l->parent_joint->parent_link_name);
-    }
-    CollisionBox sole;
-    sole.urdf_link = name;
-    for (int i = 0; i < model.nv(); ++i) {
-      if (model.links[i].mass > 0.0 && (model.links[i].name == l->name || (!l->parent_joint && model.links[i].floating_base))) {
-        sole.link = i;
-      }
-    }
-    if (sole.link < 0 && links.empty()) continue;  // a part of a fixed base
-    POISE_CHECK_ARG(sole.link >= 0, "link '" + name + "': its moving body '" + l->name + "' is not in the model");
-    // the bounding box of all mesh collision elements of the foot
+    CollisionBox box;
+    box.urdf_link = name;
+    // the bounding box of all mesh collision elements of the link, in its carrying body's frame
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    int meshes = 0;
-    for (const urdf::CollisionSharedPtr& c : foot->collision_array) {
-      if (!c || !c->geometry || c->geometry->type != urdf::Geometry::MESH) continue;
-      const auto& mesh = static_cast<const urdf::Mesh&>(*c->geometry);
-      const Eigen::Isometry3d T = T_BF * transform(c->origin);
-      const Eigen::Vector3d s(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-      for (const Eigen::Vector3d& p : read_stl_vertices(resolve(urdf_path, mesh.filename))) {
-        const Eigen::Vector3d q = T * Eigen::Vector3d(p.cwiseProduct(s));
+    int count = 0;
+    for (const dyn::UrdfCollisionMesh& m : meshes) {
+      if (m.urdf_link != name) continue;
+      box.link = m.link;
+      for (const Eigen::Vector3d& p : read_stl_vertices(resolve(urdf_path, m.filename))) {
+        const Eigen::Vector3d q = m.R_BM * p.cwiseProduct(m.scale) + m.p_BM;
         lo = lo.cwiseMin(q);
         hi = hi.cwiseMax(q);
       }
-      ++meshes;
+      ++count;
     }
-    POISE_CHECK_ARG(meshes > 0, "link '" + name + "' has no mesh collision element in " + urdf_path);
-    sole.center_L = 0.5 * (lo + hi);
-    sole.half_L = 0.5 * (hi - lo);
-    soles.push_back(sole);
+    POISE_CHECK_ARG(count > 0, "link '" + name + "' is not a link with a mesh collision element of " + urdf_path);
+    if (box.link < 0 && links.empty()) continue;  // a part of a fixed base
+    POISE_CHECK_ARG(box.link >= 0 && box.link < model.nv() && model.links[box.link].mass > 0.0,
+                    "link '" + name + "': its moving body is not in the model");
+    box.center_L = 0.5 * (lo + hi);
+    box.half_L = 0.5 * (hi - lo);
+    boxes.push_back(box);
   }
-  return soles;
+  return boxes;
 }
 
 

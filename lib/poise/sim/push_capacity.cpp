@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "poise/core/check.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/ctrl/centroidal_momentum.hpp"
 
 namespace poise::sim {
@@ -33,8 +34,8 @@ bool recovers(PushScenario sc, ctrl::ControllerKind kind, double phi, double imp
 PushCapacity push_capacity(const PushScenario& sc, const std::vector<ctrl::ControllerKind>& controllers,
                            int directions, unsigned threads, int bisection_steps,
                            const std::function<void(int, int)>& progress) {
-  POISE_CHECK_ARG(directions >= 1 && directions <= 360, "1..360 directions");
-  POISE_CHECK_ARG(threads >= 1 && threads <= 64, "1..64 threads");
+  POISE_CHECK_ARG(directions >= 1 && directions <= limits::max_push_directions, "1..360 directions");
+  POISE_CHECK_ARG(threads >= 1 && threads <= limits::max_push_threads, "1..64 threads");
   POISE_CHECK_ARG(bisection_steps >= 0 && bisection_steps <= 30, "0..30 bisection steps");
   PushCapacity cap;
   cap.name = sc.name;

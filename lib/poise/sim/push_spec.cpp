@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/core/limits.hpp"
 #include "poise/dyn/model_io.hpp"
 
 namespace poise::sim {
@@ -16,13 +17,13 @@ namespace poise::sim {
 namespace {
 using nlohmann::json;
 
-// limits (README of the module): checked before the model is loaded or anything is simulated
-constexpr double kMaxDuration = 60.0;         // simulated time [s]
-constexpr double kMaxPlantSteps = 1e6;        // duration / plant step
-constexpr double kMaxForce = 1000.0;          // |push| [N]
-constexpr std::size_t kMaxKappaSteps = 100;
-constexpr std::size_t kMaxPosture = 64;
-constexpr std::size_t kMaxText = 4096;        // length of any string field
+// limits (core/limits.hpp, README of the module): checked before the model is loaded or anything is simulated
+constexpr double kMaxDuration = limits::max_push_sim_duration;
+constexpr double kMaxPlantSteps = limits::max_push_plant_steps;
+constexpr double kMaxForce = limits::max_push_force;
+constexpr std::size_t kMaxKappaSteps = limits::max_push_kappa_steps;
+constexpr std::size_t kMaxPosture = limits::max_push_posture_joints;
+constexpr std::size_t kMaxText = limits::max_push_text;
 
 std::string describe(const json& j) {
   if (j.is_string()) {
@@ -193,7 +194,7 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
   p.angular_gain = r.number(c, "angular_gain", "controller", 0.0, 0.0, 1.0);
   p.active_time = r.number(c, "active_time", "controller", 10.0, 0.0, 1e4);
   p.capture_gain = r.number(c, "capture_gain", "controller", 1.0, 0.0, 10.0);
-  const double rate = r.number(c, "rate", "controller", 240.0, 10.0, 10000.0);
+  const double rate = r.number(c, "rate", "controller", 240.0, limits::min_push_control_rate, limits::max_push_control_rate);
   p.control_period = 1.0 / rate;
 
   // push
