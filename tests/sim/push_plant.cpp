@@ -201,3 +201,48 @@ TEST_CASE("push recovery: the momentum controller keeps a push that posture hold
   CHECK(m.recovered);
   CHECK_FALSE(p.recovered);
 }
+
+namespace {
+// A rigid statue of the robot: stiff joint springs in the plant itself (50 N m/rad, 0.3 N m s/rad about the
+// initial posture, plant step 0.2 ms), no controller. Whether it stands says what the feet and the ground can
+// take at all, independent of any controller. Returns true when it stands for 3 s.
+bool statue_stands(const std::string& name, double scale) {
+  const sim::PushSpec spec = sim::read_push_spec_file(std::string(POISE_SOURCE_DIR) + "/examples/push/" + name + ".json");
+  const sim::PushScenario& sc = spec.scenario;
+  const sim::InitialStance st = sim::initial_stance(sc);
+  sim::MjcfWorld world;
+  world.timestep = 0.0002;
+  world.floor_friction = sc.ground_friction;
+  world.box = st.box;
+  world.soles = sc.soles;
+  world.parts = sc.parts;
+  sim::Plant plant(sc.model, world);
+  const int n = sc.model.nv();
+  plant.reset(st.q, Eigen::VectorXd::Zero(n));
+  dyn::Data data = dyn::make_data(sc.model);
+  for (int k = 0; k < 15000; ++k) {
+    const double t = k * world.timestep;
+    const Eigen::VectorXd q = plant.q(), qd = plant.qd();
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
+    tau.tail(n - 6) = -50.0 * (q - st.q).tail(n - 6) - 0.3 * qd.tail(n - 6);
+    const bool push = t >= sc.push_start && t < sc.push_start + sc.push_duration;
+    plant.step(tau, push ? Eigen::Vector3d(scale * sc.f_push_W) : Eigen::Vector3d::Zero());
+    dyn::forward_kinematics(sc.model, data, plant.q());
+    if (data.R_WL[5](2, 2) < std::cos(sc.fall_tilt)) return false;
+    for (const sim::PlantContact& c : plant.contacts()) {
+      if (c.sole < 0) return false;
+    }
+  }
+  return plant.warnings() == 0;
+}
+}  // namespace
+
+TEST_CASE("push recovery: a rigid statue of the robot falls under the full A8 double-stance pushes", "[sim]") {
+  // the physical reference for README "Push recovery": the capture bound M h omega_0 d / z_push (LIPM, the push
+  // at the base CoM height z_push = 0.292 m, d = CoM-to-edge distance along the push) is 0.45 N s forward and
+  // 0.32 N s backward, against A8's 1.057 and 0.822 N s
+  CHECK_FALSE(statue_stands("double_level_forward", 1.0));
+  CHECK_FALSE(statue_stands("double_level_backward", 1.0));
+  CHECK(statue_stands("double_level_forward", 0.5));
+  CHECK(statue_stands("double_level_backward", 0.5));
+}

@@ -3,16 +3,22 @@
 // dynamics quantities). Sensors: joint and base positions/rates (q, qd) and the measured contact forces of the
 // soles (their points and forces in W: force plates / foot F/T sensors).
 //
-//  - momentum (thesis ch. 6): desired total linear momentum L_d = 0 through the analytic J_h,
-//      theta-dot_d = -J_h^+ (b - L_d) + kappa(t) v_k                                
+//  - momentum (thesis ch. 6): desired total linear momentum L_d = 0,
+//      theta-dot_d = -J_s^+ (b_res - L_d) + kappa(t) v_k                              
 //    with v_k the null-space basis vector (SVD, both signs tried) nearest the previous joint rate; the box
-//    "QP" of A4 in closed form X* = clip(Y J_h theta-dot, +-clamp) and v_d = theta-dot_d - J_h^+ [X*; 0];
+//    "QP" of A4 in closed form X* = clip(Y J_s theta-dot, +-clamp) and v_d = theta-dot_d - J_s^+ [X*; 0];
 //    the friction check (A4) as a cap: on an axis where |F_a| > mu N, the commanded momentum may change by at
-//    most (mu N - margin) per second on that axis; an angular-momentum term in the null space of J_h (a
+//    most (mu N - margin) per second on that axis; an angular-momentum term in the null space of J_s (a
 //    stand-in, Lee & Goswami 2012 form k-dot_d = Gamma (k_d - k) with k_d = 0: the thesis' own is not
 //    recoverable); v_d projected onto the joint rates the stance feet allow (a rate reference the closed
 //    chain cannot follow only makes the CTC fight the ground); then CTC (A5) holding the posture of the push
 //    start, v_d as the rate reference, v_d = 0 after `active_time`.
+//    Deviations from A2-A4, both measured (README "Push recovery"): (1) J_s = J_h + A_b B, not the A-2 J_h
+//    alone: with feet on the ground the base rates follow from the joint rates (qd_b = B theta-dot), so A-1's b
+//    is not independent of theta-dot, and -J_h^+ b asks the joints to cancel base momentum they produce
+//    themselves (that controller recovered less than posture hold in 5 of the 6 A8 directions); b_res =
+//    L - J_s theta-dot is what the stance kinematics do not explain (a sliding sole); J_s = J_h without stance.
+//    (2) kappa = 0 by default (see PushControlParams::kappa).
 //  - posture_hold: the same CTC with v_d = 0 (baseline).
 //  - capture_point: posture-hold CTC plus ankle torques that move each stance foot's centre of pressure
 //    toward the instantaneous capture point xi = c + v_c / omega_0, omega_0 = sqrt(g / c_z) (ankle strategy).
