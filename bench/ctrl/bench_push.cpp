@@ -1,4 +1,4 @@
-// Push recovery: a whole 5 s scenario (real-time factor = simulated s / wall s), one controller step against one
+// Push recovery: a whole 5 s scenario (real-time factor = simulated s / CPU s), one controller step against one
 // mj_step of the plant in the same state, in the same process. Scenario: examples/push/double_level_forward with
 // the push scaled to 10 % (so that the 5 s are simulated to the end), posture hold and momentum controllers.
 #include <benchmark/benchmark.h>
