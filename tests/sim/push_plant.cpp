@@ -175,8 +175,8 @@ TEST_CASE("push recovery: every A8 stance stands unpushed, and the momentum cont
   // the same robot falls at 0.6-0.7 of them, the capture bound M h omega_0 d / z_push is 0.4 of them); the
   // fractions here are below each scenario's measured momentum capacity (`poise push --capacity`, bisection).
   const std::vector<std::pair<std::string, double>> cases{
-      {"double_level_forward", 0.15}, {"double_level_backward", 0.25}, {"single_forward", 0.25},
-      {"single_backward", 0.025},     {"two_planes_forward", 0.10},    {"two_planes_backward", 0.40}};
+      {"double_level_forward", 0.25}, {"double_level_backward", 0.25}, {"single_forward", 0.25},
+      {"single_backward", 0.025},     {"two_planes_forward", 0.15},    {"two_planes_backward", 1.0}};
   for (const auto& [name, scale] : cases) {
     INFO(name);
     for (ctrl::ControllerKind k : {ctrl::ControllerKind::momentum, ctrl::ControllerKind::posture_hold,
@@ -193,12 +193,12 @@ TEST_CASE("push recovery: every A8 stance stands unpushed, and the momentum cont
   }
 }
 
-TEST_CASE("push recovery: the momentum controller keeps a push that posture hold loses (double stance, backward)",
-          "[sim]") {
-  // 0.28125 of the A8 impulse: the last bisection point both were run at (`poise push --capacity` resolution 1/64)
-  const sim::PushResult m = run_scaled("double_level_backward", ctrl::ControllerKind::momentum, 0.28125);
-  const sim::PushResult p = run_scaled("double_level_backward", ctrl::ControllerKind::posture_hold, 0.28125);
+TEST_CASE("push recovery: the one A8 push within the capture bound (two planes, backward): the momentum "
+          "controller recovers it, posture hold falls", "[sim]") {
+  const sim::PushResult m = run_scaled("two_planes_backward", ctrl::ControllerKind::momentum, 1.0);
+  const sim::PushResult p = run_scaled("two_planes_backward", ctrl::ControllerKind::posture_hold, 1.0);
   CHECK(m.recovered);
+  CHECK(m.recovery_time > 0.0);
   CHECK_FALSE(p.recovered);
 }
 
