@@ -2,9 +2,11 @@
 // same verdicts as the osculating circles given by hand, CSV profiles, and bad input.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
+#include "poise/geom/exact_input.hpp"
 #include "poise/io/scene_reader.hpp"
 #include "poise/io/scene_writer.hpp"
 #include "poise/io/stance_builder.hpp"
@@ -229,4 +231,178 @@ TEST_CASE("scene reader: a side given by its centre of curvature (generic side d
                                  "k.json");
   CHECK(k.scene.contacts.at(0).body.rho == FT(1) / FT(5));
   CHECK(k.scene.contacts.at(0).ground.rho == FT(-1));
+}
+
+namespace {
+// a V valley |legs| = 5 with a fillet of radius 2 at its bottom: tan(φ/2) = 3/4 (cos φ = 7/25), centre (0, 5/2),
+// bottom point (0, 1/2) at t = tan(φ/4)/tan(φ/2) = (1/3)/(3/4) = 4/9; an arc foot of radius 1 there, and a point
+// foot on the right leg
+const char* kFilletValley =
+    "\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2]},"
+    "\"feet\": [{\"id\": \"W\", \"type\": \"arc\", \"radius\": 1, \"vertex\": 1, \"t\": \"4/9\", \"friction\": 0.5}]";
+}  // namespace
+
+TEST_CASE("curve builders: polyline with a fillet, against closed forms and the same circle given by hand",
+          "[io][curves]") {
+  io::BuiltScene b = build(kFilletValley);
+  REQUIRE(b.read.scene.contacts.size() == 1);
+  const stability::Contact& c = b.read.scene.contacts[0];
+  CHECK(c.p_WC == Point2(0, FT(1) / FT(2)));
+  CHECK(c.n_W == Vector2(0, 1));
+  REQUIRE(c.ground.is_arc());
+  CHECK(stability::arc_rho(c, c.ground) == FT(2));  // concave ground of radius 2
+  CHECK(stability::arc_rho(c, c.body) == FT(1));
+  REQUIRE(b.geometry.terrain.size() == 1);
+  CHECK(b.geometry.terrain[0].points.size() > 10);  // the legs and the sampled fillet
+  // rolling a disc of radius 1 in a circular valley of radius 2: stable iff the CG is less than
+  // 1/(k_m − k_f) = 1/(1 − 1/2) = 2 above the contact (closed form); the same contact given as a circle piece
+  stability::Scene hand = io::read_scene_with_builders_string(R"({"format": "poise-scene/1",
+    "terrain": {"type": "circle", "center": [0, 2.5], "radius": 2, "side": "valley"},
+    "feet": [{"id": "W", "type": "arc", "radius": 1, "tilt_deg": 0, "friction": 0.5}]})", "hand.json").read.scene;
+  for (const auto& [G, want] : {std::pair{Point2(0, 2), stability::Stability::Stable},
+                                std::pair{Point2(0, 3), stability::Stability::Unstable},
+                                std::pair{Point2(FT(1) / FT(10), FT(3) / FT(2)), stability::Stability::None}}) {
+    auto v1 = stability::stability_at(b.read.scene, G);
+    auto v2 = stability::stability_at(hand, G);
+    CHECK(v1.stability == want);
+    CHECK(v2.stability == want);
+    if (want != stability::Stability::None) {
+      REQUIRE(v1.s_lim_minus_s);
+      CHECK(*v1.s_lim_minus_s == FT(5) / FT(2) - G.y());
+      REQUIRE(v1.modes.size() == v2.modes.size());
+      for (std::size_t i = 0; i < v1.modes.size(); ++i) {
+        CHECK(v1.modes[i].key == v2.modes[i].key);
+        CHECK(v1.modes[i].J_g_W == v2.modes[i].J_g_W);
+      }
+    }
+  }
+  // two point feet on the legs: the left normal of each leg, exact points
+  io::BuiltScene legs = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": -2}, {\"type\": \"point\", \"x\": 2}]");
+  REQUIRE(legs.read.scene.contacts.size() == 2);
+  CHECK(legs.read.scene.contacts[1].p_WC == Point2(2, FT(3) / FT(2)));
+  CHECK(legs.read.scene.contacts[1].n_W == Vector2(-3, 4));
+  CHECK(legs.read.scene.contacts[1].ground.is_line());
+  CHECK(legs.read.notes.empty());
+}
+
+TEST_CASE("curve builders: a fillet between legs of irrational length says it is rounded; bad polylines",
+          "[io][curves]") {
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 1], [0, 0], [1, 1]], \"fillets\": [\"1/2\"]},"
+      "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": \"1/2\"}]");
+  CHECK(any_note_contains(b, "fillet at vertex 1: a leg has irrational length"));
+  CHECK(any_note_contains(b, "contacts on it are exact for that circle"));
+  const stability::Contact& c = b.read.scene.contacts[0];
+  REQUIRE(c.ground.is_arc());
+  CHECK(stability::arc_rho(c, c.ground) == FT(1) / FT(2));
+  auto err = [&](const std::string& body, const std::string& what) {
+    try {
+      build(body);
+      FAIL("no error for " << body);
+    } catch (const poise::InputError& e) {
+      CHECK_THAT(e.what(), Catch::Contains(what));
+    }
+  };
+  const std::string piece = "\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2]},";
+  err(piece + "\"feet\": [{\"type\": \"point\", \"x\": \"-1/2\"}]", "feet[0].x: expected an abscissa on a straight leg");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"x\": \"-6/5\"}]", "the curvature jumps there");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": 1}]", "feet[0].t");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"vertex\": 2, \"t\": 0.5}]", "feet[0].vertex");
+  err(piece + "\"feet\": [{\"type\": \"point\", \"x\": 1, \"vertex\": 1}]", "exactly one of x");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [2, 3]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "terrain.fillets: expected one fillet radius");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]], \"fillets\": [20]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "fillets that fit on their legs");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[0, 3], [0, 0], [4, 3]]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "strictly increasing");
+  err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]]},"
+      "\"feet\": [{\"type\": \"point\", \"x\": 0}]", "sharp vertex");
+}
+
+TEST_CASE("scene writer: centre-form sides are written as v1 radius + side where the radius is rational",
+          "[io][curves]") {
+  // a body arc given by its centre (0, 1/4) over the contact (0, 0) with n = (0, 2): σ = 1/8, ρ = σ|n| = 1/4;
+  // a second contact with n = (1, 1) (|n| = √2) keeps the centre form
+  stability::Scene s = io::read_scene_string(R"({"format": "poise-scene/1", "contacts": [
+    {"id": "a", "point": [0, 0], "normal": [0, 2], "body": {"shape": "arc", "centre": [0, "1/4"]}, "ground": {"shape": "line"}},
+    {"id": "b", "point": [1, 0], "normal": [1, 1], "body": {"shape": "arc", "centre": ["5/4", "1/4"]}, "ground": {"shape": "line"}}]})",
+                                             "w.json").scene;
+  const std::string out = io::scene_to_json(s);
+  CHECK_THAT(out, Catch::Contains("\"radius\": \"1/4\"") && Catch::Contains("\"side\": \"convex\""));
+  CHECK(out.find("\"centre\"") == out.rfind("\"centre\""));  // exactly one centre-form side left
+  stability::Scene back = io::read_scene_string(out, "back.json").scene;
+  CHECK(stability::arc_rho(back.contacts[0], back.contacts[0].body) == FT(1) / FT(4));
+  CHECK(*back.contacts[1].body.sigma == FT(1) / FT(4));
+}
+
+TEST_CASE("curve builders: a tangency at an irrational root says where the sole touches, with a certified bound",
+          "[io][curves]") {
+  // sole y = x² + x³ in F, upright, on an incline of slope 3/4: p'(x) = 2x + 3x² = 3/4 has the root
+  // x* = (−2 + √(4 + 9))/6 = (√13 − 2)/6 (closed form, irrational)
+  io::BuiltScene t = build(
+      "\"terrain\": {\"type\": \"incline\", \"rise\": 3, \"run\": 4}, \"feet\": [{\"id\": \"s\", \"type\": \"polynomial\", "
+      "\"coefficients\": [0, 0, 1, 1], \"from\": -0.3, \"to\": 0.5, \"x\": 0, \"tangency\": true}]");
+  CHECK(any_note_contains(t, "foot s: the tangent sole point is a root of a higher-degree equation; the sole touches "
+                             "instead at the rational x = "));
+  CHECK(any_note_contains(t, "certified within 1e-12 m of the exact tangent point"));
+  // the placed geometry is the one the note names: the body side is the sole's osculating circle at that x
+  std::string xs;
+  for (const auto& n : t.read.notes) {
+    auto a = n.find("rational x = ");
+    if (a != std::string::npos) xs = n.substr(a + 13, n.find(' ', a + 13) - a - 13);
+  }
+  auto xr = geom::parse_exact(xs);
+  REQUIRE(xr);
+  const long double xstar = (std::sqrt(13.0L) - 2) / 6;
+  CHECK(std::fabs(static_cast<long double>(geom::to_double(*xr)) - xstar) < 1e-12L);
+  const FT p1 = 2 * *xr + 3 * *xr * *xr, p2 = 2 + 6 * *xr;
+  // radius of curvature (1 + p'²)^{3/2}/p'' of the named point
+  const auto& c = t.read.scene.contacts.at(0);
+  CHECK(geom::to_double(stability::arc_rho(c, c.body)) ==
+        Approx(std::pow(1 + geom::to_double(p1 * p1), 1.5) / geom::to_double(p2)).epsilon(1e-12));
+}
+
+TEST_CASE("curve builders: the examples in examples/curves read without warnings", "[io][curves]") {
+  const std::string dir = std::string(POISE_SOURCE_DIR) + "/examples/curves/";
+  for (const char* name : {"ellipse_soles_sinusoid", "rock_profile_biped", "elliptic_wheel_parabolic_valley",
+                           "thesis_curved_ground_ellipse", "filleted_curb_biped"}) {
+    INFO(name);
+    io::BuiltScene b = io::read_scene_with_builders_file(dir + name + ".json");
+    CHECK(b.read.warnings.empty());
+    CHECK_FALSE(b.read.scene.contacts.empty());
+    CHECK(b.read.scene.p_WG);
+  }
+  // the curb: the elliptical sole (a = 0.12, b = 0.05) upright on the flat leg touches at its bottom vertex,
+  // radius a²/b = 0.288 (closed form); the arc foot of radius 0.06 on the convex fillet of radius 0.1
+  io::BuiltScene c = io::read_scene_with_builders_file(dir + "filleted_curb_biped.json");
+  const auto& L = c.read.scene.contacts.at(0);
+  CHECK(L.p_WC == Point2(FT(-35) / FT(100), 0));
+  CHECK(stability::arc_rho(L, L.body) == FT(288) / FT(1000));
+  CHECK(L.ground.is_line());
+  const auto& R = c.read.scene.contacts.at(1);
+  CHECK(stability::arc_rho(R, R.body) == FT(6) / FT(100));
+  CHECK(stability::arc_rho(R, R.ground) == FT(-1) / FT(10));
+  CHECK(c.read.notes.empty());  // legs of rational length, an exact tangency and an exact rotation
+}
+
+TEST_CASE("curve builders: numbers beyond double range give a scene or an input error, nothing else",
+          "[io][curves]") {
+  for (const std::string& body :
+       {std::string("\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, \"1e300\"], [0, 0], [1, \"1e-300\"]], "
+                    "\"fillets\": [\"1e-320\"]}, \"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": 0.5}]"),
+        std::string("\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, \"1e400\"], [0, 0], [\"1e-400\", 1]], "
+                    "\"fillets\": [1]}, \"feet\": [{\"type\": \"point\", \"x\": -0.5}]"),
+        std::string("\"terrain\": {\"type\": \"incline\", \"rise\": 1, \"run\": 2}, \"feet\": [{\"type\": \"ellipse\", "
+                    "\"semi_axes\": [\"1e-390\", \"1e390\"], \"x\": 0, \"tangency\": true}]"),
+        std::string("\"terrain\": {\"type\": \"incline\", \"rise\": 1, \"run\": 2}, \"feet\": [{\"type\": \"polynomial\", "
+                    "\"coefficients\": [0, 0, \"1e390\", 1], \"from\": \"-1e-390\", \"to\": \"1e390\", \"x\": 0, "
+                    "\"tangency\": true}]")}) {
+    INFO(body);
+    try {
+      build(body);
+    } catch (const poise::InputError&) {
+    }
+  }
 }

@@ -1,6 +1,7 @@
 #include "poise/io/curve_builders.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -162,7 +163,9 @@ gc::PolynomialGraph read_polynomial(JsonChecker& j, const JsonValue& v, const st
 std::vector<Point2> exact_points(const std::vector<gc::Sample>& s) {
   std::vector<Point2> out;
   for (const auto& q : s) {
-    out.emplace_back(FT(q[0]), FT(q[1]));  // FT(double) is exact: drawing only
+    if (std::isfinite(q[0]) && std::isfinite(q[1])) {
+      out.emplace_back(FT(q[0]), FT(q[1]));  // FT(double) is exact: drawing only (beyond double range: not drawn)
+    }
   }
   return out;
 }
@@ -193,6 +196,27 @@ Vector2 aligning_rotation(const Vector2& a, const Vector2& b, bool& exact) {
   exact = false;
   const double phi = std::atan2(geom::to_double(s), geom::to_double(c));
   return geom::unit_vector_from_deg(FT(phi * 180.0 / kPi));
+}
+
+FT geom_pow10(int k) {
+  FT p(1);
+  for (int i = 0; i < k; ++i) {
+    p *= FT(10);
+  }
+  return p;
+}
+
+// (10^−k)², the squared sine bound of a certified angle
+FT bound_sq(int k) {
+  const FT e = FT(1) / geom_pow10(k);
+  return e * e;
+}
+
+// the angle of a direction in degrees, for people
+std::string decimal_deg(const Vector2& u) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", std::atan2(geom::to_double(u.y()), geom::to_double(u.x())) * 180.0 / kPi);
+  return buf;
 }
 
 Vector2 rotate(const Vector2& R, const Vector2& v) {
@@ -231,7 +255,7 @@ std::optional<double> first_root(F f, double a, double b) {
 
 
 bool is_curve_piece_type(const std::string& t) {
-  return t == "polynomial" || t == "spline" || t == "conic" || t == "ellipse";
+  return t == "polynomial" || t == "spline" || t == "conic" || t == "ellipse" || t == "polyline";
 }
 
 bool is_curve_sole_type(const std::string& t) { return t == "ellipse" || t == "polynomial" || t == "spline"; }
@@ -266,6 +290,48 @@ std::shared_ptr<const CurveTerrain> read_curve_piece(JsonChecker& j, const JsonV
                       join(path, "weight"));
     t->conic = checked(j, cp, "non-collinear control points", [&] { return gc::make_conic_bezier(p0, p1, p2, w); });
     draw.points = exact_points(gc::sample(t->conic, kSamples));
+  } else if (type == "polyline") {
+    j.warn_unknown(v, path, {"id", "type", "points", "fillets"});
+    t->kind = CurveTerrain::Kind::Polyline;
+    std::string pp = join(path, "points");
+    const JsonValue& pv = j.require(v, path, "points", "[[x, y], ...]: 2 or more vertices, x increasing");
+    if (pv.kind != Kind::Array || pv.items.size() < 2 || pv.items.size() > limits::max_spline_points) {
+      j.fail(pp, "an array of 2 to " + std::to_string(limits::max_spline_points) + " points [x, y]",
+             pv.kind == Kind::Array ? std::to_string(pv.items.size()) + " points" : describe_json(pv));
+    }
+    std::vector<Point2> pts;
+    for (std::size_t i = 0; i < pv.items.size(); ++i) {
+      pts.push_back(j.point(pv.items[i], index(pp, i)));
+    }
+    std::vector<FT> radii(pts.size() - 2, FT(0));
+    std::string fp = join(path, "fillets");
+    if (const JsonValue* fv = v.find("fillets")) {
+      if (fv->kind != Kind::Array || fv->items.size() != radii.size()) {
+        j.fail(fp, "one fillet radius >= 0 per interior vertex (" + std::to_string(radii.size()) + " numbers)",
+               fv->kind == Kind::Array ? std::to_string(fv->items.size()) + " items" : describe_json(*fv));
+      }
+      for (std::size_t i = 0; i < radii.size(); ++i) {
+        radii[i] = j.number(fv->items[i], index(fp, i));
+        if (CGAL::is_negative(radii[i])) {
+          j.fail(index(fp, i), "a radius >= 0 (0: a sharp vertex)", describe_json(fv->items[i]));
+        }
+      }
+    }
+    t->polyline = checked(j, v.find("fillets") ? fp : pp,
+                          "vertices with x strictly increasing and fillets that fit on their legs",
+                          [&] { return gc::make_fillet_polyline(pts, radii); });
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      const gc::Fillet& f = t->polyline.fillets[i];
+      if (CGAL::is_positive(f.radius) && !f.exact) {
+        j.note(index(fp, i - 1),
+               "piece " + draw.id + ", fillet at vertex " + std::to_string(i) + ": a leg has irrational length, so "
+               "the legs' directions are rounded to rational unit vectors within 2e-15 rad and the fillet (radius " +
+               geom::to_rational_string(f.radius) + ", centre (" + geom::to_decimal_string(f.centre.x()) + ", " +
+               geom::to_decimal_string(f.centre.y()) + ")) is tangent to the legs so turned about the vertex; "
+               "contacts on it are exact for that circle");
+      }
+    }
+    draw.points = exact_points(gc::sample(t->polyline, 32));
   } else {
     POISE_ASSERT(type == "ellipse");
     j.warn_unknown(v, path, {"id", "type", "center", "semi_axes", "side"});
@@ -297,6 +363,41 @@ GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const Json
       }
     }
   };
+  if (t.kind == CurveTerrain::Kind::Polyline) {
+    forbid({"at_deg", "step", "tilt_deg"});
+    const JsonValue* xv = v.find("x");
+    const JsonValue* kv = v.find("vertex");
+    if ((xv != nullptr) == (kv != nullptr)) {
+      j.fail(join(path, "x"), "exactly one of x (on a straight leg) and vertex with t (on that vertex's fillet)",
+             xv ? "both" : "neither");
+    }
+    gc::GroundPoint q;
+    if (xv) {
+      if (v.find("t")) {
+        j.fail(join(path, "t"), "t only with vertex (the fillet parameter)", describe_json(*v.find("t")));
+      }
+      FT x = j.number(*xv, join(path, "x"));
+      q = checked(j, join(path, "x"), "an abscissa on a straight leg of the polyline", [&] { return gc::at_x(t.polyline, x); });
+    } else {
+      FT k = j.number(*kv, join(path, "vertex"));
+      const std::size_t n = t.polyline.points.size();
+      if (!geom::is_integer(k) || k < FT(1) || !(k < FT(static_cast<long>(n) - 1)) ||
+          !CGAL::is_positive(t.polyline.fillets[static_cast<std::size_t>(geom::to_double(k))].radius)) {
+        j.fail(join(path, "vertex"), "the index of an interior vertex with a fillet (1 to " + std::to_string(n - 2) + ")",
+               describe_json(*kv));
+      }
+      FT s = j.number(j.require(v, path, "t", "a number in (0, 1) (the position along the fillet)"), join(path, "t"));
+      q = checked(j, join(path, "t"), "a fillet parameter t in (0, 1) (its ends are the tangent points)",
+                  [&] { return gc::on_fillet(t.polyline, static_cast<std::size_t>(geom::to_double(k)), s); });
+    }
+    GroundPlacement g;
+    g.p_W = q.p;
+    g.n_W = q.n;
+    // on a fillet |n| = 1: concave (centre on the body side) ρ = +r, convex ρ = −r
+    g.ground = !q.centre ? stability::Curve::line()
+                         : stability::Curve::arc(CGAL::is_positive((*q.centre - q.p) * q.n) ? q.radius : -q.radius);
+    return g;
+  }
   if (t.kind == CurveTerrain::Kind::Polynomial || t.kind == CurveTerrain::Kind::Spline) {
     forbid({"t", "at_deg", "step", "tilt_deg"});
     std::string xp = join(path, "x");
@@ -410,8 +511,15 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
       } else {
         u = geom::unit_vector_from_deg(
             FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
-        j.note(join(path, "tangency"), "foot " + f.id + ": the tangent sole point is a rational point within 1e-14 rad "
-                                       "(ellipse angle) of the exact tangency");
+        // certificate: the angle between u and the exact direction d is below 1e-14 rad (sin² < 1e-28, same side)
+        if (!(CGAL::is_positive(u * d) && geom::cross(u, d) * geom::cross(u, d) < bound_sq(14) * d.squared_length())) {
+          j.fail(join(path, "tangency"), "a tangent sole point within 1e-14 rad of the exact one (doubles suffice)",
+                 "a sole or normal beyond double range (give sole_t instead)");
+        }
+        j.note(join(path, "tangency"),
+               "foot " + f.id + ": the exact tangent sole point is irrational; the sole touches instead at the rational "
+               "ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " + geom::to_rational_string(u.y()) +
+               ") (ellipse angle " + decimal_deg(u) + " deg), certified within 1e-14 rad of the exact tangency");
       }
       sj = gc::jet_at(e, u);
     } else {
@@ -419,16 +527,49 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
         j.fail(join(path, "tangency"), "a terrain normal the sole can face (pointing up in the foot frame)",
                "a sole normal that would point up");
       }
+      if (!std::isfinite(geom::to_double(glo)) || !std::isfinite(geom::to_double(ghi))) {
+        j.fail(join(path, "tangency"), "a sole whose extent is within double range (the tangent point is searched "
+                                       "in doubles)", "[" + geom::to_decimal_string(glo) + ", " +
+                                       geom::to_decimal_string(ghi) + "] (give sole_x instead)");
+      }
       const double s = geom::to_double(-m.x() / m.y());  // p'(x) = −m_x/m_y
-      auto f1 = [&](double x) { return geom::to_double(graph_jet(FT(x)).d1.y()) - s; };
+      auto f1 = [&](double x) {
+        return std::isfinite(x) ? geom::to_double(graph_jet(FT(x)).d1.y()) - s : std::nan("");
+      };
       std::optional<double> x = first_root(f1, geom::to_double(glo), geom::to_double(ghi));
-      if (!x) {
+      if (!x || !std::isfinite(*x)) {
         j.fail(join(path, "tangency"), "a sole point whose normal matches the terrain's",
                "none on [" + geom::to_decimal_string(glo) + ", " + geom::to_decimal_string(ghi) + "]");
       }
       FT xr = CGAL::min(ghi, CGAL::max(glo, FT(*x)));
-      j.note(join(path, "tangency"), "foot " + f.id + ": the tangent sole point x = " + geom::to_rational_string(xr) +
-                                     " (foot frame) is a rational within 1e-12 m of the exact tangency");
+      // certificate: p'(x) − s (exact, s = −m_x/m_y) changes sign on [xr − e, xr + e] (clipped to the sole), so the
+      // exact tangent point lies within e of xr; the smallest e of 1e-12, 1e-9, 1e-6 m that brackets it is stated
+      const FT sx = -m.x() / m.y();
+      auto f1x = [&](const FT& x0) { return graph_jet(x0).d1.y() - sx; };
+      std::string within;
+      if (CGAL::is_zero(f1x(xr))) {
+        within = "exactly at the tangency";
+      } else {
+        for (int k : {12, 9, 6}) {
+          const FT e = FT(1) / geom_pow10(k);
+          const FT a = CGAL::max(glo, xr - e), b = CGAL::min(ghi, xr + e);
+          if (CGAL::sign(f1x(a)) != CGAL::sign(f1x(b))) {
+            within = "certified within 1e-" + std::to_string(k) + " m of the exact tangent point";
+            break;
+          }
+        }
+      }
+      if (within.empty()) {
+        j.fail(join(path, "tangency"), "a sole point whose normal matches the terrain's at a simple root",
+               "no certified root near x = " + geom::to_decimal_string(xr) + " (give sole_x instead)");
+      }
+      j.note(join(path, "tangency"),
+             within == "exactly at the tangency"
+                 ? "foot " + f.id + ": the tangent sole point x = " + geom::to_rational_string(xr) +
+                       " (foot frame) is exact (a rational root)"
+                 : "foot " + f.id + ": the tangent sole point is a root of a higher-degree equation; the sole touches "
+                   "instead at the rational x = " + geom::to_rational_string(xr) + " (foot frame, " +
+                   geom::to_decimal_string(xr) + " m), " + within);
       sj = graph_jet(xr);
     }
   } else if (type == "ellipse") {
@@ -464,12 +605,23 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
   // the pose: R aligns the sole's inward normal N_F with the terrain normal n; S_F lands on the contact point
   bool exact = false;
   const Vector2 R = aligning_rotation(so.normal_left, g.n_W, exact);
-  if (!exact) {
-    j.note(path, "foot " + f.id + ": the foot's rotation is a rational rotation within 1e-14 rad of the one aligning "
-                 "the sole normal with the terrain normal; the contact uses the terrain normal and the sole's centre "
-                 "of curvature projected on it (the analysis is exact for that osculating circle)");
-  }
   const Vector2 p_WF = (g.p_W - CGAL::ORIGIN) - rotate(R, so.p - CGAL::ORIGIN);
+  if (!exact) {
+    // certificate: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
+    const Vector2 a = rotate(R, so.normal_left);
+    if (!(CGAL::is_positive(a * g.n_W) &&
+          geom::cross(a, g.n_W) * geom::cross(a, g.n_W) < bound_sq(14) * a.squared_length() * g.n_W.squared_length())) {
+      j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
+             "a sole or normal beyond double range");
+    }
+    j.note(path, "foot " + f.id + ": the rotation aligning the sole normal with the terrain normal is irrational; the "
+                 "foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
+                 geom::to_decimal_string(p_WF.y()) + ") m rotated by the rational rotation (cos, sin) = (" +
+                 geom::to_rational_string(R.x()) + ", " + geom::to_rational_string(R.y()) + ") (" + decimal_deg(R) +
+                 " deg), certified within 1e-14 rad of it; the contact keeps the terrain's point and normal and the "
+                 "sole's centre of curvature projected on that normal (the analysis is exact for that osculating "
+                 "circle)");
+  }
   f.centre_W = CGAL::ORIGIN + p_WF;
   stability::Curve body = stability::Curve::line();
   if (so.centre) {
