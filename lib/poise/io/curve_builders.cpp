@@ -28,7 +28,7 @@ constexpr int kSamples = 240;
 
 // library checks (poise::InvalidArgument) become bad-input errors at the JSON path
 template <class F>
-auto checked(JsonChecker& j, const std::string& path, const std::string& expected, F&& f) -> decltype(f()) {
+auto checked(const Diagnostics& j, const std::string& path, const std::string& expected, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const InvalidArgument& e) {
@@ -237,24 +237,19 @@ bool is_curve_piece_type(const std::string& t) {
 bool is_curve_sole_type(const std::string& t) { return t == "ellipse" || t == "polynomial" || t == "spline"; }
 
 
-std::shared_ptr<const CurveTerrain> read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path,
-                                                     TerrainPiece& draw) {
-  auto t = std::make_shared<CurveTerrain>();
-  const std::string& type = draw.type;
-  draw.kind = TerrainPiece::Kind::Polyline;
+CurveTerrain read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& type) {
+  CurveTerrain t;
   if (type == "polynomial") {
     j.warn_unknown(v, path, {"id", "type", "coefficients", "from", "to"});
-    t->kind = CurveTerrain::Kind::Polynomial;
-    t->polynomial = read_polynomial(j, v, path);
-    draw.points = exact_points(gc::sample(t->polynomial, kSamples));
+    t.kind = CurveTerrain::Kind::Polynomial;
+    t.polynomial = read_polynomial(j, v, path);
   } else if (type == "spline") {
     j.warn_unknown(v, path, {"id", "type", "points", "csv", "ends", "slopes"});
-    t->kind = CurveTerrain::Kind::Spline;
-    t->spline = read_spline(j, v, path);
-    draw.points = exact_points(gc::sample(t->spline, std::max<int>(kSamples, 8 * static_cast<int>(t->spline.x.size()))));
+    t.kind = CurveTerrain::Kind::Spline;
+    t.spline = read_spline(j, v, path);
   } else if (type == "conic") {
     j.warn_unknown(v, path, {"id", "type", "control", "weight"});
-    t->kind = CurveTerrain::Kind::Conic;
+    t.kind = CurveTerrain::Kind::Conic;
     const JsonValue& cv = j.require(v, path, "control", "[[x0, y0], [x1, y1], [x2, y2]]: 3 control points");
     std::string cp = join(path, "control");
     if (cv.kind != Kind::Array || cv.items.size() != 3) {
@@ -264,79 +259,112 @@ std::shared_ptr<const CurveTerrain> read_curve_piece(JsonChecker& j, const JsonV
            p2 = j.point(cv.items[2], index(cp, 2));
     FT w = j.positive(j.require(v, path, "weight", "a number > 0 (< 1 ellipse, 1 parabola, > 1 hyperbola)"),
                       join(path, "weight"));
-    t->conic = checked(j, cp, "non-collinear control points", [&] { return gc::make_conic_bezier(p0, p1, p2, w); });
-    draw.points = exact_points(gc::sample(t->conic, kSamples));
+    t.conic = checked(j, cp, "non-collinear control points", [&] { return gc::make_conic_bezier(p0, p1, p2, w); });
   } else {
     POISE_ASSERT(type == "ellipse");
     j.warn_unknown(v, path, {"id", "type", "center", "semi_axes", "side"});
-    t->kind = CurveTerrain::Kind::Ellipse;
+    t.kind = CurveTerrain::Kind::Ellipse;
     Point2 c = j.point(j.require(v, path, "center", "[x, y]"), join(path, "center"));
     auto ab = j.pair(j.require(v, path, "semi_axes", "[a, b] > 0"), join(path, "semi_axes"), "[a, b]");
-    t->ellipse = checked(j, join(path, "semi_axes"), "semi-axes a, b > 0",
-                         [&] { return gc::make_ellipse(c, ab.first, ab.second); });
+    t.ellipse = checked(j, join(path, "semi_axes"), "semi-axes a, b > 0",
+                        [&] { return gc::make_ellipse(c, ab.first, ab.second); });
     const JsonValue& side = j.require(v, path, "side", "\"hill\" or \"valley\"");
     if (side.kind != Kind::String || (side.text != "hill" && side.text != "valley")) {
       j.fail(join(path, "side"), "\"hill\" or \"valley\"", describe_json(side));
     }
-    t->hill = draw.hill = side.text == "hill";
-    draw.kind = TerrainPiece::Kind::Outline;
-    draw.points = exact_points(gc::sample(t->ellipse, kSamples));
+    t.hill = side.text == "hill";
   }
   return t;
 }
 
 
-GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const JsonValue& v, const std::string& path) {
+std::string curve_piece_type(const CurveTerrain& t) {
+  switch (t.kind) {
+    case CurveTerrain::Kind::Polynomial: return "polynomial";
+    case CurveTerrain::Kind::Spline: return "spline";
+    case CurveTerrain::Kind::Conic: return "conic";
+    case CurveTerrain::Kind::Ellipse: return "ellipse";
+  }
+  return "";
+}
+
+
+std::string curve_sole_type(const CurveSole& s) {
+  switch (s.kind) {
+    case CurveSole::Kind::Ellipse: return "ellipse";
+    case CurveSole::Kind::Polynomial: return "polynomial";
+    case CurveSole::Kind::Spline: return "spline";
+  }
+  return "";
+}
+
+
+void draw_curve_piece(const CurveTerrain& t, TerrainPiece& draw) {
+  draw.kind = TerrainPiece::Kind::Polyline;
+  switch (t.kind) {
+    case CurveTerrain::Kind::Polynomial:
+      draw.points = exact_points(gc::sample(t.polynomial, kSamples));
+      break;
+    case CurveTerrain::Kind::Spline:
+      draw.points = exact_points(gc::sample(t.spline, std::max<int>(kSamples, 8 * static_cast<int>(t.spline.x.size()))));
+      break;
+    case CurveTerrain::Kind::Conic:
+      draw.points = exact_points(gc::sample(t.conic, kSamples));
+      break;
+    case CurveTerrain::Kind::Ellipse:
+      draw.hill = t.hill;
+      draw.kind = TerrainPiece::Kind::Outline;
+      draw.points = exact_points(gc::sample(t.ellipse, kSamples));
+      break;
+  }
+}
+
+
+GroundPlacement place_on_curve(const Diagnostics& j, const CurveTerrain& t, const FootSpec& v,
+                               const std::string& path) {
   gc::Jet jet;
   bool outward = false;  // the normal is −N (ellipse hill) instead of the left normal N
   auto forbid = [&](std::initializer_list<const char*> keys) {
     for (const char* key : keys) {
-      if (v.find(key)) {
+      if (std::optional<std::string> shown = placement_field(v, key)) {
         j.fail(join(path, key), "no " + std::string(key) + " on this curve piece (see README.md, Generic curves)",
-               describe_json(*v.find(key)));
+               *shown);
       }
     }
   };
   if (t.kind == CurveTerrain::Kind::Polynomial || t.kind == CurveTerrain::Kind::Spline) {
     forbid({"t", "at_deg", "step", "tilt_deg"});
     std::string xp = join(path, "x");
-    FT x = j.number(j.require(v, path, "x", "a number (the placement abscissa [m])"), xp);
+    if (!v.x) {
+      j.fail(xp, "a number (the placement abscissa [m])", "missing");
+    }
+    const FT x = *v.x;
     FT lo = t.kind == CurveTerrain::Kind::Polynomial ? t.polynomial.from : t.spline.x.front();
     FT hi = t.kind == CurveTerrain::Kind::Polynomial ? t.polynomial.to : t.spline.x.back();
     if (x < lo || hi < x) {
       j.fail(xp, "an abscissa in [" + geom::to_rational_string(lo) + ", " + geom::to_rational_string(hi) + "]",
-             describe_json(*v.find("x")));
+             geom::to_rational_string(x));
     }
     jet = t.kind == CurveTerrain::Kind::Polynomial ? gc::jet(t.polynomial, x) : gc::jet(t.spline, x);
   } else if (t.kind == CurveTerrain::Kind::Conic) {
     forbid({"x", "at_deg", "step", "tilt_deg"});
     std::string tp = join(path, "t");
-    FT u = j.number(j.require(v, path, "t", "a number in [0, 1] (the Bezier parameter)"), tp);
+    if (!v.t) {
+      j.fail(tp, "a number in [0, 1] (the Bezier parameter)", "missing");
+    }
+    const FT u = *v.t;
     if (CGAL::is_negative(u) || FT(1) < u) {
-      j.fail(tp, "a Bezier parameter in [0, 1]", describe_json(*v.find("t")));
+      j.fail(tp, "a Bezier parameter in [0, 1]", geom::to_rational_string(u));
     }
     jet = gc::jet(t.conic, u);
   } else {
     forbid({"x", "step", "tilt_deg"});
-    const JsonValue* tv = v.find("t");
-    const JsonValue* dv = v.find("at_deg");
-    if ((tv != nullptr) == (dv != nullptr)) {
+    if (v.t.has_value() == v.angle.has_value()) {
       j.fail(join(path, "at_deg"), "exactly one of at_deg (the ellipse angle θ) and t (= tan(θ/2))",
-             tv ? "both" : "neither");
+             v.t ? "both" : "neither");
     }
-    Vector2 u;
-    if (tv) {
-      u = gc::unit_from_half_tangent(j.number(*tv, join(path, "t")));
-    } else {
-      FT deg = j.number(*dv, join(path, "at_deg"));
-      if (CGAL::abs(deg) > FT(720)) {
-        j.fail(join(path, "at_deg"), "an angle within [-720, 720] degrees", describe_json(*dv));
-      }
-      u = geom::unit_vector_from_deg(deg);
-      j.note(join(path, "at_deg"), "the ellipse point (cos, sin) is a rational unit vector within 1e-15 rad of " +
-                                          describe_json(*dv) + " degrees");
-    }
-    jet = gc::jet_at(t.ellipse, u);
+    const Vector2 u = v.t ? gc::unit_from_half_tangent(*v.t) : *v.angle;
+    jet = checked(j, join(path, "at_deg"), "a rational unit vector (cos θ, sin θ)", [&] { return gc::jet_at(t.ellipse, u); });
     outward = t.hill;
   }
   gc::Osculating o = checked(j, path, "a regular curve point", [&] { return gc::osculating(jet); });
@@ -348,54 +376,103 @@ GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const Json
 }
 
 
-stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::string& path, const GroundPlacement& g,
-                            FootShape& f) {
-  const std::string type = j.require(v, path, "type", "a foot type").text;
-  // the sole in F: ellipse (CCW, left normal inward) or a graph with the foot above it; both have the
-  // outward normal −N
-  gc::Ellipse e;
-  gc::PolynomialGraph poly;
-  gc::CubicSpline spline;
+// the sole point as a unit vector from degrees within [-720, 720]
+std::optional<Vector2> unit_from_deg_field(JsonChecker& j, const JsonValue& foot, const std::string& path,
+                                           const char* key) {
+  const JsonValue* dv = foot.find(key);
+  if (!dv) {
+    return std::nullopt;
+  }
+  FT deg = j.number(*dv, join(path, key));
+  if (CGAL::abs(deg) > FT(720)) {
+    j.fail(join(path, key), "an angle within [-720, 720] degrees", describe_json(*dv));
+  }
+  return geom::unit_vector_from_deg(deg);
+}
+
+
+CurveSole read_curve_sole(JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& type,
+                          const std::string& foot_id) {
+  CurveSole s;
   if (type == "ellipse") {
+    s.kind = CurveSole::Kind::Ellipse;
     auto ab = j.pair(j.require(v, path, "semi_axes", "[a, b] > 0 (the sole's semi-axes [m])"), join(path, "semi_axes"),
                      "[a, b]");
     Point2 c = v.find("center") ? j.point(*v.find("center"), join(path, "center")) : Point2(0, 0);
-    e = checked(j, join(path, "semi_axes"), "semi-axes a, b > 0", [&] { return gc::make_ellipse(c, ab.first, ab.second); });
+    s.ellipse = checked(j, join(path, "semi_axes"), "semi-axes a, b > 0",
+                        [&] { return gc::make_ellipse(c, ab.first, ab.second); });
   } else if (type == "polynomial") {
+    s.kind = CurveSole::Kind::Polynomial;
     const JsonValue* sole = v.find("sole");
-    poly = read_polynomial(j, sole ? *sole : v, sole ? join(path, "sole") : path);
+    s.polynomial = read_polynomial(j, sole ? *sole : v, sole ? join(path, "sole") : path);
   } else {
+    s.kind = CurveSole::Kind::Spline;
     const JsonValue* sole = v.find("sole");
-    spline = read_spline(j, sole ? *sole : v, sole ? join(path, "sole") : path);
+    s.spline = read_spline(j, sole ? *sole : v, sole ? join(path, "sole") : path);
   }
+  if (const JsonValue* tang = v.find("tangency")) {
+    if (tang->kind != Kind::Bool) {
+      j.fail(join(path, "tangency"), "true or false", describe_json(*tang));
+    }
+    s.tangency = tang->boolean;
+  }
+  s.frame_rotation = unit_from_deg_field(j, v, path, "angle_deg");
+  if (const JsonValue* tv = v.find("sole_t")) {
+    s.point_t = j.number(*tv, join(path, "sole_t"));
+  }
+  if (type == "ellipse") {
+    if ((s.point_angle = unit_from_deg_field(j, v, path, "sole_deg"))) {
+      j.note(join(path, "sole_deg"), "foot " + foot_id + ": the sole point is a rational unit vector within 1e-15 rad "
+                                     "of " + describe_json(*v.find("sole_deg")) + " degrees");
+    }
+  } else if (v.find("sole_deg")) {
+    s.point_angle = unit_from_deg_field(j, v, path, "sole_deg");
+  }
+  if (const JsonValue* xv = v.find("sole_x")) {
+    s.point_x = j.number(*xv, join(path, "sole_x"));
+  }
+  return s;
+}
+
+
+stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string& foot_id, const std::string& path,
+                            const GroundPlacement& g, FootShape& f) {
+  const CurveSole& sole = v.sole;
+  const std::string type = curve_sole_type(sole);
+  // the sole in F: ellipse (CCW, left normal inward) or a graph with the foot above it; both have the
+  // outward normal −N
+  const gc::Ellipse& e = sole.ellipse;
+  const gc::PolynomialGraph& poly = sole.polynomial;
+  const gc::CubicSpline& spline = sole.spline;
   auto graph_jet = [&](const FT& x) { return type == "polynomial" ? gc::jet(poly, x) : gc::jet(spline, x); };
   const FT glo = type == "polynomial" ? poly.from : (type == "spline" ? spline.x.front() : FT(0));
   const FT ghi = type == "polynomial" ? poly.to : (type == "spline" ? spline.x.back() : FT(0));
+  auto vec = [](const Vector2& d) {
+    return "(" + geom::to_rational_string(d.x()) + ", " + geom::to_rational_string(d.y()) + ")";
+  };
 
   // the sole point: given, or by tangency with the foot frame at angle_deg
   gc::Jet sj;
-  const JsonValue* tang = v.find("tangency");
-  const bool tangency = tang && tang->kind == Kind::Bool && tang->boolean;
-  if (tang && tang->kind != Kind::Bool) {
-    j.fail(join(path, "tangency"), "true or false", describe_json(*tang));
-  }
-  if (!tangency && v.find("angle_deg")) {
+  if (!sole.tangency && sole.frame_rotation) {
     j.fail(join(path, "angle_deg"), "angle_deg only with \"tangency\": true (else the sole point fixes the angle)",
-           describe_json(*v.find("angle_deg")));
+           "the angle (cos, sin) = " + vec(*sole.frame_rotation));
   }
-  if (tangency) {
-    for (const char* k : {"sole_deg", "sole_t", "sole_x"}) {
-      if (v.find(k)) {
-        j.fail(join(path, k), "no sole point with \"tangency\": true (the builder finds it)", describe_json(*v.find(k)));
-      }
+  if (sole.tangency) {
+    if (sole.point_angle) {
+      j.fail(join(path, "sole_deg"), "no sole point with \"tangency\": true (the builder finds it)",
+             "the angle (cos, sin) = " + vec(*sole.point_angle));
     }
-    Vector2 R0(1, 0);
-    if (const JsonValue* dv = v.find("angle_deg")) {
-      FT deg = j.number(*dv, join(path, "angle_deg"));
-      if (CGAL::abs(deg) > FT(720)) {
-        j.fail(join(path, "angle_deg"), "an angle within [-720, 720] degrees", describe_json(*dv));
-      }
-      R0 = geom::unit_vector_from_deg(deg);
+    if (sole.point_t) {
+      j.fail(join(path, "sole_t"), "no sole point with \"tangency\": true (the builder finds it)",
+             geom::to_rational_string(*sole.point_t));
+    }
+    if (sole.point_x) {
+      j.fail(join(path, "sole_x"), "no sole point with \"tangency\": true (the builder finds it)",
+             geom::to_rational_string(*sole.point_x));
+    }
+    const Vector2 R0 = sole.frame_rotation.value_or(Vector2(1, 0));
+    if (R0.squared_length() != FT(1)) {
+      j.fail(join(path, "angle_deg"), "a rational unit vector (cos, sin)", vec(R0));
     }
     // required outward sole normal in F: R0ᵀ(−n)
     const Vector2 mn = -g.n_W;
@@ -410,8 +487,8 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
       } else {
         u = geom::unit_vector_from_deg(
             FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
-        j.note(join(path, "tangency"), "foot " + f.id + ": the tangent sole point is a rational point within 1e-14 rad "
-                                       "(ellipse angle) of the exact tangency");
+        j.note(join(path, "tangency"), "foot " + foot_id + ": the tangent sole point is a rational point within 1e-14 "
+                                       "rad (ellipse angle) of the exact tangency");
       }
       sj = gc::jet_at(e, u);
     } else {
@@ -427,35 +504,27 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
                "none on [" + geom::to_decimal_string(glo) + ", " + geom::to_decimal_string(ghi) + "]");
       }
       FT xr = CGAL::min(ghi, CGAL::max(glo, FT(*x)));
-      j.note(join(path, "tangency"), "foot " + f.id + ": the tangent sole point x = " + geom::to_rational_string(xr) +
+      j.note(join(path, "tangency"), "foot " + foot_id + ": the tangent sole point x = " + geom::to_rational_string(xr) +
                                      " (foot frame) is a rational within 1e-12 m of the exact tangency");
       sj = graph_jet(xr);
     }
   } else if (type == "ellipse") {
-    const JsonValue* dv = v.find("sole_deg");
-    const JsonValue* tv = v.find("sole_t");
-    if (dv && tv) {
+    if (sole.point_angle && sole.point_t) {
       j.fail(join(path, "sole_t"), "at most one of sole_deg and sole_t", "both");
     }
     Vector2 u(0, -1);  // default: the bottom vertex
-    if (tv) {
-      u = gc::unit_from_half_tangent(j.number(*tv, join(path, "sole_t")));
-    } else if (dv) {
-      FT deg = j.number(*dv, join(path, "sole_deg"));
-      if (CGAL::abs(deg) > FT(720)) {
-        j.fail(join(path, "sole_deg"), "an angle within [-720, 720] degrees", describe_json(*dv));
-      }
-      u = geom::unit_vector_from_deg(deg);
-      j.note(join(path, "sole_deg"), "foot " + f.id + ": the sole point is a rational unit vector within 1e-15 rad "
-                                     "of " + describe_json(*dv) + " degrees");
+    if (sole.point_t) {
+      u = gc::unit_from_half_tangent(*sole.point_t);
+    } else if (sole.point_angle) {
+      u = *sole.point_angle;
     }
-    sj = gc::jet_at(e, u);
+    sj = checked(j, join(path, "sole_deg"), "a rational unit vector (cos θ, sin θ)", [&] { return gc::jet_at(e, u); });
   } else {
     std::string xp = join(path, "sole_x");
-    FT x = v.find("sole_x") ? j.number(*v.find("sole_x"), xp) : FT(0);
+    const FT x = sole.point_x.value_or(FT(0));
     if (x < glo || ghi < x) {
       j.fail(xp, "a sole abscissa in [" + geom::to_rational_string(glo) + ", " + geom::to_rational_string(ghi) + "]",
-             v.find("sole_x") ? describe_json(*v.find("sole_x")) : "missing (default 0)");
+             sole.point_x ? geom::to_rational_string(x) : "missing (default 0)");
     }
     sj = graph_jet(x);
   }
@@ -465,7 +534,7 @@ stability::Curve place_sole(JsonChecker& j, const JsonValue& v, const std::strin
   bool exact = false;
   const Vector2 R = aligning_rotation(so.normal_left, g.n_W, exact);
   if (!exact) {
-    j.note(path, "foot " + f.id + ": the foot's rotation is a rational rotation within 1e-14 rad of the one aligning "
+    j.note(path, "foot " + foot_id + ": the foot's rotation is a rational rotation within 1e-14 rad of the one aligning "
                  "the sole normal with the terrain normal; the contact uses the terrain normal and the sole's centre "
                  "of curvature projected on it (the analysis is exact for that osculating circle)");
   }

@@ -3,39 +3,43 @@
 // profile, conic arc as a rational quadratic Bézier, ellipse) and curve soles (ellipse, polynomial, spline
 // in the foot frame F), placed on a terrain piece. The builder derives each contact's point, common normal
 // and both centres of curvature (the sides in centre form σ, Curve::centred: rational at rational
-// parameters, so the analysis stays rational even where |n| is irrational). Fields: README.md, sections
-// "Scene builders" and "Generic curves". Frame W (x right, y up), metres; angles only in `*_deg` fields.
+// parameters, so the analysis stays rational even where |n| is irrational). Internal to io/: the JSON half
+// (read_*) fills the structs of stance_builder.hpp, the geometry half is called by build_stance. Fields:
+// README.md, sections "Scene builders" and "Generic curves". Frame W (x right, y up), metres.
 
-#include <memory>
+#include <optional>
 #include <string>
 
-#include "poise/geom/curves/conic_bezier.hpp"
-#include "poise/geom/curves/cubic_spline.hpp"
-#include "poise/geom/curves/ellipse.hpp"
-#include "poise/geom/curves/polynomial.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/stance_builder.hpp"
 
 namespace poise::io {
 
-/// A terrain piece given by a curve, in W.
-struct CurveTerrain {
-  enum class Kind { Polynomial, Spline, Conic, Ellipse };
-  Kind kind = Kind::Polynomial;
-  geom::curves::PolynomialGraph polynomial;
-  geom::curves::CubicSpline spline;
-  geom::curves::ConicBezier conic;
-  geom::curves::Ellipse ellipse;
-  bool hill = true;  ///< Ellipse: the ground is the ellipse's inside (hill) or its outside (valley)
-};
+// ---- JSON → specs ----------------------------------------------------------------------------------------
 
 /// "polynomial", "spline", "conic", "ellipse".
 bool is_curve_piece_type(const std::string& type);
 
-/// Reads a curve terrain piece (its `type` already known to be a curve type) and fills its drawing.
-/// \throws InputError (via j.fail) on bad input.
-std::shared_ptr<const CurveTerrain> read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path,
-                                                     TerrainPiece& draw);
+/// Reads a curve terrain piece whose `type` is a curve piece type. \throws InputError (via j.fail).
+CurveTerrain read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& type);
+
+/// "ellipse", "polynomial", "spline": the curve soles.
+bool is_curve_sole_type(const std::string& type);
+
+/// Reads the sole of a foot whose `type` is a curve sole type: the curve (`semi_axes`/`center`, or
+/// `coefficients`/`points`/`csv` in the foot or its `sole` object), `tangency`/`angle_deg` and the sole point
+/// (`sole_deg`, `sole_t`, `sole_x`); `foot_id` names the foot in notes. \throws InputError.
+CurveSole read_curve_sole(JsonChecker& j, const JsonValue& foot, const std::string& path, const std::string& type,
+                          const std::string& foot_id);
+
+// ---- geometry (build_stance) -------------------------------------------------------------------------------
+
+/// The JSON type of a curve piece or sole: "polynomial", ...
+std::string curve_piece_type(const CurveTerrain& t);
+std::string curve_sole_type(const CurveSole& s);
+
+/// The drawing of a curve piece: sampled points (an Outline for the ellipse).
+void draw_curve_piece(const CurveTerrain& t, TerrainPiece& draw);
 
 /// A placement point on the terrain: contact point, normal (ground into body) and the ground's side.
 struct GroundPlacement {
@@ -44,18 +48,24 @@ struct GroundPlacement {
   stability::Curve ground;
 };
 
-/// The placement on a curve piece given by the foot's `x` (graphs), `t` (conic, ellipse) or `at_deg`
+/// The placement on a curve piece given by the foot's `x` (graphs), `t` (conic, ellipse) or `angle`
 /// (ellipse). \throws InputError.
-GroundPlacement place_on_curve(JsonChecker& j, const CurveTerrain& t, const JsonValue& foot, const std::string& path);
+GroundPlacement place_on_curve(const Diagnostics& d, const CurveTerrain& t, const FootSpec& foot,
+                               const std::string& path);
 
-/// "ellipse", "polynomial", "spline": the curve soles.
-bool is_curve_sole_type(const std::string& type);
-
-/// Places a curve sole (its `type` a curve sole type) at the placement g: by its `sole_deg`/`sole_t`
-/// (ellipse) or `sole_x` (graphs), or by tangency (`tangency: true`, foot frame at `angle_deg`, default 0).
-/// Sets f.outline_W, f.centre_W (foot frame origin in W) and returns the body side at the contact.
+/// Places the curve sole of `foot` at the placement g: by its given sole point or by tangency. Sets
+/// f.outline_W, f.centre_W (foot frame origin in W) and returns the body side at the contact.
 /// \throws InputError (bad input, or a sole that interpenetrates the terrain locally).
-stability::Curve place_sole(JsonChecker& j, const JsonValue& foot, const std::string& path, const GroundPlacement& g,
-                            FootShape& f);
+stability::Curve place_sole(Diagnostics& d, const FootSpec& foot, const std::string& foot_id, const std::string& path,
+                            const GroundPlacement& g, FootShape& f);
+
+// ---- shared by the builders ----------------------------------------------------------------------------------
+
+/// The placement field of `foot` named by its JSON key ("x", "step", "at", "t", "tilt_deg", "at_deg") as text
+/// for "found ...", or nullopt when it is not set.
+std::optional<std::string> placement_field(const FootSpec& foot, const std::string& key);
+
+/// "point", "flat", "arc" or the curve sole's type.
+std::string foot_type_name(const FootSpec& foot);
 
 }  // namespace poise::io

@@ -364,11 +364,6 @@ std::string describe_json(const JsonValue& v) {
 std::string json_path_index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 
-void JsonChecker::fail(const std::string& path, const std::string& expected, const std::string& found) const {
-  throw InputError(file_, path, expected, found);
-}
-
-
 void JsonChecker::warn_unknown(const JsonValue& obj, const std::string& path,
                                std::initializer_list<const char*> known) {
   for (const auto& m : obj.members) {
@@ -381,20 +376,10 @@ void JsonChecker::warn_unknown(const JsonValue& obj, const std::string& path,
       if (shown.size() >= 2 && shown.front() == '[') {
         shown = shown.substr(1, shown.size() - 2);
       }
-      warnings.push_back(file_ + ": " + json_path_member(path, m.first) + ": unknown field '" + shown +
+      warnings.push_back(file() + ": " + json_path_member(path, m.first) + ": unknown field '" + shown +
                          "' (ignored)");
     }
   }
-}
-
-
-void JsonChecker::warn(const std::string& path, const std::string& what) {
-  warnings.push_back(file_ + ": " + path + ": " + what);
-}
-
-
-void JsonChecker::note(const std::string& path, const std::string& what) {
-  notes.push_back(file_ + ": " + path + ": " + what);
 }
 
 

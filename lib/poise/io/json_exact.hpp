@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "poise/geom/kernel.hpp"
+#include "poise/io/diagnostics.hpp"
 
 namespace poise::io {
 
@@ -56,20 +57,14 @@ std::string quote_json(const std::string& s);
 /// JSON path of element i of the array at `path`: "contacts" + 1 → "contacts[1]".
 std::string json_path_index(const std::string& path, std::size_t i);
 
-/// The checks that the scene reader and the stance builder share: typed access to an exact document that throws
+/// The checks that the scene reader and the stance reader share: typed access to an exact document that throws
 /// InputError(file, path, expected, found) on bad input, and collects warnings and notes prefixed "FILE: PATH: ".
-class JsonChecker {
+class JsonChecker : public Diagnostics {
  public:
-  explicit JsonChecker(std::string file) : file_(std::move(file)) {}
+  using Diagnostics::Diagnostics;
 
-  std::vector<std::string> warnings, notes;
-
-  const std::string& file() const { return file_; }
-  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const;
   /// every member of `obj` not in `known` becomes a warning "unknown field 'x' (ignored)"
   void warn_unknown(const JsonValue& obj, const std::string& path, std::initializer_list<const char*> known);
-  void warn(const std::string& path, const std::string& what);
-  void note(const std::string& path, const std::string& what);
 
   /// member `key` of `obj`, or fail with found "missing"
   const JsonValue& require(const JsonValue& obj, const std::string& path, const std::string& key,
@@ -83,9 +78,6 @@ class JsonChecker {
   /// [a, b] of two exact numbers; `shape` names the pair in messages, e.g. "[x, y]"
   std::pair<geom::FT, geom::FT> pair(const JsonValue& v, const std::string& path, const std::string& shape) const;
   geom::Point2 point(const JsonValue& v, const std::string& path) const;
-
- private:
-  std::string file_;
 };
 
 }  // namespace poise::io

@@ -1,17 +1,13 @@
 #include "poise/io/stance_builder.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <set>
-#include <sstream>
 
-#include "poise/core/input_file.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/curve_builders.hpp"
 #include "poise/io/json_exact.hpp"
-#include "poise/io/scene_document.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
@@ -23,35 +19,10 @@ using geom::Point2;
 using geom::Vector2;
 using stability::Contact;
 using stability::Curve;
-using Kind = JsonValue::Kind;
-
+using Type = TerrainPieceSpec::Type;
 
 std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
 std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
-
-// JSON string literal with escapes, in full (a contact id in a message)
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char ch : s) {
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (ch < 0x20) {
-          static const char* hex = "0123456789abcdef";
-          out += "\\u00";
-          out += hex[ch >> 4];
-          out += hex[ch & 15];
-        } else {
-          out += static_cast<char>(ch);
-        }
-    }
-  }
-  return out + "\"";
-}
 
 // a rational within ~1e-16 (relative) of sqrt(x), x > 0; exact when x is a rational square
 FT sqrt_near(const FT& x, bool& exact) {
@@ -64,271 +35,193 @@ FT sqrt_near(const FT& x, bool& exact) {
   return FT(std::sqrt(geom::to_double(x)));  // FT(double) is exact: the rounding is only in std::sqrt
 }
 
-// one straight or circular terrain piece, ready for placing feet
+// one terrain piece, ready for placing feet
 struct Piece {
+  const TerrainPieceSpec* spec = nullptr;
   TerrainPiece draw;
   // straight pieces: tangent direction (left to right) and normal (into the body), exact, same length
   Vector2 u_W, n_W;
-  bool normal_from_deg = false;
-  // stairs
+  // flat/incline: the line y = y0 + (x − x0)·slope through origin = (x0, y0)
   Point2 origin;
-  FT rise, run;
-  long steps = 0;
-  // flat/incline: the line y = y0 + (x − x0)·slope
   FT slope;
-  std::optional<FT> from, to;
-  // circle given by a point on it: default placement tilt
-  std::optional<FT> through_tilt_deg;
-  // curve pieces (curve_builders.hpp)
-  std::shared_ptr<const CurveTerrain> curve;
 };
 
-class Builder : public JsonChecker {
+std::string piece_type(const TerrainPieceSpec& s) {
+  switch (s.type) {
+    case Type::Flat: return "flat";
+    case Type::Stairs: return "stairs";
+    case Type::Incline: return "incline";
+    case Type::Circle: return "circle";
+    case Type::Curve: return curve_piece_type(s.curve);
+  }
+  return "";
+}
+
+// y of a straight (flat/incline) piece at x
+FT line_y(const Piece& p, const FT& x) { return p.origin.y() + (x - p.origin.x()) * p.slope; }
+
+class Builder : public Diagnostics {
  public:
-  using JsonChecker::JsonChecker;
+  using Diagnostics::Diagnostics;
 
-  long integer(const JsonValue& v, const std::string& path, long lo, long hi) const {
-    FT x = number(v, path);
-    std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!geom::is_integer(x) || x < FT(lo) || x > FT(hi)) {
-      fail(path, expected, describe_json(v));
-    }
-    return std::lround(geom::to_double(x));
-  }
-
-  std::string text(const JsonValue& v, const std::string& path, const std::string& expected) const {
-    if (v.kind != Kind::String || v.text.empty()) {
-      fail(path, expected, describe_json(v));
-    }
-    return v.text;
-  }
-
-
-  Vector2 unit_deg(const FT& deg, const std::string& path, const JsonValue& v, const std::string& what) {
-    if (CGAL::abs(deg) > FT(720)) {
-      fail(path, "an angle within [-630, 630] degrees", describe_json(v));
-    }
-    note(path, what + " is a rational unit vector within 1e-15 rad of " + describe_json(v) + " degrees (" +
-                   geom::to_decimal_string(deg) + " from +x)");
-    return geom::unit_vector_from_deg(deg);
-  }
-
-  // ---- terrain -------------------------------------------------------------------------------------------
-
-  Piece piece(const JsonValue& v, const std::string& path, std::size_t i) {
-    const std::string expected_piece =
-        "a terrain piece {\"type\": \"flat\" | \"stairs\" | \"incline\" | \"circle\" | \"polynomial\" | "
-        "\"spline\" | \"conic\" | \"ellipse\", ...}";
-    if (v.kind != Kind::Object) {
-      fail(path, expected_piece, describe_json(v));
-    }
+  Piece piece(const TerrainPieceSpec& s, const std::string& path, std::size_t i) const {
     Piece p;
-    p.draw.id = "t" + std::to_string(i + 1);
-    if (const JsonValue* id = v.find("id")) {
-      p.draw.id = text(*id, join(path, "id"), "a nonempty string");
-    }
-    const JsonValue& tv = require(v, path, "type", "\"flat\", \"stairs\", \"incline\" or \"circle\"");
-    std::string type = tv.kind == Kind::String ? tv.text : "";
-    p.draw.type = type;
+    p.spec = &s;
+    p.draw.id = s.id.empty() ? "t" + std::to_string(i + 1) : s.id;
+    p.draw.type = piece_type(s);
     p.u_W = Vector2(1, 0);
     p.n_W = Vector2(0, 1);
-    if (type == "flat") {
-      warn_unknown(v, path, {"id", "type", "height", "from", "to"});
-      FT y0 = opt_number(v, path, "height").value_or(FT(0));
-      p.origin = Point2(0, y0);
-      p.slope = FT(0);
-      p.from = opt_number(v, path, "from");
-      p.to = opt_number(v, path, "to");
-    } else if (type == "stairs") {
-      warn_unknown(v, path, {"id", "type", "origin", "rise", "run", "steps"});
-      p.origin = v.find("origin") ? point(*v.find("origin"), join(path, "origin")) : Point2(0, 0);
-      p.rise = positive(require(v, path, "rise", "a number > 0"), join(path, "rise"));
-      p.run = positive(require(v, path, "run", "a number > 0"), join(path, "run"));
-      p.steps = integer(require(v, path, "steps", "an integer >= 1"), join(path, "steps"), 1, 1000);
-      // tread k at height y0 + k·rise over [x0 + k·run, x0 + (k+1)·run]; risers in between
-      for (long k = 0; k <= p.steps; ++k) {
-        FT y = p.origin.y() + FT(k) * p.rise;
-        FT xa = p.origin.x() + FT(k) * p.run;
-        if (k > 0) {
-          p.draw.points.emplace_back(xa, y - p.rise);
+    p.origin = s.origin;
+    switch (s.type) {
+      case Type::Flat:
+        p.origin = Point2(0, s.height);
+        p.slope = FT(0);
+        break;
+      case Type::Stairs:
+        if (!CGAL::is_positive(s.rise)) fail(join(path, "rise"), "a number > 0", geom::to_rational_string(s.rise));
+        if (!CGAL::is_positive(s.run)) fail(join(path, "run"), "a number > 0", geom::to_rational_string(s.run));
+        if (s.steps < 1 || s.steps > 1000) fail(join(path, "steps"), "an integer in [1, 1000]", std::to_string(s.steps));
+        // tread k at height y0 + k·rise over [x0 + k·run, x0 + (k+1)·run]; risers in between
+        for (long k = 0; k <= s.steps; ++k) {
+          FT y = s.origin.y() + FT(k) * s.rise;
+          FT xa = s.origin.x() + FT(k) * s.run;
+          if (k > 0) {
+            p.draw.points.emplace_back(xa, y - s.rise);
+          }
+          p.draw.points.emplace_back(xa, y);
+          p.draw.points.emplace_back(xa + s.run, y);
         }
-        p.draw.points.emplace_back(xa, y);
-        p.draw.points.emplace_back(xa + p.run, y);
-      }
-    } else if (type == "incline") {
-      warn_unknown(v, path, {"id", "type", "origin", "rise", "run", "slope_deg", "from", "to"});
-      p.origin = v.find("origin") ? point(*v.find("origin"), join(path, "origin")) : Point2(0, 0);
-      const JsonValue* deg = v.find("slope_deg");
-      bool has_ratio = v.find("rise") || v.find("run");
-      if (deg && has_ratio) {
-        fail(join(path, "slope_deg"), "either slope_deg or rise and run, not both", "both");
-      }
-      if (deg) {
-        FT d = number(*deg, join(path, "slope_deg"));
-        if (!(d > FT(-90) && d < FT(90))) {
-          fail(join(path, "slope_deg"), "an angle in (-90, 90) degrees", describe_json(*deg));
+        break;
+      case Type::Incline:
+        if (!CGAL::is_positive(s.direction_W.x())) {
+          fail(join(path, "run"), "a number > 0 (an incline rising or falling to the right)",
+               geom::to_rational_string(s.direction_W.x()));
         }
-        p.u_W = unit_deg(d, join(path, "slope_deg"), *deg, "the slope direction of piece " + p.draw.id);
-        p.normal_from_deg = true;
-      } else {
-        FT rise = number(require(v, path, "rise", "a number (or slope_deg)"), join(path, "rise"));
-        FT run = positive(require(v, path, "run", "a number > 0 (or slope_deg)"), join(path, "run"));
-        p.u_W = Vector2(run, rise);
-      }
-      p.n_W = Vector2(-p.u_W.y(), p.u_W.x());
-      p.slope = p.u_W.y() / p.u_W.x();
-      p.from = opt_number(v, path, "from");
-      p.to = opt_number(v, path, "to");
-    } else if (type == "circle") {
-      warn_unknown(v, path, {"id", "type", "center", "through", "tilt_deg", "radius", "side"});
-      p.draw.kind = TerrainPiece::Kind::Circle;
-      p.draw.radius = positive(require(v, path, "radius", "a number > 0"), join(path, "radius"));
-      const JsonValue& side = require(v, path, "side", "\"hill\" or \"valley\"");
-      if (side.kind != Kind::String || (side.text != "hill" && side.text != "valley")) {
-        fail(join(path, "side"), "\"hill\" or \"valley\"", describe_json(side));
-      }
-      p.draw.hill = side.text == "hill";
-      const JsonValue* centre = v.find("center");
-      const JsonValue* through = v.find("through");
-      if ((centre != nullptr) == (through != nullptr)) {
-        fail(join(path, "center"), "exactly one of center and through (with tilt_deg)",
-             centre ? "both" : "neither");
-      }
-      if (centre) {
-        p.draw.centre = point(*centre, join(path, "center"));
-        if (v.find("tilt_deg")) {
-          fail(join(path, "tilt_deg"), "tilt_deg only together with through", "tilt_deg with center");
+        p.u_W = s.direction_W;
+        p.n_W = Vector2(-p.u_W.y(), p.u_W.x());
+        p.slope = p.u_W.y() / p.u_W.x();
+        break;
+      case Type::Circle:
+        if (!CGAL::is_positive(s.radius)) fail(join(path, "radius"), "a number > 0", geom::to_rational_string(s.radius));
+        if (s.default_normal_W && s.default_normal_W->squared_length() != FT(1)) {
+          fail(join(path, "tilt_deg"), "a rational unit normal", "a vector of squared length " +
+                                                                   geom::to_rational_string(s.default_normal_W->squared_length()));
         }
-      } else {
-        Point2 q = point(*through, join(path, "through"));
-        const JsonValue& tdv = require(v, path, "tilt_deg", "a number (the normal's tilt from vertical at through)");
-        FT tilt = number(tdv, join(path, "tilt_deg"));
-        Vector2 n = unit_deg(tilt + FT(90), join(path, "tilt_deg"), tdv,
-                             "the normal at the through point of piece " + p.draw.id);
-        // hill: the normal points away from the centre; valley: towards it
-        p.draw.centre = p.draw.hill ? q - p.draw.radius * n : q + p.draw.radius * n;
-        p.through_tilt_deg = tilt;
-      }
-    } else if (is_curve_piece_type(type)) {
-      p.curve = read_curve_piece(*this, v, path, p.draw);
-    } else {
-      fail(join(path, "type"), "\"flat\", \"stairs\", \"incline\", \"circle\", \"polynomial\", \"spline\", "
-                               "\"conic\" or \"ellipse\"", describe_json(tv));
+        p.draw.kind = TerrainPiece::Kind::Circle;
+        p.draw.radius = s.radius;
+        p.draw.hill = s.hill;
+        p.draw.centre = s.centre;
+        break;
+      case Type::Curve:
+        draw_curve_piece(s.curve, p.draw);
+        break;
     }
     return p;
   }
 
-  // ---- feet ----------------------------------------------------------------------------------------------
-
-  // y of a straight (flat/incline) piece at x
-  static FT line_y(const Piece& p, const FT& x) { return p.origin.y() + (x - p.origin.x()) * p.slope; }
-
-  void foot(const JsonValue& v, const std::string& path, std::size_t i, std::vector<Piece>& pieces,
-            stability::Scene& scene, StanceGeometry& geometry, std::set<std::string>& ids) {
-    const std::string expected_foot =
-        "a foot {\"type\": \"point\" | \"flat\" | \"arc\" | \"ellipse\" | \"polynomial\" | \"spline\", \"on\": ...}";
-    if (v.kind != Kind::Object) {
-      fail(path, expected_foot, describe_json(v));
+  // the placement fields a foot has, by their JSON names, that its piece's type does not take
+  void forbid(const FootSpec& v, const std::string& path, const std::string& piece, const std::string& where,
+              std::initializer_list<const char*> keys) const {
+    for (const char* key : keys) {
+      std::optional<std::string> shown = placement_field(v, key);
+      if (shown) {
+        fail(join(path, key), "no " + std::string(key) + " on " + piece + " (see README.md, " + where + ")", *shown);
+      }
     }
-    warn_unknown(v, path, {"id", "type", "on", "friction", "length", "radius", "x", "step", "at", "tilt_deg", "t",
-                           "at_deg", "semi_axes", "center", "coefficients", "from", "to", "points", "csv", "ends",
-                           "slopes", "sole", "sole_deg", "sole_t", "sole_x", "tangency", "angle_deg"});
+  }
+
+  void foot(const FootSpec& v, const std::string& path, std::size_t i, const std::vector<Piece>& pieces,
+            std::size_t given, BuiltStance& out, std::set<std::string>& ids) {
     FootShape f;
-    f.id = "f" + std::to_string(i + 1);
-    if (const JsonValue* id = v.find("id")) {
-      f.id = text(*id, join(path, "id"), "a nonempty string");
-    }
-    const char* foot_types = "\"point\", \"flat\", \"arc\", \"ellipse\", \"polynomial\" or \"spline\"";
-    const JsonValue& tv = require(v, path, "type", foot_types);
-    if (tv.kind != Kind::String ||
-        (tv.text != "point" && tv.text != "flat" && tv.text != "arc" && !is_curve_sole_type(tv.text))) {
-      fail(join(path, "type"), foot_types, describe_json(tv));
-    }
-    f.kind = tv.text == "point" ? FootShape::Kind::Point
-             : tv.text == "flat" ? FootShape::Kind::Flat
-             : tv.text == "arc"  ? FootShape::Kind::Arc
-                                 : FootShape::Kind::Sole;
-    FT mu = opt_number(v, path, "friction").value_or(FT(0));
+    f.id = v.id.empty() ? "f" + std::to_string(i + 1) : v.id;
+    f.kind = v.type == FootSpec::Type::Point ? FootShape::Kind::Point
+             : v.type == FootSpec::Type::Flat ? FootShape::Kind::Flat
+             : v.type == FootSpec::Type::Arc  ? FootShape::Kind::Arc
+                                              : FootShape::Kind::Sole;
+    const std::string type_name = foot_type_name(v);
+    const FT mu = v.friction;
     if (CGAL::is_negative(mu)) {
-      fail(join(path, "friction"), "a number >= 0", describe_json(*v.find("friction")));
+      fail(join(path, "friction"), "a number >= 0", geom::to_rational_string(mu));
     }
     FT length, radius;
     if (f.kind == FootShape::Kind::Flat) {
-      length = positive(require(v, path, "length", "a number > 0 (the sole length [m])"), join(path, "length"));
-    } else if (v.find("length")) {
-      fail(join(path, "length"), "length only for a flat foot", "length on a " + tv.text + " foot");
+      if (!v.length) fail(join(path, "length"), "a number > 0 (the sole length [m])", "missing");
+      if (!CGAL::is_positive(*v.length)) fail(join(path, "length"), "a number > 0", geom::to_rational_string(*v.length));
+      length = *v.length;
+    } else if (v.length) {
+      fail(join(path, "length"), "length only for a flat foot", "length on a " + type_name + " foot");
     }
     if (f.kind == FootShape::Kind::Arc) {
-      radius = positive(require(v, path, "radius", "a number > 0 (the sole radius [m])"), join(path, "radius"));
-      f.radius = radius;
-    } else if (v.find("radius")) {
-      fail(join(path, "radius"), "radius only for an arc foot", "radius on a " + tv.text + " foot");
+      if (!v.radius) fail(join(path, "radius"), "a number > 0 (the sole radius [m])", "missing");
+      if (!CGAL::is_positive(*v.radius)) fail(join(path, "radius"), "a number > 0", geom::to_rational_string(*v.radius));
+      radius = f.radius = *v.radius;
+    } else if (v.radius) {
+      fail(join(path, "radius"), "radius only for an arc foot", "radius on a " + type_name + " foot");
     }
     // which piece
     std::size_t k = 0;
-    std::string on_path = join(path, "on");
-    if (const JsonValue* on = v.find("on")) {
-      if (on->kind == Kind::String) {
-        bool found = false;
-        for (std::size_t j = 0; j < pieces.size(); ++j) {
-          if (pieces[j].draw.id == on->text) {
-            k = j;
-            found = true;
-          }
+    const std::string on_path = join(path, "on");
+    if (v.on_id) {
+      bool found = false;
+      for (std::size_t j = 0; j < pieces.size(); ++j) {
+        if (pieces[j].draw.id == *v.on_id) {
+          k = j;
+          found = true;
         }
-        if (!found) {
-          fail(on_path, "the id or index of a terrain piece", describe_json(*on));
-        }
-      } else {
-        k = static_cast<std::size_t>(integer(*on, on_path, 0, static_cast<long>(pieces.size()) - 1));
       }
+      if (!found) {
+        fail(on_path, "the id or index of a terrain piece", quote_json(*v.on_id));
+      }
+    } else if (v.on_index) {
+      if (*v.on_index < 0 || *v.on_index >= static_cast<long>(pieces.size())) {
+        fail(on_path, "an integer in [0, " + std::to_string(static_cast<long>(pieces.size()) - 1) + "]",
+             std::to_string(*v.on_index));
+      }
+      k = static_cast<std::size_t>(*v.on_index);
     } else if (pieces.size() != 1) {
       fail(on_path, "the terrain piece the foot stands on (id or index; required with several pieces)",
            "missing");
     }
     const Piece& p = pieces[k];
-    const std::string type = p.draw.type;
-    auto forbid = [&](std::initializer_list<const char*> keys) {
-      for (const char* key : keys) {
-        if (v.find(key)) {
-          fail(join(path, key), "no " + std::string(key) + " on a " + type + " piece (see README.md, section Scene builders)",
-               describe_json(*v.find(key)));
-        }
-      }
-    };
+    const TerrainPieceSpec& s = *p.spec;
+    const std::string on_piece = "a " + p.draw.type + " piece";
     // placement point, normal and ground curve
     Curve ground = Curve::line();
-    bool from_deg = p.normal_from_deg;
+    bool from_deg = s.type == Type::Incline && s.direction_from_deg;
     Vector2 n = p.n_W, u = p.u_W;
-    if (p.curve) {
+    if (s.type == Type::Curve) {
       if (f.kind == FootShape::Kind::Flat) {
         fail(join(path, "type"), "a point, arc or curve-sole foot on a curve piece (a flat sole's contacts are its "
                                  "two ends: give them as two point feet)", "\"flat\"");
       }
-      GroundPlacement g = place_on_curve(*this, *p.curve, v, path);
+      GroundPlacement g = place_on_curve(*this, s.curve, v, path);
       f.p_W = g.p_W;
       n = g.n_W;
       u = Vector2(n.y(), -n.x());
       ground = g.ground;
       from_deg = false;
-    } else if (type == "flat" || type == "incline") {
-      forbid({"step", "at", "tilt_deg"});
-      FT x = number(require(v, path, "x", "a number (the placement abscissa [m])"), join(path, "x"));
-      f.p_W = Point2(x, line_y(p, x));
-    } else if (type == "stairs") {
-      forbid({"x", "tilt_deg"});
-      long step = integer(require(v, path, "step", "a tread index"), join(path, "step"), 0, p.steps);
-      FT at = p.run / FT(2);
-      if (const JsonValue* a = v.find("at")) {
-        at = number(*a, join(path, "at"));
-        if (CGAL::is_negative(at) || at > p.run) {
-          fail(join(path, "at"), "a tread position in [0, run] = [0, " + geom::to_rational_string(p.run) + "]",
-               describe_json(*a));
+    } else if (s.type == Type::Flat || s.type == Type::Incline) {
+      forbid(v, path, on_piece, "section Scene builders", {"step", "at", "tilt_deg"});
+      if (!v.x) fail(join(path, "x"), "a number (the placement abscissa [m])", "missing");
+      f.p_W = Point2(*v.x, line_y(p, *v.x));
+    } else if (s.type == Type::Stairs) {
+      forbid(v, path, on_piece, "section Scene builders", {"x", "tilt_deg"});
+      if (!v.step) fail(join(path, "step"), "a tread index", "missing");
+      if (*v.step < 0 || *v.step > s.steps) {
+        fail(join(path, "step"), "an integer in [0, " + std::to_string(s.steps) + "]", std::to_string(*v.step));
+      }
+      const long step = *v.step;
+      FT at = s.run / FT(2);
+      if (v.at) {
+        at = *v.at;
+        if (CGAL::is_negative(at) || at > s.run) {
+          fail(join(path, "at"), "a tread position in [0, run] = [0, " + geom::to_rational_string(s.run) + "]",
+               geom::to_rational_string(at));
         }
       }
-      f.p_W = Point2(p.origin.x() + FT(step) * p.run + at, p.origin.y() + FT(step) * p.rise);
+      f.p_W = Point2(s.origin.x() + FT(step) * s.run + at, s.origin.y() + FT(step) * s.rise);
       if (f.kind == FootShape::Kind::Flat) {
-        FT lo = p.origin.x() + FT(step) * p.run, hi = lo + p.run;
+        FT lo = s.origin.x() + FT(step) * s.run, hi = lo + s.run;
         if (f.p_W.x() - length / FT(2) < lo || f.p_W.x() + length / FT(2) > hi) {
           fail(join(path, "at"), "a flat foot that fits on its tread (both ends within [" +
                                      geom::to_rational_string(lo) + ", " + geom::to_rational_string(hi) + "])",
@@ -336,28 +229,31 @@ class Builder : public JsonChecker {
         }
       }
     } else {  // circle
-      forbid({"x", "step", "at"});
-      std::string tpath = join(path, "tilt_deg");
-      if (const JsonValue* tdv = v.find("tilt_deg")) {
-        n = unit_deg(number(*tdv, tpath) + FT(90), tpath, *tdv, "the normal of foot " + f.id);
-      } else if (p.through_tilt_deg) {
-        // the same rational unit vector as the piece's through normal
-        n = geom::unit_vector_from_deg(*p.through_tilt_deg + FT(90));
+      forbid(v, path, on_piece, "section Scene builders", {"x", "step", "at"});
+      const std::string tpath = join(path, "tilt_deg");
+      if (v.normal_W) {
+        if (v.normal_W->squared_length() != FT(1)) {
+          fail(tpath, "a rational unit normal", "a vector of squared length " +
+                                                   geom::to_rational_string(v.normal_W->squared_length()));
+        }
+        n = *v.normal_W;
+      } else if (s.default_normal_W) {
+        n = *s.default_normal_W;
       } else {
         fail(tpath, "the normal's tilt from vertical [deg] (CCW positive)", "missing");
       }
-      from_deg = true;
+      from_deg = v.normal_W ? v.normal_from_deg : s.default_normal_from_deg;
       u = Vector2(n.y(), -n.x());
-      f.p_W = p.draw.hill ? p.draw.centre + p.draw.radius * n : p.draw.centre - p.draw.radius * n;
-      ground = Curve::arc(p.draw.hill ? -p.draw.radius : p.draw.radius);
+      f.p_W = s.hill ? s.centre + s.radius * n : s.centre - s.radius * n;
+      ground = Curve::arc(s.hill ? -s.radius : s.radius);
     }
     f.n_W = n;
     // the contacts
     auto add = [&](const std::string& id, const Point2& c, const Curve& body) {
       if (!ids.insert(id).second) {
-        fail(join(path, "id"), "a contact id no other contact has", json_string(id) + ", already used");
+        fail(join(path, "id"), "a contact id no other contact has", quote_json(id) + ", already used");
       }
-      if (scene.contacts.size() >= limits::max_contacts) {
+      if (given + out.contacts.size() >= limits::max_contacts) {
         fail(path, "at most " + std::to_string(limits::max_contacts) + " contacts (given plus derived from feet)",
              "more");
       }
@@ -369,23 +265,22 @@ class Builder : public JsonChecker {
       ct.body = body;
       ct.ground = ground;
       ct.normal_from_deg = from_deg;
-      f.contacts.push_back(scene.contacts.size());
-      scene.contacts.push_back(ct);
+      f.contacts.push_back(given + out.contacts.size());
+      out.contacts.push_back(ct);
     };
     // curve sides: the builder checks local non-penetration itself (k_m − k_f > 0 on the centre form)
     auto check_curvature = [&]() {
-      const Contact& ct = scene.contacts.back();
-      if (stability::contact_curvature(ct) != stability::ContactCurvature::Admissible) {
+      if (stability::contact_curvature(out.contacts.back()) != stability::ContactCurvature::Admissible) {
         fail(path, "a foot that touches the terrain without interpenetrating it locally (k_m - k_f > 0)",
              "conforming or interpenetrating curvatures at the contact point");
       }
     };
     if (f.kind == FootShape::Kind::Sole) {
-      add(f.id, f.p_W, place_sole(*this, v, path, GroundPlacement{f.p_W, n, ground}, f));
+      add(f.id, f.p_W, place_sole(*this, v, f.id, path, GroundPlacement{f.p_W, n, ground}, f));
       check_curvature();
     } else if (f.kind == FootShape::Kind::Point) {
       add(f.id, f.p_W, Curve::corner());
-    } else if (f.kind == FootShape::Kind::Arc && p.curve) {
+    } else if (f.kind == FootShape::Kind::Arc && s.type == Type::Curve) {
       // centre C + (r/|n|) n: rational when |n| is, else σ rounded (the sole radius then within 1e-15 relative)
       bool exact = false;
       FT len = sqrt_near(n.squared_length(), exact);
@@ -401,21 +296,20 @@ class Builder : public JsonChecker {
       f.centre_W = f.p_W + (radius / len) * n;
       check_curvature();
     } else if (f.kind == FootShape::Kind::Arc) {
-      if (ground.is_arc() && !p.draw.hill && !(radius < p.draw.radius)) {
+      if (ground.is_arc() && !s.hill && !(radius < s.radius)) {
         fail(join(path, "radius"), "an arc foot smaller than the valley (radius < " +
-                                       geom::to_rational_string(p.draw.radius) + ")",
-             describe_json(*v.find("radius")) + (radius == p.draw.radius ? " (conforming)" : " (interpenetrating)"));
+                                       geom::to_rational_string(s.radius) + ")",
+             geom::to_rational_string(radius) + (radius == s.radius ? " (conforming)" : " (interpenetrating)"));
       }
       add(f.id, f.p_W, Curve::arc(radius));
-      FT nn = n.squared_length();
       bool exact = false;
-      FT len = sqrt_near(nn, exact);
+      FT len = sqrt_near(n.squared_length(), exact);
       if (exact) {
         f.centre_W = f.p_W + (radius / len) * n;
       }
     } else {  // flat
-      if (type == "circle") {
-        if (!p.draw.hill) {
+      if (s.type == Type::Circle) {
+        if (!s.hill) {
           fail(join(path, "type"), "a point or arc foot in a valley (a flat sole touches a valley at its two "
                                    "ends: give them as two point feet)", "\"flat\"");
         }
@@ -438,15 +332,14 @@ class Builder : public JsonChecker {
         add(f.id + ".toe", f.toe_W, Curve::corner());
       }
     }
-    geometry.feet.push_back(f);
+    out.geometry.feet.push_back(f);
   }
-
 };
 
 // extents of flat/incline pieces for drawing: given from/to, else the feet's span plus a margin
 void finish_lines(std::vector<Piece>& pieces, const StanceGeometry& g) {
   for (Piece& p : pieces) {
-    if (p.draw.type != "flat" && p.draw.type != "incline") {
+    if (p.spec->type != Type::Flat && p.spec->type != Type::Incline) {
       continue;
     }
     std::optional<FT> lo, hi;
@@ -464,72 +357,67 @@ void finish_lines(std::vector<Piece>& pieces, const StanceGeometry& g) {
       hi = p.origin.x() + FT(1);
     }
     FT margin = CGAL::max(FT(1), *hi - *lo);
-    FT a = p.from.value_or(*lo - margin), b = p.to.value_or(*hi + margin);
-    p.draw.points = {Point2(a, Builder::line_y(p, a)), Point2(b, Builder::line_y(p, b))};
+    FT a = p.spec->from.value_or(*lo - margin), b = p.spec->to.value_or(*hi + margin);
+    p.draw.points = {Point2(a, line_y(p, a)), Point2(b, line_y(p, b))};
   }
 }
 
 }  // namespace
 
 
-BuiltScene build_scene_document(const JsonValue& root, const std::string& source_name) {
-  const JsonValue* terrain = root.kind == Kind::Object ? root.find("terrain") : nullptr;
-  const JsonValue* feet = root.kind == Kind::Object ? root.find("feet") : nullptr;
-  if (!terrain && !feet) {
-    return BuiltScene{read_scene_document(root, source_name), {}};
+std::optional<std::string> placement_field(const FootSpec& v, const std::string& key) {
+  auto vec = [](const Vector2& d) {
+    return "(" + geom::to_rational_string(d.x()) + ", " + geom::to_rational_string(d.y()) + ")";
+  };
+  if (key == "x" && v.x) return geom::to_rational_string(*v.x);
+  if (key == "step" && v.step) return std::to_string(*v.step);
+  if (key == "at" && v.at) return geom::to_rational_string(*v.at);
+  if (key == "t" && v.t) return geom::to_rational_string(*v.t);
+  if (key == "tilt_deg" && v.normal_W) return "the normal " + vec(*v.normal_W);
+  if (key == "at_deg" && v.angle) return "the angle (cos, sin) = " + vec(*v.angle);
+  return std::nullopt;
+}
+
+
+std::string foot_type_name(const FootSpec& v) {
+  switch (v.type) {
+    case FootSpec::Type::Point: return "point";
+    case FootSpec::Type::Flat: return "flat";
+    case FootSpec::Type::Arc: return "arc";
+    case FootSpec::Type::Sole: return curve_sole_type(v.sole);
   }
-  Builder b(source_name);
-  if (!terrain) {
-    b.fail("terrain", "a terrain piece or an array of pieces (feet need terrain)", "missing");
+  return "";
+}
+
+
+BuiltStance build_stance(const TerrainSpec& terrain, const std::vector<FootSpec>& feet, const std::string& source,
+                         const std::vector<stability::Contact>& given) {
+  Builder b(source);
+  const bool several = terrain.pieces.size() != 1;
+  if (terrain.pieces.empty()) {
+    b.fail("terrain", "at least one terrain piece", "none");
   }
-  if (!feet) {
-    b.fail("feet", "an array of feet (terrain needs feet)", "missing");
+  if (feet.empty()) {
+    b.fail("feet", "a nonempty array of feet", "none");
   }
-  // the core fields first (the given contacts come before the derived ones)
-  BuiltScene out{read_scene_document(root, source_name), {}};
-  // terrain: one piece or an array of pieces
   std::vector<Piece> pieces;
-  if (terrain->kind == Kind::Array) {
-    if (terrain->items.empty()) {
-      b.fail("terrain", "at least one terrain piece", "an empty array");
-    }
-    for (std::size_t i = 0; i < terrain->items.size(); ++i) {
-      pieces.push_back(b.piece(terrain->items[i], index("terrain", i), i));
-    }
-  } else {
-    pieces.push_back(b.piece(*terrain, "terrain", 0));
+  for (std::size_t i = 0; i < terrain.pieces.size(); ++i) {
+    pieces.push_back(b.piece(terrain.pieces[i], several ? index("terrain", i) : "terrain", i));
   }
-  if (feet->kind != Kind::Array || feet->items.empty()) {
-    b.fail("feet", "a nonempty array of feet", describe_json(*feet));
-  }
+  BuiltStance out;
   std::set<std::string> ids;
-  for (const Contact& c : out.read.scene.contacts) {
+  for (const Contact& c : given) {
     ids.insert(c.id);
   }
-  for (std::size_t i = 0; i < feet->items.size(); ++i) {
-    b.foot(feet->items[i], index("feet", i), i, pieces, out.read.scene, out.geometry, ids);
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    b.foot(feet[i], index("feet", i), i, pieces, given.size(), out, ids);
   }
   finish_lines(pieces, out.geometry);
   for (Piece& p : pieces) {
     out.geometry.terrain.push_back(std::move(p.draw));
   }
-  for (std::string& w : b.warnings) {
-    out.read.warnings.push_back(std::move(w));
-  }
-  for (std::string& n : b.notes) {
-    out.read.notes.push_back(std::move(n));
-  }
+  out.notes = std::move(b.notes);
   return out;
-}
-
-
-BuiltScene read_scene_with_builders_string(const std::string& text, const std::string& source_name) {
-  return build_scene_document(parse_json_exact(text, source_name), source_name);
-}
-
-
-BuiltScene read_scene_with_builders_file(const std::string& path) {
-  return read_scene_with_builders_string(read_input_file(path, "a readable scene file"), path);
 }
 
 }  // namespace poise::io
