@@ -21,3 +21,4 @@ target_compile_definitions(design_test PRIVATE DESIGN_DIR="${CMAKE_CURRENT_SOURC
 # one ctest test per certificate
 add_test(NAME "biped stance is stable over its CG box" COMMAND design_test "[stance]")
 add_test(NAME "a CG box reaching past the toe is rejected" COMMAND design_test "[rejected]")
+add_test(NAME "the stance built in C++ is the same design" COMMAND design_test "[builder]")

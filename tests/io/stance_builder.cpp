@@ -228,3 +228,176 @@ TEST_CASE("stance_builder: the reader accepts terrain + feet and the writer roun
   CHECK(b.read.scene.contacts[2].p_WC == Point2(1, FT(3) / 4));
   CHECK(b.read.scene.contacts[2].body.rho == FT(1) / 4);
 }
+
+
+// ---- the C++ API (build_stance on hand-built specs, no JSON) ------------------------------------------------
+
+namespace {
+using poise::io::build_stance;
+using poise::io::FootSpec;
+using poise::io::TerrainPieceSpec;
+using poise::io::TerrainSpec;
+using poise::stability::CurveShape;
+
+TerrainSpec one(const TerrainPieceSpec& p) { return TerrainSpec{{p}}; }
+
+std::string path_of(const TerrainSpec& t, const std::vector<FootSpec>& f) {
+  try {
+    build_stance(t, f);
+  } catch (const poise::InputError& e) {
+    CHECK(e.file() == "stance");
+    return e.json_path();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+
+TEST_CASE("stance_builder: C++ API, stairs and an incline against hand computation", "[io]") {
+  // stairs: tread k at height k·rise over [x0 + k·run, x0 + (k+1)·run]; x0 = (1, 0), rise 1/5, run 3/10
+  TerrainPieceSpec stairs;
+  stairs.type = TerrainPieceSpec::Type::Stairs;
+  stairs.origin = Point2(1, 0);
+  stairs.rise = FT(1) / 5;
+  stairs.run = FT(3) / 10;
+  stairs.steps = 2;
+  FootSpec toe;  // tread 1 at 1/10: (1 + 3/10 + 1/10, 1/5)
+  toe.id = "toe";
+  toe.step = 1;
+  toe.at = FT(1) / 10;
+  toe.friction = FT(1) / 2;
+  FootSpec heel;  // flat sole 1/5 centred on tread 0 (at = run/2 = 3/20): ends 1 + 3/20 ∓ 1/10
+  heel.type = FootSpec::Type::Flat;
+  heel.step = 0;
+  heel.length = FT(1) / 5;
+  const poise::io::BuiltStance s = build_stance(one(stairs), {toe, heel});
+  REQUIRE(s.contacts.size() == 3);
+  CHECK(s.contacts[0].id == "toe");
+  CHECK(s.contacts[0].p_WC == Point2(FT(14) / 10, FT(1) / 5));
+  CHECK(s.contacts[0].n_W == Vector2(0, 1));
+  CHECK(s.contacts[0].mu == FT(1) / 2);
+  CHECK(s.contacts[0].body.is_corner());
+  CHECK(s.contacts[0].ground.is_line());
+  CHECK(s.contacts[1].id == "f2.heel");
+  CHECK(s.contacts[1].p_WC == Point2(FT(21) / 20, 0));
+  CHECK(s.contacts[2].id == "f2.toe");
+  CHECK(s.contacts[2].p_WC == Point2(FT(5) / 4, 0));
+  REQUIRE(s.geometry.feet.size() == 2);
+  CHECK(s.geometry.feet[1].contacts == std::vector<std::size_t>{1, 2});
+  CHECK(s.geometry.terrain.at(0).points.size() == 8);  // 3 treads (2 points each) and 2 risers (1 more each)
+  CHECK(s.notes.empty());
+
+  // incline with direction (4, 3): the 3-4-5 triangle; a flat sole of length 2 at x = 0 has its ends at
+  // ∓ (2/2)·(4, 3)/5, and the normal is (−3, 4)
+  TerrainPieceSpec incline;
+  incline.type = TerrainPieceSpec::Type::Incline;
+  incline.direction_W = Vector2(4, 3);
+  FootSpec sole;
+  sole.type = FootSpec::Type::Flat;
+  sole.id = "s";
+  sole.x = FT(0);
+  sole.length = FT(2);
+  const poise::io::BuiltStance i = build_stance(one(incline), {sole});
+  REQUIRE(i.contacts.size() == 2);
+  CHECK(i.contacts[0].p_WC == Point2(FT(-4) / 5, FT(-3) / 5));
+  CHECK(i.contacts[1].p_WC == Point2(FT(4) / 5, FT(3) / 5));
+  CHECK(i.contacts[0].n_W == Vector2(-3, 4));
+  CHECK(!i.contacts[0].normal_from_deg);
+}
+
+
+TEST_CASE("stance_builder: C++ API, circle, curve piece and ellipse sole against closed forms", "[io]") {
+  // hill of radius 1 about (0, −1), foot normal (3/5, 4/5): C = centre + R n̂ = (3/5, −1/5); ground ρ = −R;
+  // an arc sole of radius 1/2 has its centre at C + (1/2) n̂ = (9/10, 1/5)
+  TerrainPieceSpec hill;
+  hill.type = TerrainPieceSpec::Type::Circle;
+  hill.centre = Point2(0, -1);
+  hill.radius = FT(1);
+  FootSpec wheel;
+  wheel.type = FootSpec::Type::Arc;
+  wheel.radius = FT(1) / 2;
+  wheel.normal_W = Vector2(FT(3) / 5, FT(4) / 5);
+  const poise::io::BuiltStance h = build_stance(one(hill), {wheel});
+  REQUIRE(h.contacts.size() == 1);
+  CHECK(h.contacts[0].p_WC == Point2(FT(3) / 5, FT(-1) / 5));
+  CHECK(h.contacts[0].ground.is_arc());
+  CHECK(h.contacts[0].ground.rho == FT(-1));
+  CHECK(h.contacts[0].body.rho == FT(1) / 2);
+  CHECK(h.geometry.feet.at(0).centre_W == Point2(FT(9) / 10, FT(1) / 5));
+
+  // y = x²/2 at x = 1: P = (1, 1/2), p' = 1, p'' = 1; normal ∥ (−p', 1); centre of curvature
+  // P + (1 + p'²)/p'' · (−p', 1) = (−1, 5/2) (README "Generic curves")
+  TerrainPieceSpec bowl;
+  bowl.type = TerrainPieceSpec::Type::Curve;
+  bowl.curve.kind = poise::io::CurveTerrain::Kind::Polynomial;
+  bowl.curve.polynomial = poise::geom::curves::make_polynomial_graph({FT(0), FT(0), FT(1) / 2}, FT(-2), FT(2));
+  FootSpec point;
+  point.x = FT(1);
+  const poise::io::BuiltStance b = build_stance(one(bowl), {point});
+  REQUIRE(b.contacts.size() == 1);
+  const poise::stability::Contact& c = b.contacts[0];
+  CHECK(c.p_WC == Point2(1, FT(1) / 2));
+  CHECK(poise::geom::cross(c.n_W, Vector2(-1, 1)) == FT(0));
+  CHECK(c.n_W.y() > 0);
+  REQUIRE(c.ground.sigma);
+  CHECK(c.p_WC + *c.ground.sigma * c.n_W == Point2(-1, FT(5) / 2));
+
+  // an ellipse sole (a, b) = (1/2, 1/4) on flat ground at x = 1, touching at its bottom vertex (the default):
+  // radius of curvature a²/b = 1, so the centre of curvature is (1, 1) and the foot frame origin (1, 1/4)
+  TerrainPieceSpec ground;
+  FootSpec egg;
+  egg.type = FootSpec::Type::Sole;
+  egg.sole.kind = poise::io::CurveSole::Kind::Ellipse;
+  egg.sole.ellipse = poise::geom::curves::make_ellipse(Point2(0, 0), FT(1) / 2, FT(1) / 4);
+  egg.x = FT(1);
+  const poise::io::BuiltStance e = build_stance(one(ground), {egg});
+  REQUIRE(e.contacts.size() == 1);
+  CHECK(e.contacts[0].p_WC == Point2(1, 0));
+  REQUIRE(e.contacts[0].body.sigma);
+  CHECK(e.contacts[0].p_WC + *e.contacts[0].body.sigma * e.contacts[0].n_W == Point2(1, 1));
+  CHECK(e.contacts[0].body.rho == FT(1));
+  CHECK(e.geometry.feet.at(0).centre_W == Point2(1, FT(1) / 4));
+}
+
+
+TEST_CASE("stance_builder: C++ API errors are InputError with the field's path", "[io]") {
+  TerrainPieceSpec stairs;
+  stairs.type = TerrainPieceSpec::Type::Stairs;
+  stairs.rise = stairs.run = FT(1);
+  stairs.steps = 1;
+  FootSpec f;
+  f.step = 2;  // treads 0..1
+  CHECK(path_of(one(stairs), {f}) == "feet[0].step");
+  f.step = 0;
+  f.x = FT(0);  // no x on stairs
+  CHECK(path_of(one(stairs), {f}) == "feet[0].x");
+  stairs.run = FT(0);
+  CHECK(path_of(one(stairs), {FootSpec()}) == "terrain.run");  // one piece: "terrain", as in JSON
+
+  TerrainPieceSpec valley;
+  valley.type = TerrainPieceSpec::Type::Circle;
+  valley.hill = false;
+  valley.radius = FT(1);
+  FootSpec big;
+  big.type = FootSpec::Type::Arc;
+  big.radius = FT(1);  // conforming with the valley
+  big.normal_W = Vector2(0, 1);
+  CHECK(path_of(one(valley), {big}) == "feet[0].radius");
+  big.radius = FT(1) / 2;
+  big.normal_W = Vector2(1, 1);  // not a unit vector
+  CHECK(path_of(one(valley), {big}) == "feet[0].tilt_deg");
+
+  FootSpec on_missing;
+  on_missing.x = FT(0);
+  on_missing.on_id = std::string("nowhere");
+  CHECK(path_of(one(TerrainPieceSpec()), {on_missing}) == "feet[0].on");
+  CHECK(path_of(TerrainSpec{{TerrainPieceSpec(), TerrainPieceSpec()}}, {FootSpec{}}) == "feet[0].on");
+
+  // an id taken by a given contact
+  poise::stability::Contact hand;
+  hand.id = "f1";
+  FootSpec at0;
+  at0.x = FT(0);
+  CHECK_THROWS_WITH(build_stance(one(TerrainPieceSpec()), {at0}, "robot", {hand}),
+                    Catch::StartsWith("robot: feet[0].id: expected a contact id no other contact has"));
+}
