@@ -343,7 +343,7 @@ GroundPlacement place_on_curve(const Diagnostics& j, const CurveTerrain& t, cons
     FT hi = t.kind == CurveTerrain::Kind::Polynomial ? t.polynomial.to : t.spline.x.back();
     if (x < lo || hi < x) {
       j.fail(xp, "an abscissa in [" + geom::to_rational_string(lo) + ", " + geom::to_rational_string(hi) + "]",
-             geom::to_rational_string(x));
+             exact_text(x));
     }
     jet = t.kind == CurveTerrain::Kind::Polynomial ? gc::jet(t.polynomial, x) : gc::jet(t.spline, x);
   } else if (t.kind == CurveTerrain::Kind::Conic) {
@@ -354,7 +354,7 @@ GroundPlacement place_on_curve(const Diagnostics& j, const CurveTerrain& t, cons
     }
     const FT u = *v.t;
     if (CGAL::is_negative(u) || FT(1) < u) {
-      j.fail(tp, "a Bezier parameter in [0, 1]", geom::to_rational_string(u));
+      j.fail(tp, "a Bezier parameter in [0, 1]", exact_text(u));
     }
     jet = gc::jet(t.conic, u);
   } else {
@@ -464,11 +464,11 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
     }
     if (sole.point_t) {
       j.fail(join(path, "sole_t"), "no sole point with \"tangency\": true (the builder finds it)",
-             geom::to_rational_string(*sole.point_t));
+             exact_text(*sole.point_t));
     }
     if (sole.point_x) {
       j.fail(join(path, "sole_x"), "no sole point with \"tangency\": true (the builder finds it)",
-             geom::to_rational_string(*sole.point_x));
+             exact_text(*sole.point_x));
     }
     const Vector2 R0 = sole.frame_rotation.value_or(Vector2(1, 0));
     if (R0.squared_length() != FT(1)) {
@@ -524,7 +524,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
     const FT x = sole.point_x.value_or(FT(0));
     if (x < glo || ghi < x) {
       j.fail(xp, "a sole abscissa in [" + geom::to_rational_string(glo) + ", " + geom::to_rational_string(ghi) + "]",
-             sole.point_x ? geom::to_rational_string(x) : "missing (default 0)");
+             sole.point_x ? exact_text(x) : "missing (default 0)");
     }
     sj = graph_jet(x);
   }

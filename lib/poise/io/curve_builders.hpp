@@ -65,6 +65,9 @@ stability::Curve place_sole(Diagnostics& d, const FootSpec& foot, const std::str
 /// for "found ...", or nullopt when it is not set.
 std::optional<std::string> placement_field(const FootSpec& foot, const std::string& key);
 
+/// A value for "found ...": its decimal when that is exact ("0.5"), else "n/d".
+std::string exact_text(const geom::FT& x);
+
 /// "point", "flat", "arc" or the curve sole's type.
 std::string foot_type_name(const FootSpec& foot);
 

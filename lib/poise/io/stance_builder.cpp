@@ -78,8 +78,8 @@ class Builder : public Diagnostics {
         p.slope = FT(0);
         break;
       case Type::Stairs:
-        if (!CGAL::is_positive(s.rise)) fail(join(path, "rise"), "a number > 0", geom::to_rational_string(s.rise));
-        if (!CGAL::is_positive(s.run)) fail(join(path, "run"), "a number > 0", geom::to_rational_string(s.run));
+        if (!CGAL::is_positive(s.rise)) fail(join(path, "rise"), "a number > 0", exact_text(s.rise));
+        if (!CGAL::is_positive(s.run)) fail(join(path, "run"), "a number > 0", exact_text(s.run));
         if (s.steps < 1 || s.steps > 1000) fail(join(path, "steps"), "an integer in [1, 1000]", std::to_string(s.steps));
         // tread k at height y0 + k·rise over [x0 + k·run, x0 + (k+1)·run]; risers in between
         for (long k = 0; k <= s.steps; ++k) {
@@ -95,14 +95,14 @@ class Builder : public Diagnostics {
       case Type::Incline:
         if (!CGAL::is_positive(s.direction_W.x())) {
           fail(join(path, "run"), "a number > 0 (an incline rising or falling to the right)",
-               geom::to_rational_string(s.direction_W.x()));
+               exact_text(s.direction_W.x()));
         }
         p.u_W = s.direction_W;
         p.n_W = Vector2(-p.u_W.y(), p.u_W.x());
         p.slope = p.u_W.y() / p.u_W.x();
         break;
       case Type::Circle:
-        if (!CGAL::is_positive(s.radius)) fail(join(path, "radius"), "a number > 0", geom::to_rational_string(s.radius));
+        if (!CGAL::is_positive(s.radius)) fail(join(path, "radius"), "a number > 0", exact_text(s.radius));
         if (s.default_normal_W && s.default_normal_W->squared_length() != FT(1)) {
           fail(join(path, "tilt_deg"), "a rational unit normal", "a vector of squared length " +
                                                                    geom::to_rational_string(s.default_normal_W->squared_length()));
@@ -141,19 +141,19 @@ class Builder : public Diagnostics {
     const std::string type_name = foot_type_name(v);
     const FT mu = v.friction;
     if (CGAL::is_negative(mu)) {
-      fail(join(path, "friction"), "a number >= 0", geom::to_rational_string(mu));
+      fail(join(path, "friction"), "a number >= 0", exact_text(mu));
     }
     FT length, radius;
     if (f.kind == FootShape::Kind::Flat) {
       if (!v.length) fail(join(path, "length"), "a number > 0 (the sole length [m])", "missing");
-      if (!CGAL::is_positive(*v.length)) fail(join(path, "length"), "a number > 0", geom::to_rational_string(*v.length));
+      if (!CGAL::is_positive(*v.length)) fail(join(path, "length"), "a number > 0", exact_text(*v.length));
       length = *v.length;
     } else if (v.length) {
       fail(join(path, "length"), "length only for a flat foot", "length on a " + type_name + " foot");
     }
     if (f.kind == FootShape::Kind::Arc) {
       if (!v.radius) fail(join(path, "radius"), "a number > 0 (the sole radius [m])", "missing");
-      if (!CGAL::is_positive(*v.radius)) fail(join(path, "radius"), "a number > 0", geom::to_rational_string(*v.radius));
+      if (!CGAL::is_positive(*v.radius)) fail(join(path, "radius"), "a number > 0", exact_text(*v.radius));
       radius = f.radius = *v.radius;
     } else if (v.radius) {
       fail(join(path, "radius"), "radius only for an arc foot", "radius on a " + type_name + " foot");
@@ -216,7 +216,7 @@ class Builder : public Diagnostics {
         at = *v.at;
         if (CGAL::is_negative(at) || at > s.run) {
           fail(join(path, "at"), "a tread position in [0, run] = [0, " + geom::to_rational_string(s.run) + "]",
-               geom::to_rational_string(at));
+               exact_text(at));
         }
       }
       f.p_W = Point2(s.origin.x() + FT(step) * s.run + at, s.origin.y() + FT(step) * s.rise);
@@ -299,7 +299,7 @@ class Builder : public Diagnostics {
       if (ground.is_arc() && !s.hill && !(radius < s.radius)) {
         fail(join(path, "radius"), "an arc foot smaller than the valley (radius < " +
                                        geom::to_rational_string(s.radius) + ")",
-             geom::to_rational_string(radius) + (radius == s.radius ? " (conforming)" : " (interpenetrating)"));
+             exact_text(radius) + (radius == s.radius ? " (conforming)" : " (interpenetrating)"));
       }
       add(f.id, f.p_W, Curve::arc(radius));
       bool exact = false;
@@ -369,13 +369,20 @@ std::optional<std::string> placement_field(const FootSpec& v, const std::string&
   auto vec = [](const Vector2& d) {
     return "(" + geom::to_rational_string(d.x()) + ", " + geom::to_rational_string(d.y()) + ")";
   };
-  if (key == "x" && v.x) return geom::to_rational_string(*v.x);
+  if (key == "x" && v.x) return exact_text(*v.x);
   if (key == "step" && v.step) return std::to_string(*v.step);
-  if (key == "at" && v.at) return geom::to_rational_string(*v.at);
-  if (key == "t" && v.t) return geom::to_rational_string(*v.t);
+  if (key == "at" && v.at) return exact_text(*v.at);
+  if (key == "t" && v.t) return exact_text(*v.t);
   if (key == "tilt_deg" && v.normal_W) return "the normal " + vec(*v.normal_W);
   if (key == "at_deg" && v.angle) return "the angle (cos, sin) = " + vec(*v.angle);
   return std::nullopt;
+}
+
+
+std::string exact_text(const geom::FT& x) {
+  const std::string decimal = geom::to_decimal_string(x);
+  const std::optional<FT> back = geom::parse_exact(decimal);
+  return back && *back == x ? decimal : geom::to_rational_string(x);
 }
 
 
