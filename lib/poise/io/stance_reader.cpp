@@ -17,8 +17,9 @@ using geom::Vector2;
 using Kind = JsonValue::Kind;
 using Type = TerrainPieceSpec::Type;
 
-std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
-std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
+// paths: json_path_member(path, key), json_path_index(path, i)
+const auto join = json_path_member;
+const auto index = json_path_index;
 
 // an integer that fits a long easily (the builder checks its range)
 long integer(const JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& expected) {
