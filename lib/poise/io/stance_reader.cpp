@@ -11,11 +11,11 @@ namespace poise::io {
 
 namespace {
 
+using Kind = JsonValue::Kind;
+using Type = TerrainPieceSpec::Type;
 using geom::FT;
 using geom::Point2;
 using geom::Vector2;
-using Kind = JsonValue::Kind;
-using Type = TerrainPieceSpec::Type;
 
 // paths: json_path_member(path, key), json_path_index(path, i)
 const auto join = json_path_member;
