@@ -127,6 +127,17 @@ TerrainPieceSpec piece_of(const JsonValue& v, const std::string& file) {
     p.type = TerrainPieceSpec::Type::Curve;
     p.curve.kind = poise::io::CurveTerrain::Kind::Spline;
     p.curve.spline = spline_of(v, file);
+  } else if (type == "polyline") {
+    only(v, {"id", "type", "points", "fillets"});
+    p.type = TerrainPieceSpec::Type::Curve;
+    p.curve.kind = poise::io::CurveTerrain::Kind::Polyline;
+    std::vector<Point2> pts;
+    for (const JsonValue& q : get(v, "points")->items) pts.push_back(pt(q));
+    std::vector<FT> radii(pts.size() - 2, FT(0));
+    if (const JsonValue* f = get(v, "fillets")) {
+      for (std::size_t i = 0; i < radii.size(); ++i) radii[i] = num(f->items.at(i));
+    }
+    p.curve.polyline = gc::make_fillet_polyline(pts, radii);
   } else {
     FAIL("the test's mapping lacks terrain type " << type);
   }
@@ -135,7 +146,7 @@ TerrainPieceSpec piece_of(const JsonValue& v, const std::string& file) {
 
 FootSpec foot_of(const JsonValue& v) {
   only(v, {"id", "type", "on", "friction", "length", "radius", "x", "step", "at", "tilt_deg", "semi_axes", "center",
-           "sole_t", "tangency"});
+           "sole_t", "tangency", "vertex", "t"});
   FootSpec f;
   if (const JsonValue* id = get(v, "id")) f.id = id->text;
   const std::string type = get(v, "type")->text;
@@ -165,6 +176,8 @@ FootSpec foot_of(const JsonValue& v) {
   if (const JsonValue* x = get(v, "x")) f.x = num(*x);
   if (const JsonValue* x = get(v, "step")) f.step = static_cast<long>(poise::geom::to_double(num(*x)));
   if (const JsonValue* x = get(v, "at")) f.at = num(*x);
+  if (const JsonValue* x = get(v, "vertex")) f.vertex = static_cast<long>(poise::geom::to_double(num(*x)));
+  if (const JsonValue* x = get(v, "t")) f.t = num(*x);
   if (const JsonValue* x = get(v, "tilt_deg")) {
     f.normal_W = deg_unit(num(*x) + 90);
     f.normal_from_deg = true;
@@ -255,5 +268,5 @@ TEST_CASE("stance_reader: every bundled example builds the same through the C++ 
       CHECK(std::find(json.read.notes.begin(), json.read.notes.end(), n) != json.read.notes.end());
     }
   }
-  CHECK(compared >= 17);  // the examples with terrain + feet when this test was written
+  CHECK(compared >= 18);  // the examples with terrain + feet when this test was written
 }

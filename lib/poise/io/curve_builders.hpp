@@ -1,6 +1,6 @@
 #pragma once
 // Builders for generic curves: terrain pieces (polynomial graph, cubic spline through points or a CSV
-// profile, conic arc as a rational quadratic Bézier, ellipse) and curve soles (ellipse, polynomial, spline
+// profile, conic arc as a rational quadratic Bézier, ellipse, polyline with fillets) and curve soles (ellipse, polynomial, spline
 // in the foot frame F), placed on a terrain piece. The builder derives each contact's point, common normal
 // and both centres of curvature (the sides in centre form σ, Curve::centred: rational at rational
 // parameters, so the analysis stays rational even where |n| is irrational). Internal to io/: the JSON half
@@ -17,11 +17,13 @@ namespace poise::io {
 
 // ---- JSON → specs ----------------------------------------------------------------------------------------
 
-/// "polynomial", "spline", "conic", "ellipse".
+/// "polynomial", "spline", "conic", "ellipse", "polyline".
 bool is_curve_piece_type(const std::string& type);
 
-/// Reads a curve terrain piece whose `type` is a curve piece type. \throws InputError (via j.fail).
-CurveTerrain read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& type);
+/// Reads a curve terrain piece whose `type` is a curve piece type; `piece_id` names it in notes.
+/// \throws InputError (via j.fail).
+CurveTerrain read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& type,
+                              const std::string& piece_id);
 
 /// "ellipse", "polynomial", "spline": the curve soles.
 bool is_curve_sole_type(const std::string& type);
@@ -48,8 +50,8 @@ struct GroundPlacement {
   stability::Curve ground;
 };
 
-/// The placement on a curve piece given by the foot's `x` (graphs), `t` (conic, ellipse) or `angle`
-/// (ellipse). \throws InputError.
+/// The placement on a curve piece given by the foot's `x` (graphs, polyline legs), `t` (conic, ellipse),
+/// `angle` (ellipse) or `vertex` + `t` (a polyline's fillet). \throws InputError.
 GroundPlacement place_on_curve(const Diagnostics& d, const CurveTerrain& t, const FootSpec& foot,
                                const std::string& path);
 
@@ -61,7 +63,7 @@ stability::Curve place_sole(Diagnostics& d, const FootSpec& foot, const std::str
 
 // ---- shared by the builders ----------------------------------------------------------------------------------
 
-/// The placement field of `foot` named by its JSON key ("x", "step", "at", "t", "tilt_deg", "at_deg") as text
+/// The placement field of `foot` named by its JSON key ("x", "step", "at", "vertex", "t", "tilt_deg", "at_deg") as text
 /// for "found ...", or nullopt when it is not set.
 std::optional<std::string> placement_field(const FootSpec& foot, const std::string& key);
 

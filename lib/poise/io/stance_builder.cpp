@@ -372,6 +372,7 @@ std::optional<std::string> placement_field(const FootSpec& v, const std::string&
   if (key == "x" && v.x) return exact_text(*v.x);
   if (key == "step" && v.step) return std::to_string(*v.step);
   if (key == "at" && v.at) return exact_text(*v.at);
+  if (key == "vertex" && v.vertex) return std::to_string(*v.vertex);
   if (key == "t" && v.t) return exact_text(*v.t);
   if (key == "tilt_deg" && v.normal_W) return "the normal " + vec(*v.normal_W);
   if (key == "at_deg" && v.angle) return "the angle (cos, sin) = " + vec(*v.angle);

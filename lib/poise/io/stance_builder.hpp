@@ -1,5 +1,6 @@
 #pragma once
-// Scene builders: terrain (flat, stairs, incline, circular hill/valley, curve pieces, several pieces side by
+// Scene builders: terrain (flat, stairs, incline, circular hill/valley, curve pieces (polynomial, spline, conic,
+// ellipse, polyline with fillets), several pieces side by
 // side) and feet (point, flat, arc, curve soles) placed on it; build_stance derives the low-level contacts of
 // scene-format.md exactly (points, normals, signed radii of curvature, friction) and keeps the exact geometry
 // for drawing. A C++ API: plain structs in frame W (x right, y up), metres, exact rationals; directions are
@@ -14,6 +15,7 @@
 #include "poise/geom/curves/conic_bezier.hpp"
 #include "poise/geom/curves/cubic_spline.hpp"
 #include "poise/geom/curves/ellipse.hpp"
+#include "poise/geom/curves/fillet_polyline.hpp"
 #include "poise/geom/curves/polynomial.hpp"
 #include "poise/io/scene_reader.hpp"
 #include "poise/stability/scene.hpp"
@@ -24,12 +26,13 @@ namespace poise::io {
 
 /// A terrain piece given by a curve, in W.
 struct CurveTerrain {
-  enum class Kind { Polynomial, Spline, Conic, Ellipse };
+  enum class Kind { Polynomial, Spline, Conic, Ellipse, Polyline };
   Kind kind = Kind::Polynomial;
   geom::curves::PolynomialGraph polynomial;  ///< the ground is below the graph
   geom::curves::CubicSpline spline;          ///< the ground is below the graph
   geom::curves::ConicBezier conic;           ///< the body is on the curve's left (from p0 to p2)
   geom::curves::Ellipse ellipse;
+  geom::curves::FilletPolyline polyline;     ///< the ground is below it
   bool hill = true;  ///< Ellipse: the ground is the ellipse's inside (hill) or its outside (valley)
 };
 
@@ -97,12 +100,13 @@ struct FootSpec {
   std::optional<std::string> on_id;
   std::optional<long> on_index;
   // placement, by the piece's type
-  std::optional<geom::FT> x;            ///< flat, incline, polynomial, spline: the abscissa [m]
+  std::optional<geom::FT> x;            ///< flat, incline, polynomial, spline, a polyline's legs: the abscissa [m]
   std::optional<long> step;             ///< stairs: the tread index in [0, steps]
   std::optional<geom::FT> at;           ///< stairs: the position on the tread in [0, run] (default run/2)
   std::optional<geom::Vector2> normal_W;  ///< circle: the terrain normal at the foot, a rational unit vector
   bool normal_from_deg = false;         ///< normal_W is the rounded unit vector of an angle in degrees
-  std::optional<geom::FT> t;            ///< conic: the Bézier parameter in [0, 1]; ellipse: tan(θ/2)
+  std::optional<long> vertex;           ///< polyline: the interior vertex whose fillet the foot stands on (with t)
+  std::optional<geom::FT> t;            ///< conic: the Bézier parameter in [0, 1]; ellipse: tan(θ/2); fillet: in (0, 1)
   std::optional<geom::Vector2> angle;   ///< ellipse: the point's angle θ as the rational unit vector (cos θ, sin θ)
 };
 

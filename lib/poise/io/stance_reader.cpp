@@ -50,7 +50,7 @@ Vector2 unit_deg(JsonChecker& j, const FT& deg, const std::string& path, const J
 TerrainPieceSpec read_piece(JsonChecker& j, const JsonValue& v, const std::string& path, std::size_t i) {
   const std::string expected_piece =
       "a terrain piece {\"type\": \"flat\" | \"stairs\" | \"incline\" | \"circle\" | \"polynomial\" | "
-      "\"spline\" | \"conic\" | \"ellipse\", ...}";
+      "\"spline\" | \"conic\" | \"ellipse\" | \"polyline\", ...}";
   if (v.kind != Kind::Object) {
     j.fail(path, expected_piece, describe_json(v));
   }
@@ -129,10 +129,10 @@ TerrainPieceSpec read_piece(JsonChecker& j, const JsonValue& v, const std::strin
     }
   } else if (is_curve_piece_type(type)) {
     p.type = Type::Curve;
-    p.curve = read_curve_piece(j, v, path, type);
+    p.curve = read_curve_piece(j, v, path, type, shown_id);
   } else {
     j.fail(join(path, "type"), "\"flat\", \"stairs\", \"incline\", \"circle\", \"polynomial\", \"spline\", "
-                               "\"conic\" or \"ellipse\"", describe_json(tv));
+                               "\"conic\", \"ellipse\" or \"polyline\"", describe_json(tv));
   }
   return p;
 }
@@ -145,7 +145,7 @@ FootSpec read_foot(JsonChecker& j, const JsonValue& v, const std::string& path, 
   }
   j.warn_unknown(v, path, {"id", "type", "on", "friction", "length", "radius", "x", "step", "at", "tilt_deg", "t",
                            "at_deg", "semi_axes", "center", "coefficients", "from", "to", "points", "csv", "ends",
-                           "slopes", "sole", "sole_deg", "sole_t", "sole_x", "tangency", "angle_deg"});
+                           "slopes", "sole", "sole_deg", "sole_t", "sole_x", "tangency", "angle_deg", "vertex"});
   FootSpec f;
   if (const JsonValue* id = v.find("id")) {
     f.id = text(j, *id, join(path, "id"), "a nonempty string");
@@ -187,6 +187,9 @@ FootSpec read_foot(JsonChecker& j, const JsonValue& v, const std::string& path, 
     f.step = integer(j, *s, join(path, "step"), "a tread index (an integer >= 0)");
   }
   f.at = j.opt_number(v, path, "at");
+  if (const JsonValue* k = v.find("vertex")) {
+    f.vertex = integer(j, *k, join(path, "vertex"), "the index of an interior vertex with a fillet");
+  }
   f.t = j.opt_number(v, path, "t");
   if (const JsonValue* tdv = v.find("tilt_deg")) {
     f.normal_W = unit_deg(j, j.number(*tdv, join(path, "tilt_deg")) + FT(90), join(path, "tilt_deg"), *tdv,
