@@ -62,7 +62,7 @@ configure_sanitized() {
 ASAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-FUZZERS=(scene walker_spec dh_json urdf)
+FUZZERS=(scene walker_spec dh_json urdf push_spec)
 
 case "$job" in
   build)
@@ -92,7 +92,7 @@ case "$job" in
     install_missing
     seconds=${2:-60}
     CC=clang-14 CXX=clang++-14 configure_sanitized build-fuzz "$ASAN_FLAGS -fsanitize=fuzzer-no-link" \
-      -DPOISE_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF -DPOISE_SKIP_MODULES="viz;sim"
+      -DPOISE_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF -DPOISE_SKIP_MODULES=viz
     cmake --build build-fuzz -j "$JOBS" --target "${FUZZERS[@]/#/fuzz_}"
     mkdir -p build-fuzz/findings
     status=0
@@ -104,6 +104,7 @@ case "$job" in
         walker_spec) cp examples/walkers/*.json "$corpus"/ ;;
         dh_json) cp examples/models/*.json "$corpus"/ ;;
         urdf) cp tests/fuzz/seeds/urdf/*.urdf tests/sim/data/*.urdf "$corpus"/ ;;
+        push_spec) cp examples/push/*.json "$corpus"/ ;;
       esac
       cp tests/fuzz/regressions/"$h"-* "$corpus"/ 2>/dev/null || true  # former findings
       echo "build.sh: fuzz_$h for ${seconds}s" >&2

@@ -176,21 +176,29 @@ head -c $((16 * 1024 * 1024 + 1)) /dev/zero | tr '\0' ' ' >"$tmp/huge.json"
 expect 2 "scene file above 16 MiB" -- "$poise" check "$tmp/huge.json" --cg 0,1
 expect_err "expected a file of at most 16777216 bytes, found 16777217 bytes" "size limit message"
 
-# --- Ctrl-C: a long walk exits cleanly with a message and status 130
-# (up to three tries: about one run in three ends with status 130 but without the message — a known race
-# between the signal and the handler, reported in the closing note of the session that found it)
-got=0
-for try in 1 2 3; do
-  timeout --preserve-status -s INT 2 "$poise" walk "$level" --steps 100000 >"$tmp/out" 2>"$tmp/err"
-  got=$?
-  if [[ $got -eq 130 ]] && grep -q "^poise: interrupted" "$tmp/err"; then
-    break
+# --- Ctrl-C: long runs exit cleanly with a message and status 130. timeout(1) delivers the SIGINT twice (to
+# the child, then to its process group) microseconds apart: the same request, never a kill. Each run below
+# takes far longer than the 2 s before the signal; -k: still running 30 s after it is a hang
+interrupted() {  # interrupted DESCRIPTION -- command...
+  local what=$1
+  shift 2
+  timeout --preserve-status -k 30 -s INT 2 "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [[ $got -ne 130 ]] || ! grep -q "^poise: interrupted" "$tmp/err"; then
+    echo "FAIL: SIGINT during $what: exit $got, stderr: $(tail -c 200 "$tmp/err")"; fail=1
+  else
+    echo "ok: SIGINT during $what (exit 130, 'poise: interrupted')"
   fi
-done
-if [[ $got -ne 130 ]] || ! grep -q "^poise: interrupted" "$tmp/err"; then
-  echo "FAIL: SIGINT during a walk: exit $got, stderr: $(head -c 200 "$tmp/err")"; fail=1
-else
-  echo "ok: SIGINT during a walk (exit 130, 'poise: interrupted')"
-fi
+}
+interrupted "a walk" -- "$poise" walk "$level" --steps 100000
+# 1024 contacts: one exact verdict takes about a minute (limits.hpp)
+contacts_scene "$tmp/c1024.json" 1024
+interrupted "poise region (1024 contacts)" -- "$poise" region "$tmp/c1024.json"
+interrupted "poise certify (1024 contacts)" -- "$poise" certify "$tmp/c1024.json" --cg-box 1,1,2,2
+interrupted "poise sweep (1024 contacts, 2 workers)" -- "$poise" sweep "$tmp/c1024.json" --x 0:1000:50 --y 0:1:50 \
+  -o "$tmp/sweep.svg" -j 2
+# 3 controllers x 360 directions, a bisection of simulations each; its progress line is ended before the message
+interrupted "poise push --capacity (2 workers)" -- "$poise" push "$examples/push/double_level_forward.json" \
+  --capacity --directions 360 --threads 2
 
 exit $fail

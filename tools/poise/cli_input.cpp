@@ -88,11 +88,9 @@ void ProgressBar::operator()(std::size_t done, std::size_t total) const {
   }
   const std::size_t width = 40;
   const std::size_t filled = total > 0 ? width * done / total : width;
-  std::cerr << "\rpoise " << command_ << " [" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
-            << done << "/" << total << std::flush;
-  if (done == total) {
-    std::cerr << "\n";
-  }
+  progress_line("poise " + command_ + " [" + std::string(filled, '#') + std::string(width - filled, '.') + "] " +
+                    std::to_string(done) + "/" + std::to_string(total),
+                done == total);
 }
 
 void add_criterion_option(CLI::App* cmd, std::string& criterion) {

@@ -156,8 +156,8 @@ void run(const Options& o) {
     const std::vector<ctrl::ControllerKind> kinds{ctrl::ControllerKind::momentum, ctrl::ControllerKind::posture_hold,
                                                   ctrl::ControllerKind::capture_point};
     const sim::PushCapacity cap = sim::push_capacity(sc, kinds, o.directions, threads, 7, [](int done, int total) {
-      std::cerr << "\rpoise push --capacity: " << done << "/" << total << " directions x controllers" << std::flush;
-      if (done == total) std::cerr << "\n";
+      poise::cli::progress_line("poise push --capacity: " + std::to_string(done) + "/" + std::to_string(total) +
+                                    " directions x controllers", done == total);
     });
     if (!o.plot.empty()) {
       for (const std::string& f : poise::viz::write_capacity_figure(cap, o.plot)) std::cerr << "poise push: wrote " << f << "\n";

@@ -41,6 +41,12 @@ std::vector<std::string> split_commas(const std::string& text);
 /// "OPTION: expected a finite number ..., found 'TEXT'" (nan, inf, 1e999 and trailing text included).
 double parse_finite(const std::string& text, const std::string& option, double max_abs);
 
+/// Rewrites the progress line on stderr ("\r" + text), ended by a newline when `last`; thread-safe.
+void progress_line(const std::string& text, bool last);
+/// Ends an unfinished progress line, so that the message printed next (an error, "poise: interrupted")
+/// starts a line of its own.
+void end_progress_line();
+
 }  // namespace poise::cli
 
 #define POISE_CONCAT_INNER(a, b) a##b

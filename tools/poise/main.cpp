@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include "command.hpp"
@@ -59,6 +60,25 @@ double parse_finite(const std::string& text, const std::string& option, double m
   return v;
 }
 
+namespace {
+std::mutex g_progress_mutex;
+bool g_progress_open = false;  // a progress line without its newline is on stderr
+}  // namespace
+
+void progress_line(const std::string& text, bool last) {
+  std::lock_guard<std::mutex> lock(g_progress_mutex);
+  std::cerr << "\r" << text << (last ? "\n" : "") << std::flush;
+  g_progress_open = !last;
+}
+
+void end_progress_line() {
+  std::lock_guard<std::mutex> lock(g_progress_mutex);
+  if (g_progress_open) {
+    std::cerr << "\n";
+    g_progress_open = false;
+  }
+}
+
 }  // namespace poise::cli
 
 
@@ -82,15 +102,19 @@ int main(int argc, char** argv) {
   } catch (const poise::cli::ExitStatus& s) {
     return s.code;
   } catch (const poise::cli::BadInput& e) {
+    poise::cli::end_progress_line();
     std::cerr << "poise: error: " << e.what() << "\n";
     return 2;
   } catch (const poise::InvalidArgument& e) {
+    poise::cli::end_progress_line();
     std::cerr << "poise: error: " << e.what() << "\n";
     return 2;
   } catch (const poise::Interrupted&) {
+    poise::cli::end_progress_line();
     std::cerr << "poise: interrupted\n";
     return 130;  // the shell's status for death by SIGINT
   } catch (const std::exception& e) {
+    poise::cli::end_progress_line();
     std::cerr << "poise: internal error: " << e.what() << "\n";
     return 3;
   }

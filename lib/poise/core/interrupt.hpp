@@ -1,7 +1,8 @@
 #pragma once
 // Cooperative interruption of long runs: the CLI installs a SIGINT/SIGTERM handler that only sets a flag;
 // long loops (integrators, searches, sweeps) poll it and unwind by throwing Interrupted, so that files are
-// closed and the process exits with a message instead of dying mid-write. A second Ctrl-C kills at once.
+// closed and the process exits with a message instead of dying mid-write. A second Ctrl-C (half a second or
+// more after the first; repeats sooner are the same request delivered twice) exits at once with status 130.
 
 #include <stdexcept>
 
@@ -19,8 +20,8 @@ void install_interrupt_handler();
 /// True once SIGINT/SIGTERM arrived (or request_interrupt() was called). Lock-free, callable from any thread.
 bool interrupt_requested();
 
-/// Throws Interrupted when interrupt_requested(). Call it from the thread that may unwind (never let it
-/// escape a std::thread: poll interrupt_requested() there and stop the worker instead).
+/// Throws Interrupted when interrupt_requested(). Never let it escape a std::thread: a worker catches it and
+/// hands it to the thread that joins (parallel_for does), or polls interrupt_requested() and stops.
 void check_interrupt();
 
 /// Sets / clears the flag by hand (tests, embedding applications).

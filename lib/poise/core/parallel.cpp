@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "poise/core/interrupt.hpp"
+
 namespace poise {
 
 unsigned resolve_threads(unsigned threads) {
@@ -28,6 +30,7 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(unsi
   auto work = [&](unsigned w) {
     for (std::size_t i = next++; i < n && !failed.load(); i = next++) {
       try {
+        check_interrupt();  // Ctrl-C stops every worker; the caller rethrows Interrupted
         body(w, i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);

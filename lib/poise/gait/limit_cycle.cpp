@@ -1,5 +1,8 @@
-// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's EigenSolver (Hessenberg reduction)
+// GCC 12 reports false -Wmaybe-uninitialized inside Eigen's EigenSolver (Hessenberg reduction); clang has no
+// such warning (and warns about the unknown group)
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include "poise/gait/limit_cycle.hpp"
 

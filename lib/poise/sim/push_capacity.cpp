@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 #include "poise/ctrl/centroidal_momentum.hpp"
 
 namespace poise::sim {
@@ -18,6 +19,7 @@ constexpr double kCapacityWatch = 1.0;   // simulated time after the push end [s
 constexpr double kCapacitySettle = 0.5;  // latest push start [s]
 
 bool recovers(PushScenario sc, ctrl::ControllerKind kind, double phi, double impulse) {
+  check_interrupt();  // one simulation per call; the worker's catch hands Interrupted to the caller
   sc.controller = kind;
   sc.statics = false;
   // 0.5 s of standing settles the stance; a fall shows within a second of the push end here

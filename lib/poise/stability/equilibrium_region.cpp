@@ -7,6 +7,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/loads.hpp"
@@ -281,6 +282,7 @@ class ExactSimplex {
   // maximize c·x over the first `ncols` columns (Bland's rule)
   Result optimize(const std::vector<ET>& c, std::size_t ncols) {
     while (true) {
+      check_interrupt();  // one exact pivot costs O(k) rational operations on k contacts
       // reduced cost of column j: c_j − Σ c_B(i) T[i][j]
       std::size_t enter = ncols;
       for (std::size_t j = 0; j < ncols && enter == ncols; ++j) {

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
@@ -806,6 +807,7 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 
   using Dir = StabilityVerdict::SampleKey::Direction;
   for_each_persisting_set(c, [&](const Mask& S) {
+    check_interrupt();  // O(k^2) sets on k contacts
     std::vector<Vec3> rows_q = first_order_rows(c, S, true);
     std::vector<Vec3> B = nullspace(rows_q);
     if (B.empty()) {
@@ -1059,6 +1061,7 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
   // g(s) = g(0) + s e_ω for a CG with L × G = s
   const Vec3& g0 = c.g;
   for_each_persisting_set(c, [&](const Mask& S) {
+    check_interrupt();  // O(k^2) sets on k contacts
     std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
     auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
       if (!CGAL::is_zero(a1)) {

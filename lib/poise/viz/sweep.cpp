@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 #include "poise/core/parallel.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/analysis.hpp"
@@ -139,6 +140,7 @@ SweepResult sweep_cg(const stability::Scene& scene, const GridAxis& x, const Gri
     const stability::Scene& s = copies[w];
     const FT yj = axes[w]->ay.at(j);
     for (std::size_t i = 0; i < x.n; ++i) {
+      check_interrupt();  // a worker's throw reaches the caller through parallel_for
       const Point2 G(axes[w]->xs[i], yj);
       // the filtered verdict map decides the kinematic criterion; the dynamic one is decided per CG
       std::optional<stability::Stability> c;
