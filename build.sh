@@ -122,13 +122,14 @@ case "$job" in
     cmake --build build-asan -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
     (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"}) ;;
   test-tsan)
-    # the paths that run threads: sweep workers and gains workers (test_viz, test_gait, the CLI)
+    # the paths that run threads: core/parallel, sweep workers, gains workers, push --capacity workers
+    # (test_core, test_viz, test_gait, test_sim, the CLI)
     install_missing
     configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF
     # shellcheck disable=SC2086
-    cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_viz test_gait poise_cli}
+    cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_core test_viz test_gait test_sim poise_cli}
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
-    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -R "${POISE_TSAN_TESTS:-sweep|gains|capacity|thread}") ;;
+    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -R "${POISE_TSAN_TESTS:-parallel_for|interrupt|sweep|gains|capacity|thread}") ;;
   -h|--help|help)
     sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' ;;
   *)
