@@ -116,11 +116,12 @@ case "$job" in
     exit $status ;;
   test-asan)
     install_missing
-    # POISE_ASAN_TARGETS (build targets) and POISE_ASAN_TESTS (a ctest regex) pick a subset
+    # POISE_ASAN_TARGETS (build targets), POISE_ASAN_TESTS and POISE_ASAN_EXCLUDE (ctest regexes) pick a subset
     configure_sanitized build-asan "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
     # shellcheck disable=SC2086
     cmake --build build-asan -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
-    (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"}) ;;
+    (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"} \
+      ${POISE_ASAN_EXCLUDE:+-E "$POISE_ASAN_EXCLUDE"}) ;;
   test-tsan)
     # the paths that run threads: core/parallel, sweep workers, gains workers, push --capacity workers
     # (test_core, test_viz, test_gait, test_sim, the CLI)

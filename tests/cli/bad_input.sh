@@ -175,6 +175,11 @@ expect_err "^poise: error: $tmp/e401.json: mass: expected a number of at most 10
 head -c $((16 * 1024 * 1024 + 1)) /dev/zero | tr '\0' ' ' >"$tmp/huge.json"
 expect 2 "scene file above 16 MiB" -- "$poise" check "$tmp/huge.json" --cg 0,1
 expect_err "expected a file of at most 16777216 bytes, found 16777217 bytes" "size limit message"
+expect 2 "push spec file above 16 MiB" -- "$poise" push "$tmp/huge.json"
+expect_err "^poise: error: $tmp/huge.json: expected a file of at most 16777216 bytes, found 16777217 bytes" \
+  "push spec size limit message"
+expect 2 "push spec from an endless device (read stops past the limit)" -- "$poise" push /dev/zero
+expect_err "^poise: error: /dev/zero: expected a file of at most 16777216 bytes" "push spec endless device message"
 
 # --- Ctrl-C: long runs exit cleanly with a message and status 130. timeout(1) delivers the SIGINT twice (to
 # the child, then to its process group) microseconds apart: the same request, never a kill. Each run below

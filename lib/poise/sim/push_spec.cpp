@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/core/input_file.hpp"
 #include "poise/core/spec_reader.hpp"
 #include "poise/dyn/model_io.hpp"
 
@@ -280,14 +281,11 @@ PushSpec read_push_spec_string(const std::string& text, const std::string& sourc
 
 
 PushSpec read_push_spec_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "", "a readable file", "cannot open");
-  std::ostringstream os;
-  os << f.rdbuf();
+  const std::string text = read_input_file(path, "a readable push spec");  // size limit before reading
   std::string dir = ".";
   const std::size_t slash = path.find_last_of('/');
   if (slash != std::string::npos) dir = path.substr(0, slash);
-  PushSpec spec = read_push_spec_string(os.str(), path, dir);
+  PushSpec spec = read_push_spec_string(text, path, dir);
   if (spec.scenario.name.empty()) spec.scenario.name = spec_file_stem(path);
   return spec;
 }
