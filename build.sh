@@ -130,7 +130,9 @@ case "$job" in
     # shellcheck disable=SC2086
     cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_core test_viz test_gait test_sim poise_cli}
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
-    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -R "${POISE_TSAN_TESTS:-parallel_for|interrupt|sweep|gains|capacity|thread}") ;;
+    # (never the install test: "gains" would match its "against")
+    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -E "^install:" \
+      -R "${POISE_TSAN_TESTS:-parallel_for|interrupt|sweep|gains_search|poise gains|capacity|thread}") ;;
   -h|--help|help)
     sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' ;;
   *)
