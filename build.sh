@@ -62,7 +62,7 @@ configure_sanitized() {
 ASAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-FUZZERS=(scene walker_spec dh_json urdf)
+FUZZERS=(scene walker_spec dh_json urdf push_spec)
 
 case "$job" in
   build)
@@ -92,7 +92,7 @@ case "$job" in
     install_missing
     seconds=${2:-60}
     CC=clang-14 CXX=clang++-14 configure_sanitized build-fuzz "$ASAN_FLAGS -fsanitize=fuzzer-no-link" \
-      -DPOISE_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF -DPOISE_SKIP_MODULES="viz;sim"
+      -DPOISE_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF -DPOISE_SKIP_MODULES=viz
     cmake --build build-fuzz -j "$JOBS" --target "${FUZZERS[@]/#/fuzz_}"
     mkdir -p build-fuzz/findings
     status=0
@@ -104,6 +104,7 @@ case "$job" in
         walker_spec) cp examples/walkers/*.json "$corpus"/ ;;
         dh_json) cp examples/models/*.json "$corpus"/ ;;
         urdf) cp tests/fuzz/seeds/urdf/*.urdf tests/sim/data/*.urdf "$corpus"/ ;;
+        push_spec) cp examples/push/*.json "$corpus"/ ;;
       esac
       cp tests/fuzz/regressions/"$h"-* "$corpus"/ 2>/dev/null || true  # former findings
       echo "build.sh: fuzz_$h for ${seconds}s" >&2
@@ -115,19 +116,23 @@ case "$job" in
     exit $status ;;
   test-asan)
     install_missing
-    # POISE_ASAN_TARGETS (build targets) and POISE_ASAN_TESTS (a ctest regex) pick a subset
+    # POISE_ASAN_TARGETS (build targets), POISE_ASAN_TESTS and POISE_ASAN_EXCLUDE (ctest regexes) pick a subset
     configure_sanitized build-asan "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
     # shellcheck disable=SC2086
     cmake --build build-asan -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
-    (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"}) ;;
+    (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"} \
+      ${POISE_ASAN_EXCLUDE:+-E "$POISE_ASAN_EXCLUDE"}) ;;
   test-tsan)
-    # the paths that run threads: sweep workers and gains workers (test_viz, test_gait, the CLI)
+    # the paths that run threads: core/parallel, sweep workers, gains workers, push --capacity workers
+    # (test_core, test_viz, test_gait, test_sim, the CLI)
     install_missing
     configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF
     # shellcheck disable=SC2086
-    cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_viz test_gait poise_cli}
+    cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_core test_viz test_gait test_sim poise_cli}
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
-    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -R "${POISE_TSAN_TESTS:-sweep|gains|capacity|thread}") ;;
+    # (never the install test: "gains" would match its "against")
+    (cd build-tsan && ctest --output-on-failure -j "$JOBS" -E "^install:" \
+      -R "${POISE_TSAN_TESTS:-parallel_for|interrupt|sweep|gains_search|poise gains|capacity|thread}") ;;
   -h|--help|help)
     sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' ;;
   *)

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 
 namespace poise::stability {
 
@@ -243,6 +244,7 @@ bool ExactSimplex::optimize(const std::vector<ET>& c_q, std::size_t ncols) {
   std::vector<char> basic(width_, 0);
   mpz_class lhs, rhs;
   while (true) {
+    check_interrupt();  // one exact pivot costs O(k) integer operations on k contacts
     std::fill(basic.begin(), basic.end(), 0);
     for (std::size_t b : basis_) {
       basic[b] = 1;

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "poise/core/check.hpp"
+#include "poise/core/interrupt.hpp"
 #include "poise/stability/dynamic_realizability.hpp"
 #include "poise/stability/mode_enumeration.hpp"
 #include "poise/stability/second_order.hpp"
@@ -439,6 +440,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
 
   using Dir = StabilityVerdict::SampleKey::Direction;
   for (const PersistingSet& P : context.impl_->sets) [&] {
+    check_interrupt();  // O(k^2) sets on k contacts
     const std::vector<Vec3>& B = P.B;
     if (B.empty()) {
       return;  // immobile in this mode
@@ -693,6 +695,7 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
   // g(s) = g(0) + s e_ω for a CG with L × G = s
   const Vec3& g0 = c.g;
   for_each_persisting_set(c, [&](const Mask& S) {
+    check_interrupt();  // O(k^2) sets on k contacts
     std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
     auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
       if (!CGAL::is_zero(a1)) {
