@@ -51,10 +51,13 @@ configure_and_build() {
 configure_sanitized() {
   local dir=$1 flags=$2
   shift 2
-  local werror=OFF
+  local werror=OFF cxxflags="$flags -fno-omit-frame-pointer"
   [[ "${CI:-}" == "true" ]] && werror=ON
+  # GCC 12 at -O1 with sanitizers reports maybe-uninitialized inside CGAL's filtered predicates (a false
+  # positive: Epic_converter's pair); clang has no such warning and would reject the option under -Werror
+  [[ "${CXX:-c++}" == *clang* ]] || cxxflags+=" -Wno-maybe-uninitialized"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOISE_WERROR=$werror \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="$flags -fno-omit-frame-pointer" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="$cxxflags" \
     -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" "$@" >/dev/null
 }
 

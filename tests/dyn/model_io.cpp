@@ -119,6 +119,21 @@ TEST_CASE("read_urdf: cycles, deep XML, unphysical mass properties are InputErro
   std::string deep = "<robot name=\"r\">";
   for (int i = 0; i < 50000; ++i) deep += "<a x='>/'>";
   CHECK(urdf_error(urdf_file("deep", deep)) == ": expected XML elements nested at most 64 deep, found deeper nesting");
+  // fuzz finding (tests/fuzz/regressions/urdf-tinyxml-read-overflow.urdf): a multi-byte sequence cut off by the end
+  // of the text made TinyXML read past the buffer; invalid UTF-8 is refused on the text, naming the byte
+  std::string cut = one_link("1", kUnit);
+  cut.insert(cut.find("<link name=\"a\">"), "<!-- \xc3\xa4 -->");  // a valid two-byte letter in a comment is fine
+  CHECK(read_model(urdf_file("utf8", cut)).nv() == 1);
+  CHECK(urdf_error(urdf_file("cut_utf8", "<robot name=\"r\"><link name=\"b\xed")) ==
+        ": expected UTF-8 text without NUL bytes, found the byte 0xed at byte 29 (line 1)");
+  CHECK(urdf_error(urdf_file("overlong", "<robot name=\"\xc0\xaf\"/>")) ==
+        ": expected UTF-8 text without NUL bytes, found the byte 0xc0 at byte 13 (line 1)");
+  CHECK(urdf_error(urdf_file("surrogate", "<robot>\n<link name=\"\xed\xa0\x80\"/>")) ==
+        ": expected UTF-8 text without NUL bytes, found the byte 0xed at byte 20 (line 2)");
+  CHECK(urdf_error(urdf_file("nul", std::string("<robot name=\"r\">\0</robot>", 25))) ==
+        ": expected UTF-8 text without NUL bytes, found a NUL byte at byte 16 (line 1)");
+  CHECK(urdf_error(std::string(POISE_SOURCE_DIR) + "/tests/fuzz/regressions/urdf-tinyxml-read-overflow.urdf") ==
+        ": expected UTF-8 text without NUL bytes, found the byte 0x8e at byte 57 (line 2)");
   // comments, CDATA and self-closing elements do not count as nesting
   std::string flat = one_link("1", kUnit);
   flat.insert(flat.find("<link"), "<!-- <a><a><a> --><![CDATA[<b><b>]]>" + std::string(100, ' ') + "<c/><c/>");

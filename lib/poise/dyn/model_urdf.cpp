@@ -1,7 +1,10 @@
 // URDF reader on urdfdom: moving joints become links, fixed joints are merged into the moving parent body.
-// Before urdfdom sees the text: size and XML nesting limits (its XML parser recurses per element); after:
+// Before urdfdom sees the text: size and XML nesting limits (its XML parser recurses per element) and strict
+// UTF-8 (its XML parser reads past a truncated multi-byte sequence); after:
 // a tree (no link reached twice), finite numbers within limits::max_model_abs, physical mass properties.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <sstream>
 #include <mutex>
@@ -62,6 +65,44 @@ std::size_t xml_depth(const std::string& t, std::size_t limit) {
   return deepest;
 }
 
+// First byte offset where t is not UTF-8 text without NUL bytes, or npos. TinyXML (under urdfdom) steps over
+// a multi-byte sequence by its lead byte's length, so a sequence truncated by the end of the text or by a NUL
+// makes it read past the buffer; strict UTF-8 (no overlong forms, no surrogates, at most U+10FFFF) rules
+// that out.
+std::size_t invalid_utf8_at(const std::string& t) {
+  const auto* u = reinterpret_cast<const unsigned char*>(t.data());
+  const std::size_t n = t.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char b = u[i];
+    if (b == 0) return i;
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // range of the second byte
+    if (b >= 0xC2 && b <= 0xDF) {
+      len = 2;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      len = 3;
+      lo = b == 0xE0 ? 0xA0 : 0x80;
+      hi = b == 0xED ? 0x9F : 0xBF;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      len = 4;
+      lo = b == 0xF0 ? 0x90 : 0x80;
+      hi = b == 0xF4 ? 0x8F : 0xBF;
+    } else {
+      return i;
+    }
+    if (i + len > n || u[i + 1] < lo || u[i + 1] > hi) return i;
+    for (std::size_t k = 2; k < len; ++k) {
+      if (u[i + k] < 0x80 || u[i + k] > 0xBF) return i;
+    }
+    i += len;
+  }
+  return std::string::npos;
+}
+
 // urdfdom reports its errors through console_bridge; collect them for the message instead of the console
 class CollectErrors : public console_bridge::OutputHandler {
  public:
@@ -117,6 +158,14 @@ Model read_urdf_impl(const std::string& path, bool floating_base, InertiaPolicy 
   if (depth > limits::max_xml_depth) {
     throw InputError(path, "", "XML elements nested at most " + std::to_string(limits::max_xml_depth) + " deep",
                      "deeper nesting");
+  }
+  if (const std::size_t at = invalid_utf8_at(xml); at != std::string::npos) {
+    const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(xml[at])));
+    throw InputError(path, "", "UTF-8 text without NUL bytes",
+                     std::string(xml[at] == '\0' ? "a NUL byte" : "the byte " + std::string(byte)) + " at byte " +
+                         std::to_string(at) + " (line " + std::to_string(line) + ")");
   }
   std::string errors;
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_text(xml, errors);
