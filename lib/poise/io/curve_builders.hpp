@@ -45,8 +45,8 @@ void draw_curve_piece(const CurveTerrain& t, TerrainPiece& draw);
 
 /// A placement point on the terrain: contact point, normal (ground into body) and the ground's side.
 struct GroundPlacement {
-  geom::Point2 p_W;
-  geom::Vector2 n_W;
+  geom::Point2 p_W = geom::Point2(0, 0);
+  geom::Vector2 n_W = geom::Vector2(0, 0);
   stability::Curve ground;
 };
 

@@ -123,7 +123,7 @@ struct TerrainPiece {
   std::string id;                   ///< "t1", ... or the piece's `id`
   std::string type;                 ///< the JSON `type`: "flat", "stairs", "incline", "circle", "polynomial", ...
   std::vector<geom::Point2> points; ///< Polyline vertices in W [m], left to right (Outline: sampled, CCW)
-  geom::Point2 centre;              ///< Circle centre in W [m]
+  geom::Point2 centre = geom::Point2(0, 0);  ///< Circle centre in W [m] (CGAL leaves a default point uninitialised)
   geom::FT radius = geom::FT(0);    ///< Circle radius [m], > 0
   bool hill = true;                 ///< Circle: convex hill (true) or concave valley (false)
 };
@@ -133,9 +133,9 @@ struct FootShape {
   enum class Kind { Point, Flat, Arc, Sole };  ///< Sole: a curve sole (ellipse, polynomial, spline)
   Kind kind = Kind::Point;
   std::string id;                    ///< the foot's id ("f1", ... by default)
-  geom::Point2 p_W;                  ///< placement point in W [m] (Point/Arc: the contact; Flat: foot centre)
-  geom::Vector2 n_W;                 ///< terrain normal at the placement point (into the body) [-], any length
-  geom::Point2 heel_W, toe_W;        ///< Flat: the foot's two ends in W [m] (heel = left end)
+  geom::Point2 p_W = geom::Point2(0, 0);  ///< placement point in W [m] (Point/Arc: the contact; Flat: foot centre)
+  geom::Vector2 n_W = geom::Vector2(0, 0);  ///< terrain normal at the placement point (into the body) [-], any length
+  geom::Point2 heel_W = geom::Point2(0, 0), toe_W = geom::Point2(0, 0);  ///< Flat: the foot's two ends in W [m] (heel = left end)
   geom::FT radius = geom::FT(0);     ///< Arc: sole radius [m]; its centre is p_W + radius n̂
   std::optional<geom::Point2> centre_W;  ///< Arc: centre of the sole circle in W [m] when rational
   std::vector<std::size_t> contacts; ///< indices into Scene::contacts of the contacts this foot made
