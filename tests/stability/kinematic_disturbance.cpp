@@ -71,7 +71,16 @@ TEST_CASE("kinematic_disturbance: invalid curvature pairs throw", "[stability]")
   // convex body arc of radius 3/10 inside a concave ground arc of radius 1/5 interpenetrates
   Contact bad = point_contact(0, 0, 0, 1, 0, Curve::arc(q("3/10")), Curve::arc(q("1/5")));
   CHECK_THROWS_AS(kinematic_disturbance(bad, {Vector2(0, 0), 1}, {}), poise::InvalidArgument);
-  // arcs with an irrational |n| cannot be handled exactly
+}
+
+TEST_CASE("kinematic_disturbance: an arc of rational radius on a normal of irrational length is exact in Q(sqrt 2)",
+          "[stability]") {
+  // body arc ρ = 1 on flat ground at C = O, normal (1, 1), spin ω = 1 about O, ζ = 0: a_C = 0, v_C = 0, so
+  // C_Δ = 0 and D_Δ = ½(0 − ρ ω²) = −1/2 along n̂ (statics.md §3, flat ground a_req = ρ_m N²): |n|·D_Δ = −√2/2
   Contact irr = point_contact(0, 0, 1, 1, 0, Curve::arc(1), Curve::line());
-  CHECK_THROWS_AS(kinematic_disturbance(irr, {Vector2(0, 0), 1}, {}), poise::InvalidArgument);
+  auto g = kinematic_disturbance(irr, {Vector2(0, 0), 1}, {});
+  CHECK(g.C_scaled == FT(0));
+  REQUIRE(g.D_scaled_root);
+  CHECK(*g.D_scaled_root == poise::geom::Root(FT(0), FT(-1) / FT(2), FT(2)));
+  CHECK(g.kind == GapClass::Penetration);
 }

@@ -393,8 +393,9 @@ TEST_CASE("stability_at: conforming and invalid contacts", "[stability]") {
   CHECK(c.reason.find("conforming") != std::string::npos);
   // interpenetrating curves are bad input
   CHECK_THROWS_AS(stability_at(one(disc(q("3/10"), q("1/5"), q("1/2"))), Point2(0, 0)), poise::InvalidArgument);
-  // an arc with a normal of irrational length cannot be certified exactly
-  CHECK_THROWS_AS(stability_at(one(disc(1, 0, 2, 1, 1)), Point2(0, 0)), poise::InvalidArgument);
+  // an arc of radius 1 on the normal (1, 1) is decided exactly in Q(√2): rolling raises G = (0, 1/2) since
+  // the centre A = (1, 1)/√2 is higher (y_G'' = A_y − h = √2/2 − 1/2 > 0, second_order_algebraic.cpp)
+  CHECK(stability_at(one(disc(1, 0, 2, 1, 1)), Point2(0, q("1/2"))).stability == Stability::Stable);
 }
 
 TEST_CASE("stability_at: three frictionless contacts are first-order immobile inside the strip", "[stability]") {

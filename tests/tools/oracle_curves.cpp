@@ -3,7 +3,8 @@
 // contact's point, unit normal and radii of curvature from the curve descriptions with its own curve code
 // below (its own Horner, its own natural-spline solve, the ellipse's closed-form radius of curvature), never
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
-// normals of irrational length (formerly refused). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
+// normals of irrational length, and arcs given by a rational radius on such normals (formerly refused; exact
+// in Q(√m)). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
 // saturated friction), and a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
 // LP tolerance cannot tell its side) — such CGs are skipped and counted; outside it, zero disagreements.
 // POISE_ORACLE_SCENES=N sets the number of scenes (default: a CI-sized run).
@@ -380,6 +381,52 @@ Case irrational_case(Gen& g) {
   return c;
 }
 
+// arcs given by their radius (rational) on normals of irrational length, formerly refused: σ = ρ/|n| lies in
+// Q(√(n·n)); the directions of one scene share one square class (the exact analysis works in one Q(√m)),
+// mixed with normals of rational length
+Case radius_case(Gen& g) {
+  Case c;
+  std::ostringstream js;
+  js << "{\"format\":\"poise-scene/1\",\"gravity\":1,\"contacts\":[";
+  static const long classes[][2][2] = {{{1, 1}, {1, 1}}, {{1, 2}, {2, 1}}, {{1, 3}, {3, 1}}, {{2, 3}, {3, 2}}};
+  static const long rational_dirs[][2] = {{0, 1}, {3, 4}};
+  const auto& cls = classes[g.uni(0, 3)];
+  const int n = g.chance(35) ? 1 : 2;
+  for (int i = 0; i < n; ++i) {
+    const long* d = (i == 1 && g.chance(30)) ? rational_dirs[g.uni(0, 1)] : cls[g.uni(0, 1)];
+    long nx = (n == 1 ? (g.chance(50) ? 1 : -1) : (i == 0 ? 1 : -1)) * d[0], ny = d[1];
+    Rat px = i == 0 ? g.rat(-100, 0, 100) : g.rat(0, 100, 100), py = g.rat(-20, 20, 100);
+    c.exact_x.push_back(px);
+    Rat rm = g.rat(2, 60, 100);                 // body convex
+    Rat rf = g.rat(5, 200, 100);                // ground radius
+    const int ground = g.uni(0, 2);             // 0 line, 1 convex, 2 concave
+    const bool concave = ground == 2 && rm.r() < rf.r();
+    const bool line = ground == 0 || (ground == 2 && !concave);
+    Real l = std::sqrt(static_cast<Real>(nx * nx + ny * ny));
+    orc::Contact k;
+    k.cx = px.r();
+    k.cy = py.r();
+    k.nx = nx / l;
+    k.ny = ny / l;
+    k.body = orc::Side::Arc;
+    k.rho_body = rm.r();
+    k.ground = line ? orc::Side::Line : orc::Side::Arc;
+    k.rho_ground = line ? 0 : (concave ? rf.r() : -rf.r());  // scene.hpp: ground convex → −r, concave → +r
+    Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
+    k.mu = mu.r();
+    js << (i ? "," : "") << "{\"point\":[" << px.s() << "," << py.s() << "],\"normal\":[" << nx << "," << ny
+       << "],\"friction\":" << mu.s() << ",\"body\":{\"shape\":\"arc\",\"radius\":" << rm.s()
+       << ",\"side\":\"convex\"},\"ground\":"
+       << (line ? std::string("{\"shape\":\"line\"}")
+                : "{\"shape\":\"arc\",\"radius\":" + rf.s() + ",\"side\":\"" + (concave ? "concave" : "convex") + "\"}")
+       << "}";
+    c.oracle.push_back(k);
+  }
+  js << "]}";
+  c.json = js.str();
+  return c;
+}
+
 struct Tally {
   long agree = 0, skipped = 0, near_boundary = 0, disagree = 0, threw = 0, rejected = 0, by[4] = {0, 0, 0, 0};
   std::ostringstream failures;
@@ -481,46 +528,39 @@ std::string summary(const std::string& what, int n, const Tally& t) {
   return s.str();
 }
 
-}  // namespace
-
-TEST_CASE("curve sides: the builders' contacts agree with an oracle on the real curves", "[tools][random][oracle][curves]") {
-  Gen g(271828);
+// n random scenes of one family against the oracle: no disagreement outside the band, no throw, both
+// verdicts met
+void oracle_run(const std::string& what, unsigned seed, Case (*make)(Gen&)) {
+  Gen g(seed);
   const int n = scenes_from_env(300);
   Tally t;
-  for (int i = 0; i < n; ++i) run(random_case(g), g, t);
-  WARN(summary("real curves (ellipse, polynomial, spline)", n, t));
+  for (int i = 0; i < n; ++i) run(make(g), g, t);
+  WARN(summary(what, n, t));
   INFO(t.failures.str());
   CHECK(t.disagree == 0);
   CHECK(t.threw == 0);
   CHECK(t.by[1] > 0);
   CHECK(t.by[2] > 0);
+}
+
+}  // namespace
+
+TEST_CASE("curve sides: the builders' contacts agree with an oracle on the real curves", "[tools][random][oracle][curves]") {
+  oracle_run("real curves (ellipse, polynomial, spline)", 271828, random_case);
 }
 
 TEST_CASE("polylines with fillets: the builders' contacts agree with the oracle's own fillet geometry",
           "[tools][random][oracle][curves]") {
-  Gen g(141421);
-  const int n = scenes_from_env(300);
-  Tally t;
-  for (int i = 0; i < n; ++i) run(fillet_case(g), g, t);
-  WARN(summary("polylines with fillets", n, t));
-  INFO(t.failures.str());
-  CHECK(t.disagree == 0);
-  CHECK(t.threw == 0);
-  CHECK(t.by[1] > 0);
-  CHECK(t.by[2] > 0);
+  oracle_run("polylines with fillets", 141421, fillet_case);
 }
 
 TEST_CASE("arcs on normals of irrational length (centre form) agree with the oracle", "[tools][random][oracle][curves]") {
-  Gen g(161803);
-  const int n = scenes_from_env(300);
-  Tally t;
-  for (int i = 0; i < n; ++i) run(irrational_case(g), g, t);
-  WARN(summary("arcs with irrational |n|", n, t));
-  INFO(t.failures.str());
-  CHECK(t.disagree == 0);
-  CHECK(t.threw == 0);
-  CHECK(t.by[1] > 0);
-  CHECK(t.by[2] > 0);
+  oracle_run("arcs with irrational |n|", 161803, irrational_case);
+}
+
+TEST_CASE("Arcs with irrational normal lengths, formerly refused, now agree with the oracle",
+          "[tools][random][oracle][curves]") {
+  oracle_run("arcs by radius on irrational |n| (exact in Q(sqrt(m)))", 173205, radius_case);
 }
 
 namespace {

@@ -82,13 +82,27 @@ nlohmann::json motion_mode_json(const stability::Scene& scene, const stability::
     ids.push_back(scene.contacts[i].id);
   }
   j["persisting"] = ids;
-  auto opt_point = [&](const char* key, const std::optional<geom::Point2>& p) {
+  // a point in Q(√m) (irrational curvature terms) as exact texts "a + b*sqrt(m)"
+  auto opt_point = [&](const char* key, const std::optional<geom::Point2>& p,
+                       const std::optional<geom::RootPoint>& r) {
+    if (r) {
+      j[key] = {geom::to_exact_string(r->x), geom::to_exact_string(r->y)};
+      j[std::string(key) + "_decimal"] = {geom::to_double(r->x), geom::to_double(r->y)};
+      return;
+    }
     j[key] = p ? exact_json(*p) : nlohmann::json(nullptr);
     j[std::string(key) + "_decimal"] = p ? decimal_json(*p) : nlohmann::json(nullptr);
   };
-  opt_point("pole", m.pole_W);
-  opt_point("inflection_pole", m.inflection_pole_W);
-  if (m.inflection_circle_W) {
+  opt_point("pole", m.pole_W, m.pole_root);
+  opt_point("inflection_pole", m.inflection_pole_W, m.inflection_pole_root);
+  if (m.inflection_centre_root && m.inflection_radius_squared_root) {
+    const geom::RootPoint& c = *m.inflection_centre_root;
+    const geom::Root& r2 = *m.inflection_radius_squared_root;
+    j["inflection_circle"] = {{"center", {geom::to_exact_string(c.x), geom::to_exact_string(c.y)}},
+                              {"center_decimal", {geom::to_double(c.x), geom::to_double(c.y)}},
+                              {"squared_radius", geom::to_exact_string(r2)},
+                              {"radius_decimal", std::sqrt(geom::to_double(r2))}};
+  } else if (m.inflection_circle_W) {
     const auto& c = *m.inflection_circle_W;
     j["inflection_circle"] = {{"center", exact_json(c.center())},
                               {"center_decimal", decimal_json(c.center())},
@@ -97,7 +111,7 @@ nlohmann::json motion_mode_json(const stability::Scene& scene, const stability::
   } else {
     j["inflection_circle"] = nullptr;
   }
-  opt_point("J_g", m.J_g_W);
+  opt_point("J_g", m.J_g_W, m.J_g_root);
   return j;
 }
 
@@ -125,8 +139,13 @@ nlohmann::json stability_verdict_json(const stability::Scene& scene, const stabi
     mg["strip_margin_squared"] = nullptr;
     mg["strip_margin_decimal"] = nullptr;
   }
-  mg["s_lim_minus_s"] = v.s_lim_minus_s ? exact_json(*v.s_lim_minus_s) : nlohmann::json(nullptr);
-  mg["s_lim_minus_s_decimal"] = v.s_lim_minus_s ? decimal_json(*v.s_lim_minus_s) : nlohmann::json(nullptr);
+  if (v.s_lim_minus_s_root) {
+    mg["s_lim_minus_s"] = geom::to_exact_string(*v.s_lim_minus_s_root);
+    mg["s_lim_minus_s_decimal"] = geom::to_double(*v.s_lim_minus_s_root);
+  } else {
+    mg["s_lim_minus_s"] = v.s_lim_minus_s ? exact_json(*v.s_lim_minus_s) : nlohmann::json(nullptr);
+    mg["s_lim_minus_s_decimal"] = v.s_lim_minus_s ? decimal_json(*v.s_lim_minus_s) : nlohmann::json(nullptr);
+  }
   mg["min_eigenvalue_decimal"] = v.min_eigenvalue ? nlohmann::json(*v.min_eigenvalue) : nlohmann::json(nullptr);
   mg["min_eigenvalue_note"] =
       "smallest eigenvalue of the second-order form of y_G (V/W) on the examined modes, twist coordinates "

@@ -27,6 +27,13 @@ std::string pair_text(const FT& x, const FT& y, const TextOptions& o) {
   return o.exact && e != d ? d + " = " + e : d;
 }
 
+// a point in Q(√m) (irrational curvature terms)
+std::string root_point_text(const geom::RootPoint& p, const TextOptions& o) {
+  const std::string d = "(" + geom::to_decimal_string(p.x) + ", " + geom::to_decimal_string(p.y) + ")";
+  const std::string e = "(" + geom::to_exact_string(p.x) + ", " + geom::to_exact_string(p.y) + ")";
+  return o.exact && e != d ? d + " = " + e : d;
+}
+
 // the two-parameter family of one frictionless contact has no single pole (its poles lie on the normal);
 // other modes without a pole are translations
 bool is_two_parameter_family(const stability::MotionMode& m) {
@@ -69,12 +76,21 @@ std::string equilibrium_region_text(const stability::EquilibriumRegion& r, const
 std::string motion_mode_text(const stability::Scene&, const stability::MotionMode& m, const TextOptions& o) {
   std::ostringstream os;
   os << "  mode: " << m.name;
-  if (m.pole_W) {
+  if (m.pole_root) {
+    os << "\n    pole O = " << root_point_text(*m.pole_root, o);
+  } else if (m.pole_W) {
     os << "\n    pole O = " << point_text(*m.pole_W, o);
   } else if (!is_two_parameter_family(m)) {
     os << "\n    pole at infinity (translation)";
   }
-  if (m.inflection_circle_W) {
+  if (m.inflection_centre_root && m.inflection_radius_squared_root) {
+    const geom::Root& r2 = *m.inflection_radius_squared_root;
+    os << "\n    inflection circle: centre " << root_point_text(*m.inflection_centre_root, o) << ", radius "
+       << decimal12(std::sqrt(geom::to_double(r2)));
+    if (o.exact) {
+      os << " (squared radius " << geom::to_exact_string(r2) << ")";
+    }
+  } else if (m.inflection_circle_W) {
     const auto& c = *m.inflection_circle_W;
     os << "\n    inflection circle: centre " << point_text(c.center(), o) << ", radius "
        << decimal12(std::sqrt(geom::to_double(c.squared_radius())));
@@ -82,7 +98,9 @@ std::string motion_mode_text(const stability::Scene&, const stability::MotionMod
       os << " (squared radius " << geom::to_rational_string(c.squared_radius()) << ")";
     }
   }
-  if (m.J_g_W) {
+  if (m.J_g_root) {
+    os << "\n    J_g = " << root_point_text(*m.J_g_root, o);
+  } else if (m.J_g_W) {
     os << "\n    J_g = " << point_text(*m.J_g_W, o);
   }
   return os.str();
@@ -105,7 +123,11 @@ std::string stability_verdict_text(const stability::Scene& scene, const stabilit
         os << " (squared " << geom::to_rational_string(*v.strip_margin_squared) << ")";
       }
     }
-    if (v.s_lim_minus_s) {
+    if (v.s_lim_minus_s_root) {
+      os << "\ns_lim - s: "
+         << with_exact(geom::to_decimal_string(*v.s_lim_minus_s_root), geom::to_exact_string(*v.s_lim_minus_s_root), o)
+         << " m";
+    } else if (v.s_lim_minus_s) {
       os << "\ns_lim - s: " << number_text(*v.s_lim_minus_s, o) << " m";
     }
     if (v.min_eigenvalue) {

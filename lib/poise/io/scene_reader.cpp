@@ -9,11 +9,13 @@
 #include <sstream>
 
 
+#include "poise/core/check.hpp"
 #include "poise/core/input_file.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/scene_document.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
 
@@ -43,7 +45,8 @@ class Reader : public JsonChecker {
     const std::string expected_curve =
         "a curve {\"shape\": \"corner\" | \"line\" | \"arc\", ...}";
     require_object(v, path, expected_curve);
-    warn_unknown(v, path, {"shape", "radius", "side", "centre", "kappa"});
+    // "derived": written by poise contacts for people (the exact irrational centre), ignored here
+    warn_unknown(v, path, {"shape", "radius", "side", "centre", "kappa", "derived"});
     const JsonValue& shape = require(v, path, "shape", "\"corner\", \"line\" or \"arc\"");
     std::string spath = join(path, "shape");
     if (shape.kind != Kind::String ||
@@ -193,19 +196,6 @@ class Reader : public JsonChecker {
     return curve(*cv, join(path, curve_key), body, c);
   }
 
-  // σ = ρ/|n| of an arc side (centre form as given; a radius needs a rational |n| next to a centre-form side)
-  FT sigma_of(const Contact& c, const Curve& cv, const std::string& path) const {
-    if (cv.sigma) {
-      return *cv.sigma;
-    }
-    FT len;
-    if (!geom::exact_sqrt(c.n_W.squared_length(), len)) {
-      fail(path, "a normal of rational length for an arc given by its radius (or give its centre)",
-           "|n|^2 = " + geom::to_rational_string(c.n_W.squared_length()));
-    }
-    return cv.rho / len;
-  }
-
   // local non-penetration: k_m − k_f > 0 with k = 1/rho (line 0, body corner +inf, ground corner −inf)
   void check_non_penetration(const Contact& c, const std::string& path) const {
     const std::string expected =
@@ -218,14 +208,16 @@ class Reader : public JsonChecker {
       return;
     }
     if (c.body.sigma || c.ground.sigma) {
-      // centre form: k = 1/(σ|n|), so sign(k_m − k_f) = sign(1/σ_m − 1/σ_f) without |n|
-      FT s_m = c.body.is_line() ? FT(0) : FT(1) / sigma_of(c, c.body, path);
-      FT s_f = c.ground.is_line() ? FT(0) : FT(1) / sigma_of(c, c.ground, path);
-      FT d = s_m - s_f;
+      // centre form: k = 1/(σ|n|), so sign(k_m − k_f) = sign(1/σ_m − 1/σ_f) without |n| (a radius-form side
+      // on an irrational |n| has σ = ρ/|n| in Q(√(n·n)): exact there)
+      using geom::Root;
+      Root s_m = c.body.is_line() ? Root(0) : Root(1) / stability::arc_sigma_root(c, c.body);
+      Root s_f = c.ground.is_line() ? Root(0) : Root(1) / stability::arc_sigma_root(c, c.ground);
+      Root d = s_m - s_f;
       if (CGAL::is_positive(d)) {
         return;
       }
-      std::string ks = "k_m|n| = " + geom::to_rational_string(s_m) + ", k_f|n| = " + geom::to_rational_string(s_f);
+      std::string ks = "k_m|n| = " + geom::to_exact_string(s_m) + ", k_f|n| = " + geom::to_exact_string(s_f);
       fail(path, expected, std::string(CGAL::is_zero(d) ? "conforming" : "interpenetrating") + " curves, " + ks);
     }
     FT k_m = c.body.is_line() ? FT(0) : FT(1) / c.body.rho;
@@ -311,6 +303,12 @@ class Reader : public JsonChecker {
     std::map<std::string, std::string> id_paths;
     for (std::size_t i = 0; i < contacts.items.size(); ++i) {
       s.contacts.push_back(contact(contacts.items[i], index("contacts", i), i, id_paths));
+    }
+    try {
+      (void)stability::scene_root(s);
+    } catch (const poise::InvalidArgument& e) {
+      fail("contacts", "arcs given by radius on normals of irrational length all in one field Q(sqrt(m))",
+           e.what());
     }
     if (const JsonValue* applied_v = root.find("applied")) {
       if (applied_v->kind != Kind::Array) {

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "poise/core/check.hpp"
+#include "poise/geom/algebraic.hpp"
 #include "poise/geom/kernel.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
 
@@ -35,9 +37,18 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
   }
   POISE_CHECK_ARG(!CGAL::is_zero(rho), "an arc curve needs a nonzero signed radius rho");
   bool convex = CGAL::is_positive(rho) == body;
-  return ojson{{"shape", "arc"},
-               {"radius", to_rational_string(CGAL::abs(rho))},
-               {"side", convex ? "convex" : "concave"}};
+  ojson out{{"shape", "arc"}, {"radius", to_rational_string(CGAL::abs(rho))}, {"side", convex ? "convex" : "concave"}};
+  FT len;
+  if (!c.sigma && !geom::exact_sqrt(k.n_W.squared_length(), len)) {
+    // |n| irrational: σ = ρ/|n| and the centre C + σ n lie in Q(√(n·n)); for people (the reader ignores it)
+    const geom::Root sigma = stability::arc_sigma_root(k, c);
+    const geom::Root x = sigma * k.n_W.x() + k.p_WC.x(), y = sigma * k.n_W.y() + k.p_WC.y();
+    out["derived"] = ojson{{"sigma", geom::to_exact_string(sigma)},
+                           {"sigma_decimal", geom::to_decimal_string(sigma)},
+                           {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})},
+                           {"centre_decimal", ojson::array({geom::to_decimal_string(x), geom::to_decimal_string(y)})}};
+  }
+  return out;
 }
 
 }  // namespace

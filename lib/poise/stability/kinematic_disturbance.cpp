@@ -14,10 +14,53 @@ Vector2 perp(const Vector2& x) { return Vector2(-x.y(), x.x()); }
 FT norm_of_normal(const Contact& c) {
   FT r;
   POISE_CHECK_ARG(geom::exact_sqrt(c.n_W.squared_length(), r),
-                  "contact " + c.id +
-                      ": an arc given by its radius needs a normal of rational length, e.g. (3,4) or normal_deg; "
-                      "give the arc by its centre of curvature instead (scene-format.md)");
+                  "contact " + c.id + ": the normal has irrational length, so this arc's radius is irrational "
+                  "(its centre of curvature is exact: use the centre form)");
   return r;
+}
+
+void check_arc(const Contact& c, const Curve& curve) {
+  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+}
+
+// the curvature terms from the σ of the arc sides (statics.md §3, radius form scaled by |n| with ρ = σ|n|,
+// P = p/|n|); sigma(curve) gives σ in NT
+template <class NT, class Sigma>
+RequiredAccelerationT<NT> required_from(const Contact& c, Sigma sigma) {
+  const FT nn = c.n_W.squared_length();
+  const Curve &m = c.body, &f = c.ground;
+  RequiredAccelerationT<NT> q;
+  if (m.is_arc() && f.is_arc()) {
+    NT sm = sigma(m), sf = sigma(f), d = sf - sm;
+    q.pp = NT(1) / (NT(nn) * d);
+    q.pN = NT(-2) * sm / d;
+    q.NN = sm * sf * NT(nn) / d;
+  } else if (m.is_arc() && f.is_line()) {
+    q.NN = sigma(m) * NT(nn);  // f flat: ρ_m N²
+  } else if (m.is_line() && f.is_arc()) {
+    q.pN = NT(2);  // m flat: 2PN − ρ_f N²
+    q.NN = -sigma(f) * NT(nn);
+  } else if (m.is_corner() && f.is_arc()) {
+    q.pp = NT(1) / (NT(nn) * sigma(f));  // m corner: P²/ρ_f
+  } else if (m.is_corner() && f.is_line()) {
+    // zero
+  } else if (m.is_arc() && f.is_corner()) {
+    q.pN = NT(2);  // f corner: 2PN − P²/ρ_m
+    q.pp = NT(-1) / (NT(nn) * sigma(m));
+  } else {
+    POISE_ASSERT(m.is_line() && f.is_corner());
+    q.pN = NT(2);
+  }
+  return q;
+}
+
+void check_admissible(const Contact& c) {
+  ContactCurvature k = contact_curvature(c);
+  POISE_CHECK_ARG(k != ContactCurvature::Invalid,
+                  "contact " + c.id + ": the body and ground curves interpenetrate (need k_m - k_f > 0; " +
+                      "corner on corner and line on line are not point contacts)");
+  POISE_CHECK_ARG(k != ContactCurvature::Conforming,
+                  "contact " + c.id + ": conforming curves (equal curvatures): second order is inconclusive");
 }
 
 }  // namespace
@@ -34,14 +77,56 @@ std::string to_string(GapClass g) {
 
 
 FT arc_sigma(const Contact& c, const Curve& curve) {
-  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+  check_arc(c, curve);
   return curve.sigma ? *curve.sigma : curve.rho / norm_of_normal(c);
 }
 
 
+geom::Root arc_sigma_root(const Contact& c, const Curve& curve) {
+  check_arc(c, curve);
+  if (curve.sigma) {
+    return geom::Root(*curve.sigma);
+  }
+  const FT q = c.n_W.squared_length();
+  return geom::sqrt_root(q) * (curve.rho / q);  // ρ/√q = (ρ/q)·√q
+}
+
+
 FT arc_rho(const Contact& c, const Curve& curve) {
-  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+  check_arc(c, curve);
   return curve.sigma ? *curve.sigma * norm_of_normal(c) : curve.rho;
+}
+
+
+bool sigma_rational(const Contact& c) {
+  FT len;
+  const bool radius_arc = (c.body.is_arc() && !c.body.sigma) || (c.ground.is_arc() && !c.ground.sigma);
+  return !radius_arc || geom::exact_sqrt(c.n_W.squared_length(), len);
+}
+
+
+std::optional<FT> scene_root(const Scene& scene) {
+  std::optional<FT> m;
+  const Contact* first = nullptr;
+  for (const Contact& k : scene.contacts) {
+    if (sigma_rational(k) || CGAL::is_zero(k.n_W.squared_length())) {
+      continue;
+    }
+    const FT mk = geom::root_form(k.n_W.squared_length()).m;
+    if (!m) {
+      m = mk;
+      first = &k;
+      continue;
+    }
+    FT s;
+    POISE_CHECK_ARG(
+        geom::exact_sqrt(mk / *m, s),
+        "contacts " + first->id + " and " + k.id + ": arcs given by their radius on normals whose lengths are " +
+            "sqrt(" + geom::to_rational_string(*m) + ") and sqrt(" + geom::to_rational_string(mk) +
+            ") times rationals: the exact analysis works in one field Q(sqrt(m)); give one of them by its " +
+            "centre of curvature (scene-format.md), or a normal of rational length");
+  }
+  return m;
 }
 
 
@@ -54,9 +139,9 @@ ContactCurvature contact_curvature(const Contact& c) {
   if (m.is_corner() || f.is_corner()) {
     return ContactCurvature::Admissible;
   }
-  // k = 1/(σ|n|): sign(k_m − k_f) = sign(1/σ_m − 1/σ_f)
-  FT km = m.is_line() ? FT(0) : FT(1) / arc_sigma(c, m);
-  FT kf = f.is_line() ? FT(0) : FT(1) / arc_sigma(c, f);
+  // k = 1/(σ|n|): sign(k_m − k_f) = sign(1/σ_m − 1/σ_f), both sides on the contact's own √(n·n)
+  geom::Root km = m.is_line() ? geom::Root(0) : geom::Root(1) / arc_sigma_root(c, m);
+  geom::Root kf = f.is_line() ? geom::Root(0) : geom::Root(1) / arc_sigma_root(c, f);
   switch (CGAL::sign(km - kf)) {
     case CGAL::POSITIVE: return ContactCurvature::Admissible;
     case CGAL::ZERO: return ContactCurvature::Conforming;
@@ -66,38 +151,19 @@ ContactCurvature contact_curvature(const Contact& c) {
 
 
 RequiredAcceleration required_acceleration(const Contact& c) {
-  ContactCurvature k = contact_curvature(c);
-  POISE_CHECK_ARG(k != ContactCurvature::Invalid,
-                  "contact " + c.id + ": the body and ground curves interpenetrate (need k_m - k_f > 0; " +
-                      "corner on corner and line on line are not point contacts)");
-  POISE_CHECK_ARG(k != ContactCurvature::Conforming,
-                  "contact " + c.id + ": conforming curves (equal curvatures): second order is inconclusive");
-  const FT nn = c.n_W.squared_length();
-  const Curve &m = c.body, &f = c.ground;
-  RequiredAcceleration q;
-  // statics.md §3, radius form scaled by |n| with ρ = σ|n|, P = p/|n|
-  if (m.is_arc() && f.is_arc()) {
-    FT sm = arc_sigma(c, m), sf = arc_sigma(c, f), d = sf - sm;
-    q.pp = FT(1) / (nn * d);
-    q.pN = FT(-2) * sm / d;
-    q.NN = sm * sf * nn / d;
-  } else if (m.is_arc() && f.is_line()) {
-    q.NN = arc_sigma(c, m) * nn;  // f flat: ρ_m N²
-  } else if (m.is_line() && f.is_arc()) {
-    q.pN = FT(2);  // m flat: 2PN − ρ_f N²
-    q.NN = -arc_sigma(c, f) * nn;
-  } else if (m.is_corner() && f.is_arc()) {
-    q.pp = FT(1) / (nn * arc_sigma(c, f));  // m corner: P²/ρ_f
-  } else if (m.is_corner() && f.is_line()) {
-    // zero
-  } else if (m.is_arc() && f.is_corner()) {
-    q.pN = FT(2);  // f corner: 2PN − P²/ρ_m
-    q.pp = FT(-1) / (nn * arc_sigma(c, m));
-  } else {
-    POISE_ASSERT(m.is_line() && f.is_corner());
-    q.pN = FT(2);
-  }
-  return q;
+  check_admissible(c);
+  return required_from<FT>(c, [&](const Curve& k) { return arc_sigma(c, k); });
+}
+
+
+RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const FT& m) {
+  check_admissible(c);
+  return required_from<geom::Root>(c, [&](const Curve& k) {
+    std::optional<geom::Root> s = geom::on_root(arc_sigma_root(c, k), m);
+    POISE_CHECK_ARG(s.has_value(), "contact " + c.id + ": its curvature is not in Q(sqrt(" +
+                                       geom::to_rational_string(m) + ")), the field of the scene");
+    return *s;
+  });
 }
 
 
@@ -114,7 +180,18 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
   GapSeries g;
   g.C_scaled = v_C * c.n_W;
   const FT p = v_C * c.t_W();
-  g.D_scaled = (a_C * c.n_W - scaled_required_normal_acceleration(c, p, xi.omega)) / FT(2);
+  CGAL::Sign sd;
+  if (sigma_rational(c)) {
+    g.D_scaled = (a_C * c.n_W - scaled_required_normal_acceleration(c, p, xi.omega)) / FT(2);
+    sd = CGAL::sign(g.D_scaled);
+  } else {
+    const FT m = geom::root_form(c.n_W.squared_length()).m;
+    const RequiredAccelerationT<geom::Root> q = required_acceleration_root(c, m);
+    const FT& N = xi.omega;
+    const geom::Root D = (geom::Root(a_C * c.n_W) - (q.pp * (p * p) + q.pN * (p * N) + q.NN * (N * N))) / FT(2);
+    g.D_scaled_root = D;
+    sd = CGAL::sign(D);
+  }
   FT len;
   if (geom::exact_sqrt(c.n_W.squared_length(), len)) {
     g.C = g.C_scaled / len;
@@ -122,7 +199,7 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
   }
   CGAL::Sign s = CGAL::sign(g.C_scaled);
   if (s == CGAL::ZERO) {
-    s = CGAL::sign(g.D_scaled);
+    s = sd;
   }
   g.kind = s == CGAL::POSITIVE ? GapClass::Separation
                                : (s == CGAL::ZERO ? GapClass::Persistence : GapClass::Penetration);

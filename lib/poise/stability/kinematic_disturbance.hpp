@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "poise/geom/algebraic.hpp"
 #include "poise/stability/scene.hpp"
 
 namespace poise::stability {
@@ -45,6 +46,9 @@ struct GapSeries {
   FT C_scaled, D_scaled;
   /// C_Δ = v_C·n̂ [m/s] and D_Δ = ½(a_C·n̂ − a_req) [m/s²] along the unit normal, when |n| is rational.
   std::optional<FT> C, D;
+  /// |n|·D_Δ exactly in Q(√q) (q = n·n) when a side is an arc of rational radius on an irrational |n|
+  /// (D_scaled then holds 0).
+  std::optional<geom::Root> D_scaled_root;
   GapClass kind = GapClass::Persistence;
 };
 
@@ -55,8 +59,8 @@ struct GapSeries {
 /// \return  the exact coefficients and the classification. D_Δ is the second-order coefficient of the gap
 ///          when C_Δ = 0 (the only case in which it decides).
 /// \throws  poise::InvalidArgument if the curves interpenetrate locally (k_m − k_f ≤ 0 is conforming or
-///          invalid), for corner on corner or line on line, or for an arc with a normal of irrational length.
-/// \note    exact (rationals).
+///          invalid), or for corner on corner or line on line.
+/// \note    exact (rationals, or Q(√q) for an arc of rational radius on a normal of irrational length).
 /// \see     statics.md §3 (a_req, with its flat and corner limits).
 GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRate& zeta);
 
@@ -64,7 +68,8 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
 /// the contact to second order, for p = v_C · t (t the scene's tangent, |t| = |n|) and N = ω.
 /// In the rational form σ = ρ/|n| (centres C + σ n):
 ///   |n| a_req = (p²/|n|² − 2 σ_m p N + σ_m σ_f |n|² N²)/(σ_f − σ_m), with the flat/corner limits.
-/// \throws  poise::InvalidArgument as kinematic_disturbance; conforming arcs (σ_m = σ_f) too.
+/// \throws  poise::InvalidArgument as kinematic_disturbance; conforming arcs (σ_m = σ_f) too; an irrational
+///          σ (see required_acceleration_root).
 /// \note    exact.
 FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& omega);
 
@@ -72,27 +77,49 @@ FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& 
 /// (p = v_C·t, N = ω), from the contact's point, normal and the centres of curvature C + σ n of its two
 /// sides (statics.md §3, with the flat and corner limits). The second-order form of the stability core
 /// takes the curves only through these coefficients (once per contact).
-struct RequiredAcceleration {
-  FT pp = FT(0), pN = FT(0), NN = FT(0);
+/// NT = FT for a contact whose σ are rational, geom::Root (Q(√m)) otherwise.
+template <class NT>
+struct RequiredAccelerationT {
+  NT pp = NT(0), pN = NT(0), NN = NT(0);
 };
+using RequiredAcceleration = RequiredAccelerationT<FT>;
 
 /// The coefficients of contact c.
 /// \throws poise::InvalidArgument as scaled_required_normal_acceleration.
 RequiredAcceleration required_acceleration(const Contact& c);
 
+/// The coefficients of contact c in Q(√m), m the square class of the scene's irrational σ (scene_root).
+/// \throws poise::InvalidArgument as required_acceleration, except for irrational σ; or if the contact's
+///         σ are of another square class than m.
+RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const FT& m);
+
+/// Whether the σ of both sides of c are rational (always, unless an arc is given by a rational radius on a
+/// normal of irrational length: σ = ρ/|n| = (ρ/q)·√q, q = n·n).
+bool sigma_rational(const Contact& c);
+
+/// The one square class m of the irrational σ of the scene (geom::root_form), nullopt when every σ is
+/// rational (then the second-order analysis runs on rationals alone).
+/// \throws poise::InvalidArgument if two contacts have irrational σ of different square classes (e.g.
+///         normals (1,2) and (1,3) with arcs given by radius): the analysis works in one Q(√m).
+std::optional<FT> scene_root(const Scene& scene);
+
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order
 /// inconclusive), or invalid (the curves interpenetrate, or corner on corner / line on line).
 enum class ContactCurvature { Admissible, Conforming, Invalid };
 
-/// Classifies k_m − k_f (> 0 admissible, = 0 conforming, < 0 invalid) exactly; corner/corner and line/line
-/// are Invalid. Arcs need a normal of rational length.
-/// \throws  poise::InvalidArgument for an arc whose normal has irrational length.
+/// Classifies k_m − k_f (> 0 admissible, = 0 conforming, < 0 invalid) exactly (in Q(√q) when σ is
+/// irrational); corner/corner and line/line are Invalid.
 ContactCurvature contact_curvature(const Contact& c);
 
 /// σ = ρ/|n| for an arc (centre of curvature C + σ n, n the scene's normal): the curve's own σ when it is
 /// given in centre form (always rational), else ρ/|n|.
-/// \pre curve.is_arc(); \throws poise::InvalidArgument if only ρ is given and |n| is irrational.
+/// \pre curve.is_arc(); \throws poise::InvalidArgument if only ρ is given and |n| is irrational (use
+///      arc_sigma_root).
 FT arc_sigma(const Contact& c, const Curve& curve);
+
+/// σ exactly in Q(√m): ρ/|n| = (ρ/q)·√q for a radius on an irrational |n| (√q = s√m, geom::root_form),
+/// else the rational σ. \pre curve.is_arc()
+geom::Root arc_sigma_root(const Contact& c, const Curve& curve);
 
 /// ρ = σ|n| for an arc: the curve's ρ, or σ|n| for the centre form.
 /// \pre curve.is_arc(); \throws poise::InvalidArgument for the centre form with an irrational |n|.

@@ -7,6 +7,12 @@
 // point, normal and the centre of curvature of each side (required_acceleration in kinematic_disturbance.hpp,
 // computed once per contact in the twist model): that is the one place where the curves enter. V̈ = g·ζ + ω² c0 minimised over the admissible ζ is an exact LP in ζ.
 // Frame W, SI units, exact.
+//
+// Number type NT: the rows (normals, tangents, ξ) are always rational; the right-hand sides are rational
+// (NT = FT) unless an arc of rational radius sits on a normal of irrational length, when they lie in one
+// field Q(√m) of the scene (NT = geom::Root, kinematic_disturbance.hpp scene_root). The rational path is the
+// engine's fast one (Seidel's LP, lp2.hpp); the Q(√m) path solves the same small LP by exact vertex
+// enumeration (its constraints are the few contacts tight along one motion).
 
 #include <array>
 #include <optional>
@@ -20,52 +26,78 @@ namespace poise::stability {
 /// The general second-order form of statics.md §4.5 (the core routine's quadratic form), for tests and
 /// people: V̈/W on the twist subspace T = {ξ : the contacts in `persisting` persist to first order}
 /// (frictional ones rolling, frictionless ones sliding), ξ = (v_x, v_y, ω) of the body point at the W origin.
-struct SecondOrderForm {
+template <class NT>
+struct SecondOrderFormT {
   std::vector<std::array<FT, 3>> basis;  ///< basis of T (reduced row echelon nullspace), [m/s, m/s, rad/s]
   bool first_order_vanishes = false;     ///< V̇ = 0 on all of T (then `matrix` is set)
-  std::vector<std::vector<FT>> matrix;   ///< symmetric, V̈/W = cᵀ M c for ξ = Σ c_k basis_k [m]
+  std::vector<std::vector<NT>> matrix;   ///< symmetric, V̈/W = cᵀ M c for ξ = Σ c_k basis_k [m]
 };
+using SecondOrderForm = SecondOrderFormT<FT>;
 
 /// The §4.5 form for the persisting set at CG p_WG (no symmetry quotient, no separating contacts).
-/// \throws poise::InvalidArgument if the persisting constraints are dependent or a contact is invalid.
+/// \throws poise::InvalidArgument if the persisting constraints are dependent or a contact is invalid, or
+///         if the scene's curvature terms are irrational (second_order_form_root).
 SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG, const std::vector<std::size_t>& persisting);
+
+/// The same form in Q(√m) for any scene (m = scene_root(scene), or rationals when there is none).
+/// \throws as second_order_form, except for irrational curvature terms.
+SecondOrderFormT<geom::Root> second_order_form_root(const Scene& scene, const Point2& p_WG,
+                                                    const std::vector<std::size_t>& persisting);
 
 namespace detail {
 
+/// The curvature terms of contact i in NT (req, or req_root on a scene with irrational σ).
+template <class NT>
+const RequiredAccelerationT<NT>& req_of(const TwistModel& c, std::size_t i);
+
 /// |n| a_req + ω² C·n at contact i along ξ: the value r_i·ζ must reach for the contact to persist.
-FT persist_rhs(const TwistModel& c, std::size_t i, const Vec3& xi);
+template <class NT>
+NT persist_rhs(const TwistModel& c, std::size_t i, const Vec3& xi);
 /// ω² C·t: the value t_i·ζ must reach for a rolling contact (a_C·t = 0).
 FT rolling_tangent_rhs(const TwistModel& c, std::size_t i, const Vec3& xi);
 
-/// A linear system in ζ ∈ ℝ³: equalities E ζ = e, inequalities I ζ ≥ h.
-struct LinSys {
+/// A linear system in ζ ∈ ℝ³: equalities E ζ = e, inequalities I ζ ≥ h (rows rational, right-hand sides NT).
+template <class NT>
+struct LinSysT {
   std::vector<Vec3> E, I;
-  std::vector<FT> e, h;
+  std::vector<NT> e, h;
 };
+using LinSys = LinSysT<FT>;
 
 enum class LpStatus { Infeasible, Unbounded, Optimal };
-struct LpResult {
+template <class NT>
+struct LpResultT {
   LpStatus status = LpStatus::Infeasible;
-  FT value = FT(0);
+  NT value = NT(0);
 };
+using LpResult = LpResultT<FT>;
 
 /// min g·ζ over the system (E of rank ≥ 1, so at most two free coordinates: the 2-variable exact LP).
 LpResult lp_min(const LinSys& s, const Vec3& g);
-inline bool feasible(const LinSys& s) {
+LpResultT<geom::Root> lp_min(const LinSysT<geom::Root>& s, const Vec3& g);
+template <class NT>
+bool feasible(const LinSysT<NT>& s) {
   return lp_min(s, Vec3{FT(0), FT(0), FT(0)}).status != LpStatus::Infeasible;
 }
 
+/// A particular solution of rows·x = rhs (free variables 0), if consistent; rows rational.
+std::optional<std::array<geom::Root, 3>> solve_particular(const std::vector<Vec3>& rows,
+                                                          const std::vector<geom::Root>& rhs);
+
 /// The second-order conditions on ζ along ξ for mode S: persistence of S (rolling for its frictional
 /// contacts), the symmetry quotient, and non-penetration of the `tight` contacts (r_j·ξ = 0).
-LinSys second_order_system(const TwistModel& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& tight);
+template <class NT>
+LinSysT<NT> second_order_system(const TwistModel& c, const Mask& S, const Vec3& xi,
+                                const std::vector<std::size_t>& tight);
 
-/// V̈ along ξ from the equality multipliers μ (g = Σ μ_k rows_k): Σ μ_k rhs_k(ξ) + ω² c0.
+/// V̈ along ξ from the equality multipliers μ (g = Σ μ_k rows_k, rational): Σ μ_k rhs_k(ξ) + ω² c0.
 struct MultiplierForm {
   std::vector<FT> mu;
   std::vector<std::size_t> S;  ///< the persisting contacts, ascending
 };
 std::optional<MultiplierForm> multipliers(const TwistModel& c, const Mask& S, bool with_quotient);
-FT form_value(const TwistModel& c, const MultiplierForm& m, const Vec3& xi);
+template <class NT>
+NT form_value(const TwistModel& c, const MultiplierForm& m, const Vec3& xi);
 
 }  // namespace detail
 

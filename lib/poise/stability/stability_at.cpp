@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <tuple>
+#include <type_traits>
 
 #include "poise/core/check.hpp"
 #include "poise/core/interrupt.hpp"
@@ -73,16 +74,19 @@ std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::ve
 
 enum class RayKind { Inadmissible, RisesFirst, LowersFirst, RisesSecond, LowersSecond, FlatSecond, Undecided };
 
+// NT: FT, or geom::Root on a scene whose curvature terms lie in Q(√m) (second_order.hpp)
+template <class NT>
 struct RayResult {
   RayKind kind = RayKind::Inadmissible;
-  FT value = FT(0);  // V̈ (second order) [N m/s²-ish]
+  NT value = NT(0);  // V̈ (second order) [N m/s²-ish]
   std::vector<std::size_t> lifting;
   std::vector<std::size_t> tight;  // the other contacts kept at first order (r_j·ξ = 0)
   std::string undecided_why;
 };
 
-RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
-  RayResult r;
+template <class NT>
+RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
+  RayResult<NT> r;
   std::vector<std::size_t> tight;
   for (std::size_t j = 0; j < c.n; ++j) {
     if (in(S, j)) {
@@ -118,17 +122,17 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     r.kind = RayKind::RisesFirst;
     return r;
   }
-  LinSys sys = second_order_system(c, S, xi, tight);
+  LinSysT<NT> sys = second_order_system<NT>(c, S, xi, tight);
   // a frictional contact that slips on its tangent at first order (v_C·t ≠ 0) may not persist: it must
   // separate at second order (strictly); one ζ per such contact with a strict gap suffices (their mean is
   // strict for all, by convexity)
-  auto strictly_admissible_in = [&](const LinSys& sy) {
+  auto strictly_admissible_in = [&](const LinSysT<NT>& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
       if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
         continue;
       }
-      LpResult best = lp_min(sy, scale3(FT(-1), c.rn[j]));
+      LpResultT<NT> best = lp_min(sy, scale3(FT(-1), c.rn[j]));
       if (best.status == LpStatus::Infeasible) {
         return false;
       }
@@ -143,7 +147,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     r.kind = feasible(sys) && strictly_admissible() ? RayKind::LowersFirst : RayKind::Inadmissible;
     return r;
   }
-  LpResult lp = lp_min(sys, c.g);
+  LpResultT<NT> lp = lp_min(sys, c.g);
   if (lp.status == LpStatus::Infeasible || !strictly_admissible()) {
     return r;
   }
@@ -151,11 +155,11 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     r.kind = RayKind::LowersSecond;
     return r;
   }
-  r.value = lp.value + xi[2] * xi[2] * c.c0;
+  r.value = lp.value + NT(xi[2] * xi[2] * c.c0);
   if (CGAL::is_zero(r.value)) {
     // V̈ = 0 only counts if it is attained with the slipping contacts strictly separating; otherwise every
     // admissible continuation has V̈ > 0
-    LinSys opt = sys;
+    LinSysT<NT> opt = sys;
     opt.E.push_back(c.g);
     opt.e.push_back(lp.value);
     if (!strictly_admissible_in(opt)) {
@@ -192,8 +196,9 @@ bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector
 // found no realizable start), and a first-order neutral direction along which a contact separates that
 // every equilibrium needs loaded is not a motion either (at rest its force cannot vanish without an O(1)
 // acceleration, which would be a realizable start): such directions are dropped before the second order
-RayResult eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
-  RayResult r = eval_ray_kinematic(c, S, xi);
+template <class NT>
+RayResult<NT> eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
+  RayResult<NT> r = eval_ray_kinematic<NT>(c, S, xi);
   if (!c.dynamic) {
     return r;
   }
@@ -235,6 +240,74 @@ double generalized_min_eig_2x2(double a, double b, double cc, const Vec3& u3, co
   double C = a * cc - b * b;
   double disc = std::sqrt(std::max(0.0, Bq * Bq - 4 * A * C));
   return (-Bq - disc) / (2 * A);
+}
+
+
+// --- exact values in FT or Q(√m): the rational fields of the verdict, and their Q(√m) mirrors ---
+
+using geom::Root;
+template <class NT>
+using P2 = std::array<NT, 2>;
+
+void put(std::optional<Point2>& q, std::optional<geom::RootPoint>&, const P2<FT>& p) { q = Point2(p[0], p[1]); }
+void put(std::optional<Point2>& q, std::optional<geom::RootPoint>& r, const P2<Root>& p) {
+  r = geom::RootPoint{p[0], p[1]};
+  std::optional<FT> x = geom::rational_value(p[0]), y = geom::rational_value(p[1]);
+  if (x && y) {
+    q = Point2(*x, *y);
+  }
+}
+void put(std::optional<FT>& q, std::optional<Root>&, const FT& v) { q = v; }
+void put(std::optional<FT>& q, std::optional<Root>& r, const Root& v) {
+  r = v;
+  if (std::optional<FT> x = geom::rational_value(v)) {
+    q = *x;
+  }
+}
+void put_sample(StabilityVerdict::SecondOrderSample& smp, const FT& v) { smp.value = v; }
+void put_sample(StabilityVerdict::SecondOrderSample& smp, const Root& v) {
+  smp.value_root = v;
+  smp.value = geom::rational_value(v).value_or(FT(0));
+}
+void put_sample(StabilityVerdict::SecondOrderSample& smp, const std::array<FT, 3>& f) { smp.form = f; }
+void put_sample(StabilityVerdict::SecondOrderSample& smp, const std::array<Root, 3>& f) {
+  smp.form_root = f;
+  for (std::size_t k = 0; k < 3; ++k) {
+    smp.form[k] = geom::rational_value(f[k]).value_or(FT(0));
+  }
+}
+
+std::optional<FT> rational_of(const FT& x) { return x; }
+std::optional<FT> rational_of(const Root& x) { return geom::rational_value(x); }
+
+// a rational a with A a² + 2B a + C < 0, given A > 0 and B² − AC > 0 (the form is negative on an open
+// interval around −B/A): −B/A itself when rational, else bisection on rational brackets of it
+FT negative_point(const FT& A, const FT& B, const FT&) { return -B / A; }
+FT negative_point(const Root& A, const Root& B, const Root& C) {
+  const Root t0 = -B / A;
+  if (std::optional<FT> r = geom::rational_value(t0)) {
+    return *r;
+  }
+  auto f = [&](const FT& t) { return A * (t * t) + B * (FT(2) * t) + C; };
+  FT lo = geom::rational_between(t0 - Root(1), t0), hi = geom::rational_between(t0, t0 + Root(1));
+  for (;;) {
+    const FT mid = (lo + hi) / FT(2);
+    if (CGAL::is_negative(f(mid))) {
+      return mid;
+    }
+    (Root(mid) < t0 ? lo : hi) = mid;
+  }
+}
+
+// the centre of curvature of the body at contact k (the critical member's pole), σ_m = 0 for a corner
+P2<FT> body_centre(const Ctx&, const Contact& k, FT*) {
+  FT sigma = k.body.is_arc() ? arc_sigma(k, k.body) : FT(0);
+  Point2 A = k.p_WC + sigma * k.n_W;
+  return {A.x(), A.y()};
+}
+P2<Root> body_centre(const Ctx& c, const Contact& k, Root*) {
+  Root sigma = k.body.is_arc() ? *geom::on_root(arc_sigma_root(k, k.body), *c.root) : Root(0);
+  return {sigma * k.n_W.x() + k.p_WC.x(), sigma * k.n_W.y() + k.p_WC.y()};
 }
 
 }  // namespace
@@ -314,14 +387,16 @@ VerdictContext::VerdictContext(VerdictContext&&) noexcept = default;
 VerdictContext& VerdictContext::operator=(VerdictContext&&) noexcept = default;
 
 
-StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& region, const Point2& p_WG,
-                              Criterion criterion, const EquilibriumVerdict& equilibrium) {
+namespace {
+
+template <class NT>
+StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const EquilibriumRegion& region,
+                         const Point2& p_WG, Criterion criterion, const EquilibriumVerdict& equilibrium) {
   StabilityVerdict out;
   out.p_WG = p_WG;
   out.criterion = criterion;
   out.equilibrium = equilibrium;
   const bool dynamic = criterion == Criterion::Dynamic;
-  Ctx& cm = context.impl_->model;
   set_cg(cm, p_WG);
   cm.dynamic = dynamic;
   const Ctx& c = cm;
@@ -378,7 +453,13 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
   const bool L_rational = geom::exact_sqrt(L2, Llen);
 
   // record a 1-D motion mode with its inflection circle; returns its index in out.modes
-  auto record_mode = [&](const Mask& S0, const Vec3& xi, const RayResult& rr) {
+  std::optional<NT> slim;  // s_lim − s
+  auto consider_slim = [&](const NT& d) {
+    if (!slim || d < *slim) {
+      slim = d;
+    }
+  };
+  auto record_mode = [&](const Mask& S0, const Vec3& xi, const RayResult<NT>& rr) {
     // the contacts kept at first order along ξ belong to the motion's persisting set
     // (frictionless ones slide, frictional ones only if they roll; a frictional one slipping on its
     // tangent must separate at second order and is named as such)
@@ -416,19 +497,31 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         conf = conf || c.curv[i] == ContactCurvature::Conforming;
       }
       if (!conf) {
-        LinSys sys = second_order_system(c, S, xi, {});
+        LinSysT<NT> sys = second_order_system<NT>(c, S, xi, {});
         if (rank_of(sys.E) == 2) {
-          std::optional<Vec3> z = solve_particular(sys.E, sys.e);
+          auto z = solve_particular(sys.E, sys.e);
           if (z) {
             // a_O = a + α k×O − ω² O, J = a_O/ω²
-            FT w2 = xi[2] * xi[2];
-            Vector2 Ov = O - CGAL::ORIGIN;
-            Vector2 aO = Vector2((*z)[0], (*z)[1]) + (*z)[2] * Vector2(-Ov.y(), Ov.x()) - w2 * Ov;
-            Vector2 J = aO / w2;
-            m.inflection_pole_W = O + J;
-            m.inflection_circle_W = geom::Circle2(O + J / FT(2), J.squared_length() / FT(4));
+            const FT w2 = xi[2] * xi[2], Ox = O.x(), Oy = O.y();
+            const NT Jx = ((*z)[0] - (*z)[2] * Oy - NT(w2 * Ox)) / w2;
+            const NT Jy = ((*z)[1] + (*z)[2] * Ox - NT(w2 * Oy)) / w2;
+            put(m.inflection_pole_W, m.inflection_pole_root, P2<NT>{Jx + Ox, Jy + Oy});
+            const P2<NT> centre{Jx / FT(2) + Ox, Jy / FT(2) + Oy};
+            const NT r2 = (Jx * Jx + Jy * Jy) / FT(4);
+            std::optional<Point2> cr;
+            std::optional<FT> r2r;
+            std::optional<Root> r2root;
+            put(cr, m.inflection_centre_root, centre);
+            put(r2r, r2root, r2);
+            if (c.root) {
+              m.inflection_radius_squared_root = r2root ? *r2root : Root(r2r.value());
+            }
+            if (cr && r2r) {
+              m.inflection_circle_W = geom::Circle2(*cr, *r2r);
+            }
             if (CGAL::is_zero(cross(p_WG - O, region.L_W))) {
-              m.J_g_W = O + ((J * region.L_W) / L2) * region.L_W;
+              const NT s = (Jx * region.L_W.x() + Jy * region.L_W.y()) / L2;
+              put(m.J_g_W, m.J_g_root, P2<NT>{s * region.L_W.x() + Ox, s * region.L_W.y() + Oy});
             }
           }
         }
@@ -439,7 +532,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
   };
 
   using Dir = StabilityVerdict::SampleKey::Direction;
-  for (const PersistingSet& P : context.impl_->sets) [&] {
+  for (const PersistingSet& P : sets) [&] {
     check_interrupt();  // O(k^2) sets on k contacts
     const std::vector<Vec3>& B = P.B;
     if (B.empty()) {
@@ -448,7 +541,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
     const Mask S(c.n, P.ids);
     auto key_of = [&](Dir d, std::size_t piece = 0) { return StabilityVerdict::SampleKey{S.ids, d, piece}; };
     auto handle_ray = [&](const Vec3& xi, const StabilityVerdict::SampleKey& key) {
-      RayResult rr = eval_ray(c, S, xi);
+      RayResult<NT> rr = eval_ray<NT>(c, S, xi);
       if (rr.kind == RayKind::Inadmissible) {
         return;
       }
@@ -468,7 +561,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         StabilityVerdict::SecondOrderSample smp;
         smp.key = key;
         smp.dim = 1;
-        smp.value = rr.value / W;
+        put_sample(smp, NT(rr.value / W));
         out.second_order.push_back(smp);
         double nn = geom::to_double(dot3(xi, xi));
         double ev = geom::to_double(rr.value / W) / nn;
@@ -478,11 +571,14 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         // s_lim − s along the load line for a rotation mode whose load line passes through the pole
         if (!CGAL::is_zero(xi[2]) && L_rational) {
           const MotionMode& m = out.modes[mi];
-          if (m.J_g_W && m.pole_W) {
+          if (m.J_g_W && m.pole_W && !m.J_g_root) {
             // V̈ = ω² W' (s_lim − s) · |L| / W' ... measured upwards along −L: (J_g − G)·(−L)/|L|
-            FT d = ((*m.J_g_W - p_WG) * (-region.L_W)) / Llen;
-            if (!out.s_lim_minus_s || d < *out.s_lim_minus_s) {
-              out.s_lim_minus_s = d;
+            consider_slim(NT(((*m.J_g_W - p_WG) * (-region.L_W)) / Llen));
+          } else if constexpr (std::is_same_v<NT, Root>) {
+            if (m.J_g_root && m.pole_W) {
+              const geom::RootPoint& J = *m.J_g_root;
+              consider_slim(((J.x - Root(p_WG.x())) * (-region.L_W.x()) + (J.y - Root(p_WG.y())) * (-region.L_W.y())) /
+                            Llen);
             }
           }
         }
@@ -575,22 +671,19 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
       // where J·n̂ = w(ρ_m) = 0, so J_g = A_m (the tangential part of J is free in the family)
       const Contact& k = c.scene.contacts[pers[0]];
       if (pers.size() == 1 && (k.body.is_corner() || k.body.is_arc())) {
-        FT sigma = k.body.is_arc() ? arc_sigma(k, k.body) : FT(0);
-        Point2 A = k.p_WC + sigma * k.n_W;
+        const P2<NT> A = body_centre(c, k, static_cast<NT*>(nullptr));
         MotionMode spin;
         spin.key.family = ModeKey::Family::CriticalMember;
         spin.key.persisting = pers;
-        spin.key.pole_W = A;
+        put(spin.key.pole_W, spin.pole_root, A);
         spin.name = "spin about the centre of curvature of the body at " + k.id + " (critical member)";
         spin.persisting = pers;
-        spin.pole_W = A;
-        if (CGAL::is_zero(cross(p_WG - A, region.L_W))) {
-          spin.J_g_W = A;
+        spin.pole_W = spin.key.pole_W;
+        const NT dx = A[0] - NT(p_WG.x()), dy = A[1] - NT(p_WG.y());
+        if (CGAL::is_zero(dx * region.L_W.y() - dy * region.L_W.x())) {
+          put(spin.J_g_W, spin.J_g_root, A);
           if (L_rational) {
-            FT d = ((A - p_WG) * (-region.L_W)) / Llen;  // ρ_m − h for a vertical normal
-            if (!out.s_lim_minus_s || d < *out.s_lim_minus_s) {
-              out.s_lim_minus_s = d;
-            }
+            consider_slim((dx * (-region.L_W.x()) + dy * (-region.L_W.y())) / Llen);  // ρ_m − h for a vertical normal
           }
         }
         out.modes.push_back(spin);
@@ -605,12 +698,12 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         continue;
       }
       Vec3 U = lift(B, p.u), Wv = lift(B, p.w);
-      FT A = form_value(c, *mf, U), C = form_value(c, *mf, Wv);
-      FT Bc = (form_value(c, *mf, add3(U, Wv)) - A - C) / FT(2);
+      NT A = form_value<NT>(c, *mf, U), C = form_value<NT>(c, *mf, Wv);
+      NT Bc = (form_value<NT>(c, *mf, add3(U, Wv)) - A - C) / FT(2);
       StabilityVerdict::SecondOrderSample smp;
       smp.key = key;
       smp.dim = 2;
-      smp.form = {A / W, Bc / W, C / W};
+      put_sample(smp, std::array<NT, 3>{A / W, Bc / W, C / W});
       out.second_order.push_back(smp);
       double ev = generalized_min_eig_2x2(geom::to_double(A / W), geom::to_double(Bc / W),
                                           geom::to_double(C / W), U, Wv);
@@ -619,7 +712,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
       }
       // copositivity of A a² + 2B ab + C b² on a, b ≥ 0; lowering directions are confirmed by eval_ray
       auto lowering = [&](const Vec2& d) {
-        RayResult rr = eval_ray(c, S, lift(B, d));
+        RayResult<NT> rr = eval_ray<NT>(c, S, lift(B, d));
         if (rr.kind == RayKind::LowersSecond || rr.kind == RayKind::LowersFirst) {
           std::size_t mi = record_mode(S, lift(B, d), rr);
           consider(RayKind::LowersSecond, out.modes[mi].name + " lowers the CG at second order", mi);
@@ -629,32 +722,42 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         }
       };
       CGAL::Sign sa = CGAL::sign(A), sc = CGAL::sign(C), sb = CGAL::sign(Bc);
-      FT aA = CGAL::abs(A), aB = CGAL::abs(Bc), aC = CGAL::abs(C);
+      // (any smaller positive step also lowers: rational_in_bound where the bound is irrational)
+      NT aA = CGAL::abs(A), aB = CGAL::abs(Bc), aC = CGAL::abs(C);
       if (sa == CGAL::NEGATIVE) {
-        lowering(comb2(FT(1), p.u, aA / (FT(2) * (FT(2) * aB + aC + aA)), p.w));
+        lowering(comb2(FT(1), p.u, geom::rational_in_bound(NT(aA / ((aB * FT(2) + aC + aA) * FT(2)))), p.w));
       } else if (sc == CGAL::NEGATIVE) {
-        lowering(comb2(aC / (FT(2) * (FT(2) * aB + aC + aA)), p.u, FT(1), p.w));
+        lowering(comb2(geom::rational_in_bound(NT(aC / ((aB * FT(2) + aC + aA) * FT(2)))), p.u, FT(1), p.w));
       } else if (sa == CGAL::ZERO || sc == CGAL::ZERO) {
         if (sb == CGAL::NEGATIVE) {
           // near the zero edge the form is 2B ab < 0
-          Vec2 d = sa == CGAL::ZERO ? comb2(FT(1), p.u, aB / (aB + aC + FT(1)), p.w)
-                                    : comb2(aB / (aB + aA + FT(1)), p.u, FT(1), p.w);
+          Vec2 d = sa == CGAL::ZERO ? comb2(FT(1), p.u, geom::rational_in_bound(NT(aB / (aB + aC + FT(1)))), p.w)
+                                    : comb2(geom::rational_in_bound(NT(aB / (aB + aA + FT(1)))), p.u, FT(1), p.w);
           lowering(d);
         } else {
           if (sa == CGAL::ZERO) handle_ray(U, key_of(Dir::SectorEdgeU, piece));
           if (sc == CGAL::ZERO) handle_ray(Wv, key_of(Dir::SectorEdgeW, piece));
         }
       } else if (sb == CGAL::NEGATIVE) {
-        FT disc = Bc * Bc - A * C;
+        NT disc = Bc * Bc - A * C;
         if (CGAL::is_positive(disc)) {
-          lowering(comb2(-Bc / A, p.u, FT(1), p.w));
+          lowering(comb2(negative_point(A, Bc, C), p.u, FT(1), p.w));
         } else if (CGAL::is_zero(disc)) {
-          handle_ray(lift(B, comb2(-Bc / A, p.u, FT(1), p.w)), key_of(Dir::SectorDoubleRoot, piece));
+          if (std::optional<FT> t = rational_of(NT(-Bc / A))) {
+            handle_ray(lift(B, comb2(*t, p.u, FT(1), p.w)), key_of(Dir::SectorDoubleRoot, piece));
+          } else {
+            consider(RayKind::Undecided,
+                     "the second-order form of " + ids_of(c, S.ids) + " is semidefinite with an irrational null "
+                     "direction: second order not decided along it", fam_index);
+          }
         }
       }
     }
   }();
 
+  if (slim) {
+    put(out.s_lim_minus_s, out.s_lim_minus_s_root, *slim);
+  }
   out.min_eigenvalue = min_eig;
   if (!found.empty()) {
     auto best = std::min_element(found.begin(), found.end(), [](const Found& x, const Found& y) {
@@ -685,6 +788,17 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
     out.reason += " (modulo the neutral slide)";
   }
   return out;
+}
+
+}  // namespace
+
+
+StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& region, const Point2& p_WG,
+                              Criterion criterion, const EquilibriumVerdict& equilibrium) {
+  Ctx& cm = context.impl_->model;
+  const std::vector<PersistingSet>& sets = context.impl_->sets;
+  return cm.root ? verdict<geom::Root>(cm, sets, region, p_WG, criterion, equilibrium)
+                 : verdict<FT>(cm, sets, region, p_WG, criterion, equilibrium);
 }
 
 

@@ -265,6 +265,14 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
                         "load line; use stability_at for a given CG");
     return out;
   }
+  if (std::optional<FT> m = scene_root(scene)) {
+    out.complete = false;
+    out.notes.push_back("curvature terms in Q(sqrt(" + geom::to_rational_string(*m) +
+                        ")) (an arc given by its radius on a normal of irrational length): the region's "
+                        "boundaries would be algebraic and are not computed; stability_at (poise analyze, "
+                        "sweep) decides every given CG exactly");
+    return out;
+  }
   const Frame f{scene, R, -R.L_W, criterion};
   const bool dynamic = criterion == Criterion::Dynamic;
   // the dynamic verdicts are exact at every CG asked, but the map between them is sampled: not resolved

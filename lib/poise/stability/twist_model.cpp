@@ -71,6 +71,7 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   c.rn.reserve(c.n);
   c.rt.reserve(c.n);
   c.curv.reserve(c.n);
+  c.root = scene_root(scene);
   for (const Contact& k : scene.contacts) {
     POISE_CHECK_ARG(!CGAL::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
     c.rn.push_back(row_of(k.n_W, k.p_WC));
@@ -80,7 +81,11 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
                     "contact " + k.id + ": the body and ground curves interpenetrate (need k_m - k_f > 0; " +
                         "corner on corner and line on line are not point contacts)");
     c.curv.push_back(cc);
-    c.req.push_back(cc == ContactCurvature::Admissible ? required_acceleration(k) : RequiredAcceleration{});
+    const bool adm = cc == ContactCurvature::Admissible;
+    c.req.push_back(adm && sigma_rational(k) ? required_acceleration(k) : RequiredAcceleration{});
+    if (c.root) {
+      c.req_root.push_back(adm ? required_acceleration_root(k, *c.root) : RequiredAccelerationT<geom::Root>{});
+    }
     c.C_n.push_back((k.p_WC - CGAL::ORIGIN) * k.n_W);
     c.C_t.push_back((k.p_WC - CGAL::ORIGIN) * k.t_W());
   }

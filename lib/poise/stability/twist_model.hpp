@@ -56,6 +56,10 @@ struct TwistModel {
   std::vector<Vec3> rn, rt;             ///< normal and tangent rows
   std::vector<ContactCurvature> curv;
   std::vector<RequiredAcceleration> req;  ///< curvature terms of the admissible contacts (zero otherwise)
+  /// The square class m when some curvature term is irrational (scene_root): then the second order runs in
+  /// Q(√m) on req_root (req is zero for the contacts with irrational σ).
+  std::optional<FT> root;
+  std::vector<RequiredAccelerationT<geom::Root>> req_root;
   std::vector<FT> C_n, C_t;             ///< C·n and C·t
   Vector2 L = Vector2(0, 0), T = Vector2(0, 0);  ///< the CG load and the total load [N]
   FT m_F = FT(0), w_F = FT(0);          ///< moment and Σ F·P of the fixed forces [N m]

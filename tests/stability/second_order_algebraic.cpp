@@ -1,0 +1,113 @@
+// The second order on scenes whose curvature terms are irrational: arcs of rational radius on normals of
+// irrational length (σ = ρ/|n| in Q(√(n·n))), decided exactly in Q(√m). Expected values by hand (closed
+// forms in the comments) or by a second description of the same contact.
+#include <catch2/catch.hpp>
+
+#include "poise/core/check.hpp"
+#include "poise/stability/second_order.hpp"
+#include "poise/stability/stability_at.hpp"
+
+#include "scene_builders.hpp"
+
+using namespace poise::test;
+using poise::geom::Root;
+using poise::stability::Stability;
+using poise::stability::stability_at;
+using poise::stability::StabilityVerdict;
+
+namespace {
+
+// a disc of radius 1 (body arc) resting at the origin on a slope whose normal is (1, 2) (|n| = √5), μ = 1
+Scene disc_on_slope() { return one(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line())); }
+
+// 2/5·√5 + a
+Root two_fifths_sqrt5_plus(const FT& a) { return Root(a, FT(2) / FT(5), FT(5)); }
+
+const StabilityVerdict::SecondOrderSample& rolling_sample(const StabilityVerdict& v) {
+  REQUIRE(!v.second_order.empty());
+  return v.second_order.front();
+}
+
+}  // namespace
+
+TEST_CASE("second order in Q(sqrt m): a disc on a slope of direction (1, 2), by hand", "[stability]") {
+  // Rolling without slip by θ moves the disc's centre A = C + ρ n̂ = (1, 2)/√5 along the slope (linear in θ)
+  // and turns G about it: y_G(θ) = A_y + R(θ)(G − A)·ŷ, so y_G'' = −(G − A)·ŷ = A_y − h = 2/√5 − h for the CG
+  // G = (0, h) above the contact (where the friction cone, tan = 1/2 ≤ μ, holds it). V̈/W along the rolling
+  // twist ξ = (0, 0, ±1) is that; stable iff h < 2√5/5 ≈ 0.894; s_lim − s = 2√5/5 − h and J_g = (0, 2√5/5).
+  const Scene s = disc_on_slope();
+  auto v = stability_at(s, Point2(0, q("1/2")));
+  CHECK(v.stability == Stability::Stable);
+  const auto& smp = rolling_sample(v);
+  REQUIRE(smp.value_root);
+  CHECK(*smp.value_root == two_fifths_sqrt5_plus(q("-1/2")));
+  CHECK(poise::geom::to_exact_string(*smp.value_root) == "-1/2 + 2/5*sqrt(5)");
+  REQUIRE(v.s_lim_minus_s_root);
+  CHECK(*v.s_lim_minus_s_root == two_fifths_sqrt5_plus(q("-1/2")));
+  CHECK_FALSE(v.s_lim_minus_s.has_value());  // irrational: only the Q(√5) value
+  bool jg = false;
+  for (const auto& m : v.modes) {
+    if (m.J_g_root) {
+      jg = true;
+      CHECK(m.J_g_root->x == Root(0));
+      CHECK(m.J_g_root->y == two_fifths_sqrt5_plus(0));
+      REQUIRE(m.pole_W);
+      CHECK(*m.pole_W == Point2(0, 0));  // rolling: the pole is the contact point
+    }
+  }
+  CHECK(jg);
+
+  auto u = stability_at(s, Point2(0, 1));  // h = 1 > 2√5/5
+  CHECK(u.stability == Stability::Unstable);
+  CHECK(*rolling_sample(u).value_root == two_fifths_sqrt5_plus(-1));
+
+  // the §4.5 form on the persisting set {c1}: the 1×1 matrix [2√5/5 − h] on the basis (0, 0, 1)
+  auto f = poise::stability::second_order_form_root(s, Point2(0, q("1/2")), {0});
+  REQUIRE(f.first_order_vanishes);
+  REQUIRE(f.matrix.size() == 1);
+  CHECK(f.matrix[0][0] == two_fifths_sqrt5_plus(q("-1/2")));
+  CHECK_THROWS_AS(poise::stability::second_order_form(s, Point2(0, q("1/2")), {0}), poise::InvalidArgument);
+}
+
+TEST_CASE("second order in Q(sqrt m): a contact by radius and by centre gives the same verdict", "[stability]") {
+  // c1 on a normal of irrational length puts the scene in Q(√5); c2 (normal (0, 1), |n| = 1) has a body arc
+  // of radius 1/2 given by its radius or by its centre (2, 1/2), i.e. σ = 1/2: both describe one contact, so
+  // the verdicts, modes and J_g must be identical
+  for (const char* h : {"1/5", "3/5", "1"}) {
+    for (const char* x : {"1/2", "1", "3/2"}) {
+      const Point2 G(q(x), q(h));
+      Scene a = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
+                    point_contact(2, 0, 0, 1, 1, Curve::arc(q("1/2")), Curve::line()));
+      Scene b = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
+                    point_contact(2, 0, 0, 1, 1, Curve::centred(q("1/2")), Curve::line()));
+      auto va = stability_at(a, G), vb = stability_at(b, G);
+      CHECK(va.stability == vb.stability);
+      CHECK(va.reason == vb.reason);
+      REQUIRE(va.modes.size() == vb.modes.size());
+      for (std::size_t k = 0; k < va.modes.size(); ++k) {
+        CHECK(va.modes[k].key == vb.modes[k].key);
+        CHECK(va.modes[k].name == vb.modes[k].name);
+        CHECK(va.modes[k].J_g_root.has_value() == vb.modes[k].J_g_root.has_value());
+        if (va.modes[k].J_g_root && vb.modes[k].J_g_root) {
+          CHECK(va.modes[k].J_g_root->x == vb.modes[k].J_g_root->x);
+          CHECK(va.modes[k].J_g_root->y == vb.modes[k].J_g_root->y);
+        }
+      }
+      REQUIRE(va.second_order.size() == vb.second_order.size());
+      for (std::size_t k = 0; k < va.second_order.size(); ++k) {
+        CHECK(va.second_order[k].value_root == vb.second_order[k].value_root);
+      }
+    }
+  }
+}
+
+TEST_CASE("second order in Q(sqrt m): radius arcs of two square classes are refused clearly", "[stability]") {
+  // normals (1, 2) and (1, 3): σ in Q(√5) and Q(√10), no common quadratic field
+  Scene s = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
+                point_contact(1, 0, -1, 3, 1, Curve::arc(1), Curve::line()));
+  CHECK_THROWS_AS(stability_at(s, Point2(q("1/2"), 1)), poise::InvalidArgument);
+  // (1, 2) and (2, 4): one class (√20 = 2√5)
+  Scene t = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
+                point_contact(1, 0, -2, 4, 1, Curve::arc(1), Curve::line()));
+  CHECK_NOTHROW(stability_at(t, Point2(q("1/2"), 1)));
+}
