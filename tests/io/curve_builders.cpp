@@ -406,3 +406,38 @@ TEST_CASE("curve builders: numbers beyond double range give a scene or an input 
     }
   }
 }
+
+TEST_CASE("curve builders: an arc foot on an irrational |n| is exact in Q(sqrt m); another class is rounded, noted",
+          "[io][curves]") {
+  // y = x²/2: at x = 1/2 the normal is (−1/2, 1), |n| = √5/2; an arc foot of radius 1/4 has
+  // σ = ρ/|n| = (1/4)·(2/√5) = √5/10 (by hand), its centre C + σ n exact in Q(√5), no rounding note
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
+      "\"feet\": [{\"id\": \"A\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 0.5, \"friction\": 1}]");
+  const auto& c = b.read.scene.contacts.at(0);
+  CHECK(c.n_W.squared_length() == FT(5) / FT(4));
+  CHECK(c.body.rho == FT(1) / FT(4));
+  CHECK_FALSE(c.body.sigma.has_value());
+  CHECK(stability::arc_sigma_root(c, c.body) == geom::Root(FT(0), FT(1) / FT(10), FT(5)));
+  CHECK_FALSE(any_note_contains(b, "rounded"));
+  // poise contacts writes the radius (the exact input) and, for people, σ and the centre in Q(√5)
+  const std::string json = io::scene_to_json(b.read.scene);
+  CHECK(json.find("\"sigma\": \"1/10*sqrt(5)\"") != std::string::npos);
+  stability::Scene back = io::read_scene_string(json, "back.json").scene;
+  REQUIRE(back.contacts.size() == 1);
+  CHECK(back.contacts[0].body.rho == FT(1) / FT(4));
+  CHECK_FALSE(back.contacts[0].body.sigma.has_value());
+  const Point2 G(FT(1) / FT(2), FT(1));
+  CHECK(stability::stability_at(back, G).stability == stability::stability_at(b.read.scene, G).stability);
+
+  // a second arc foot at x = 1 (normal (−1, 1), |n| = √2): Q(√2) and Q(√5) have no common quadratic field,
+  // so its centre is rounded (the former behaviour), with a note naming both classes
+  io::BuiltScene two = build(
+      "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
+      "\"feet\": [{\"id\": \"A\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 0.5, \"friction\": 1},"
+      "{\"id\": \"B\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 1, \"friction\": 1}]");
+  CHECK(any_note_contains(two, "foot B: |n| is sqrt(2) times a rational, another square class than an earlier "
+                               "contact's sqrt(5)"));
+  CHECK(two.read.scene.contacts.at(1).body.sigma.has_value());
+  CHECK_NOTHROW(stability::stability_at(two.read.scene, Point2(FT(3) / FT(4), FT(1))));
+}

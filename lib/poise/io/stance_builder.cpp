@@ -64,6 +64,33 @@ class Builder : public Diagnostics {
  public:
   using Diagnostics::Diagnostics;
 
+  /// The square class m of the scene's irrational σ so far (kinematic_disturbance.hpp scene_root): the exact
+  /// second order works in one Q(√m).
+  std::optional<FT> root_m;
+
+  // the body side of an arc sole of radius r on the normal n: exact (σ = r/|n| in Q(√m)) when |n| is rational
+  // or of the scene's square class; else its centre is rounded to a rational on the normal, with a note
+  Curve arc_sole(const Vector2& n, const FT& r, const std::string& path, const std::string& foot_id) {
+    FT len;
+    const FT nn = n.squared_length();
+    if (geom::exact_sqrt(nn, len)) {
+      return Curve::arc(r);
+    }
+    const FT m = geom::root_form(nn).m;
+    if (!root_m || geom::exact_sqrt(m / *root_m, len)) {
+      root_m = root_m ? root_m : m;
+      return Curve::arc(r);
+    }
+    bool exact = false;
+    Curve body = Curve::centred(r / sqrt_near(nn, exact));
+    note(join(path, "radius"), "foot " + foot_id + ": |n| is sqrt(" + geom::to_rational_string(m) +
+                                   ") times a rational, another square class than an earlier contact's sqrt(" +
+                                   geom::to_rational_string(*root_m) + ") (the exact analysis works in one field "
+                                   "Q(sqrt(m))), so the arc sole's centre is rounded to a rational on the normal: "
+                                   "its radius is within 1e-15 (relative) of " + geom::to_rational_string(r));
+    return body;
+  }
+
   Piece piece(const TerrainPieceSpec& s, const std::string& path, std::size_t i) const {
     Piece p;
     p.spec = &s;
@@ -266,6 +293,9 @@ class Builder : public Diagnostics {
       ct.ground = ground;
       ct.normal_from_deg = from_deg;
       f.contacts.push_back(given + out.contacts.size());
+      if (!root_m && !stability::sigma_rational(ct)) {
+        root_m = geom::root_form(ct.n_W.squared_length()).m;  // e.g. a circle terrain on an irrational normal
+      }
       out.contacts.push_back(ct);
     };
     // curve sides: the builder checks local non-penetration itself (k_m − k_f > 0 on the centre form)
@@ -281,19 +311,13 @@ class Builder : public Diagnostics {
     } else if (f.kind == FootShape::Kind::Point) {
       add(f.id, f.p_W, Curve::corner());
     } else if (f.kind == FootShape::Kind::Arc && s.type == Type::Curve) {
-      // centre C + (r/|n|) n: rational when |n| is, else σ rounded (the sole radius then within 1e-15 relative)
-      bool exact = false;
-      FT len = sqrt_near(n.squared_length(), exact);
-      Curve body = Curve::centred(radius / len);
-      if (exact) {
-        body.rho = radius;
-      } else {
-        note(join(path, "radius"), "foot " + f.id + ": |n| is irrational, so the arc sole's centre is rounded to a "
-                                   "rational on the normal: its radius is within 1e-15 (relative) of " +
-                                   geom::to_rational_string(radius));
+      // the radius is exact on any |n|: the centre C + (r/|n|) n is rational when |n| is, else in Q(√(n·n)),
+      // where the second order is decided exactly (kinematic_disturbance.hpp arc_sigma_root)
+      add(f.id, f.p_W, arc_sole(n, radius, path, f.id));
+      FT len;
+      if (geom::exact_sqrt(n.squared_length(), len)) {
+        f.centre_W = f.p_W + (radius / len) * n;
       }
-      add(f.id, f.p_W, body);
-      f.centre_W = f.p_W + (radius / len) * n;
       check_curvature();
     } else if (f.kind == FootShape::Kind::Arc) {
       if (ground.is_arc() && !s.hill && !(radius < s.radius)) {
@@ -301,10 +325,9 @@ class Builder : public Diagnostics {
                                        geom::to_rational_string(s.radius) + ")",
              exact_text(radius) + (radius == s.radius ? " (conforming)" : " (interpenetrating)"));
       }
-      add(f.id, f.p_W, Curve::arc(radius));
-      bool exact = false;
-      FT len = sqrt_near(n.squared_length(), exact);
-      if (exact) {
+      add(f.id, f.p_W, arc_sole(n, radius, path, f.id));
+      FT len;
+      if (geom::exact_sqrt(n.squared_length(), len)) {
         f.centre_W = f.p_W + (radius / len) * n;
       }
     } else {  // flat
@@ -417,6 +440,9 @@ BuiltStance build_stance(const TerrainSpec& terrain, const std::vector<FootSpec>
   for (const Contact& c : given) {
     ids.insert(c.id);
   }
+  stability::Scene given_scene;
+  given_scene.contacts = given;
+  b.root_m = stability::scene_root(given_scene);  // the reader has checked the given contacts share one
   for (std::size_t i = 0; i < feet.size(); ++i) {
     b.foot(feet[i], index("feet", i), i, pieces, given.size(), out, ids);
   }
