@@ -56,6 +56,22 @@ expect 0 "check no equilibrium" -- "$poise" check "$stairs" --cg 2,0
 expect 0 "region" -- "$poise" region "$stairs"
 expect 0 "region --json" -- "$poise" region "$disc" --json
 
+# an arc given by its radius on a normal of irrational length (formerly exit 2): decided exactly in Q(√5).
+# By hand (second_order_algebraic.cpp): rolling raises G = (0, 1/2) below the disc centre's height 2/√5,
+# s_lim − s = 2√5/5 − 1/2, J_g = (0, 2√5/5)
+slope=$data/disc_on_slope_sqrt5.json
+expect 0 "check an arc by radius on |n| = sqrt(5)" -- "$poise" check "$slope" --json
+expect_text "$tmp/out" '"stability": "stable"' "the disc on the (1, 2) slope is stable at h = 1/2"
+expect_text "$tmp/out" '"s_lim_minus_s": "-1/2 \+ 2/5\*sqrt\(5\)"' "s_lim - s printed exactly in Q(sqrt(5))"
+expect 0 "check the same disc above the centre" -- "$poise" check "$slope" --cg 0,1
+expect_text "$tmp/out" 'stability: unstable' "h = 1 > 2/sqrt(5) is unstable"
+expect 0 "contacts writes the radius and the exact centre" -- "$poise" contacts "$slope"
+expect_text "$tmp/out" '"sigma": "1/5\*sqrt\(5\)"' "sigma = 1/sqrt(5) printed exactly"
+expect 0 "region on Q(sqrt(5)) curvature" -- "$poise" region "$slope"
+expect_text "$tmp/out" 'not resolved exactly' "the region says it is not computed"
+expect 2 "arcs by radius in two square classes" -- "$poise" check "$data/bad_two_square_classes.json" --cg 0,0
+expect_text "$tmp/err" 'contacts: expected arcs given by radius' "names the JSON path and what is expected"
+
 # bad input: exit 2, message naming the file and the JSON path
 bad() {  # bad FILE JSON_PATH_REGEX
   local f=$data/$1

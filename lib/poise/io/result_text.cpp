@@ -148,7 +148,7 @@ std::string stability_region_text(const stability::Scene& scene, const stability
   std::ostringstream os;
   os << "stability region:";
   if (r.pieces.empty()) {
-    os << " empty (no CG position is stable)";
+    os << (r.complete ? " empty (no CG position is stable)" : " none found (not resolved exactly: see the notes)");
   }
   auto show = [&](const std::optional<FT>& v, const char* inf) { return v ? number_text(*v, o) : std::string(inf); };
   for (const auto& p : r.pieces) {
