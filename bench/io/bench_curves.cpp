@@ -6,6 +6,8 @@
 //  * BM_BuildCurveScene       reading a scene whose two contacts come from a polynomial valley and elliptical
 //                             soles (the builders' osculating data) against BM_ReadContactScene, the same
 //                             contacts given by hand
+//  * BM_VerdictQSqrt5/k        the same kind of scene on normals (0, 5), (1, 2), (−1, 2): arcs given by radius
+//                             on |n| = √5 are decided in Q(√5) (the algebraic path of the second order)
 // Each scene's verdicts are checked equal across the forms before timing.
 #include <benchmark/benchmark.h>
 
@@ -60,6 +62,28 @@ void verdict_bench(benchmark::State& state, bool centre_form) {
   benchmark::DoNotOptimize(stable);
   state.SetLabel(st::to_string(a.stability));
 }
+// k arc feet by radius on hills, normals (0, 5), (1, 2), (−1, 2) cyclic: σ = ρ/√5 in Q(√5) for two of three
+st::Scene sqrt5_scene(int k) {
+  st::Scene s = arcs_scene(k, false);
+  static const int nx[] = {0, 1, -1};
+  for (int i = 0; i < k; ++i) {
+    s.contacts[i].n_W = Vector2(FT(nx[i % 3]), FT(nx[i % 3] == 0 ? 5 : 2));
+  }
+  return s;
+}
+
+void BM_VerdictQSqrt5(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  const st::Scene s = sqrt5_scene(k);
+  std::size_t stable = 0;
+  for (auto _ : state) {
+    stable += st::stability_at(s, cg(k)).stability == st::Stability::Stable;
+  }
+  benchmark::DoNotOptimize(stable);
+  state.SetLabel(st::to_string(st::stability_at(s, cg(k)).stability));
+}
+BENCHMARK(BM_VerdictQSqrt5)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+
 void BM_VerdictRadiusForm(benchmark::State& state) { verdict_bench(state, false); }
 void BM_VerdictCentreForm(benchmark::State& state) { verdict_bench(state, true); }
 BENCHMARK(BM_VerdictRadiusForm)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);

@@ -31,6 +31,8 @@ enum class CurveShape {
 /// An arc may instead be given by its centre of curvature C + σ·n along the contact's own normal n (any
 /// length): σ = ρ/|n| is rational for any polynomial or rational curve at a rational parameter, even where
 /// |n| (and so ρ) is irrational, and the analysis only ever needs σ (kinematic_disturbance.hpp).
+/// An arc given by a rational ρ on a normal of irrational length carries the algebraic σ = (ρ/q)·√q
+/// (q = n·n): the second order decides it exactly in Q(√q) (arc_sigma_root, second_order.hpp).
 struct Curve {
   CurveShape shape = CurveShape::Line;
   FT rho = FT(0);  ///< signed radius along n [m]; meaningful for Arc only (nonzero) unless sigma is given
