@@ -3,6 +3,8 @@
 // forms in the comments) or by a second description of the same contact.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+
 #include "poise/core/check.hpp"
 #include "poise/stability/second_order.hpp"
 #include "poise/stability/stability_at.hpp"
@@ -110,4 +112,69 @@ TEST_CASE("second order in Q(sqrt m): radius arcs of two square classes are refu
   Scene t = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
                 point_contact(1, 0, -2, 4, 1, Curve::arc(1), Curve::line()));
   CHECK_NOTHROW(stability_at(t, Point2(q("1/2"), 1)));
+}
+
+TEST_CASE("second order in Q(sqrt m): its exact LP agrees with the rational Seidel LP on rational data",
+          "[stability]") {
+  // two algorithms on the same rational systems (the Q(√m) one along constraint lines, the rational one
+  // Seidel's with a symbolic box, lp2.hpp): status and optimum must be identical; then the system with
+  // every inequality's right-hand side shifted by √2 against the rational LPs shifted by rationals just
+  // below and above √2, which bracket its optimum
+  namespace d = poise::stability::detail;
+  std::uint64_t state = 12345;
+  auto next = [&](int lo, int hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + static_cast<int>((state >> 33) % static_cast<std::uint64_t>(hi - lo + 1));
+  };
+  int optimal = 0, unbounded = 0, infeasible = 0, shifted = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    d::LinSys r;
+    d::LinSysT<Root> a;
+    const d::Vec3 e0{FT(next(-3, 3)), FT(next(-3, 3)), FT(next(1, 3))};  // one equality: two free coordinates
+    r.E.push_back(e0);
+    a.E.push_back(e0);
+    const FT e = FT(next(-5, 5));
+    r.e.push_back(e);
+    a.e.push_back(Root(e));
+    const int m = next(0, 6);
+    for (int k = 0; k < m; ++k) {
+      const d::Vec3 row{FT(next(-4, 4)), FT(next(-4, 4)), FT(next(-4, 4))};
+      const FT h = FT(next(-6, 6)) / FT(next(1, 3));
+      r.I.push_back(row);
+      a.I.push_back(row);
+      r.h.push_back(h);
+      a.h.push_back(Root(h));
+    }
+    const d::Vec3 g{FT(next(-3, 3)), FT(next(-3, 3)), FT(next(-3, 3))};
+    const d::LpResult lr = d::lp_min(r, g);
+    const d::LpResultT<Root> la = d::lp_min(a, g);
+    REQUIRE(lr.status == la.status);
+    if (lr.status == d::LpStatus::Optimal) {
+      CHECK(la.value == Root(lr.value));
+      ++optimal;
+      // h + √2: the feasible set shrinks as the right-hand sides grow, so the optimum is nondecreasing in
+      // the shift and lies between the rational LPs at 1.4142 and 1.4143
+      d::LinSysT<Root> s2 = a;
+      d::LinSys lo = r, hi = r;
+      for (std::size_t k = 0; k < s2.h.size(); ++k) {
+        s2.h[k] = s2.h[k] + Root(FT(0), FT(1), FT(2));
+        lo.h[k] += FT(14142) / FT(10000);
+        hi.h[k] += FT(14143) / FT(10000);
+      }
+      const auto v2 = d::lp_min(s2, g);
+      const auto vlo = d::lp_min(lo, g), vhi = d::lp_min(hi, g);
+      if (vlo.status == d::LpStatus::Optimal && vhi.status == d::LpStatus::Optimal) {
+        REQUIRE(v2.status == d::LpStatus::Optimal);
+        CHECK(Root(vlo.value) <= v2.value);
+        CHECK(v2.value <= Root(vhi.value));
+        ++shifted;
+      }
+    } else {
+      ++(lr.status == d::LpStatus::Unbounded ? unbounded : infeasible);
+    }
+  }
+  CHECK(optimal > 50);
+  CHECK(shifted > 20);
+  CHECK(unbounded > 10);
+  CHECK(infeasible > 10);
 }

@@ -68,20 +68,12 @@ LpResultT<NT> reduced_lp(const LinSysT<NT>& s, const Vec3& g, Solve solve, Lp lp
   return *r;
 }
 
-// min c·x subject to A_j·x ≥ b_j in ℝ², A and c rational, b in Q(√m), by exact vertex enumeration: a
-// nonempty polyhedron with rank A = 2 has a vertex, and a bounded LP attains its minimum at one; the
+// min c·x subject to A_j·x ≥ b_j in ℝ², A and c rational, b in Q(√m), exactly: a nonempty polyhedron with
+// rank A = 2 has a vertex, and a bounded LP attains its minimum at one, on some constraint line; the
 // recession cone {A d ≥ 0} is rational, so unboundedness is decided by the rational LP on b = 0
 std::optional<LpResultT<Root>> vertex_lp(const std::array<FT, 2>& c, const std::vector<std::array<FT, 2>>& A,
                                          const std::vector<Root>& b) {
   const std::size_t m = A.size();
-  auto feasible_at = [&](const Root& x, const Root& y) {
-    for (std::size_t j = 0; j < m; ++j) {
-      if (CGAL::is_negative(x * A[j][0] + y * A[j][1] - b[j])) {
-        return false;
-      }
-    }
-    return true;
-  };
   auto recession_unbounded = [&]() {
     std::vector<Lp2Row> rows;
     for (const auto& a : A) {
@@ -154,20 +146,51 @@ std::optional<LpResultT<Root>> vertex_lp(const std::array<FT, 2>& c, const std::
     out.value = *end * mu;
     return out;
   }
+  // rank 2: the polyhedron, if nonempty, has a vertex, so some constraint line meets it; along line j
+  // (x = x0 + t d, d ⊥ a_j) the others bound t to an interval: O(m) per line, O(m²) in all
   std::optional<Root> best;
   for (std::size_t j = 0; j < m; ++j) {
-    for (std::size_t l = j + 1; l < m; ++l) {
-      const FT det = A[j][0] * A[l][1] - A[j][1] * A[l][0];
-      if (CGAL::is_zero(det)) {
+    const FT aa = A[j][0] * A[j][0] + A[j][1] * A[j][1];
+    if (CGAL::is_zero(aa)) {
+      if (CGAL::is_positive(b[j])) {
+        return out;  // 0 ≥ b_j fails
+      }
+      continue;
+    }
+    const Root x0 = b[j] * (A[j][0] / aa), y0 = b[j] * (A[j][1] / aa);
+    const FT dx = -A[j][1], dy = A[j][0];
+    std::optional<Root> lo, hi;
+    bool empty = false;
+    for (std::size_t l = 0; l < m && !empty; ++l) {
+      if (l == j) {
         continue;
       }
-      const Root x = (b[j] * A[l][1] - b[l] * A[j][1]) / det;
-      const Root y = (b[l] * A[j][0] - b[j] * A[l][0]) / det;
-      if (feasible_at(x, y)) {
-        const Root v = x * c[0] + y * c[1];
-        best = !best || v < *best ? v : *best;
+      const FT ad = A[l][0] * dx + A[l][1] * dy;
+      const Root slack = b[l] - (x0 * A[l][0] + y0 * A[l][1]);  // need t·ad ≥ slack
+      if (CGAL::is_zero(ad)) {
+        empty = CGAL::is_positive(slack);
+        continue;
       }
+      const Root t = slack / ad;
+      if (CGAL::is_positive(ad)) {
+        lo = !lo || *lo < t ? t : *lo;
+      } else {
+        hi = !hi || t < *hi ? t : *hi;
+      }
+      empty = lo && hi && *hi < *lo;
     }
+    if (empty) {
+      continue;
+    }
+    const FT cd = c[0] * dx + c[1] * dy;
+    const Root base = x0 * c[0] + y0 * c[1];
+    const std::optional<Root>& end = CGAL::is_positive(cd) ? lo : hi;
+    if (!CGAL::is_zero(cd) && !end) {
+      out.status = LpStatus::Unbounded;  // a feasible ray along which c·x decreases
+      return out;
+    }
+    const Root v = CGAL::is_zero(cd) ? base : base + *end * cd;
+    best = !best || v < *best ? v : *best;
   }
   if (!best) {
     return out;

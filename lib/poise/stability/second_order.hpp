@@ -11,8 +11,8 @@
 // Number type NT: the rows (normals, tangents, ξ) are always rational; the right-hand sides are rational
 // (NT = FT) unless an arc of rational radius sits on a normal of irrational length, when they lie in one
 // field Q(√m) of the scene (NT = geom::Root, kinematic_disturbance.hpp scene_root). The rational path is the
-// engine's fast one (Seidel's LP, lp2.hpp); the Q(√m) path solves the same small LP by exact vertex
-// enumeration (its constraints are the few contacts tight along one motion).
+// engine's fast one (Seidel's LP, lp2.hpp); the Q(√m) path solves the same LP exactly along each constraint
+// line, O(m²) in its m constraints (the contacts tight along one motion, usually few).
 
 #include <array>
 #include <optional>
