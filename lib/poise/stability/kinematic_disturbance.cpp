@@ -139,10 +139,19 @@ ContactCurvature contact_curvature(const Contact& c) {
   if (m.is_corner() || f.is_corner()) {
     return ContactCurvature::Admissible;
   }
-  // k = 1/(σ|n|): sign(k_m − k_f) = sign(1/σ_m − 1/σ_f), both sides on the contact's own √(n·n)
-  geom::Root km = m.is_line() ? geom::Root(0) : geom::Root(1) / arc_sigma_root(c, m);
-  geom::Root kf = f.is_line() ? geom::Root(0) : geom::Root(1) / arc_sigma_root(c, f);
-  switch (CGAL::sign(km - kf)) {
+  // k = 1/(σ|n|): sign(k_m − k_f) = sign(1/σ_m − 1/σ_f), both sides on the contact's own √(n·n) (in
+  // rationals when σ is rational: the common case keeps its cost)
+  CGAL::Sign s;
+  if (sigma_rational(c)) {
+    FT km = m.is_line() ? FT(0) : FT(1) / arc_sigma(c, m);
+    FT kf = f.is_line() ? FT(0) : FT(1) / arc_sigma(c, f);
+    s = CGAL::sign(km - kf);
+  } else {
+    geom::Root km = m.is_line() ? geom::Root(0) : geom::Root(1) / arc_sigma_root(c, m);
+    geom::Root kf = f.is_line() ? geom::Root(0) : geom::Root(1) / arc_sigma_root(c, f);
+    s = CGAL::sign(km - kf);
+  }
+  switch (s) {
     case CGAL::POSITIVE: return ContactCurvature::Admissible;
     case CGAL::ZERO: return ContactCurvature::Conforming;
     default: return ContactCurvature::Invalid;
