@@ -107,7 +107,7 @@ case "$job" in
         walker_spec) cp examples/walkers/*.json "$corpus"/ ;;
         dh_json) cp examples/models/*.json "$corpus"/ ;;
         urdf) cp tests/fuzz/seeds/urdf/*.urdf tests/sim/data/*.urdf "$corpus"/ ;;
-        push_spec) cp examples/push/*.json "$corpus"/ ;;
+        push_spec) cp tests/fuzz/seeds/push_spec/*.json "$corpus"/ ;;  # the tiny model in seeds/push_model (biped12: 7 MB of meshes per input)
       esac
       cp tests/fuzz/regressions/"$h"-* "$corpus"/ 2>/dev/null || true  # former findings
       echo "build.sh: fuzz_$h for ${seconds}s" >&2
@@ -119,11 +119,13 @@ case "$job" in
     exit $status ;;
   test-asan)
     install_missing
-    # POISE_ASAN_TARGETS (build targets), POISE_ASAN_TESTS and POISE_ASAN_EXCLUDE (ctest regexes) pick a subset
-    configure_sanitized build-asan "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
+    # POISE_ASAN_TARGETS (build targets), POISE_ASAN_TESTS and POISE_ASAN_EXCLUDE (ctest regexes) pick a subset;
+    # POISE_ASAN_DIR: the tree (default build-asan; e.g. a clang tree beside the GCC one)
+    asan_dir=${POISE_ASAN_DIR:-build-asan}
+    configure_sanitized "$asan_dir" "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
     # shellcheck disable=SC2086
-    cmake --build build-asan -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
-    (cd build-asan && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"} \
+    cmake --build "$asan_dir" -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
+    (cd "$asan_dir" && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"} \
       ${POISE_ASAN_EXCLUDE:+-E "$POISE_ASAN_EXCLUDE"}) ;;
   test-tsan)
     # the paths that run threads: core/parallel, sweep workers, gains workers, push --capacity workers
