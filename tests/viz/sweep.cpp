@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "poise/io/stance_builder.hpp"
@@ -99,6 +100,7 @@ TEST_CASE("sweep_cg: classes agree with stability_at at every grid point (thread
 TEST_CASE("poise sweep: CSV classes agree with poise check at sampled grid points", "[viz]") {
   std::string scene = std::string(POISE_SOURCE_DIR) + "/examples/rocking_stone.json";
   std::string base = std::string(POISE_BINARY_DIR) + "/tests/viz/out/rock_map";
+  std::filesystem::create_directories(std::string(POISE_BINARY_DIR) + "/tests/viz/out");  // run alone (-R): no other case made it
   std::string cmd = std::string(POISE_CLI) + " sweep '" + scene + "' --x -0.5:0.5:3 --y 0:1.5:7 -o '" + base +
                     ".svg' --csv '" + base + ".csv' -q >/dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);

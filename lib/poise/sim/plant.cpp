@@ -15,7 +15,10 @@ void quiet_warning(const char*) {}
 }  // namespace
 
 Plant::Plant(const dyn::Model& model, MjcfWorld world) : model_(&model), world_(std::move(world)) {
-  mju_user_warning = quiet_warning;
+  // a process-wide MuJoCo hook: installed once (thread-safe static initialisation), so that
+  // push --capacity's worker threads constructing plants do not race on it
+  static const bool quiet_installed = (mju_user_warning = quiet_warning, true);
+  (void)quiet_installed;
   mj_ = std::make_unique<MujocoReference>(model, to_mjcf(model, world_));
   const mjModel* m = mj_->mj_model();
   POISE_CHECK_ARG(model.num_floating == 6 || model.num_floating == 0, "fixed or 6-dof floating base");
