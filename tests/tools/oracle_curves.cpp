@@ -5,8 +5,10 @@
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
 // normals of irrational length, and arcs given by a rational radius on such normals (formerly refused; exact
 // in Q(√m)). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
-// saturated friction), and a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
-// LP tolerance cannot tell its side) — such CGs are skipped and counted; outside it, zero disagreements.
+// saturated friction), a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
+// LP tolerance cannot tell its side), and a double CG within 1e-9 m of (not on) the vertical through a
+// contact (its first order about the contact is below the oracle's tolerance) — such CGs are skipped and
+// counted; outside it, zero disagreements.
 // POISE_ORACLE_SCENES=N sets the number of scenes (default: a CI-sized run).
 #include <catch2/catch.hpp>
 
@@ -485,6 +487,14 @@ void run(const Case& c, Gen& g, Tally& t) {
     if (want != "skip" && want != "none" && !exact_cg && boundary_band(c, gx_oracle, gy)) {
       want = "skip";
       ++t.near_boundary;
+    }
+    // a double CG within 1e-9 m of the vertical through a contact, but not on it (e.g. −0.27 in binary is
+    // 1.8e-17 m off −27/100): the first order about that contact is ±1e-17, exact in the library, zero
+    // for the oracle's tolerance
+    for (const auto& k : c.oracle) {
+      if (want != "skip" && !exact_cg && std::fabs(static_cast<Real>(gx) - k.cx) < 1e-9L) {
+        want = "skip";
+      }
     }
     if (want == "skip") {
       ++t.skipped;
