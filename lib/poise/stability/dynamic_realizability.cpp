@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <set>
 
 #include "poise/core/check.hpp"
 #include "poise/stability/exact_rref.hpp"
@@ -121,25 +122,43 @@ std::vector<ET> ets(const std::vector<FT>& v) {
 
 // One LP: variables α (one per generator), [ω_aux], t. u = (w0_F + Σ α F_k, Ω) with Ω = κ τ_G(α) (known),
 // ±ω_aux (unknown, τ_G ≷ 0 strictly, ω_aux > 0), or 0 (unknown, τ_G = 0). Maximise t ≤ 1 over p·u ≥ t on
-// the strict rows. Realizable iff max t > 0.
-std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, const std::vector<Generator>& gens,
-                                       const StatusCone& K, OmegaCase oc, const std::optional<FT>& kappa) {
+// the strict rows. Realizable iff max t > 0. Every coefficient is a polynomial in the CG of degree ≤ 2 (the
+// rows p and the moments τ_G are affine in G; the known case multiplies them), which the box certificates use.
+struct CaseLp {
+  std::size_t na = 0, nv = 0, it = 0;
+  std::array<std::vector<FT>, 3> U;  // u_k = u0_k + Σ U[k][j] x_j
+  Vec3 u0{};
+  std::vector<FT> tau;  // τ_G(α) − τ0
+  FT tau0;
+  std::vector<std::vector<FT>> A;  // rows A x (rel) b; the last one is t ≤ 1
+  std::vector<SimplexRow::Rel> rel;
+  std::vector<FT> b;
+};
+
+CaseLp build_case(const Setup& s, const std::vector<Generator>& gens, const StatusCone& K, OmegaCase oc,
+                  const std::optional<FT>& kappa) {
+  CaseLp L;
   const std::size_t na = gens.size();
   const bool aux = oc == OmegaCase::Positive || oc == OmegaCase::Negative;
   const std::size_t iw = na, it = na + (aux ? 1 : 0), nv = it + 1;
-  // u_k = u0_k + Σ U[k][j] x_j
-  std::array<std::vector<FT>, 3> U;
-  Vec3 u0{s.w0[0], s.w0[1], FT(0)};
+  L.na = na;
+  L.nv = nv;
+  L.it = it;
+  auto& U = L.U;
+  Vec3& u0 = L.u0;
+  u0 = {s.w0[0], s.w0[1], FT(0)};
   for (auto& r : U) {
     r.assign(nv, FT(0));
   }
-  std::vector<FT> tau(nv, FT(0));  // τ_G(α) − τ0
+  std::vector<FT>& tau = L.tau;
+  tau.assign(nv, FT(0));
   for (std::size_t j = 0; j < na; ++j) {
     U[0][j] = gens[j].wrench[0];
     U[1][j] = gens[j].wrench[1];
     tau[j] = gens[j].wrench[2];
   }
   const FT tau0 = s.w0[2];
+  L.tau0 = tau0;
   switch (oc) {
     case OmegaCase::Known:
       for (std::size_t j = 0; j < na; ++j) {
@@ -151,9 +170,12 @@ std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, co
     case OmegaCase::Negative: U[2][iw] = FT(-1); break;
     case OmegaCase::Zero: break;
   }
-  std::vector<SimplexRow> rows;
   using Rel = SimplexRow::Rel;
-  auto add_row = [&](const std::vector<FT>& a, Rel rel, const FT& b) { rows.push_back({ets(a), rel, CGAL::exact(b)}); };
+  auto add_row = [&](const std::vector<FT>& a, Rel r, const FT& rhs) {
+    L.A.push_back(a);
+    L.rel.push_back(r);
+    L.b.push_back(rhs);
+  };
   auto functional = [&](const Vec3& p) {  // coefficients and constant of p·u
     std::vector<FT> a(nv, FT(0));
     for (std::size_t j = 0; j < nv; ++j) {
@@ -176,19 +198,32 @@ std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, co
     a[iw] = FT(1);
     a[it] = FT(-1);
     add_row(a, Rel::Ge, FT(0));
-    std::vector<FT> b = tau;
+    std::vector<FT> bb = tau;
     FT sg = oc == OmegaCase::Positive ? FT(1) : FT(-1);
-    for (FT& v : b) {
+    for (FT& v : bb) {
       v *= sg;
     }
-    b[it] = FT(-1);
-    add_row(b, Rel::Ge, -sg * tau0);
+    bb[it] = FT(-1);
+    add_row(bb, Rel::Ge, -sg * tau0);
   } else if (oc == OmegaCase::Zero) {
     add_row(tau, Rel::Eq, -tau0);
   }
   std::vector<FT> tmax(nv, FT(0));
   tmax[it] = FT(1);
   add_row(tmax, Rel::Le, FT(1));
+  return L;
+}
+
+std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, const std::vector<Generator>& gens,
+                                       const StatusCone& K, OmegaCase oc, const std::optional<FT>& kappa) {
+  const CaseLp L = build_case(s, gens, K, oc, kappa);
+  const std::size_t na = L.na, nv = L.nv, it = L.it;
+  const auto& U = L.U;
+  const auto& tau = L.tau;
+  std::vector<SimplexRow> rows;
+  for (std::size_t r = 0; r < L.A.size(); ++r) {
+    rows.push_back({ets(L.A[r]), L.rel[r], CGAL::exact(L.b[r])});
+  }
   std::vector<ET> c(nv, ET(0));
   c[it] = ET(1);
   const SimplexSolution sol = simplex_maximize(nv, rows, c);
@@ -199,8 +234,8 @@ std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, co
   DynamicStart d;
   d.start = st;
   d.f_W.assign(s.scene.contacts.size(), Vector2(0, 0));
-  Vec3 u = u0;
-  FT tauG = tau0;
+  Vec3 u = L.u0;
+  FT tauG = L.tau0;
   for (std::size_t j = 0; j < nv; ++j) {
     FT x(sol.x[j]);
     for (std::size_t k = 0; k < 3; ++k) {
@@ -224,12 +259,12 @@ std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, co
   return d;
 }
 
-std::optional<DynamicStart> solve_pattern(const Setup& s, const MotionStart& st, const InertiaModel& inertia,
-                                          const std::vector<Vec3>& extra_eq = {}) {
+// the cases of a pattern's LP in a fixed order (the same shapes at every CG): with no strict row, one per
+// signed coordinate of u (u ≠ 0); per cone, the given inertia or the three cases of an unknown one
+template <class Fn>
+bool for_each_case(const Setup& s, const MotionStart& st, const InertiaModel& inertia, Fn&& fn) {
   std::vector<Generator> gens = generators(s, st);
   StatusCone K = status_cone(s, st);
-  K.eq.insert(K.eq.end(), extra_eq.begin(), extra_eq.end());
-  // u ≠ 0: with no strict row, try each signed coordinate of u in turn
   std::vector<StatusCone> cones;
   if (K.pos.empty()) {
     for (std::size_t k = 0; k < 3; ++k) {
@@ -246,18 +281,28 @@ std::optional<DynamicStart> solve_pattern(const Setup& s, const MotionStart& st,
   }
   for (const StatusCone& c : cones) {
     if (inertia.known()) {
-      if (auto d = solve_case(s, st, gens, c, OmegaCase::Known, s.m / *inertia.I_G)) {
-        return d;
+      if (fn(gens, c, OmegaCase::Known, std::optional<FT>(s.m / *inertia.I_G))) {
+        return true;
       }
       continue;
     }
     for (OmegaCase oc : {OmegaCase::Positive, OmegaCase::Negative, OmegaCase::Zero}) {
-      if (auto d = solve_case(s, st, gens, c, oc, std::nullopt)) {
-        return d;
+      if (fn(gens, c, oc, std::optional<FT>())) {
+        return true;
       }
     }
   }
-  return std::nullopt;
+  return false;
+}
+
+std::optional<DynamicStart> solve_pattern(const Setup& s, const MotionStart& st, const InertiaModel& inertia) {
+  std::optional<DynamicStart> d;
+  for_each_case(s, st, inertia,
+                [&](const std::vector<Generator>& gens, const StatusCone& c, OmegaCase oc, const std::optional<FT>& k) {
+                  d = solve_case(s, st, gens, c, oc, k);
+                  return d.has_value();
+                });
+  return d;
 }
 
 std::string start_name(const Scene& scene, const MotionStart& st) {
@@ -287,14 +332,6 @@ std::string start_name(const Scene& scene, const MotionStart& st) {
     }
   }
   return name;
-}
-
-std::size_t rank_of(const std::vector<Vec3>& rows) {
-  std::vector<std::vector<FT>> M;
-  for (const Vec3& r : rows) {
-    M.push_back({r[0], r[1], r[2]});
-  }
-  return detail::rref(M, 3).size();
 }
 
 void check_start(const Scene& scene, const MotionStart& st) {
@@ -398,72 +435,457 @@ std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& 
 }
 
 
-std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
-                                            bool first_only) {
+std::vector<MotionStart> candidate_starts(const Scene& scene) {
   const std::size_t n = scene.contacts.size();
   POISE_CHECK_ARG(n <= max_dynamic_contacts,
                   "dynamic criterion: at most " + std::to_string(max_dynamic_contacts) + " contacts, got " +
                       std::to_string(n));
-  const Setup s = make_setup(scene, p_WG, inertia);
-  std::vector<DynamicStart> out;
-  // kept sets P whose normal rows leave a motion (rank ≤ 2), by depth-first growth (rank never drops)
-  std::vector<std::size_t> kept;
-  std::function<bool(std::size_t)> visit_kept;
-  std::function<bool(std::size_t, MotionStart&)> visit_status = [&](std::size_t k, MotionStart& st) {
-    if (k == kept.size()) {
-      // the kinematic rows of this pattern must leave a nonzero motion
-      std::vector<Vec3> rows;
-      for (std::size_t i : kept) {
-        rows.push_back(s.rn[i]);
-        if (st.contacts[i] == ContactStart::Sticks) {
-          rows.push_back(s.rt[i]);
+  // rows in the origin's twist-rate coordinates z = (a_Ox, a_Oy, α): a_C·n = N·z, a_C·t = T·z
+  std::vector<Vec3> N, T;
+  std::vector<Vec3> planes;
+  for (const Contact& c : scene.contacts) {
+    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
+    const Point2 O(0, 0);
+    N.push_back(row_at(c.n_W, c.p_WC, O));
+    T.push_back(row_at(c.t_W(), c.p_WC, O));
+    planes.push_back(N.back());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!scene.contacts[i].is_frictionless()) {
+      planes.push_back(T[i]);
+    }
+  }
+  std::set<std::vector<int>> seen;
+  std::vector<MotionStart> out;
+  auto pattern_of = [&](const Vec3& z) {
+    MotionStart st;
+    for (std::size_t j = 0; j < n; ++j) {
+      CGAL::Sign sn = CGAL::sign(dot3(N[j], z));
+      if (sn == CGAL::NEGATIVE) {
+        return false;  // penetrates
+      }
+      if (sn == CGAL::POSITIVE) {
+        st.contacts.push_back(ContactStart::Separates);
+      } else if (scene.contacts[j].is_frictionless()) {
+        st.contacts.push_back(ContactStart::Slides);
+      } else {
+        CGAL::Sign stt = CGAL::sign(dot3(T[j], z));
+        st.contacts.push_back(stt == CGAL::ZERO       ? ContactStart::Sticks
+                              : stt == CGAL::POSITIVE ? ContactStart::SlipsPositive
+                                                      : ContactStart::SlipsNegative);
+      }
+    }
+    std::vector<int> key;
+    for (ContactStart k : st.contacts) {
+      key.push_back(static_cast<int>(k));
+    }
+    if (seen.insert(key).second) {
+      out.push_back(st);
+    }
+    return true;
+  };
+  // the open cell clear of every contact
+  out.push_back(MotionStart{std::vector<ContactStart>(n, ContactStart::Separates)});
+  seen.insert(std::vector<int>(n, static_cast<int>(ContactStart::Separates)));
+  // every other start keeps a contact i: z on the plane N_i·z = 0, a great circle of the sphere of directions;
+  // the other planes cut it into rays (poles on a second normal line, or at a contact point: stick) and arcs
+  // (poles moving along the normal line of i), and the non-penetration of the others cuts it to a 2-D cone
+  for (std::size_t i = 0; i < n; ++i) {
+    // basis (e1, e2) of the plane: the free coordinates of N_i's echelon form
+    std::vector<std::vector<FT>> M{{N[i][0], N[i][1], N[i][2]}};
+    const std::size_t piv = detail::rref(M, 3).front();
+    std::array<Vec3, 2> e;
+    for (std::size_t k = 0, f = 0; f < 3; ++f) {
+      if (f == piv) {
+        continue;
+      }
+      e[k] = {FT(0), FT(0), FT(0)};
+      e[k][f] = FT(1);
+      e[k][piv] = -M[0][f];
+      ++k;
+    }
+    using V2 = std::array<FT, 2>;
+    auto restrict = [&](const Vec3& r) { return V2{dot3(r, e[0]), dot3(r, e[1])}; };
+    auto cross2 = [](const V2& a, const V2& b) { return a[0] * b[1] - a[1] * b[0]; };
+    auto dot2 = [](const V2& a, const V2& b) { return a[0] * b[0] + a[1] * b[1]; };
+    // the cone {x : a_j·x ≥ 0 for every other contact} of the plane, as Full, Half(h), Line(l), Wedge(r1, r2)
+    // (angle < π), Ray(r) or Zero, by intersecting one half-plane at a time
+    enum class Cone { Full, Half, Line, Wedge, Ray, Zero } kind = Cone::Full;
+    V2 h{}, r1{}, r2{};
+    for (std::size_t j = 0; j < n && kind != Cone::Zero; ++j) {
+      const V2 a = restrict(N[j]);
+      if (j == i || (CGAL::is_zero(a[0]) && CGAL::is_zero(a[1]))) {
+        continue;
+      }
+      const V2 pa{-a[1], a[0]};  // a·pa = 0
+      switch (kind) {
+        case Cone::Full: kind = Cone::Half; h = a; break;
+        case Cone::Half:
+          if (CGAL::is_zero(cross2(h, a))) {
+            if (CGAL::is_negative(dot2(h, a))) {
+              kind = Cone::Line;
+              r1 = V2{-h[1], h[0]};
+            }
+          } else {
+            kind = Cone::Wedge;
+            r1 = V2{-h[1], h[0]};
+            if (CGAL::is_negative(dot2(a, r1))) {
+              r1 = V2{-r1[0], -r1[1]};
+            }
+            r2 = CGAL::is_negative(dot2(h, pa)) ? V2{-pa[0], -pa[1]} : pa;
+          }
+          break;
+        case Cone::Line: {
+          CGAL::Sign sg = CGAL::sign(dot2(a, r1));
+          if (sg != CGAL::ZERO) {
+            kind = Cone::Ray;
+            if (sg == CGAL::NEGATIVE) {
+              r1 = V2{-r1[0], -r1[1]};
+            }
+          }
+          break;
         }
+        case Cone::Wedge: {
+          const FT a1 = dot2(a, r1), a2 = dot2(a, r2);
+          if (CGAL::is_negative(a1) && CGAL::is_negative(a2)) {
+            kind = Cone::Zero;
+          } else if (CGAL::is_negative(a1) || CGAL::is_negative(a2)) {
+            // the boundary ray of a inside the wedge replaces the violated side
+            // (a·r1) r2 − (a·r2) r1 up to the sign that makes it a positive combination of r1, r2
+            const FT sg = CGAL::is_negative(a1) ? FT(-1) : FT(1);
+            const V2 r{sg * (a1 * r2[0] - a2 * r1[0]), sg * (a1 * r2[1] - a2 * r1[1])};
+            (CGAL::is_negative(a1) ? r1 : r2) = r;
+            if (CGAL::is_zero(cross2(r1, r2))) {
+              kind = Cone::Ray;
+            }
+          }
+          break;
+        }
+        case Cone::Ray:
+          if (CGAL::is_negative(dot2(a, r1))) {
+            kind = Cone::Zero;
+          }
+          break;
+        case Cone::Zero: break;
       }
-      if (rank_of(rows) == 3) {
-        return false;
-      }
-      if (std::optional<DynamicStart> d = solve_pattern(s, st, inertia)) {
-        d->name = start_name(scene, st);
-        out.push_back(*d);
-        return first_only;
+    }
+    if (kind == Cone::Zero) {
+      continue;
+    }
+    auto inside = [&](const V2& x) {
+      switch (kind) {
+        case Cone::Full: return true;
+        case Cone::Half: return !CGAL::is_negative(dot2(h, x));
+        case Cone::Line: return CGAL::is_zero(cross2(r1, x));
+        case Cone::Wedge: {
+          const CGAL::Sign s12 = CGAL::sign(cross2(r1, r2));
+          return CGAL::sign(cross2(r1, x)) != -s12 && CGAL::sign(cross2(x, r2)) != -s12;
+        }
+        case Cone::Ray: return CGAL::is_zero(cross2(r1, x)) && CGAL::is_positive(dot2(r1, x));
+        case Cone::Zero: return false;
       }
       return false;
-    }
-    std::size_t i = kept[k];
-    std::vector<ContactStart> options =
-        scene.contacts[i].is_frictionless()
-            ? std::vector<ContactStart>{ContactStart::Slides}
-            : std::vector<ContactStart>{ContactStart::Sticks, ContactStart::SlipsPositive, ContactStart::SlipsNegative};
-    for (ContactStart o : options) {
-      st.contacts[i] = o;
-      if (visit_status(k + 1, st)) {
-        return true;
+    };
+    // the cut directions inside the cone, both senses, in angular order
+    std::vector<V2> cuts;
+    for (const Vec3& P : planes) {
+      const V2 q = restrict(P);
+      if (CGAL::is_zero(q[0]) && CGAL::is_zero(q[1])) {
+        continue;
+      }
+      for (const V2& d : {V2{-q[1], q[0]}, V2{q[1], -q[0]}}) {
+        if (inside(d)) {
+          cuts.push_back(d);
+        }
       }
     }
-    st.contacts[i] = ContactStart::Separates;
-    return false;
+    auto half = [](const V2& x) { return CGAL::is_positive(x[1]) || (CGAL::is_zero(x[1]) && CGAL::is_positive(x[0])) ? 0 : 1; };
+    std::sort(cuts.begin(), cuts.end(), [&](const V2& a, const V2& b) {
+      const int ha = half(a), hb = half(b);
+      return ha != hb ? ha < hb : CGAL::is_positive(cross2(a, b));
+    });
+    cuts.erase(std::unique(cuts.begin(), cuts.end(),
+                           [&](const V2& a, const V2& b) {
+                             return CGAL::is_zero(cross2(a, b)) && CGAL::is_positive(dot2(a, b));
+                           }),
+               cuts.end());
+    auto lift = [&](const V2& x) {
+      return Vec3{x[0] * e[0][0] + x[1] * e[1][0], x[0] * e[0][1] + x[1] * e[1][1], x[0] * e[0][2] + x[1] * e[1][2]};
+    };
+    std::vector<V2> reps = cuts;
+    if (cuts.empty()) {
+      reps.push_back(kind == Cone::Ray || kind == Cone::Line ? r1 : kind == Cone::Half ? h : V2{FT(1), FT(0)});
+    }
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      // the open arc from cuts[k] counter-clockwise to the next one
+      const V2& a = cuts[k];
+      const V2& b = cuts[(k + 1) % cuts.size()];
+      V2 mid;
+      if (cuts.size() == 1) {
+        mid = V2{-a[0], -a[1]};  // the circle less one point
+      } else {
+        switch (CGAL::sign(cross2(a, b))) {
+          case CGAL::POSITIVE: mid = V2{a[0] + b[0], a[1] + b[1]}; break;        // an arc below π
+          case CGAL::NEGATIVE: mid = V2{-(a[0] + b[0]), -(a[1] + b[1])}; break;  // above π
+          default: mid = V2{-a[1], a[0]}; break;                                  // a half-circle
+        }
+      }
+      if (inside(mid)) {
+        reps.push_back(mid);
+      }
+    }
+    for (const V2& x : reps) {
+      pattern_of(lift(x));
+    }
+  }
+  // in the order of the status enumeration: kept sets lexicographically (a prefix first), then stick < slip +t
+  // < slip −t per kept contact
+  auto key = [](const MotionStart& st) {
+    std::vector<std::size_t> kept;
+    std::vector<int> how;
+    for (std::size_t j = 0; j < st.contacts.size(); ++j) {
+      if (st.contacts[j] != ContactStart::Separates) {
+        kept.push_back(j);
+        how.push_back(static_cast<int>(st.contacts[j]));
+      }
+    }
+    return std::make_pair(kept, how);
   };
-  visit_kept = [&](std::size_t from) {
-    MotionStart st;
-    st.contacts.assign(n, ContactStart::Separates);
-    if (visit_status(0, st)) {
-      return true;
-    }
-    for (std::size_t i = from; i < n; ++i) {
-      kept.push_back(i);
-      std::vector<Vec3> rows;
-      for (std::size_t j : kept) {
-        rows.push_back(s.rn[j]);
-      }
-      if (rank_of(rows) <= 2 && visit_kept(i + 1)) {
-        return true;
-      }
-      kept.pop_back();
-    }
-    return false;
-  };
-  visit_kept(0);
+  std::stable_sort(out.begin(), out.end(), [&](const MotionStart& a, const MotionStart& b) { return key(a) < key(b); });
   return out;
+}
+
+
+std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                            bool first_only) {
+  const std::vector<MotionStart> candidates = candidate_starts(scene);
+  const Setup s = make_setup(scene, p_WG, inertia);
+  std::vector<DynamicStart> out;
+  for (const MotionStart& st : candidates) {
+    if (std::optional<DynamicStart> d = solve_pattern(s, st, inertia)) {
+      d->name = start_name(scene, st);
+      out.push_back(*d);
+      if (first_only) {
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+
+namespace {
+
+// Bernstein coefficients of bidegree (3, 3) on the box from the values on the 4×4 grid of parameters i/3:
+// every LP coefficient is a polynomial of degree ≤ 2 in the CG and a bilinear witness raises it to (3, 3), so
+// the grid determines it and the coefficients bound it on the box (convex hull property).
+const std::array<std::array<FT, 4>, 4>& grid_to_bernstein() {
+  static const std::array<std::array<FT, 4>, 4> Binv = [] {
+    // B[i][k] = C(3,k) s_i^k (1 − s_i)^(3−k), s_i = i/3; invert exactly
+    const FT binom[4] = {FT(1), FT(3), FT(3), FT(1)};
+    std::vector<std::vector<FT>> M(4, std::vector<FT>(8, FT(0)));
+    for (int i = 0; i < 4; ++i) {
+      const FT si = FT(i) / FT(3);
+      for (int k = 0; k < 4; ++k) {
+        FT v = binom[k];
+        for (int e = 0; e < k; ++e) v *= si;
+        for (int e = 0; e < 3 - k; ++e) v *= FT(1) - si;
+        M[i][k] = v;
+      }
+      M[i][4 + i] = FT(1);
+    }
+    detail::rref(M, 4);
+    std::array<std::array<FT, 4>, 4> out;
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 4; ++i) out[k][i] = M[k][4 + i];
+    return out;
+  }();
+  return Binv;
+}
+
+using Grid = std::array<std::array<FT, 4>, 4>;  // values at (x_i, y_j)
+
+std::array<FT, 16> bernstein(const Grid& v) {
+  const auto& B = grid_to_bernstein();
+  std::array<FT, 16> out;
+  for (int k = 0; k < 4; ++k) {
+    for (int l = 0; l < 4; ++l) {
+      FT acc(0);
+      for (int i = 0; i < 4; ++i) {
+        if (CGAL::is_zero(B[k][i])) continue;
+        for (int j = 0; j < 4; ++j) {
+          acc += B[k][i] * B[l][j] * v[i][j];
+        }
+      }
+      out[4 * k + l] = acc;
+    }
+  }
+  return out;
+}
+
+// the case LPs of one pattern at the 16 grid CGs of the box (same order and shapes at every CG)
+std::vector<std::array<std::array<CaseLp, 4>, 4>> grid_cases(const Scene& scene, const CgRect& box,
+                                                             const InertiaModel& inertia, const MotionStart& st) {
+  std::vector<std::array<std::array<CaseLp, 4>, 4>> out;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const Point2 G(box.x_lo + (box.x_hi - box.x_lo) * FT(i) / FT(3), box.y_lo + (box.y_hi - box.y_lo) * FT(j) / FT(3));
+      const Setup s = make_setup(scene, G, inertia);
+      std::size_t k = 0;
+      for_each_case(s, st, inertia,
+                    [&](const std::vector<Generator>& gens, const StatusCone& c, OmegaCase oc, const std::optional<FT>& kp) {
+                      if (k == out.size()) out.emplace_back();
+                      out[k++][i][j] = build_case(s, gens, c, oc, kp);
+                      return false;
+                    });
+    }
+  }
+  return out;
+}
+
+// Dual certificate on the box: multipliers π (π ≥ 0 on ≤ rows, ≤ 0 on ≥ rows, free on = rows), the same for
+// every CG, with Σ_r π_r A_rj(G) ≥ c_j and Σ_r π_r b_r(G) ≤ 0 for all G in the box (Bernstein coefficients):
+// weak duality then bounds max t ≤ 0 at every CG, so the case is not realizable anywhere in the box.
+bool dual_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
+  const CaseLp& L0 = g[0][0];
+  const std::size_t R = L0.A.size(), nv = L0.nv;
+  // dual variables: per row one (sign-fixed) or two (free)
+  std::vector<std::pair<std::size_t, int>> vars;  // (row, sign of π in this variable)
+  for (std::size_t r = 0; r < R; ++r) {
+    switch (L0.rel[r]) {
+      case SimplexRow::Rel::Le: vars.push_back({r, 1}); break;
+      case SimplexRow::Rel::Ge: vars.push_back({r, -1}); break;
+      case SimplexRow::Rel::Eq:
+        vars.push_back({r, 1});
+        vars.push_back({r, -1});
+        break;
+    }
+  }
+  std::vector<SimplexRow> rows;
+  auto coeffs = [&](auto value_of) {  // Bernstein coefficients of one LP entry per dual variable
+    std::vector<std::array<FT, 16>> per_row(R);
+    for (std::size_t r = 0; r < R; ++r) {
+      Grid v;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) v[i][j] = value_of(g[i][j], r);
+      per_row[r] = bernstein(v);
+    }
+    return per_row;
+  };
+  for (std::size_t j = 0; j < nv; ++j) {
+    const auto per_row = coeffs([&](const CaseLp& L, std::size_t r) { return L.A[r][j]; });
+    for (int b = 0; b < 16; ++b) {
+      SimplexRow row;
+      for (const auto& [r, sg] : vars) row.a.push_back(CGAL::exact(FT(sg) * per_row[r][b]));
+      row.rel = SimplexRow::Rel::Ge;
+      row.b = j == L0.it ? ET(1) : ET(0);
+      rows.push_back(std::move(row));
+    }
+  }
+  const auto per_row = coeffs([&](const CaseLp& L, std::size_t r) { return L.b[r]; });
+  for (int b = 0; b < 16; ++b) {
+    SimplexRow row;
+    for (const auto& [r, sg] : vars) row.a.push_back(CGAL::exact(FT(sg) * per_row[r][b]));
+    row.rel = SimplexRow::Rel::Le;
+    row.b = ET(0);
+    rows.push_back(std::move(row));
+  }
+  const SimplexSolution sol = simplex_maximize(vars.size(), rows, std::vector<ET>(vars.size(), ET(0)));
+  return sol.status == SimplexSolution::Status::Optimal;
+}
+
+// Primal certificate on the box: a witness bilinear in the CG (its values at the 4 corners ≥ 0) of the
+// homogenised LP, A(G) x(G) (rel) b(G) σ(G), with σ ≥ τ and t ≥ τ at the corners, the = rows zero on the
+// whole 4×4 grid (hence identically) and the ≥ rows' Bernstein coefficients ≥ 0; τ > 0 makes x/σ a strict
+// solution at every CG of the box.
+bool primal_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
+  const CaseLp& L0 = g[0][0];
+  const std::size_t R = L0.A.size() - 1, nv = L0.nv;  // the last row (t ≤ 1) is left out
+  const std::size_t nx = 4 * (nv + 1), itau = nx, nvar = nx + 1;
+  auto var = [&](std::size_t j, int corner) { return 4 * j + static_cast<std::size_t>(corner); };  // j = nv: σ
+  auto weights = [](int i, int j) {
+    const FT u = FT(i) / FT(3), v = FT(j) / FT(3);
+    return std::array<FT, 4>{(FT(1) - u) * (FT(1) - v), u * (FT(1) - v), (FT(1) - u) * v, u * v};
+  };
+  std::vector<SimplexRow> rows;
+  for (std::size_t r = 0; r < R; ++r) {
+    // the grid values of row r as linear forms in the corner coefficients
+    std::array<std::array<std::vector<FT>, 4>, 4> val;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        std::vector<FT> a(nvar, FT(0));
+        const auto w = weights(i, j);
+        const CaseLp& L = g[i][j];
+        for (std::size_t c = 0; c < nv; ++c) {
+          if (CGAL::is_zero(L.A[r][c])) continue;
+          for (int k = 0; k < 4; ++k) a[var(c, k)] += L.A[r][c] * w[k];
+        }
+        for (int k = 0; k < 4; ++k) a[var(nv, k)] -= L.b[r] * w[k];
+        val[i][j] = std::move(a);
+      }
+    }
+    if (L0.rel[r] == SimplexRow::Rel::Eq) {
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+          rows.push_back({ets(val[i][j]), SimplexRow::Rel::Eq, ET(0)});
+        }
+      }
+      continue;
+    }
+    const FT sg = L0.rel[r] == SimplexRow::Rel::Ge ? FT(1) : FT(-1);
+    const auto& B = grid_to_bernstein();
+    for (int k = 0; k < 4; ++k) {
+      for (int l = 0; l < 4; ++l) {
+        std::vector<FT> a(nvar, FT(0));
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) {
+            const FT w = B[k][i] * B[l][j];
+            if (CGAL::is_zero(w)) continue;
+            for (std::size_t c = 0; c < nvar; ++c) a[c] += sg * w * val[i][j][c];
+          }
+        rows.push_back({ets(a), SimplexRow::Rel::Ge, ET(0)});
+      }
+    }
+  }
+  for (std::size_t j : {L0.it, nv}) {  // t and σ at least τ at the corners
+    for (int k = 0; k < 4; ++k) {
+      std::vector<FT> a(nvar, FT(0));
+      a[var(j, k)] = FT(1);
+      a[itau] = FT(-1);
+      rows.push_back({ets(a), SimplexRow::Rel::Ge, ET(0)});
+    }
+  }
+  std::vector<FT> a(nvar, FT(0));
+  a[itau] = FT(1);
+  rows.push_back({ets(a), SimplexRow::Rel::Le, ET(1)});
+  std::vector<ET> c(nvar, ET(0));
+  c[itau] = ET(1);
+  const SimplexSolution sol = simplex_maximize(nvar, rows, c);
+  return sol.status == SimplexSolution::Status::Optimal && sol.value > 0;
+}
+
+}  // namespace
+
+
+BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel& inertia, const MotionStart& start,
+                       bool try_realizable) {
+  check_start(scene, start);
+  POISE_CHECK_ARG(box.x_lo <= box.x_hi && box.y_lo <= box.y_hi, "start_on_box: the box needs lo <= hi");
+  const auto g = grid_cases(scene, box, inertia, start);
+  if (try_realizable) {
+    for (const auto& c : g) {
+      if (primal_certificate(c)) {
+        return BoxStarts::RealizableEverywhere;
+      }
+    }
+    return BoxStarts::Undecided;
+  }
+  for (const auto& c : g) {
+    if (!dual_certificate(c)) {
+      return BoxStarts::Undecided;
+    }
+  }
+  return BoxStarts::Nowhere;
 }
 
 }  // namespace poise::stability

@@ -23,6 +23,7 @@
 // Every realizable start lowers the potential at first order: ζᵀ M ζ = (loads)·ζ + Σ f·a_C and f·a_C ≤ 0
 // (normal forces do no work, friction opposes the slip), so the loads' power (loads)·ζ is positive.
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -86,14 +87,57 @@ std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG
 std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
                                               const Twist& xi);
 
-/// Every realizable start from rest at p_WG (all status patterns of the contacts whose kept normals leave a
-/// motion; includes the free fall clear of every contact), or only the first one found.
+/// The candidate starts from rest: every status pattern that some twist rate z = (a_O, α) ≠ 0 of the body
+/// produces without penetrating (a_C·n ≥ 0 at every contact). The pattern of z is that of its pole (the body
+/// point with zero acceleration, where α ≠ 0): a contact is kept iff the pole lies on its normal line, sticks
+/// iff the pole is its point, and slips one way or the other on either side of it; the patterns do not
+/// depend on the CG. They are the faces of the arrangement, on the sphere of directions z, of the n normal
+/// planes and the f tangent planes of frictional contacts (N = n + f ≤ 2n planes): the open cell clear of
+/// every contact, and on the great circle of each normal plane at most N − 1 cut lines, i.e. at most 2(N − 1)
+/// rays (poles at intersections of normal lines, or at contact points) and 2(N − 1) arcs (poles moving along
+/// one normal line), or the whole circle when nothing cuts it. Hence at most 1 + n max(1, 4(N − 1)) ≤
+/// 8n² − 4n + 1 candidates (n ≥ 2) (max_candidate_starts), found in
+/// O(n² log n) exact operations plus O(n) per candidate, each one fixed status per contact.
+/// Order: kept sets lexicographically (a prefix first), then stick < slip +t < slip −t.
+/// \throws  poise::InvalidArgument for more than max_dynamic_contacts contacts or a zero normal.
+std::vector<MotionStart> candidate_starts(const Scene& scene);
+
+/// The bound 1 + n max(1, 4(N − 1)) on candidate_starts for n contacts of which f are frictional (N = n + f).
+inline std::size_t max_candidate_starts(std::size_t n, std::size_t f) {
+  return 1 + n * std::max<std::size_t>(1, 4 * (n + f - 1));
+}
+
+/// Every realizable start from rest at p_WG (the candidate_starts, each one exact LP — three when the inertia
+/// is unknown), or only the first one found, in the order of candidate_starts.
 /// \throws  poise::InvalidArgument for more than max_dynamic_contacts contacts or I_G ≤ 0.
 std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
                                             bool first_only = false);
 
-/// Largest number of contacts the start enumeration accepts (3 statuses per kept frictional contact).
-inline constexpr std::size_t max_dynamic_contacts = 12;
+/// Largest number of contacts the dynamic criterion accepts (the candidates grow as 8n²).
+inline constexpr std::size_t max_dynamic_contacts = 1024;
+
+/// A closed box of CG positions [x_lo, x_hi] × [y_lo, y_hi] in W [m] (degenerate sides allowed).
+struct CgRect {
+  FT x_lo, y_lo, x_hi, y_hi;
+};
+
+/// What an exact certificate proves about one start over a whole box of CGs.
+enum class BoxStarts {
+  Nowhere,               ///< realizable at no CG of the box
+  RealizableEverywhere,  ///< realizable at every CG of the box
+  Undecided,             ///< neither certificate was found
+};
+
+/// Certifies one candidate start over a box of CGs at once. The start's LPs (each case of realize_start)
+/// have coefficients polynomial in the CG (degree ≤ 2: moments and contact rows are affine in G, and the
+/// given inertia multiplies them); a certificate independent of the CG is sought by one exact LP whose
+/// conditions are Bernstein coefficients of bidegree (3, 3) on the box (sufficient for a sign on the box):
+///   Nowhere: dual multipliers, the same at every CG, bounding max t ≤ 0 by weak duality (every case);
+///   RealizableEverywhere (only when try_realizable): a primal witness bilinear in the CG of the homogenised
+///   LP with its scale and strictness at least τ > 0 on the box (one case suffices).
+/// \note exact (rationals only); sound, not complete: near a boundary of the realizable set it says Undecided.
+BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel& inertia, const MotionStart& start,
+                       bool try_realizable);
 
 /// The inertia the scene gives (`inertia` field), as a model.
 inline InertiaModel inertia_of(const Scene& scene) { return InertiaModel{scene.inertia}; }
