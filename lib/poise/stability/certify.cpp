@@ -1,5 +1,7 @@
 #include "poise/stability/certify.hpp"
 
+#include "poise/stability/dynamic_region.hpp"
+
 #include <algorithm>
 #include <array>
 
@@ -148,6 +150,25 @@ Certificate certify(const Scene& scene, const StabilityRegion& region, const CgB
         return fail(scene, G, "dynamic criterion, checked at the box corners and centre", Criterion::Dynamic);
       }
     }
+    // the box itself as the quadtree's window: certified iff every leaf is a certified stable box
+    const DynamicRegion d =
+        dynamic_region(scene, region, CgRect{box.x_min, box.y_min, box.x_max, box.y_max}, dynamic_certify_depth);
+    if (!d.not_stable.empty()) {
+      const CgRect& b = d.not_stable.front().box;
+      return fail(scene, Point2((b.x_lo + b.x_hi) / 2, (b.y_lo + b.y_hi) / 2),
+                  "dynamic criterion, a certified box: " + d.not_stable.front().reason, Criterion::Dynamic);
+    }
+    Certificate c;
+    c.certified = d.undecided.empty();
+    c.explanation = c.certified ? "dynamic criterion (" + d.inertia_basis + "): the box is covered by " +
+                                      std::to_string(d.stable.size()) +
+                                      " certified stable boxes (no start realizable: dual certificates; band verdict "
+                                      "stable)"
+                                : "dynamic criterion: " + std::to_string(d.undecided.size()) +
+                                      " boxes of side <= " + geom::to_rational_string(d.band_width) +
+                                      " m stay undecided at depth " + std::to_string(dynamic_certify_depth) +
+                                      " (no certificate either way), so the box is not certified";
+    return c;
   }
 
   if (!region.complete) {

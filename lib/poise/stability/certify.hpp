@@ -55,10 +55,14 @@ struct Certificate {
 ///          poise::InternalError if the region and stability_at disagree at the counterexample.
 Certificate certify(const Scene& scene, const CgBox& box);
 
-/// Same under the chosen criterion. Dynamic: the dynamic region is not resolved in closed form
-/// (stability_region), so a box is never certified; a counterexample (a box corner or the centre that is
-/// not dynamically stable) is returned when one is found, else the explanation says why nothing is claimed.
+/// Same under the chosen criterion. Dynamic: the box is the window of the dynamic region's quadtree
+/// (dynamic_region.hpp, depth dynamic_certify_depth): certified iff every leaf is a certified stable box;
+/// a counterexample is a corner, the centre or the centre of a certified not-stable box; undecided leaves
+/// leave it uncertified without one.
 Certificate certify(const Scene& scene, const CgBox& box, Criterion criterion);
+
+/// Quadtree depth of the dynamic certification.
+inline constexpr int dynamic_certify_depth = 5;
 
 /// Same, with the stability region already computed (stability_region(scene) of the same scene).
 Certificate certify(const Scene& scene, const StabilityRegion& region, const CgBox& box);

@@ -42,8 +42,8 @@ DynamicRegion dynamic_region(const Scene& scene, const StabilityRegion& region, 
   POISE_CHECK_ARG(depth >= 0 && depth <= max_dynamic_region_depth,
                   "dynamic region: depth " + std::to_string(depth) + " outside 0 … " +
                       std::to_string(max_dynamic_region_depth));
-  POISE_CHECK_ARG(window.x_lo < window.x_hi && window.y_lo < window.y_hi,
-                  "dynamic region: the window needs x_lo < x_hi and y_lo < y_hi");
+  POISE_CHECK_ARG(window.x_lo <= window.x_hi && window.y_lo <= window.y_hi,
+                  "dynamic region: the window needs x_lo <= x_hi and y_lo <= y_hi");
   const std::vector<MotionStart> candidates = candidate_starts(scene);  // checks the contact limit
   const InertiaModel inertia = inertia_of(scene);
   const EquilibriumRegion& R = region.equilibrium;

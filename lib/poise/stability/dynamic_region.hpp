@@ -62,7 +62,7 @@ CgRect default_dynamic_window(const Scene& scene);
 /// \param[in] region  stability_region(scene, Criterion::Dynamic) of the same scene (its equilibrium strip and
 ///                    band lines).
 /// \param[in] progress  called after each box with (boxes examined, bound on the boxes); may be empty.
-/// \throws poise::InvalidArgument for depth outside 0 … max_dynamic_region_depth, an empty window, or more
+/// \throws poise::InvalidArgument for depth outside 0 … max_dynamic_region_depth, lo > hi in the window, or more
 ///         than max_dynamic_contacts contacts (before any work).
 DynamicRegion dynamic_region(const Scene& scene, const StabilityRegion& region, const CgRect& window, int depth,
                              const std::function<void(std::size_t, std::size_t)>& progress = {});

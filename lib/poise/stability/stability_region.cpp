@@ -272,8 +272,9 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
   if (dynamic) {
     out.complete = false;
     out.notes.push_back("dynamic criterion: whether a motion can start from rest is decided exactly at each "
-                        "sampled CG, but its boundaries inside a band or along a line are not computed in closed "
-                        "form; bands and lines are sampled at more CGs and any variation found is reported");
+                        "sampled CG, but its boundaries inside a band or along a line are algebraic curves, not "
+                        "pieces: bands and lines are sampled at more CGs and any variation found is reported; the "
+                        "certified region is the box quadtree of dynamic_region (poise region --criterion dynamic)");
   }
   if (R.kind == EquilibriumRegion::Kind::Line) {
     out.pieces = analyse_line(f, *R.s_lo, out);
