@@ -21,3 +21,7 @@ map ladder_dynamic ladder dynamic -0.2:1.4:33 -0.5:2.5:31
 # the rod between parallel walls: the free slide makes it dynamically unstable at every CG
 map rod_between_walls_kinematic rod_between_walls kinematic -1:2:31 -1:2:31
 map rod_between_walls_dynamic rod_between_walls dynamic -1:2:31 -1:2:31
+# the ladder's certified dynamic region (quadtree of exact box certificates, depth 5, default window)
+"$POISE" plot examples/ladder/ladder.json --criterion dynamic -o "$out/ladder_dynamic_region.svg" \
+  --png "$out/ladder_dynamic_region.png" >/dev/null 2>&1
+echo "$out/ladder_dynamic_region.svg"

@@ -32,8 +32,17 @@ void run_plot(const PlotCliOptions& o) {
   if (!o.view.empty()) {
     po.view = poise::viz::parse_view(o.view, "--view");
   }
-  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry,
-                         poise::viz::analyse_for_plot(in.read.scene, po.p_WG, po.criterion), po, {o.svg, o.png});
+  poise::viz::PlotResults results = poise::viz::analyse_for_plot(in.read.scene, po.p_WG, po.criterion);
+  if (results.stability && po.criterion == poise::stability::Criterion::Dynamic) {
+    // the certified boxes of the dynamic region (depth 5 over the default window), drawn instead of the bands
+    try {
+      results.dynamic = poise::stability::dynamic_region(in.read.scene, *results.stability,
+                                                         poise::stability::default_dynamic_window(in.read.scene), 5);
+    } catch (const poise::InvalidArgument& e) {
+      throw poise::cli::BadInput(o.scene + ": " + e.what());
+    }
+  }
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry, results, po, {o.svg, o.png});
   for (const std::string& w : r.warnings) {
     std::cerr << "poise: warning: " << w << "\n";
   }

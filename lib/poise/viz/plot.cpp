@@ -108,6 +108,9 @@ struct Data {
   std::vector<std::string> warnings;
   std::vector<PieceD> pieces;
   std::vector<std::string> stability_text;
+  // dynamic criterion: certified stable boxes and the undecided band's boxes (x0, y0, x1, y1)
+  bool have_boxes = false;
+  std::vector<std::array<double, 4>> stable_boxes, undecided_boxes;
 };
 
 std::string fmt(double v, int prec = 4) {
@@ -333,7 +336,18 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
     for (const auto& m : sr.modes) {
       d.modes.push_back(mode_d(m));
     }
-    if (!sr.complete) {
+    if (results.dynamic) {
+      // the certified boxes replace the sampled bands
+      const stability::DynamicRegion& dr = *results.dynamic;
+      d.have_boxes = true;
+      auto box = [](const stability::CgRect& b) {
+        return std::array<double, 4>{to_double(b.x_lo), to_double(b.y_lo), to_double(b.x_hi), to_double(b.y_hi)};
+      };
+      for (const auto& b : dr.stable) d.stable_boxes.push_back(box(b.box));
+      for (const auto& b : dr.undecided) d.undecided_boxes.push_back(box(b));
+      d.stability_text.push_back("dynamic: " + std::to_string(dr.stable.size()) + " certified stable boxes, undecided band of boxes <= " +
+                                 fmt(to_double(dr.band_width)) + " m");
+    } else if (!sr.complete) {
       d.stability_text.push_back("(stability region incomplete)");
     }
   } else {
@@ -591,10 +605,23 @@ void draw_regions(Layers& L) {
     }
   }
 
-  // stability region, bands: hatched over the strip (the line pieces come later, on top)
+  // stability region, bands: hatched over the strip (the line pieces come later, on top); the dynamic
+  // criterion's certified boxes instead, the undecided band in grey
   pt.layer("stability");
+  if (d.have_boxes) {
+    for (const auto* set : {&d.undecided_boxes, &d.stable_boxes}) {
+      for (const auto& b : *set) {
+        P p0 = f.page({b[0], b[3]}), p1 = f.page({b[2], b[1]});
+        pg.rectangle({p0.x - 0.25, p0.y - 0.25, p1.x - p0.x + 0.5, p1.y - p0.y + 0.5});
+        pt.bump();
+      }
+      if (!set->empty()) {
+        pt.fill(set == &d.stable_boxes ? kStability : Rgb{0.6, 0.6, 0.6}, set == &d.stable_boxes ? 0.45 : 0.5);
+      }
+    }
+  }
   for (const auto& q : d.pieces) {
-    if (!q.band) {
+    if (!q.band || d.have_boxes) {
       continue;
     }
     std::vector<P> poly = view_poly(v);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "poise/io/stance_builder.hpp"
+#include "poise/stability/dynamic_region.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/scene.hpp"
 #include "poise/stability/stability_at.hpp"
@@ -31,6 +32,8 @@ struct PlotResults {
   std::string stability_missing;
   /// The verdict at PlotOptions::p_WG (required when a CG is marked).
   std::optional<stability::StabilityVerdict> cg;
+  /// Dynamic criterion: the certified boxes (drawn instead of the sampled bands).
+  std::optional<stability::DynamicRegion> dynamic;
 };
 
 /// The analysis plot_scene shows: the equilibrium region, the stability region (an InvalidArgument from it is
