@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <sstream>
@@ -151,7 +152,7 @@ void preload(Sim& sim, const std::vector<Vector2>& f_W) {
   }
 }
 
-Outcome simulate(Sim sim, const Kick& kick, double T, double* excursion) {
+Outcome simulate(Sim sim, const Kick& kick, double T, double* excursion, bool trace = false) {
   const double W = sim.m * sim.g, k = W / 1e-4, c = 2 * std::sqrt(k * sim.m);
   const double dt = 2e-5;
   for (SimContact& s : sim.contacts) {
@@ -197,7 +198,14 @@ Outcome simulate(Sim sim, const Kick& kick, double T, double* excursion) {
     G = G + dt * v;
     th += dt * w;
     worst = std::max(worst, norm(G - sim.G0) + r * std::abs(th));
-    if (worst > 5e-2) {
+    if (trace && std::fmod(t, 0.25) < dt) {
+      std::printf("  t %.2f  |G - G0| %.3g  theta %.3g  r %.3g  v (%.3g, %.3g) w %.3g\n", t, norm(G - sim.G0), th, r,
+                  v.x, v.y, w);
+      for (const SimContact& c : sim.contacts) {
+        std::printf("    contact spring %.3g\n", c.spring);
+      }
+    }
+    if (worst > 5e-2 && !trace) {
       break;
     }
   }
@@ -263,7 +271,8 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
   const long n_scenes = env_scenes(40);
   long stable_stays = 0, stable_leaves = 0, stable_band = 0, unstable_leaves = 0, unstable_stays = 0,
        unstable_band = 0, second_leaves = 0, second_stays = 0, second_band = 0, skipped = 0,
-       kinematic_unstable_dynamic_stable = 0, kinematic_mode_kicked = 0, needed_big_kick = 0, scenes_used = 0;
+       kinematic_unstable_dynamic_stable = 0, kinematic_mode_kicked = 0, needed_big_kick = 0, needed_random_kick = 0,
+       scenes_used = 0;
   std::ostringstream failures;
   int printed = 0;
   for (long sc = 0; sc < n_scenes; ++sc) {
@@ -337,6 +346,18 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
           how = "kick 5e-2 along the realizable start";
           needed_big_kick += o == Outcome::Leaves;
         }
+        if (o != Outcome::Leaves) {
+          // the compliant model may settle on the static solution that coexists with the start (the rigid
+          // problem is not unique there): random kicks from the start's forces
+          for (int r = 0; r < 3 && o != Outcome::Leaves; ++r) {
+            double e = 0;
+            const Outcome ok = simulate(sim, random_kick(kick_rng), 2.0, &e);
+            excursion = std::max(excursion, e);
+            o = ok == Outcome::Leaves ? ok : o;
+          }
+          how += ", then 3 random kicks";
+          needed_random_kick += o == Outcome::Leaves;
+        }
       } else {
         // second order: along the deciding mode (rotation about its pole, both senses), else random kicks
         second_order = true;
@@ -369,6 +390,20 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
       (o == Outcome::Leaves ? second_leaves : o == Outcome::Stays ? second_stays : second_band)++;
     }
     const bool disagree = (stable && o == Outcome::Leaves) || (!stable && !second_order && o == Outcome::Stays);
+    if (const char* tr = std::getenv("POISE_DYNAMIC_ORACLE_TRACE"); tr && std::atol(tr) == sc) {
+      // one scene in detail: both verdicts, the modes, and a long simulation from the same kick
+      std::printf("scene %ld: dynamic %s (%s)\n", sc, st::to_string(dyn.stability).c_str(), dyn.reason.c_str());
+      st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
+      std::printf("  kinematic %s (%s)\n", st::to_string(kin.stability).c_str(), kin.reason.c_str());
+      for (const auto& m : dyn.modes) {
+        std::printf("  mode %s\n", m.name.c_str());
+      }
+      for (const auto& f : dyn.equilibrium.f_W) {
+        std::printf("  witness force (%g, %g)\n", d(f.x()), d(f.y()));
+      }
+      double e = 0;
+      simulate(sim, random_kick(kick_rng), 6.0, &e, true);
+    }
     if (disagree && printed++ < 20) {
       failures << "scene " << sc << " G (" << poise::geom::to_rational_string(G.x()) << ", "
                << poise::geom::to_rational_string(G.y()) << ") I_G " << poise::geom::to_rational_string(*scene.inertia)
@@ -390,7 +425,8 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
          << "stable & stays " << stable_stays << ", stable & leaves " << stable_leaves << ", stable in band "
          << stable_band << "; unstable (realizable start) & leaves " << unstable_leaves << ", & stays "
          << unstable_stays << ", in band " << unstable_band << " (" << needed_big_kick
-         << " of the leaving ones only with the 5e-2 kick); unstable at second order & leaves "
+         << " of the leaving ones only with the 5e-2 kick, " << needed_random_kick
+         << " only with random kicks); unstable at second order & leaves "
          << second_leaves << ", & stays " << second_stays << ", in band " << second_band
          << "; critical/none skipped " << skipped << "; kinematically unstable but dynamically stable and staying "
          << kinematic_unstable_dynamic_stable << " (" << kinematic_mode_kicked

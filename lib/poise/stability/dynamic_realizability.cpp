@@ -551,9 +551,10 @@ std::vector<MotionStart> candidate_starts(const Scene& scene) {
             kind = Cone::Zero;
           } else if (CGAL::is_negative(a1) || CGAL::is_negative(a2)) {
             // the boundary ray of a inside the wedge replaces the violated side
-            // (a·r1) r2 − (a·r2) r1 up to the sign that makes it a positive combination of r1, r2
-            const FT sg = CGAL::is_negative(a1) ? FT(-1) : FT(1);
-            const V2 r{sg * (a1 * r2[0] - a2 * r1[0]), sg * (a1 * r2[1] - a2 * r1[1])};
+            // ±pa, the sense inside the wedge (a positive combination of r1 and r2); taken from a itself so
+            // that the coordinates never grow
+            const CGAL::Sign s12 = CGAL::sign(cross2(r1, r2));
+            const V2 r = CGAL::sign(cross2(r1, pa)) == s12 || CGAL::sign(cross2(pa, r2)) == s12 ? pa : V2{-pa[0], -pa[1]};
             (CGAL::is_negative(a1) ? r1 : r2) = r;
             if (CGAL::is_zero(cross2(r1, r2))) {
               kind = Cone::Ray;
