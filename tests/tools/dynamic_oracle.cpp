@@ -16,7 +16,8 @@
 // `inertia`), on random 2–4 contact scenes; verdicts `critical` and `none` are skipped. A `stable` verdict
 // must stay under three random kicks; a realizable start must leave when kicked along its acceleration
 // (1e-3, then 5e-2: the stick spring captures small slips where the rigid problem also has the static
-// solution); a second-order `unstable` is kicked along its mode for 4 s and only reported. Scenes:
+// solution; then three random kicks); a second-order `unstable` is kicked along its mode for 4 s and only
+// reported. POISE_DYNAMIC_ORACLE_TRACE=N prints scene N in detail (verdicts, modes, a 6 s trajectory). Scenes:
 // POISE_DYNAMIC_ORACLE_SCENES (default 40 in CI; the reported run uses 1000).
 #include <catch2/catch.hpp>
 
@@ -434,10 +435,12 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
          << " (band: excursion 5e-3 … 5e-2 m; 2 s, 4 s at second order)";
   WARN(counts.str());
   INFO(failures.str());
-  // The reported 1000-scene run (README) has one disagreement each way (1 of 800 `stable` verdicts leaves,
-  // 1 of 182 realizable starts stays even under the 5e-2 kick; the failure message lists such scenes). The
-  // bounds allow that rate with a margin, so a regression of either side fails; second-order verdicts (the
-  // thesis' test kept for first-order neutral motions) are reported only.
+  // The reported 1000-scene run (README) has one disagreement: 1 of 800 `stable` verdicts leaves (scene 582:
+  // a CG 4 m beside its contacts, forces 8.5 W with c2 at 99.4 % of its cone; the compliant load sharing
+  // creeps, see README); every realizable start leaves (173, 9 in the band; scene 481 only under random kicks,
+  // the rigid problem there also having the static solution). The bounds allow that rate with a margin, so a
+  // regression of either side fails; second-order verdicts (the thesis' test kept for first-order neutral
+  // motions) are reported only.
   const long stable_all = stable_stays + stable_leaves + stable_band;
   const long start_all = unstable_leaves + unstable_stays + unstable_band;
   CHECK(stable_leaves * 100 <= stable_all);
