@@ -37,7 +37,7 @@ void run_check(const CheckOptions& o) {
   std::cout << poise::io::check_text(in, G, region, sv, {o.exact});
   // a kinematic `unstable` whose lowering motions cannot start from rest: say so and point to the other one
   if (sv.criterion == poise::stability::Criterion::Kinematic && sv.stability == poise::stability::Stability::Unstable &&
-      in.scene.contacts.size() <= poise::stability::max_dynamic_contacts) {
+      in.scene.contacts.size() <= poise::stability::max_dynamic_hint_contacts) {
     auto dyn = poise::stability::stability_at(in.scene, region, G, poise::stability::Criterion::Dynamic);
     if (dyn.stability != poise::stability::Stability::Unstable) {
       std::cout << "note: no lowering motion here can start from rest (not dynamically realizable); "

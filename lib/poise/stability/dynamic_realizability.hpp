@@ -116,6 +116,10 @@ std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_
 /// Largest number of contacts the dynamic criterion accepts (the candidates grow as 8n²).
 inline constexpr std::size_t max_dynamic_contacts = 1024;
 
+/// Largest scene for which the default (kinematic) `check` also runs the dynamic verdict for its one-line hint:
+/// the dynamic verdict costs exact LPs per candidate (bench/stability/RESULTS.md), the hint must stay cheap.
+inline constexpr std::size_t max_dynamic_hint_contacts = 12;
+
 /// A closed box of CG positions [x_lo, x_hi] × [y_lo, y_hi] in W [m] (degenerate sides allowed).
 struct CgRect {
   FT x_lo, y_lo, x_hi, y_hi;
