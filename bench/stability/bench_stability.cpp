@@ -132,7 +132,7 @@ void BM_LpEquilibrium(benchmark::State& state) {
   const st::EquilibriumRegion r = st::equilibrium_region(s);  // only for the cone edges and loads
   std::vector<std::array<double, 3>> cols;
   for (const st::ConeEdge& e : r.edges) {
-    cols.push_back({CGAL::to_double(e.e_W.x()), CGAL::to_double(e.e_W.y()), CGAL::to_double(e.m)});
+    cols.push_back({CGAL::to_double(e.e_W(s).x()), CGAL::to_double(e.e_W(s).y()), CGAL::to_double(e.m(s))});
   }
   const std::vector<Point2> G = cgs(64);
   std::vector<double> targets;
@@ -163,7 +163,7 @@ void BM_LpEquilibriumWarm(benchmark::State& state) {
   std::vector<double> ar(1);
   for (int j = 1; j <= k; ++j) {
     const st::ConeEdge& e = r.edges[static_cast<std::size_t>(j - 1)];
-    const double v[3] = {CGAL::to_double(e.e_W.x()), CGAL::to_double(e.e_W.y()), CGAL::to_double(e.m)};
+    const double v[3] = {CGAL::to_double(e.e_W(s).x()), CGAL::to_double(e.e_W(s).y()), CGAL::to_double(e.m(s))};
     glp_set_col_bnds(lp, j, GLP_LO, 0.0, 0.0);
     for (int row = 1; row <= 3; ++row) {
       ia.push_back(row);

@@ -68,6 +68,25 @@ void compare_scene(const Scene& s, const std::string& what, Tally& t) {
   if (r.s_hi) {
     REQUIRE(*r.s_hi == *ref.s_hi);
   }
+  // the primal certificates of the strip ends, checked exactly from the contacts: Σ α e = R with α > 0 on
+  // generators that attain the bound Σ α m + m_F
+  for (const auto& [bound, comb] : {std::make_pair(r.s_lo, &r.at_lo), std::make_pair(r.s_hi, &r.at_hi)}) {
+    if (!bound || CGAL::is_zero(r.L_W.squared_length())) {
+      continue;
+    }
+    Vector2 sum(0, 0);
+    FT moment = r.m_F;
+    for (const auto& [j, alpha] : *comb) {
+      REQUIRE(CGAL::is_positive(alpha));
+      const st::ConeEdge& e = r.edges.at(j);
+      const st::Contact& c = s.contacts.at(e.contact);
+      const Vector2 g = e.side == 0 ? c.n_W : c.n_W + (e.side * c.mu) * c.t_W();  // n ± μ t
+      sum = sum + alpha * g;
+      moment += alpha * poise::geom::cross(c.p_WC - CGAL::ORIGIN, g);
+    }
+    REQUIRE(sum == r.R_W);
+    REQUIRE(moment == *bound);
+  }
   ++t.scenes;
   for (const Point2& G : probe_cgs(s, r)) {
     const st::StabilityVerdict v = st::stability_at(s, r, G), w = st::reference::stability_at(s, ref, G);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <memory>
 
 #include <CGAL/Interval_nt.h>
 
@@ -10,6 +11,7 @@
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/exact_simplex.hpp"
+#include "poise/stability/lazy_number.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
 
@@ -42,7 +44,7 @@ bool positive_solution(const std::vector<Col>& cols, const Col& b, std::vector<F
     return false;  // dependent columns, or inconsistent
   }
   for (std::size_t i = k; i < 3; ++i) {
-    if (!CGAL::is_zero(M[i][k])) {
+    if (!detail::is_zero(M[i][k])) {
       return false;
     }
   }
@@ -113,8 +115,8 @@ void for_each_subset(std::size_t n, std::size_t kmax,
 
 // a point of maximal support of P = {α ≥ 0 : Σ α_j (e_j, m_j) = (R, v)} over the allowed edges: the mean of
 // all vertices plus the sum of all extreme rays of the recession cone (a relative-interior point)
-bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<bool>& allowed, const Vector2& R,
-                       const FT& v, std::vector<FT>& alpha) {
+bool max_support_point(const std::vector<std::array<FT::ET, 3>>& edges, const std::vector<bool>& allowed,
+                       const Vector2& R, const FT& v, std::vector<FT>& alpha) {
   std::vector<std::size_t> ids;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     if (allowed[j]) {
@@ -124,7 +126,7 @@ bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<boo
   const Col b{R.x(), R.y(), v};
   std::vector<FT> sum(edges.size(), FT(0));
   std::size_t nvert = 0;
-  if (CGAL::is_zero(R.x()) && CGAL::is_zero(R.y()) && CGAL::is_zero(v)) {
+  if (detail::is_zero(R.x()) && detail::is_zero(R.y()) && detail::is_zero(v)) {
     ++nvert;  // α = 0
   }
   std::vector<FT> rays(edges.size(), FT(0));
@@ -133,8 +135,8 @@ bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<boo
   for_each_subset(ids.size(), 4, [&](const std::vector<std::size_t>& sub) {
     cols.clear();
     for (std::size_t s : sub) {
-      const ConeEdge& e = edges[ids[s]];
-      cols.push_back(Col{e.e_W.x(), e.e_W.y(), e.m});
+      const auto& e = edges[ids[s]];
+      cols.push_back(Col{FT(e[0]), FT(e[1]), FT(e[2])});
     }
     if (sub.size() <= 3 && positive_solution(cols, b, sol)) {
       ++nvert;
@@ -162,15 +164,15 @@ bool max_support_point(const std::vector<ConeEdge>& edges, const std::vector<boo
 // maximal-support point by LP: a feasible point, then max Σ α_j over the generators U not yet in the support
 // until that maximum is 0 (no point or ray has any of U positive); each round adds at least one generator.
 // The mean of the points found plus the sum of the rays found has every possible generator positive.
-bool max_support_point_lp(const std::vector<ConeEdge>& edges, const std::vector<bool>& allowed, const Vector2& R,
-                          const FT& v, std::vector<FT>& alpha) {
+bool max_support_point_lp(const std::vector<std::array<FT::ET, 3>>& edges, const std::vector<bool>& allowed,
+                          const Vector2& R, const FT& v, std::vector<FT>& alpha) {
   using ET = FT::ET;
   std::vector<std::size_t> ids;
   std::vector<std::array<ET, 3>> cols;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     if (allowed[j]) {
       ids.push_back(j);
-      cols.push_back({CGAL::exact(edges[j].e_W.x()), CGAL::exact(edges[j].e_W.y()), CGAL::exact(edges[j].m)});
+      cols.push_back(edges[j]);
     }
   }
   const std::size_t k = ids.size();
@@ -282,7 +284,7 @@ FT EquilibriumRegion::s_of(const Point2& p_WG) const { return cross(L_W, p_WG - 
 
 
 bool EquilibriumRegion::is_vertical() const {
-  return CGAL::is_zero(L_W.x()) && CGAL::is_negative(L_W.y());
+  return detail::is_zero(L_W.x()) && CGAL::is_negative(L_W.y());
 }
 
 
@@ -305,7 +307,7 @@ std::optional<FT> EquilibriumRegion::x_hi() const {
 
 
 Point2 EquilibriumRegion::point_on_bound(const FT& s) const {
-  POISE_CHECK_ARG(!CGAL::is_zero(L_W.squared_length()), "the CG load L is zero: no bounding lines");
+  POISE_CHECK_ARG(!detail::is_zero(L_W.squared_length()), "the CG load L is zero: no bounding lines");
   // G0 = s (−L_y, L_x)/|L|² satisfies L × G0 = s
   FT k = s / L_W.squared_length();
   return Point2(-L_W.y() * k, L_W.x() * k);
@@ -332,21 +334,67 @@ CGAL::Bounded_side EquilibriumRegion::side_of(const Point2& p_WG) const {
 }
 
 
+namespace {
+
+// e = n + side μ t = (n_x + side μ n_y, n_y − side μ n_x) and m = C × e, as lazy exact numbers
+void edge_numbers(const Scene& scene, const ConeEdge& edge, FT& ex, FT& ey, FT& m) {
+  const Contact& c = scene.contacts[edge.contact];
+  const FT nx = c.n_W.x(), ny = c.n_W.y();
+  if (edge.side == 0) {
+    ex = nx;
+    ey = ny;
+  } else if (edge.side > 0) {
+    ex = nx + c.mu * ny;
+    ey = ny - c.mu * nx;
+  } else {
+    ex = nx - c.mu * ny;
+    ey = ny + c.mu * nx;
+  }
+  m = c.p_WC.x() * ey - c.p_WC.y() * ex;
+}
+
+// the same on GMP rationals from the contact's exact data
+std::array<FT::ET, 3> edge_exact(const Scene& scene, const ConeEdge& edge) {
+  using ET = FT::ET;
+  const Contact& c = scene.contacts[edge.contact];
+  const auto& C = CGAL::exact(c.p_WC);
+  const auto& n = CGAL::exact(c.n_W);
+  const ET mu = CGAL::exact(c.mu) * edge.side;
+  const ET ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
+  return {ex, ey, ET(C.x() * ey - C.y() * ex)};
+}
+
+}  // namespace
+
+
+Vector2 ConeEdge::e_W(const Scene& scene) const {
+  FT ex, ey, mo;
+  edge_numbers(scene, *this, ex, ey, mo);
+  return Vector2(ex, ey);
+}
+
+
+FT ConeEdge::m(const Scene& scene) const {
+  FT ex, ey, mo;
+  edge_numbers(scene, *this, ex, ey, mo);
+  return mo;
+}
+
+
 std::vector<ConeEdge> cone_edges(const Scene& scene) {
   std::vector<ConeEdge> edges;
   edges.reserve(2 * scene.contacts.size());
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
     const Contact& c = scene.contacts[i];
-    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.x()) || !CGAL::is_zero(c.n_W.y()), "contact " + c.id + ": zero normal");
+    const auto& n = CGAL::approx(c.n_W);
+    POISE_CHECK_ARG(!n.x().do_overlap(0) || !n.y().do_overlap(0) || !detail::is_zero(c.n_W.squared_length()),
+                    "contact " + c.id + ": zero normal");
     POISE_CHECK_ARG(!CGAL::is_negative(c.mu), "contact " + c.id + ": negative friction");
-    Vector2 C = c.p_WC - CGAL::ORIGIN;
     if (c.is_frictionless()) {
-      edges.push_back({i, 0, c.n_W, cross(C, c.n_W)});
+      edges.push_back({i, 0});
     } else {
-      for (int side : {+1, -1}) {
-        Vector2 e = c.n_W + (side * c.mu) * c.t_W();
-        edges.push_back({i, side, e, cross(C, e)});
-      }
+      edges.push_back({i, +1});
+      edges.push_back({i, -1});
     }
   }
   return edges;
@@ -365,7 +413,7 @@ struct EdgeData {
   std::vector<std::array<Interval, 3>> approx;  // e_x, e_y, m
   std::vector<std::optional<std::array<ET, 3>>> exact;
 
-  EdgeData(const Scene& s, const std::vector<ConeEdge>& edges) : scene(s), E(edges), exact(edges.size()) {
+  EdgeData(const Scene& s, const std::vector<ConeEdge>& edges) : scene(s), E(edges) {
     CGAL::Protect_FPU_rounding<true> guard;
     approx.reserve(E.size());
     for (const ConeEdge& e : E) {
@@ -378,13 +426,11 @@ struct EdgeData {
     }
   }
   const std::array<ET, 3>& at(std::size_t j) {
+    if (exact.empty()) {
+      exact.resize(E.size());
+    }
     if (!exact[j]) {
-      const Contact& c = scene.contacts[E[j].contact];
-      const auto C = CGAL::exact(c.p_WC);
-      const auto n = CGAL::exact(c.n_W);
-      const ET mu = CGAL::exact(c.mu) * E[j].side;
-      const ET ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
-      exact[j] = std::array<ET, 3>{ex, ey, ET(C.x() * ey - C.y() * ex)};
+      exact[j] = edge_exact(scene, E[j]);
     }
     return *exact[j];
   }
@@ -439,20 +485,111 @@ struct End {
   EdgeCombination comb;
 };
 
-End strip_end(EdgeData& D, const std::array<FT::ET, 2>& R, int sign) {
+// The exact data of two generators and R, held by the lazy numbers of a strip end (no reference to the scene)
+struct VertexExact {
   using ET = FT::ET;
+  std::array<Point2, 2> C;
+  std::array<Vector2, 2> n;
+  std::array<FT, 2> mu;
+  std::array<int, 2> side;
+  Vector2 R;
+  // α_a, α_b with R = α_a e_a + α_b e_b, and α_a m_a + α_b m_b
+  std::array<ET, 3> solve() const {
+    std::array<std::array<ET, 3>, 2> g;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto& Ce = CGAL::exact(C[i]);
+      const auto& ne = CGAL::exact(n[i]);
+      const ET m = CGAL::exact(mu[i]) * side[i];
+      const ET ex = ne.x() + m * ne.y(), ey = ne.y() - m * ne.x();
+      g[i] = {ex, ey, ET(Ce.x() * ey - Ce.y() * ex)};
+    }
+    const auto& Re = CGAL::exact(R);
+    const ET d = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+    const ET aa = ET(Re.x() * g[1][1] - Re.y() * g[1][0]) / d, ab = ET(g[0][0] * Re.y() - g[0][1] * Re.x()) / d;
+    return {aa, ab, ET(aa * g[0][2] + ab * g[1][2])};
+  }
+};
+
+// The strip end from a dual vertex where two generators a, b are tight (the common case): the primal
+// R = α_a e_a + α_b e_b with α ≥ 0 is optimal by complementary slackness, so the bound is α_a w_a + α_b w_b.
+// The three numbers are lazy exact numbers made from the interval data (one node each); their rationals are
+// computed only when a sign is undecided or a query needs them. nullopt when some α < 0 (a degenerate vertex:
+// more generators are tight; the exact search handles it).
+std::optional<End> end_at_vertex(const EdgeData& D, const Vector2& R_W, const std::array<std::size_t, 2>& def,
+                                 int sign) {
+  using Interval = CGAL::Interval_nt<false>;
+  auto X = std::make_shared<VertexExact>();
+  for (std::size_t i = 0; i < 2; ++i) {
+    const ConeEdge& e = D.E[def[i]];
+    const Contact& c = D.scene.contacts[e.contact];
+    X->C[i] = c.p_WC;
+    X->n[i] = c.n_W;
+    X->mu[i] = c.mu;
+    X->side[i] = e.side;
+  }
+  X->R = R_W;
+  FT alpha_a, alpha_b, moment;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto &a = D.approx[def[0]], &b = D.approx[def[1]];
+    const auto& R = CGAL::approx(R_W);
+    const Interval d = a[0] * b[1] - a[1] * b[0];
+    const Interval aa = (R.x() * b[1] - R.y() * b[0]) / d, ab = (a[0] * R.y() - a[1] * R.x()) / d;
+    const Interval mo = aa * a[2] + ab * b[2];
+    alpha_a = detail::lazy_number(aa, [X] { return X->solve()[0]; });
+    alpha_b = detail::lazy_number(ab, [X] { return X->solve()[1]; });
+    moment = detail::lazy_number(mo, [X] { return X->solve()[2]; });
+  }
+  if (CGAL::is_negative(alpha_a) || CGAL::is_negative(alpha_b)) {
+    return std::nullopt;
+  }
   End out;
+  out.feasible = true;
+  out.value = sign > 0 ? moment : -moment;
+  if (!detail::is_zero(alpha_a)) {
+    out.comb.push_back({def[0], alpha_a});
+  }
+  if (!detail::is_zero(alpha_b)) {
+    out.comb.push_back({def[1], alpha_b});
+  }
+  return out;
+}
+
+End strip_end(EdgeData& D, const Vector2& R_W, int sign) {
+  using ET = FT::ET;
+  using Interval = Lp2Source::Interval;
   const std::size_t k = D.E.size();
   Lp2Source src;
   src.approx.reserve(k);
   for (const auto& a : D.approx) {
-    src.approx.push_back({-a[0], -a[1], sign > 0 ? Lp2Source::Interval(-a[2]) : a[2]});
+    src.approx.push_back({-a[0], -a[1], sign > 0 ? Interval(-a[2]) : a[2]});
   }
   src.exact = [&D, sign](std::size_t j) {
     const auto& e = D.at(j);
     return std::array<ET, 3>{ET(-e[0]), ET(-e[1]), sign > 0 ? ET(-e[2]) : e[2]};
   };
-  const Lp2Result lp = lp2_minimise({ET(-R[0]), ET(-R[1])}, src);
+  auto c_exact = [&R_W] {
+    const auto& R = CGAL::exact(R_W);
+    return std::array<ET, 2>{ET(-R.x()), ET(-R.y())};
+  };
+  // the common case: a vertex found in floating point and certified, two generators tight
+  const auto& Ra = CGAL::approx(R_W);
+  if (const auto def = lp2_certified_vertex({-Ra.x(), -Ra.y()}, c_exact, src)) {
+    if (std::optional<End> e = end_at_vertex(D, R_W, *def, sign)) {
+      return std::move(*e);
+    }
+  }
+  // otherwise the certified lexicographic run, then the exact optimum and a primal certificate on rationals
+  End out;
+  const std::array<ET, 2> c = c_exact();
+  const std::array<ET, 2> R{ET(-c[0]), ET(-c[1])};
+  const Lp2Vertex vertex = lp2_vertex(c, src);
+  if (vertex.finite_vertex(k)) {
+    if (std::optional<End> e = end_at_vertex(D, R_W, vertex.def, sign)) {
+      return std::move(*e);
+    }
+  }
+  const Lp2Result lp = lp2_finish(c, src, vertex);
   switch (lp.status) {
     case Lp2Result::Status::Unbounded: return out;  // the primal is infeasible: R is not in the cone
     case Lp2Result::Status::Infeasible: {
@@ -497,7 +634,7 @@ End strip_end(EdgeData& D, const std::array<FT::ET, 2>& R, int sign) {
   }
   POISE_ASSERT(ok);
   out.comb.erase(std::remove_if(out.comb.begin(), out.comb.end(),
-                                [](const std::pair<std::size_t, FT>& x) { return CGAL::is_zero(x.second); }),
+                                [](const std::pair<std::size_t, FT>& x) { return detail::is_zero(x.second); }),
                  out.comb.end());
   return out;
 }
@@ -517,14 +654,12 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   region.edges = cone_edges(scene);
   // s_lo − m_F = min Σ α m, s_hi − m_F = max Σ α m = −min Σ α (−m)
   EdgeData D(scene, region.edges);
-  const auto R_exact = CGAL::exact(ld.R_W);
-  const std::array<FT::ET, 2> R{R_exact.x(), R_exact.y()};
-  End lo = strip_end(D, R, +1);
+  End lo = strip_end(D, ld.R_W, +1);
   if (!lo.feasible) {
     region.kind = EquilibriumRegion::Kind::Empty;
     return region;
   }
-  End hi = strip_end(D, R, -1);
+  End hi = strip_end(D, ld.R_W, -1);
   if (lo.value) {
     region.s_lo = *lo.value + ld.m_F;
     region.at_lo = std::move(lo.comb);
@@ -533,7 +668,7 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
     region.s_hi = -*hi.value + ld.m_F;
     region.at_hi = std::move(hi.comb);
   }
-  if (CGAL::is_zero(ld.L_W.squared_length())) {
+  if (detail::is_zero(ld.L_W.squared_length())) {
     // s(G) ≡ 0: every CG or none
     bool ok = (!region.s_lo || !CGAL::is_positive(*region.s_lo)) &&
               (!region.s_hi || !CGAL::is_negative(*region.s_hi));
@@ -577,13 +712,18 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   // maximal-support witness; then drop contacts that can only carry load on a cone edge, until either no
   // loaded contact is saturated (not saturated) or the balance becomes infeasible (saturated)
   const FT v = region.s_of(p_WG) - region.m_F;
+  std::vector<std::array<FT::ET, 3>> cols;
+  cols.reserve(region.edges.size());
+  for (const ConeEdge& e : region.edges) {
+    cols.push_back(edge_exact(scene, e));
+  }
   std::vector<bool> allowed(region.edges.size(), true);
   std::vector<FT> alpha, first;
   bool have_first = false;
   while (true) {
     bool feasible = method == SupportMethod::Enumeration
-                        ? max_support_point(region.edges, allowed, region.R_W, v, alpha)
-                        : max_support_point_lp(region.edges, allowed, region.R_W, v, alpha);
+                        ? max_support_point(cols, allowed, region.R_W, v, alpha)
+                        : max_support_point_lp(cols, allowed, region.R_W, v, alpha);
     if (!feasible) {
       POISE_ASSERT(have_first);  // the full problem is feasible inside the region
       out.friction_saturated = true;
@@ -627,11 +767,11 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   // contact forces from the edge coefficients
   for (std::size_t j = 0; j < region.edges.size(); ++j) {
     const ConeEdge& e = region.edges[j];
-    if (CGAL::is_zero(alpha[j])) {
+    if (detail::is_zero(alpha[j])) {
       continue;
     }
     const Contact& c = scene.contacts[e.contact];
-    out.f_W[e.contact] = out.f_W[e.contact] + alpha[j] * e.e_W;
+    out.f_W[e.contact] = out.f_W[e.contact] + alpha[j] * e.e_W(scene);
     out.normal_part[e.contact] += alpha[j];
     out.tangent_part[e.contact] += alpha[j] * FT(e.side) * c.mu;
     out.active[e.contact] = true;

@@ -20,12 +20,16 @@
 
 namespace poise::stability {
 
-/// One edge of a contact's friction cone (a generator of the contact forces it can carry).
+/// One edge of a contact's friction cone (a generator of the contact forces it can carry), by reference to
+/// the scene: the region stores no per-edge numbers, they are computed from the contact when needed.
 struct ConeEdge {
   std::size_t contact;  ///< index into Scene::contacts
   int side;             ///< +1: e = n + μ t, −1: e = n − μ t, 0: frictionless e = n
-  Vector2 e_W;          ///< edge direction in W (exact, same scale as the contact normal) [-]
-  FT m;                 ///< moment about the W origin of the unit-coefficient force e at C: C × e [m]
+
+  /// Edge direction in W (exact, same scale as the contact normal) [-].
+  Vector2 e_W(const Scene& scene) const;
+  /// Moment about the W origin of the unit-coefficient force e at C: C × e [m].
+  FT m(const Scene& scene) const;
 };
 
 /// A sparse nonnegative combination Σ α_k e_k of cone edges (indices into EquilibriumRegion::edges).
@@ -69,8 +73,10 @@ std::string to_string(EquilibriumRegion::Kind kind);
 /// Cone edges of every contact of the scene, in contact order (+ before −).
 std::vector<ConeEdge> cone_edges(const Scene& scene);
 
-/// The exact equilibrium region of the scene (statics.md §2.4: generator-pair enumeration for the bounds,
-/// extreme rays of the recession cone for unboundedness). O(k²) pairs + O(k³) triples for k cone edges.
+/// The exact equilibrium region of the scene (statics.md §2.4). Each strip end is the dual of a 3-row force
+/// LP, a 2-variable LP over the k cone edges solved by Seidel's algorithm on interval enclosures of the
+/// contacts' data (exact rerun only when a sign is undecided): expected O(k). The bounds are exact (lazy
+/// rationals over the ≤ 2 generators that attain them, a primal certificate by complementary slackness).
 /// \note exact (Epeck rationals); no sampling, no tolerance.
 EquilibriumRegion equilibrium_region(const Scene& scene);
 

@@ -2,7 +2,7 @@
 
 #include <functional>
 #include <optional>
-#include <random>
+#include <cstdint>
 #include <type_traits>
 
 #include <CGAL/Interval_nt.h>
@@ -200,9 +200,17 @@ std::vector<std::size_t> shuffled(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     order[i] = i;
   }
-  std::mt19937 rng(0x5eed1u);  // fixed seed: the same run for the same input
+  // fixed seed: the same run for the same input; xorshift64* (a Mersenne twister's 5 KB state costs more to
+  // seed than a small LP costs to solve)
+  std::uint64_t state = 0x9e3779b97f4a7c15ull;
+  auto next = [&state] {
+    state ^= state >> 12;
+    state ^= state << 25;
+    state ^= state >> 27;
+    return (state * 0x2545f4914f6cdd1dull) >> 32;
+  };
   for (std::size_t i = n; i > 1; --i) {
-    std::swap(order[i - 1], order[rng() % i]);
+    std::swap(order[i - 1], order[next() % i]);
   }
   return order;
 }
@@ -224,17 +232,27 @@ Lp2Result lp2_minimise(const std::array<FT, 2>& c, const std::vector<Lp2Row>& ro
 }
 
 
-Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
-  using ET = FT::ET;
-  Lp2Result out;
-  const std::size_t n = rows.approx.size();
-  std::vector<std::optional<std::array<ET, 3>>> exact_rows(n);
-  auto exact_row = [&](std::size_t j) -> const std::array<ET, 3>& {
-    if (!exact_rows[j]) {
-      exact_rows[j] = rows.exact(j);
+namespace {
+
+// the exact rows of a source, each computed once
+struct ExactRows {
+  const Lp2Source& src;
+  std::vector<std::optional<std::array<FT::ET, 3>>> rows;
+  const std::array<FT::ET, 3>& operator()(std::size_t j) {
+    if (rows.empty()) {
+      rows.resize(src.approx.size());
     }
-    return *exact_rows[j];
-  };
+    if (!rows[j]) {
+      rows[j] = src.exact(j);
+    }
+    return *rows[j];
+  }
+};
+
+Lp2Vertex vertex_of(const std::array<FT::ET, 2>& c, const Lp2Source& rows, ExactRows& exact_row) {
+  using ET = FT::ET;
+  Lp2Vertex out;
+  const std::size_t n = rows.approx.size();
   // rows with a = 0 hold or fail on their own
   std::vector<std::size_t> real;
   real.reserve(n);
@@ -280,26 +298,38 @@ Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
     P.c = c;
     comb = seidel(P, order);
   }
-  if (!comb.feasible) {
+  out.feasible = comb.feasible;
+  const std::size_t m = real.size();
+  for (std::size_t i = 0; i < 2; ++i) {
+    out.def[i] = comb.def[i] < m ? real[comb.def[i]] : n + (comb.def[i] - m);
+  }
+  return out;
+}
+
+Lp2Result finish(const std::array<FT::ET, 2>& c, const Lp2Source& rows, const Lp2Vertex& vertex,
+                 ExactRows& exact_row) {
+  using ET = FT::ET;
+  Lp2Result out;
+  if (!vertex.feasible) {
     return out;
   }
   // the optimum, exactly (GMP, no lazy nodes): the meeting point of the two defining lines, as P + Q M
-  const std::size_t m = real.size();
+  const std::size_t n = rows.approx.size();
   auto line = [&](std::size_t k, std::array<ET, 2>& a, Lin<ET>& b) {
-    if (k < m) {
-      const auto& r = exact_row(real[k]);
+    if (k < n) {
+      const auto& r = exact_row(k);
       a = {r[0], r[1]};
       b = {r[2], ET(0)};
       return;
     }
-    const int sgn = (k - m) % 2 == 0 ? 1 : -1;
-    a = (k - m) < 2 ? std::array<ET, 2>{ET(sgn), ET(0)} : std::array<ET, 2>{ET(0), ET(sgn)};
+    const int sgn = (k - n) % 2 == 0 ? 1 : -1;
+    a = (k - n) < 2 ? std::array<ET, 2>{ET(sgn), ET(0)} : std::array<ET, 2>{ET(0), ET(sgn)};
     b = {ET(0), ET(-1)};
   };
   std::array<ET, 2> a1, a2;
   Lin<ET> b1, b2;
-  line(comb.def[0], a1, b1);
-  line(comb.def[1], a2, b2);
+  line(vertex.def[0], a1, b1);
+  line(vertex.def[1], a2, b2);
   const ET det = a1[0] * a2[1] - a1[1] * a2[0];
   POISE_ASSERT(det != 0);
   const Lin<ET> x = div(sub(Lin<ET>{b1.c * a2[1], b1.m * a2[1]}, Lin<ET>{b2.c * a1[1], b2.m * a1[1]}), det);
@@ -313,9 +343,9 @@ Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
   POISE_ASSERT(value.m == 0);
   out.status = Lp2Result::Status::Optimal;
   out.value = FT(value.c);
-  for (std::size_t k : comb.def) {
-    if (k < m) {
-      out.basis.push_back(real[k]);
+  for (std::size_t k : vertex.def) {
+    if (k < n) {
+      out.basis.push_back(k);
     }
   }
   if (x.m == 0 && y.m == 0) {
@@ -324,6 +354,123 @@ Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
   }
   out.value_exact = value.c;
   return out;
+}
+
+}  // namespace
+
+
+std::optional<std::array<std::size_t, 2>> lp2_certified_vertex(
+    const std::array<Interval, 2>& c, const std::function<std::array<FT::ET, 2>()>& c_exact,
+    const Lp2Source& rows) {
+  using ET = FT::ET;
+  const std::size_t n = rows.approx.size();
+  // 1. a candidate vertex by Seidel's algorithm in floating point (midpoints of the enclosures); rows whose
+  // a may be zero are left to the check
+  std::array<std::size_t, 2> def;
+  {
+    Problem<double> P;
+    std::vector<std::size_t> real;
+    real.reserve(n);
+    P.rows.reserve(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& r = rows.approx[j];
+      if (r[0].do_overlap(0) && r[1].do_overlap(0)) {
+        continue;
+      }
+      real.push_back(j);
+      P.rows.push_back({CGAL::to_double(r[0]), CGAL::to_double(r[1]), CGAL::to_double(r[2])});
+    }
+    P.c = {CGAL::to_double(c[0]), CGAL::to_double(c[1])};
+    const Combinatorial comb = seidel(P, shuffled(real.size()));
+    if (!comb.feasible || comb.def[0] >= real.size() || comb.def[1] >= real.size()) {
+      return std::nullopt;
+    }
+    def = {real[comb.def[0]], real[comb.def[1]]};
+  }
+  // 2. the check
+  ExactRows exact_row{rows, {}};
+  std::optional<std::array<ET, 2>> y_exact;
+  auto exact_y = [&]() -> const std::array<ET, 2>& {
+    if (!y_exact) {
+      const auto &p = exact_row(def[0]), &q = exact_row(def[1]);
+      const ET det = p[0] * q[1] - p[1] * q[0];
+      y_exact = std::array<ET, 2>{ET((p[2] * q[1] - q[2] * p[1]) / det), ET((p[0] * q[2] - q[0] * p[2]) / det)};
+    }
+    return *y_exact;
+  };
+  CGAL::Protect_FPU_rounding<true> guard;
+  const auto &p = rows.approx[def[0]], &q = rows.approx[def[1]];
+  const Interval det = p[0] * q[1] - p[1] * q[0];
+  if (det.do_overlap(0)) {
+    const auto &pe = exact_row(def[0]), &qe = exact_row(def[1]);
+    if (ET(pe[0] * qe[1] - pe[1] * qe[0]) == 0) {
+      return std::nullopt;
+    }
+  }
+  // the enclosure of y* is only as good as det's; an undecided row falls back to the exact y*
+  const bool y_bounded = !det.do_overlap(0);
+  Interval y0(0), y1(0);
+  if (y_bounded) {
+    y0 = (p[2] * q[1] - q[2] * p[1]) / det;
+    y1 = (p[0] * q[2] - q[0] * p[2]) / det;
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j == def[0] || j == def[1]) {
+      continue;
+    }
+    const auto& r = rows.approx[j];
+    if (y_bounded) {
+      const Interval slack = r[0] * y0 + r[1] * y1 - r[2];
+      if (slack.inf() >= 0) {
+        continue;
+      }
+      if (slack.sup() < 0) {
+        return std::nullopt;
+      }
+    }
+    const auto& e = exact_row(j);
+    const auto& y = exact_y();
+    if (ET(e[0] * y[0] + e[1] * y[1] - e[2]) < 0) {
+      return std::nullopt;
+    }
+  }
+  // c = λ_p a_p + λ_q a_q: λ_p = (c × a_q)/det, λ_q = (a_p × c)/det
+  const Interval lp = c[0] * q[1] - c[1] * q[0], lq = p[0] * c[1] - p[1] * c[0];
+  const bool decided = !det.do_overlap(0) && (!lp.do_overlap(0) || (lp.inf() == 0 && lp.sup() == 0)) &&
+                       (!lq.do_overlap(0) || (lq.inf() == 0 && lq.sup() == 0));
+  if (decided) {
+    const int sd = det.inf() > 0 ? 1 : -1;
+    if ((lp.sup() < 0 && sd > 0) || (lp.inf() > 0 && sd < 0) || (lq.sup() < 0 && sd > 0) || (lq.inf() > 0 && sd < 0)) {
+      return std::nullopt;
+    }
+    return def;
+  }
+  const auto &pe = exact_row(def[0]), &qe = exact_row(def[1]);
+  const std::array<ET, 2> ce = c_exact();
+  const int sd = CGAL::sign(ET(pe[0] * qe[1] - pe[1] * qe[0]));
+  const int sp = CGAL::sign(ET(ce[0] * qe[1] - ce[1] * qe[0])), sq = CGAL::sign(ET(pe[0] * ce[1] - pe[1] * ce[0]));
+  if (sp * sd < 0 || sq * sd < 0) {
+    return std::nullopt;
+  }
+  return def;
+}
+
+
+Lp2Vertex lp2_vertex(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
+  ExactRows exact_row{rows, {}};
+  return vertex_of(c, rows, exact_row);
+}
+
+
+Lp2Result lp2_finish(const std::array<FT::ET, 2>& c, const Lp2Source& rows, const Lp2Vertex& vertex) {
+  ExactRows exact_row{rows, {}};
+  return finish(c, rows, vertex, exact_row);
+}
+
+
+Lp2Result lp2_minimise(const std::array<FT::ET, 2>& c, const Lp2Source& rows) {
+  ExactRows exact_row{rows, {}};
+  return finish(c, rows, vertex_of(c, rows, exact_row), exact_row);
 }
 
 }  // namespace poise::stability

@@ -56,4 +56,29 @@ Lp2Result lp2_minimise(const std::array<geom::FT, 2>& c, const std::vector<Lp2Ro
 /// Same, with the constraints as enclosures plus exact rows on demand (no lazy numbers evaluated).
 Lp2Result lp2_minimise(const std::array<geom::FT::ET, 2>& c, const Lp2Source& rows);
 
+/// The combinatorial part of lp2_minimise, certified (every sign an interval sign or an exact one): whether
+/// the constraints are feasible and which two lines meet at the lexicographic optimum over the symbolic box.
+struct Lp2Vertex {
+  bool feasible = false;
+  /// The two defining lines: indices into the rows, or rows.size() + s for box side s (x ≥ −M, −x ≥ −M,
+  /// y ≥ −M, −y ≥ −M). When both are rows the optimum is finite and attained at their meeting point.
+  std::array<std::size_t, 2> def{};
+  bool finite_vertex(std::size_t nrows) const { return feasible && def[0] < nrows && def[1] < nrows; }
+};
+Lp2Vertex lp2_vertex(const std::array<geom::FT::ET, 2>& c, const Lp2Source& rows);
+
+/// An optimal vertex found in floating point and certified: y* is the meeting point of rows p, q (exactly),
+/// every row holds at y* and c = λ_p a_p + λ_q a_q with λ ≥ 0, each sign an interval sign or, when the
+/// interval cannot decide, an exact one (rows' exact values on demand). Weak duality then makes y* optimal.
+/// Not necessarily the lexicographic optimum of lp2_vertex when the optimum is not unique. nullopt when the
+/// floating-point run finds no finite vertex or the check fails (degenerate or ill-conditioned input): then
+/// use lp2_vertex. O(m) in floating point plus one interval pass.
+/// \param c_exact  the exact objective, called only when a sign of λ is undecided.
+std::optional<std::array<std::size_t, 2>> lp2_certified_vertex(
+    const std::array<Lp2Source::Interval, 2>& c, const std::function<std::array<geom::FT::ET, 2>()>& c_exact,
+    const Lp2Source& rows);
+
+/// lp2_minimise's exact optimum from the combinatorial answer of lp2_vertex on the same input.
+Lp2Result lp2_finish(const std::array<geom::FT::ET, 2>& c, const Lp2Source& rows, const Lp2Vertex& vertex);
+
 }  // namespace poise::stability

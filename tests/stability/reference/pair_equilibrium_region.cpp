@@ -58,7 +58,10 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   std::vector<EdgeQ> Q;
   Q.reserve(E.size());
   for (const ConeEdge& e : E) {
-    Q.push_back({CGAL::exact(e.e_W.x()), CGAL::exact(e.e_W.y()), CGAL::exact(e.m)});
+    // the generator from the contact itself (n ± μ t and its moment C × e), not from the engine's helper
+    const Contact& c = scene.contacts[e.contact];
+    const Vector2 g = e.side == 0 ? c.n_W : c.n_W + (e.side * c.mu) * c.t_W();
+    Q.push_back({CGAL::exact(g.x()), CGAL::exact(g.y()), CGAL::exact(cross(c.p_WC - CGAL::ORIGIN, g))});
   }
   const ET rx = CGAL::exact(R.x()), ry = CGAL::exact(R.y());
   auto crs = [](const ET& ax, const ET& ay, const ET& bx, const ET& by) { return ET(ax * by - ay * bx); };
