@@ -11,7 +11,7 @@
 //  * BM_CheckTwoContacts         full `check`: stability_at from a parsed scene with 2 contacts
 //  * BM_StabilityAt/k            full verdict from a parsed scene, k feet (modes, second order, margins)
 //  * BM_StabilityAtFlatSoles/k   the same on two flat soles: all corners collinear, parallel normals
-//  * BM_StabilityRegion/k        the exact stability region (with the verdict map)
+//  * BM_StabilityRegion/k        the exact stability region (with the verdict map), k = 2 … 128, one iteration
 //  * BM_SweepTwoContacts, BM_SweepFeet/32   10^6-CG sweep on one thread, the analysis included
 // Scenes: k point feet (corners) with friction on gently tilted straight ground, deterministic.
 #include <glpk.h>
@@ -265,6 +265,8 @@ void BM_StabilityAt(benchmark::State& state) {
   benchmark::DoNotOptimize(stable);
 }
 BENCHMARK(BM_StabilityAt)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+// k = 1024 (the contact limit) once: seconds per verdict would make repetitions too long for this machine
+BENCHMARK(BM_StabilityAt)->Arg(1024)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // the degenerate stance: two flat soles of k/2 corners each on one straight line (all corners collinear,
 // all normals parallel), μ = 1/2
@@ -302,7 +304,7 @@ void BM_StabilityRegion(benchmark::State& state) {
     benchmark::DoNotOptimize(r.pieces.size());
   }
 }
-BENCHMARK(BM_StabilityRegion)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_StabilityRegion)->RangeMultiplier(2)->Range(2, 128)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // a 1000 × 1000 CG sweep on one thread, the analysis (regions, classifiers) included
 void sweep_bench(benchmark::State& state, const st::Scene& s) {

@@ -6,6 +6,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability {
 
@@ -31,7 +32,7 @@ struct Chord {
 
 bool clip(const FT& p, const FT& d, const FT& lo, const FT& hi, std::optional<FT>& l0, std::optional<FT>& l1) {
   // lo ≤ p + λ d ≤ hi
-  if (CGAL::is_zero(d)) {
+  if (detail::is_zero(d)) {
     return lo <= p && p <= hi;
   }
   FT a = (lo - p) / d, b = (hi - p) / d;
@@ -158,7 +159,7 @@ Certificate certify(const Scene& scene, const StabilityRegion& region, const CgB
     }
     return c;
   }
-  if (CGAL::is_zero(R.L_W.squared_length())) {
+  if (detail::is_zero(R.L_W.squared_length())) {
     // no load travels with the CG: the potential and the equilibrium do not depend on it, so one verdict
     // holds for every CG
     StabilityVerdict v = stability_at(scene, C[0]);

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include <CGAL/Interval_nt.h>
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability {
 
@@ -21,7 +22,7 @@ IntervalNT s_interval(double Lx_inf, double Lx_sup, double Ly_inf, double Ly_sup
 
 EquilibriumClassifier::EquilibriumClassifier(EquilibriumRegion region) : region_(std::move(region)) {
   using Kind = EquilibriumRegion::Kind;
-  filter_ = region_.kind != Kind::Empty && region_.kind != Kind::Plane && !CGAL::is_zero(region_.L_W.squared_length());
+  filter_ = region_.kind != Kind::Empty && region_.kind != Kind::Plane && !detail::is_zero(region_.L_W.squared_length());
   const std::pair<double, double> Lx = CGAL::to_interval(region_.L_W.x()), Ly = CGAL::to_interval(region_.L_W.y());
   Lx_inf_ = Lx.first, Lx_sup_ = Lx.second, Ly_inf_ = Ly.first, Ly_sup_ = Ly.second;
   Lx_ = CGAL::exact(region_.L_W.x());
@@ -73,7 +74,7 @@ CGAL::Bounded_side EquilibriumClassifier::side_of(const Point2& p_WG) const {
 StabilityClassifier::StabilityClassifier(StabilityRegion region) : region_(std::move(region)) {
   const EquilibriumRegion& R = region_.equilibrium;
   empty_ = R.kind == EquilibriumRegion::Kind::Empty;
-  never_ = empty_ || CGAL::is_zero(R.L_W.squared_length());
+  never_ = empty_ || detail::is_zero(R.L_W.squared_length());
   const IntervalNT Lx = CGAL::to_interval(R.L_W.x()), Ly = CGAL::to_interval(R.L_W.y());
   Lx_inf_ = Lx.inf(), Lx_sup_ = Lx.sup(), Ly_inf_ = Ly.inf(), Ly_sup_ = Ly.sup();
   Lx_ = CGAL::exact(R.L_W.x());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "poise/geom/kernel.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability::detail {
 
@@ -19,7 +20,7 @@ inline std::vector<std::size_t> rref(std::vector<std::vector<geom::FT>>& M, std:
   std::size_t r = 0;
   for (std::size_t c = 0; c < ncols && r < M.size(); ++c) {
     std::size_t p = r;
-    while (p < M.size() && CGAL::is_zero(M[p][c])) {
+    while (p < M.size() && detail::is_zero(M[p][c])) {
       ++p;
     }
     if (p == M.size()) {
@@ -31,7 +32,7 @@ inline std::vector<std::size_t> rref(std::vector<std::vector<geom::FT>>& M, std:
       v *= inv;
     }
     for (std::size_t q = 0; q < M.size(); ++q) {
-      if (q != r && !CGAL::is_zero(M[q][c])) {
+      if (q != r && !detail::is_zero(M[q][c])) {
         FT f = M[q][c];
         for (std::size_t k = 0; k < M[q].size(); ++k) {
           M[q][k] -= f * M[r][k];

@@ -3,6 +3,7 @@
 #include "poise/core/check.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability {
 
@@ -103,7 +104,7 @@ InflectionCircle rolling_inflection_circle(const Contact& c) {
 InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2) {
   const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
   FT d = cross(N1, N2);
-  POISE_CHECK_ARG(!CGAL::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
+  POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
   // O = C1 + τ1 N1 = C2 + τ2 N2
   FT tau1 = cross(c2.p_WC - c1.p_WC, N2) / d;
   Point2 O = c1.p_WC + tau1 * N1;
@@ -117,7 +118,7 @@ InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2
 
 
 DenFamily den_family(const Contact& c, const FT& h) {
-  POISE_CHECK_ARG(CGAL::is_zero(c.n_W.x()) && CGAL::is_positive(c.n_W.y()),
+  POISE_CHECK_ARG(detail::is_zero(c.n_W.x()) && CGAL::is_positive(c.n_W.y()),
                   "den_family: the normal must be vertical, pointing up");
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
@@ -168,9 +169,9 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
   }
   const Contact& c2 = scene.contacts[1];
   if (c1.is_frictionless() && c2.is_frictionless()) {
-    if (CGAL::is_zero(cross(c1.n_W, c2.n_W))) {
+    if (detail::is_zero(cross(c1.n_W, c2.n_W))) {
       // §4.4 degenerate case 1: parallel vertical normals, translation mode; interior of the strip only
-      if (!CGAL::is_zero(c1.n_W.x()) || !CGAL::is_zero(c2.n_W.x()) || c1.p_WC.x() == c2.p_WC.x()) {
+      if (!detail::is_zero(c1.n_W.x()) || !detail::is_zero(c2.n_W.x()) || c1.p_WC.x() == c2.p_WC.x()) {
         return std::nullopt;
       }
       FT x1 = c1.p_WC.x(), x2 = c2.p_WC.x();
@@ -187,7 +188,7 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
       }
     }
     // §4.4: both contacts loaded (ν_i > 0: neither normal vertical), stable iff y_G < y(J_g)
-    if (CGAL::is_zero(c1.n_W.x()) || CGAL::is_zero(c2.n_W.x())) {
+    if (detail::is_zero(c1.n_W.x()) || detail::is_zero(c2.n_W.x())) {
       return std::nullopt;
     }
     return compare_below(G.y(), four_bar_inflection_circle(c1, c2).J_g().y(), false);

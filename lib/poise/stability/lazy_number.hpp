@@ -37,10 +37,11 @@ inline geom::FT lazy_number(const CGAL::Interval_nt<false>& approx, ExactFn exac
 }
 
 /// x = 0, decided on the interval when it can be. CGAL::is_zero on a lazy number (CGAL 5.5) always evaluates
-/// the exact value, the whole DAG; CGAL::sign is filtered. Only for FT (an ET argument would convert).
-template <class T, std::enable_if_t<std::is_same<T, geom::FT>::value, int> = 0>
+/// the exact value, the whole DAG; CGAL::sign is filtered. Other types go to CGAL::is_zero.
+inline bool is_zero(const geom::FT& x) { return CGAL::sign(x) == CGAL::ZERO; }
+template <class T, std::enable_if_t<!std::is_same<T, geom::FT>::value, int> = 0>
 bool is_zero(const T& x) {
-  return CGAL::sign(x) == CGAL::ZERO;
+  return CGAL::is_zero(x);
 }
 
 }  // namespace poise::stability::detail

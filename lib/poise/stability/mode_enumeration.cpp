@@ -1,13 +1,14 @@
 #include "poise/stability/mode_enumeration.hpp"
 
 #include "poise/core/check.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability::detail {
 
 bool same_normal_line(const TwistModel& c, std::size_t lo, std::size_t hi) {
   const Vec3 &a = c.rn[lo], &b = c.rn[hi];
-  return CGAL::is_zero(a[0] * b[1] - a[1] * b[0]) && CGAL::is_zero(a[0] * b[2] - a[2] * b[0]) &&
-         CGAL::is_zero(a[1] * b[2] - a[2] * b[1]);
+  return detail::is_zero(a[0] * b[1] - a[1] * b[0]) && detail::is_zero(a[0] * b[2] - a[2] * b[0]) &&
+         detail::is_zero(a[1] * b[2] - a[2] * b[1]);
 }
 
 std::vector<PersistingSet> persisting_sets(const TwistModel& c) {
@@ -60,7 +61,7 @@ std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints) {
     return {{false, rays[0], rays[0]}};
   }
   const Vec2 &u = rays[0], &w = rays[1];
-  if (CGAL::is_zero(cross2(u, w))) {
+  if (detail::is_zero(cross2(u, w))) {
     // opposite: a line or a half-plane
     for (const Vec2& v : {perp2(u), neg2(perp2(u))}) {
       if (feasible_dir(v)) {

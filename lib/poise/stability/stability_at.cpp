@@ -11,6 +11,7 @@
 #include "poise/stability/mode_enumeration.hpp"
 #include "poise/stability/second_order.hpp"
 #include "poise/stability/twist_model.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 // The verdict assembly of the core routine (statics.md §4.5 generalised to the admissible motions of
 // scene-format.md): every direction ξ of every persisting set (mode_enumeration.hpp) is classified by its
@@ -55,12 +56,12 @@ std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::ve
     name = "move keeping " + ids_of(c, rolling) + (sliding.empty() ? "" : ", " + ids_of(c, sliding));
   } else if (sliding.size() == 1) {
     const Contact& k = c.scene.contacts[sliding[0]];
-    name = CGAL::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_of(xi));
-  } else if (sliding.size() == 2 && !CGAL::is_zero(xi[2])) {
+    name = detail::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_of(xi));
+  } else if (sliding.size() == 2 && !detail::is_zero(xi[2])) {
     name = "four-bar " + c.scene.contacts[sliding[0]].id + "-" + c.scene.contacts[sliding[1]].id + " about " +
            point_text(pole_of(xi));
   } else {
-    name = (CGAL::is_zero(xi[2]) ? "slide on " : "move keeping ") + ids_of(c, sliding);
+    name = (detail::is_zero(xi[2]) ? "slide on " : "move keeping ") + ids_of(c, sliding);
   }
   if (!lifting.empty()) {
     name += " lifting " + ids_of(c, lifting);
@@ -125,7 +126,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   auto strictly_admissible_in = [&](const LinSys& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
-      if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
+      if (c.scene.contacts[j].is_frictionless() || detail::is_zero(dot3(c.rt[j], xi))) {
         continue;
       }
       LpResult best = lp_min(sy, scale3(FT(-1), c.rn[j]));
@@ -152,7 +153,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     return r;
   }
   r.value = lp.value + xi[2] * xi[2] * c.c0;
-  if (CGAL::is_zero(r.value)) {
+  if (detail::is_zero(r.value)) {
     // V̈ = 0 only counts if it is attained with the slipping contacts strictly separating; otherwise every
     // admissible continuation has V̈ > 0
     LinSys opt = sys;
@@ -179,7 +180,7 @@ bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector
   for (std::size_t i = 0; i < c.n; ++i) {
     bool kept = in(S, i);
     if (!kept && std::find(tight.begin(), tight.end(), i) != tight.end()) {
-      kept = c.scene.contacts[i].is_frictionless() || CGAL::is_zero(dot3(c.rt[i], xi));
+      kept = c.scene.contacts[i].is_frictionless() || detail::is_zero(dot3(c.rt[i], xi));
     }
     if (kept) {
       sub.contacts.push_back(c.scene.contacts[i]);
@@ -385,7 +386,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
     Mask S = S0;
     std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
-      if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
+      if (c.scene.contacts[j].is_frictionless() || detail::is_zero(dot3(c.rt[j], xi))) {
         S.insert(j);
       } else {
         slipping.push_back(j);
@@ -395,7 +396,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
     m.key.persisting = S.ids;
     m.key.lifting = rr.lifting;
     m.key.grazing = slipping;
-    if (!CGAL::is_zero(xi[2])) {
+    if (!detail::is_zero(xi[2])) {
       m.key.pole_W = pole_of(xi);
     }
     for (std::size_t k = 0; k < out.modes.size(); ++k) {
@@ -408,7 +409,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
       m.name += " grazing " + ids_of(c, slipping);
     }
     m.persisting = S.ids;
-    if (!CGAL::is_zero(xi[2])) {
+    if (!detail::is_zero(xi[2])) {
       Point2 O = *m.key.pole_W;
       m.pole_W = O;
       bool conf = false;
@@ -427,7 +428,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
             Vector2 J = aO / w2;
             m.inflection_pole_W = O + J;
             m.inflection_circle_W = geom::Circle2(O + J / FT(2), J.squared_length() / FT(4));
-            if (CGAL::is_zero(cross(p_WG - O, region.L_W))) {
+            if (detail::is_zero(cross(p_WG - O, region.L_W))) {
               m.J_g_W = O + ((J * region.L_W) / L2) * region.L_W;
             }
           }
@@ -476,7 +477,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
           min_eig = ev;
         }
         // s_lim − s along the load line for a rotation mode whose load line passes through the pole
-        if (!CGAL::is_zero(xi[2]) && L_rational) {
+        if (!detail::is_zero(xi[2]) && L_rational) {
           const MotionMode& m = out.modes[mi];
           if (m.J_g_W && m.pole_W) {
             // V̈ = ω² W' (s_lim − s) · |L| / W' ... measured upwards along −L: (J_g − G)·(−L)/|L|
@@ -584,7 +585,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         spin.name = "spin about the centre of curvature of the body at " + k.id + " (critical member)";
         spin.persisting = pers;
         spin.pole_W = A;
-        if (CGAL::is_zero(cross(p_WG - A, region.L_W))) {
+        if (detail::is_zero(cross(p_WG - A, region.L_W))) {
           spin.J_g_W = A;
           if (L_rational) {
             FT d = ((A - p_WG) * (-region.L_W)) / Llen;  // ρ_m − h for a vertical normal
@@ -648,7 +649,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
         FT disc = Bc * Bc - A * C;
         if (CGAL::is_positive(disc)) {
           lowering(comb2(-Bc / A, p.u, FT(1), p.w));
-        } else if (CGAL::is_zero(disc)) {
+        } else if (detail::is_zero(disc)) {
           handle_ray(lift(B, comb2(-Bc / A, p.u, FT(1), p.w)), key_of(Dir::SectorDoubleRoot, piece));
         }
       }
@@ -698,7 +699,7 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
     check_interrupt();  // O(k^2) sets on k contacts
     std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
     auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
-      if (!CGAL::is_zero(a1)) {
+      if (!detail::is_zero(a1)) {
         out.push_back(-a0 / a1);
       }
     };

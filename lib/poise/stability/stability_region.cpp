@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability {
 
@@ -97,8 +98,8 @@ std::vector<FT> line_roots(const Frame& f, const FT& s, StabilityRegion& out) {
     auto det = [](const Sample& x) { return x.form[0] * x.form[2] - x.form[1] * x.form[1]; };
     FT d0 = det(a), d1 = det(b->second), d2 = det(c->second);
     FT qa = (d2 - FT(2) * d1 + d0) / FT(2), qb = d1 - d0 - qa, qc = d0;
-    if (CGAL::is_zero(qa)) {
-      if (!CGAL::is_zero(qb)) {
+    if (detail::is_zero(qa)) {
+      if (!detail::is_zero(qb)) {
         roots.push_back(-qc / qb);
       }
       continue;
@@ -259,7 +260,7 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
   if (R.kind == EquilibriumRegion::Kind::Empty) {
     return out;
   }
-  if (CGAL::is_zero(R.L_W.squared_length())) {
+  if (detail::is_zero(R.L_W.squared_length())) {
     out.complete = false;
     out.notes.push_back("the loads that travel with the CG cancel (L = 0): the verdict does not depend on a "
                         "load line; use stability_at for a given CG");
@@ -415,7 +416,7 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
 
 bool contains(const StabilityRegion& region, const Point2& p_WG) {
   const EquilibriumRegion& R = region.equilibrium;
-  if (R.kind == EquilibriumRegion::Kind::Empty || CGAL::is_zero(R.L_W.squared_length())) {
+  if (R.kind == EquilibriumRegion::Kind::Empty || detail::is_zero(R.L_W.squared_length())) {
     return false;
   }
   const FT s = R.s_of(p_WG);

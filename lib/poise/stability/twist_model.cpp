@@ -6,6 +6,7 @@
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/loads.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability::detail {
 
@@ -49,7 +50,7 @@ std::optional<Vec3> solve_particular(const std::vector<Vec3>& rows, const std::v
   }
   std::vector<std::size_t> piv = rref(M, 3);
   for (std::size_t i = piv.size(); i < M.size(); ++i) {
-    if (!CGAL::is_zero(M[i][3])) {
+    if (!detail::is_zero(M[i][3])) {
       return std::nullopt;
     }
   }
@@ -72,7 +73,7 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   c.rt.reserve(c.n);
   c.curv.reserve(c.n);
   for (const Contact& k : scene.contacts) {
-    POISE_CHECK_ARG(!CGAL::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
+    POISE_CHECK_ARG(!detail::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
     c.rn.push_back(row_of(k.n_W, k.p_WC));
     c.rt.push_back(row_of(k.t_W(), k.p_WC));
     ContactCurvature cc = contact_curvature(k);
@@ -95,16 +96,16 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   // exact symmetry: all contacts frictionless on straight ground with parallel normals, and the total load
   // has no component along the common tangent (scene-format.md `neutral`)
   if (c.n > 0) {
-    bool sym = CGAL::is_zero(T * scene.contacts[0].t_W());
+    bool sym = detail::is_zero(T * scene.contacts[0].t_W());
     std::string ids;
     for (const Contact& k : scene.contacts) {
       sym = sym && k.is_frictionless() && k.ground.is_line() &&
-            CGAL::is_zero(cross(k.n_W, scene.contacts[0].n_W));
+            detail::is_zero(cross(k.n_W, scene.contacts[0].n_W));
       ids += (ids.empty() ? "" : ", ") + k.id;
     }
     if (sym) {
       c.quotient = c.rt[0];
-      bool horizontal = CGAL::is_zero(scene.contacts[0].n_W.x());
+      bool horizontal = detail::is_zero(scene.contacts[0].n_W.x());
       c.neutral_text = "slide along the " + std::string(horizontal ? "horizontal " : "") +
                        "straight frictionless ground of " + ids;
     }

@@ -18,6 +18,7 @@
 
 #include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/scene.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability::detail {
 
@@ -34,9 +35,9 @@ inline Vec2 neg2(const Vec2& a) { return {-a[0], -a[1]}; }
 inline Vec2 comb2(const FT& s, const Vec2& a, const FT& t, const Vec2& b) {
   return {s * a[0] + t * b[0], s * a[1] + t * b[1]};
 }
-inline bool is_zero2(const Vec2& a) { return CGAL::is_zero(a[0]) && CGAL::is_zero(a[1]); }
+inline bool is_zero2(const Vec2& a) { return detail::is_zero(a[0]) && detail::is_zero(a[1]); }
 inline bool same_direction2(const Vec2& a, const Vec2& b) {
-  return CGAL::is_zero(cross2(a, b)) && CGAL::is_positive(dot2(a, b));
+  return detail::is_zero(cross2(a, b)) && CGAL::is_positive(dot2(a, b));
 }
 /// (d_x, d_y, C × d): the row of a force direction d at C (or of the velocity component v_C·d).
 Vec3 row_of(const Vector2& d, const Point2& C);
