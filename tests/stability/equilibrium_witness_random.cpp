@@ -34,10 +34,10 @@ bool balanced(const Scene& s, const Point2& G, const poise::stability::Equilibri
 }
 }  // namespace
 
-TEST_CASE("equilibrium_at: simplex and enumeration witnesses agree on random scenes", "[stability]") {
+TEST_CASE("equilibrium_at: simplex, enumeration and interior witnesses agree on random scenes", "[stability]") {
   std::mt19937 rng(20261212);
   auto small = [&](int lo, int hi) { return FT(lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1))); };
-  int compared = 0;
+  int compared = 0, interior = 0;
   for (int trial = 0; trial < 300; ++trial) {
     Scene s = unit_weight_scene();
     int n = 1 + static_cast<int>(rng() % 4);
@@ -73,8 +73,29 @@ TEST_CASE("equilibrium_at: simplex and enumeration witnesses agree on random sce
       CHECK(a.active == b.active);
       CHECK(balanced(s, G, a));
       CHECK(balanced(s, G, b));
+      // the interior (perturbed strip-end certificates) witness: the same verdict, its own exact balance
+      auto c = poise::stability::equilibrium_at(s, region, G, SupportMethod::Interior);
+      REQUIRE(c.equilibrium);
+      CHECK(c.on_boundary == a.on_boundary);
+      CHECK(c.friction_saturated == b.friction_saturated);
+      CHECK(c.active == b.active);
+      CHECK(balanced(s, G, c));
       ++compared;
+    }
+    // interior CGs at several moments, where the interior witness applies
+    if (region.kind == poise::stability::EquilibriumRegion::Kind::Strip) {
+      for (int i = 1; i < 8; ++i) {
+        const FT sv = *region.s_lo + (*region.s_hi - *region.s_lo) * FT(i) / FT(8);
+        const Point2 G = region.point_on_bound(sv);
+        auto b = poise::stability::equilibrium_at(s, region, G, SupportMethod::Enumeration);
+        auto c = poise::stability::equilibrium_at(s, region, G, SupportMethod::Interior);
+        CHECK(c.friction_saturated == b.friction_saturated);
+        CHECK(c.active == b.active);
+        CHECK(balanced(s, G, c));
+        ++interior;
+      }
     }
   }
   CHECK(compared > 300);
+  CHECK(interior > 300);
 }

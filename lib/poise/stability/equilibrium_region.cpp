@@ -688,6 +688,99 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
 }
 
 
+namespace {
+
+// SupportMethod::Interior: α⁰ = λ α_lo + (1 − λ) α_hi balances the load at the moment v (λ ∈ (0, 1) strictly
+// inside the strip, so α⁰ > 0 on the union of the two certificates' generators); three of them with
+// independent columns B give the null-space direction w = 𝟙 − (B⁻¹ A 𝟙 on B), A w = 0, and α⁰ + ε w > 0 for
+// a small rational ε: every generator positive. false when the certificates have no three independent
+// generators (their columns span a plane: e.g. frictionless contacts with normals along R).
+bool interior_point(const EquilibriumRegion& region, const std::vector<std::array<FT::ET, 3>>& cols, const FT& v,
+                    std::vector<FT::ET>& alpha) {
+  using ET = FT::ET;
+  if (region.kind != EquilibriumRegion::Kind::Strip || !region.s_lo || !region.s_hi) {
+    return false;
+  }
+  const std::size_t m = cols.size();
+  const ET v_lo = CGAL::exact(*region.s_lo - region.m_F), v_hi = CGAL::exact(*region.s_hi - region.m_F);
+  const ET ve = CGAL::exact(v);
+  const ET lambda = (v_hi - ve) / (v_hi - v_lo);
+  if (lambda <= 0 || lambda >= 1) {
+    return false;
+  }
+  std::vector<ET> a0(m, ET(0));
+  for (const auto& [j, x] : region.at_lo) {
+    a0[j] += lambda * CGAL::exact(x);
+  }
+  for (const auto& [j, x] : region.at_hi) {
+    a0[j] += (1 - lambda) * CGAL::exact(x);
+  }
+  std::vector<std::size_t> supp;
+  for (std::size_t j = 0; j < m; ++j) {
+    if (a0[j] > 0) {
+      supp.push_back(j);
+    }
+  }
+  // three generators of the support with det ≠ 0
+  auto det3 = [&](std::size_t p, std::size_t q, std::size_t r) {
+    const auto &a = cols[p], &b = cols[q], &c = cols[r];
+    return ET(a[0] * (b[1] * c[2] - b[2] * c[1]) - b[0] * (a[1] * c[2] - a[2] * c[1]) +
+              c[0] * (a[1] * b[2] - a[2] * b[1]));
+  };
+  std::array<std::size_t, 3> B{};
+  ET det = 0;
+  for (std::size_t i = 0; i < supp.size() && det == 0; ++i) {
+    for (std::size_t j = i + 1; j < supp.size() && det == 0; ++j) {
+      for (std::size_t l = j + 1; l < supp.size() && det == 0; ++l) {
+        det = det3(supp[i], supp[j], supp[l]);
+        B = {supp[i], supp[j], supp[l]};
+      }
+    }
+  }
+  if (det == 0) {
+    return false;
+  }
+  // A 𝟙 over the generators outside B; w_B = −B⁻¹ (that sum) by Cramer's rule, w = 1 elsewhere
+  std::array<ET, 3> rhs{0, 0, 0};
+  for (std::size_t j = 0; j < m; ++j) {
+    if (j != B[0] && j != B[1] && j != B[2]) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        rhs[i] -= cols[j][i];
+      }
+    }
+  }
+  std::array<ET, 3> wB;
+  for (std::size_t c = 0; c < 3; ++c) {
+    std::array<std::array<ET, 3>, 3> M{cols[B[0]], cols[B[1]], cols[B[2]]};
+    M[c] = rhs;
+    const auto &a = M[0], &b = M[1], &d = M[2];
+    wB[c] = ET(a[0] * (b[1] * d[2] - b[2] * d[1]) - b[0] * (a[1] * d[2] - a[2] * d[1]) +
+               d[0] * (a[1] * b[2] - a[2] * b[1])) /
+            det;
+  }
+  // ε = min(1, half the smallest a0_B / |w_B| over w_B < 0)
+  ET eps = 1;
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (wB[c] < 0) {
+      const ET r = a0[B[c]] / (-2 * wB[c]);
+      if (r < eps) {
+        eps = r;
+      }
+    }
+  }
+  alpha = a0;
+  for (std::size_t j = 0; j < m; ++j) {
+    alpha[j] += eps;
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    alpha[B[c]] += eps * (wB[c] - 1);  // w_B instead of 1 on the basis
+  }
+  return true;
+}
+
+}  // namespace
+
+
 EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                                   SupportMethod method) {
   EquilibriumVerdict out;
@@ -720,7 +813,10 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   std::vector<bool> allowed(region.edges.size(), true);
   std::vector<FT> alpha, first;
   bool have_first = false;
-  while (true) {
+  std::vector<FT::ET> alpha_exact;
+  const bool full_support = method == SupportMethod::Interior && side == CGAL::ON_BOUNDED_SIDE &&
+                            interior_point(region, cols, v, alpha_exact);
+  while (!full_support) {
     bool feasible = method == SupportMethod::Enumeration
                         ? max_support_point(cols, allowed, region.R_W, v, alpha)
                         : max_support_point_lp(cols, allowed, region.R_W, v, alpha);
@@ -764,17 +860,36 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
     }
   }
 
-  // contact forces from the edge coefficients
+  // contact forces from the edge coefficients, summed per contact on rationals (one lazy number per output)
+  using ET = FT::ET;
+  if (!full_support) {
+    alpha_exact.reserve(alpha.size());
+    for (const FT& a : alpha) {
+      alpha_exact.push_back(CGAL::exact(a));
+    }
+  }
+  std::vector<std::array<ET, 4>> sums(n, {ET(0), ET(0), ET(0), ET(0)});  // f_x, f_y, normal, tangent part
   for (std::size_t j = 0; j < region.edges.size(); ++j) {
     const ConeEdge& e = region.edges[j];
-    if (detail::is_zero(alpha[j])) {
+    const ET& a = alpha_exact[j];
+    if (a == 0) {
       continue;
     }
-    const Contact& c = scene.contacts[e.contact];
-    out.f_W[e.contact] = out.f_W[e.contact] + alpha[j] * e.e_W(scene);
-    out.normal_part[e.contact] += alpha[j];
-    out.tangent_part[e.contact] += alpha[j] * FT(e.side) * c.mu;
+    auto& S = sums[e.contact];
+    S[0] += a * cols[j][0];
+    S[1] += a * cols[j][1];
+    S[2] += a;
+    if (e.side != 0) {
+      S[3] += e.side > 0 ? a : ET(-a);
+    }
     out.active[e.contact] = true;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.active[i]) {
+      out.f_W[i] = Vector2(FT(sums[i][0]), FT(sums[i][1]));
+      out.normal_part[i] = FT(sums[i][2]);
+      out.tangent_part[i] = FT(ET(sums[i][3] * CGAL::exact(scene.contacts[i].mu)));
+    }
   }
   const FT W2 = scene.weight() * scene.weight();
   for (std::size_t i = 0; i < n; ++i) {

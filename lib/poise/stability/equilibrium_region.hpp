@@ -106,6 +106,13 @@ struct EquilibriumVerdict {
 enum class SupportMethod {
   Simplex,      ///< exact dense simplex, one LP per generator: O(k) LPs on 3 rows (default)
   Enumeration,  ///< every basic solution and extreme ray: O(k⁴) subsets, for small k and as a test oracle
+  /// Strictly inside a strip: the strip ends' force certificates mixed to the CG's moment, plus a small
+  /// exact null-space perturbation that makes every generator positive — a witness of full support, hence
+  /// maximal and unsaturated, in O(k) rationals without a simplex. Where that does not apply (the CG on a
+  /// bound, a half-plane, fewer than three independent generators in the certificates) it is Simplex. The
+  /// verdict (equilibrium, on_boundary, friction_saturated, active) is the same as Simplex's; the reported
+  /// forces may be another maximal-support witness. Used by the stability region, one verdict per load line.
+  Interior,
 };
 
 /// Decides whether the CG at p_WG [m, W] is in equilibrium, exactly, with a witness.

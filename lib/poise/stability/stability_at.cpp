@@ -89,7 +89,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     if (in(S, j)) {
       continue;
     }
-    CGAL::Sign s = CGAL::sign(dot3(c.rn[j], xi));
+    CGAL::Sign s = sign_dot3(c.rn[j], xi);
     if (s == CGAL::NEGATIVE) {
       return r;  // penetrates at first order
     }
@@ -103,7 +103,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   for (std::size_t i = 0; i < c.n; ++i) {
     if ((in(S, i) || std::find(tight.begin(), tight.end(), i) != tight.end()) &&
         c.curv[i] == ContactCurvature::Conforming) {
-      CGAL::Sign e = CGAL::sign(dot3(c.g, xi));
+      CGAL::Sign e = sign_dot3(c.g, xi);
       if (e == CGAL::POSITIVE) {
         r.kind = RayKind::RisesFirst;
         return r;
@@ -114,7 +114,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
       return r;
     }
   }
-  CGAL::Sign e = CGAL::sign(dot3(c.g, xi));
+  CGAL::Sign e = sign_dot3(c.g, xi);
   if (e == CGAL::POSITIVE) {
     r.kind = RayKind::RisesFirst;
     return r;
@@ -126,7 +126,7 @@ RayResult eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   auto strictly_admissible_in = [&](const LinSys& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
-      if (c.scene.contacts[j].is_frictionless() || detail::is_zero(dot3(c.rt[j], xi))) {
+      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
         continue;
       }
       LpResult best = lp_min(sy, scale3(FT(-1), c.rn[j]));
@@ -180,7 +180,7 @@ bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector
   for (std::size_t i = 0; i < c.n; ++i) {
     bool kept = in(S, i);
     if (!kept && std::find(tight.begin(), tight.end(), i) != tight.end()) {
-      kept = c.scene.contacts[i].is_frictionless() || detail::is_zero(dot3(c.rt[i], xi));
+      kept = c.scene.contacts[i].is_frictionless() || sign_dot3(c.rt[i], xi) == CGAL::ZERO;
     }
     if (kept) {
       sub.contacts.push_back(c.scene.contacts[i]);
@@ -386,7 +386,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
     Mask S = S0;
     std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
-      if (c.scene.contacts[j].is_frictionless() || detail::is_zero(dot3(c.rt[j], xi))) {
+      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
         S.insert(j);
       } else {
         slipping.push_back(j);

@@ -34,7 +34,7 @@ StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
   const Point2 G = at(f, s, tau);
   auto it = f.equilibria.find(s);
   if (it == f.equilibria.end()) {
-    it = f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G)).first;
+    it = f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G, SupportMethod::Interior)).first;
   }
   if (!f.context) {
     f.context = std::make_unique<VerdictContext>(f.scene);

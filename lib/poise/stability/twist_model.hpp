@@ -26,6 +26,20 @@ using Vec3 = std::array<FT, 3>;
 using Vec2 = std::array<FT, 2>;
 
 inline FT dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+/// sign(a·b) without building lazy nodes: on the enclosures, and on the rationals when they cannot decide
+inline CGAL::Sign sign_dot3(const Vec3& a, const Vec3& b) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const CGAL::Interval_nt<false> d = CGAL::approx(a[0]) * CGAL::approx(b[0]) +
+                                       CGAL::approx(a[1]) * CGAL::approx(b[1]) +
+                                       CGAL::approx(a[2]) * CGAL::approx(b[2]);
+    if (d.inf() > 0) return CGAL::POSITIVE;
+    if (d.sup() < 0) return CGAL::NEGATIVE;
+    if (d.inf() == 0 && d.sup() == 0) return CGAL::ZERO;
+  }
+  return CGAL::sign(FT::ET(CGAL::exact(a[0]) * CGAL::exact(b[0]) + CGAL::exact(a[1]) * CGAL::exact(b[1]) +
+                           CGAL::exact(a[2]) * CGAL::exact(b[2])));
+}
 inline Vec3 add3(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Vec3 scale3(const FT& s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
 inline FT dot2(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
