@@ -12,6 +12,7 @@
 #include "poise/stability/mode_enumeration.hpp"
 #include "poise/stability/second_order.hpp"
 #include "poise/stability/twist_model.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 // The verdict assembly of the core routine (statics.md §4.5 generalised to the admissible motions of
 // scene-format.md): every direction ξ of every persisting set (mode_enumeration.hpp) is classified by its
@@ -56,12 +57,12 @@ std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::ve
     name = "move keeping " + ids_of(c, rolling) + (sliding.empty() ? "" : ", " + ids_of(c, sliding));
   } else if (sliding.size() == 1) {
     const Contact& k = c.scene.contacts[sliding[0]];
-    name = CGAL::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_of(xi));
-  } else if (sliding.size() == 2 && !CGAL::is_zero(xi[2])) {
+    name = detail::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_of(xi));
+  } else if (sliding.size() == 2 && !detail::is_zero(xi[2])) {
     name = "four-bar " + c.scene.contacts[sliding[0]].id + "-" + c.scene.contacts[sliding[1]].id + " about " +
            point_text(pole_of(xi));
   } else {
-    name = (CGAL::is_zero(xi[2]) ? "slide on " : "move keeping ") + ids_of(c, sliding);
+    name = (detail::is_zero(xi[2]) ? "slide on " : "move keeping ") + ids_of(c, sliding);
   }
   if (!lifting.empty()) {
     name += " lifting " + ids_of(c, lifting);
@@ -92,7 +93,7 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     if (in(S, j)) {
       continue;
     }
-    CGAL::Sign s = CGAL::sign(dot3(c.rn[j], xi));
+    CGAL::Sign s = sign_dot3(c.rn[j], xi);
     if (s == CGAL::NEGATIVE) {
       return r;  // penetrates at first order
     }
@@ -106,7 +107,7 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   for (std::size_t i = 0; i < c.n; ++i) {
     if ((in(S, i) || std::find(tight.begin(), tight.end(), i) != tight.end()) &&
         c.curv[i] == ContactCurvature::Conforming) {
-      CGAL::Sign e = CGAL::sign(dot3(c.g, xi));
+      CGAL::Sign e = sign_dot3(c.g, xi);
       if (e == CGAL::POSITIVE) {
         r.kind = RayKind::RisesFirst;
         return r;
@@ -117,7 +118,7 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
       return r;
     }
   }
-  CGAL::Sign e = CGAL::sign(dot3(c.g, xi));
+  CGAL::Sign e = sign_dot3(c.g, xi);
   if (e == CGAL::POSITIVE) {
     r.kind = RayKind::RisesFirst;
     return r;
@@ -129,7 +130,7 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   auto strictly_admissible_in = [&](const LinSysT<NT>& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
-      if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
+      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
         continue;
       }
       LpResultT<NT> best = lp_min(sy, scale3(FT(-1), c.rn[j]));
@@ -156,7 +157,7 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     return r;
   }
   r.value = lp.value + NT(xi[2] * xi[2] * c.c0);
-  if (CGAL::is_zero(r.value)) {
+  if (detail::is_zero(r.value)) {
     // V̈ = 0 only counts if it is attained with the slipping contacts strictly separating; otherwise every
     // admissible continuation has V̈ > 0
     LinSysT<NT> opt = sys;
@@ -183,7 +184,7 @@ bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector
   for (std::size_t i = 0; i < c.n; ++i) {
     bool kept = in(S, i);
     if (!kept && std::find(tight.begin(), tight.end(), i) != tight.end()) {
-      kept = c.scene.contacts[i].is_frictionless() || CGAL::is_zero(dot3(c.rt[i], xi));
+      kept = c.scene.contacts[i].is_frictionless() || sign_dot3(c.rt[i], xi) == CGAL::ZERO;
     }
     if (kept) {
       sub.contacts.push_back(c.scene.contacts[i]);
@@ -466,7 +467,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
     Mask S = S0;
     std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
-      if (c.scene.contacts[j].is_frictionless() || CGAL::is_zero(dot3(c.rt[j], xi))) {
+      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
         S.insert(j);
       } else {
         slipping.push_back(j);
@@ -476,7 +477,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
     m.key.persisting = S.ids;
     m.key.lifting = rr.lifting;
     m.key.grazing = slipping;
-    if (!CGAL::is_zero(xi[2])) {
+    if (!detail::is_zero(xi[2])) {
       m.key.pole_W = pole_of(xi);
     }
     for (std::size_t k = 0; k < out.modes.size(); ++k) {
@@ -489,7 +490,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
       m.name += " grazing " + ids_of(c, slipping);
     }
     m.persisting = S.ids;
-    if (!CGAL::is_zero(xi[2])) {
+    if (!detail::is_zero(xi[2])) {
       Point2 O = *m.key.pole_W;
       m.pole_W = O;
       bool conf = false;
@@ -519,7 +520,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
             if (cr && r2r) {
               m.inflection_circle_W = geom::Circle2(*cr, *r2r);
             }
-            if (CGAL::is_zero(cross(p_WG - O, region.L_W))) {
+            if (detail::is_zero(cross(p_WG - O, region.L_W))) {
               const NT s = (Jx * region.L_W.x() + Jy * region.L_W.y()) / L2;
               put(m.J_g_W, m.J_g_root, P2<NT>{s * region.L_W.x() + Ox, s * region.L_W.y() + Oy});
             }
@@ -569,7 +570,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
           min_eig = ev;
         }
         // s_lim − s along the load line for a rotation mode whose load line passes through the pole
-        if (!CGAL::is_zero(xi[2]) && L_rational) {
+        if (!detail::is_zero(xi[2]) && L_rational) {
           const MotionMode& m = out.modes[mi];
           if (m.J_g_W && m.pole_W && !m.J_g_root) {
             // V̈ = ω² W' (s_lim − s) · |L| / W' ... measured upwards along −L: (J_g − G)·(−L)/|L|
@@ -680,7 +681,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
         spin.persisting = pers;
         spin.pole_W = spin.key.pole_W;
         const NT dx = A[0] - NT(p_WG.x()), dy = A[1] - NT(p_WG.y());
-        if (CGAL::is_zero(dx * region.L_W.y() - dy * region.L_W.x())) {
+        if (detail::is_zero(dx * region.L_W.y() - dy * region.L_W.x())) {
           put(spin.J_g_W, spin.J_g_root, A);
           if (L_rational) {
             consider_slim((dx * (-region.L_W.x()) + dy * (-region.L_W.y())) / Llen);  // ρ_m − h for a vertical normal
@@ -742,7 +743,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
         NT disc = Bc * Bc - A * C;
         if (CGAL::is_positive(disc)) {
           lowering(comb2(negative_point(A, Bc, C), p.u, FT(1), p.w));
-        } else if (CGAL::is_zero(disc)) {
+        } else if (detail::is_zero(disc)) {
           if (std::optional<FT> t = rational_of(NT(-Bc / A))) {
             handle_ray(lift(B, comb2(*t, p.u, FT(1), p.w)), key_of(Dir::SectorDoubleRoot, piece));
           } else {
@@ -812,7 +813,7 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
     check_interrupt();  // O(k^2) sets on k contacts
     std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
     auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
-      if (!CGAL::is_zero(a1)) {
+      if (!detail::is_zero(a1)) {
         out.push_back(-a0 / a1);
       }
     };

@@ -18,6 +18,7 @@
 
 #include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/scene.hpp"
+#include "poise/stability/lazy_number.hpp"
 
 namespace poise::stability::detail {
 
@@ -25,6 +26,20 @@ using Vec3 = std::array<FT, 3>;
 using Vec2 = std::array<FT, 2>;
 
 inline FT dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+/// sign(a·b) without building lazy nodes: on the enclosures, and on the rationals when they cannot decide
+inline CGAL::Sign sign_dot3(const Vec3& a, const Vec3& b) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const CGAL::Interval_nt<false> d = CGAL::approx(a[0]) * CGAL::approx(b[0]) +
+                                       CGAL::approx(a[1]) * CGAL::approx(b[1]) +
+                                       CGAL::approx(a[2]) * CGAL::approx(b[2]);
+    if (d.inf() > 0) return CGAL::POSITIVE;
+    if (d.sup() < 0) return CGAL::NEGATIVE;
+    if (d.inf() == 0 && d.sup() == 0) return CGAL::ZERO;
+  }
+  return CGAL::sign(FT::ET(CGAL::exact(a[0]) * CGAL::exact(b[0]) + CGAL::exact(a[1]) * CGAL::exact(b[1]) +
+                           CGAL::exact(a[2]) * CGAL::exact(b[2])));
+}
 inline Vec3 add3(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline Vec3 scale3(const FT& s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
 inline FT dot2(const Vec2& a, const Vec2& b) { return a[0] * b[0] + a[1] * b[1]; }
@@ -34,9 +49,9 @@ inline Vec2 neg2(const Vec2& a) { return {-a[0], -a[1]}; }
 inline Vec2 comb2(const FT& s, const Vec2& a, const FT& t, const Vec2& b) {
   return {s * a[0] + t * b[0], s * a[1] + t * b[1]};
 }
-inline bool is_zero2(const Vec2& a) { return CGAL::is_zero(a[0]) && CGAL::is_zero(a[1]); }
+inline bool is_zero2(const Vec2& a) { return detail::is_zero(a[0]) && detail::is_zero(a[1]); }
 inline bool same_direction2(const Vec2& a, const Vec2& b) {
-  return CGAL::is_zero(cross2(a, b)) && CGAL::is_positive(dot2(a, b));
+  return detail::is_zero(cross2(a, b)) && CGAL::is_positive(dot2(a, b));
 }
 /// (d_x, d_y, C × d): the row of a force direction d at C (or of the velocity component v_C·d).
 Vec3 row_of(const Vector2& d, const Point2& C);
