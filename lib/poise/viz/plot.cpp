@@ -482,6 +482,19 @@ void draw_sole(Painter& pt, const io::FootShape& ft) {
 }
 
 // what every layer group draws from
+// The layer's members by their short names. Plain references, not a structured binding: C++17 lambdas may
+// not capture structured bindings (clang rejects it; GCC accepts it as an extension).
+#define POISE_LAYER_NAMES(L)                                                                               \
+  [[maybe_unused]] Painter& pt = (L).pt;                                                                   \
+  [[maybe_unused]] const stability::Scene& scene = (L).scene;                                              \
+  [[maybe_unused]] const io::StanceGeometry& g = (L).g;                                                    \
+  [[maybe_unused]] const PlotOptions& o = (L).o;                                                           \
+  [[maybe_unused]] const Data& d = (L).d;                                                                  \
+  [[maybe_unused]] PlotReport& rep = (L).rep;                                                              \
+  [[maybe_unused]] const Figure& f = (L).f;                                                                \
+  [[maybe_unused]] const View& v = (L).v;                                                                  \
+  [[maybe_unused]] Page& pg = (L).pg;                                                                      \
+  [[maybe_unused]] const double scale_w = (L).scale_w
 struct Layers {
   Painter& pt;
   const stability::Scene& scene;
@@ -505,7 +518,7 @@ P load_normal(const Data& d) { return {-d.L.y, d.L.x}; }
 
 // the light grid at the tick spacing
 void draw_grid(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   // grid lines
   pt.layer("grid");
   const double step = grid_step(v);
@@ -524,7 +537,7 @@ void draw_grid(Layers& L) {
 
 // the CG map, the equilibrium strip and the hatched stability bands (clipped to the plot)
 void draw_regions(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   const P a = load_normal(d);
   pt.clip_plot();
   // sweep map
@@ -650,7 +663,7 @@ void draw_regions(Layers& L) {
 
 // terrain, feet (or the curves at the contacts) and the body
 void draw_stance(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   // terrain (from the builder), else the local ground curve at each contact
   pt.layer("terrain");
   std::vector<P> vp = view_poly(v);
@@ -836,7 +849,7 @@ void draw_stance(Layers& L) {
 
 // the one-dimensional pieces of the stability region, on top of the stance
 void draw_stability_lines(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   const P a = load_normal(d);
   // stability region, line pieces: thick lines with end markers (filled: the end is stable, open: not)
   pt.layer("stability");
@@ -871,7 +884,7 @@ void draw_stability_lines(Layers& L) {
 
 // friction cones, normals, applied forces, contact points with ids
 void draw_contacts(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   // friction cones
   pt.layer("cones");
   for (std::size_t i = 0; i < d.contact_p.size(); ++i) {
@@ -932,7 +945,7 @@ void draw_contacts(Layers& L) {
 
 // motion modes (pole, inflection circle, J_g) and the CG marker; ends the plot clip
 void draw_modes_and_cg(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   // motion modes: pole O, inflection circle, J_g
   pt.layer("modes");
   for (const auto& m : d.modes) {
@@ -996,7 +1009,7 @@ void draw_modes_and_cg(Layers& L) {
 
 // the frame with ticks and axis labels
 void draw_frame(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   const double step = grid_step(v);
   // axes: frame, ticks, labels
   pt.layer("axes");
@@ -1027,7 +1040,7 @@ void draw_frame(Layers& L) {
 
 // the legend column and the results in words
 void draw_legend(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   // legend (outside the plot, right)
   pt.layer("legend");
   double lx = Figure::kLeft + f.plot_w() + 18, ly = Figure::kTop + 8;
@@ -1175,7 +1188,7 @@ void draw_legend(Layers& L) {
 
 // the title
 void draw_title(Layers& L) {
-  [[maybe_unused]] auto& [pt, scene, g, o, d, rep, f, v, pg, scale_w] = L;
+  POISE_LAYER_NAMES(L);
   // title
   pt.layer("title");
   {
