@@ -122,7 +122,9 @@ case "$job" in
     # POISE_ASAN_TARGETS (build targets), POISE_ASAN_TESTS and POISE_ASAN_EXCLUDE (ctest regexes) pick a subset;
     # POISE_ASAN_DIR: the tree (default build-asan; e.g. a clang tree beside the GCC one)
     asan_dir=${POISE_ASAN_DIR:-build-asan}
-    configure_sanitized "$asan_dir" "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF
+    # the Python module is not built: a sanitized extension needs the sanitizer runtime preloaded into python
+    configure_sanitized "$asan_dir" "$ASAN_FLAGS" -DPOISE_BUILD_BENCH=OFF -DPOISE_BUILD_PYTHON=OFF
+    export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp}
     # shellcheck disable=SC2086
     cmake --build "$asan_dir" -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
     (cd "$asan_dir" && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"} \
@@ -131,7 +133,7 @@ case "$job" in
     # the paths that run threads: core/parallel, sweep workers, gains workers, push --capacity workers
     # (test_core, test_viz, test_gait, test_sim, the CLI)
     install_missing
-    configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF
+    configure_sanitized build-tsan "-fsanitize=thread" -DPOISE_BUILD_BENCH=OFF -DPOISE_BUILD_PYTHON=OFF
     # shellcheck disable=SC2086
     cmake --build build-tsan -j "$JOBS" --target ${POISE_TSAN_TARGETS:-test_core test_viz test_gait test_sim poise_cli}
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}

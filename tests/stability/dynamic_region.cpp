@@ -111,7 +111,10 @@ TEST_CASE("dynamic region: certified boxes agree with the point verdict on rando
     const long n = uni(2, 3);
     for (long i = 0; i < n; ++i) {
       const auto& d = dirs[uni(0, 6)];
-      add(s, point_contact(FT(uni(-4, 4)) / FT(2), FT(uni(-2, 2)) / FT(2), FT(d[0]), FT(d[1]), q(mus[uni(0, 3)])));
+      // one draw per statement: the order of evaluation of function arguments is unspecified (GCC and clang
+      // differ), and the scenes must not depend on the compiler
+      const long mu = uni(0, 3), y = uni(-2, 2), x = uni(-4, 4);
+      add(s, point_contact(FT(x) / FT(2), FT(y) / FT(2), FT(d[0]), FT(d[1]), q(mus[mu])));
     }
     const auto region = st::stability_region(s, st::Criterion::Dynamic);
     if (region.equilibrium.kind == st::EquilibriumRegion::Kind::Empty) {
