@@ -128,7 +128,7 @@ case "$job" in
     # shellcheck disable=SC2086
     cmake --build "$asan_dir" -j "$JOBS" ${POISE_ASAN_TARGETS:+--target $POISE_ASAN_TARGETS}
     (cd "$asan_dir" && ctest --output-on-failure -j "$JOBS" ${POISE_ASAN_TESTS:+-R "$POISE_ASAN_TESTS"} \
-      ${POISE_ASAN_EXCLUDE:+-E "$POISE_ASAN_EXCLUDE"}) ;;
+      -E "^install:${POISE_ASAN_EXCLUDE:+|$POISE_ASAN_EXCLUDE}") ;;  # (the install test builds an unsanitized consumer)
   test-tsan)
     # the paths that run threads: core/parallel, sweep workers, gains workers, push --capacity workers
     # (test_core, test_viz, test_gait, test_sim, the CLI)
