@@ -477,3 +477,366 @@ TEST_CASE("dynamic criterion: the examples/ladder scenes (file reading, inertia,
   CHECK(verdict(read("pinched_parallel.json"), st::Criterion::Dynamic) == st::Stability::Unstable);
   CHECK(verdict(read("pinched_converging.json"), st::Criterion::Dynamic) == st::Stability::Stable);
 }
+
+namespace {
+
+// An exact brute-force acceleration-level contact problem from rest, independent of the library (no pole
+// arrangement, no LP): every status per contact (frictional: separates, sticks, slips +t, slips −t;
+// frictionless: separates, slides), and for each the square linear system "kept contacts do not accelerate
+// along their constrained directions" in the force unknowns (stick: f_n, f_t; slip/slide: ν on the cone edge
+// or the normal), with z = M⁻¹(loads + contact wrenches). Every solution of the rigid problem falls in exactly
+// one pattern (strict separation and slip senses; a zero-force sticking or slipping contact is its own pattern),
+// so a start exists iff some pattern's solution meets its signs with z ≠ 0. Patterns whose kept rows fix z = 0
+// are equilibria, not starts; a singular pattern system (a degenerate scene) is reported, not decided.
+struct ExactContact {
+  FT px, py, nx, ny, mu;  // point, unit normal into the body, friction
+};
+
+struct ExactStarts {
+  int realizable = 0, degenerate = 0, patterns = 0;
+};
+
+// Gaussian elimination over the rationals: solves A x = b (square); false when singular
+bool solve_exact(std::vector<std::vector<FT>> A, std::vector<FT> b, std::vector<FT>* x) {
+  const std::size_t n = b.size();
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t p = c;
+    while (p < n && A[p][c] == 0) {
+      ++p;
+    }
+    if (p == n) {
+      return false;
+    }
+    std::swap(A[p], A[c]);
+    std::swap(b[p], b[c]);
+    for (std::size_t r = 0; r < n; ++r) {
+      if (r != c && A[r][c] != 0) {
+        const FT f = A[r][c] / A[c][c];
+        for (std::size_t k = c; k < n; ++k) {
+          A[r][k] -= f * A[c][k];
+        }
+        b[r] -= f * b[c];
+      }
+    }
+  }
+  x->resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    (*x)[i] = b[i] / A[i][i];
+  }
+  return true;
+}
+
+// rank of a set of rows of length 3 over the rationals
+int rank3(std::vector<std::array<FT, 3>> R) {
+  int rank = 0;
+  for (int c = 0; c < 3 && rank < static_cast<int>(R.size()); ++c) {
+    std::size_t p = rank;
+    while (p < R.size() && R[p][c] == 0) {
+      ++p;
+    }
+    if (p == R.size()) {
+      continue;
+    }
+    std::swap(R[p], R[rank]);
+    for (std::size_t r = rank + 1; r < R.size(); ++r) {
+      const FT f = R[r][c] / R[rank][c];
+      for (int k = 0; k < 3; ++k) {
+        R[r][k] -= f * R[rank][k];
+      }
+    }
+    ++rank;
+  }
+  return rank;
+}
+
+ExactStarts exact_starts(const std::vector<ExactContact>& cs, const FT& m, const FT& I, const FT& g, const FT& Gx,
+                         const FT& Gy) {
+  const std::size_t n = cs.size();
+  ExactStarts out;
+  // status codes: 0 separates, 1 sticks (or slides when frictionless), 2 slips +t, 3 slips −t
+  std::vector<int> st(n, 0);
+  for (;;) {
+    bool ok = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      ok = ok && !(cs[i].mu == 0 && st[i] > 1);
+    }
+    if (ok) {
+      ++out.patterns;
+      // unknown force directions (wrench at G per unit multiplier) and constrained rows (on z)
+      std::vector<std::array<FT, 3>> cols, rows;
+      auto wrench = [&](std::size_t i, const FT& fx, const FT& fy) {
+        return std::array<FT, 3>{fx, fy, (cs[i].px - Gx) * fy - (cs[i].py - Gy) * fx};
+      };
+      // a_C·u = u·a_G + α (k×r)·u, r = C − G
+      auto row = [&](std::size_t i, const FT& ux, const FT& uy) {
+        return std::array<FT, 3>{ux, uy, -(cs[i].py - Gy) * ux + (cs[i].px - Gx) * uy};
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        const ExactContact& c = cs[i];
+        const FT tx = c.ny, ty = -c.nx;
+        if (st[i] == 1 && c.mu == 0) {
+          cols.push_back(wrench(i, c.nx, c.ny));
+          rows.push_back(row(i, c.nx, c.ny));
+        } else if (st[i] == 1) {
+          cols.push_back(wrench(i, c.nx, c.ny));
+          cols.push_back(wrench(i, tx, ty));
+          rows.push_back(row(i, c.nx, c.ny));
+          rows.push_back(row(i, tx, ty));
+        } else if (st[i] >= 2) {
+          const FT s = st[i] == 2 ? FT(-1) : FT(1);  // force on the edge opposing the slip
+          cols.push_back(wrench(i, c.nx + s * c.mu * tx, c.ny + s * c.mu * ty));
+          rows.push_back(row(i, c.nx, c.ny));
+        }
+      }
+      // keep an independent subset of the rows (dependent ones are implied on z)
+      std::vector<std::array<FT, 3>> indep;
+      for (const auto& r : rows) {
+        indep.push_back(r);
+        if (rank3(indep) < static_cast<int>(indep.size())) {
+          indep.pop_back();
+        }
+      }
+      const std::size_t rk = indep.size(), k = cols.size();
+      if (rk < 3 && k <= rk + 1) {
+        // z = M⁻¹ (loads + Σ λ_q cols_q) with indep·z = 0: rk equations in k unknowns. k = rk: one solution;
+        // k = rk + 1: a line λ0 + s λ1 (the parameter one multiplier whose complement is nonsingular)
+        const std::array<FT, 3> Minv{FT(1) / m, FT(1) / m, FT(1) / I};
+        const std::array<FT, 3> z0{FT(0), -g, FT(0)};
+        std::vector<std::vector<FT>> A(rk, std::vector<FT>(k, FT(0)));
+        std::vector<FT> b(rk, FT(0));
+        for (std::size_t r = 0; r < rk; ++r) {
+          for (int j = 0; j < 3; ++j) {
+            b[r] -= indep[r][j] * z0[j];
+            for (std::size_t q = 0; q < k; ++q) {
+              A[r][q] += indep[r][j] * Minv[j] * cols[q][j];
+            }
+          }
+        }
+        std::vector<FT> lam0(k, FT(0)), lam1(k, FT(0));
+        bool solved = false;
+        for (std::size_t p = 0; p < (k == rk ? 1 : k) && !solved; ++p) {
+          std::vector<std::vector<FT>> S(rk, std::vector<FT>());
+          for (std::size_t r = 0; r < rk; ++r) {
+            for (std::size_t q = 0; q < k; ++q) {
+              if (k == rk || q != p) {
+                S[r].push_back(A[r][q]);
+              }
+            }
+          }
+          std::vector<FT> x0, x1, bp(rk);
+          for (std::size_t r = 0; r < rk; ++r) {
+            bp[r] = k == rk ? FT(0) : -A[r][p];
+          }
+          if (solve_exact(S, b, &x0) && solve_exact(S, bp, &x1)) {
+            solved = true;
+            for (std::size_t q = 0, u = 0; q < k; ++q) {
+              if (k != rk && q == p) {
+                lam1[q] = FT(1);
+              } else {
+                lam0[q] = x0[u];
+                lam1[q] = k == rk ? FT(0) : x1[u];
+                ++u;
+              }
+            }
+          }
+        }
+        if (!solved) {
+          ++out.degenerate;
+        } else {
+          // every condition as a + b s (≥ 0, or > 0 when strict); s free when k = rk + 1 (else b = 0)
+          struct Cond {
+            FT a, b;
+            bool strict;
+          };
+          std::vector<Cond> conds;
+          std::array<FT, 3> za = z0, zb{FT(0), FT(0), FT(0)};
+          for (int j = 0; j < 3; ++j) {
+            for (std::size_t q = 0; q < k; ++q) {
+              za[j] += Minv[j] * cols[q][j] * lam0[q];
+              zb[j] += Minv[j] * cols[q][j] * lam1[q];
+            }
+          }
+          bool z_strict = false;
+          std::size_t q = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            const ExactContact& c = cs[i];
+            const std::array<FT, 3> rn = row(i, c.nx, c.ny), rt = row(i, c.ny, -c.nx);
+            auto on = [&](const std::array<FT, 3>& r, const std::array<FT, 3>& z) {
+              return r[0] * z[0] + r[1] * z[1] + r[2] * z[2];
+            };
+            if (st[i] == 0) {
+              conds.push_back({on(rn, za), on(rn, zb), true});
+              z_strict = true;
+            } else if (st[i] == 1 && c.mu == 0) {
+              conds.push_back({lam0[q], lam1[q], false});
+              ++q;
+            } else if (st[i] == 1) {
+              const FT fa = lam0[q], fb = lam1[q], ta = lam0[q + 1], tb = lam1[q + 1];
+              q += 2;
+              conds.push_back({fa, fb, false});
+              conds.push_back({c.mu * fa - ta, c.mu * fb - tb, false});
+              conds.push_back({c.mu * fa + ta, c.mu * fb + tb, false});
+            } else {
+              conds.push_back({lam0[q], lam1[q], false});
+              ++q;
+              const FT sg = st[i] == 2 ? FT(1) : FT(-1);
+              conds.push_back({sg * on(rt, za), sg * on(rt, zb), true});
+              z_strict = true;
+            }
+          }
+          // feasibility on the line s (or at s = 0): the interval of each condition, intersected
+          bool feasible = true, has_lo = false, has_hi = false, lo_strict = false, hi_strict = false;
+          FT lo(0), hi(0);
+          for (const Cond& cd : conds) {
+            if (cd.b == 0) {
+              feasible = feasible && (cd.strict ? cd.a > 0 : cd.a >= 0);
+            } else {
+              const FT s0 = -cd.a / cd.b;  // a + b s ≥ 0: s ≥ s0 (b > 0) or s ≤ s0 (b < 0)
+              if (cd.b > 0 && (!has_lo || s0 > lo || (s0 == lo && cd.strict))) {
+                lo = s0;
+                lo_strict = cd.strict;
+                has_lo = true;
+              } else if (cd.b < 0 && (!has_hi || s0 < hi || (s0 == hi && cd.strict))) {
+                hi = s0;
+                hi_strict = cd.strict;
+                has_hi = true;
+              }
+            }
+          }
+          if (feasible && has_lo && has_hi) {
+            feasible = lo < hi || (lo == hi && !lo_strict && !hi_strict);
+          }
+          if (feasible && !z_strict) {
+            // no strict condition on z: z must not vanish; decided only at a single point
+            feasible = k == rk && !(za[0] == 0 && za[1] == 0 && za[2] == 0);
+            out.degenerate += k != rk;
+          }
+          out.realizable += feasible;
+        }
+      } else if (rk < 3) {
+        ++out.degenerate;
+      }
+    }
+    std::size_t i = 0;
+    while (i < n && st[i] == 3) {
+      st[i++] = 0;
+    }
+    if (i == n) {
+      break;
+    }
+    ++st[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("dynamic criterion: oracle scene 582 (a self-stressed pinch at friction saturation) decided exactly",
+          "[tools][dynamic]") {
+  // Scene 582 of the reported oracle run (seed 27182818): m = 1, g = 981/100, I_G = 3/40, G = (−239/60, 0).
+  const FT m(1), g = FT(981) / FT(100), I = FT(3) / FT(40), Gx = FT(-239) / FT(60), Gy(0);
+  const std::vector<ExactContact> cs = {
+      {FT(-5) / 8, FT(1) / 4, FT(1), FT(0), FT(1) / 10},             // c1: corner on a wall line
+      {FT(0), FT(-1) / 4, FT(-4) / 5, FT(3) / 5, FT(1) / 2},         // c2: flat on a convex arc
+      {FT(1) / 8, FT(1) / 2, FT(12) / 13, FT(5) / 13, FT(1) / 2},    // c3: arc on a line
+      {FT(1) / 8, FT(-1) / 8, FT(0), FT(1), FT(2)}};                 // c4: arc on a line
+  // (i) the brute-force exact problem finds no start from rest among all 4^4 patterns, none degenerate: the
+  // rigid body is held (its only motion from rest is none), as the library says
+  const ExactStarts e = exact_starts(cs, m, I, g, Gx, Gy);
+  CHECK(e.patterns == 256);
+  CHECK(e.degenerate == 0);
+  CHECK(e.realizable == 0);
+  st::Scene scene;
+  scene.mass = m;
+  scene.gravity = g;
+  scene.inertia = I;
+  const char* bodies[] = {"corner", "line", "arc", "arc"};
+  const FT grounds_rho[] = {FT(0), FT(-3) / 2, FT(0), FT(0)};
+  const FT bodies_rho[] = {FT(0), FT(0), FT(1) / 5, FT(4) / 5};
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    st::Contact c;
+    c.id = "c" + std::to_string(i + 1);
+    c.p_WC = Point2(cs[i].px, cs[i].py);
+    c.n_W = Vector2(cs[i].nx, cs[i].ny);
+    c.mu = cs[i].mu;
+    c.body = std::string(bodies[i]) == "corner" ? st::Curve::corner()
+             : std::string(bodies[i]) == "line" ? st::Curve::line()
+                                                : st::Curve::arc(bodies_rho[i]);
+    c.ground = grounds_rho[i] == 0 ? st::Curve::line() : st::Curve::arc(grounds_rho[i]);
+    scene.contacts.push_back(c);
+  }
+  const Point2 G(Gx, Gy);
+  CHECK(st::realizable_starts(scene, G, st::inertia_of(scene)).empty());
+  CHECK(st::stability_at(scene, st::equilibrium_region(scene), G, st::Criterion::Dynamic).stability ==
+        st::Stability::Stable);
+  // (ii) why the compliant model creeps: c3 and c4 carry little (3.2 N and 0.5 N in the witness) and a kick
+  // unloads them; c1 and c2 alone hold the body only through a self-stress whose c2 normal force lies in a
+  // narrow window (by hand: about 77.5 … 82.7 N, 8 W). Exactly: the equilibria on c1, c2 form a family
+  // affine in ν = c2's normal force; the window is where both cones hold. The compliant pinch force is set by
+  // its compressions (the witness's 76.6 N, below the window), and rotating about the normals' intersection
+  // (−2/3, 1/4) — the motion that slips both — keeps the gaps at first order, so the compliant model cannot
+  // raise it the way the rigid problem's indeterminate reaction does: it creeps there.
+  auto c1c2_equilibrium = [&](const FT& nu, FT* fn1, FT* ft1, FT* ft2) {
+    // unknowns fn1, ft1, ft2 with c2's normal force nu: ΣF = (0, W), moment about G = 0
+    std::vector<std::array<FT, 2>> dir = {{cs[0].nx, cs[0].ny}, {cs[0].ny, -cs[0].nx}, {cs[1].ny, -cs[1].nx}};
+    std::vector<std::size_t> at = {0, 0, 1};
+    std::vector<std::vector<FT>> A(3, std::vector<FT>(3));
+    for (int q = 0; q < 3; ++q) {
+      const ExactContact& c = cs[at[q]];
+      A[0][q] = dir[q][0];
+      A[1][q] = dir[q][1];
+      A[2][q] = (c.px - Gx) * dir[q][1] - (c.py - Gy) * dir[q][0];
+    }
+    const ExactContact& c2 = cs[1];
+    std::vector<FT> b = {-nu * c2.nx, m * g - nu * c2.ny, -nu * ((c2.px - Gx) * c2.ny - (c2.py - Gy) * c2.nx)};
+    std::vector<FT> x;
+    REQUIRE(solve_exact(A, b, &x));
+    *fn1 = x[0];
+    *ft1 = x[1];
+    *ft2 = x[2];
+    return *fn1 >= 0 && *ft1 <= cs[0].mu * *fn1 && -*ft1 <= cs[0].mu * *fn1 && *ft2 <= cs[1].mu * nu &&
+           -*ft2 <= cs[1].mu * nu;
+  };
+  FT fn1, ft1, ft2;
+  CHECK(c1c2_equilibrium(FT(80), &fn1, &ft1, &ft2));        // inside the window: held by c1, c2 alone
+  CHECK_FALSE(c1c2_equilibrium(FT(766) / 10, &fn1, &ft1, &ft2));  // the witness's c2 force: not enough
+  CHECK_FALSE(c1c2_equilibrium(FT(85), &fn1, &ft1, &ft2));  // above it: c1 slips
+  // a positive control for the brute force: the rod between two parallel walls with friction (any CG) slides
+  // down with zero contact force, a start
+  const std::vector<ExactContact> rod = {{FT(0), FT(0), FT(1), FT(0), FT(1) / 2},
+                                         {FT(1), FT(1) / 2, FT(-1), FT(0), FT(1) / 2}};
+  CHECK(exact_starts(rod, m, I, g, FT(1) / 2, FT(1) / 4).realizable >= 1);
+}
+
+TEST_CASE("dynamic criterion: the exact brute-force start problem agrees with the library on random scenes",
+          "[tools][random][dynamic]") {
+  // validates the brute force used for scene 582 (and the library once more): same answer "some start is
+  // realizable" at random CGs of random 2–4 contact scenes, for the scene's inertia; degenerate patterns
+  // (a singular pattern system) are not decided by the brute force and their scenes are skipped, counted
+  Gen g(314159);
+  int agree = 0, with_start = 0, skipped = 0;
+  for (int sc = 0; sc < 60; ++sc) {
+    const st::Scene scene = g.scene();
+    const Point2 G(g.frac(-16, 16, 8), g.frac(-4, 12, 8));
+    std::vector<ExactContact> cs;
+    for (const st::Contact& c : scene.contacts) {
+      const double len = std::round(std::sqrt(d(c.n_W.squared_length())));
+      REQUIRE(FT(len) * FT(len) == c.n_W.squared_length());  // the generator's Pythagorean normals
+      cs.push_back({c.p_WC.x(), c.p_WC.y(), c.n_W.x() / FT(len), c.n_W.y() / FT(len), c.mu});
+    }
+    const ExactStarts e = exact_starts(cs, scene.mass, *scene.inertia, scene.gravity, G.x(), G.y());
+    if (e.degenerate > 0) {
+      ++skipped;
+      continue;
+    }
+    const bool lib = !st::realizable_starts(scene, G, st::inertia_of(scene), true).empty();
+    agree += lib == (e.realizable > 0);
+    with_start += lib;
+  }
+  WARN("brute force vs library: " << agree << " of " << 60 - skipped << " agree (" << with_start
+                                  << " with a start), " << skipped << " skipped as degenerate");
+  CHECK(agree == 60 - skipped);
+  CHECK(with_start > 0);
+  CHECK(60 - skipped - with_start > 0);
+  CHECK(skipped <= 30);
+}
