@@ -16,8 +16,11 @@
 // `inertia`), on random 2–4 contact scenes; verdicts `critical` and `none` are skipped. A `stable` verdict
 // must stay under three random kicks; a realizable start must leave when kicked along its acceleration
 // (1e-3, then 5e-2: the stick spring captures small slips where the rigid problem also has the static
-// solution; then three random kicks); a second-order `unstable` is kicked along its mode for 4 s and only
-// reported. POISE_DYNAMIC_ORACLE_TRACE=N prints scene N in detail (verdicts, modes, a 6 s trajectory). Scenes:
+// solution; then three random kicks); a second-order `unstable` is kicked along its mode for 12 s and only
+// reported. A `stable` verdict whose witness is a self-stress at friction saturation (criterion at the loop) is a
+// declared band, simulated and counted apart. Every verdict is also checked against an exact brute-force
+// acceleration-level start problem of this file's own (all status patterns, exact rationals).
+// POISE_DYNAMIC_ORACLE_TRACE=N prints scene N in detail (verdicts, modes, a 6 s trajectory). Scenes:
 // POISE_DYNAMIC_ORACLE_SCENES (default 40 in CI; the reported run uses 1000).
 #include <catch2/catch.hpp>
 
@@ -264,219 +267,6 @@ long env_scenes(long dflt) {
 }
 
 }  // namespace
-
-TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper on random scenes",
-          "[tools][random][oracle][dynamic]") {
-  Gen g(27182818);
-  std::mt19937_64 kick_rng(1618);
-  const long n_scenes = env_scenes(40);
-  long stable_stays = 0, stable_leaves = 0, stable_band = 0, unstable_leaves = 0, unstable_stays = 0,
-       unstable_band = 0, second_leaves = 0, second_stays = 0, second_band = 0, skipped = 0,
-       kinematic_unstable_dynamic_stable = 0, kinematic_mode_kicked = 0, needed_big_kick = 0, needed_random_kick = 0,
-       scenes_used = 0;
-  std::ostringstream failures;
-  int printed = 0;
-  for (long sc = 0; sc < n_scenes; ++sc) {
-    // draw until the scene has an equilibrium strip with room inside
-    st::Scene scene;
-    st::EquilibriumRegion region;
-    for (int tries = 0; tries < 200; ++tries) {
-      scene = g.scene();
-      region = st::equilibrium_region(scene);
-      if (region.kind != st::EquilibriumRegion::Kind::Empty && region.kind != st::EquilibriumRegion::Kind::Line) {
-        break;
-      }
-    }
-    if (region.kind == st::EquilibriumRegion::Kind::Empty || region.kind == st::EquilibriumRegion::Kind::Line) {
-      continue;
-    }
-    ++scenes_used;
-    // a CG strictly inside: s between the bounds (or near the contacts when unbounded), height −0.5 … 1.5
-    const FT lo = region.s_lo ? *region.s_lo : region.s_of(scene.contacts.front().p_WC) - FT(2);
-    const FT hi = region.s_hi ? *region.s_hi : lo + FT(4);
-    const FT sG = lo + (hi - lo) * g.frac(1, 19, 20);
-    const Point2 G = region.point_on_bound(sG) + Vector2(0, g.frac(-4, 12, 8));
-    st::StabilityVerdict dyn = st::stability_at(scene, region, G, st::Criterion::Dynamic);
-    if (dyn.stability != st::Stability::Stable && dyn.stability != st::Stability::Unstable) {
-      ++skipped;
-      continue;
-    }
-    Sim sim = make_sim(scene, G);
-    preload(sim, dyn.equilibrium.f_W);
-    double excursion = 0;
-    std::string how;
-    Outcome o = Outcome::Stays;
-    bool second_order = false;
-    if (dyn.stability == st::Stability::Stable) {
-      // every one of three random kicks must stay
-      for (int r = 0; r < 3 && o == Outcome::Stays; ++r) {
-        double e = 0;
-        o = simulate(sim, random_kick(kick_rng), 2.0, &e);
-        excursion = std::max(excursion, e);
-      }
-      how = "3 random kicks";
-      st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
-      if (o == Outcome::Stays && kin.stability == st::Stability::Unstable) {
-        // the kinematic criterion's lowering motion as the kick (rotation about its pole, both senses)
-        if (kin.deciding_mode && kin.modes[*kin.deciding_mode].pole_W) {
-          const Point2& O = *kin.modes[*kin.deciding_mode].pole_W;
-          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
-          for (double sg : {1.0, -1.0}) {
-            double e = 0;
-            Outcome ok = simulate(sim, kick_along(sg * V2{-r.y, r.x}, sg), 2.0, &e);
-            excursion = std::max(excursion, e);
-            o = ok == Outcome::Stays ? o : ok;
-          }
-          how += " and the kinematic lowering motion about its pole";
-          kinematic_mode_kicked += o == Outcome::Stays;
-        }
-        kinematic_unstable_dynamic_stable += o == Outcome::Stays;
-      }
-    } else {
-      std::vector<st::DynamicStart> starts = st::realizable_starts(scene, G, st::inertia_of(scene), true);
-      if (!starts.empty()) {
-        // first order: kick along the realizable start's acceleration
-        // first order: kick along the realizable start's acceleration; the stick spring captures a 1e-3 slip
-        // where the rigid problem also has the static solution (non-unique), so a 5e-2 kick is tried next
-        const auto& z = starts.front().zeta_G;
-        preload(sim, starts.front().f_W);
-        o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2])), 2.0, &excursion);
-        how = "kick 1e-3 along the realizable start";
-        if (o != Outcome::Leaves) {
-          o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2]), 5e-2), 2.0, &excursion);
-          how = "kick 5e-2 along the realizable start";
-          needed_big_kick += o == Outcome::Leaves;
-        }
-        if (o != Outcome::Leaves) {
-          // the compliant model may settle on the static solution that coexists with the start (the rigid
-          // problem is not unique there): random kicks from the start's forces
-          for (int r = 0; r < 3 && o != Outcome::Leaves; ++r) {
-            double e = 0;
-            const Outcome ok = simulate(sim, random_kick(kick_rng), 2.0, &e);
-            excursion = std::max(excursion, e);
-            o = ok == Outcome::Leaves ? ok : o;
-          }
-          how += ", then 3 random kicks";
-          needed_random_kick += o == Outcome::Leaves;
-        }
-      } else {
-        // second order: along the deciding mode (rotation about its pole, both senses), else random kicks
-        second_order = true;
-        o = Outcome::Stays;
-        std::vector<Kick> kicks;
-        if (dyn.deciding_mode && dyn.modes[*dyn.deciding_mode].pole_W) {
-          const Point2& O = *dyn.modes[*dyn.deciding_mode].pole_W;
-          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
-          kicks = {kick_along(V2{-r.y, r.x}, 1), kick_along(V2{r.y, -r.x}, -1)};
-        } else {
-          kicks = {random_kick(kick_rng), random_kick(kick_rng), random_kick(kick_rng)};
-        }
-        for (const Kick& kk : kicks) {
-          double e = 0;
-          Outcome ok = simulate(sim, kk, 4.0, &e);
-          excursion = std::max(excursion, e);
-          if (ok == Outcome::Leaves || (ok == Outcome::Band && o == Outcome::Stays)) {
-            o = ok;
-          }
-        }
-        how = "kicks along the second-order lowering mode, 4 s";
-      }
-    }
-    const bool stable = dyn.stability == st::Stability::Stable;
-    if (stable) {
-      (o == Outcome::Stays ? stable_stays : o == Outcome::Leaves ? stable_leaves : stable_band)++;
-    } else if (!second_order) {
-      (o == Outcome::Leaves ? unstable_leaves : o == Outcome::Stays ? unstable_stays : unstable_band)++;
-    } else {
-      (o == Outcome::Leaves ? second_leaves : o == Outcome::Stays ? second_stays : second_band)++;
-    }
-    const bool disagree = (stable && o == Outcome::Leaves) || (!stable && !second_order && o == Outcome::Stays);
-    if (const char* tr = std::getenv("POISE_DYNAMIC_ORACLE_TRACE"); tr && std::atol(tr) == sc) {
-      // one scene in detail: both verdicts, the modes, and a long simulation from the same kick
-      std::printf("scene %ld: dynamic %s (%s)\n", sc, st::to_string(dyn.stability).c_str(), dyn.reason.c_str());
-      st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
-      std::printf("  kinematic %s (%s)\n", st::to_string(kin.stability).c_str(), kin.reason.c_str());
-      for (const auto& m : dyn.modes) {
-        std::printf("  mode %s\n", m.name.c_str());
-      }
-      for (const auto& f : dyn.equilibrium.f_W) {
-        std::printf("  witness force (%g, %g)\n", d(f.x()), d(f.y()));
-      }
-      double e = 0;
-      simulate(sim, random_kick(kick_rng), 6.0, &e, true);
-    }
-    if (disagree && printed++ < 20) {
-      failures << "scene " << sc << " G (" << poise::geom::to_rational_string(G.x()) << ", "
-               << poise::geom::to_rational_string(G.y()) << ") I_G " << poise::geom::to_rational_string(*scene.inertia)
-               << ": dynamic " << st::to_string(dyn.stability) << " (" << dyn.reason << "), " << how << ", excursion "
-               << excursion << "; contacts:";
-      for (const auto& c : scene.contacts) {
-        failures << " [C=(" << poise::geom::to_rational_string(c.p_WC.x()) << ","
-                 << poise::geom::to_rational_string(c.p_WC.y()) << ") n=(" << poise::geom::to_rational_string(c.n_W.x())
-                 << "," << poise::geom::to_rational_string(c.n_W.y()) << ") mu=" << poise::geom::to_rational_string(c.mu)
-                 << " body=" << (c.body.is_corner() ? "corner" : c.body.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.body.rho))
-                 << " ground="
-                 << (c.ground.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.ground.rho)) << "]";
-      }
-      failures << "\n";
-    }
-  }
-  std::ostringstream counts;
-  counts << n_scenes << " random scenes (" << scenes_used << " with an equilibrium strip), one CG each: dynamic "
-         << "stable & stays " << stable_stays << ", stable & leaves " << stable_leaves << ", stable in band "
-         << stable_band << "; unstable (realizable start) & leaves " << unstable_leaves << ", & stays "
-         << unstable_stays << ", in band " << unstable_band << " (" << needed_big_kick
-         << " of the leaving ones only with the 5e-2 kick, " << needed_random_kick
-         << " only with random kicks); unstable at second order & leaves "
-         << second_leaves << ", & stays " << second_stays << ", in band " << second_band
-         << "; critical/none skipped " << skipped << "; kinematically unstable but dynamically stable and staying "
-         << kinematic_unstable_dynamic_stable << " (" << kinematic_mode_kicked
-         << " of them also kicked along the kinematic lowering motion)"
-         << " (band: excursion 5e-3 … 5e-2 m; 2 s, 4 s at second order)";
-  WARN(counts.str());
-  INFO(failures.str());
-  // The reported 1000-scene run (README) has one disagreement: 1 of 800 `stable` verdicts leaves (scene 582:
-  // a CG 4 m beside its contacts, forces 8.5 W with c2 at 99.4 % of its cone; the compliant load sharing
-  // creeps, see README); every realizable start leaves (173, 9 in the band; scene 481 only under random kicks,
-  // the rigid problem there also having the static solution). The bounds allow that rate with a margin, so a
-  // regression of either side fails; second-order verdicts (the thesis' test kept for first-order neutral
-  // motions) are reported only.
-  const long stable_all = stable_stays + stable_leaves + stable_band;
-  const long start_all = unstable_leaves + unstable_stays + unstable_band;
-  CHECK(stable_leaves * 100 <= stable_all);
-  CHECK(unstable_stays * 50 <= start_all);
-  CHECK(stable_stays + unstable_leaves >= n_scenes / 4);
-}
-
-
-TEST_CASE("dynamic criterion: the examples/ladder scenes (file reading, inertia, both criteria)", "[tools][dynamic]") {
-  auto read = [](const char* name) {
-    return poise::io::read_scene_file(std::string(POISE_SOURCE_DIR) + "/examples/ladder/" + name).scene;
-  };
-  auto verdict = [](const st::Scene& s, st::Criterion c) {
-    return st::stability_at(s, st::equilibrium_region(s), *s.p_WG, c).stability;
-  };
-  // the ladder (tests/stability/dynamic_realizability.cpp derives both): unstable by the rock on the top,
-  // stable dynamically
-  st::Scene ladder = read("ladder.json");
-  CHECK_FALSE(ladder.inertia.has_value());
-  CHECK(verdict(ladder, st::Criterion::Kinematic) == st::Stability::Unstable);
-  CHECK(verdict(ladder, st::Criterion::Dynamic) == st::Stability::Stable);
-  // the rod between walls: the free slide, under both
-  st::Scene rod = read("rod_between_walls.json");
-  CHECK(verdict(rod, st::Criterion::Kinematic) == st::Stability::Unstable);
-  CHECK(verdict(rod, st::Criterion::Dynamic) == st::Stability::Unstable);
-  // the box on the incline carries its inertia 1/6 kg m² (a unit square about its centre)
-  st::Scene box = read("box_on_incline.json");
-  REQUIRE(box.inertia.has_value());
-  CHECK(*box.inertia == FT(1) / FT(6));
-  CHECK(st::stability_at(box, st::equilibrium_region(box), *box.p_WG, st::Criterion::Dynamic).inertia_basis ==
-        "the scene's inertia I_G = 1/6 kg m^2");
-  CHECK(verdict(box, st::Criterion::Dynamic) == st::Stability::Stable);
-  // the pinched blocks: parallel fingers let it slide out; the converging ones hold it
-  CHECK(verdict(read("pinched_parallel.json"), st::Criterion::Dynamic) == st::Stability::Unstable);
-  CHECK(verdict(read("pinched_converging.json"), st::Criterion::Dynamic) == st::Stability::Stable);
-}
 
 namespace {
 
@@ -729,7 +519,297 @@ ExactStarts exact_starts(const std::vector<ExactContact>& cs, const FT& m, const
   return out;
 }
 
+// the scene's contacts for the brute force (the generator's normals have integer lengths)
+std::vector<ExactContact> exact_contacts(const st::Scene& scene) {
+  std::vector<ExactContact> cs;
+  for (const st::Contact& c : scene.contacts) {
+    const double len = std::round(std::sqrt(d(c.n_W.squared_length())));
+    REQUIRE(FT(len) * FT(len) == c.n_W.squared_length());
+    cs.push_back({c.p_WC.x(), c.p_WC.y(), c.n_W.x() / FT(len), c.n_W.y() / FT(len), c.mu});
+  }
+  return cs;
+}
+
 }  // namespace
+
+TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper on random scenes",
+          "[tools][random][oracle][dynamic]") {
+  Gen g(27182818);
+  std::mt19937_64 kick_rng(1618);
+  const long n_scenes = env_scenes(40);
+  long stable_stays = 0, stable_leaves = 0, stable_band = 0, unstable_leaves = 0, unstable_stays = 0,
+       unstable_band = 0, second_leaves = 0, second_stays = 0, second_band = 0, skipped = 0,
+       kinematic_unstable_dynamic_stable = 0, kinematic_mode_kicked = 0, needed_big_kick = 0, needed_random_kick = 0,
+       scenes_used = 0, saturated_stays = 0, saturated_leaves = 0, saturated_band = 0, exact_agree = 0,
+       exact_disagree = 0, exact_degenerate = 0;
+  std::ostringstream second_order_log;
+  std::ostringstream failures;
+  int printed = 0;
+  for (long sc = 0; sc < n_scenes; ++sc) {
+    // draw until the scene has an equilibrium strip with room inside
+    st::Scene scene;
+    st::EquilibriumRegion region;
+    for (int tries = 0; tries < 200; ++tries) {
+      scene = g.scene();
+      region = st::equilibrium_region(scene);
+      if (region.kind != st::EquilibriumRegion::Kind::Empty && region.kind != st::EquilibriumRegion::Kind::Line) {
+        break;
+      }
+    }
+    if (region.kind == st::EquilibriumRegion::Kind::Empty || region.kind == st::EquilibriumRegion::Kind::Line) {
+      continue;
+    }
+    ++scenes_used;
+    // a CG strictly inside: s between the bounds (or near the contacts when unbounded), height −0.5 … 1.5
+    const FT lo = region.s_lo ? *region.s_lo : region.s_of(scene.contacts.front().p_WC) - FT(2);
+    const FT hi = region.s_hi ? *region.s_hi : lo + FT(4);
+    const FT sG = lo + (hi - lo) * g.frac(1, 19, 20);
+    const Point2 G = region.point_on_bound(sG) + Vector2(0, g.frac(-4, 12, 8));
+    st::StabilityVerdict dyn = st::stability_at(scene, region, G, st::Criterion::Dynamic);
+    if (dyn.stability != st::Stability::Stable && dyn.stability != st::Stability::Unstable) {
+      ++skipped;
+      continue;
+    }
+    Sim sim = make_sim(scene, G);
+    preload(sim, dyn.equilibrium.f_W);
+    // the exact brute-force start problem (independent of the library): a start iff not `stable`, except at
+    // second order (no first-order start there either)
+    const ExactStarts ex = exact_starts(exact_contacts(scene), scene.mass, *scene.inertia, scene.gravity, G.x(), G.y());
+    bool exact_says_start = ex.realizable > 0;
+    if (ex.degenerate > 0 && !exact_says_start) {
+      ++exact_degenerate;
+    }
+    // Declared band of `stable` verdicts (the compliant model cannot judge them): the witness the simulation
+    // starts from holds a self-stress at friction saturation — a contact pressed harder than the weight W
+    // whose friction slack μ f_n − |f_t| is below the peak force of a kick on a contact, c Δv (c the contact
+    // damping, Δv the largest contact-point speed of a random kick, √3·1e-3·max(1, r) m/s). A rigid contact's
+    // indeterminate internal force takes whatever value holds the body; the compliant one's is fixed by its
+    // compressions, and motions that keep the gaps at first order cannot raise it, so the body creeps
+    // (scene 582, decided exactly in its own test). Those verdicts are judged by the exact brute force only.
+    bool saturated = false;
+    if (dyn.stability == st::Stability::Stable) {
+      const double W = sim.m * sim.g, c_damp = 2 * std::sqrt(W / 1e-4 * sim.m);
+      double r = 0;
+      for (const SimContact& k : sim.contacts) {
+        r = std::max(r, norm(k.C0 - sim.G0));
+      }
+      const double dv = std::sqrt(3.0) * 1e-3 * std::max(1.0, r);
+      for (const SimContact& k : sim.contacts) {
+        saturated = saturated ||
+                    (k.mu > 0 && k.preload_n > W && k.mu * k.preload_n - std::abs(k.preload_t) < c_damp * dv);
+      }
+    }
+    double excursion = 0;
+    std::string how;
+    Outcome o = Outcome::Stays;
+    bool second_order = false;
+    if (dyn.stability == st::Stability::Stable) {
+      // every one of three random kicks must stay
+      for (int r = 0; r < 3 && o == Outcome::Stays; ++r) {
+        double e = 0;
+        o = simulate(sim, random_kick(kick_rng), 2.0, &e);
+        excursion = std::max(excursion, e);
+      }
+      how = "3 random kicks";
+      st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
+      if (o == Outcome::Stays && kin.stability == st::Stability::Unstable) {
+        // the kinematic criterion's lowering motion as the kick (rotation about its pole, both senses)
+        if (kin.deciding_mode && kin.modes[*kin.deciding_mode].pole_W) {
+          const Point2& O = *kin.modes[*kin.deciding_mode].pole_W;
+          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
+          for (double sg : {1.0, -1.0}) {
+            double e = 0;
+            Outcome ok = simulate(sim, kick_along(sg * V2{-r.y, r.x}, sg), 2.0, &e);
+            excursion = std::max(excursion, e);
+            o = ok == Outcome::Stays ? o : ok;
+          }
+          how += " and the kinematic lowering motion about its pole";
+          kinematic_mode_kicked += o == Outcome::Stays;
+        }
+        kinematic_unstable_dynamic_stable += o == Outcome::Stays;
+      }
+    } else {
+      std::vector<st::DynamicStart> starts = st::realizable_starts(scene, G, st::inertia_of(scene), true);
+      if (!starts.empty()) {
+        // first order: kick along the realizable start's acceleration
+        // first order: kick along the realizable start's acceleration; the stick spring captures a 1e-3 slip
+        // where the rigid problem also has the static solution (non-unique), so a 5e-2 kick is tried next
+        const auto& z = starts.front().zeta_G;
+        preload(sim, starts.front().f_W);
+        o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2])), 2.0, &excursion);
+        how = "kick 1e-3 along the realizable start";
+        if (o != Outcome::Leaves) {
+          o = simulate(sim, kick_along({d(z[0]), d(z[1])}, d(z[2]), 5e-2), 2.0, &excursion);
+          how = "kick 5e-2 along the realizable start";
+          needed_big_kick += o == Outcome::Leaves;
+        }
+        if (o != Outcome::Leaves) {
+          // the compliant model may settle on the static solution that coexists with the start (the rigid
+          // problem is not unique there): random kicks from the start's forces
+          for (int r = 0; r < 3 && o != Outcome::Leaves; ++r) {
+            double e = 0;
+            const Outcome ok = simulate(sim, random_kick(kick_rng), 2.0, &e);
+            excursion = std::max(excursion, e);
+            o = ok == Outcome::Leaves ? ok : o;
+          }
+          how += ", then 3 random kicks";
+          needed_random_kick += o == Outcome::Leaves;
+        }
+      } else {
+        // second order: along the deciding mode (rotation about its pole, both senses), else random kicks
+        second_order = true;
+        o = Outcome::Stays;
+        std::vector<Kick> kicks;
+        if (dyn.deciding_mode && dyn.modes[*dyn.deciding_mode].pole_W) {
+          const st::MotionMode& mode = dyn.modes[*dyn.deciding_mode];
+          const Point2& O = *mode.pole_W;
+          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
+          kicks = {kick_along(V2{-r.y, r.x}, 1), kick_along(V2{r.y, -r.x}, -1)};
+          // start from an equilibrium of the contacts the mode keeps (they hold the body alone, or the verdict
+          // would not be decided at second order): a compliant contact the mode lifts, preloaded with a share of
+          // the weight, stores ½ f²/k of elastic energy (≈ 5e-4 J at f = W) that a 1e-3 kick (5e-7 J) cannot
+          // release, so from the full witness the kick only rings the springs
+          st::Scene kept = scene;
+          kept.contacts.clear();
+          for (std::size_t i : mode.persisting) {
+            kept.contacts.push_back(scene.contacts[i]);
+          }
+          const st::EquilibriumRegion kept_region = st::equilibrium_region(kept);
+          const st::EquilibriumVerdict kept_eq = st::equilibrium_at(kept, kept_region, G);
+          if (kept_eq.equilibrium) {
+            std::vector<Vector2> f(scene.contacts.size(), Vector2(0, 0));
+            for (std::size_t j = 0; j < mode.persisting.size(); ++j) {
+              f[mode.persisting[j]] = kept_eq.f_W[j];
+            }
+            preload(sim, f);
+            second_order_log << "  preloaded with the kept contacts' equilibrium\n";
+          }
+        } else {
+          kicks = {random_kick(kick_rng), random_kick(kick_rng), random_kick(kick_rng)};
+        }
+        // a second-order instability grows like sinh(λ t) from the kick (λ² the lowering curvature over the
+        // mode's inertia), slow for small λ: 12 s lets λ ≥ 0.5 /s carry a 1e-3 kick past 5e-2 m
+        for (const Kick& kk : kicks) {
+          double e = 0;
+          Outcome ok = simulate(sim, kk, 12.0, &e);
+          second_order_log << "  kick along the mode: excursion " << e << "\n";
+          excursion = std::max(excursion, e);
+          if (ok == Outcome::Leaves || (ok == Outcome::Band && o == Outcome::Stays)) {
+            o = ok;
+          }
+        }
+        how = "kicks along the second-order lowering mode, 12 s";
+      }
+    }
+    const bool stable = dyn.stability == st::Stability::Stable;
+    if (ex.degenerate == 0 || exact_says_start) {
+      (exact_says_start == (!stable && !second_order) ? exact_agree : exact_disagree)++;
+    }
+    if (second_order) {
+      second_order_log << "scene " << sc << " (" << dyn.reason << "): excursion " << excursion << "\n";
+    }
+    if (stable && saturated) {
+      (o == Outcome::Stays ? saturated_stays : o == Outcome::Leaves ? saturated_leaves : saturated_band)++;
+    } else if (stable) {
+      (o == Outcome::Stays ? stable_stays : o == Outcome::Leaves ? stable_leaves : stable_band)++;
+    } else if (!second_order) {
+      (o == Outcome::Leaves ? unstable_leaves : o == Outcome::Stays ? unstable_stays : unstable_band)++;
+    } else {
+      (o == Outcome::Leaves ? second_leaves : o == Outcome::Stays ? second_stays : second_band)++;
+    }
+    const bool disagree = (stable && !saturated && o == Outcome::Leaves) || (!stable && !second_order && o == Outcome::Stays);
+    if (const char* tr = std::getenv("POISE_DYNAMIC_ORACLE_TRACE"); tr && std::atol(tr) == sc) {
+      // one scene in detail: both verdicts, the modes, and a long simulation from the same kick
+      std::printf("scene %ld: dynamic %s (%s)\n", sc, st::to_string(dyn.stability).c_str(), dyn.reason.c_str());
+      st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
+      std::printf("  kinematic %s (%s)\n", st::to_string(kin.stability).c_str(), kin.reason.c_str());
+      for (const auto& m : dyn.modes) {
+        std::printf("  mode %s\n", m.name.c_str());
+      }
+      for (const auto& f : dyn.equilibrium.f_W) {
+        std::printf("  witness force (%g, %g)\n", d(f.x()), d(f.y()));
+      }
+      double e = 0;
+      simulate(sim, random_kick(kick_rng), 6.0, &e, true);
+    }
+    if (disagree && printed++ < 20) {
+      failures << "scene " << sc << " G (" << poise::geom::to_rational_string(G.x()) << ", "
+               << poise::geom::to_rational_string(G.y()) << ") I_G " << poise::geom::to_rational_string(*scene.inertia)
+               << ": dynamic " << st::to_string(dyn.stability) << " (" << dyn.reason << "), " << how << ", excursion "
+               << excursion << "; contacts:";
+      for (const auto& c : scene.contacts) {
+        failures << " [C=(" << poise::geom::to_rational_string(c.p_WC.x()) << ","
+                 << poise::geom::to_rational_string(c.p_WC.y()) << ") n=(" << poise::geom::to_rational_string(c.n_W.x())
+                 << "," << poise::geom::to_rational_string(c.n_W.y()) << ") mu=" << poise::geom::to_rational_string(c.mu)
+                 << " body=" << (c.body.is_corner() ? "corner" : c.body.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.body.rho))
+                 << " ground="
+                 << (c.ground.is_line() ? "line" : "arc " + poise::geom::to_rational_string(c.ground.rho)) << "]";
+      }
+      failures << "\n";
+    }
+  }
+  std::ostringstream counts;
+  counts << n_scenes << " random scenes (" << scenes_used << " with an equilibrium strip), one CG each: dynamic "
+         << "stable & stays " << stable_stays << ", stable & leaves " << stable_leaves << ", stable in band "
+         << stable_band << "; unstable (realizable start) & leaves " << unstable_leaves << ", & stays "
+         << unstable_stays << ", in band " << unstable_band << " (" << needed_big_kick
+         << " of the leaving ones only with the 5e-2 kick, " << needed_random_kick
+         << " only with random kicks); unstable at second order & leaves "
+         << second_leaves << ", & stays " << second_stays << ", in band " << second_band
+         << "; critical/none skipped " << skipped << "; kinematically unstable but dynamically stable and staying "
+         << kinematic_unstable_dynamic_stable << " (" << kinematic_mode_kicked
+         << " of them also kicked along the kinematic lowering motion); stable with a self-stressed witness at "
+         << "friction saturation (declared band, judged by the exact brute force) stays " << saturated_stays
+         << ", leaves " << saturated_leaves << ", in band " << saturated_band << "; exact brute-force start problem "
+         << "agrees " << exact_agree << ", disagrees " << exact_disagree << ", degenerate (undecided) "
+         << exact_degenerate
+         << " (band: excursion 5e-3 … 5e-2 m; 2 s, 4 s at second order)";
+  WARN(counts.str());
+  INFO(failures.str());
+  WARN("second-order verdicts:\n" << second_order_log.str());
+  // The reported 1000-scene run (README) has one disagreement: 1 of 800 `stable` verdicts leaves (scene 582:
+  // a CG 4 m beside its contacts, forces 8.5 W with c2 at 99.4 % of its cone; the compliant load sharing
+  // creeps, see README); every realizable start leaves (173, 9 in the band; scene 481 only under random kicks,
+  // the rigid problem there also having the static solution). The bounds allow that rate with a margin, so a
+  // regression of either side fails; second-order verdicts (the thesis' test kept for first-order neutral
+  // motions) are reported only.
+  const long stable_all = stable_stays + stable_leaves + stable_band;
+  const long start_all = unstable_leaves + unstable_stays + unstable_band;
+  CHECK(stable_leaves * 100 <= stable_all);
+  CHECK(unstable_stays * 50 <= start_all);
+  CHECK(stable_stays + unstable_leaves >= n_scenes / 4);
+  CHECK(exact_disagree == 0);
+}
+
+
+TEST_CASE("dynamic criterion: the examples/ladder scenes (file reading, inertia, both criteria)", "[tools][dynamic]") {
+  auto read = [](const char* name) {
+    return poise::io::read_scene_file(std::string(POISE_SOURCE_DIR) + "/examples/ladder/" + name).scene;
+  };
+  auto verdict = [](const st::Scene& s, st::Criterion c) {
+    return st::stability_at(s, st::equilibrium_region(s), *s.p_WG, c).stability;
+  };
+  // the ladder (tests/stability/dynamic_realizability.cpp derives both): unstable by the rock on the top,
+  // stable dynamically
+  st::Scene ladder = read("ladder.json");
+  CHECK_FALSE(ladder.inertia.has_value());
+  CHECK(verdict(ladder, st::Criterion::Kinematic) == st::Stability::Unstable);
+  CHECK(verdict(ladder, st::Criterion::Dynamic) == st::Stability::Stable);
+  // the rod between walls: the free slide, under both
+  st::Scene rod = read("rod_between_walls.json");
+  CHECK(verdict(rod, st::Criterion::Kinematic) == st::Stability::Unstable);
+  CHECK(verdict(rod, st::Criterion::Dynamic) == st::Stability::Unstable);
+  // the box on the incline carries its inertia 1/6 kg m² (a unit square about its centre)
+  st::Scene box = read("box_on_incline.json");
+  REQUIRE(box.inertia.has_value());
+  CHECK(*box.inertia == FT(1) / FT(6));
+  CHECK(st::stability_at(box, st::equilibrium_region(box), *box.p_WG, st::Criterion::Dynamic).inertia_basis ==
+        "the scene's inertia I_G = 1/6 kg m^2");
+  CHECK(verdict(box, st::Criterion::Dynamic) == st::Stability::Stable);
+  // the pinched blocks: parallel fingers let it slide out; the converging ones hold it
+  CHECK(verdict(read("pinched_parallel.json"), st::Criterion::Dynamic) == st::Stability::Unstable);
+  CHECK(verdict(read("pinched_converging.json"), st::Criterion::Dynamic) == st::Stability::Stable);
+}
 
 TEST_CASE("dynamic criterion: oracle scene 582 (a self-stressed pinch at friction saturation) decided exactly",
           "[tools][dynamic]") {
@@ -818,12 +898,7 @@ TEST_CASE("dynamic criterion: the exact brute-force start problem agrees with th
   for (int sc = 0; sc < 60; ++sc) {
     const st::Scene scene = g.scene();
     const Point2 G(g.frac(-16, 16, 8), g.frac(-4, 12, 8));
-    std::vector<ExactContact> cs;
-    for (const st::Contact& c : scene.contacts) {
-      const double len = std::round(std::sqrt(d(c.n_W.squared_length())));
-      REQUIRE(FT(len) * FT(len) == c.n_W.squared_length());  // the generator's Pythagorean normals
-      cs.push_back({c.p_WC.x(), c.p_WC.y(), c.n_W.x() / FT(len), c.n_W.y() / FT(len), c.mu});
-    }
+    const std::vector<ExactContact> cs = exact_contacts(scene);
     const ExactStarts e = exact_starts(cs, scene.mass, *scene.inertia, scene.gravity, G.x(), G.y());
     if (e.degenerate > 0) {
       ++skipped;
