@@ -261,6 +261,59 @@ struct Gen {
   }
 };
 
+// A first-order neutral mode probed the way a second-order verdict is checked: from an equilibrium of the
+// contacts the mode keeps (they hold the body alone, or the verdict would not be decided at second order — a
+// compliant contact the mode lifts, preloaded with a share of the weight, stores ½ f²/k of elastic energy,
+// ≈ 5e-4 J at f = W, that a 1e-3 kick, 5e-7 J, cannot release: from the full witness the kick only rings the
+// springs), kicked along the mode in both senses for 12 s: a second-order instability grows like sinh(λ t)
+// (λ² the lowering curvature over the mode's inertia), slow for small λ, and 12 s lets λ ≥ 0.5 /s carry a 1e-3
+// kick past 5e-2 m. The worst outcome of the two senses; Band when the mode cannot be probed.
+Outcome probe_mode(const st::Scene& scene, const Point2& G, const st::MotionMode& mode, Sim sim, double* excursion,
+                   std::ostringstream* log) {
+  std::array<Kick, 2> kicks;
+  if (mode.pole_W) {
+    const Point2& O = *mode.pole_W;
+    V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
+    kicks = {{kick_along(V2{-r.y, r.x}, 1), kick_along(V2{r.y, -r.x}, -1)}};
+  } else if (!mode.persisting.empty()) {
+    // a translation (pole at infinity): along the kept contacts' common tangent
+    const Vector2& n = scene.contacts[mode.persisting.front()].n_W;
+    kicks = {{kick_along(V2{d(n.y()), -d(n.x())}, 0), kick_along(V2{-d(n.y()), d(n.x())}, 0)}};
+  } else {
+    return Outcome::Band;
+  }
+  st::Scene kept = scene;
+  kept.contacts.clear();
+  for (std::size_t i : mode.persisting) {
+    kept.contacts.push_back(scene.contacts[i]);
+  }
+  const st::EquilibriumRegion kept_region = st::equilibrium_region(kept);
+  if (kept_region.kind == st::EquilibriumRegion::Kind::Empty) {
+    return Outcome::Band;
+  }
+  const st::EquilibriumVerdict kept_eq = st::equilibrium_at(kept, kept_region, G);
+  if (!kept_eq.equilibrium) {
+    return Outcome::Band;
+  }
+  std::vector<Vector2> f(scene.contacts.size(), Vector2(0, 0));
+  for (std::size_t j = 0; j < mode.persisting.size(); ++j) {
+    f[mode.persisting[j]] = kept_eq.f_W[j];
+  }
+  preload(sim, f);
+  Outcome o = Outcome::Stays;
+  *excursion = 0;
+  for (const Kick& kk : kicks) {
+    double e = 0;
+    const Outcome ok = simulate(sim, kk, 12.0, &e);
+    *log << "  " << mode.name << ": kick along it, excursion " << e << "\n";
+    *excursion = std::max(*excursion, e);
+    if (ok == Outcome::Leaves || (ok == Outcome::Band && o == Outcome::Stays)) {
+      o = ok;
+    }
+  }
+  return o;
+}
+
 long env_scenes(long dflt) {
   const char* e = std::getenv("POISE_DYNAMIC_ORACLE_SCENES");
   return e ? std::max(1L, std::atol(e)) : dflt;
@@ -541,7 +594,8 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
        unstable_band = 0, second_leaves = 0, second_stays = 0, second_band = 0, skipped = 0,
        kinematic_unstable_dynamic_stable = 0, kinematic_mode_kicked = 0, needed_big_kick = 0, needed_random_kick = 0,
        scenes_used = 0, saturated_stays = 0, saturated_leaves = 0, saturated_band = 0, exact_agree = 0,
-       exact_disagree = 0, exact_degenerate = 0;
+       exact_disagree = 0, exact_degenerate = 0, control_probed = 0, control_stays = 0, control_leaves = 0,
+       control_band = 0;
   std::ostringstream second_order_log;
   std::ostringstream failures;
   int printed = 0;
@@ -611,6 +665,18 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
         excursion = std::max(excursion, e);
       }
       how = "3 random kicks";
+      if (dyn.reason.find("second order") != std::string::npos && !saturated && control_probed < 60) {
+        // control of the second-order protocol: the neutral modes of a `stable` verdict, probed the same way
+        std::ostringstream ignore;
+        for (std::size_t mi = 0; mi < dyn.modes.size() && mi < 2; ++mi) {
+          double e = 0;
+          const Outcome oc = probe_mode(scene, G, dyn.modes[mi], sim, &e, &ignore);
+          if (oc != Outcome::Band || e > 0) {
+            ++control_probed;
+            (oc == Outcome::Stays ? control_stays : oc == Outcome::Leaves ? control_leaves : control_band)++;
+          }
+        }
+      }
       st::StabilityVerdict kin = st::stability_at(scene, region, G, st::Criterion::Kinematic);
       if (o == Outcome::Stays && kin.stability == st::Stability::Unstable) {
         // the kinematic criterion's lowering motion as the kick (rotation about its pole, both senses)
@@ -659,45 +725,10 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
         // second order: along the deciding mode (rotation about its pole, both senses), else random kicks
         second_order = true;
         o = Outcome::Stays;
-        std::vector<Kick> kicks;
-        if (dyn.deciding_mode && dyn.modes[*dyn.deciding_mode].pole_W) {
-          const st::MotionMode& mode = dyn.modes[*dyn.deciding_mode];
-          const Point2& O = *mode.pole_W;
-          V2 r{d(G.x() - O.x()), d(G.y() - O.y())};
-          kicks = {kick_along(V2{-r.y, r.x}, 1), kick_along(V2{r.y, -r.x}, -1)};
-          // start from an equilibrium of the contacts the mode keeps (they hold the body alone, or the verdict
-          // would not be decided at second order): a compliant contact the mode lifts, preloaded with a share of
-          // the weight, stores ½ f²/k of elastic energy (≈ 5e-4 J at f = W) that a 1e-3 kick (5e-7 J) cannot
-          // release, so from the full witness the kick only rings the springs
-          st::Scene kept = scene;
-          kept.contacts.clear();
-          for (std::size_t i : mode.persisting) {
-            kept.contacts.push_back(scene.contacts[i]);
-          }
-          const st::EquilibriumRegion kept_region = st::equilibrium_region(kept);
-          const st::EquilibriumVerdict kept_eq = st::equilibrium_at(kept, kept_region, G);
-          if (kept_eq.equilibrium) {
-            std::vector<Vector2> f(scene.contacts.size(), Vector2(0, 0));
-            for (std::size_t j = 0; j < mode.persisting.size(); ++j) {
-              f[mode.persisting[j]] = kept_eq.f_W[j];
-            }
-            preload(sim, f);
-            second_order_log << "  preloaded with the kept contacts' equilibrium\n";
-          }
-        } else {
-          kicks = {random_kick(kick_rng), random_kick(kick_rng), random_kick(kick_rng)};
-        }
-        // a second-order instability grows like sinh(λ t) from the kick (λ² the lowering curvature over the
-        // mode's inertia), slow for small λ: 12 s lets λ ≥ 0.5 /s carry a 1e-3 kick past 5e-2 m
-        for (const Kick& kk : kicks) {
-          double e = 0;
-          Outcome ok = simulate(sim, kk, 12.0, &e);
-          second_order_log << "  kick along the mode: excursion " << e << "\n";
-          excursion = std::max(excursion, e);
-          if (ok == Outcome::Leaves || (ok == Outcome::Band && o == Outcome::Stays)) {
-            o = ok;
-          }
-        }
+        double e = 0;
+        o = dyn.deciding_mode ? probe_mode(scene, G, dyn.modes[*dyn.deciding_mode], sim, &e, &second_order_log)
+                              : Outcome::Band;
+        excursion = e;
         how = "kicks along the second-order lowering mode, 12 s";
       }
     }
@@ -762,8 +793,10 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
          << "friction saturation (declared band, judged by the exact brute force) stays " << saturated_stays
          << ", leaves " << saturated_leaves << ", in band " << saturated_band << "; exact brute-force start problem "
          << "agrees " << exact_agree << ", disagrees " << exact_disagree << ", degenerate (undecided) "
-         << exact_degenerate
-         << " (band: excursion 5e-3 … 5e-2 m; 2 s, 4 s at second order)";
+         << exact_degenerate << "; control of the second-order protocol on the neutral modes of `stable` verdicts "
+         << "decided at second order: stays " << control_stays << ", leaves " << control_leaves << ", in band "
+         << control_band
+         << " (band: excursion 5e-3 … 5e-2 m; 2 s, 12 s at second order)";
   WARN(counts.str());
   INFO(failures.str());
   WARN("second-order verdicts:\n" << second_order_log.str());
