@@ -800,12 +800,10 @@ TEST_CASE("dynamic criterion: agrees with an independent compliant time-stepper 
   WARN(counts.str());
   INFO(failures.str());
   WARN("second-order verdicts:\n" << second_order_log.str());
-  // The reported 1000-scene run (README) has one disagreement: 1 of 800 `stable` verdicts leaves (scene 582:
-  // a CG 4 m beside its contacts, forces 8.5 W with c2 at 99.4 % of its cone; the compliant load sharing
-  // creeps, see README); every realizable start leaves (173, 9 in the band; scene 481 only under random kicks,
-  // the rigid problem there also having the static solution). The bounds allow that rate with a margin, so a
-  // regression of either side fails; second-order verdicts (the thesis' test kept for first-order neutral
-  // motions) are reported only.
+  // The reported 1000-scene run (README): no `stable` verdict outside the declared band leaves (701 stay; scene
+  // 582, inside the band, creeps and is decided exactly in its own test); every realizable start leaves (173, 9
+  // in the band); the 4 second-order verdicts leave; the brute force never disagrees. The bounds allow a margin,
+  // so a regression of either side fails; second-order verdicts are reported only.
   const long stable_all = stable_stays + stable_leaves + stable_band;
   const long start_all = unstable_leaves + unstable_stays + unstable_band;
   CHECK(stable_leaves * 100 <= stable_all);
