@@ -47,7 +47,7 @@ void BM_CandidateStarts(benchmark::State& state) {
   }
   state.counters["candidates"] = static_cast<double>(n);
 }
-BENCHMARK(BM_CandidateStarts)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CandidateStarts)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMillisecond);
 
 void BM_DynamicVerdict(benchmark::State& state) {
   const st::Scene s = valley(state.range(0));
@@ -56,7 +56,7 @@ void BM_DynamicVerdict(benchmark::State& state) {
     benchmark::DoNotOptimize(st::stability_at(s, R, kG, st::Criterion::Dynamic).stability);
   }
 }
-BENCHMARK(BM_DynamicVerdict)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DynamicVerdict)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMillisecond);
 
 void BM_KinematicVerdict(benchmark::State& state) {
   const st::Scene s = valley(state.range(0));
@@ -65,7 +65,7 @@ void BM_KinematicVerdict(benchmark::State& state) {
     benchmark::DoNotOptimize(st::stability_at(s, R, kG, st::Criterion::Kinematic).stability);
   }
 }
-BENCHMARK(BM_KinematicVerdict)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinematicVerdict)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -155,6 +155,9 @@ PY
 contacts_scene "$tmp/c100000.json" 100000
 expect 2 "scene with 100000 contacts" -- "$poise" check "$tmp/c100000.json" --cg 0,1
 expect_err "^poise: error: $tmp/c100000.json: contacts: expected at most 1024 contacts, found 100000" "contact limit message"
+contacts_scene "$tmp/c65.json" 65
+expect 2 "dynamic criterion with 65 contacts" -- "$poise" check "$tmp/c65.json" --cg 1,1 --criterion dynamic
+expect_err "dynamic criterion: at most 64 contacts, got 65" "dynamic contact limit message"
 contacts_scene "$tmp/c4097.json" 4097
 expect 2 "scene with 4097 contacts" -- "$poise" region "$tmp/c4097.json"
 expect_err "found 4097" "4097 contacts message"

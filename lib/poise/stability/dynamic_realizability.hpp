@@ -113,8 +113,10 @@ inline std::size_t max_candidate_starts(std::size_t n, std::size_t f) {
 std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
                                             bool first_only = false);
 
-/// Largest number of contacts the dynamic criterion accepts (the candidates grow as 8n²).
-inline constexpr std::size_t max_dynamic_contacts = 1024;
+/// Largest number of contacts the dynamic criterion accepts. The candidates grow as 8n², and the verdict's
+/// exact LPs (one strict row per separating contact) make it grow as about k^3.7: 5.5 s at k = 64 on a 2-core
+/// Xeon (bench/stability/RESULTS.md), hours at 1024, so the limit keeps one verdict within seconds.
+inline constexpr std::size_t max_dynamic_contacts = 64;
 
 /// Largest scene for which the default (kinematic) `check` also runs the dynamic verdict for its one-line hint:
 /// the dynamic verdict costs exact LPs per candidate (bench/stability/RESULTS.md), the hint must stay cheap.
