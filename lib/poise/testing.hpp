@@ -95,7 +95,8 @@ namespace testing_detail {
 inline std::string scene_key(const stability::Scene& s) {
   auto q = [](const geom::FT& x) { return geom::to_rational_string(x); };
   auto curve = [&](const stability::Curve& c) {
-    return std::to_string(static_cast<int>(c.shape)) + ":" + q(c.rho) + ":" + (c.sigma ? q(*c.sigma) : "-");
+    return std::to_string(static_cast<int>(c.shape)) + ":" + q(c.rho) + ":" + (c.sigma ? q(*c.sigma) : "-") + ":" +
+           (c.sigma_root ? geom::to_exact_string(*c.sigma_root) : "-");
   };
   std::string k = q(s.mass) + "|" + q(s.gravity) + "|" + (s.inertia ? q(*s.inertia) : "-");
   for (const stability::Contact& c : s.contacts) {

@@ -67,6 +67,13 @@ inline constexpr std::size_t max_spline_points = 2000;
 /// Size of a CSV profile file (x,y rows) read by the spline builder [bytes].
 inline constexpr std::size_t max_csv_bytes = 1 << 20;
 
+/// An exact algebraic number written as text ("1/2 - 3/5*sqrt(5)", geom/algebraic_parse.hpp): its
+/// characters, its terms, and the digits of each radicand (numerator and denominator together, as the
+/// rational is printed "p/q").
+inline constexpr std::size_t max_algebraic_chars = 4096;
+inline constexpr std::size_t max_algebraic_terms = 64;
+inline constexpr std::size_t max_radicand_digits = 200;
+
 /// Push experiments (spec poise-push/1, `poise push`):
 /// simulated time of one run, and the push's start and duration [s];
 inline constexpr double max_push_sim_duration = 60.0;

@@ -223,6 +223,45 @@ Vector2 rotate(const Vector2& R, const Vector2& v) {
   return Vector2(R.x() * v.x() - R.y() * v.y(), R.y() * v.x() + R.x() * v.y());
 }
 
+// Whether an irrational curvature of radicand Q fits the one square class the exact type holds per scene
+// (geom::Root is Q(√m)); records the class when it is the first. The ground's class counts too.
+bool fits_scene_class(const FT& Q, const GroundPlacement& g, std::optional<FT>& scene_class) {
+  FT r;
+  const FT nn = g.n_W.squared_length();
+  if (g.ground.is_arc() && !g.ground.is_centred() && !geom::exact_sqrt(nn, r) && !geom::exact_sqrt(Q / nn, r)) {
+    return false;
+  }
+  if (scene_class && !geom::exact_sqrt(Q / *scene_class, r)) {
+    return false;
+  }
+  if (!scene_class) {
+    scene_class = Q;
+  }
+  return true;
+}
+
+// the placed foot frame F (rotation R, origin such that the sole point S_F, in doubles, lands on p_W), for
+// drawing: its origin as the exact value of a double
+void place_frame_double(const Vector2& R, const Point2& p_W, double sx, double sy, FootShape& f) {
+  const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
+  f.centre_W = Point2(FT(geom::to_double(p_W.x()) - (c * sx - sn * sy)),
+                      FT(geom::to_double(p_W.y()) - (sn * sx + c * sy)));
+}
+
+// the sole in W with the frame's rotation R and origin f.centre_W (closed by its chord for graph soles)
+void draw_sole(const CurveSole& sole, const Vector2& R, FootShape& f) {
+  std::vector<gc::Sample> s = sole.kind == CurveSole::Kind::Ellipse      ? gc::sample(sole.ellipse, kSamples)
+                              : sole.kind == CurveSole::Kind::Polynomial ? gc::sample(sole.polynomial, kSamples)
+                                                                         : gc::sample(sole.spline, kSamples);
+  const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
+  const double tx = geom::to_double(f.centre_W->x()), ty = geom::to_double(f.centre_W->y());
+  f.outline_W.clear();
+  for (const auto& q : s) {
+    f.outline_W.push_back({tx + c * q[0] - sn * q[1], ty + sn * q[0] + c * q[1]});
+  }
+  f.outline_closed = true;
+}
+
 // a root of f in [a, b] (double, bisection on the first sign change of 2048 intervals), or nullopt
 template <class F>
 std::optional<double> first_root(F f, double a, double b) {
@@ -541,7 +580,7 @@ CurveSole read_curve_sole(JsonChecker& j, const JsonValue& v, const std::string&
 
 
 stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string& foot_id, const std::string& path,
-                            const GroundPlacement& g, FootShape& f) {
+                            const GroundPlacement& g, FootShape& f, std::optional<FT>& scene_class) {
   const CurveSole& sole = v.sole;
   const std::string type = curve_sole_type(sole);
   // the sole in F: ellipse (CCW, left normal inward) or a graph with the foot above it; both have the
@@ -589,6 +628,20 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       Vector2 u;
       if (geom::exact_sqrt(d.squared_length(), L)) {
         u = d / L;
+      } else if (fits_scene_class(d.squared_length(), g, scene_class)) {
+        // the tangent point S = c + (a u_x, b u_y), u = d/√D (D = a²m_x² + b²m_y²), is irrational, but the
+        // contact is the terrain's point and normal, and the sole's curvature there is exact: the radius of
+        // curvature of the ellipse where its outward unit normal is m̂ is a²b²/(a²m̂_x² + b²m̂_y²)^{3/2} =
+        // a²b²|m|³/D^{3/2}, along n (|m| = |n|), so σ = ρ/|n| = a²b²q/D^{3/2} = (a²b²q/D²)·√D, q = n·n
+        const FT D = d.squared_length(), q = g.n_W.squared_length();
+        const geom::Root sigma = geom::sqrt_root(D) * (e.a * e.a * e.b * e.b * q / (D * D));
+        // the foot frame (drawing only): F rotated by R0 with S on the contact point, S in doubles
+        const double sq = std::sqrt(geom::to_double(D));
+        const double sx = geom::to_double(e.centre.x()) + geom::to_double(e.a) * geom::to_double(d.x()) / sq;
+        const double sy = geom::to_double(e.centre.y()) + geom::to_double(e.b) * geom::to_double(d.y()) / sq;
+        place_frame_double(R0, g.p_W, sx, sy, f);
+        draw_sole(sole, R0, f);
+        return stability::Curve::centred(sigma);
       } else {
         u = geom::unit_vector_from_deg(
             FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
@@ -598,8 +651,9 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
                  "a sole or normal beyond double range (give sole_t instead)");
         }
         j.note(join(path, "tangency"),
-               "foot " + foot_id + ": the exact tangent sole point is irrational; the sole touches instead at the "
-               "rational ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " +
+               "foot " + foot_id + ": the exact tangent sole point is irrational and its curvature lies in another "
+               "square class than an earlier contact's (the exact analysis works in one field Q(sqrt(m))); the sole "
+               "touches instead at the rational ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " +
                geom::to_rational_string(u.y()) + ") (ellipse angle " + decimal_deg(u) + " deg), certified within "
                "1e-14 rad of the exact tangency");
       }
@@ -680,6 +734,18 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
   bool exact = false;
   const Vector2 R = aligning_rotation(so.normal_left, g.n_W, exact);
   const Vector2 p_WF = (g.p_W - CGAL::ORIGIN) - rotate(R, so.p - CGAL::ORIGIN);
+  // the sole's centre S + λN_F lands at P + λ|N_F|/|n|·n (R N_F = (|N_F|/|n|) n): σ = λ|N_F|/|n| =
+  // (λ/q)·√(N_F²·q), q = n·n, exact whatever the rotation; the placed frame is for drawing only
+  const FT Q = so.normal_left.squared_length() * g.n_W.squared_length();
+  if (!exact && (!so.lambda || fits_scene_class(Q, g, scene_class))) {
+    // the rational rotation R within 1e-14 rad of the exact one places the drawn sole
+    f.centre_W = CGAL::ORIGIN + p_WF;
+    draw_sole(sole, R, f);
+    if (!so.lambda) {
+      return stability::Curve::line();
+    }
+    return stability::Curve::centred(geom::sqrt_root(Q) * (*so.lambda / g.n_W.squared_length()));
+  }
   if (!exact) {
     // certificate: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
     const Vector2 a = rotate(R, so.normal_left);
@@ -688,8 +754,9 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
              "a sole or normal beyond double range");
     }
-    j.note(path, "foot " + foot_id + ": the rotation aligning the sole normal with the terrain normal is irrational; "
-                 "the foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
+    j.note(path, "foot " + foot_id + ": the rotation aligning the sole normal with the terrain normal is irrational "
+                 "and the sole's exact curvature lies in another square class than an earlier contact's (the exact "
+                 "analysis works in one field Q(sqrt(m))); the foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
                  geom::to_decimal_string(p_WF.y()) + ") m rotated by the rational rotation (cos, sin) = (" +
                  geom::to_rational_string(R.x()) + ", " + geom::to_rational_string(R.y()) + ") (" + decimal_deg(R) +
                  " deg), certified within 1e-14 rad of it; the contact keeps the terrain's point and normal and the "
@@ -707,17 +774,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       body.rho = sigma * len;
     }
   }
-  // drawing: the sole in W (closed by its chord for graph soles)
-  std::vector<gc::Sample> s = type == "ellipse" ? gc::sample(e, kSamples)
-                              : type == "polynomial" ? gc::sample(poly, kSamples)
-                                                     : gc::sample(spline, kSamples);
-  const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
-  const double tx = geom::to_double(p_WF.x()), ty = geom::to_double(p_WF.y());
-  f.outline_W.clear();
-  for (const auto& q : s) {
-    f.outline_W.push_back({tx + c * q[0] - sn * q[1], ty + sn * q[0] + c * q[1]});
-  }
-  f.outline_closed = true;
+  draw_sole(sole, R, f);
   return body;
 }
 

@@ -3,7 +3,8 @@
 // profile, conic arc as a rational quadratic Bézier, ellipse, polyline with fillets) and curve soles (ellipse, polynomial, spline
 // in the foot frame F), placed on a terrain piece. The builder derives each contact's point, common normal
 // and both centres of curvature (the sides in centre form σ, Curve::centred: rational at rational
-// parameters, so the analysis stays rational even where |n| is irrational). Internal to io/: the JSON half
+// parameters, so the analysis stays rational even where |n| is irrational; algebraic where a sole is
+// rotated onto the terrain normal or touches an ellipse at its tangent point). Internal to io/: the JSON half
 // (read_*) fills the structs of stance_builder.hpp, the geometry half is called by build_stance. Fields:
 // README.md, sections "Scene builders" and "Generic curves". Frame W (x right, y up), metres.
 
@@ -56,10 +57,14 @@ GroundPlacement place_on_curve(const Diagnostics& d, const CurveTerrain& t, cons
                                const std::string& path);
 
 /// Places the curve sole of `foot` at the placement g: by its given sole point or by tangency. Sets
-/// f.outline_W, f.centre_W (foot frame origin in W) and returns the body side at the contact.
+/// f.outline_W, f.centre_W (foot frame origin in W, for drawing: a rounded rotation or doubles where the exact
+/// pose is irrational) and returns the body side at the contact: exact, with an algebraic σ
+/// (Curve::sigma_root) where the sole is rotated onto an irrational direction (σ in Q(√(N_F²·n²))) or touches
+/// at an irrational ellipse point (σ in Q(√D)). `scene_class`: a radicand of the scene's one square class so
+/// far (geom::Root holds one √m): a curvature of another class is rounded instead, with a note.
 /// \throws InputError (bad input, or a sole that interpenetrates the terrain locally).
 stability::Curve place_sole(Diagnostics& d, const FootSpec& foot, const std::string& foot_id, const std::string& path,
-                            const GroundPlacement& g, FootShape& f);
+                            const GroundPlacement& g, FootShape& f, std::optional<geom::FT>& scene_class);
 
 // ---- shared by the builders ----------------------------------------------------------------------------------
 

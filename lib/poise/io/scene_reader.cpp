@@ -12,6 +12,7 @@
 #include "poise/core/check.hpp"
 #include "poise/core/input_file.hpp"
 #include "poise/core/limits.hpp"
+#include "poise/geom/algebraic_parse.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/scene_document.hpp"
@@ -69,20 +70,7 @@ class Reader : public JsonChecker {
       fail(path, "exactly one of radius (with side), centre and kappa", "several");
     }
     if (centre) {
-      std::string cpath = join(path, "centre");
-      Point2 q = point(*centre, cpath);
-      Vector2 d = q - c.p_WC;
-      if (d == CGAL::NULL_VECTOR || !CGAL::is_zero(geom::cross(d, c.n_W))) {
-        fail(cpath, "a centre of curvature on the contact's normal line, other than the contact point",
-             "[" + geom::to_rational_string(q.x()) + ", " + geom::to_rational_string(q.y()) + "]" +
-                 (d == CGAL::NULL_VECTOR ? " (the contact point)" : " (off the normal line)"));
-      }
-      Curve cv = Curve::centred((d * c.n_W) / c.n_W.squared_length());
-      FT len;
-      if (geom::exact_sqrt(c.n_W.squared_length(), len)) {
-        cv.rho = *cv.sigma * len;
-      }
-      return cv;
+      return centre_curve(*centre, join(path, "centre"), c);
     }
     if (kappa) {
       if (v.find("side")) {
@@ -98,6 +86,53 @@ class Reader : public JsonChecker {
     bool convex = side.text == "convex";
     // scene.hpp: body convex → +r, concave → −r; ground convex → −r, concave → +r
     return Curve::arc(convex == body ? r : -r);
+  }
+
+  // one coordinate of a centre: an exact number, or an exact algebraic number "a + b*sqrt(m)" (a string in the
+  // grammar geom::to_exact_string prints); the radicands of its square roots are added to `radicands`
+  geom::Root coordinate(const JsonValue& v, const std::string& path, std::vector<FT>& radicands) const {
+    if (v.kind == Kind::String && !exact_number(v.text) && !geom::parse_exact(v.text)) {
+      std::string error;
+      std::optional<geom::ParsedRoot> r = geom::parse_root(v.text, error);
+      if (!r) {
+        fail(path, "an exact number, or an algebraic number \"a + b*sqrt(m)\" (rationals a, b; m > 0)",
+             describe_json(v) + " (" + error + ")");
+      }
+      radicands.insert(radicands.end(), r->radicands.begin(), r->radicands.end());
+      return r->value;
+    }
+    return geom::Root(number(v, path));
+  }
+
+  // the centre form: the centre of curvature C, on the normal line, gives σ = (C − P)·n/(n·n), exactly (in
+  // Q(√m) when C is written with square roots)
+  Curve centre_curve(const JsonValue& v, const std::string& path, const Contact& c) const {
+    if (v.kind != Kind::Array || v.items.size() != 2) {
+      fail(path, "[x, y]: an array of 2 numbers (exact, or \"a + b*sqrt(m)\")",
+           v.kind == Kind::Array ? "an array of " + std::to_string(v.items.size()) + " elements" : describe_json(v));
+    }
+    std::vector<FT> radicands;
+    const geom::Root x = coordinate(v.items[0], index(path, 0), radicands);
+    const geom::Root y = coordinate(v.items[1], index(path, 1), radicands);
+    const std::string shown = "[" + geom::to_exact_string(x) + ", " + geom::to_exact_string(y) + "]";
+    if (!geom::one_square_class(radicands)) {
+      fail(path, "coordinates whose square roots share one square class (sqrt(5) and sqrt(20) do, sqrt(2) and "
+                 "sqrt(3) do not)", shown);
+    }
+    const geom::Root dx = x - c.p_WC.x(), dy = y - c.p_WC.y();
+    const bool at_point = CGAL::is_zero(dx) && CGAL::is_zero(dy);
+    const geom::Root off = dx * c.n_W.y() - dy * c.n_W.x();  // (C − P) × n
+    if (at_point || !CGAL::is_zero(off)) {
+      fail(path, "a centre of curvature on the contact's normal line, other than the contact point",
+           shown + (at_point ? " (the contact point)"
+                             : " (off the normal line: (C - P) x n = " + geom::to_exact_string(off) + ", not 0)"));
+    }
+    Curve cv = Curve::centred((dx * c.n_W.x() + dy * c.n_W.y()) / c.n_W.squared_length());
+    FT len;
+    if (cv.sigma && geom::exact_sqrt(c.n_W.squared_length(), len)) {
+      cv.rho = *cv.sigma * len;
+    }
+    return cv;
   }
 
   // a signed curvature k along n (kappa_m/kappa_f): 0 is a line, else an arc with rho = 1/k
@@ -173,6 +208,13 @@ class Reader : public JsonChecker {
            "body and ground curves (kappa_m/kappa_f may replace them only when neither side is a corner)",
            std::string(c.body.is_corner() ? "body" : "ground") + " is a corner");
     }
+    try {  // the two sides' irrational σ share one square class (the exact type holds one √m)
+      Scene one;
+      one.contacts.push_back(c);
+      (void)stability::scene_root(one);
+    } catch (const poise::InvalidArgument& e) {
+      fail(path, "body and ground curvatures in one field Q(sqrt(m))", e.what());
+    }
     check_non_penetration(c, path);
     return c;
   }
@@ -207,7 +249,7 @@ class Reader : public JsonChecker {
     if (c.body.is_corner() || c.ground.is_corner()) {
       return;
     }
-    if (c.body.sigma || c.ground.sigma) {
+    if (c.body.is_centred() || c.ground.is_centred()) {
       // centre form: k = 1/(σ|n|), so sign(k_m − k_f) = sign(1/σ_m − 1/σ_f) without |n| (a radius-form side
       // on an irrational |n| has σ = ρ/|n| in Q(√(n·n)): exact there)
       using geom::Root;

@@ -26,6 +26,18 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
     return ojson{{"shape", "line"}};
   }
   FT rho = c.rho;
+  if (c.sigma_root) {
+    // an algebraic centre (the extension of scene-format.md): its exact coordinates as "a + b*sqrt(m)"; the
+    // reader gives back σ = (C − P)·n/(n·n), the same number
+    const geom::Root& sigma = *c.sigma_root;
+    const geom::Root x = sigma * k.n_W.x() + k.p_WC.x(), y = sigma * k.n_W.y() + k.p_WC.y();
+    return ojson{{"shape", "arc"},
+                 {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})},
+                 {"derived", ojson{{"sigma", geom::to_exact_string(sigma)},
+                                   {"sigma_decimal", geom::to_decimal_string(sigma)},
+                                   {"centre_decimal", ojson::array({geom::to_decimal_string(x),
+                                                                    geom::to_decimal_string(y)})}}}};
+  }
   if (c.sigma) {
     FT len;
     if (!geom::exact_sqrt(k.n_W.squared_length(), len)) {

@@ -306,7 +306,7 @@ class Builder : public Diagnostics {
       }
     };
     if (f.kind == FootShape::Kind::Sole) {
-      add(f.id, f.p_W, place_sole(*this, v, f.id, path, GroundPlacement{f.p_W, n, ground}, f));
+      add(f.id, f.p_W, place_sole(*this, v, f.id, path, GroundPlacement{f.p_W, n, ground}, f, root_m));
       check_curvature();
     } else if (f.kind == FootShape::Kind::Point) {
       add(f.id, f.p_W, Curve::corner());

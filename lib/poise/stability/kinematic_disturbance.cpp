@@ -1,5 +1,7 @@
 #include "poise/stability/kinematic_disturbance.hpp"
 
+#include <vector>
+
 #include "poise/core/check.hpp"
 
 namespace poise::stability {
@@ -20,7 +22,22 @@ FT norm_of_normal(const Contact& c) {
 }
 
 void check_arc(const Contact& c, const Curve& curve) {
-  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+  POISE_CHECK_ARG(curve.is_arc() && (curve.sigma_root || !CGAL::is_zero(curve.sigma.value_or(curve.rho))),
+                  "contact " + c.id + ": not an arc");
+}
+
+// the square classes of the irrational σ of contact c: an algebraic σ's own, a radius's on an irrational |n|
+std::vector<FT> contact_classes(const Contact& c) {
+  std::vector<FT> out;
+  for (const Curve* k : {&c.body, &c.ground}) {
+    FT len;
+    if (k->sigma_root) {
+      out.push_back(geom::root_form(k->sigma_root->root()).m);
+    } else if (k->is_arc() && !k->sigma && !geom::exact_sqrt(c.n_W.squared_length(), len)) {
+      out.push_back(geom::root_form(c.n_W.squared_length()).m);
+    }
+  }
+  return out;
 }
 
 // the curvature terms from the σ of the arc sides (statics.md §3, radius form scaled by |n| with ρ = σ|n|,
@@ -78,6 +95,7 @@ std::string to_string(GapClass g) {
 
 FT arc_sigma(const Contact& c, const Curve& curve) {
   check_arc(c, curve);
+  POISE_CHECK_ARG(!curve.sigma_root, "contact " + c.id + ": its centre of curvature is irrational (arc_sigma_root)");
   return curve.sigma ? *curve.sigma : curve.rho / norm_of_normal(c);
 }
 
@@ -87,6 +105,9 @@ geom::Root arc_sigma_root(const Contact& c, const Curve& curve) {
   if (curve.sigma) {
     return geom::Root(*curve.sigma);
   }
+  if (curve.sigma_root) {
+    return *curve.sigma_root;
+  }
   const FT q = c.n_W.squared_length();
   return geom::sqrt_root(q) * (curve.rho / q);  // ρ/√q = (ρ/q)·√q
 }
@@ -94,14 +115,13 @@ geom::Root arc_sigma_root(const Contact& c, const Curve& curve) {
 
 FT arc_rho(const Contact& c, const Curve& curve) {
   check_arc(c, curve);
+  POISE_CHECK_ARG(!curve.sigma_root, "contact " + c.id + ": its radius of curvature is irrational");
   return curve.sigma ? *curve.sigma * norm_of_normal(c) : curve.rho;
 }
 
 
 bool sigma_rational(const Contact& c) {
-  FT len;
-  const bool radius_arc = (c.body.is_arc() && !c.body.sigma) || (c.ground.is_arc() && !c.ground.sigma);
-  return !radius_arc || geom::exact_sqrt(c.n_W.squared_length(), len);
+  return contact_classes(c).empty();
 }
 
 
@@ -109,22 +129,23 @@ std::optional<FT> scene_root(const Scene& scene) {
   std::optional<FT> m;
   const Contact* first = nullptr;
   for (const Contact& k : scene.contacts) {
-    if (sigma_rational(k) || CGAL::is_zero(k.n_W.squared_length())) {
+    if (CGAL::is_zero(k.n_W.squared_length())) {
       continue;
     }
-    const FT mk = geom::root_form(k.n_W.squared_length()).m;
-    if (!m) {
-      m = mk;
-      first = &k;
-      continue;
+    for (const FT& mk : contact_classes(k)) {
+      if (!m) {
+        m = mk;
+        first = &k;
+        continue;
+      }
+      FT s;
+      POISE_CHECK_ARG(
+          geom::exact_sqrt(mk / *m, s),
+          "contacts " + first->id + " and " + k.id + ": curvatures in Q(sqrt(" + geom::to_rational_string(*m) +
+              ")) and Q(sqrt(" + geom::to_rational_string(mk) + ")) (arcs given by radius on normals of irrational "
+              "length, or irrational centres): the exact analysis works in one field Q(sqrt(m)); give one of them "
+              "by a rational centre of curvature (scene-format.md), or a normal of rational length");
     }
-    FT s;
-    POISE_CHECK_ARG(
-        geom::exact_sqrt(mk / *m, s),
-        "contacts " + first->id + " and " + k.id + ": arcs given by their radius on normals whose lengths are " +
-            "sqrt(" + geom::to_rational_string(*m) + ") and sqrt(" + geom::to_rational_string(mk) +
-            ") times rationals: the exact analysis works in one field Q(sqrt(m)); give one of them by its " +
-            "centre of curvature (scene-format.md), or a normal of rational length");
   }
   return m;
 }
@@ -194,7 +215,7 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
     g.D_scaled = (a_C * c.n_W - scaled_required_normal_acceleration(c, p, xi.omega)) / FT(2);
     sd = CGAL::sign(g.D_scaled);
   } else {
-    const FT m = geom::root_form(c.n_W.squared_length()).m;
+    const FT m = contact_classes(c).front();
     const RequiredAccelerationT<geom::Root> q = required_acceleration_root(c, m);
     const FT& N = xi.omega;
     const geom::Root D = (geom::Root(a_C * c.n_W) - (q.pp * (p * p) + q.pN * (p * N) + q.NN * (N * N))) / FT(2);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/geom/algebraic.hpp"
 #include "poise/geom/kernel.hpp"
 
 namespace poise::stability {
@@ -33,18 +34,32 @@ enum class CurveShape {
 /// |n| (and so ρ) is irrational, and the analysis only ever needs σ (kinematic_disturbance.hpp).
 /// An arc given by a rational ρ on a normal of irrational length carries the algebraic σ = (ρ/q)·√q
 /// (q = n·n): the second order decides it exactly in Q(√q) (arc_sigma_root, second_order.hpp).
+/// Any arc may also be given by an algebraic σ itself (`sigma_root`, the centre C + σ n irrational while
+/// C and n are rational): a sole rotated onto the terrain normal (σ = λ|N_F|/|n| in Q(√(N_F²·n²))), an
+/// ellipse touching at its tangent point, a centre written as "a + b*sqrt(m)" in a scene file.
 struct Curve {
   CurveShape shape = CurveShape::Line;
   FT rho = FT(0);  ///< signed radius along n [m]; meaningful for Arc only (nonzero) unless sigma is given
   std::optional<FT> sigma;  ///< centre-of-curvature form σ = ρ/|n| [m per unit of |n|]; Arc only, nonzero
+  /// the same form with an irrational σ (then sigma and rho are unset/0); Arc only, nonzero
+  std::optional<geom::Root> sigma_root;
 
-  static Curve corner() { return {CurveShape::Corner, FT(0), std::nullopt}; }
-  static Curve line() { return {CurveShape::Line, FT(0), std::nullopt}; }
+  static Curve corner() { return {CurveShape::Corner, FT(0), std::nullopt, std::nullopt}; }
+  static Curve line() { return {CurveShape::Line, FT(0), std::nullopt, std::nullopt}; }
   /// \pre rho ≠ 0
-  static Curve arc(const FT& rho_signed) { return {CurveShape::Arc, rho_signed, std::nullopt}; }
+  static Curve arc(const FT& rho_signed) { return {CurveShape::Arc, rho_signed, std::nullopt, std::nullopt}; }
   /// The arc whose centre of curvature is C + sigma·n (rho left 0: use arc_rho where a radius is needed).
   /// \pre sigma ≠ 0
-  static Curve centred(const FT& sigma_along_n) { return {CurveShape::Arc, FT(0), sigma_along_n}; }
+  static Curve centred(const FT& sigma_along_n) { return {CurveShape::Arc, FT(0), sigma_along_n, std::nullopt}; }
+  /// The same with an algebraic σ: `sigma` when it is rational, else `sigma_root`. \pre sigma ≠ 0
+  static Curve centred(const geom::Root& sigma_along_n) {
+    if (std::optional<FT> r = geom::rational_value(sigma_along_n)) {
+      return centred(*r);
+    }
+    return {CurveShape::Arc, FT(0), std::nullopt, sigma_along_n};
+  }
+  /// Whether the arc is given in centre form (σ rational or algebraic).
+  bool is_centred() const { return sigma.has_value() || sigma_root.has_value(); }
   bool is_corner() const { return shape == CurveShape::Corner; }
   bool is_line() const { return shape == CurveShape::Line; }
   bool is_arc() const { return shape == CurveShape::Arc; }

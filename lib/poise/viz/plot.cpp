@@ -28,6 +28,9 @@ double signed_radius_double(const stability::Contact& c, const stability::Curve&
   if (cv.sigma) {
     return geom::to_double(*cv.sigma) * std::sqrt(geom::to_double(c.n_W.squared_length()));
   }
+  if (cv.sigma_root) {
+    return geom::to_double(*cv.sigma_root) * std::sqrt(geom::to_double(c.n_W.squared_length()));
+  }
   return geom::to_double(cv.rho);
 }
 

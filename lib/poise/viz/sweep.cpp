@@ -6,6 +6,7 @@
 #include "poise/core/check.hpp"
 #include "poise/core/interrupt.hpp"
 #include "poise/core/parallel.hpp"
+#include "poise/geom/algebraic_parse.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/stability/analysis.hpp"
 
@@ -38,6 +39,10 @@ stability::Scene deep_copy(const stability::Scene& s) {
     for (auto* cv : {&k.body, &k.ground}) {
       if (cv->sigma) {
         cv->sigma = fresh(*cv->sigma);
+      }
+      if (cv->sigma_root) {  // rebuilt from its exact text: no lazy node shared with the original
+        std::string error;
+        cv->sigma_root = geom::parse_root(geom::to_exact_string(*cv->sigma_root), error)->value;
       }
     }
   }
