@@ -184,6 +184,33 @@ expect_err "^poise: error: $tmp/huge.json: expected a file of at most 16777216 b
 expect 2 "push spec from an endless device (read stops past the limit)" -- "$poise" push /dev/zero
 expect_err "^poise: error: /dev/zero: expected a file of at most 16777216 bytes" "push spec endless device message"
 
+# --- algebraic centres of curvature ("a + b*sqrt(m)", README "Generic curves"): malformed, negative radicand,
+# off the normal line, oversized; each an error at its JSON path, never a silently different scene
+alg_scene() {  # alg_scene FILE CENTRE_JSON
+  echo "{\"format\": \"poise-scene/1\", \"contacts\": [{\"point\": [0, 0], \"normal\": [1, 2], \"friction\": 1,
+    \"body\": {\"shape\": \"arc\", \"centre\": $2}, \"ground\": {\"shape\": \"line\"}}]}" >"$1"
+}
+alg_scene "$tmp/alg_ok.json" '["1/5*sqrt(5)", "2/5*sqrt(5)"]'
+expect 0 "algebraic centre on the normal line" -- "$poise" check "$tmp/alg_ok.json" --cg 0,1
+alg_scene "$tmp/alg_open.json" '["1/2 + sqrt(", 1]'
+expect 2 "algebraic centre: malformed sqrt(" -- "$poise" check "$tmp/alg_open.json" --cg 0,1
+expect_err "^poise: error: $tmp/alg_open.json: contacts\[0\]\.body\.centre\[0\]: expected an exact number, or an algebraic number .*found \"1/2 \+ sqrt\(\" \(malformed at character 12" \
+  "malformed sqrt( message"
+clean_err "malformed sqrt("
+alg_scene "$tmp/alg_neg.json" '["sqrt(-5)", 1]'
+expect 2 "algebraic centre: negative radicand" -- "$poise" check "$tmp/alg_neg.json" --cg 0,1
+expect_err "^poise: error: $tmp/alg_neg.json: contacts\[0\]\.body\.centre\[0\]: .*negative radicand -5" "negative radicand message"
+alg_scene "$tmp/alg_off.json" '["1/5*sqrt(5)", "1/5*sqrt(5)"]'
+expect 2 "algebraic centre off the normal line" -- "$poise" check "$tmp/alg_off.json" --cg 0,1
+expect_err "^poise: error: $tmp/alg_off.json: contacts\[0\]\.body\.centre: expected a centre of curvature on the contact's normal line, other than the contact point, found \[1/5\*sqrt\(5\), 1/5\*sqrt\(5\)\] \(off the normal line" \
+  "off the normal line message"
+alg_scene "$tmp/alg_big.json" "[\"$(printf '1 + %.0s' $(seq 1 5000))1\", 1]"
+expect 2 "algebraic centre: oversized expression" -- "$poise" check "$tmp/alg_big.json" --cg 0,1
+expect_err "^poise: error: $tmp/alg_big.json: contacts\[0\]\.body\.centre\[0\]: .*at most 4096 characters, found 20001" "oversized expression message"
+alg_scene "$tmp/alg_rad.json" "[\"sqrt($(printf '7%.0s' $(seq 1 300)))\", 1]"
+expect 2 "algebraic centre: oversized radicand" -- "$poise" check "$tmp/alg_rad.json" --cg 0,1
+expect_err "^poise: error: $tmp/alg_rad.json: contacts\[0\]\.body\.centre\[0\]: .*a radicand of at most 200 digits, found 300" "oversized radicand message"
+
 # --- Ctrl-C: long runs exit cleanly with a message and status 130. timeout(1) delivers the SIGINT twice (to
 # the child, then to its process group) microseconds apart: the same request, never a kill. Each run below
 # takes far longer than the 2 s before the signal; -k: still running 30 s after it is a hang

@@ -24,6 +24,11 @@ io::BuiltScene build(const std::string& body) {
   return io::read_scene_with_builders_string("{\"format\": \"poise-scene/1\", " + body + "}", "test.json");
 }
 
+// ρ = σ|n| in doubles, for a side whose σ may be algebraic
+double rho_double(const stability::Contact& c, const stability::Curve& k) {
+  return geom::to_double(stability::arc_sigma_root(c, k)) * std::sqrt(geom::to_double(c.n_W.squared_length()));
+}
+
 bool any_note_contains(const io::BuiltScene& b, const std::string& s) {
   for (const auto& n : b.read.notes) {
     if (n.find(s) != std::string::npos) return true;
@@ -92,7 +97,7 @@ TEST_CASE("curve builders: the real curves and their osculating circles give the
   CHECK(decided >= 3);
 }
 
-TEST_CASE("curve builders: irrational |n| keeps the sides rational (centre form), with a note on the rotation",
+TEST_CASE("curve builders: irrational |n|: the ground rational (centre form), the rotated sole's sigma exact",
           "[io][curves]") {
   // y = x²/2 at x = 1/2: n ∥ (−1/2, 1), |n| irrational; evolute (−x³, 1 + 3x²/2) = (−1/8, 11/8)
   io::BuiltScene b = build(
@@ -101,18 +106,18 @@ TEST_CASE("curve builders: irrational |n| keeps the sides rational (centre form)
   const auto& c = b.read.scene.contacts.at(0);
   CHECK(c.p_WC + stability::arc_sigma(c, c.ground) * c.n_W == Point2(FT(-1) / FT(8), FT(11) / FT(8)));
   CHECK(c.ground.sigma);
-  CHECK(c.body.sigma);
-  // the body radius is a²/b = 9/20 up to the rational rotation (within 1e-14 rad)
-  double rho_m = geom::to_double(*c.body.sigma) * std::sqrt(geom::to_double(c.n_W.squared_length()));
-  CHECK(rho_m == Approx(0.45).epsilon(1e-12));
-  CHECK(any_note_contains(b, "rotation"));
+  // the sole's bottom vertex has radius a²/b = 9/20 (closed form), so σ = ρ/|n| = (9/20)/(√5/2) = 9√5/50,
+  // exact although the rotation aligning (0, 1) with (−1/2, 1) is irrational
+  REQUIRE(c.body.sigma_root);
+  CHECK(stability::arc_sigma_root(c, c.body) == geom::sqrt_root(FT(5)) * (FT(9) / FT(50)));
+  CHECK_FALSE(any_note_contains(b, "rotation"));
   // the analysis runs (no refusal) and `poise contacts` writes the centre form, which reads back the same
   // one frictional contact: equilibrium with the CG above the contact point (friction 1 > tan of the tilt)
   auto v = stability::stability_at(b.read.scene, Point2(FT(1) / FT(2), 1));
   CHECK(v.stability != stability::Stability::None);
   stability::Scene back = io::read_scene_string(io::scene_to_json(b.read.scene), "back.json").scene;
   REQUIRE(back.contacts.size() == 1);
-  CHECK(*back.contacts[0].body.sigma == *c.body.sigma);
+  CHECK(*back.contacts[0].body.sigma_root == *c.body.sigma_root);  // the algebraic centre reads back exactly
   CHECK(*back.contacts[0].ground.sigma == *c.ground.sigma);
   CHECK(stability::stability_at(back, Point2(FT(1) / FT(2), 1)).stability == v.stability);
 }
@@ -137,7 +142,7 @@ TEST_CASE("curve builders: polynomial and spline soles, tangency, conic and elli
       "\"coefficients\": [0, 0, 1], \"from\": -1, \"to\": 1, \"x\": 0, \"tangency\": true}]");
   const auto& ct = t.read.scene.contacts.at(0);
   // radius of curvature of y = x² at x = 3/8: (1 + 4x²)^{3/2}/2 = (25/16)^{3/2}/2 = 125/128
-  CHECK(geom::to_double(stability::arc_rho(ct, ct.body)) == Approx(125.0 / 128).epsilon(1e-10));
+  CHECK(rho_double(ct, ct.body) == Approx(125.0 / 128).epsilon(1e-10));
   CHECK(any_note_contains(t, "tangent sole point"));
   // conic piece: the unit circle arc of half angle θ (cos θ = 3/5) as a hill; t = 1/2 is its top (1, 0)·R
   io::BuiltScene c = build(
@@ -360,8 +365,14 @@ TEST_CASE("curve builders: a tangency at an irrational root says where the sole 
   const FT p1 = 2 * *xr + 3 * *xr * *xr, p2 = 2 + 6 * *xr;
   // radius of curvature (1 + p'²)^{3/2}/p'' of the named point
   const auto& c = t.read.scene.contacts.at(0);
-  CHECK(geom::to_double(stability::arc_rho(c, c.body)) ==
-        Approx(std::pow(1 + geom::to_double(p1 * p1), 1.5) / geom::to_double(p2)).epsilon(1e-12));
+  CHECK(rho_double(c, c.body) == Approx(std::pow(1 + geom::to_double(p1 * p1), 1.5) / geom::to_double(p2)).epsilon(1e-12));
+  // the rotation after it is exact: σ = λ|N_F|/|n| with N_F = (−p', 1), λ = (1 + p'²)/p'', |n| = 5 (3:4 incline),
+  // so σ² = λ²(1 + p'²)/25 exactly (closed form of the graph's centre of curvature)
+  const FT lam = (1 + p1 * p1) / p2;
+  const geom::Root sigma = stability::arc_sigma_root(c, c.body);
+  CHECK(sigma * sigma == geom::Root(lam * lam * (1 + p1 * p1) / (c.n_W.squared_length())));
+  CHECK(CGAL::is_positive(sigma));
+  CHECK_FALSE(any_note_contains(t, "rotation aligning"));
 }
 
 TEST_CASE("curve builders: the examples in examples/curves read without warnings", "[io][curves]") {
@@ -440,4 +451,142 @@ TEST_CASE("curve builders: an arc foot on an irrational |n| is exact in Q(sqrt m
                                "contact's sqrt(5)"));
   CHECK(two.read.scene.contacts.at(1).body.sigma.has_value());
   CHECK_NOTHROW(stability::stability_at(two.read.scene, Point2(FT(3) / FT(4), FT(1))));
+}
+
+namespace {
+// the verdicts at several CGs, modes and J_g of two scenes are identical (exactly)
+void same_verdicts(const stability::Scene& a, const stability::Scene& b, const std::vector<Point2>& cgs) {
+  for (const Point2& G : cgs) {
+    INFO("G = (" << geom::to_double(G.x()) << ", " << geom::to_double(G.y()) << ")");
+    auto va = stability::stability_at(a, G), vb = stability::stability_at(b, G);
+    CHECK(va.stability == vb.stability);
+    CHECK(va.reason == vb.reason);
+    REQUIRE(va.modes.size() == vb.modes.size());
+    for (std::size_t k = 0; k < va.modes.size(); ++k) {
+      CHECK(va.modes[k].key == vb.modes[k].key);
+      CHECK(va.modes[k].name == vb.modes[k].name);
+      CHECK(va.modes[k].J_g_W == vb.modes[k].J_g_W);
+      REQUIRE(va.modes[k].J_g_root.has_value() == vb.modes[k].J_g_root.has_value());
+      if (va.modes[k].J_g_root) {
+        CHECK(va.modes[k].J_g_root->x == vb.modes[k].J_g_root->x);
+        CHECK(va.modes[k].J_g_root->y == vb.modes[k].J_g_root->y);
+      }
+    }
+    REQUIRE(va.second_order.size() == vb.second_order.size());
+    for (std::size_t k = 0; k < va.second_order.size(); ++k) {
+      CHECK(va.second_order[k].value_root == vb.second_order[k].value_root);
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("curve builders: a rotated circular sole has sigma = r/|n| exactly, as the arc foot", "[io][curves]") {
+  // y = x²/2 at x = 1/2: n = (−1/2, 1), q = 5/4. A circle of radius 1/4 given as an ellipse a = b = 1/4 is
+  // rotated (irrationally) so its bottom normal meets n; its centre lies r from P along n̂:
+  // σ = r/|n| = (1/4)/(√5/2) = √5/10 (closed form), the same number as the arc foot's (ρ/q)·√q
+  const std::string terrain = "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},";
+  io::BuiltScene e = build(terrain + "\"feet\": [{\"id\": \"A\", \"type\": \"ellipse\", \"semi_axes\": [0.25, 0.25], "
+                                     "\"x\": 0.5, \"friction\": 1}]");
+  io::BuiltScene a = build(terrain + "\"feet\": [{\"id\": \"A\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 0.5, "
+                                     "\"friction\": 1}]");
+  const auto& ce = e.read.scene.contacts.at(0);
+  REQUIRE(ce.body.sigma_root);
+  CHECK(*ce.body.sigma_root == geom::sqrt_root(FT(5)) * (FT(1) / FT(10)));
+  CHECK(e.read.notes.empty());
+  // the arc foot (radius form, σ from arc_sigma_root) is an independent route to the same contact
+  same_verdicts(e.read.scene, a.read.scene,
+                {Point2(FT(1) / FT(2), 1), Point2(FT(1) / FT(2), FT(1) / FT(5)), Point2(FT(3) / FT(5), FT(1) / FT(2)),
+                 Point2(0, 1)});
+}
+
+TEST_CASE("curve builders: an ellipse sole at its tangent point has the exact sigma (a^2 b^2 q / D^2) sqrt(D)",
+          "[io][curves]") {
+  // incline rise 1, run 2: n = (−1, 2), q = 5. Ellipse a = 2/5, b = 1/5 upright (angle 0), tangency: the
+  // outward normal m = −n = (1, −2) is met where (cos θ, sin θ) ∥ (a m_x, b m_y) = (2/5, −2/5), θ = −45°
+  // (irrational point), D = a²m_x² + b²m_y² = 8/25. By hand: σ = a²b²q/D^{3/2} = (4/125)/(16√2/125) = √2/8.
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"incline\", \"rise\": 1, \"run\": 2}, \"feet\": [{\"id\": \"E\", \"type\": \"ellipse\", "
+      "\"semi_axes\": [\"2/5\", \"1/5\"], \"x\": 1, \"tangency\": true, \"friction\": 1}]");
+  const auto& c = b.read.scene.contacts.at(0);
+  CHECK(c.p_WC == Point2(1, FT(1) / FT(2)));  // the terrain's point and normal, exact
+  CHECK(c.n_W == Vector2(-1, 2));
+  REQUIRE(c.body.sigma_root);
+  CHECK(*c.body.sigma_root == geom::sqrt_root(FT(2)) * (FT(1) / FT(8)));
+  CHECK(b.read.notes.empty());
+  // second route: the parametric radius of curvature (a² sin²θ + b² cos²θ)^{3/2}/(ab) at θ = atan2(b m_y, a m_x),
+  // in long double
+  const long double a = 0.4L, bb = 0.2L, th = std::atan2(-0.4L, 0.4L);
+  const long double rho = std::pow(a * a * std::sin(th) * std::sin(th) + bb * bb * std::cos(th) * std::cos(th), 1.5L) /
+                          (a * bb);
+  CHECK(static_cast<long double>(geom::to_double(*c.body.sigma_root)) * std::sqrt(5.0L) ==
+        Approx(static_cast<double>(rho)).epsilon(1e-14));
+  // the drawn foot frame: its origin (the ellipse centre) at P − S, S = (a cos θ, b sin θ), in doubles
+  const auto& f = b.geometry.feet.at(0);
+  REQUIRE(f.centre_W);
+  CHECK(geom::to_double(f.centre_W->x()) == Approx(1 - 0.4 * std::cos(-M_PI / 4)).epsilon(1e-14));
+  CHECK(geom::to_double(f.centre_W->y()) == Approx(0.5 - 0.2 * std::sin(-M_PI / 4)).epsilon(1e-14));
+  // the analysis runs in Q(√2) (friction 1 > the incline's 1/2: the CG above P balances)
+  CHECK(stability::stability_at(b.read.scene, Point2(1, 2)).stability != stability::Stability::None);
+}
+
+TEST_CASE("curve builders: rotated soles decide as the same contacts given by their algebraic centres",
+          "[io][curves]") {
+  // ellipse soles a = 3/10, b = 1/5 at their bottom vertices on y = x²/2 at x = ∓1/2: n = (±1/2, 1), q = 5/4,
+  // σ = (a²/b)/|n| = 9√5/50 on both (by hand), centre C = P + σ n; the ground's evolute (−x³, 1 + 3x²/2)
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
+      "\"feet\": [{\"id\": \"L\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": -0.5, \"friction\": 0.5},"
+      "           {\"id\": \"R\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": 0.5, \"friction\": 0.5}]");
+  CHECK(b.read.notes.empty());
+  const std::string hand_text = R"J({"format": "poise-scene/1", "contacts": [
+    {"id": "L", "point": ["-1/2", "1/8"], "normal": ["1/2", 1], "friction": 0.5,
+     "body": {"shape": "arc", "centre": ["-1/2 + 9/100*sqrt(5)", "1/8 + 9/50*sqrt(5)"]},
+     "ground": {"shape": "arc", "centre": ["1/8", "11/8"]}},
+    {"id": "R", "point": ["1/2", "1/8"], "normal": ["-1/2", 1], "friction": 0.5,
+     "body": {"shape": "arc", "centre": ["1/2 - 9/100*sqrt(5)", "1/8 + 9/50*sqrt(5)"]},
+     "ground": {"shape": "arc", "centre": ["-1/8", "11/8"]}}]})J";
+  stability::Scene hand = io::read_scene_string(hand_text, "hand.json").scene;
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(*hand.contacts[i].body.sigma_root == *b.read.scene.contacts[i].body.sigma_root);
+    CHECK(*hand.contacts[i].ground.sigma == *b.read.scene.contacts[i].ground.sigma);
+  }
+  same_verdicts(b.read.scene, hand,
+                {Point2(0, 1), Point2(FT(1) / FT(10), FT(1) / FT(2)), Point2(0, FT(3) / FT(10)), Point2(FT(-1) / FT(4), 2),
+                 Point2(2, 1), Point2(0, FT(1) / FT(4))});
+  // reader → writer → reader: the algebraic centres are written in the same grammar and read back identical
+  const std::string json = io::scene_to_json(hand);
+  CHECK(json.find("\"-1/2 + 9/100*sqrt(5)\"") != std::string::npos);
+  stability::Scene back = io::read_scene_string(json, "back.json").scene;
+  stability::Scene again = io::read_scene_string(io::scene_to_json(back), "again.json").scene;
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(*back.contacts[i].body.sigma_root == *hand.contacts[i].body.sigma_root);
+    CHECK(*again.contacts[i].body.sigma_root == *hand.contacts[i].body.sigma_root);
+  }
+  CHECK(io::scene_to_json(again) == json);
+}
+
+TEST_CASE("scene reader: algebraic centres off the normal line, malformed or mixed are errors", "[io][curves]") {
+  auto read_body = [](const std::string& centre) {
+    io::read_scene_string(R"J({"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": [1, 2],
+      "body": {"shape": "arc", "centre": )J" + centre + R"J(}, "ground": {"shape": "line"}}]})J",
+                          "bad.json");
+  };
+  auto message = [&](const std::string& centre) {
+    try {
+      read_body(centre);
+    } catch (const poise::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // on the line of n = (1, 2): C = t(1, 2) has σ = C·n/(n·n) = t; t = √5/5 is a centre
+  CHECK_NOTHROW(read_body(R"J(["1/5*sqrt(5)", "2/5*sqrt(5)"])J"));
+  CHECK(message(R"J(["1/5*sqrt(5)", "1/5*sqrt(5)"])J").find("contacts[0].body.centre: expected a centre of curvature "
+                                                          "on the contact's normal line") != std::string::npos);
+  CHECK(message(R"J(["1/5*sqrt(5)", "1/5*sqrt(5)"])J").find("off the normal line") != std::string::npos);
+  CHECK(message(R"J(["1/2 + sqrt(", 1])J").find("contacts[0].body.centre[0]: expected an exact number, or an algebraic "
+                                            "number") != std::string::npos);
+  CHECK(message(R"J(["sqrt(-5)", 1])J").find("negative radicand") != std::string::npos);
+  CHECK(message(R"J(["sqrt(2)", "sqrt(3)"])J").find("one square class") != std::string::npos);
+  CHECK(message(R"J([0, 0])J").find("(the contact point)") != std::string::npos);
 }

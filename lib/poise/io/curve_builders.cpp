@@ -241,11 +241,25 @@ bool fits_scene_class(const FT& Q, const GroundPlacement& g, std::optional<FT>& 
 }
 
 // the placed foot frame F (rotation R, origin such that the sole point S_F, in doubles, lands on p_W), for
-// drawing: its origin as the exact value of a double
-void place_frame_double(const Vector2& R, const Point2& p_W, double sx, double sy, FootShape& f) {
+// drawing: its origin as the exact value of a double; false beyond double range
+bool place_frame_double(const Vector2& R, const Point2& p_W, double sx, double sy, FootShape& f) {
   const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
-  f.centre_W = Point2(FT(geom::to_double(p_W.x()) - (c * sx - sn * sy)),
-                      FT(geom::to_double(p_W.y()) - (sn * sx + c * sy)));
+  const double x = geom::to_double(p_W.x()) - (c * sx - sn * sy), y = geom::to_double(p_W.y()) - (sn * sx + c * sy);
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    return false;
+  }
+  f.centre_W = Point2(FT(x), FT(y));
+  return true;
+}
+
+// certificate of a rounded rotation: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
+void certify_rotation(const Diagnostics& j, const std::string& path, const Vector2& R, const Vector2& N_F,
+                      const Vector2& n) {
+  const Vector2 a = rotate(R, N_F);
+  if (!(CGAL::is_positive(a * n) && geom::cross(a, n) * geom::cross(a, n) < bound_sq(14) * a.squared_length() * n.squared_length())) {
+    j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
+           "a sole or normal beyond double range");
+  }
 }
 
 // the sole in W with the frame's rotation R and origin f.centre_W (closed by its chord for graph soles)
@@ -639,7 +653,10 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
         const double sq = std::sqrt(geom::to_double(D));
         const double sx = geom::to_double(e.centre.x()) + geom::to_double(e.a) * geom::to_double(d.x()) / sq;
         const double sy = geom::to_double(e.centre.y()) + geom::to_double(e.b) * geom::to_double(d.y()) / sq;
-        place_frame_double(R0, g.p_W, sx, sy, f);
+        if (!place_frame_double(R0, g.p_W, sx, sy, f)) {
+          j.fail(join(path, "tangency"), "a sole and terrain within double range (the foot is drawn in doubles)",
+                 "a sole or normal beyond double range (give sole_t instead)");
+        }
         draw_sole(sole, R0, f);
         return stability::Curve::centred(sigma);
       } else {
@@ -738,6 +755,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
   // (λ/q)·√(N_F²·q), q = n·n, exact whatever the rotation; the placed frame is for drawing only
   const FT Q = so.normal_left.squared_length() * g.n_W.squared_length();
   if (!exact && (!so.lambda || fits_scene_class(Q, g, scene_class))) {
+    certify_rotation(j, path, R, so.normal_left, g.n_W);
     // the rational rotation R within 1e-14 rad of the exact one places the drawn sole
     f.centre_W = CGAL::ORIGIN + p_WF;
     draw_sole(sole, R, f);
@@ -747,13 +765,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
     return stability::Curve::centred(geom::sqrt_root(Q) * (*so.lambda / g.n_W.squared_length()));
   }
   if (!exact) {
-    // certificate: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
-    const Vector2 a = rotate(R, so.normal_left);
-    if (!(CGAL::is_positive(a * g.n_W) &&
-          geom::cross(a, g.n_W) * geom::cross(a, g.n_W) < bound_sq(14) * a.squared_length() * g.n_W.squared_length())) {
-      j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
-             "a sole or normal beyond double range");
-    }
+    certify_rotation(j, path, R, so.normal_left, g.n_W);
     j.note(path, "foot " + foot_id + ": the rotation aligning the sole normal with the terrain normal is irrational "
                  "and the sole's exact curvature lies in another square class than an earlier contact's (the exact "
                  "analysis works in one field Q(sqrt(m))); the foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
