@@ -3,6 +3,7 @@
 // the repository (examples/, theory cases T1–T17 among them) and on random scenes with the degenerate
 // arrangements of two flat soles (collinear corners, parallel normals, contacts sharing a normal line,
 // mixed friction), k ≤ 8. Verdicts, reasons and region bounds must be identical.
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/io/scene_reader.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/stability_at.hpp"
 #include "scene_builders.hpp"
 #include "stability/reference/reference.hpp"
@@ -21,7 +23,7 @@ using namespace poise::test;
 namespace st = poise::stability;
 
 struct Tally {
-  std::size_t scenes = 0, cgs = 0, stable = 0, unstable = 0, critical = 0, none = 0;
+  std::size_t scenes = 0, algebraic = 0, cgs = 0, stable = 0, unstable = 0, critical = 0, none = 0;
 };
 
 // every CG of a 7 × 7 grid over the contacts' bounding box (widened), plus the strip ends' points
@@ -111,6 +113,9 @@ std::string report(const Tally& t) {
   std::ostringstream o;
   o << t.scenes << " scenes, " << t.cgs << " CGs identical (stable " << t.stable << ", unstable " << t.unstable
     << ", critical " << t.critical << ", none " << t.none << ")";
+  if (t.algebraic > 0) {
+    o << ", " << t.algebraic << " scenes with algebraic curvature left to the curve oracle";
+  }
   return o.str();
 }
 
@@ -161,6 +166,13 @@ TEST_CASE("reference comparison: every scene file of the repository", "[stabilit
       continue;  // not a scene file (models, walkers)
     }
     if (s.contacts.size() > 10) {
+      continue;
+    }
+    // the reference (subset enumeration) works on rationals only: scenes with an irrational centre of
+    // curvature are compared with the curve oracle instead (tests/tools/oracle_curves)
+    if (!std::all_of(s.contacts.begin(), s.contacts.end(),
+                     [](const st::Contact& c) { return st::sigma_rational(c); })) {
+      ++t.algebraic;
       continue;
     }
     compare_scene(s, entry.path().string(), t);
