@@ -8,6 +8,7 @@
 //                             contacts given by hand
 //  * BM_VerdictQSqrt5/k        the same kind of scene on normals (0, 5), (1, 2), (−1, 2): arcs given by radius
 //                             on |n| = √5 are decided in Q(√5) (the algebraic path of the second order)
+//  * BM_VerdictTwoClasses/k    normals (0, 5), (1, 2), (−1, 3): two square classes, the field Q(√2, √5)
 // Each scene's verdicts are checked equal across the forms before timing.
 #include <benchmark/benchmark.h>
 
@@ -72,9 +73,10 @@ st::Scene sqrt5_scene(int k) {
   return s;
 }
 
-void BM_VerdictQSqrt5(benchmark::State& state) {
+// stability_at on the scene make(k), timed
+void scene_verdict_bench(benchmark::State& state, st::Scene (*make)(int)) {
   const int k = static_cast<int>(state.range(0));
-  const st::Scene s = sqrt5_scene(k);
+  const st::Scene s = make(k);
   std::size_t stable = 0;
   for (auto _ : state) {
     stable += st::stability_at(s, cg(k)).stability == st::Stability::Stable;
@@ -82,7 +84,22 @@ void BM_VerdictQSqrt5(benchmark::State& state) {
   benchmark::DoNotOptimize(stable);
   state.SetLabel(st::to_string(st::stability_at(s, cg(k)).stability));
 }
+
+void BM_VerdictQSqrt5(benchmark::State& state) { scene_verdict_bench(state, sqrt5_scene); }
 BENCHMARK(BM_VerdictQSqrt5)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+
+// the same on normals (0, 5), (1, 2), (−1, 3) cyclic: σ in Q(√5) and Q(√10), the scene's field Q(√2, √5)
+st::Scene two_classes_scene(int k) {
+  st::Scene s = arcs_scene(k, false);
+  static const int nx[] = {0, 1, -1}, ny[] = {5, 2, 3};
+  for (int i = 0; i < k; ++i) {
+    s.contacts[i].n_W = Vector2(FT(nx[i % 3]), FT(ny[i % 3]));
+  }
+  return s;
+}
+
+void BM_VerdictTwoClasses(benchmark::State& state) { scene_verdict_bench(state, two_classes_scene); }
+BENCHMARK(BM_VerdictTwoClasses)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 void BM_VerdictRadiusForm(benchmark::State& state) { verdict_bench(state, false); }
 void BM_VerdictCentreForm(benchmark::State& state) { verdict_bench(state, true); }

@@ -430,14 +430,15 @@ TEST_CASE("curve builders: an arc foot on an irrational |n| is exact in Q(sqrt m
   const Point2 G(FT(1) / FT(2), FT(1));
   CHECK(stability::stability_at(back, G).stability == stability::stability_at(b.read.scene, G).stability);
 
-  // a second arc foot at x = 1 (normal (−1, 1), |n| = √2): Q(√2) and Q(√5) have no common quadratic field,
-  // so its centre is rounded (the former behaviour), with a note naming both classes
+  // a second arc foot at x = 1 (normal (−1, 1), |n| = √2): σ_B = (1/4)/√2 = √2/8, exact in Q(√2, √5)
+  // beside foot A's Q(√5), no rounding
   io::BuiltScene two = build(
       "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
       "\"feet\": [{\"id\": \"A\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 0.5, \"friction\": 1},"
       "{\"id\": \"B\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 1, \"friction\": 1}]");
-  CHECK(any_note_contains(two, "foot B: |n| is sqrt(2) times a rational, another square class than an earlier "
-                               "contact's sqrt(5)"));
-  CHECK(two.read.scene.contacts.at(1).body.sigma.has_value());
+  CHECK_FALSE(any_note_contains(two, "rounded"));
+  CHECK_FALSE(two.read.scene.contacts.at(1).body.sigma.has_value());
+  CHECK(stability::arc_sigma_root(two.read.scene.contacts.at(1), two.read.scene.contacts.at(1).body) ==
+        geom::Root(FT(0), FT(1) / FT(8), FT(2)));
   CHECK_NOTHROW(stability::stability_at(two.read.scene, Point2(FT(3) / FT(4), FT(1))));
 }

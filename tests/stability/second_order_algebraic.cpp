@@ -1,5 +1,6 @@
 // The second order on scenes whose curvature terms are irrational: arcs of rational radius on normals of
-// irrational length (σ = ρ/|n| in Q(√(n·n))), decided exactly in Q(√m). Expected values by hand (closed
+// irrational length (σ = ρ/|n| in Q(√(n·n))), decided exactly in the scene's field of square roots (one or
+// several square classes). Expected values by hand (closed
 // forms in the comments) or by a second description of the same contact.
 #include <catch2/catch.hpp>
 
@@ -103,15 +104,33 @@ TEST_CASE("second order in Q(sqrt m): a contact by radius and by centre gives th
   }
 }
 
-TEST_CASE("second order in Q(sqrt m): radius arcs of two square classes are refused clearly", "[stability]") {
-  // normals (1, 2) and (1, 3): σ in Q(√5) and Q(√10), no common quadratic field
-  Scene s = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
-                point_contact(1, 0, -1, 3, 1, Curve::arc(1), Curve::line()));
-  CHECK_THROWS_AS(stability_at(s, Point2(q("1/2"), 1)), poise::InvalidArgument);
-  // (1, 2) and (2, 4): one class (√20 = 2√5)
-  Scene t = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
-                point_contact(1, 0, -2, 4, 1, Curve::arc(1), Curve::line()));
-  CHECK_NOTHROW(stability_at(t, Point2(q("1/2"), 1)));
+TEST_CASE("second order in two square classes: two arcs sliding in a V-groove, by hand", "[stability]") {
+  // Body arcs of radii ρ1 = 1/2, ρ2 = 1/3 touching frictionless walls at P1 = (0, 0) (normal (1, 2),
+  // |n| = √5) and P2 = (1, 0) (normal (−1, 3), |n| = √10): σ in Q(√5) and Q(√10), together Q(√2, √5).
+  // Sliding keeps each arc's centre C_i on the wall's offset line ℓ_i (n_i·(Y − P_i) = ρ_i|n_i|): the body is
+  // an elliptical trammel. Its pole O is the normals' intersection, (3/5, 6/5); the moving centrode is the
+  // circle on the diameter XO (X = ℓ1 ∩ ℓ2), rolling inside the circle of radius |XO| about X (Cardan), so
+  // G(φ) = X + e^{iψ}(b e^{iφ} + e^{−iφ} w) and with V̇ = 0 (G on the vertical through O)
+  //   V̈/W = y_G''·ω² = −(G_y − X_y)·ω²,   X_y = (ρ1√5 + ρ2√10 − 1)/5 = (√5/2 + √10/3 − 1)/5 ≈ 0.2344
+  // (adding the two offset-line equations x + 2y = ρ1√5 and −x + 3y = ρ2√10 − 1): stable iff G_y < X_y.
+  const Scene s = two(point_contact(0, 0, 1, 2, 0, Curve::arc(q("1/2")), Curve::line()),
+                      point_contact(1, 0, -1, 3, 0, Curve::arc(q("1/3")), Curve::line()));
+  const Root X_y = (poise::geom::sqrt_root(FT(5)) / FT(2) + poise::geom::sqrt_root(FT(10)) / FT(3) - FT(1)) / FT(5);
+  for (const char* h : {"1/5", "117/500", "47/200", "3/10"}) {  // 0.2, 0.234 (just below), 0.235, 0.3
+    const Point2 G(q("3/5"), q(h));
+    const auto f = poise::stability::second_order_form_root(s, G, {0, 1});
+    REQUIRE(f.basis.size() == 1);
+    REQUIRE(f.first_order_vanishes);
+    const FT w = f.basis[0][2];
+    CHECK(f.matrix[0][0] == -(Root(q(h)) - X_y) * (w * w));
+    const bool below = Root(q(h)) < X_y;
+    CHECK(stability_at(s, G).stability == (below ? Stability::Stable : Stability::Unstable));
+  }
+  // the same field however the contacts are ordered or scaled: (2, 4) is of √5's class
+  const Scene t = two(point_contact(1, 0, -1, 3, 0, Curve::arc(q("1/3")), Curve::line()),
+                      point_contact(0, 0, 2, 4, 0, Curve::arc(q("1/2")), Curve::line()));
+  CHECK(stability_at(t, Point2(q("3/5"), q("1/5"))).stability == Stability::Stable);
+  CHECK(poise::geom::to_string(poise::stability::scene_field(s)) == "Q(sqrt(2), sqrt(5))");
 }
 
 TEST_CASE("second order in Q(sqrt m): its exact LP agrees with the rational Seidel LP on rational data",

@@ -69,8 +69,13 @@ expect 0 "contacts writes the radius and the exact centre" -- "$poise" contacts 
 expect_text "$tmp/out" '"sigma": "1/5\*sqrt\(5\)"' "sigma = 1/sqrt(5) printed exactly"
 expect 0 "region on Q(sqrt(5)) curvature" -- "$poise" region "$slope"
 expect_text "$tmp/out" 'not resolved exactly' "the region says it is not computed"
-expect 2 "arcs by radius in two square classes" -- "$poise" check "$data/bad_two_square_classes.json" --cg 0,0
-expect_text "$tmp/err" 'contacts: expected arcs given by radius' "names the JSON path and what is expected"
+# By hand (second_order_algebraic.cpp, the V-groove trammel): on the vertical x = 3/5 through the pole, stable
+# iff G_y < X_y = (sqrt(5)/2 + sqrt(10)/3 - 1)/5 = 0.2344 (radius arcs of two square classes, formerly refused)
+groove=$data/v_groove_two_square_classes.json
+expect 0 "check arcs by radius in two square classes" -- "$poise" check "$groove" --json
+expect_text "$tmp/out" '"stability": "stable"' "the V-groove body is stable at G_y = 0.2 < X_y"
+expect 0 "check the V-groove body above X" -- "$poise" check "$groove" --cg 0.6,0.3
+expect_text "$tmp/out" 'stability: unstable' "G_y = 0.3 > X_y is unstable"
 
 # bad input: exit 2, message naming the file and the JSON path
 bad() {  # bad FILE JSON_PATH_REGEX

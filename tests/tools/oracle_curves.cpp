@@ -4,7 +4,7 @@
 // below (its own Horner, its own natural-spline solve, the ellipse's closed-form radius of curvature), never
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
 // normals of irrational length, and arcs given by a rational radius on such normals (formerly refused; exact
-// in Q(√m)). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
+// in the scene's field of square roots, one or several square classes). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
 // saturated friction), a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
 // LP tolerance cannot tell its side), and a double CG within 1e-9 m of (not on) the vertical through a
 // contact (its first order about the contact is below the oracle's tolerance) — such CGs are skipped and
@@ -339,6 +339,37 @@ Case fillet_case(Gen& g) {
   return c;
 }
 
+// one low-level contact of a random scene (contact i of n) on the direction d (sign by i: the first on the
+// left pointing right, the second on the right pointing left; a lone or third contact either way): its
+// point, normal and friction for the library (the JSON head, to be completed with the sides) and the
+// oracle's point, unit normal and friction
+struct ContactHead {
+  orc::Contact k;
+  long nx = 0, ny = 0;
+  Rat px, py;
+  Real l = 1;  // |n|
+  std::string json;
+};
+ContactHead contact_head(Gen& g, Case& c, const long* d, int n, int i) {
+  ContactHead h;
+  const long sx = (n == 1 || i >= 2) ? (g.chance(50) ? 1 : -1) : (i == 0 ? 1 : -1);
+  h.nx = sx * d[0];
+  h.ny = d[1];
+  h.px = i == 0 ? g.rat(-100, 0, 100) : (i == 1 ? g.rat(0, 100, 100) : g.rat(-50, 50, 100));
+  h.py = g.rat(-20, 20, 100);
+  c.exact_x.push_back(h.px);
+  h.l = std::sqrt(static_cast<Real>(h.nx * h.nx + h.ny * h.ny));
+  h.k.cx = h.px.r();
+  h.k.cy = h.py.r();
+  h.k.nx = h.nx / h.l;
+  h.k.ny = h.ny / h.l;
+  Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
+  h.k.mu = mu.r();
+  h.json = std::string(i ? "," : "") + "{\"point\":[" + h.px.s() + "," + h.py.s() + "],\"normal\":[" +
+           std::to_string(h.nx) + "," + std::to_string(h.ny) + "],\"friction\":" + mu.s();
+  return h;
+}
+
 // arcs given by their centre of curvature on normals of irrational length (|n|² not a square)
 Case irrational_case(Gen& g) {
   Case c;
@@ -347,36 +378,25 @@ Case irrational_case(Gen& g) {
   static const long dirs[][2] = {{1, 1}, {1, 2}, {2, 3}, {1, 3}, {0, 1}, {2, 1}};
   const int n = g.chance(35) ? 1 : 2;
   for (int i = 0; i < n; ++i) {
-    const auto& d = dirs[g.uni(0, 5)];
-    long nx = (n == 1 ? (g.chance(50) ? 1 : -1) : (i == 0 ? 1 : -1)) * d[0], ny = d[1];
-    Rat px = i == 0 ? g.rat(-100, 0, 100) : g.rat(0, 100, 100), py = g.rat(-20, 20, 100);
-    c.exact_x.push_back(px);
+    ContactHead h = contact_head(g, c, dirs[g.uni(0, 5)], n, i);
     Rat sm = g.rat(2, 60, 100);                               // body convex: centre inside the body
     Rat sf = g.chance(30) ? Rat{0, 1} : g.rat(-100, 200, 100);  // ground: line, convex or concave
     if (sf.p != 0 && sf.r() > 0 && sf.r() <= sm.r()) sf = Rat{0, 1};
-    Real l = std::sqrt(static_cast<Real>(nx * nx + ny * ny));
-    orc::Contact k;
-    k.cx = px.r();
-    k.cy = py.r();
-    k.nx = nx / l;
-    k.ny = ny / l;
-    k.body = orc::Side::Arc;
-    k.rho_body = sm.r() * l;
-    k.ground = sf.p == 0 ? orc::Side::Line : orc::Side::Arc;
-    k.rho_ground = sf.r() * l;
-    Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
-    k.mu = mu.r();
+    h.k.body = orc::Side::Arc;
+    h.k.rho_body = sm.r() * h.l;
+    h.k.ground = sf.p == 0 ? orc::Side::Line : orc::Side::Arc;
+    h.k.rho_ground = sf.r() * h.l;
     auto centre = [&](const Rat& s) {
       // C + σ n, exact as rationals p/q with q = s.q · px.q · py.q
-      long q = s.q * px.q * py.q;
-      long cx = px.p * s.q * py.q + s.p * nx * px.q * py.q, cy = py.p * s.q * px.q + s.p * ny * px.q * py.q;
+      long q = s.q * h.px.q * h.py.q;
+      long cx = h.px.p * s.q * h.py.q + s.p * h.nx * h.px.q * h.py.q,
+           cy = h.py.p * s.q * h.px.q + s.p * h.ny * h.px.q * h.py.q;
       return "[" + Rat{cx, q}.s() + "," + Rat{cy, q}.s() + "]";
     };
-    js << (i ? "," : "") << "{\"point\":[" << px.s() << "," << py.s() << "],\"normal\":[" << nx << "," << ny
-       << "],\"friction\":" << mu.s() << ",\"body\":{\"shape\":\"arc\",\"centre\":" << centre(sm) << "},\"ground\":"
+    js << h.json << ",\"body\":{\"shape\":\"arc\",\"centre\":" << centre(sm) << "},\"ground\":"
        << (sf.p == 0 ? std::string("{\"shape\":\"line\"}") : "{\"shape\":\"arc\",\"centre\":" + centre(sf) + "}")
        << "}";
-    c.oracle.push_back(k);
+    c.oracle.push_back(h.k);
   }
   js << "]}";
   c.json = js.str();
@@ -384,49 +404,59 @@ Case irrational_case(Gen& g) {
 }
 
 // arcs given by their radius (rational) on normals of irrational length, formerly refused: σ = ρ/|n| lies in
-// Q(√(n·n)); the directions of one scene share one square class (the exact analysis works in one Q(√m)),
-// mixed with normals of rational length
-Case radius_case(Gen& g) {
+// Q(√(n·n)); the contacts on the directions `dirs` (given per contact)
+Case radius_scene(Gen& g, const std::vector<const long*>& dirs) {
   Case c;
   std::ostringstream js;
   js << "{\"format\":\"poise-scene/1\",\"gravity\":1,\"contacts\":[";
-  static const long classes[][2][2] = {{{1, 1}, {1, 1}}, {{1, 2}, {2, 1}}, {{1, 3}, {3, 1}}, {{2, 3}, {3, 2}}};
-  static const long rational_dirs[][2] = {{0, 1}, {3, 4}};
-  const auto& cls = classes[g.uni(0, 3)];
-  const int n = g.chance(35) ? 1 : 2;
+  const int n = static_cast<int>(dirs.size());
   for (int i = 0; i < n; ++i) {
-    const long* d = (i == 1 && g.chance(30)) ? rational_dirs[g.uni(0, 1)] : cls[g.uni(0, 1)];
-    long nx = (n == 1 ? (g.chance(50) ? 1 : -1) : (i == 0 ? 1 : -1)) * d[0], ny = d[1];
-    Rat px = i == 0 ? g.rat(-100, 0, 100) : g.rat(0, 100, 100), py = g.rat(-20, 20, 100);
-    c.exact_x.push_back(px);
+    ContactHead h = contact_head(g, c, dirs[static_cast<std::size_t>(i)], n, i);
     Rat rm = g.rat(2, 60, 100);                 // body convex
     Rat rf = g.rat(5, 200, 100);                // ground radius
     const int ground = g.uni(0, 2);             // 0 line, 1 convex, 2 concave
     const bool concave = ground == 2 && rm.r() < rf.r();
     const bool line = ground == 0 || (ground == 2 && !concave);
-    Real l = std::sqrt(static_cast<Real>(nx * nx + ny * ny));
-    orc::Contact k;
-    k.cx = px.r();
-    k.cy = py.r();
-    k.nx = nx / l;
-    k.ny = ny / l;
-    k.body = orc::Side::Arc;
-    k.rho_body = rm.r();
-    k.ground = line ? orc::Side::Line : orc::Side::Arc;
-    k.rho_ground = line ? 0 : (concave ? rf.r() : -rf.r());  // scene.hpp: ground convex → −r, concave → +r
-    Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
-    k.mu = mu.r();
-    js << (i ? "," : "") << "{\"point\":[" << px.s() << "," << py.s() << "],\"normal\":[" << nx << "," << ny
-       << "],\"friction\":" << mu.s() << ",\"body\":{\"shape\":\"arc\",\"radius\":" << rm.s()
-       << ",\"side\":\"convex\"},\"ground\":"
+    h.k.body = orc::Side::Arc;
+    h.k.rho_body = rm.r();
+    h.k.ground = line ? orc::Side::Line : orc::Side::Arc;
+    h.k.rho_ground = line ? 0 : (concave ? rf.r() : -rf.r());  // scene.hpp: ground convex → −r, concave → +r
+    js << h.json << ",\"body\":{\"shape\":\"arc\",\"radius\":" << rm.s() << ",\"side\":\"convex\"},\"ground\":"
        << (line ? std::string("{\"shape\":\"line\"}")
                 : "{\"shape\":\"arc\",\"radius\":" + rf.s() + ",\"side\":\"" + (concave ? "concave" : "convex") + "\"}")
        << "}";
-    c.oracle.push_back(k);
+    c.oracle.push_back(h.k);
   }
   js << "]}";
   c.json = js.str();
   return c;
+}
+
+// directions of normals of irrational length by square class (|n|² = 2, 5, 10, 13, 17), and of rational length
+const long kClasses[][2][2] = {{{1, 1}, {1, 1}}, {{1, 2}, {2, 1}}, {{1, 3}, {3, 1}}, {{2, 3}, {3, 2}}, {{1, 4}, {4, 1}}};
+const long kRationalDirs[][2] = {{0, 1}, {3, 4}};
+
+// one or two contacts, the irrational ones of one square class, mixed with normals of rational length
+Case radius_case(Gen& g) {
+  const auto& cls = kClasses[g.uni(0, 3)];
+  const int n = g.chance(35) ? 1 : 2;
+  std::vector<const long*> dirs;
+  for (int i = 0; i < n; ++i) {
+    dirs.push_back((i == 1 && g.chance(30)) ? kRationalDirs[g.uni(0, 1)] : cls[g.uni(0, 1)]);
+  }
+  return radius_scene(g, dirs);
+}
+
+// two or three contacts with arcs by radius on normals of at least two square classes (the field of the
+// scene has two or three generators), a third contact of any class or of rational length
+Case radius_classes_case(Gen& g) {
+  const int a = static_cast<int>(g.uni(0, 4));
+  const int b = (a + 1 + static_cast<int>(g.uni(0, 3))) % 5;  // another class
+  std::vector<const long*> dirs{kClasses[a][g.uni(0, 1)], kClasses[b][g.uni(0, 1)]};
+  if (g.chance(40)) {
+    dirs.push_back(g.chance(25) ? kRationalDirs[g.uni(0, 1)] : kClasses[g.uni(0, 4)][g.uni(0, 1)]);
+  }
+  return radius_scene(g, dirs);
 }
 
 struct Tally {
@@ -571,6 +601,11 @@ TEST_CASE("arcs on normals of irrational length (centre form) agree with the ora
 TEST_CASE("Arcs with irrational normal lengths, formerly refused, now agree with the oracle",
           "[tools][random][oracle][curves]") {
   oracle_run("arcs by radius on irrational |n| (exact in Q(sqrt(m)))", 173205, radius_case);
+}
+
+TEST_CASE("Radius arcs in two or more square classes agree with the oracle", "[tools][random][oracle][curves]") {
+  oracle_run("arcs by radius in two or more square classes (exact in Q(sqrt(b_1), ..., sqrt(b_n)))", 223606,
+             radius_classes_case);
 }
 
 namespace {

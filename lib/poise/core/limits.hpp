@@ -25,6 +25,10 @@ inline constexpr std::size_t max_number_digits = 1000;
 /// are accepted, 1e401 is not).
 inline constexpr long max_decimal_exponent = 400;
 
+/// Terms of one exact algebraic number (geom::Root: a rational plus one rational multiple per product of
+/// square roots of the scene's square classes): a value combining more is refused, never a blow-up.
+inline constexpr std::size_t max_algebraic_terms = 1024;
+
 /// Element nesting depth of a URDF (XML) file, checked on the text before the XML parser sees it.
 inline constexpr std::size_t max_xml_depth = 64;
 

@@ -304,12 +304,6 @@ class Reader : public JsonChecker {
     for (std::size_t i = 0; i < contacts.items.size(); ++i) {
       s.contacts.push_back(contact(contacts.items[i], index("contacts", i), i, id_paths));
     }
-    try {
-      (void)stability::scene_root(s);
-    } catch (const poise::InvalidArgument& e) {
-      fail("contacts", "arcs given by radius on normals of irrational length all in one field Q(sqrt(m))",
-           e.what());
-    }
     if (const JsonValue* applied_v = root.find("applied")) {
       if (applied_v->kind != Kind::Array) {
         fail("applied", "an array of applied forces", describe_json(*applied_v));

@@ -64,32 +64,9 @@ class Builder : public Diagnostics {
  public:
   using Diagnostics::Diagnostics;
 
-  /// The square class m of the scene's irrational σ so far (kinematic_disturbance.hpp scene_root): the exact
-  /// second order works in one Q(√m).
-  std::optional<FT> root_m;
-
-  // the body side of an arc sole of radius r on the normal n: exact (σ = r/|n| in Q(√m)) when |n| is rational
-  // or of the scene's square class; else its centre is rounded to a rational on the normal, with a note
-  Curve arc_sole(const Vector2& n, const FT& r, const std::string& path, const std::string& foot_id) {
-    FT len;
-    const FT nn = n.squared_length();
-    if (geom::exact_sqrt(nn, len)) {
-      return Curve::arc(r);
-    }
-    const FT m = geom::root_form(nn).m;
-    if (!root_m || geom::exact_sqrt(m / *root_m, len)) {
-      root_m = root_m ? root_m : m;
-      return Curve::arc(r);
-    }
-    bool exact = false;
-    Curve body = Curve::centred(r / sqrt_near(nn, exact));
-    note(join(path, "radius"), "foot " + foot_id + ": |n| is sqrt(" + geom::to_rational_string(m) +
-                                   ") times a rational, another square class than an earlier contact's sqrt(" +
-                                   geom::to_rational_string(*root_m) + ") (the exact analysis works in one field "
-                                   "Q(sqrt(m))), so the arc sole's centre is rounded to a rational on the normal: "
-                                   "its radius is within 1e-15 (relative) of " + geom::to_rational_string(r));
-    return body;
-  }
+  // the body side of an arc sole of radius r on the normal n: exact, σ = r/|n| (in the scene's field of
+  // square roots when |n| is irrational, geom::Root)
+  Curve arc_sole(const Vector2&, const FT& r, const std::string&, const std::string&) { return Curve::arc(r); }
 
   Piece piece(const TerrainPieceSpec& s, const std::string& path, std::size_t i) const {
     Piece p;
@@ -293,9 +270,6 @@ class Builder : public Diagnostics {
       ct.ground = ground;
       ct.normal_from_deg = from_deg;
       f.contacts.push_back(given + out.contacts.size());
-      if (!root_m && !stability::sigma_rational(ct)) {
-        root_m = geom::root_form(ct.n_W.squared_length()).m;  // e.g. a circle terrain on an irrational normal
-      }
       out.contacts.push_back(ct);
     };
     // curve sides: the builder checks local non-penetration itself (k_m − k_f > 0 on the centre form)
@@ -440,9 +414,6 @@ BuiltStance build_stance(const TerrainSpec& terrain, const std::vector<FootSpec>
   for (const Contact& c : given) {
     ids.insert(c.id);
   }
-  stability::Scene given_scene;
-  given_scene.contacts = given;
-  b.root_m = stability::scene_root(given_scene);  // the reader has checked the given contacts share one
   for (std::size_t i = 0; i < feet.size(); ++i) {
     b.foot(feet[i], index("feet", i), i, pieces, given.size(), out, ids);
   }

@@ -105,28 +105,14 @@ bool sigma_rational(const Contact& c) {
 }
 
 
-std::optional<FT> scene_root(const Scene& scene) {
-  std::optional<FT> m;
-  const Contact* first = nullptr;
+geom::FieldPtr scene_field(const Scene& scene) {
+  std::vector<FT> q;
   for (const Contact& k : scene.contacts) {
-    if (sigma_rational(k) || CGAL::is_zero(k.n_W.squared_length())) {
-      continue;
+    if (!sigma_rational(k) && !CGAL::is_zero(k.n_W.squared_length())) {
+      q.push_back(k.n_W.squared_length());
     }
-    const FT mk = geom::root_form(k.n_W.squared_length()).m;
-    if (!m) {
-      m = mk;
-      first = &k;
-      continue;
-    }
-    FT s;
-    POISE_CHECK_ARG(
-        geom::exact_sqrt(mk / *m, s),
-        "contacts " + first->id + " and " + k.id + ": arcs given by their radius on normals whose lengths are " +
-            "sqrt(" + geom::to_rational_string(*m) + ") and sqrt(" + geom::to_rational_string(mk) +
-            ") times rationals: the exact analysis works in one field Q(sqrt(m)); give one of them by its " +
-            "centre of curvature (scene-format.md), or a normal of rational length");
   }
-  return m;
+  return q.empty() ? nullptr : geom::field_of(q);
 }
 
 
@@ -165,14 +151,9 @@ RequiredAcceleration required_acceleration(const Contact& c) {
 }
 
 
-RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const FT& m) {
+RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const geom::FieldPtr& field) {
   check_admissible(c);
-  return required_from<geom::Root>(c, [&](const Curve& k) {
-    std::optional<geom::Root> s = geom::on_root(arc_sigma_root(c, k), m);
-    POISE_CHECK_ARG(s.has_value(), "contact " + c.id + ": its curvature is not in Q(sqrt(" +
-                                       geom::to_rational_string(m) + ")), the field of the scene");
-    return *s;
-  });
+  return required_from<geom::Root>(c, [&](const Curve& k) { return geom::in_field(arc_sigma_root(c, k), field); });
 }
 
 
@@ -194,8 +175,7 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
     g.D_scaled = (a_C * c.n_W - scaled_required_normal_acceleration(c, p, xi.omega)) / FT(2);
     sd = CGAL::sign(g.D_scaled);
   } else {
-    const FT m = geom::root_form(c.n_W.squared_length()).m;
-    const RequiredAccelerationT<geom::Root> q = required_acceleration_root(c, m);
+    const RequiredAccelerationT<geom::Root> q = required_acceleration_root(c, nullptr);
     const FT& N = xi.omega;
     const geom::Root D = (geom::Root(a_C * c.n_W) - (q.pp * (p * p) + q.pN * (p * N) + q.NN * (N * N))) / FT(2);
     g.D_scaled_root = D;

@@ -47,7 +47,7 @@ struct GapSeries {
   /// C_Δ = v_C·n̂ [m/s] and D_Δ = ½(a_C·n̂ − a_req) [m/s²] along the unit normal, when |n| is rational.
   std::optional<FT> C, D;
   /// |n|·D_Δ exactly in Q(√q) (q = n·n) when a side is an arc of rational radius on an irrational |n|
-  /// (D_scaled then holds 0).
+  /// (D_scaled then holds 0), on the field of √q.
   std::optional<geom::Root> D_scaled_root;
   GapClass kind = GapClass::Persistence;
 };
@@ -77,7 +77,7 @@ FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& 
 /// (p = v_C·t, N = ω), from the contact's point, normal and the centres of curvature C + σ n of its two
 /// sides (statics.md §3, with the flat and corner limits). The second-order form of the stability core
 /// takes the curves only through these coefficients (once per contact).
-/// NT = FT for a contact whose σ are rational, geom::Root (Q(√m)) otherwise.
+/// NT = FT for a contact whose σ are rational, geom::Root (the scene's field of square roots) otherwise.
 template <class NT>
 struct RequiredAccelerationT {
   NT pp = NT(0), pN = NT(0), NN = NT(0);
@@ -88,20 +88,19 @@ using RequiredAcceleration = RequiredAccelerationT<FT>;
 /// \throws poise::InvalidArgument as scaled_required_normal_acceleration.
 RequiredAcceleration required_acceleration(const Contact& c);
 
-/// The coefficients of contact c in Q(√m), m the square class of the scene's irrational σ (scene_root).
-/// \throws poise::InvalidArgument as required_acceleration, except for irrational σ; or if the contact's
-///         σ are of another square class than m.
-RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const FT& m);
+/// The coefficients of contact c exactly, expressed on `field` (the scene's, scene_field) so that the values
+/// of one scene share one field descriptor; any field (or null) is correct, only slower.
+/// \throws poise::InvalidArgument as required_acceleration, except for irrational σ.
+RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const geom::FieldPtr& field);
 
 /// Whether the σ of both sides of c are rational (always, unless an arc is given by a rational radius on a
 /// normal of irrational length: σ = ρ/|n| = (ρ/q)·√q, q = n·n).
 bool sigma_rational(const Contact& c);
 
-/// The one square class m of the irrational σ of the scene (geom::root_form), nullopt when every σ is
-/// rational (then the second-order analysis runs on rationals alone).
-/// \throws poise::InvalidArgument if two contacts have irrational σ of different square classes (e.g.
-///         normals (1,2) and (1,3) with arcs given by radius): the analysis works in one Q(√m).
-std::optional<FT> scene_root(const Scene& scene);
+/// The field Q(√q_1, …, √q_k) of the irrational σ of the scene (q_i = n_i·n_i of the contacts with an arc
+/// given by radius on a normal of irrational length, any number of square classes); null when every σ is
+/// rational (then the second-order analysis runs on rationals alone, its fast path).
+geom::FieldPtr scene_field(const Scene& scene);
 
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order
 /// inconclusive), or invalid (the curves interpenetrate, or corner on corner / line on line).
@@ -117,7 +116,7 @@ ContactCurvature contact_curvature(const Contact& c);
 ///      arc_sigma_root).
 FT arc_sigma(const Contact& c, const Curve& curve);
 
-/// σ exactly in Q(√m): ρ/|n| = (ρ/q)·√q for a radius on an irrational |n| (√q = s√m, geom::root_form),
+/// σ exactly: ρ/|n| = (ρ/q)·√q for a radius on an irrational |n| (geom::sqrt_root, on the field of √q),
 /// else the rational σ. \pre curve.is_arc()
 geom::Root arc_sigma_root(const Contact& c, const Curve& curve);
 

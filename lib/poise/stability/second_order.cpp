@@ -14,13 +14,13 @@ using geom::Root;
 
 template <>
 const RequiredAccelerationT<FT>& req_of<FT>(const TwistModel& c, std::size_t i) {
-  POISE_CHECK_ARG(!c.root, "contact curvature terms in Q(sqrt(m)): use the algebraic second order");
+  POISE_CHECK_ARG(!c.field, "irrational contact curvature terms (square roots): use the algebraic second order");
   return c.req[i];
 }
 
 template <>
 const RequiredAccelerationT<Root>& req_of<Root>(const TwistModel& c, std::size_t i) {
-  POISE_ASSERT(c.root.has_value() && i < c.req_root.size());
+  POISE_ASSERT(c.field && i < c.req_root.size());
   return c.req_root[i];
 }
 
@@ -68,7 +68,7 @@ LpResultT<NT> reduced_lp(const LinSysT<NT>& s, const Vec3& g, Solve solve, Lp lp
   return *r;
 }
 
-// min c·x subject to A_j·x ≥ b_j in ℝ², A and c rational, b in Q(√m), exactly: a nonempty polyhedron with
+// min c·x subject to A_j·x ≥ b_j in ℝ², A and c rational, b algebraic (geom::Root), exactly: a nonempty polyhedron with
 // rank A = 2 has a vertex, and a bounded LP attains its minimum at one, on some constraint line; the
 // recession cone {A d ≥ 0} is rational, so unboundedness is decided by the rational LP on b = 0
 std::optional<LpResultT<Root>> vertex_lp(const std::array<FT, 2>& c, const std::vector<std::array<FT, 2>>& A,
@@ -400,7 +400,7 @@ SecondOrderFormT<geom::Root> second_order_form_root(const Scene& scene, const Po
                                                     const std::vector<std::size_t>& persisting) {
   detail::TwistModel c = detail::twist_model(scene, p_WG);
   c.quotient.reset();
-  if (c.root) {
+  if (c.field) {
     return form_of<geom::Root>(c, persisting);
   }
   SecondOrderForm r = form_of<FT>(c, persisting);

@@ -9,9 +9,9 @@
 // Frame W, SI units, exact.
 //
 // Number type NT: the rows (normals, tangents, ξ) are always rational; the right-hand sides are rational
-// (NT = FT) unless an arc of rational radius sits on a normal of irrational length, when they lie in one
-// field Q(√m) of the scene (NT = geom::Root, kinematic_disturbance.hpp scene_root). The rational path is the
-// engine's fast one (Seidel's LP, lp2.hpp); the Q(√m) path solves the same LP exactly along each constraint
+// (NT = FT) unless arcs of rational radius sit on normals of irrational length, when they lie in the
+// scene's field of square roots (NT = geom::Root, kinematic_disturbance.hpp scene_field). The rational path
+// is the engine's fast one (Seidel's LP, lp2.hpp); the algebraic path solves the same LP exactly along each constraint
 // line, O(m²) in its m constraints (the contacts tight along one motion, usually few).
 
 #include <array>
@@ -39,7 +39,7 @@ using SecondOrderForm = SecondOrderFormT<FT>;
 ///         if the scene's curvature terms are irrational (second_order_form_root).
 SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG, const std::vector<std::size_t>& persisting);
 
-/// The same form in Q(√m) for any scene (m = scene_root(scene), or rationals when there is none).
+/// The same form exactly for any scene (in scene_field(scene), or rationals when there is none).
 /// \throws as second_order_form, except for irrational curvature terms.
 SecondOrderFormT<geom::Root> second_order_form_root(const Scene& scene, const Point2& p_WG,
                                                     const std::vector<std::size_t>& persisting);

@@ -75,7 +75,7 @@ std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::ve
 
 enum class RayKind { Inadmissible, RisesFirst, LowersFirst, RisesSecond, LowersSecond, FlatSecond, Undecided };
 
-// NT: FT, or geom::Root on a scene whose curvature terms lie in Q(√m) (second_order.hpp)
+// NT: FT, or geom::Root on a scene with irrational curvature terms (second_order.hpp)
 template <class NT>
 struct RayResult {
   RayKind kind = RayKind::Inadmissible;
@@ -244,7 +244,7 @@ double generalized_min_eig_2x2(double a, double b, double cc, const Vec3& u3, co
 }
 
 
-// --- exact values in FT or Q(√m): the rational fields of the verdict, and their Q(√m) mirrors ---
+// --- exact values in FT or geom::Root: the rational fields of the verdict, and their algebraic mirrors ---
 
 using geom::Root;
 template <class NT>
@@ -307,7 +307,7 @@ P2<FT> body_centre(const Ctx&, const Contact& k, FT*) {
   return {A.x(), A.y()};
 }
 P2<Root> body_centre(const Ctx& c, const Contact& k, Root*) {
-  Root sigma = k.body.is_arc() ? *geom::on_root(arc_sigma_root(k, k.body), *c.root) : Root(0);
+  Root sigma = k.body.is_arc() ? geom::in_field(arc_sigma_root(k, k.body), c.field) : Root(0);
   return {sigma * k.n_W.x() + k.p_WC.x(), sigma * k.n_W.y() + k.p_WC.y()};
 }
 
@@ -514,7 +514,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
             std::optional<Root> r2root;
             put(cr, m.inflection_centre_root, centre);
             put(r2r, r2root, r2);
-            if (c.root) {
+            if (c.field) {
               m.inflection_radius_squared_root = r2root ? *r2root : Root(r2r.value());
             }
             if (cr && r2r) {
@@ -798,7 +798,7 @@ StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& 
                               Criterion criterion, const EquilibriumVerdict& equilibrium) {
   Ctx& cm = context.impl_->model;
   const std::vector<PersistingSet>& sets = context.impl_->sets;
-  return cm.root ? verdict<geom::Root>(cm, sets, region, p_WG, criterion, equilibrium)
+  return cm.field ? verdict<geom::Root>(cm, sets, region, p_WG, criterion, equilibrium)
                  : verdict<FT>(cm, sets, region, p_WG, criterion, equilibrium);
 }
 

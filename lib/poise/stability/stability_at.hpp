@@ -57,7 +57,7 @@ struct MotionMode {
   std::optional<Point2> inflection_pole_W;  ///< O + J, the inflection pole, in W [m], when the circle exists
   std::optional<geom::Circle2> inflection_circle_W;  ///< circle on diameter O(O+J), exact centre, squared radius
   std::optional<Point2> J_g_W;           ///< second intersection of the CG's load line with the circle [m]
-  /// On a scene whose curvature terms lie in Q(√m) (kinematic_disturbance.hpp scene_root) the same data
+  /// On a scene with irrational curvature terms (kinematic_disturbance.hpp scene_field) the same data
   /// exactly there: the inflection pole, the circle's centre and squared radius, J_g, and the pole of the
   /// critical member (the body's centre of curvature). The rational fields above are then set only where
   /// the value is rational.
@@ -78,7 +78,7 @@ struct StabilityVerdict {
   /// given as a double for people, never used for the verdict)
   std::optional<FT> strip_margin_squared;
   std::optional<FT> s_lim_minus_s;
-  std::optional<geom::Root> s_lim_minus_s_root;  ///< s_lim − s in Q(√m) (scene with irrational curvature)
+  std::optional<geom::Root> s_lim_minus_s_root;  ///< s_lim − s exactly (scene with irrational curvature)
   std::optional<double> min_eigenvalue;
 
   /// Which direction of which persisting set a second-order sample belongs to; it does not depend on the
@@ -108,7 +108,7 @@ struct StabilityVerdict {
     int dim = 1;
     FT value = FT(0);
     std::array<FT, 3> form{};
-    /// value/form in Q(√m) on a scene with irrational curvature terms (value/form then hold 0)
+    /// value/form exactly on a scene with irrational curvature terms (value/form then hold 0)
     std::optional<geom::Root> value_root;
     std::optional<std::array<geom::Root, 3>> form_root;
   };
@@ -130,10 +130,10 @@ struct StabilityVerdict {
 ///          are enumerated by their persisting set S; on each, the first order V̇ = g·ξ and, where it
 ///          vanishes, the second order V̈ = min over the second-order contact conditions (an exact LP in the
 ///          twist rate) are decided exactly (statics.md §3, §4.5, §6.3).
-/// \throws poise::InvalidArgument for interpenetrating curves, corner/corner or line/line contacts, arcs
-///          given by radius on irrational normals of two different square classes (scene_root), or more
+/// \throws poise::InvalidArgument for interpenetrating curves, corner/corner or line/line contacts, or more
 ///          than limits::max_contacts contacts.
-/// \note    exact (in Q(√m) when an arc of rational radius sits on a normal of irrational length);
+/// \note    exact (in the scene's field of square roots, scene_field, when arcs of rational radius sit on
+///          normals of irrational length, of any number of square classes);
 ///          min_eigenvalue is a double for people only.
 StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 

@@ -266,10 +266,10 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
                         "load line; use stability_at for a given CG");
     return out;
   }
-  if (std::optional<FT> m = scene_root(scene)) {
+  if (const geom::FieldPtr f = scene_field(scene)) {
     out.complete = false;
-    out.notes.push_back("curvature terms in Q(sqrt(" + geom::to_rational_string(*m) +
-                        ")) (an arc given by its radius on a normal of irrational length): the region's "
+    out.notes.push_back("curvature terms in " + geom::to_string(f) +
+                        " (an arc given by its radius on a normal of irrational length): the region's "
                         "boundaries would be algebraic and are not computed; stability_at (poise analyze, "
                         "sweep) decides every given CG exactly");
     return out;

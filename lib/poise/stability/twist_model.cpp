@@ -72,7 +72,7 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   c.rn.reserve(c.n);
   c.rt.reserve(c.n);
   c.curv.reserve(c.n);
-  c.root = scene_root(scene);
+  c.field = scene_field(scene);
   for (const Contact& k : scene.contacts) {
     POISE_CHECK_ARG(!detail::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
     c.rn.push_back(row_of(k.n_W, k.p_WC));
@@ -84,8 +84,8 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
     c.curv.push_back(cc);
     const bool adm = cc == ContactCurvature::Admissible;
     c.req.push_back(adm && sigma_rational(k) ? required_acceleration(k) : RequiredAcceleration{});
-    if (c.root) {
-      c.req_root.push_back(adm ? required_acceleration_root(k, *c.root) : RequiredAccelerationT<geom::Root>{});
+    if (c.field) {
+      c.req_root.push_back(adm ? required_acceleration_root(k, c.field) : RequiredAccelerationT<geom::Root>{});
     }
     c.C_n.push_back((k.p_WC - CGAL::ORIGIN) * k.n_W);
     c.C_t.push_back((k.p_WC - CGAL::ORIGIN) * k.t_W());

@@ -71,9 +71,9 @@ struct TwistModel {
   std::vector<Vec3> rn, rt;             ///< normal and tangent rows
   std::vector<ContactCurvature> curv;
   std::vector<RequiredAcceleration> req;  ///< curvature terms of the admissible contacts (zero otherwise)
-  /// The square class m when some curvature term is irrational (scene_root): then the second order runs in
-  /// Q(√m) on req_root (req is zero for the contacts with irrational σ).
-  std::optional<FT> root;
+  /// The scene's field of square roots when some curvature term is irrational (scene_field): then the
+  /// second order runs in it on req_root (req is zero for the contacts with irrational σ).
+  geom::FieldPtr field;
   std::vector<RequiredAccelerationT<geom::Root>> req_root;
   std::vector<FT> C_n, C_t;             ///< C·n and C·t
   Vector2 L = Vector2(0, 0), T = Vector2(0, 0);  ///< the CG load and the total load [N]
