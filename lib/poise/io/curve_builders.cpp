@@ -212,15 +212,44 @@ FT bound_sq(int k) {
   return e * e;
 }
 
-// the angle of a direction in degrees, for people
-std::string decimal_deg(const Vector2& u) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", std::atan2(geom::to_double(u.y()), geom::to_double(u.x())) * 180.0 / kPi);
-  return buf;
-}
-
 Vector2 rotate(const Vector2& R, const Vector2& v) {
   return Vector2(R.x() * v.x() - R.y() * v.y(), R.y() * v.x() + R.x() * v.y());
+}
+
+// the placed foot frame F (rotation R, origin such that the sole point S_F, in doubles, lands on p_W), for
+// drawing: its origin as the exact value of a double; false beyond double range
+bool place_frame_double(const Vector2& R, const Point2& p_W, double sx, double sy, FootShape& f) {
+  const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
+  const double x = geom::to_double(p_W.x()) - (c * sx - sn * sy), y = geom::to_double(p_W.y()) - (sn * sx + c * sy);
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    return false;
+  }
+  f.centre_W = Point2(FT(x), FT(y));
+  return true;
+}
+
+// certificate of a rounded rotation: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
+void certify_rotation(const Diagnostics& j, const std::string& path, const Vector2& R, const Vector2& N_F,
+                      const Vector2& n) {
+  const Vector2 a = rotate(R, N_F);
+  if (!(CGAL::is_positive(a * n) && geom::cross(a, n) * geom::cross(a, n) < bound_sq(14) * a.squared_length() * n.squared_length())) {
+    j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
+           "a sole or normal beyond double range");
+  }
+}
+
+// the sole in W with the frame's rotation R and origin f.centre_W (closed by its chord for graph soles)
+void draw_sole(const CurveSole& sole, const Vector2& R, FootShape& f) {
+  std::vector<gc::Sample> s = sole.kind == CurveSole::Kind::Ellipse      ? gc::sample(sole.ellipse, kSamples)
+                              : sole.kind == CurveSole::Kind::Polynomial ? gc::sample(sole.polynomial, kSamples)
+                                                                         : gc::sample(sole.spline, kSamples);
+  const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
+  const double tx = geom::to_double(f.centre_W->x()), ty = geom::to_double(f.centre_W->y());
+  f.outline_W.clear();
+  for (const auto& q : s) {
+    f.outline_W.push_back({tx + c * q[0] - sn * q[1], ty + sn * q[0] + c * q[1]});
+  }
+  f.outline_closed = true;
 }
 
 // a root of f in [a, b] (double, bisection on the first sign change of 2048 intervals), or nullopt
@@ -590,18 +619,22 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       if (geom::exact_sqrt(d.squared_length(), L)) {
         u = d / L;
       } else {
-        u = geom::unit_vector_from_deg(
-            FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
-        // certificate: the angle between u and the exact direction d is below 1e-14 rad (sin² < 1e-28, same side)
-        if (!(CGAL::is_positive(u * d) && geom::cross(u, d) * geom::cross(u, d) < bound_sq(14) * d.squared_length())) {
-          j.fail(join(path, "tangency"), "a tangent sole point within 1e-14 rad of the exact one (doubles suffice)",
+        // the tangent point S = c + (a u_x, b u_y), u = d/√D (D = a²m_x² + b²m_y²), is irrational, but the
+        // contact is the terrain's point and normal, and the sole's curvature there is exact: the radius of
+        // curvature of the ellipse where its outward unit normal is m̂ is a²b²/(a²m̂_x² + b²m̂_y²)^{3/2} =
+        // a²b²|m|³/D^{3/2}, along n (|m| = |n|), so σ = ρ/|n| = a²b²q/D^{3/2} = (a²b²q/D²)·√D, q = n·n
+        const FT D = d.squared_length(), q = g.n_W.squared_length();
+        const geom::Root sigma = geom::sqrt_root(D) * (e.a * e.a * e.b * e.b * q / (D * D));
+        // the foot frame (drawing only): F rotated by R0 with S on the contact point, S in doubles
+        const double sq = std::sqrt(geom::to_double(D));
+        const double sx = geom::to_double(e.centre.x()) + geom::to_double(e.a) * geom::to_double(d.x()) / sq;
+        const double sy = geom::to_double(e.centre.y()) + geom::to_double(e.b) * geom::to_double(d.y()) / sq;
+        if (!place_frame_double(R0, g.p_W, sx, sy, f)) {
+          j.fail(join(path, "tangency"), "a sole and terrain within double range (the foot is drawn in doubles)",
                  "a sole or normal beyond double range (give sole_t instead)");
         }
-        j.note(join(path, "tangency"),
-               "foot " + foot_id + ": the exact tangent sole point is irrational; the sole touches instead at the "
-               "rational ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " +
-               geom::to_rational_string(u.y()) + ") (ellipse angle " + decimal_deg(u) + " deg), certified within "
-               "1e-14 rad of the exact tangency");
+        draw_sole(sole, R0, f);
+        return stability::Curve::centred(sigma);
       }
       sj = gc::jet_at(e, u);
     } else {
@@ -680,21 +713,18 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
   bool exact = false;
   const Vector2 R = aligning_rotation(so.normal_left, g.n_W, exact);
   const Vector2 p_WF = (g.p_W - CGAL::ORIGIN) - rotate(R, so.p - CGAL::ORIGIN);
+  // the sole's centre S + λN_F lands at P + λ|N_F|/|n|·n (R N_F = (|N_F|/|n|) n): σ = λ|N_F|/|n| =
+  // (λ/q)·√(N_F²·q), q = n·n, exact whatever the rotation; the placed frame is for drawing only
+  const FT Q = so.normal_left.squared_length() * g.n_W.squared_length();
   if (!exact) {
-    // certificate: R N_F is within 1e-14 rad of n (sin² < 1e-28, same side)
-    const Vector2 a = rotate(R, so.normal_left);
-    if (!(CGAL::is_positive(a * g.n_W) &&
-          geom::cross(a, g.n_W) * geom::cross(a, g.n_W) < bound_sq(14) * a.squared_length() * g.n_W.squared_length())) {
-      j.fail(path, "a foot rotation within 1e-14 rad of the one aligning the sole with the terrain (doubles suffice)",
-             "a sole or normal beyond double range");
+    certify_rotation(j, path, R, so.normal_left, g.n_W);
+    // the rational rotation R within 1e-14 rad of the exact one places the drawn sole
+    f.centre_W = CGAL::ORIGIN + p_WF;
+    draw_sole(sole, R, f);
+    if (!so.lambda) {
+      return stability::Curve::line();
     }
-    j.note(path, "foot " + foot_id + ": the rotation aligning the sole normal with the terrain normal is irrational; "
-                 "the foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
-                 geom::to_decimal_string(p_WF.y()) + ") m rotated by the rational rotation (cos, sin) = (" +
-                 geom::to_rational_string(R.x()) + ", " + geom::to_rational_string(R.y()) + ") (" + decimal_deg(R) +
-                 " deg), certified within 1e-14 rad of it; the contact keeps the terrain's point and normal and the "
-                 "sole's centre of curvature projected on that normal (the analysis is exact for that osculating "
-                 "circle)");
+    return stability::Curve::centred(geom::sqrt_root(Q) * (*so.lambda / g.n_W.squared_length()));
   }
   f.centre_W = CGAL::ORIGIN + p_WF;
   stability::Curve body = stability::Curve::line();
@@ -707,17 +737,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       body.rho = sigma * len;
     }
   }
-  // drawing: the sole in W (closed by its chord for graph soles)
-  std::vector<gc::Sample> s = type == "ellipse" ? gc::sample(e, kSamples)
-                              : type == "polynomial" ? gc::sample(poly, kSamples)
-                                                     : gc::sample(spline, kSamples);
-  const double c = geom::to_double(R.x()), sn = geom::to_double(R.y());
-  const double tx = geom::to_double(p_WF.x()), ty = geom::to_double(p_WF.y());
-  f.outline_W.clear();
-  for (const auto& q : s) {
-    f.outline_W.push_back({tx + c * q[0] - sn * q[1], ty + sn * q[0] + c * q[1]});
-  }
-  f.outline_closed = true;
+  draw_sole(sole, R, f);
   return body;
 }
 

@@ -94,12 +94,13 @@ RequiredAcceleration required_acceleration(const Contact& c);
 RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const geom::FieldPtr& field);
 
 /// Whether the σ of both sides of c are rational (always, unless an arc is given by a rational radius on a
-/// normal of irrational length: σ = ρ/|n| = (ρ/q)·√q, q = n·n).
+/// normal of irrational length, σ = ρ/|n| = (ρ/q)·√q with q = n·n, or by an algebraic σ, Curve::sigma_root).
 bool sigma_rational(const Contact& c);
 
-/// The field Q(√q_1, …, √q_k) of the irrational σ of the scene (q_i = n_i·n_i of the contacts with an arc
-/// given by radius on a normal of irrational length, any number of square classes); null when every σ is
-/// rational (then the second-order analysis runs on rationals alone, its fast path).
+/// The field of the irrational σ of the scene: Q(√q_1, …, √q_k) for the arcs given by radius on normals of
+/// irrational length (q_i = n_i·n_i), joined with the fields of the algebraic σ (Curve::sigma_root), any
+/// number of square classes; null when every σ is rational (then the second-order analysis runs on rationals
+/// alone, its fast path).
 geom::FieldPtr scene_field(const Scene& scene);
 
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order
