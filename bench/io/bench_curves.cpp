@@ -9,12 +9,19 @@
 //  * BM_VerdictQSqrt5/k        the same kind of scene on normals (0, 5), (1, 2), (−1, 2): arcs given by radius
 //                             on |n| = √5 are decided in Q(√5) (the algebraic path of the second order)
 //  * BM_VerdictTwoClasses/k    normals (0, 5), (1, 2), (−1, 3): two square classes, the field Q(√2, √5)
+//  * BM_KernelSqrtExtension/BM_KernelRoot   one contact's second-order kernel (the curvature coefficients of
+//                             an arc on an arc, a_req and the sign of D) in Q(√5): CGAL's Sqrt_extension (the
+//                             type geom::Root was before, the named baseline) against geom::Root, same inputs;
+//                             BM_KernelRootTwoClasses the same with σ of two classes (Q(√2, √5), Root only)
 // Each scene's verdicts are checked equal across the forms before timing.
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
+#include <CGAL/Sqrt_extension.h>
+
+#include "poise/geom/algebraic.hpp"
 #include "poise/io/scene_reader.hpp"
 #include "poise/io/stance_builder.hpp"
 #include "poise/stability/stability_at.hpp"
@@ -130,6 +137,53 @@ void BM_ReadContactScene(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildCurveScene)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReadContactScene)->Unit(benchmark::kMicrosecond);
+
+// one contact's second-order kernel (kinematic_disturbance.cpp required_from, arc on arc): the coefficients
+// from σ_m, σ_f, then D = a − (pp p² + pN pN + NN N²) and its sign
+template <class NT>
+CGAL::Sign kernel(const NT& sm, const NT& sf) {
+  const FT nn(5), p = FT(1) / FT(3), N = FT(1) / FT(2), a = FT(1) / FT(7);
+  const NT d = sf - sm;
+  const NT pp = NT(1) / (NT(nn) * d), pN = NT(-2) * sm / d, NN = sm * sf * NT(nn) / d;
+  const NT D = NT(a) - (pp * NT(p * p) + pN * NT(p * N) + NN * NT(N * N));
+  return CGAL::sign(D);
+}
+
+template <class NT>
+void kernel_bench(benchmark::State& state, const NT& sm, const NT& sf, int expected) {
+  if (static_cast<int>(kernel(sm, sf)) != expected) {
+    state.SkipWithError("unexpected sign");
+    return;
+  }
+  int sum = 0;
+  for (auto _ : state) {
+    sum += static_cast<int>(kernel(sm, sf));
+  }
+  benchmark::DoNotOptimize(sum);
+}
+
+// σ_m = (1/4)/√5 = √5/20 (a radius arc on |n| = √5), σ_f = −2/5 (a convex ground in centre form). By hand:
+// d = −2/5 − √5/20 < 0, and D = 1/7 − (pp/9 + pN/6 + NN/4) — its sign is checked equal across the two types
+using SqrtExt = CGAL::Sqrt_extension<FT, FT, CGAL::Tag_true, CGAL::Tag_true>;
+int kernel_sign_q5() { return static_cast<int>(kernel(SqrtExt(FT(0), FT(1) / FT(20), FT(5)), SqrtExt(FT(-2) / FT(5)))); }
+
+void BM_KernelSqrtExtension(benchmark::State& state) {
+  kernel_bench(state, SqrtExt(FT(0), FT(1) / FT(20), FT(5)), SqrtExt(FT(-2) / FT(5)), kernel_sign_q5());
+}
+void BM_KernelRoot(benchmark::State& state) {
+  using poise::geom::Root;
+  kernel_bench(state, poise::geom::sqrt_root(FT(5)) * (FT(1) / FT(20)), Root(FT(-2) / FT(5)), kernel_sign_q5());
+}
+// σ_f = −2/5 + √10/30: Q(√2, √5); the sign of the same kernel by the type itself (no second type to check it)
+void BM_KernelRootTwoClasses(benchmark::State& state) {
+  using poise::geom::Root;
+  const Root sm = poise::geom::sqrt_root(FT(5)) * (FT(1) / FT(20));
+  const Root sf = Root(FT(-2) / FT(5)) + poise::geom::sqrt_root(FT(10)) * (FT(1) / FT(30));
+  kernel_bench(state, sm, sf, static_cast<int>(kernel(sm, sf)));
+}
+BENCHMARK(BM_KernelSqrtExtension)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KernelRoot)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KernelRootTwoClasses)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -596,3 +596,28 @@ TEST_CASE("scene reader: algebraic centres off the normal line or malformed are 
   CHECK(message(R"J(["sqrt(2)", "sqrt(3)"])J").find("off the normal line") != std::string::npos);  // 2√2 − √3 ≠ 0
   CHECK(message(R"J([0, 0])J").find("(the contact point)") != std::string::npos);
 }
+
+TEST_CASE("curve builders: rotated soles on two square classes are both exact (the second was rounded before)",
+          "[io][curves]") {
+  // y = x²/2 at x = −1/2 and x = 1: n = (1/2, 1) and (−1, 1), |n| = √5/2 and √2. Both ellipse soles touch at
+  // their bottom vertex, radius a²/b = 9/20 (closed form): σ = (9/20)/|n| = 9√5/50 and 9√2/40 (by hand)
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
+      "\"feet\": [{\"id\": \"L\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": -0.5, \"friction\": 1},"
+      "{\"id\": \"R\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": 1, \"friction\": 1}]");
+  const auto& l = b.read.scene.contacts.at(0);
+  const auto& r = b.read.scene.contacts.at(1);
+  REQUIRE(l.body.sigma_root);
+  REQUIRE(r.body.sigma_root);
+  CHECK(*l.body.sigma_root == geom::sqrt_root(FT(5)) * (FT(9) / FT(50)));
+  CHECK(*r.body.sigma_root == geom::sqrt_root(FT(2)) * (FT(9) / FT(40)));
+  CHECK_FALSE(any_note_contains(b, "rotation"));
+  CHECK(geom::to_string(stability::scene_field(b.read.scene)) == "Q(sqrt(2), sqrt(5))");
+  // the same contacts written by `poise contacts` (algebraic centres of two classes) read back identical and
+  // give the same verdicts, modes and J_g
+  const stability::Scene back = io::read_scene_string(io::scene_to_json(b.read.scene), "back.json").scene;
+  CHECK(*back.contacts.at(0).body.sigma_root == *l.body.sigma_root);
+  CHECK(*back.contacts.at(1).body.sigma_root == *r.body.sigma_root);
+  same_verdicts(b.read.scene, back, {Point2(FT(1) / FT(4), 1), Point2(0, FT(1) / FT(2)), Point2(FT(1) / FT(2), 2)});
+  CHECK(stability::stability_at(b.read.scene, Point2(FT(1) / FT(4), 1)).stability != stability::Stability::None);
+}

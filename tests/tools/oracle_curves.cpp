@@ -570,9 +570,9 @@ std::string summary(const std::string& what, int n, const Tally& t) {
 
 // n random scenes of one family against the oracle: no disagreement outside the band, no throw, both
 // verdicts met
-void oracle_run(const std::string& what, unsigned seed, Case (*make)(Gen&)) {
+void oracle_run(const std::string& what, unsigned seed, Case (*make)(Gen&), int scenes = 300) {
   Gen g(seed);
-  const int n = scenes_from_env(300);
+  const int n = scenes_from_env(scenes);
   Tally t;
   for (int i = 0; i < n; ++i) run(make(g), g, t);
   WARN(summary(what, n, t));
@@ -604,8 +604,9 @@ TEST_CASE("Arcs with irrational normal lengths, formerly refused, now agree with
 }
 
 TEST_CASE("Radius arcs in two or more square classes agree with the oracle", "[tools][random][oracle][curves]") {
+  // 2,000 scenes by default (the family the multi-quadratic field opened; ~7 s)
   oracle_run("arcs by radius in two or more square classes (exact in Q(sqrt(b_1), ..., sqrt(b_n)))", 223606,
-             radius_classes_case);
+             radius_classes_case, 2000);
 }
 
 namespace {
