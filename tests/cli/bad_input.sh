@@ -211,6 +211,15 @@ alg_scene "$tmp/alg_rad.json" "[\"sqrt($(printf '7%.0s' $(seq 1 300)))\", 1]"
 expect 2 "algebraic centre: oversized radicand" -- "$poise" check "$tmp/alg_rad.json" --cg 0,1
 expect_err "^poise: error: $tmp/alg_rad.json: contacts\[0\]\.body\.centre\[0\]: .*a radicand of at most 200 digits, found 300" "oversized radicand message"
 
+# the exact type's term limit (limits::max_algebraic_terms): a centre C = S·(1, 2) with S the sum of the square
+# roots of the first 12 primes; 1/σ = 1/S lies in a field of degree 2^12 and needs more than 1024 terms
+sum12=$(printf 'sqrt(%s) + ' 2 3 5 7 11 13 17 19 23 29 31)sqrt\(37\)
+sum12_2=$(printf '2*sqrt(%s) + ' 2 3 5 7 11 13 17 19 23 29 31)2*sqrt\(37\)
+alg_scene "$tmp/alg_terms.json" "[\"$sum12\", \"$sum12_2\"]"
+expect 2 "algebraic centre beyond the term limit" -- "$poise" check "$tmp/alg_terms.json" --cg 0,1
+expect_err "^poise: error: $tmp/alg_terms.json: contacts\[0\]: expected curvatures whose exact values stay within 1024 terms.*more than the limit of 1024" \
+  "term limit message"
+
 # --- Ctrl-C: long runs exit cleanly with a message and status 130. timeout(1) delivers the SIGINT twice (to
 # the child, then to its process group) microseconds apart: the same request, never a kill. Each run below
 # takes far longer than the 2 s before the signal; -k: still running 30 s after it is a hang

@@ -45,13 +45,17 @@ TEST_CASE("algebraic text: the printed grammar reads back exactly", "[geom]") {
   REQUIRE(r);
   CHECK(r->radicands.size() == 2);
   CHECK(r->value == s5 * FT(3) + FT(3));
+  // several square classes in one number (a multi-quadratic field): √2 + √3 − √6/2, and its text back
+  const Root mixed = parsed("sqrt(2) + sqrt(3) - 1/2*sqrt(6)");
+  CHECK(mixed == g::sqrt_root(FT(2)) + g::sqrt_root(FT(3)) - g::sqrt_root(FT(6)) / FT(2));
+  CHECK(g::to_exact_string(mixed) == "sqrt(2) + sqrt(3) - 1/2*sqrt(6)");
   // round trip of printed values
   for (const Root& x : {s5 * (FT(-7) / FT(3)) + FT(11) / FT(13), Root(FT(-2) / FT(9)), g::sqrt_root(FT(3) / FT(7))}) {
     CHECK(parsed(g::to_exact_string(x)) == x);
   }
 }
 
-TEST_CASE("algebraic text: malformed, negative, mixed or oversized texts are refused", "[geom]") {
+TEST_CASE("algebraic text: malformed, negative or oversized texts are refused", "[geom]") {
   CHECK(refused("1/2 + sqrt(").find("malformed") != std::string::npos);
   CHECK(refused("sqrt(5").find("')'") != std::string::npos);
   CHECK(refused("sqrt(-5)").find("negative radicand -5") != std::string::npos);
@@ -62,11 +66,10 @@ TEST_CASE("algebraic text: malformed, negative, mixed or oversized texts are ref
   CHECK(refused("").find("malformed") != std::string::npos);
   CHECK(refused("abc").find("malformed") != std::string::npos);
   CHECK(refused("1/0").find("a coefficient") != std::string::npos);
-  CHECK(refused("sqrt(2) + sqrt(3)").find("one square class") != std::string::npos);
   // limits, checked before the value is built
   CHECK(refused(std::string(poise::limits::max_algebraic_chars + 1, '1')).find("characters") != std::string::npos);
   std::string many = "1";
-  for (std::size_t i = 0; i < poise::limits::max_algebraic_terms; ++i) many += " + 1";
+  for (std::size_t i = 0; i < poise::limits::max_algebraic_text_terms; ++i) many += " + 1";
   CHECK(refused(many).find("terms") != std::string::npos);
   CHECK(refused("sqrt(" + std::string(poise::limits::max_radicand_digits + 1, '7') + ")").find("digits") !=
         std::string::npos);

@@ -441,15 +441,16 @@ TEST_CASE("curve builders: an arc foot on an irrational |n| is exact in Q(sqrt m
   const Point2 G(FT(1) / FT(2), FT(1));
   CHECK(stability::stability_at(back, G).stability == stability::stability_at(b.read.scene, G).stability);
 
-  // a second arc foot at x = 1 (normal (−1, 1), |n| = √2): Q(√2) and Q(√5) have no common quadratic field,
-  // so its centre is rounded (the former behaviour), with a note naming both classes
+  // a second arc foot at x = 1 (normal (−1, 1), |n| = √2): σ_B = (1/4)/√2 = √2/8, exact in Q(√2, √5)
+  // beside foot A's Q(√5), no rounding
   io::BuiltScene two = build(
       "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
       "\"feet\": [{\"id\": \"A\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 0.5, \"friction\": 1},"
       "{\"id\": \"B\", \"type\": \"arc\", \"radius\": 0.25, \"x\": 1, \"friction\": 1}]");
-  CHECK(any_note_contains(two, "foot B: |n| is sqrt(2) times a rational, another square class than an earlier "
-                               "contact's sqrt(5)"));
-  CHECK(two.read.scene.contacts.at(1).body.sigma.has_value());
+  CHECK_FALSE(any_note_contains(two, "rounded"));
+  CHECK_FALSE(two.read.scene.contacts.at(1).body.sigma.has_value());
+  CHECK(stability::arc_sigma_root(two.read.scene.contacts.at(1), two.read.scene.contacts.at(1).body) ==
+        geom::Root(FT(0), FT(1) / FT(8), FT(2)));
   CHECK_NOTHROW(stability::stability_at(two.read.scene, Point2(FT(3) / FT(4), FT(1))));
 }
 
@@ -565,11 +566,13 @@ TEST_CASE("curve builders: rotated soles decide as the same contacts given by th
   CHECK(io::scene_to_json(again) == json);
 }
 
-TEST_CASE("scene reader: algebraic centres off the normal line, malformed or mixed are errors", "[io][curves]") {
+TEST_CASE("scene reader: algebraic centres off the normal line or malformed are errors, of several classes exact", "[io][curves]") {
   auto read_body = [](const std::string& centre) {
-    io::read_scene_string(R"J({"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": [1, 2],
+    return io::read_scene_string(R"J({"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": [1, 2],
       "body": {"shape": "arc", "centre": )J" + centre + R"J(}, "ground": {"shape": "line"}}]})J",
-                          "bad.json");
+                          "bad.json")
+        .scene.contacts.at(0)
+        .body;
   };
   auto message = [&](const std::string& centre) {
     try {
@@ -587,6 +590,34 @@ TEST_CASE("scene reader: algebraic centres off the normal line, malformed or mix
   CHECK(message(R"J(["1/2 + sqrt(", 1])J").find("contacts[0].body.centre[0]: expected an exact number, or an algebraic "
                                             "number") != std::string::npos);
   CHECK(message(R"J(["sqrt(-5)", 1])J").find("negative radicand") != std::string::npos);
-  CHECK(message(R"J(["sqrt(2)", "sqrt(3)"])J").find("one square class") != std::string::npos);
+  // two square classes on the normal line: C = t(1, 2), t = (√2 + √3)/10, σ = t exactly (formerly refused)
+  CHECK(*read_body(R"J(["1/10*sqrt(2) + 1/10*sqrt(3)", "1/5*sqrt(2) + 1/5*sqrt(3)"])J").sigma_root ==
+        (geom::sqrt_root(FT(2)) + geom::sqrt_root(FT(3))) / FT(10));
+  CHECK(message(R"J(["sqrt(2)", "sqrt(3)"])J").find("off the normal line") != std::string::npos);  // 2√2 − √3 ≠ 0
   CHECK(message(R"J([0, 0])J").find("(the contact point)") != std::string::npos);
+}
+
+TEST_CASE("curve builders: rotated soles on two square classes are both exact (the second was rounded before)",
+          "[io][curves]") {
+  // y = x²/2 at x = −1/2 and x = 1: n = (1/2, 1) and (−1, 1), |n| = √5/2 and √2. Both ellipse soles touch at
+  // their bottom vertex, radius a²/b = 9/20 (closed form): σ = (9/20)/|n| = 9√5/50 and 9√2/40 (by hand)
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polynomial\", \"coefficients\": [0, 0, 0.5], \"from\": -2, \"to\": 2},"
+      "\"feet\": [{\"id\": \"L\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": -0.5, \"friction\": 1},"
+      "{\"id\": \"R\", \"type\": \"ellipse\", \"semi_axes\": [0.3, 0.2], \"x\": 1, \"friction\": 1}]");
+  const auto& l = b.read.scene.contacts.at(0);
+  const auto& r = b.read.scene.contacts.at(1);
+  REQUIRE(l.body.sigma_root);
+  REQUIRE(r.body.sigma_root);
+  CHECK(*l.body.sigma_root == geom::sqrt_root(FT(5)) * (FT(9) / FT(50)));
+  CHECK(*r.body.sigma_root == geom::sqrt_root(FT(2)) * (FT(9) / FT(40)));
+  CHECK_FALSE(any_note_contains(b, "rotation"));
+  CHECK(geom::to_string(stability::scene_field(b.read.scene)) == "Q(sqrt(2), sqrt(5))");
+  // the same contacts written by `poise contacts` (algebraic centres of two classes) read back identical and
+  // give the same verdicts, modes and J_g
+  const stability::Scene back = io::read_scene_string(io::scene_to_json(b.read.scene), "back.json").scene;
+  CHECK(*back.contacts.at(0).body.sigma_root == *l.body.sigma_root);
+  CHECK(*back.contacts.at(1).body.sigma_root == *r.body.sigma_root);
+  same_verdicts(b.read.scene, back, {Point2(FT(1) / FT(4), 1), Point2(0, FT(1) / FT(2)), Point2(FT(1) / FT(2), 2)});
+  CHECK(stability::stability_at(b.read.scene, Point2(FT(1) / FT(4), 1)).stability != stability::Stability::None);
 }

@@ -3,7 +3,6 @@
 // the repository (examples/, theory cases T1–T17 among them) and on random scenes with the degenerate
 // arrangements of two flat soles (collinear corners, parallel normals, contacts sharing a normal line,
 // mixed friction), k ≤ 8. Verdicts, reasons and region bounds must be identical.
-#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -23,7 +22,7 @@ using namespace poise::test;
 namespace st = poise::stability;
 
 struct Tally {
-  std::size_t scenes = 0, algebraic = 0, cgs = 0, stable = 0, unstable = 0, critical = 0, none = 0;
+  std::size_t scenes = 0, cgs = 0, stable = 0, unstable = 0, critical = 0, none = 0;
 };
 
 // every CG of a 7 × 7 grid over the contacts' bounding box (widened), plus the strip ends' points
@@ -113,9 +112,6 @@ std::string report(const Tally& t) {
   std::ostringstream o;
   o << t.scenes << " scenes, " << t.cgs << " CGs identical (stable " << t.stable << ", unstable " << t.unstable
     << ", critical " << t.critical << ", none " << t.none << ")";
-  if (t.algebraic > 0) {
-    o << ", " << t.algebraic << " scenes with algebraic curvature left to the curve oracle";
-  }
   return o.str();
 }
 
@@ -154,6 +150,7 @@ Scene random_scene(std::mt19937& rng, std::size_t k) {
 
 TEST_CASE("reference comparison: every scene file of the repository", "[stability][reference]") {
   Tally t;
+  std::size_t algebraic = 0;
   const std::filesystem::path root = std::filesystem::path(POISE_SOURCE_DIR) / "examples";
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     if (entry.path().extension() != ".json") {
@@ -168,16 +165,15 @@ TEST_CASE("reference comparison: every scene file of the repository", "[stabilit
     if (s.contacts.size() > 10) {
       continue;
     }
-    // the reference (subset enumeration) works on rationals only: scenes with an irrational centre of
-    // curvature are compared with the curve oracle instead (tests/tools/oracle_curves)
-    if (!std::all_of(s.contacts.begin(), s.contacts.end(),
-                     [](const st::Contact& c) { return st::sigma_rational(c); })) {
-      ++t.algebraic;
+    if (st::scene_field(s)) {
+      // irrational curvature terms (an exactly rotated sole): the reference engine is rational-only; such
+      // scenes are checked against the oracle (tests/tools/oracle_curves.cpp) and by hand
+      ++algebraic;
       continue;
     }
     compare_scene(s, entry.path().string(), t);
   }
-  WARN("scene files: " << report(t));
+  WARN("scene files: " << report(t) << "; " << algebraic << " with irrational curvature terms not compared");
   CHECK(t.scenes >= 20);
 }
 

@@ -106,8 +106,8 @@ std::optional<ParsedRoot> parse_root(const std::string& text, std::string& error
   s.skip_space();
   bool negative = s.take('-');
   for (;;) {
-    if (terms.size() >= limits::max_algebraic_terms) {
-      error = "at most " + std::to_string(limits::max_algebraic_terms) + " terms";
+    if (terms.size() >= limits::max_algebraic_text_terms) {
+      error = "at most " + std::to_string(limits::max_algebraic_text_terms) + " terms";
       return std::nullopt;
     }
     s.skip_space();
@@ -171,26 +171,10 @@ std::optional<ParsedRoot> parse_root(const std::string& text, std::string& error
       out.radicands.push_back(*t.radicand);
     }
   }
-  if (!one_square_class(out.radicands)) {
-    error = "square roots of one square class (each ratio of radicands a rational square, e.g. sqrt(5) and "
-            "sqrt(20)): the exact type holds one sqrt(m) per number";
-    return std::nullopt;
-  }
   for (const Term& t : terms) {
     out.value = out.value + (t.radicand ? sqrt_root(*t.radicand) * t.coefficient : Root(t.coefficient));
   }
   return out;
-}
-
-
-bool one_square_class(const std::vector<FT>& radicands) {
-  FT s;
-  for (const FT& q : radicands) {
-    if (!exact_sqrt(q / radicands.front(), s)) {
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace poise::geom

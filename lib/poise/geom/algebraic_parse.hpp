@@ -23,8 +23,4 @@ struct ParsedRoot {
 /// expected a number after 'sqrt('", "negative radicand -5", "at most 64 terms", ...).
 std::optional<ParsedRoot> parse_root(const std::string& text, std::string& error);
 
-/// Whether the radicands lie in one square class (each ratio a rational square): the values of one
-/// geom::Root must share one √m.
-bool one_square_class(const std::vector<FT>& radicands);
-
 }  // namespace poise::geom

@@ -212,32 +212,8 @@ FT bound_sq(int k) {
   return e * e;
 }
 
-// the angle of a direction in degrees, for people
-std::string decimal_deg(const Vector2& u) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", std::atan2(geom::to_double(u.y()), geom::to_double(u.x())) * 180.0 / kPi);
-  return buf;
-}
-
 Vector2 rotate(const Vector2& R, const Vector2& v) {
   return Vector2(R.x() * v.x() - R.y() * v.y(), R.y() * v.x() + R.x() * v.y());
-}
-
-// Whether an irrational curvature of radicand Q fits the one square class the exact type holds per scene
-// (geom::Root is Q(√m)); records the class when it is the first. The ground's class counts too.
-bool fits_scene_class(const FT& Q, const GroundPlacement& g, std::optional<FT>& scene_class) {
-  FT r;
-  const FT nn = g.n_W.squared_length();
-  if (g.ground.is_arc() && !g.ground.is_centred() && !geom::exact_sqrt(nn, r) && !geom::exact_sqrt(Q / nn, r)) {
-    return false;
-  }
-  if (scene_class && !geom::exact_sqrt(Q / *scene_class, r)) {
-    return false;
-  }
-  if (!scene_class) {
-    scene_class = Q;
-  }
-  return true;
 }
 
 // the placed foot frame F (rotation R, origin such that the sole point S_F, in doubles, lands on p_W), for
@@ -594,7 +570,7 @@ CurveSole read_curve_sole(JsonChecker& j, const JsonValue& v, const std::string&
 
 
 stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string& foot_id, const std::string& path,
-                            const GroundPlacement& g, FootShape& f, std::optional<FT>& scene_class) {
+                            const GroundPlacement& g, FootShape& f) {
   const CurveSole& sole = v.sole;
   const std::string type = curve_sole_type(sole);
   // the sole in F: ellipse (CCW, left normal inward) or a graph with the foot above it; both have the
@@ -642,7 +618,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       Vector2 u;
       if (geom::exact_sqrt(d.squared_length(), L)) {
         u = d / L;
-      } else if (fits_scene_class(d.squared_length(), g, scene_class)) {
+      } else {
         // the tangent point S = c + (a u_x, b u_y), u = d/√D (D = a²m_x² + b²m_y²), is irrational, but the
         // contact is the terrain's point and normal, and the sole's curvature there is exact: the radius of
         // curvature of the ellipse where its outward unit normal is m̂ is a²b²/(a²m̂_x² + b²m̂_y²)^{3/2} =
@@ -659,20 +635,6 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
         }
         draw_sole(sole, R0, f);
         return stability::Curve::centred(sigma);
-      } else {
-        u = geom::unit_vector_from_deg(
-            FT(std::atan2(geom::to_double(d.y()), geom::to_double(d.x())) * 180.0 / kPi));
-        // certificate: the angle between u and the exact direction d is below 1e-14 rad (sin² < 1e-28, same side)
-        if (!(CGAL::is_positive(u * d) && geom::cross(u, d) * geom::cross(u, d) < bound_sq(14) * d.squared_length())) {
-          j.fail(join(path, "tangency"), "a tangent sole point within 1e-14 rad of the exact one (doubles suffice)",
-                 "a sole or normal beyond double range (give sole_t instead)");
-        }
-        j.note(join(path, "tangency"),
-               "foot " + foot_id + ": the exact tangent sole point is irrational and its curvature lies in another "
-               "square class than an earlier contact's (the exact analysis works in one field Q(sqrt(m))); the sole "
-               "touches instead at the rational ellipse point (cos, sin) = (" + geom::to_rational_string(u.x()) + ", " +
-               geom::to_rational_string(u.y()) + ") (ellipse angle " + decimal_deg(u) + " deg), certified within "
-               "1e-14 rad of the exact tangency");
       }
       sj = gc::jet_at(e, u);
     } else {
@@ -754,7 +716,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
   // the sole's centre S + λN_F lands at P + λ|N_F|/|n|·n (R N_F = (|N_F|/|n|) n): σ = λ|N_F|/|n| =
   // (λ/q)·√(N_F²·q), q = n·n, exact whatever the rotation; the placed frame is for drawing only
   const FT Q = so.normal_left.squared_length() * g.n_W.squared_length();
-  if (!exact && (!so.lambda || fits_scene_class(Q, g, scene_class))) {
+  if (!exact) {
     certify_rotation(j, path, R, so.normal_left, g.n_W);
     // the rational rotation R within 1e-14 rad of the exact one places the drawn sole
     f.centre_W = CGAL::ORIGIN + p_WF;
@@ -763,17 +725,6 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
       return stability::Curve::line();
     }
     return stability::Curve::centred(geom::sqrt_root(Q) * (*so.lambda / g.n_W.squared_length()));
-  }
-  if (!exact) {
-    certify_rotation(j, path, R, so.normal_left, g.n_W);
-    j.note(path, "foot " + foot_id + ": the rotation aligning the sole normal with the terrain normal is irrational "
-                 "and the sole's exact curvature lies in another square class than an earlier contact's (the exact "
-                 "analysis works in one field Q(sqrt(m))); the foot frame is placed instead at (" + geom::to_decimal_string(p_WF.x()) + ", " +
-                 geom::to_decimal_string(p_WF.y()) + ") m rotated by the rational rotation (cos, sin) = (" +
-                 geom::to_rational_string(R.x()) + ", " + geom::to_rational_string(R.y()) + ") (" + decimal_deg(R) +
-                 " deg), certified within 1e-14 rad of it; the contact keeps the terrain's point and normal and the "
-                 "sole's centre of curvature projected on that normal (the analysis is exact for that osculating "
-                 "circle)");
   }
   f.centre_W = CGAL::ORIGIN + p_WF;
   stability::Curve body = stability::Curve::line();

@@ -60,11 +60,10 @@ GroundPlacement place_on_curve(const Diagnostics& d, const CurveTerrain& t, cons
 /// f.outline_W, f.centre_W (foot frame origin in W, for drawing: a rounded rotation or doubles where the exact
 /// pose is irrational) and returns the body side at the contact: exact, with an algebraic σ
 /// (Curve::sigma_root) where the sole is rotated onto an irrational direction (σ in Q(√(N_F²·n²))) or touches
-/// at an irrational ellipse point (σ in Q(√D)). `scene_class`: a radicand of the scene's one square class so
-/// far (geom::Root holds one √m): a curvature of another class is rounded instead, with a note.
+/// at an irrational ellipse point (σ in Q(√D)).
 /// \throws InputError (bad input, or a sole that interpenetrates the terrain locally).
 stability::Curve place_sole(Diagnostics& d, const FootSpec& foot, const std::string& foot_id, const std::string& path,
-                            const GroundPlacement& g, FootShape& f, std::optional<geom::FT>& scene_class);
+                            const GroundPlacement& g, FootShape& f);
 
 // ---- shared by the builders ----------------------------------------------------------------------------------
 

@@ -89,8 +89,8 @@ class Reader : public JsonChecker {
   }
 
   // one coordinate of a centre: an exact number, or an exact algebraic number "a + b*sqrt(m)" (a string in the
-  // grammar geom::to_exact_string prints); the radicands of its square roots are added to `radicands`
-  geom::Root coordinate(const JsonValue& v, const std::string& path, std::vector<FT>& radicands) const {
+  // grammar geom::to_exact_string prints; square roots of any square classes)
+  geom::Root coordinate(const JsonValue& v, const std::string& path) const {
     if (v.kind == Kind::String && !exact_number(v.text) && !geom::parse_exact(v.text)) {
       std::string error;
       std::optional<geom::ParsedRoot> r = geom::parse_root(v.text, error);
@@ -98,27 +98,21 @@ class Reader : public JsonChecker {
         fail(path, "an exact number, or an algebraic number \"a + b*sqrt(m)\" (rationals a, b; m > 0)",
              describe_json(v) + " (" + error + ")");
       }
-      radicands.insert(radicands.end(), r->radicands.begin(), r->radicands.end());
       return r->value;
     }
     return geom::Root(number(v, path));
   }
 
   // the centre form: the centre of curvature C, on the normal line, gives σ = (C − P)·n/(n·n), exactly (in
-  // Q(√m) when C is written with square roots)
+  // a multi-quadratic field when C is written with square roots)
   Curve centre_curve(const JsonValue& v, const std::string& path, const Contact& c) const {
     if (v.kind != Kind::Array || v.items.size() != 2) {
       fail(path, "[x, y]: an array of 2 numbers (exact, or \"a + b*sqrt(m)\")",
            v.kind == Kind::Array ? "an array of " + std::to_string(v.items.size()) + " elements" : describe_json(v));
     }
-    std::vector<FT> radicands;
-    const geom::Root x = coordinate(v.items[0], index(path, 0), radicands);
-    const geom::Root y = coordinate(v.items[1], index(path, 1), radicands);
+    const geom::Root x = coordinate(v.items[0], index(path, 0));
+    const geom::Root y = coordinate(v.items[1], index(path, 1));
     const std::string shown = "[" + geom::to_exact_string(x) + ", " + geom::to_exact_string(y) + "]";
-    if (!geom::one_square_class(radicands)) {
-      fail(path, "coordinates whose square roots share one square class (sqrt(5) and sqrt(20) do, sqrt(2) and "
-                 "sqrt(3) do not)", shown);
-    }
     const geom::Root dx = x - c.p_WC.x(), dy = y - c.p_WC.y();
     const bool at_point = CGAL::is_zero(dx) && CGAL::is_zero(dy);
     const geom::Root off = dx * c.n_W.y() - dy * c.n_W.x();  // (C − P) × n
@@ -208,13 +202,6 @@ class Reader : public JsonChecker {
            "body and ground curves (kappa_m/kappa_f may replace them only when neither side is a corner)",
            std::string(c.body.is_corner() ? "body" : "ground") + " is a corner");
     }
-    try {  // the two sides' irrational σ share one square class (the exact type holds one √m)
-      Scene one;
-      one.contacts.push_back(c);
-      (void)stability::scene_root(one);
-    } catch (const poise::InvalidArgument& e) {
-      fail(path, "body and ground curvatures in one field Q(sqrt(m))", e.what());
-    }
     check_non_penetration(c, path);
     return c;
   }
@@ -253,9 +240,15 @@ class Reader : public JsonChecker {
       // centre form: k = 1/(σ|n|), so sign(k_m − k_f) = sign(1/σ_m − 1/σ_f) without |n| (a radius-form side
       // on an irrational |n| has σ = ρ/|n| in Q(√(n·n)): exact there)
       using geom::Root;
-      Root s_m = c.body.is_line() ? Root(0) : Root(1) / stability::arc_sigma_root(c, c.body);
-      Root s_f = c.ground.is_line() ? Root(0) : Root(1) / stability::arc_sigma_root(c, c.ground);
-      Root d = s_m - s_f;
+      Root s_m, s_f, d;
+      try {  // 1/σ of a σ with many square classes may exceed the exact type's term limit
+        s_m = c.body.is_line() ? Root(0) : Root(1) / stability::arc_sigma_root(c, c.body);
+        s_f = c.ground.is_line() ? Root(0) : Root(1) / stability::arc_sigma_root(c, c.ground);
+        d = s_m - s_f;
+      } catch (const poise::InvalidArgument& e) {
+        fail(path, "curvatures whose exact values stay within " + std::to_string(limits::max_algebraic_terms) +
+                       " terms (square roots of at most about 10 square classes in one centre)", e.what());
+      }
       if (CGAL::is_positive(d)) {
         return;
       }
@@ -345,12 +338,6 @@ class Reader : public JsonChecker {
     std::map<std::string, std::string> id_paths;
     for (std::size_t i = 0; i < contacts.items.size(); ++i) {
       s.contacts.push_back(contact(contacts.items[i], index("contacts", i), i, id_paths));
-    }
-    try {
-      (void)stability::scene_root(s);
-    } catch (const poise::InvalidArgument& e) {
-      fail("contacts", "arcs given by radius on normals of irrational length all in one field Q(sqrt(m))",
-           e.what());
     }
     if (const JsonValue* applied_v = root.find("applied")) {
       if (applied_v->kind != Kind::Array) {

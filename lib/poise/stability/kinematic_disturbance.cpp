@@ -26,18 +26,10 @@ void check_arc(const Contact& c, const Curve& curve) {
                   "contact " + c.id + ": not an arc");
 }
 
-// the square classes of the irrational σ of contact c: an algebraic σ's own, a radius's on an irrational |n|
-std::vector<FT> contact_classes(const Contact& c) {
-  std::vector<FT> out;
-  for (const Curve* k : {&c.body, &c.ground}) {
-    FT len;
-    if (k->sigma_root) {
-      out.push_back(geom::root_form(k->sigma_root->root()).m);
-    } else if (k->is_arc() && !k->sigma && !geom::exact_sqrt(c.n_W.squared_length(), len)) {
-      out.push_back(geom::root_form(c.n_W.squared_length()).m);
-    }
-  }
-  return out;
+// whether the σ of side k of contact c is irrational: an algebraic σ, or a radius on an irrational |n|
+bool sigma_irrational(const Contact& c, const Curve& k) {
+  FT len;
+  return k.sigma_root.has_value() || (k.is_arc() && !k.sigma && !geom::exact_sqrt(c.n_W.squared_length(), len));
 }
 
 // the curvature terms from the σ of the arc sides (statics.md §3, radius form scaled by |n| with ρ = σ|n|,
@@ -120,34 +112,25 @@ FT arc_rho(const Contact& c, const Curve& curve) {
 }
 
 
-bool sigma_rational(const Contact& c) {
-  return contact_classes(c).empty();
-}
+bool sigma_rational(const Contact& c) { return !sigma_irrational(c, c.body) && !sigma_irrational(c, c.ground); }
 
 
-std::optional<FT> scene_root(const Scene& scene) {
-  std::optional<FT> m;
-  const Contact* first = nullptr;
+geom::FieldPtr scene_field(const Scene& scene) {
+  std::vector<FT> q;  // n·n of the radius arcs on irrational |n|
+  geom::FieldPtr f;   // the fields of the algebraic σ
   for (const Contact& k : scene.contacts) {
     if (CGAL::is_zero(k.n_W.squared_length())) {
       continue;
     }
-    for (const FT& mk : contact_classes(k)) {
-      if (!m) {
-        m = mk;
-        first = &k;
-        continue;
+    for (const Curve* side : {&k.body, &k.ground}) {
+      if (side->sigma_root) {
+        f = geom::join(f, side->sigma_root->field());
+      } else if (sigma_irrational(k, *side)) {
+        q.push_back(k.n_W.squared_length());
       }
-      FT s;
-      POISE_CHECK_ARG(
-          geom::exact_sqrt(mk / *m, s),
-          "contacts " + first->id + " and " + k.id + ": curvatures in Q(sqrt(" + geom::to_rational_string(*m) +
-              ")) and Q(sqrt(" + geom::to_rational_string(mk) + ")) (arcs given by radius on normals of irrational "
-              "length, or irrational centres): the exact analysis works in one field Q(sqrt(m)); give one of them "
-              "by a rational centre of curvature (scene-format.md), or a normal of rational length");
     }
   }
-  return m;
+  return q.empty() ? f : geom::join(f, geom::field_of(q));
 }
 
 
@@ -186,14 +169,9 @@ RequiredAcceleration required_acceleration(const Contact& c) {
 }
 
 
-RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const FT& m) {
+RequiredAccelerationT<geom::Root> required_acceleration_root(const Contact& c, const geom::FieldPtr& field) {
   check_admissible(c);
-  return required_from<geom::Root>(c, [&](const Curve& k) {
-    std::optional<geom::Root> s = geom::on_root(arc_sigma_root(c, k), m);
-    POISE_CHECK_ARG(s.has_value(), "contact " + c.id + ": its curvature is not in Q(sqrt(" +
-                                       geom::to_rational_string(m) + ")), the field of the scene");
-    return *s;
-  });
+  return required_from<geom::Root>(c, [&](const Curve& k) { return geom::in_field(arc_sigma_root(c, k), field); });
 }
 
 
@@ -215,8 +193,7 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
     g.D_scaled = (a_C * c.n_W - scaled_required_normal_acceleration(c, p, xi.omega)) / FT(2);
     sd = CGAL::sign(g.D_scaled);
   } else {
-    const FT m = contact_classes(c).front();
-    const RequiredAccelerationT<geom::Root> q = required_acceleration_root(c, m);
+    const RequiredAccelerationT<geom::Root> q = required_acceleration_root(c, nullptr);
     const FT& N = xi.omega;
     const geom::Root D = (geom::Root(a_C * c.n_W) - (q.pp * (p * p) + q.pN * (p * N) + q.NN * (N * N))) / FT(2);
     g.D_scaled_root = D;
