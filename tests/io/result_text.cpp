@@ -30,3 +30,15 @@ TEST_CASE("result_text: check and region print the strip of two feet in decimals
   const auto sr = poise::stability::stability_region(read.scene);
   CHECK_THAT(region_text(read, "two.json", region, sr, {}), Catch::StartsWith("scene: two feet (two.json), 2 contact(s)"));
 }
+
+TEST_CASE("result_text: an algebraic end of the region in decimals, exactly with exact", "[io]") {
+  // the disc of radius 1 on the (1, 2) slope: stable on x = 0 below J_g = (0, 2√5/5), 2√5/5 = 0.894427190999…
+  // (stability_region_algebraic.cpp, by hand)
+  const poise::test::DiscOnSlope d;
+  const auto& [read, sr] = d;
+  const std::string plain = stability_region_text(read.scene, sr, {});
+  CHECK_THAT(plain, Catch::Contains("half-line: x_G = 0, from infinitely far below up to (0, 0.894427191) (excluded)"));
+  CHECK_THAT(stability_region_text(read.scene, sr, {true}),
+             Catch::Contains("up to (0, 0.894427191) = (0, 2/5*sqrt(5)) (excluded)"));
+  CHECK_THAT(plain, !Catch::Contains("note:"));
+}

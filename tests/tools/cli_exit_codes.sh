@@ -67,8 +67,18 @@ expect 0 "check the same disc above the centre" -- "$poise" check "$slope" --cg 
 expect_text "$tmp/out" 'stability: unstable' "h = 1 > 2/sqrt(5) is unstable"
 expect 0 "contacts writes the radius and the exact centre" -- "$poise" contacts "$slope"
 expect_text "$tmp/out" '"sigma": "1/5\*sqrt\(5\)"' "sigma = 1/sqrt(5) printed exactly"
-expect 0 "region on Q(sqrt(5)) curvature" -- "$poise" region "$slope"
-expect_text "$tmp/out" 'not resolved exactly' "the region says it is not computed"
+expect 0 "region on Q(sqrt(5)) curvature" -- "$poise" region "$slope" --exact
+expect_text "$tmp/out" 'half-line: x_G = 0, from infinitely far below up to \(0, 0\.894427191\) = \(0, 2/5\*sqrt\(5\)\) \(excluded\)' \
+  "the region is the half-line below J_g = (0, 2 sqrt(5)/5), its end exact"
+expect 0 "region --json on Q(sqrt(5)) curvature" -- "$poise" region "$slope" --json
+expect_text "$tmp/out" '"2/5\*sqrt\(5\)"' "the JSON end is exact"
+expect_text "$tmp/out" '"complete": true' "the region is complete"
+# certify on the same scene: 0 below 2 sqrt(5)/5 = 0.89442..., 1 across it with a rational counterexample
+expect 0 "certify below an algebraic end" -- "$poise" certify "$slope" --cg-box 0,0,0,0.894
+expect 1 "certify across an algebraic end" -- "$poise" certify "$slope" --cg-box 0,0,0,0.895
+expect_text "$tmp/out" 'stability there: (unstable|critical)' "the counterexample past the end is not stable"
+expect 1 "certify across an algebraic end, JSON" -- "$poise" certify "$slope" --cg-box 0,0,0,1 --json
+expect_text "$tmp/out" '"certified": false' "JSON says not certified"
 expect 2 "arcs by radius in two square classes" -- "$poise" check "$data/bad_two_square_classes.json" --cg 0,0
 expect_text "$tmp/err" 'contacts: expected arcs given by radius' "names the JSON path and what is expected"
 

@@ -284,3 +284,53 @@ TEST_CASE("poise plot: same input gives the same bytes in separate processes", "
   CHECK(WEXITSTATUS(std::system((std::string(POISE_CLI) + " plot /nonexistent.json -o /tmp/x.svg 2>/dev/null").c_str())) == 2);
 }
 #endif
+
+
+TEST_CASE("plot_scene: an algebraic region end and the inflection circle of an irrational sigma", "[viz]") {
+  // the disc of radius 1 on the (1, 2) slope (|n| = √5): the region is the half-line x = 0 below J_g =
+  // (0, 2√5/5) and rolling's inflection circle has centre (√5/10, √5/5), radius 1/2 (by hand, §4.2 with
+  // d = ρ_m: the circle on the diameter from the contact to the disc's centre)
+  poise::io::BuiltScene in =
+      poise::io::read_scene_with_builders_file(std::string(POISE_SOURCE_DIR) + "/tests/tools/data/disc_on_slope_sqrt5.json");
+  poise::viz::PlotOptions o;
+  o.p_WG = in.read.scene.p_WG;
+  std::string svg = (out_dir() / "disc_on_slope_sqrt5.svg").string();
+  poise::viz::PlotReport r = poise::viz::plot_scene(in.read.scene, in.geometry,
+                                                    poise::viz::analyse_for_plot(in.read.scene, o.p_WG), o, {svg, ""});
+  CHECK(r.warnings.empty());
+  CHECK(r.has("stability"));
+  bool circle = false, jg = false;
+  for (const auto& l : r.legend) {
+    circle = circle || l == "inflection circle";
+    jg = jg || l.find("J_g") != std::string::npos;
+  }
+  CHECK(circle);
+  CHECK(jg);
+  // the automatic view holds J_g (0.894 above the contact) and the circle's top (√5/5 + 1/2 ≈ 0.947)
+  CHECK(r.view.ymax > 0.95);
+  CHECK(xml_problem(slurp(svg)) == "");
+}
+
+
+TEST_CASE("plot_scene: the ladder's dynamic region draws its undecided band in its own colour", "[viz]") {
+  poise::io::BuiltScene in = example("ladder/ladder");
+  const auto& scene = in.read.scene;
+  poise::viz::PlotResults res = poise::viz::analyse_for_plot(scene, std::nullopt, poise::stability::Criterion::Dynamic);
+  REQUIRE(res.stability);
+  res.dynamic = poise::stability::dynamic_region(scene, *res.stability, poise::stability::default_dynamic_window(scene), 5);
+  REQUIRE_FALSE(res.dynamic->undecided.empty());
+  REQUIRE_FALSE(res.dynamic->stable.empty());
+  poise::viz::PlotOptions o;
+  o.criterion = poise::stability::Criterion::Dynamic;
+  std::string svg = (out_dir() / "ladder_dynamic_region.svg").string();
+  poise::viz::PlotReport r = poise::viz::plot_scene(scene, in.geometry, res, o, {svg, ""});
+  const std::string text = slurp(svg);
+  const std::string undecided = poise::viz::layer_colour_svg("undecided");
+  REQUIRE_FALSE(undecided.empty());
+  CHECK(undecided != poise::viz::layer_colour_svg("stability"));
+  CHECK(undecided != poise::viz::layer_colour_svg("strip"));
+  CHECK(occurrences(text, undecided) >= 2);  // the boxes and the legend swatch
+  CHECK(std::find(r.legend.begin(), r.legend.end(), "undecided band") != r.legend.end());
+  CHECK(std::find(r.legend.begin(), r.legend.end(), "certified stable boxes") != r.legend.end());
+  CHECK(std::find(r.legend.begin(), r.legend.end(), "stability region (hatched)") == r.legend.end());
+}

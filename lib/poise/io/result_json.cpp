@@ -18,6 +18,25 @@ namespace {
 nlohmann::json opt_exact(const std::optional<FT>& x) { return x ? exact_json(*x) : nlohmann::json(nullptr); }
 nlohmann::json opt_decimal(const std::optional<FT>& x) { return x ? decimal_json(*x) : nlohmann::json(nullptr); }
 
+// a bound or end given exactly as a rational or, on a scene with irrational curvature terms, as an algebraic
+// number ("1/2 - 2/5*sqrt(5)", geom::to_exact_string); null when absent (unbounded)
+nlohmann::json opt_exact(const std::optional<FT>& q, const std::optional<geom::Root>& r) {
+  return q ? exact_json(*q) : r ? nlohmann::json(geom::to_exact_string(*r)) : nlohmann::json(nullptr);
+}
+nlohmann::json opt_decimal(const std::optional<FT>& q, const std::optional<geom::Root>& r) {
+  return q ? decimal_json(*q) : r ? nlohmann::json(geom::to_double(*r)) : nlohmann::json(nullptr);
+}
+nlohmann::json opt_exact(const std::optional<geom::Point2>& q, const std::optional<geom::RootPoint>& r) {
+  if (q) return exact_json(*q);
+  if (r) return {geom::to_exact_string(r->x), geom::to_exact_string(r->y)};
+  return nullptr;
+}
+nlohmann::json opt_decimal(const std::optional<geom::Point2>& q, const std::optional<geom::RootPoint>& r) {
+  if (q) return decimal_json(*q);
+  if (r) return {geom::to_double(r->x), geom::to_double(r->y)};
+  return nullptr;
+}
+
 }  // namespace
 
 
@@ -163,24 +182,27 @@ nlohmann::json stability_region_json(const stability::Scene& scene, const stabil
     nlohmann::json q;
     q["kind"] = stability::describe_kind(p);
     if (p.kind == K::Band) {
-      q["s_lo"] = opt_exact(p.s_lo);
-      q["s_hi"] = opt_exact(p.s_hi);
-      q["x_lo"] = opt_exact(p.x_lo);
-      q["x_hi"] = opt_exact(p.x_hi);
-      q["x_lo_decimal"] = opt_decimal(p.x_lo);
-      q["x_hi_decimal"] = opt_decimal(p.x_hi);
+      q["s_lo"] = opt_exact(p.s_lo, p.s_lo_root);
+      q["s_hi"] = opt_exact(p.s_hi, p.s_hi_root);
+      q["s_lo_decimal"] = opt_decimal(p.s_lo, p.s_lo_root);
+      q["s_hi_decimal"] = opt_decimal(p.s_hi, p.s_hi_root);
+      q["x_lo"] = opt_exact(p.x_lo, p.x_lo_root);
+      q["x_hi"] = opt_exact(p.x_hi, p.x_hi_root);
+      q["x_lo_decimal"] = opt_decimal(p.x_lo, p.x_lo_root);
+      q["x_hi_decimal"] = opt_decimal(p.x_hi, p.x_hi_root);
       q["ends"] = "open";
     } else {
       q["s"] = exact_json(p.s);
       q["x"] = opt_exact(p.x);
       q["x_decimal"] = opt_decimal(p.x);
       q["direction"] = exact_json(p.up_W);
-      q["from"] = p.from_W ? exact_json(*p.from_W) : nlohmann::json(nullptr);
-      q["from_decimal"] = p.from_W ? decimal_json(*p.from_W) : nlohmann::json(nullptr);
-      q["from_closed"] = p.from_W ? nlohmann::json(p.from_closed) : nlohmann::json(nullptr);
-      q["to"] = p.to_W ? exact_json(*p.to_W) : nlohmann::json(nullptr);
-      q["to_decimal"] = p.to_W ? decimal_json(*p.to_W) : nlohmann::json(nullptr);
-      q["to_closed"] = p.to_W ? nlohmann::json(p.to_closed) : nlohmann::json(nullptr);
+      const bool from = p.from_W || p.from_root, to = p.to_W || p.to_root;
+      q["from"] = opt_exact(p.from_W, p.from_root);
+      q["from_decimal"] = opt_decimal(p.from_W, p.from_root);
+      q["from_closed"] = from ? nlohmann::json(p.from_closed) : nlohmann::json(nullptr);
+      q["to"] = opt_exact(p.to_W, p.to_root);
+      q["to_decimal"] = opt_decimal(p.to_W, p.to_root);
+      q["to_closed"] = to ? nlohmann::json(p.to_closed) : nlohmann::json(nullptr);
     }
     pieces.push_back(q);
   }
@@ -193,7 +215,9 @@ nlohmann::json stability_region_json(const stability::Scene& scene, const stabil
     modes.push_back(motion_mode_json(scene, m));
   }
   j["modes"] = modes;
-  j["coordinate"] = "s(G) = L x G [N m]; line pieces run along 'direction' (against the load) from 'from' to 'to'";
+  j["coordinate"] = "s(G) = L x G [N m]; line pieces run along 'direction' (against the load) from 'from' to 'to'; "
+                    "bounds and ends are exact rationals, or exact algebraic numbers such as \"1/2 - 2/5*sqrt(5)\" "
+                    "on scenes with irrational curvature terms";
   return j;
 }
 

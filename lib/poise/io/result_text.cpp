@@ -34,6 +34,11 @@ std::string root_point_text(const geom::RootPoint& p, const TextOptions& o) {
   return o.exact && e != d ? d + " = " + e : d;
 }
 
+// a number in a field of square roots: decimal, and with exact the exact text
+std::string root_number_text(const geom::Root& x, const TextOptions& o) {
+  return with_exact(geom::to_decimal_string(x), geom::to_exact_string(x), o);
+}
+
 // the two-parameter family of one frictionless contact has no single pole (its poles lie on the normal);
 // other modes without a pole are translations
 bool is_two_parameter_family(const stability::MotionMode& m) {
@@ -150,14 +155,22 @@ std::string stability_region_text(const stability::Scene& scene, const stability
   if (r.pieces.empty()) {
     os << (r.complete ? " empty (no CG position is stable)" : " none found (not resolved exactly: see the notes)");
   }
-  auto show = [&](const std::optional<FT>& v, const char* inf) { return v ? number_text(*v, o) : std::string(inf); };
+  // a bound: rational, or algebraic on a scene with irrational curvature terms
+  auto bound = [&](const std::optional<FT>& v, const std::optional<geom::Root>& a, const char* inf) {
+    if (v) return number_text(*v, o);
+    return a ? root_number_text(*a, o) : std::string(inf);
+  };
+  auto end_text = [&](const std::optional<geom::Point2>& q, const std::optional<geom::RootPoint>& a) {
+    return q ? point_text(*q, o) : root_point_text(*a, o);
+  };
   for (const auto& p : r.pieces) {
     os << "\n  " << stability::describe_kind(p) << ": ";
     if (p.kind == K::Band) {
-      if (p.x_lo || p.x_hi || (!p.s_lo && !p.s_hi)) {
-        os << show(p.x_lo, "-inf") << " < x_G < " << show(p.x_hi, "+inf") << "   [m]";
+      if (p.x_lo || p.x_hi || p.x_lo_root || p.x_hi_root || (!stability::band_lo(p) && !stability::band_hi(p))) {
+        os << bound(p.x_lo, p.x_lo_root, "-inf") << " < x_G < " << bound(p.x_hi, p.x_hi_root, "+inf") << "   [m]";
       } else {
-        os << show(p.s_lo, "-inf") << " < L x G < " << show(p.s_hi, "+inf") << "   [N m]";
+        os << bound(p.s_lo, p.s_lo_root, "-inf") << " < L x G < " << bound(p.s_hi, p.s_hi_root, "+inf")
+           << "   [N m]";
       }
       continue;
     }
@@ -167,16 +180,16 @@ std::string stability_region_text(const stability::Scene& scene, const stability
       os << "L x G = " << number_text(p.s, o);
     }
     if (p.kind == K::Point) {
-      os << ", the point " << point_text(*p.from_W, o);
+      os << ", the point " << end_text(p.from_W, p.from_root);
       continue;
     }
-    if (p.from_W) {
-      os << ", from " << point_text(*p.from_W, o) << (p.from_closed ? " (included)" : " (excluded)");
+    if (p.from_W || p.from_root) {
+      os << ", from " << end_text(p.from_W, p.from_root) << (p.from_closed ? " (included)" : " (excluded)");
     } else {
       os << ", from infinitely far below";
     }
-    if (p.to_W) {
-      os << " up to " << point_text(*p.to_W, o) << (p.to_closed ? " (included)" : " (excluded)");
+    if (p.to_W || p.to_root) {
+      os << " up to " << end_text(p.to_W, p.to_root) << (p.to_closed ? " (included)" : " (excluded)");
     } else {
       os << " up to infinitely far above";
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 #include <CGAL/Interval_nt.h>
 
@@ -62,30 +63,52 @@ std::optional<Chord> chord(const EquilibriumRegion& R, const CgBox& box, const F
   return c;
 }
 
+using geom::Root;
+
+std::optional<FT> rat(const FT& x) { return x; }
+std::optional<FT> rat(const Root& x) { return geom::rational_value(x); }
+
+// a rational strictly inside (lo, hi): the midpoint on rationals, rational_between on algebraic ends
+FT inside(const FT& lo, const FT& hi) { return (lo + hi) / 2; }
+FT inside(const Root& lo, const Root& hi) {
+  const std::optional<FT> l = rat(lo), h = rat(hi);
+  return l && h ? inside(*l, *h) : geom::rational_between(lo, hi);
+}
+
 // an interval of a line coordinate with optional (infinite) and open/closed ends
+template <class NT>
 struct Interval {
-  std::optional<FT> lo, hi;
+  std::optional<NT> lo, hi;
   bool lo_closed = false, hi_closed = false;
 };
 
+// an uncovered point at pos, the gap (pos, gap_end) being uncovered too when pos < gap_end: pos itself when
+// rational, else a rational in the gap (a CG stability_at can decide), else pos (an isolated irrational point)
+FT uncovered_at(const FT& pos, const FT&) { return pos; }
+Root uncovered_at(const Root& pos, const Root& gap_end) {
+  return !rat(pos) && pos < gap_end ? Root(inside(pos, gap_end)) : pos;
+}
+
 // first point of [a, b] not covered by the (disjoint) intervals, if any
-std::optional<FT> first_uncovered(std::vector<Interval> pieces, const FT& a, const FT& b) {
-  std::sort(pieces.begin(), pieces.end(), [](const Interval& x, const Interval& y) {
+template <class NT>
+std::optional<NT> first_uncovered(std::vector<Interval<NT>> pieces, const NT& a, const NT& b) {
+  std::sort(pieces.begin(), pieces.end(), [](const Interval<NT>& x, const Interval<NT>& y) {
     if (!x.lo) return bool(y.lo);
     if (!y.lo) return false;
     if (*x.lo != *y.lo) return *x.lo < *y.lo;
     return x.lo_closed && !y.lo_closed;
   });
-  FT pos = a;
+  NT pos = a;
   bool pos_needed = true;  // whether the point pos itself is still to be covered (else only (pos, b])
-  for (const Interval& p : pieces) {
+  for (const Interval<NT>& p : pieces) {
     if (b < pos || (pos == b && !pos_needed)) {
       return std::nullopt;
     }
     const bool starts_after = p.lo && (pos < *p.lo || (*p.lo == pos && pos_needed && !p.lo_closed));
     if (starts_after) {
-      if (pos_needed) return pos;
-      return (pos + (*p.lo < b ? *p.lo : b)) / 2;  // a point of the gap (pos, min(lo, b))
+      const NT end = *p.lo < b ? *p.lo : b;
+      if (pos_needed) return uncovered_at(pos, end);
+      return NT(inside(pos, end));  // a point of the gap (pos, min(lo, b))
     }
     if (!p.hi) {
       return std::nullopt;  // covers everything from pos on
@@ -98,7 +121,7 @@ std::optional<FT> first_uncovered(std::vector<Interval> pieces, const FT& a, con
     }
   }
   if (pos < b) {
-    return pos_needed ? pos : (pos + b) / 2;
+    return pos_needed ? uncovered_at(pos, b) : NT(inside(pos, b));
   }
   if (pos == b && pos_needed) {
     return pos;
@@ -120,6 +143,132 @@ Certificate fail(const Scene& scene, const Point2& G, const std::string& where,
   c.explanation = "the CG " + point_text(G) + " in the box is " + verdict + " (" + where + ")";
   c.counterexample = std::move(v);
   return c;
+}
+
+// Whether the box lies in the region's pieces (NT: FT for rational bounds, Root for algebraic ones): the
+// failure with its counterexample, or nullopt with `covered` saying how the box is covered.
+template <class NT>
+std::optional<Certificate> cover(const Scene& scene, const StabilityRegion& region, const CgBox& box,
+                                 std::string& covered) {
+  const EquilibriumRegion& R = region.equilibrium;
+  const auto C = corners(box);
+  auto text = [](const NT& x) {
+    if constexpr (std::is_same_v<NT, Root>) {
+      return geom::to_exact_string(x);
+    } else {
+      return to_rational_string(x);
+    }
+  };
+  // the range of s over the box, at the corners
+  std::size_t i_min = 0, i_max = 0;
+  std::array<FT, 4> s;
+  for (std::size_t i = 0; i < 4; ++i) {
+    s[i] = R.s_of(C[i]);
+    if (s[i] < s[i_min]) i_min = i;
+    if (s[i_max] < s[i]) i_max = i;
+  }
+  const FT s_min = s[i_min], s_max = s[i_max];
+
+  // the part of [s_min, s_max] not covered by the open bands: closed intervals [a, b]
+  std::vector<Interval<NT>> bands;
+  std::vector<const StabilityPiece*> lines;
+  for (const StabilityPiece& p : region.pieces) {
+    if (p.kind == StabilityPiece::Kind::Band) {
+      if constexpr (std::is_same_v<NT, Root>) {
+        bands.push_back({band_lo(p), band_hi(p), false, false});
+      } else {
+        bands.push_back({p.s_lo, p.s_hi, false, false});
+      }
+    } else {
+      lines.push_back(&p);
+    }
+  }
+  std::sort(bands.begin(), bands.end(), [](const Interval<NT>& x, const Interval<NT>& y) {
+    if (!x.lo) return bool(y.lo);
+    if (!y.lo) return false;
+    return *x.lo < *y.lo;
+  });
+  std::vector<std::pair<NT, NT>> gaps;
+  std::optional<NT> pos = NT(s_min);  // nullopt: +∞ reached
+  for (const Interval<NT>& b : bands) {
+    if (!pos || *pos > NT(s_max)) break;
+    if (b.lo && *b.lo >= *pos) {
+      gaps.emplace_back(*pos, std::min(*b.lo, NT(s_max)));
+      pos = b.hi;
+    } else if (!b.hi || *b.hi > *pos) {
+      pos = b.hi;
+    }
+  }
+  if (pos && *pos <= NT(s_max)) {
+    gaps.emplace_back(*pos, NT(s_max));
+  }
+
+  covered = "the box lies in the stability region";
+  for (const auto& [a, b] : gaps) {
+    if (a < b) {
+      // a gap of positive width: pick a rational s in (a, b) that no line piece has
+      FT t = inside(a, b);
+      for (std::size_t tries = 0; tries <= lines.size(); ++tries) {
+        bool on_piece = std::any_of(lines.begin(), lines.end(), [&](const StabilityPiece* p) { return p->s == t; });
+        if (!on_piece) break;
+        t = inside(a, NT(t));
+      }
+      // a box point with s(G) = t on the segment between the corners of smallest and largest s
+      const FT lambda = (t - s_min) / (s_max - s_min);
+      const Point2 G = C[i_min] + lambda * (C[i_max] - C[i_min]);
+      return fail(scene, G,
+                  "the box crosses a part of the plane outside the stability region's bands, with L x G = " +
+                      to_rational_string(t) + " N m");
+    }
+    const std::optional<FT> ar = rat(a);
+    if (!ar) {
+      // an irrational line between two bands: a translation mode's second-order value vanishes along it
+      // (stability_region.hpp), so its CGs in the box are not stable, but none of them is rational
+      Certificate c;
+      c.explanation = "the box meets the line L x G = " + text(a) +
+                      " N m between the stability region's bands, where a second-order value vanishes (not "
+                      "stable); no CG on it is rational, so no exact counterexample is given";
+      return c;
+    }
+    // an isolated value: the chord of the box on that line must lie in the line pieces at s = a
+    std::optional<Chord> ch = chord(R, box, *ar);
+    POISE_ASSERT(ch);
+    std::vector<Interval<NT>> on_line;
+    const FT uu = ch->up.squared_length();
+    for (const StabilityPiece* p : lines) {
+      if (p->s != *ar) continue;
+      Interval<NT> iv;
+      // pieces are ordered along up_W = −L, the chord's direction too; λ of an end on the line
+      if constexpr (std::is_same_v<NT, Root>) {
+        auto coord = [&](const geom::RootPoint& q) {
+          return ((q.x - Root(ch->P0.x())) * ch->up.x() + (q.y - Root(ch->P0.y())) * ch->up.y()) / uu;
+        };
+        if (auto q = piece_from(*p)) iv.lo = coord(*q), iv.lo_closed = p->from_closed;
+        if (auto q = piece_to(*p)) iv.hi = coord(*q), iv.hi_closed = p->to_closed;
+      } else {
+        auto coord = [&](const Point2& q) { return ((q - ch->P0) * ch->up) / uu; };
+        if (p->from_W) iv.lo = coord(*p->from_W), iv.lo_closed = p->from_closed;
+        if (p->to_W) iv.hi = coord(*p->to_W), iv.hi_closed = p->to_closed;
+      }
+      on_line.push_back(iv);
+    }
+    if (std::optional<NT> lam = first_uncovered<NT>(on_line, NT(ch->lo), NT(ch->hi))) {
+      const std::string where = "the box meets the line L x G = " + to_rational_string(*ar) +
+                                " N m between the stability region's bands at a point outside its pieces there";
+      if (std::optional<FT> l = rat(*lam)) {
+        return fail(scene, ch->at(*l), where);
+      }
+      // an isolated irrational point between two pieces: an algebraic root where a value vanishes
+      Certificate c;
+      c.explanation = where + ": the algebraic point at " + text(*lam) +
+                      " along the line, where a second-order value vanishes (not stable); it is not a rational CG, "
+                      "so no exact counterexample is given";
+      return c;
+    }
+    covered = "the box lies in the stability region (it meets the line L x G = " + to_rational_string(*ar) +
+              " N m only inside the region's pieces there)";
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -192,84 +341,11 @@ Certificate certify(const Scene& scene, const StabilityRegion& region, const CgB
     return c;
   }
 
-  // the range of s over the box, at the corners
-  std::size_t i_min = 0, i_max = 0;
-  std::array<FT, 4> s;
-  for (std::size_t i = 0; i < 4; ++i) {
-    s[i] = R.s_of(C[i]);
-    if (s[i] < s[i_min]) i_min = i;
-    if (s[i_max] < s[i]) i_max = i;
-  }
-  const FT s_min = s[i_min], s_max = s[i_max];
-
-  // the part of [s_min, s_max] not covered by the open bands: closed intervals [a, b]
-  std::vector<Interval> bands;
-  std::vector<const StabilityPiece*> lines;
-  for (const StabilityPiece& p : region.pieces) {
-    if (p.kind == StabilityPiece::Kind::Band) {
-      bands.push_back({p.s_lo, p.s_hi, false, false});
-    } else {
-      lines.push_back(&p);
-    }
-  }
-  std::sort(bands.begin(), bands.end(), [](const Interval& x, const Interval& y) {
-    if (!x.lo) return bool(y.lo);
-    if (!y.lo) return false;
-    return *x.lo < *y.lo;
-  });
-  std::vector<std::pair<FT, FT>> gaps;
-  std::optional<FT> pos = s_min;  // nullopt: +∞ reached
-  for (const Interval& b : bands) {
-    if (!pos || *pos > s_max) break;
-    if (b.lo && *b.lo >= *pos) {
-      gaps.emplace_back(*pos, std::min(*b.lo, s_max));
-      pos = b.hi;
-    } else if (!b.hi || *b.hi > *pos) {
-      pos = b.hi;
-    }
-  }
-  if (pos && *pos <= s_max) {
-    gaps.emplace_back(*pos, s_max);
-  }
-
-  std::string covered = "the box lies in the stability region";
-  for (const auto& [a, b] : gaps) {
-    if (a < b) {
-      // a gap of positive width: pick an s in (a, b) that no line piece has
-      FT t = (a + b) / 2;
-      for (std::size_t tries = 0; tries <= lines.size(); ++tries) {
-        bool on_piece = std::any_of(lines.begin(), lines.end(), [&](const StabilityPiece* p) { return p->s == t; });
-        if (!on_piece) break;
-        t = (a + t) / 2;
-      }
-      // a box point with s(G) = t on the segment between the corners of smallest and largest s
-      const FT lambda = (t - s_min) / (s_max - s_min);
-      const Point2 G = C[i_min] + lambda * (C[i_max] - C[i_min]);
-      return fail(scene, G,
-                  "the box crosses a part of the plane outside the stability region's bands, with L x G = " +
-                      to_rational_string(t) + " N m");
-    }
-    // an isolated value: the chord of the box on that line must lie in the line pieces at s = a
-    std::optional<Chord> ch = chord(R, box, a);
-    POISE_ASSERT(ch);
-    std::vector<Interval> on_line;
-    const FT uu = ch->up.squared_length();
-    auto coord = [&](const Point2& p) { return ((p - ch->P0) * ch->up) / uu; };  // λ of a point on the line
-    for (const StabilityPiece* p : lines) {
-      if (p->s != a) continue;
-      Interval iv;
-      // pieces are ordered along up_W = −L, the chord's direction too
-      if (p->from_W) iv.lo = coord(*p->from_W), iv.lo_closed = p->from_closed;
-      if (p->to_W) iv.hi = coord(*p->to_W), iv.hi_closed = p->to_closed;
-      on_line.push_back(iv);
-    }
-    if (std::optional<FT> lam = first_uncovered(on_line, ch->lo, ch->hi)) {
-      return fail(scene, ch->at(*lam),
-                  "the box meets the line L x G = " + to_rational_string(a) +
-                      " N m between the stability region's bands at a point outside its pieces there");
-    }
-    covered = "the box lies in the stability region (it meets the line L x G = " + to_rational_string(a) +
-              " N m only inside the region's pieces there)";
+  std::string covered;
+  std::optional<Certificate> failed = region.verdicts.algebraic ? cover<Root>(scene, region, box, covered)
+                                                                : cover<FT>(scene, region, box, covered);
+  if (failed) {
+    return *failed;
   }
 
   // consistency: stability_at agrees at the corners (the verdict's definition)

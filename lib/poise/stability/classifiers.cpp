@@ -75,6 +75,10 @@ StabilityClassifier::StabilityClassifier(StabilityRegion region) : region_(std::
   const EquilibriumRegion& R = region_.equilibrium;
   empty_ = R.kind == EquilibriumRegion::Kind::Empty;
   never_ = empty_ || detail::is_zero(R.L_W.squared_length());
+  algebraic_ = region_.verdicts.algebraic;
+  if (algebraic_) {
+    return;  // no interval filter on algebraic bounds: contains() and classify() go to the exact routines
+  }
   const IntervalNT Lx = CGAL::to_interval(R.L_W.x()), Ly = CGAL::to_interval(R.L_W.y());
   Lx_inf_ = Lx.inf(), Lx_sup_ = Lx.sup(), Ly_inf_ = Ly.inf(), Ly_sup_ = Ly.sup();
   Lx_ = CGAL::exact(R.L_W.x());
@@ -119,6 +123,9 @@ bool StabilityClassifier::contains(const Point2& p_WG) const {
   if (never_) {
     return false;
   }
+  if (algebraic_) {
+    return stability::contains(region_, p_WG);
+  }
   bool undecided = false;
   {
     CGAL::Protect_FPU_rounding<true> rounding;
@@ -145,6 +152,9 @@ std::optional<Stability> StabilityClassifier::classify(const Point2& p_WG) const
   }
   if (!region_.verdicts.resolved || never_) {
     return std::nullopt;
+  }
+  if (algebraic_) {
+    return map_verdict(region_, p_WG);
   }
   // first line with s_line ≥ s (binary search; interval comparisons, exact when undecided)
   bool have_exact = false;

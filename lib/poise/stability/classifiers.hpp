@@ -60,13 +60,14 @@ class StabilityClassifier {
     double inf = 0, sup = 0;            // s of the line
     ET s;
     std::vector<ET> roots;              // along up, as (G · up) values
-    std::vector<Stability> elements;
+    std::vector<std::optional<Stability>> elements;
   };
   CGAL::Comparison_result compare_s(const Point2& p_WG, double s_inf, double s_sup, const ET& s_exact,
                                     bool& exact_done, ET& s_of_p) const;
   StabilityRegion region_;
   bool never_ = false;          // empty equilibrium region or no load on the CG: contains() is false
   bool empty_ = false;          // empty equilibrium region: classify() is None
+  bool algebraic_ = false;      // algebraic bounds (irrational curvature terms): the exact routines answer
   double Lx_inf_ = 0, Lx_sup_ = 0, Ly_inf_ = 0, Ly_sup_ = 0;
   ET Lx_, Ly_, upx_, upy_;
   std::vector<BandBounds> bands_;

@@ -1,5 +1,7 @@
 #include "poise/stability/inflection_circle.hpp"
 
+#include <array>
+
 #include "poise/core/check.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
@@ -11,32 +13,69 @@ namespace {
 
 using geom::cross;
 
+// σ of an arc side: rational (FT), or exact in the scene's field of square roots (Root) for an arc given
+// by radius on a normal of irrational length
+template <class NT>
+NT sigma_of(const Contact& c, const Curve& cv);
+template <>
+FT sigma_of<FT>(const Contact& c, const Curve& cv) {
+  return arc_sigma(c, cv);
+}
+template <>
+geom::Root sigma_of<geom::Root>(const Contact& c, const Curve& cv) {
+  return arc_sigma_root(c, cv);
+}
+
 // J·N for a conjugate pair on the normal line through O = C + τ N (statics.md §4.4, rational form, with
-// the straight-edge and corner limits of §4.1)
-FT inflection_intercept_scaled(const Contact& c, const FT& tau) {
+// the straight-edge and corner limits of §4.1); NT = Root when a σ is irrational (ρ on an irrational |n|)
+template <class NT>
+NT inflection_intercept_scaled(const Contact& c, const FT& tau) {
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
   const FT nn = c.n_W.squared_length();
   const Curve &m = c.body, &f = c.ground;
   if (m.is_arc() && f.is_arc()) {
-    FT sm = arc_sigma(c, m), sf = arc_sigma(c, f);
+    NT sm = sigma_of<NT>(c, m), sf = sigma_of<NT>(c, f);
     return (sm - tau) * (sf - tau) * nn / (sf - sm);
   }
   if (f.is_line()) {
-    FT sm = m.is_arc() ? arc_sigma(c, m) : FT(0);  // m corner: σ_m = 0
+    NT sm = m.is_arc() ? sigma_of<NT>(c, m) : NT(0);  // m corner: σ_m = 0
     return (sm - tau) * nn;
   }
   if (m.is_line()) {
-    FT sf = f.is_arc() ? arc_sigma(c, f) : FT(0);  // f corner: σ_f = 0
-    return (tau - sf) * nn;
+    NT sf = f.is_arc() ? sigma_of<NT>(c, f) : NT(0);  // f corner: σ_f = 0
+    return (NT(tau) - sf) * nn;
   }
   if (m.is_corner()) {
-    FT sf = arc_sigma(c, f);
-    return -tau * (sf - tau) * nn / sf;
+    NT sf = sigma_of<NT>(c, f);
+    return -(sf - tau) * tau * nn / sf;
   }
   POISE_ASSERT(f.is_corner() && m.is_arc());
-  FT sm = arc_sigma(c, m);
-  return tau * (sm - tau) * nn / sm;
+  NT sm = sigma_of<NT>(c, m);
+  return (sm - tau) * tau * nn / sm;
+}
+
+// the pole O of the four-bar of c1, c2 and the offsets τ_i of O = C_i + τ_i N_i
+struct FourBarPole {
+  Point2 O;
+  FT tau1, tau2;
+};
+FourBarPole four_bar_pole(const Contact& c1, const Contact& c2) {
+  const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
+  FT d = cross(N1, N2);
+  POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
+  // O = C1 + τ1 N1 = C2 + τ2 N2
+  FT tau1 = cross(c2.p_WC - c1.p_WC, N2) / d;
+  Point2 O = c1.p_WC + tau1 * N1;
+  FT tau2 = ((O - c2.p_WC) * N2) / N2.squared_length();
+  return {O, tau1, tau2};
+}
+
+// J from J·N1 = w1, J·N2 = w2 (Cramer)
+template <class NT>
+std::array<NT, 2> solve_J(const Vector2& N1, const Vector2& N2, const NT& w1, const NT& w2) {
+  const FT det = N1.x() * N2.y() - N1.y() * N2.x();
+  return {(w1 * N2.y() - w2 * N1.y()) / det, (w2 * N1.x() - w1 * N2.x()) / det};
 }
 
 // signed curvature k = 1/ρ along n̂ [1/m]; corners as ±infinity flags
@@ -66,12 +105,21 @@ FT sliding_q(const Contact& c) {
   return km.k * kf.k / (km.k - kf.k);
 }
 
-Stability compare_below(const FT& y, const FT& y_lim, bool saturated) {
+template <class NT>
+Stability compare_below(const NT& y, const NT& y_lim, bool saturated) {
   switch (CGAL::compare(y, y_lim)) {
     case CGAL::SMALLER: return saturated ? Stability::Critical : Stability::Stable;
     case CGAL::EQUAL: return Stability::Critical;
     default: return Stability::Unstable;
   }
+}
+
+// y_G against the height of J_g of rolling on c (exactly, in the field of c's σ when it is irrational)
+Stability below_rolling_jg(const Point2& G, const Contact& c, bool saturated) {
+  if (sigma_rational(c)) {
+    return compare_below(G.y(), rolling_inflection_circle(c).J_g().y(), saturated);
+  }
+  return compare_below(geom::Root(G.y()), rolling_inflection_circle_root(c).J_g().y, saturated);
 }
 
 bool has_conforming(const Scene& s) {
@@ -96,24 +144,43 @@ Point2 InflectionCircle::J_g() const { return Point2(pole_W.x(), pole_W.y() + J_
 
 InflectionCircle rolling_inflection_circle(const Contact& c) {
   // J = a_C/ω² = d n̂; |n| d = J·N/|n|... in rational form J = (J·N/|N|²) N with τ = 0
-  FT JN = inflection_intercept_scaled(c, FT(0));
+  FT JN = inflection_intercept_scaled<FT>(c, FT(0));
   return {c.p_WC, (JN / c.n_W.squared_length()) * c.n_W};
 }
 
 
 InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2) {
-  const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
-  FT d = cross(N1, N2);
-  POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
-  // O = C1 + τ1 N1 = C2 + τ2 N2
-  FT tau1 = cross(c2.p_WC - c1.p_WC, N2) / d;
-  Point2 O = c1.p_WC + tau1 * N1;
-  FT tau2 = ((O - c2.p_WC) * N2) / N2.squared_length();
-  FT w1 = inflection_intercept_scaled(c1, tau1), w2 = inflection_intercept_scaled(c2, tau2);
-  // J·N1 = w1, J·N2 = w2 (Cramer)
-  FT det = N1.x() * N2.y() - N1.y() * N2.x();
-  Vector2 J((w1 * N2.y() - w2 * N1.y()) / det, (N1.x() * w2 - N2.x() * w1) / det);
-  return {O, J};
+  const FourBarPole p = four_bar_pole(c1, c2);
+  const auto J = solve_J<FT>(c1.n_W, c2.n_W, inflection_intercept_scaled<FT>(c1, p.tau1),
+                             inflection_intercept_scaled<FT>(c2, p.tau2));
+  return {p.O, Vector2(J[0], J[1])};
+}
+
+
+geom::RootPoint InflectionCircleRoot::inflection_pole() const { return {pole_W.x + J_W.x, pole_W.y + J_W.y}; }
+
+
+geom::RootPoint InflectionCircleRoot::centre() const { return {pole_W.x + J_W.x / FT(2), pole_W.y + J_W.y / FT(2)}; }
+
+
+geom::Root InflectionCircleRoot::squared_radius() const { return (J_W.x * J_W.x + J_W.y * J_W.y) / FT(4); }
+
+
+geom::RootPoint InflectionCircleRoot::J_g() const { return {pole_W.x, pole_W.y + J_W.y}; }
+
+
+InflectionCircleRoot rolling_inflection_circle_root(const Contact& c) {
+  // as rolling_inflection_circle, with J·N in the field of the contact's σ
+  const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.n_W.squared_length();
+  return {{c.p_WC.x(), c.p_WC.y()}, {k * c.n_W.x(), k * c.n_W.y()}};
+}
+
+
+InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Contact& c2) {
+  const FourBarPole p = four_bar_pole(c1, c2);
+  const auto J = solve_J<geom::Root>(c1.n_W, c2.n_W, inflection_intercept_scaled<geom::Root>(c1, p.tau1),
+                                     inflection_intercept_scaled<geom::Root>(c2, p.tau2));
+  return {{p.O.x(), p.O.y()}, {J[0], J[1]}};
 }
 
 
@@ -150,7 +217,7 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
       // §4.2: J_g = C + d cosβ ŷ; the equilibrium is marginal when |β| = atan μ
       const FT ty = c1.t_W().y(), ny = c1.n_W.y();
       bool saturated = ty * ty == c1.mu * c1.mu * ny * ny;
-      return compare_below(G.y(), rolling_inflection_circle(c1).J_g().y(), saturated);
+      return below_rolling_jg(G, c1, saturated);
     }
     // §4.3: stable iff k_m k_f > 0 and h < ρ_m; flat ground: sliding is neutral, stable iff h < ρ_m
     const FT h = G.y() - c1.p_WC.y();
@@ -191,7 +258,10 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
     if (detail::is_zero(c1.n_W.x()) || detail::is_zero(c2.n_W.x())) {
       return std::nullopt;
     }
-    return compare_below(G.y(), four_bar_inflection_circle(c1, c2).J_g().y(), false);
+    if (sigma_rational(c1) && sigma_rational(c2)) {
+      return compare_below(G.y(), four_bar_inflection_circle(c1, c2).J_g().y(), false);
+    }
+    return compare_below(geom::Root(G.y()), four_bar_inflection_circle_root(c1, c2).J_g().y, false);
   }
   if (c1.is_frictionless() || c2.is_frictionless()) {
     return std::nullopt;
@@ -211,7 +281,7 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
       return Stability::Unstable;
     }
     if (first == CGAL::ZERO) {
-      Stability s = compare_below(G.y(), rolling_inflection_circle(ci).J_g().y(), false);
+      Stability s = below_rolling_jg(G, ci, false);
       if (s == Stability::Unstable) {
         return s;
       }

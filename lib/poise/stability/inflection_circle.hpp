@@ -31,14 +31,41 @@ struct InflectionCircle {
 
 /// §4.2: pure rolling on one contact: pole C, J = d n̂ = σ_m σ_f/(σ_f − σ_m) n (rational form; corner
 /// d = 0; f flat d = ρ_m; m flat d = −ρ_f).
-/// \throws poise::InvalidArgument for conforming/invalid curvatures or an arc with an irrational |n|.
+/// \throws poise::InvalidArgument for conforming/invalid curvatures or an arc with an irrational |n|
+///         (rolling_inflection_circle_root).
 InflectionCircle rolling_inflection_circle(const Contact& c);
 
 /// §4.4: the four-bar of two frictionless contacts with non-parallel normals: pole O = intersection of the
 /// normal lines, J from J·N_i = (σ_m,i − τ_i)(σ_f,i − τ_i)|N_i|²/(σ_f,i − σ_m,i) (O = C_i + τ_i N_i),
 /// with the straight-edge and corner limits.
-/// \throws poise::InvalidArgument for parallel normals, conforming curves, or irrational |n| on arcs.
+/// \throws poise::InvalidArgument for parallel normals, conforming curves, or irrational |n| on arcs
+///         (four_bar_inflection_circle_root).
 InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2);
+
+/// The same circles exactly for any admissible contact, including arcs given by a rational radius on a
+/// normal of irrational length (σ = ρ/|n| irrational): pole and J with coordinates in the field of square
+/// roots of the contacts' σ (geom::Root; rational coordinates are Roots with no irrational part).
+struct InflectionCircleRoot {
+  geom::RootPoint pole_W;  ///< velocity pole O in W [m] (rational for these modes)
+  geom::RootPoint J_W;     ///< inflection pole relative to O, J = a_O/ω², in W [m]
+
+  /// O + J in W [m].
+  geom::RootPoint inflection_pole() const;
+  /// Centre O + J/2 of the circle on the diameter O(O+J) [m].
+  geom::RootPoint centre() const;
+  /// Its squared radius |J|²/4 [m²].
+  geom::Root squared_radius() const;
+  /// O + (J·ŷ) ŷ [m].
+  geom::RootPoint J_g() const;
+};
+
+/// rolling_inflection_circle exactly for any contact (no throw on an irrational |n|).
+/// \throws poise::InvalidArgument for conforming/invalid curvatures.
+InflectionCircleRoot rolling_inflection_circle_root(const Contact& c);
+
+/// four_bar_inflection_circle exactly for any two contacts (no throw on irrational |n|).
+/// \throws poise::InvalidArgument for parallel normals or conforming curves.
+InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Contact& c2);
 
 /// §4.3: the frictionless single-contact family. With n̂ = ŷ and h = y_G − y_C,
 /// ÿ_G / ω² = Den(λ) = a λ² + b λ + c for the pole O = C + λ n̂; at λ = ∞ (pure sliding) the sign is that

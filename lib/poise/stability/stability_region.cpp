@@ -1,6 +1,8 @@
 #include "poise/stability/stability_region.hpp"
 
 #include <algorithm>
+#include <array>
+#include <type_traits>
 #include <map>
 #include <memory>
 
@@ -12,6 +14,8 @@ namespace poise::stability {
 namespace {
 
 using Sample = StabilityVerdict::SecondOrderSample;
+
+using geom::Root;
 
 struct LessFT {
   bool operator()(const FT& a, const FT& b) const { return a < b; }
@@ -50,9 +54,51 @@ std::map<StabilityVerdict::SampleKey, Sample> samples(const StabilityVerdict& v)
   return m;
 }
 
-void sort_unique(std::vector<FT>& v) {
-  std::sort(v.begin(), v.end(), [](const FT& a, const FT& b) { return a < b; });
-  v.erase(std::unique(v.begin(), v.end(), [](const FT& a, const FT& b) { return a == b; }), v.end());
+// --- the number type of the roots: FT on rational scenes, Root on scenes with irrational curvature ---
+
+std::optional<FT> rat(const FT& x) { return x; }
+std::optional<FT> rat(const Root& x) { return geom::rational_value(x); }
+
+FT value_of(const Sample& s, FT*) { return s.value; }
+Root value_of(const Sample& s, Root*) { return s.value_root ? *s.value_root : Root(s.value); }
+std::array<FT, 3> form_of(const Sample& s, FT*) { return s.form; }
+std::array<Root, 3> form_of(const Sample& s, Root*) {
+  if (s.form_root) {
+    return *s.form_root;
+  }
+  return {Root(s.form[0]), Root(s.form[1]), Root(s.form[2])};
+}
+
+template <class NT>
+void sort_unique(std::vector<NT>& v) {
+  std::sort(v.begin(), v.end(), [](const NT& a, const NT& b) { return a < b; });
+  v.erase(std::unique(v.begin(), v.end(), [](const NT& a, const NT& b) { return a == b; }), v.end());
+}
+
+// a rational strictly inside (lo, hi) (absent = infinite); on rational bounds the points the rational path
+// has always used (midpoint, lo + 1, hi − 1, 0)
+FT inside(const std::optional<FT>& lo, const std::optional<FT>& hi) {
+  if (lo && hi) return (*lo + *hi) / 2;
+  if (lo) return *lo + 1;
+  if (hi) return *hi - 1;
+  return FT(0);
+}
+FT inside(const std::optional<Root>& lo, const std::optional<Root>& hi) {
+  const std::optional<FT> l = lo ? rat(*lo) : std::nullopt, h = hi ? rat(*hi) : std::nullopt;
+  if ((!lo || l) && (!hi || h)) {
+    return inside(l, h);
+  }
+  if (lo && hi) return geom::rational_between(*lo, *hi);
+  if (lo) return geom::rational_between(*lo, *lo + Root(1));
+  return geom::rational_between(*hi - Root(1), *hi);
+}
+
+void set_value(std::optional<FT>& q, std::optional<Root>&, const FT& v) { q = v; }
+void set_value(std::optional<FT>& q, std::optional<Root>& r, const Root& v) {
+  r = v;
+  if (std::optional<FT> x = rat(v)) {
+    q = *x;
+  }
 }
 
 void add_modes(StabilityRegion& out, const StabilityVerdict& v) {
@@ -67,75 +113,157 @@ void add_modes(StabilityRegion& out, const StabilityVerdict& v) {
   }
 }
 
+// a candidate root τ on a line; `vanishing`: a second-order value of an admissible direction is zero there
+// (a 1-D value, an edge value A or C of a sector form, or its determinant where B < 0), so the CG is not
+// stable there — what an irrational root, where no rational CG lies to ask stability_at, relies on
+template <class NT>
+struct Cut {
+  NT tau;
+  bool vanishing;
+};
+
+// The 1-D second-order value of `key` along the line s(G) = s is the minimum of an LP whose constraints do
+// not involve the CG and whose objective is affine in it: concave in τ. With g the secant through its values
+// v0, v1 at τ = 0, 1 and root r = v0/(v0 − v1) irrational, equality f = g at rationals τ_a < r < τ_b makes
+// the concave f − g vanish at four points, hence on their hull: f(r) = g(r) = 0 exactly.
+bool vanishes_at_root(const Frame& f, const StabilityVerdict::SampleKey& key, const FT& s, const Root& v0,
+                      const Root& v1, const Root& r) {
+  for (const FT& t : {geom::rational_between(r - Root(1), r), geom::rational_between(r, r + Root(1))}) {
+    auto m = samples(verdict(f, s, t));
+    auto it = m.find(key);
+    if (it == m.end() || it->second.dim != 1 ||
+        value_of(it->second, static_cast<Root*>(nullptr)) != v0 + (v1 - v0) * t) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // roots in τ of the second-order values along the line s (affine in τ; determinants of 2-D forms may be
-// quadratic: exact roots when the discriminant is a rational square, else a note)
-std::vector<FT> line_roots(const Frame& f, const FT& s, StabilityRegion& out) {
+// quadratic: exact roots when the discriminant is a square in the field, else a note)
+template <class NT>
+std::vector<Cut<NT>> line_roots(const Frame& f, const FT& s, StabilityRegion& out) {
+  constexpr bool algebraic = std::is_same_v<NT, Root>;
   StabilityVerdict v0 = verdict(f, s, 0), v1 = verdict(f, s, 1), v2 = verdict(f, s, 2);
   add_modes(out, v0);
   auto m0 = samples(v0), m1 = samples(v1), m2 = samples(v2);
-  std::vector<FT> roots;
-  auto affine_root = [&](const FT& a0, const FT& a1) {
+  std::vector<Cut<NT>> roots;
+  auto affine_root = [&](const NT& a0, const NT& a1, bool vanishing) {
     if (a0 != a1) {
-      roots.push_back(a0 / (a0 - a1));
+      const NT r = a0 / (a0 - a1);
+      // on an algebraic line, an irrational root of B (the off-diagonal of a copositive test on a, b ≥ 0)
+      // is no boundary: B = 0 with A, C > 0 is copositive on both sides, and A ≤ 0 or C ≤ 0 is a root of
+      // its own or not stable on both sides
+      if (vanishing || !algebraic || rat(r)) {
+        roots.push_back({r, vanishing});
+      }
     }
   };
+  NT* tag = nullptr;
   for (const auto& [key, a] : m0) {
     auto b = m1.find(key);
     if (b == m1.end()) {
       continue;
     }
     if (a.dim == 1) {
-      affine_root(a.value, b->second.value);
+      const NT va = value_of(a, tag), vb = value_of(b->second, tag);
+      if constexpr (algebraic) {
+        // an irrational root is kept as a non-stable point without a CG to ask: confirm that the value
+        // (an LP minimum, concave in τ) equals its secant there (vanishes_at_root)
+        if (va != vb && !rat(va / (va - vb)) && !vanishes_at_root(f, key, s, va, vb, va / (va - vb))) {
+          out.complete = false;
+          out.notes.push_back("on the line s = " + geom::to_rational_string(s) + " N m a second-order value " +
+                              "has the irrational root tau = " + geom::to_exact_string(va / (va - vb)) +
+                              " but is not affine around it; the line's pieces there may be wrong");
+        }
+      }
+      affine_root(va, vb, true);
       continue;
     }
+    const std::array<NT, 3> fa = form_of(a, tag), fb = form_of(b->second, tag);
     for (std::size_t k = 0; k < 3; ++k) {
-      affine_root(a.form[k], b->second.form[k]);
+      affine_root(fa[k], fb[k], k != 1);
     }
     auto c = m2.find(key);
     if (c == m2.end()) {
       continue;
     }
-    auto det = [](const Sample& x) { return x.form[0] * x.form[2] - x.form[1] * x.form[1]; };
-    FT d0 = det(a), d1 = det(b->second), d2 = det(c->second);
-    FT qa = (d2 - FT(2) * d1 + d0) / FT(2), qb = d1 - d0 - qa, qc = d0;
+    const std::array<NT, 3> fc = form_of(c->second, tag);
+    auto det = [](const std::array<NT, 3>& x) { return x[0] * x[2] - x[1] * x[1]; };
+    NT d0 = det(fa), d1 = det(fb), d2 = det(fc);
+    NT qa = (d2 - d1 * FT(2) + d0) / FT(2), qb = d1 - d0 - qa, qc = d0;
+    // a determinant root r is a boundary only where B(r) < 0 (B ≥ 0 with A, C > 0 is copositive whatever
+    // the determinant): then the form is semidefinite with a null direction in the sector, not stable
+    auto det_root = [&](const NT& r) {
+      if (!algebraic || rat(r)) {
+        roots.push_back({r, true});
+        return;
+      }
+      const NT B = fa[1] + r * (fb[1] - fa[1]);
+      if (CGAL::is_negative(B)) {
+        roots.push_back({r, true});
+      }
+    };
     if (detail::is_zero(qa)) {
       if (!detail::is_zero(qb)) {
-        roots.push_back(-qc / qb);
+        det_root(-qc / qb);
       }
       continue;
     }
-    FT disc = qb * qb - FT(4) * qa * qc, r;
+    NT disc = qb * qb - qa * qc * FT(4);
     if (CGAL::is_negative(disc)) {
       continue;
     }
-    if (geom::exact_sqrt(disc, r)) {
-      roots.push_back((-qb - r) / (FT(2) * qa));
-      roots.push_back((-qb + r) / (FT(2) * qa));
+    std::optional<FT> dr = rat(disc);
+    FT r;
+    if (detail::is_zero(disc)) {
+      det_root(-qb / (qa * FT(2)));
+    } else if (dr && geom::exact_sqrt(*dr, r)) {
+      det_root((-qb - NT(r)) / (qa * FT(2)));
+      det_root((-qb + NT(r)) / (qa * FT(2)));
     } else {
       out.complete = false;
       out.notes.push_back("a second-order boundary on the line s = " + geom::to_rational_string(s) +
-                          " is irrational (discriminant " + geom::to_rational_string(disc) +
+                          " is irrational (discriminant " + geom::to_exact_string(Root(disc)) +
                           "); the pieces there are not split at it");
     }
   }
-  sort_unique(roots);
-  return roots;
+  std::sort(roots.begin(), roots.end(), [](const Cut<NT>& a, const Cut<NT>& b) { return a.tau < b.tau; });
+  std::vector<Cut<NT>> unique;
+  for (const Cut<NT>& c : roots) {
+    if (!unique.empty() && unique.back().tau == c.tau) {
+      unique.back().vanishing = unique.back().vanishing || c.vanishing;
+    } else {
+      unique.push_back(c);
+    }
+  }
+  return unique;
 }
 
-StabilityPiece line_piece(const Frame& f, const FT& s, const std::optional<FT>& lo, bool lo_closed,
-                          const std::optional<FT>& hi, bool hi_closed) {
+template <class NT>
+StabilityPiece line_piece(const Frame& f, const FT& s, const std::optional<NT>& lo, bool lo_closed,
+                          const std::optional<NT>& hi, bool hi_closed) {
   StabilityPiece p;
   p.s = s;
   p.up_W = f.up;
   if (f.region.is_vertical()) {
     p.x = s / -f.region.L_W.y();
   }
+  const Point2 P = f.region.point_on_bound(s);
+  auto end = [&](const NT& tau, std::optional<Point2>& q, std::optional<geom::RootPoint>& r) {
+    if constexpr (std::is_same_v<NT, Root>) {
+      r = geom::RootPoint{tau * f.up.x() + P.x(), tau * f.up.y() + P.y()};
+    }
+    if (std::optional<FT> t = rat(tau)) {
+      q = at(f, s, *t);
+    }
+  };
   if (lo) {
-    p.from_W = at(f, s, *lo);
+    end(*lo, p.from_W, p.from_root);
     p.from_closed = lo_closed;
   }
   if (hi) {
-    p.to_W = at(f, s, *hi);
+    end(*hi, p.to_W, p.to_root);
     p.to_closed = hi_closed;
   }
   if (!lo && !hi) {
@@ -149,8 +277,13 @@ StabilityPiece line_piece(const Frame& f, const FT& s, const std::optional<FT>& 
 }
 
 // the stable pieces of the line s(G) = s; the verdict of every element of the line goes to out.verdicts
+template <class NT>
 std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityRegion& out) {
-  std::vector<FT> r = line_roots(f, s, out);
+  const std::vector<Cut<NT>> cuts = line_roots<NT>(f, s, out);
+  std::vector<NT> r;
+  for (const Cut<NT>& c : cuts) {
+    r.push_back(c.tau);
+  }
   const std::size_t k = r.size();
   // elements: I_0 = (−∞, r_0), P_0 = r_0, I_1, ..., P_{k−1}, I_k
   struct Element {
@@ -161,17 +294,30 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
   std::vector<Element> el;
   VerdictMap::Line line;
   line.s = s;
-  line.roots = r;
+  if constexpr (std::is_same_v<NT, Root>) {
+    line.s_root = Root(s);
+    line.roots_root = r;
+  } else {
+    line.roots = r;
+  }
   auto stable_at = [&](const FT& tau) {
     const Stability v = verdict(f, s, tau).stability;
     line.elements.push_back(v);
     return v == Stability::Stable;
   };
   for (std::size_t i = 0; i <= k; ++i) {
-    FT tau = k == 0 ? FT(0) : (i == 0 ? r[0] - 1 : (i == k ? r[k - 1] + 1 : (r[i - 1] + r[i]) / 2));
-    el.push_back({false, i, stable_at(tau)});
+    el.push_back({false, i,
+                  stable_at(inside(i == 0 ? std::nullopt : std::optional<NT>(r[i - 1]),
+                                   i == k ? std::nullopt : std::optional<NT>(r[i])))});
     if (i < k) {
-      el.push_back({true, i, stable_at(r[i])});
+      if (std::optional<FT> t = rat(r[i])) {
+        el.push_back({true, i, stable_at(*t)});
+      } else {
+        // no rational CG lies there; not stable (cuts[i].vanishing: only such irrational roots are kept)
+        POISE_ASSERT(cuts[i].vanishing);
+        line.elements.push_back(std::nullopt);
+        el.push_back({true, i, false});
+      }
     }
   }
   out.verdicts.lines.push_back(std::move(line));
@@ -185,7 +331,7 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
     while (b + 1 < el.size() && el[b + 1].stable) {
       ++b;
     }
-    std::optional<FT> lo, hi;
+    std::optional<NT> lo, hi;
     bool lo_closed = false, hi_closed = false;
     if (el[a].point) {
       lo = r[el[a].i];
@@ -199,134 +345,129 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
     } else if (el[b].i < k) {
       hi = r[el[b].i];
     }
-    pieces.push_back(line_piece(f, s, lo, lo_closed, hi, hi_closed));
+    pieces.push_back(line_piece<NT>(f, s, lo, lo_closed, hi, hi_closed));
     a = b + 1;
   }
   return pieces;
 }
 
-// roots in s of the second-order values of translation modes (affine in s inside a band)
-std::vector<FT> band_roots(const Frame& f, const FT& s0, const FT& s1) {
+// A line s(G) = s* of irrational s* (a band cut) holds no rational CG to ask stability_at. It is a root
+// of a translation mode's second-order value, which does not depend on τ: the value vanishes along the
+// whole line, so no point of it is stable. The value is the minimum of an LP whose constraints do not
+// involve the CG and whose objective is affine in s, hence concave in s; where it equals the secant g
+// through two samples at rational s_a < s* < s_b with a sample point outside [s_a, s_b], concavity gives
+// value = g on [s_a, s_b], so value(s*) = g(s*) = 0 exactly. Returns whether that check holds.
+bool vanishes_on_line(const Frame& f, const StabilityVerdict::SampleKey& key, const FT& s0, const Root& v0,
+                      const FT& s1, const Root& v1, const Root& root) {
+  auto g = [&](const FT& s) { return v0 + (v1 - v0) * ((s - s0) / (s1 - s0)); };
+  std::optional<Root> lo, hi;  // sample points below and above the root
+  for (const FT& x : {s0, s1}) {
+    if (Root(x) < root) {
+      if (!lo || *lo < Root(x)) lo = Root(x);
+    } else if (!hi || Root(x) < *hi) {
+      hi = Root(x);
+    }
+  }
+  const FT sa = inside(lo ? lo : std::optional<Root>(root - Root(1)), root);
+  const FT sb = inside(root, hi ? hi : std::optional<Root>(root + Root(1)));
+  for (const FT& x : {sa, sb}) {
+    auto m = samples(verdict(f, x, 0));
+    auto it = m.find(key);
+    if (it == m.end() || it->second.dim != 1 || value_of(it->second, static_cast<Root*>(nullptr)) != g(x)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// roots in s of the second-order values of translation modes (affine in s inside a band); an irrational
+// one comes with whether vanishes_on_line confirmed it
+template <class NT>
+std::vector<std::pair<NT, bool>> band_roots(const Frame& f, const FT& s0, const FT& s1) {
   auto m0 = samples(verdict(f, s0, 0)), m1 = samples(verdict(f, s1, 0));
-  std::vector<FT> roots;
+  std::vector<std::pair<NT, bool>> roots;
+  NT* tag = nullptr;
   for (const auto& [key, a] : m0) {
     auto b = m1.find(key);
-    if (b != m1.end() && a.dim == 1 && a.value != b->second.value) {
+    if (b == m1.end() || a.dim != 1) {
+      continue;
+    }
+    const NT va = value_of(a, tag), vb = value_of(b->second, tag);
+    if (va != vb) {
       // value(s) = a + (b − a)(s − s0)/(s1 − s0)
-      roots.push_back(s0 - a.value * (s1 - s0) / (b->second.value - a.value));
+      const NT r = NT(s0) - va * (s1 - s0) / (vb - va);
+      bool ok = true;
+      if constexpr (std::is_same_v<NT, Root>) {
+        ok = rat(r) || vanishes_on_line(f, key, s0, va, s1, vb, r);
+      }
+      roots.emplace_back(r, ok);
     }
   }
   return roots;
 }
 
-bool inside_open(const EquilibriumRegion& r, const FT& s) {
-  return (!r.s_lo || *r.s_lo < s) && (!r.s_hi || s < *r.s_hi);
+template <class NT>
+bool inside_open(const EquilibriumRegion& r, const NT& s) {
+  return (!r.s_lo || NT(*r.s_lo) < s) && (!r.s_hi || s < NT(*r.s_hi));
 }
 
-}  // namespace
-
-
-std::string to_string(StabilityPiece::Kind k) {
-  switch (k) {
-    case StabilityPiece::Kind::Band: return "band";
-    case StabilityPiece::Kind::Line: return "line";
-    case StabilityPiece::Kind::HalfLine: return "half-line";
-    case StabilityPiece::Kind::Segment: return "segment";
-    case StabilityPiece::Kind::Point: return "point";
-  }
-  return "?";
-}
-
-
-std::string describe_kind(const StabilityPiece& p) {
-  if (p.kind != StabilityPiece::Kind::Band) {
-    return to_string(p.kind);
-  }
-  if (p.s_lo && p.s_hi) {
-    return "strip interior";
-  }
-  if (p.s_lo || p.s_hi) {
-    return "half-plane interior";
-  }
-  return "plane";
-}
-
-
-StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
-  StabilityRegion out;
-  out.criterion = criterion;
-  out.equilibrium = equilibrium_region(scene);
+// the bands, lines and pieces of a strip, half-plane or plane region (R.kind not Line)
+template <class NT>
+void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
   const EquilibriumRegion& R = out.equilibrium;
-  if (R.kind == EquilibriumRegion::Kind::Empty) {
-    return out;
-  }
-  if (detail::is_zero(R.L_W.squared_length())) {
-    out.complete = false;
-    out.notes.push_back("the loads that travel with the CG cancel (L = 0): the verdict does not depend on a "
-                        "load line; use stability_at for a given CG");
-    return out;
-  }
-  if (std::optional<FT> m = scene_root(scene)) {
-    out.complete = false;
-    out.notes.push_back("curvature terms in Q(sqrt(" + geom::to_rational_string(*m) +
-                        ")) (an arc given by its radius on a normal of irrational length): the region's "
-                        "boundaries would be algebraic and are not computed; stability_at (poise analyze, "
-                        "sweep) decides every given CG exactly");
-    return out;
-  }
-  const Frame f{scene, R, -R.L_W, criterion};
-  const bool dynamic = criterion == Criterion::Dynamic;
-  // the dynamic verdicts are exact at every CG asked, but the map between them is sampled: not resolved
-  out.verdicts.resolved = !dynamic;
-  if (dynamic) {
-    out.complete = false;
-    out.notes.push_back("dynamic criterion: whether a motion can start from rest is decided exactly at each "
-                        "sampled CG, but its boundaries inside a band or along a line are algebraic curves, not "
-                        "pieces: bands and lines are sampled at more CGs and any variation found is reported; the "
-                        "certified region is the box quadtree of dynamic_region (poise region --criterion dynamic)");
-  }
-  if (R.kind == EquilibriumRegion::Kind::Line) {
-    out.pieces = analyse_line(f, *R.s_lo, out);
-    out.verdicts.bands = {Stability::None, Stability::None};
-    return out;
-  }
+  constexpr bool algebraic = std::is_same_v<NT, Root>;
+  const bool dynamic = f.criterion == Criterion::Dynamic;
+  const std::optional<NT> R_lo = R.s_lo ? std::optional<NT>(NT(*R.s_lo)) : std::nullopt;
+  const std::optional<NT> R_hi = R.s_hi ? std::optional<NT>(NT(*R.s_hi)) : std::nullopt;
 
-  // band boundaries: region bounds, first-order roots, translation-mode second-order roots
-  std::vector<FT> cuts;
+  // band boundaries: region bounds, first-order roots (rational), translation-mode second-order roots
+  std::vector<NT> cuts;
+  std::vector<NT> unconfirmed;  // irrational cuts whose line could not be shown to vanish
   for (const FT& s : first_order_breakpoints(scene)) {
     if (inside_open(R, s)) {
-      cuts.push_back(s);
+      cuts.push_back(NT(s));
     }
   }
   sort_unique(cuts);
-  auto band_mid = [&](std::size_t i, const std::vector<FT>& c, FT& lo_ref, FT& hi_ref) {
+  auto bound_lo = [&](std::size_t i, const std::vector<NT>& c) { return i == 0 ? R_lo : std::optional<NT>(c[i - 1]); };
+  auto bound_hi = [&](std::size_t i, const std::vector<NT>& c) {
+    return i == c.size() ? R_hi : std::optional<NT>(c[i]);
+  };
+  auto band_mid = [&](std::size_t i, const std::vector<NT>& c, FT& lo_ref, FT& hi_ref) {
     // band i lies between c[i−1] (or s_lo / −∞) and c[i] (or s_hi / +∞); returns two interior test values
-    std::optional<FT> lo = i == 0 ? R.s_lo : std::optional<FT>(c[i - 1]);
-    std::optional<FT> hi = i == c.size() ? R.s_hi : std::optional<FT>(c[i]);
-    if (lo && hi) {
-      lo_ref = *lo + (*hi - *lo) / FT(3);
-      hi_ref = *lo + FT(2) * (*hi - *lo) / FT(3);
-    } else if (lo) {
-      lo_ref = *lo + 1;
-      hi_ref = *lo + 2;
-    } else if (hi) {
-      lo_ref = *hi - 2;
-      hi_ref = *hi - 1;
+    const std::optional<NT> lo = bound_lo(i, c), hi = bound_hi(i, c);
+    const std::optional<FT> l = lo ? rat(*lo) : std::nullopt, h = hi ? rat(*hi) : std::nullopt;
+    if ((lo && !l) || (hi && !h)) {
+      // an algebraic bound: three rationals in order strictly inside (rational_between)
+      const FT m = inside(lo, hi);
+      lo_ref = inside(lo, std::optional<NT>(NT(m)));
+      hi_ref = inside(std::optional<NT>(NT(m)), hi);
+    } else if (l && h) {
+      lo_ref = *l + (*h - *l) / FT(3);
+      hi_ref = *l + FT(2) * (*h - *l) / FT(3);
+    } else if (l) {
+      lo_ref = *l + 1;
+      hi_ref = *l + 2;
+    } else if (h) {
+      lo_ref = *h - 2;
+      hi_ref = *h - 1;
     } else {
       lo_ref = 0;
       hi_ref = 1;
     }
   };
   for (int round = 0; round < 3; ++round) {
-    std::vector<FT> extra;
+    std::vector<NT> extra;
     for (std::size_t i = 0; i <= cuts.size(); ++i) {
       FT a, b;
       band_mid(i, cuts, a, b);
-      for (const FT& s : band_roots(f, a, b)) {
-        bool in_band = (i == 0 ? (!R.s_lo || *R.s_lo < s) : cuts[i - 1] < s) &&
-                       (i == cuts.size() ? (!R.s_hi || s < *R.s_hi) : s < cuts[i]);
-        if (in_band) {
+      for (const auto& [s, confirmed] : band_roots<NT>(f, a, b)) {
+        const std::optional<NT> lo = bound_lo(i, cuts), hi = bound_hi(i, cuts);
+        if ((!lo || *lo < s) && (!hi || s < *hi)) {
           extra.push_back(s);
+          if (!confirmed) {
+            unconfirmed.push_back(s);
+          }
         }
       }
     }
@@ -344,14 +485,30 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
     bool full = false;                   // band stable / line stable everywhere
   };
   std::vector<Item> items;
-  auto line_item = [&](const FT& s) {
-    Item it{false, analyse_line(f, s, out)};
-    it.full = it.pieces.size() == 1 && it.pieces[0].kind == StabilityPiece::Kind::Line;
-    return it;
+  auto line_item = [&](const NT& s) {
+    if (std::optional<FT> sr = rat(s)) {
+      Item it{false, analyse_line<NT>(f, *sr, out)};
+      it.full = it.pieces.size() == 1 && it.pieces[0].kind == StabilityPiece::Kind::Line;
+      return it;
+    }
+    // an irrational line: no rational CG, no piece (vanishes_on_line); the map holds it as not stable
+    VerdictMap::Line line;
+    if constexpr (algebraic) {
+      line.s_root = s;
+      if (std::find(unconfirmed.begin(), unconfirmed.end(), s) != unconfirmed.end()) {
+        out.complete = false;
+        out.notes.push_back("the band boundary s = " + geom::to_exact_string(s) +
+                            " N m is irrational and the second-order value there could not be shown to vanish "
+                            "along it; the line is left out");
+      }
+    }
+    line.elements.push_back(std::nullopt);
+    out.verdicts.lines.push_back(std::move(line));
+    return Item{false, {}};
   };
-  if (R.s_lo) {
+  if (R_lo) {
     out.verdicts.bands.push_back(Stability::None);
-    items.push_back(line_item(*R.s_lo));
+    items.push_back(line_item(*R_lo));
   }
   for (std::size_t i = 0; i <= cuts.size(); ++i) {
     FT a, b;
@@ -380,8 +537,8 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
     if (all_stable) {
       StabilityPiece p;
       p.kind = StabilityPiece::Kind::Band;
-      p.s_lo = i == 0 ? R.s_lo : std::optional<FT>(cuts[i - 1]);
-      p.s_hi = i == cuts.size() ? R.s_hi : std::optional<FT>(cuts[i]);
+      if (const std::optional<NT> lo = bound_lo(i, cuts)) set_value(p.s_lo, p.s_lo_root, *lo);
+      if (const std::optional<NT> hi = bound_hi(i, cuts)) set_value(p.s_hi, p.s_hi_root, *hi);
       p.up_W = f.up;
       it.pieces.push_back(p);
       it.full = true;
@@ -391,8 +548,8 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
       items.push_back(line_item(cuts[i]));
     }
   }
-  if (R.s_hi) {
-    items.push_back(line_item(*R.s_hi));
+  if (R_hi) {
+    items.push_back(line_item(*R_hi));
     out.verdicts.bands.push_back(Stability::None);
   }
   // merge stable bands across fully stable cut lines
@@ -404,6 +561,7 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
       while (i + 2 < items.size() && !items[i + 1].band && items[i + 1].full && items[i + 2].band &&
              items[i + 2].full) {
         p.s_hi = items[i + 2].pieces[0].s_hi;
+        p.s_hi_root = items[i + 2].pieces[0].s_hi_root;
         i += 2;
       }
       merged.push_back(p);
@@ -416,10 +574,112 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
       FT w = -R.L_W.y();
       if (p.s_lo) p.x_lo = *p.s_lo / w;
       if (p.s_hi) p.x_hi = *p.s_hi / w;
+      if (p.s_lo_root) p.x_lo_root = *p.s_lo_root / w;
+      if (p.s_hi_root) p.x_hi_root = *p.s_hi_root / w;
     }
   }
   out.pieces = merged;
+}
+
+// the position of a CG against an exact bound: −1 below, 0 on, +1 above
+int side(const FT& s, const std::optional<FT>& q, const std::optional<Root>& r) {
+  if (q) return CGAL::compare(s, *q);
+  return CGAL::compare(Root(s), *r);
+}
+
+}  // namespace
+
+
+std::string to_string(StabilityPiece::Kind k) {
+  switch (k) {
+    case StabilityPiece::Kind::Band: return "band";
+    case StabilityPiece::Kind::Line: return "line";
+    case StabilityPiece::Kind::HalfLine: return "half-line";
+    case StabilityPiece::Kind::Segment: return "segment";
+    case StabilityPiece::Kind::Point: return "point";
+  }
+  return "?";
+}
+
+
+std::string describe_kind(const StabilityPiece& p) {
+  if (p.kind != StabilityPiece::Kind::Band) {
+    return to_string(p.kind);
+  }
+  const bool lo = p.s_lo || p.s_lo_root, hi = p.s_hi || p.s_hi_root;
+  if (lo && hi) {
+    return "strip interior";
+  }
+  if (lo || hi) {
+    return "half-plane interior";
+  }
+  return "plane";
+}
+
+
+StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
+  StabilityRegion out;
+  out.criterion = criterion;
+  out.equilibrium = equilibrium_region(scene);
+  const EquilibriumRegion& R = out.equilibrium;
+  if (R.kind == EquilibriumRegion::Kind::Empty) {
+    return out;
+  }
+  if (detail::is_zero(R.L_W.squared_length())) {
+    out.complete = false;
+    out.notes.push_back("the loads that travel with the CG cancel (L = 0): the verdict does not depend on a "
+                        "load line; use stability_at for a given CG");
+    return out;
+  }
+  const bool algebraic = scene_root(scene).has_value();
+  const bool dynamic = criterion == Criterion::Dynamic;
+  if (algebraic && dynamic) {
+    out.complete = false;
+    out.notes.push_back("dynamic criterion on a scene with irrational curvature terms (an arc given by its "
+                        "radius on a normal of irrational length): the region is not computed; stability_at "
+                        "(poise analyze, sweep) decides every given CG exactly");
+    return out;
+  }
+  const Frame f{scene, R, -R.L_W, criterion};
+  // the dynamic verdicts are exact at every CG asked, but the map between them is sampled: not resolved
+  out.verdicts.resolved = !dynamic;
+  out.verdicts.algebraic = algebraic;
+  if (dynamic) {
+    out.complete = false;
+    out.notes.push_back("dynamic criterion: whether a motion can start from rest is decided exactly at each "
+                        "sampled CG, but its boundaries inside a band or along a line are algebraic curves, not "
+                        "pieces: bands and lines are sampled at more CGs and any variation found is reported; the "
+                        "certified region is the box quadtree of dynamic_region (poise region --criterion dynamic)");
+  }
+  if (R.kind == EquilibriumRegion::Kind::Line) {
+    out.pieces = algebraic ? analyse_line<Root>(f, *R.s_lo, out) : analyse_line<FT>(f, *R.s_lo, out);
+    out.verdicts.bands = {Stability::None, Stability::None};
+    return out;
+  }
+  if (algebraic) {
+    analyse_bands<Root>(f, scene, out);
+  } else {
+    analyse_bands<FT>(f, scene, out);
+  }
   return out;
+}
+
+
+std::optional<geom::Root> band_lo(const StabilityPiece& p) {
+  return p.s_lo_root ? p.s_lo_root : (p.s_lo ? std::optional<Root>(Root(*p.s_lo)) : std::nullopt);
+}
+std::optional<geom::Root> band_hi(const StabilityPiece& p) {
+  return p.s_hi_root ? p.s_hi_root : (p.s_hi ? std::optional<Root>(Root(*p.s_hi)) : std::nullopt);
+}
+std::optional<geom::RootPoint> piece_from(const StabilityPiece& p) {
+  if (p.from_root) return p.from_root;
+  if (p.from_W) return geom::RootPoint{Root(p.from_W->x()), Root(p.from_W->y())};
+  return std::nullopt;
+}
+std::optional<geom::RootPoint> piece_to(const StabilityPiece& p) {
+  if (p.to_root) return p.to_root;
+  if (p.to_W) return geom::RootPoint{Root(p.to_W->x()), Root(p.to_W->y())};
+  return std::nullopt;
 }
 
 
@@ -431,7 +691,9 @@ bool contains(const StabilityRegion& region, const Point2& p_WG) {
   const FT s = R.s_of(p_WG);
   for (const StabilityPiece& p : region.pieces) {
     if (p.kind == StabilityPiece::Kind::Band) {
-      if ((!p.s_lo || *p.s_lo < s) && (!p.s_hi || s < *p.s_hi)) {
+      const bool lo = !(p.s_lo || p.s_lo_root) || side(s, p.s_lo, p.s_lo_root) > 0;
+      const bool hi = !(p.s_hi || p.s_hi_root) || side(s, p.s_hi, p.s_hi_root) < 0;
+      if (lo && hi) {
         return true;
       }
       continue;
@@ -440,20 +702,58 @@ bool contains(const StabilityRegion& region, const Point2& p_WG) {
       continue;
     }
     const FT t = (p_WG - CGAL::ORIGIN) * p.up_W;
+    // the end's coordinate along up, exactly (rational, or algebraic at an irrational root: open)
+    auto coord = [&](const std::optional<Point2>& q, const std::optional<geom::RootPoint>& r) {
+      return q ? Root((*q - CGAL::ORIGIN) * p.up_W) : r->x * p.up_W.x() + r->y * p.up_W.y();
+    };
     bool ok = true;
-    if (p.from_W) {
-      FT t0 = (*p.from_W - CGAL::ORIGIN) * p.up_W;
-      ok = ok && (p.from_closed ? t0 <= t : t0 < t);
+    if (p.from_W || p.from_root) {
+      const Root t0 = coord(p.from_W, p.from_root);
+      ok = ok && (p.from_closed ? t0 <= Root(t) : t0 < Root(t));
     }
-    if (p.to_W) {
-      FT t1 = (*p.to_W - CGAL::ORIGIN) * p.up_W;
-      ok = ok && (p.to_closed ? t <= t1 : t < t1);
+    if (p.to_W || p.to_root) {
+      const Root t1 = coord(p.to_W, p.to_root);
+      ok = ok && (p.to_closed ? Root(t) <= t1 : Root(t) < t1);
     }
     if (ok) {
       return true;
     }
   }
   return false;
+}
+
+
+std::optional<Stability> map_verdict(const StabilityRegion& region, const Point2& p_WG) {
+  const EquilibriumRegion& R = region.equilibrium;
+  if (R.kind == EquilibriumRegion::Kind::Empty) {
+    return Stability::None;
+  }
+  const VerdictMap& m = region.verdicts;
+  if (!m.resolved || detail::is_zero(R.L_W.squared_length())) {
+    return std::nullopt;
+  }
+  const FT s = R.s_of(p_WG);
+  const Vector2 up = -R.L_W;
+  for (std::size_t i = 0; i < m.lines.size(); ++i) {
+    const VerdictMap::Line& l = m.lines[i];
+    const int c = m.algebraic ? CGAL::compare(Root(s), *l.s_root) : CGAL::compare(s, l.s);
+    if (c > 0) {
+      continue;
+    }
+    if (c < 0) {
+      return m.bands[i];
+    }
+    // on the line: τ of G = point_on_bound(s) + τ up (point_on_bound ⊥ up)
+    const FT tau = ((p_WG - CGAL::ORIGIN) * up) / up.squared_length();
+    const std::size_t k = m.algebraic ? l.roots_root.size() : l.roots.size();
+    for (std::size_t j = 0; j < k; ++j) {
+      const int d = m.algebraic ? CGAL::compare(Root(tau), l.roots_root[j]) : CGAL::compare(tau, l.roots[j]);
+      if (d < 0) return l.elements[2 * j];
+      if (d == 0) return l.elements[2 * j + 1];
+    }
+    return l.elements[2 * k];
+  }
+  return m.bands[m.lines.size()];
 }
 
 }  // namespace poise::stability

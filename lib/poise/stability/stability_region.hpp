@@ -9,11 +9,23 @@
 // of the second-order values of the translation modes (affine in s). Between them the verdict is decided
 // at one CG and checked at others; on each boundary line the second-order values are affine in the CG's
 // position along the line, so the line splits at their exact roots (J_g of each mode).
+//
+// On a scene whose curvature terms are irrational (an arc of rational radius on a normal of irrational
+// length, scene_root) the first-order breakpoints stay rational but the second-order roots lie in the
+// scene's algebraic field (geom::Root): bands and line pieces then carry algebraic bounds exactly (the
+// `_root` fields), each band and segment is decided at rational CGs strictly between consecutive roots,
+// and an end at an algebraic root is open: a second-order value of an admissible direction vanishes
+// there, so the CG is not stable. A line s(G) = s of irrational s holds no rational CG; it is a root of a
+// translation mode's value, which vanishes along all of it: no piece lies on it. Both vanishings are
+// checked, not assumed: a 1-D value is an LP minimum, concave in the CG, and equal to its secant at rational
+// CGs on both sides of the root it vanishes there exactly (else a note and `complete` false). The dynamic
+// criterion's region on such scenes is not computed (a note; stability_at decides each CG exactly).
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "poise/geom/algebraic.hpp"
 #include "poise/stability/stability_at.hpp"
 
 namespace poise::stability {
@@ -36,7 +48,20 @@ struct StabilityPiece {
   std::optional<Point2> from_W, to_W;
   bool from_closed = false, to_closed = false;  ///< whether the end point itself is stable
   Vector2 up_W = Vector2(0, 1);     ///< direction along the line against the load, −L [N]
+  /// On a scene with irrational curvature terms (scene_root): every finite bound and end exactly, in the
+  /// scene's field; the rational fields above are then set only where the value is rational (a bound is
+  /// finite iff either is set: use the accessors below). Ends at irrational points are open.
+  std::optional<geom::Root> s_lo_root, s_hi_root;   ///< Band [N m]
+  std::optional<geom::Root> x_lo_root, x_hi_root;   ///< Band, vertical load [m]
+  std::optional<geom::RootPoint> from_root, to_root;  ///< line pieces, in W [m]
 };
+
+/// The finite lower/upper band bound s [N m] of a piece exactly (rational or algebraic), nullopt if unbounded.
+std::optional<geom::Root> band_lo(const StabilityPiece& p);
+std::optional<geom::Root> band_hi(const StabilityPiece& p);
+/// The end points of a line piece exactly [m, W], nullopt where unbounded.
+std::optional<geom::RootPoint> piece_from(const StabilityPiece& p);
+std::optional<geom::RootPoint> piece_to(const StabilityPiece& p);
 
 /// "band", "line", "half-line", "segment", "point"; with the band's own name "strip"/"half-plane"/"plane".
 std::string to_string(StabilityPiece::Kind k);
@@ -47,11 +72,18 @@ std::string describe_kind(const StabilityPiece& p);
 /// lines s(G) = s, and on each line the elements between its roots (along up = −L).
 struct VerdictMap {
   struct Line {
-    FT s;                            ///< the line s(G) = s [N m]
+    FT s;                            ///< the line s(G) = s [N m] (rational lines)
     std::vector<FT> roots;           ///< ascending τ of the points G = point_on_bound(s) + τ up splitting it
-    std::vector<Stability> elements;  ///< 2 roots.size() + 1 verdicts: (−∞, r_0), r_0, (r_0, r_1), ..., (r_last, ∞)
+    /// 2 roots.size() + 1 verdicts: (−∞, r_0), r_0, (r_0, r_1), ..., (r_last, ∞); nullopt at an irrational
+    /// point or line, where no rational CG lies (not stable: a second-order value vanishes there)
+    std::vector<std::optional<Stability>> elements;
+    /// algebraic maps: s and every root exactly (then `roots` is empty and `s` holds s only when rational)
+    std::optional<geom::Root> s_root;
+    std::vector<geom::Root> roots_root;
   };
   bool resolved = false;                       ///< false: no map (no equilibrium, or L = 0)
+  /// true on a scene with irrational curvature terms: lines and roots are in s_root / roots_root
+  bool algebraic = false;
   std::vector<Line> lines;                     ///< ascending s (the strip ends included when finite)
   std::vector<std::optional<Stability>> bands;  ///< lines.size() + 1 bands; nullopt: not uniform (unresolved)
 };
@@ -80,7 +112,11 @@ struct StabilityRegion {
 /// \note    exact; verdicts are those of stability_at at exact rational CGs.
 StabilityRegion stability_region(const Scene& scene, Criterion criterion = Criterion::Kinematic);
 
-/// Whether the CG lies in one of the pieces (exact).
+/// Whether the CG lies in one of the pieces (exact, against rational and algebraic bounds alike).
 bool contains(const StabilityRegion& region, const Point2& p_WG);
+
+/// The verdict the map holds at the CG (exact, rational or algebraic map), nullopt where unresolved; equal
+/// to stability_at's verdict wherever the map is resolved.
+std::optional<Stability> map_verdict(const StabilityRegion& region, const Point2& p_WG);
 
 }  // namespace poise::stability

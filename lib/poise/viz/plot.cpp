@@ -46,6 +46,8 @@ P unit(P a) {
 }
 P dbl(const geom::Point2& p) { return {to_double(p.x()), to_double(p.y())}; }
 P dbl(const geom::Vector2& v) { return {to_double(v.x()), to_double(v.y())}; }
+// an exact point with coordinates in a field of square roots, as doubles for drawing only
+P dbl(const geom::RootPoint& p) { return {geom::to_double(p.x), geom::to_double(p.y)}; }
 Pt pt(P p) { return {p.x, p.y}; }
 
 // one colour per layer (also what the SVG structure tests look for)
@@ -62,6 +64,7 @@ const Rgb kContact{0.05, 0.05, 0.05};
 const Rgb kMode{0.45, 0.30, 0.10};
 const Rgb kText{0.10, 0.10, 0.10};
 const Rgb kGrid{0.88, 0.88, 0.88};
+const Rgb kUndecided{0.60, 0.30, 0.80};  // the dynamic criterion's undecided band: apart from strip and region
 
 Rgb class_colour(stability::Stability c) {
   switch (c) {
@@ -238,16 +241,26 @@ ModeD mode_d(const stability::MotionMode& m) {
   ModeD md;
   md.name = m.name;
   md.key = m.key;
+  // on a scene with irrational curvature terms the exact data is in the *_root fields
   if (m.pole_W) {
     md.pole = dbl(*m.pole_W);
+  } else if (m.pole_root) {
+    md.pole = dbl(*m.pole_root);
   }
   if (m.inflection_pole_W) {
     md.infl_pole = dbl(*m.inflection_pole_W);
+  } else if (m.inflection_pole_root) {
+    md.infl_pole = dbl(*m.inflection_pole_root);
   }
   if (m.J_g_W) {
     md.jg = dbl(*m.J_g_W);
+  } else if (m.J_g_root) {
+    md.jg = dbl(*m.J_g_root);
   }
-  if (m.inflection_circle_W) {
+  if (m.inflection_centre_root && m.inflection_radius_squared_root) {
+    md.centre = dbl(*m.inflection_centre_root);
+    md.radius = std::sqrt(geom::to_double(*m.inflection_radius_squared_root));
+  } else if (m.inflection_circle_W) {
     md.centre = dbl(m.inflection_circle_W->center());
     md.radius = std::sqrt(to_double(m.inflection_circle_W->squared_radius()));
   }
@@ -297,18 +310,19 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
     for (const auto& pc : sr.pieces) {
       Data::PieceD q;
       q.band = pc.kind == stability::StabilityPiece::Kind::Band;
-      if (pc.s_lo) {
-        q.s_lo = to_double(*pc.s_lo);
+      // exact bounds and ends (rational or algebraic) as doubles for drawing
+      if (const auto lo = stability::band_lo(pc)) {
+        q.s_lo = geom::to_double(*lo);
       }
-      if (pc.s_hi) {
-        q.s_hi = to_double(*pc.s_hi);
+      if (const auto hi = stability::band_hi(pc)) {
+        q.s_hi = geom::to_double(*hi);
       }
       q.s = to_double(pc.s);
-      if (pc.from_W) {
-        q.from = dbl(*pc.from_W);
+      if (const auto from = stability::piece_from(pc)) {
+        q.from = dbl(*from);
       }
-      if (pc.to_W) {
-        q.to = dbl(*pc.to_W);
+      if (const auto to = stability::piece_to(pc)) {
+        q.to = dbl(*to);
       }
       q.from_closed = pc.from_closed;
       q.to_closed = pc.to_closed;
@@ -316,8 +330,11 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
       d.pieces.push_back(q);
       // in words, decimals for people
       std::string t = "stable: " + stability::describe_kind(pc);
-      if (q.band && pc.x_lo && pc.x_hi) {
-        t += " x in (" + fmt(to_double(*pc.x_lo)) + ", " + fmt(to_double(*pc.x_hi)) + ")";
+      if (q.band && (pc.x_lo || pc.x_lo_root) && (pc.x_hi || pc.x_hi_root)) {
+        auto x = [](const std::optional<geom::FT>& v, const std::optional<geom::Root>& r) {
+          return v ? to_double(*v) : geom::to_double(*r);
+        };
+        t += " x in (" + fmt(x(pc.x_lo, pc.x_lo_root)) + ", " + fmt(x(pc.x_hi, pc.x_hi_root)) + ")";
       } else if (!q.band && pc.x) {
         t += " x = " + fmt(to_double(*pc.x));
         if (q.to && !q.from) {
@@ -619,7 +636,7 @@ void draw_regions(Layers& L) {
   }
 
   // stability region, bands: hatched over the strip (the line pieces come later, on top); the dynamic
-  // criterion's certified boxes instead, the undecided band in grey
+  // criterion's certified boxes instead, the undecided band in its own colour
   pt.layer("stability");
   if (d.have_boxes) {
     for (const auto* set : {&d.undecided_boxes, &d.stable_boxes}) {
@@ -629,7 +646,7 @@ void draw_regions(Layers& L) {
         pt.bump();
       }
       if (!set->empty()) {
-        pt.fill(set == &d.stable_boxes ? kStability : Rgb{0.6, 0.6, 0.6}, set == &d.stable_boxes ? 0.45 : 0.5);
+        pt.fill(set == &d.stable_boxes ? kStability : kUndecided, set == &d.stable_boxes ? 0.45 : 0.55);
       }
     }
   }
@@ -1074,7 +1091,16 @@ void draw_legend(Layers& L) {
   } else {
     entry("equilibrium region", box(kStrip, 0.6));
   }
-  if (rep.count("stability")) {
+  if (d.have_boxes) {
+    // the dynamic criterion draws boxes, not the sampled bands
+    if (!d.stable_boxes.empty()) {
+      entry("certified stable boxes", box(kStability, 0.45));
+    }
+    if (!d.undecided_boxes.empty()) {
+      entry("undecided band", box(kUndecided, 0.55));
+    }
+  }
+  if (rep.count("stability") && !d.have_boxes) {
     bool band = std::any_of(d.pieces.begin(), d.pieces.end(), [](const Data::PieceD& q) { return q.band; });
     if (band) {
       entry("stability region (hatched)", [&pt, &pg](P q) {
@@ -1236,7 +1262,7 @@ std::string layer_colour_svg(const std::string& layer) {
   static const std::map<std::string, Rgb> colours = {
       {"strip", kStrip},   {"stability", kStability}, {"terrain", kGround},   {"feet", kFoot},
       {"cones", kCone},    {"normals", kNormal},      {"applied", kApplied}, {"contacts", kContact},
-      {"modes", kMode}};
+      {"modes", kMode},    {"undecided", kUndecided}};
   auto it = colours.find(layer);
   if (it != colours.end()) {
     return text(it->second);

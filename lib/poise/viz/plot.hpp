@@ -79,7 +79,8 @@ struct PlotFiles {
 
 /// The SVG colour text ("rgb(55%,75%,95%)", as Cairo writes it) that identifies a layer's main paint, for
 /// structure checks of the SVG: "strip", "stability", "terrain", "feet", "cones", "normals", "applied",
-/// "contacts", "modes", and "cg:<class>" for the CG marker of each class; "" for other names.
+/// "contacts", "modes", "undecided" (the dynamic criterion's undecided boxes), and "cg:<class>" for the CG
+/// marker of each class; "" for other names.
 std::string layer_colour_svg(const std::string& layer);
 
 /// Draws the scene (with its builder geometry, possibly empty) and `results` to the SVG and/or PNG files.
