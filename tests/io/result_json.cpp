@@ -99,6 +99,17 @@ TEST_CASE("result_json: algebraic region bounds are printed exactly and read bac
   REQUIRE(r.pieces[0].to_root);
   CHECK(parse_root(to[0].get<std::string>()) == r.pieces[0].to_root->x);
   CHECK(parse_root(to[1].get<std::string>()) == r.pieces[0].to_root->y);
+  // an end in two square classes: the V-groove of v_groove_two_square_classes.json, stable on x = 3/5 below
+  // X_y = (√5/2 + √10/3 − 1)/5 (second_order_algebraic.cpp, by hand: the elliptical trammel)
+  const SceneReadResult groove =
+      read_scene_file(std::string(POISE_SOURCE_DIR) + "/tests/tools/data/v_groove_two_square_classes.json");
+  const nlohmann::json g = nlohmann::json::parse(
+      stability_region_json(groove.scene, poise::stability::stability_region(groove.scene)).dump());
+  REQUIRE(g["pieces"].size() == 1);
+  const Root X_y = (poise::geom::sqrt_root(FT(5)) / FT(2) + poise::geom::sqrt_root(FT(10)) / FT(3) - FT(1)) / FT(5);
+  CHECK(parse_root(g["pieces"][0]["to"][1].get<std::string>()) == X_y);
+  CHECK(parse_root(g["pieces"][0]["to"][0].get<std::string>()) == Root(FT(3) / 5));
+  CHECK(g["pieces"][0]["to_decimal"][1].get<double>() == Approx(0.234425308428).epsilon(1e-11));
   // the parser itself on forms with several terms (values by hand)
   CHECK(parse_root("1/2 - 2/5*sqrt(5)") == Root(FT(1) / 2) - poise::geom::sqrt_root(FT(4) / 25 * 5));
   CHECK(parse_root("-sqrt(5)") * parse_root("-sqrt(5)") == Root(5));

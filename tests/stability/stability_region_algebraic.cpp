@@ -235,3 +235,56 @@ TEST_CASE("certify in Q(sqrt 5): boxes below, across and above the algebraic end
   // off the equilibrium line: a box of positive width is never certified
   CHECK_FALSE(st::certify(s, poise::cg_box("-0.1", "0", "0.1", "0.5")).certified);
 }
+
+
+TEST_CASE("stability region in Q(sqrt 2, sqrt 5): a frictionless V of two square classes", "[stability]") {
+  // The V-groove of second_order_algebraic.cpp (normals (1, 2) and (−1, 3), radii 1/2 and 1/3): by hand,
+  // stable on the vertical x = 3/5 through the pole O = (3/5, 6/5) iff G_y < X_y = (√5/2 + √10/3 − 1)/5
+  // ≈ 0.2344 (the elliptical trammel), the end open. A second closed form: the four-bar's J_g (§4.4).
+  const Scene s = two(point_contact(0, 0, 1, 2, 0, Curve::arc(q("1/2")), Curve::line()),
+                      point_contact(1, 0, -1, 3, 0, Curve::arc(q("1/3")), Curve::line()));
+  const Root X_y = (poise::geom::sqrt_root(FT(5)) / FT(2) + poise::geom::sqrt_root(FT(10)) / FT(3) - FT(1)) / FT(5);
+  CHECK(st::four_bar_inflection_circle_root(s.contacts[0], s.contacts[1]).J_g().y == X_y);
+  const st::StabilityRegion r = st::stability_region(s);
+  CHECK(r.complete);
+  REQUIRE(r.pieces.size() == 1);
+  const st::StabilityPiece& p = r.pieces[0];
+  CHECK(p.kind == Kind::HalfLine);
+  REQUIRE(p.x);
+  CHECK(*p.x == q("3/5"));
+  CHECK_FALSE(st::piece_from(p));
+  REQUIRE(p.to_root);
+  CHECK(p.to_root->x == Root(q("3/5")));
+  CHECK(p.to_root->y == X_y);
+  CHECK_FALSE(p.to_closed);
+  CHECK(check_cgs(s, r, probes(r, 4)) > 60);
+  // certify: just below and across the end
+  CHECK(st::certify(s, poise::cg_box("3/5", "-1", "3/5", "0.234")).certified);
+  const st::Certificate c = st::certify(s, poise::cg_box("3/5", "0", "3/5", "0.235"));
+  CHECK_FALSE(c.certified);
+  REQUIRE(c.counterexample);
+  CHECK(Root(c.counterexample->p_WG.y()) > X_y);
+}
+
+
+TEST_CASE("stability region in Q(sqrt 2, sqrt 5): two rolling discs of two square classes", "[stability]") {
+  // A disc of radius 1 on the (1, 2) slope at the origin and one of radius 1/2 on a (−1, 3) slope at (2, 0),
+  // friction 1. By hand (§4.2, d = ρ_m): rolling on c_i lifting the other is neutral at first order only on
+  // the vertical through C_i, where it is stable below J_g = C_i + ρ_i (n_y,i/|n_i|) ŷ: y < 2√5/5 at x = 0
+  // and y < (1/2)(3/√10) = 3√10/20 at x = 2; the pointwise check covers the rest of the plane.
+  const Scene s = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
+                      point_contact(2, 0, -1, 3, 1, Curve::arc(q("1/2")), Curve::line()));
+  const Root r5 = poise::geom::sqrt_root(FT(5)), r10 = poise::geom::sqrt_root(FT(10));
+  const st::StabilityRegion r = st::stability_region(s);
+  CHECK(r.complete);
+  std::vector<Root> ends;
+  for (const st::StabilityPiece& p : r.pieces) {
+    INFO(st::describe_kind(p));
+    if (p.kind == Kind::HalfLine && p.to_root) {
+      ends.push_back(p.to_root->y);
+    }
+  }
+  CHECK(std::find(ends.begin(), ends.end(), r5 * FT(2) / FT(5)) != ends.end());
+  CHECK(std::find(ends.begin(), ends.end(), r10 * FT(3) / FT(20)) != ends.end());
+  CHECK(check_cgs(s, r, probes(r, 8)) > 300);
+}

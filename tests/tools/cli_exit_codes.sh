@@ -79,8 +79,18 @@ expect 1 "certify across an algebraic end" -- "$poise" certify "$slope" --cg-box
 expect_text "$tmp/out" 'stability there: (unstable|critical)' "the counterexample past the end is not stable"
 expect 1 "certify across an algebraic end, JSON" -- "$poise" certify "$slope" --cg-box 0,0,0,1 --json
 expect_text "$tmp/out" '"certified": false' "JSON says not certified"
-expect 2 "arcs by radius in two square classes" -- "$poise" check "$data/bad_two_square_classes.json" --cg 0,0
-expect_text "$tmp/err" 'contacts: expected arcs given by radius' "names the JSON path and what is expected"
+# By hand (second_order_algebraic.cpp, the V-groove trammel): on the vertical x = 3/5 through the pole, stable
+# iff G_y < X_y = (sqrt(5)/2 + sqrt(10)/3 - 1)/5 = 0.2344 (radius arcs of two square classes, formerly refused)
+groove=$data/v_groove_two_square_classes.json
+expect 0 "check arcs by radius in two square classes" -- "$poise" check "$groove" --json
+expect_text "$tmp/out" '"stability": "stable"' "the V-groove body is stable at G_y = 0.2 < X_y"
+expect 0 "check the V-groove body above X" -- "$poise" check "$groove" --cg 0.6,0.3
+expect_text "$tmp/out" 'stability: unstable' "G_y = 0.3 > X_y is unstable"
+expect 0 "region of the V-groove in two square classes" -- "$poise" region "$groove" --exact
+expect_text "$tmp/out" 'half-line: x_G = 0\.6 \(= 3/5\), from infinitely far below up to \(0\.6, 0\.234425308428\) = \(3/5, -1/5 \+ 1/10\*sqrt\(5\) \+ 1/15\*sqrt\(10\)\) \(excluded\)' \
+  "the region ends at X = (3/5, X_y) exactly"
+expect 0 "certify the V-groove below X_y" -- "$poise" certify "$groove" --cg-box 0.6,0,0.6,0.234
+expect 1 "certify the V-groove across X_y" -- "$poise" certify "$groove" --cg-box 0.6,0,0.6,0.235
 
 # bad input: exit 2, message naming the file and the JSON path
 bad() {  # bad FILE JSON_PATH_REGEX

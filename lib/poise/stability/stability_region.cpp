@@ -631,7 +631,7 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
                         "load line; use stability_at for a given CG");
     return out;
   }
-  const bool algebraic = scene_root(scene).has_value();
+  const bool algebraic = scene_field(scene) != nullptr;
   const bool dynamic = criterion == Criterion::Dynamic;
   if (algebraic && dynamic) {
     out.complete = false;

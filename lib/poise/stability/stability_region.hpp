@@ -11,7 +11,7 @@
 // position along the line, so the line splits at their exact roots (J_g of each mode).
 //
 // On a scene whose curvature terms are irrational (an arc of rational radius on a normal of irrational
-// length, scene_root) the first-order breakpoints stay rational but the second-order roots lie in the
+// length, scene_field) the first-order breakpoints stay rational but the second-order roots lie in the
 // scene's algebraic field (geom::Root): bands and line pieces then carry algebraic bounds exactly (the
 // `_root` fields), each band and segment is decided at rational CGs strictly between consecutive roots,
 // and an end at an algebraic root is open: a second-order value of an admissible direction vanishes
@@ -48,7 +48,7 @@ struct StabilityPiece {
   std::optional<Point2> from_W, to_W;
   bool from_closed = false, to_closed = false;  ///< whether the end point itself is stable
   Vector2 up_W = Vector2(0, 1);     ///< direction along the line against the load, −L [N]
-  /// On a scene with irrational curvature terms (scene_root): every finite bound and end exactly, in the
+  /// On a scene with irrational curvature terms (scene_field): every finite bound and end exactly, in the
   /// scene's field; the rational fields above are then set only where the value is rational (a bound is
   /// finite iff either is set: use the accessors below). Ends at irrational points are open.
   std::optional<geom::Root> s_lo_root, s_hi_root;   ///< Band [N m]
