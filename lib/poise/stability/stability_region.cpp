@@ -581,10 +581,50 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
   out.pieces = merged;
 }
 
-// the position of a CG against an exact bound: −1 below, 0 on, +1 above
-int side(const FT& s, const std::optional<FT>& q, const std::optional<Root>& r) {
-  if (q) return CGAL::compare(s, *q);
-  return CGAL::compare(Root(s), *r);
+
+// band bounds and line-piece ends along up_W: the rational fields on a rational region (its fast path),
+// every bound exactly (rational or algebraic) on an algebraic one
+const std::optional<FT>& lower(const StabilityPiece& p, FT*) { return p.s_lo; }
+const std::optional<FT>& upper(const StabilityPiece& p, FT*) { return p.s_hi; }
+std::optional<Root> lower(const StabilityPiece& p, Root*) { return band_lo(p); }
+std::optional<Root> upper(const StabilityPiece& p, Root*) { return band_hi(p); }
+std::optional<FT> along(const std::optional<Point2>& q, const StabilityPiece& p, FT*) {
+  return q ? std::optional<FT>((*q - CGAL::ORIGIN) * p.up_W) : std::nullopt;
+}
+std::optional<Root> along(const std::optional<geom::RootPoint>& q, const StabilityPiece& p, Root*) {
+  return q ? std::optional<Root>(q->x * p.up_W.x() + q->y * p.up_W.y()) : std::nullopt;
+}
+
+// contains() on the pieces, s = s(G)
+template <class NT>
+bool contains_in(const StabilityRegion& region, const FT& s, const Point2& p_WG) {
+  NT* tag = nullptr;
+  for (const StabilityPiece& p : region.pieces) {
+    if (p.kind == StabilityPiece::Kind::Band) {
+      const auto& lo = lower(p, tag);
+      const auto& hi = upper(p, tag);
+      if ((!lo || *lo < s) && (!hi || s < *hi)) {
+        return true;
+      }
+      continue;
+    }
+    if (s != p.s) {
+      continue;
+    }
+    const FT t = (p_WG - CGAL::ORIGIN) * p.up_W;
+    std::optional<NT> t0, t1;
+    if constexpr (std::is_same_v<NT, Root>) {
+      t0 = along(piece_from(p), p, tag);
+      t1 = along(piece_to(p), p, tag);
+    } else {
+      t0 = along(p.from_W, p, tag);
+      t1 = along(p.to_W, p, tag);
+    }
+    if ((!t0 || (p.from_closed ? *t0 <= t : *t0 < t)) && (!t1 || (p.to_closed ? t <= *t1 : t < *t1))) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -689,37 +729,7 @@ bool contains(const StabilityRegion& region, const Point2& p_WG) {
     return false;
   }
   const FT s = R.s_of(p_WG);
-  for (const StabilityPiece& p : region.pieces) {
-    if (p.kind == StabilityPiece::Kind::Band) {
-      const bool lo = !(p.s_lo || p.s_lo_root) || side(s, p.s_lo, p.s_lo_root) > 0;
-      const bool hi = !(p.s_hi || p.s_hi_root) || side(s, p.s_hi, p.s_hi_root) < 0;
-      if (lo && hi) {
-        return true;
-      }
-      continue;
-    }
-    if (s != p.s) {
-      continue;
-    }
-    const FT t = (p_WG - CGAL::ORIGIN) * p.up_W;
-    // the end's coordinate along up, exactly (rational, or algebraic at an irrational root: open)
-    auto coord = [&](const std::optional<Point2>& q, const std::optional<geom::RootPoint>& r) {
-      return q ? Root((*q - CGAL::ORIGIN) * p.up_W) : r->x * p.up_W.x() + r->y * p.up_W.y();
-    };
-    bool ok = true;
-    if (p.from_W || p.from_root) {
-      const Root t0 = coord(p.from_W, p.from_root);
-      ok = ok && (p.from_closed ? t0 <= Root(t) : t0 < Root(t));
-    }
-    if (p.to_W || p.to_root) {
-      const Root t1 = coord(p.to_W, p.to_root);
-      ok = ok && (p.to_closed ? Root(t) <= t1 : Root(t) < t1);
-    }
-    if (ok) {
-      return true;
-    }
-  }
-  return false;
+  return region.verdicts.algebraic ? contains_in<Root>(region, s, p_WG) : contains_in<FT>(region, s, p_WG);
 }
 
 
