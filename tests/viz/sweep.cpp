@@ -96,6 +96,27 @@ TEST_CASE("sweep_cg: classes agree with stability_at at every grid point (thread
 }
 
 
+TEST_CASE("sweep_cg: an algebraic region (two square classes) on two threads agrees with stability_at", "[viz]") {
+  // the V-groove of tests/tools/data (normals (1, 2) and (−1, 3), σ in Q(√2, √5)): the classifier answers
+  // from the region's exact algebraic bounds under its lock; each grid point against a direct stability_at
+  const poise::stability::Scene s = poise::io::read_scene_with_builders_file(
+      std::string(POISE_SOURCE_DIR) + "/tests/tools/data/v_groove_two_square_classes.json").read.scene;
+  // x = 3/5 (the equilibrium line) is the grid's middle column; rows straddle X_y ≈ 0.2344
+  poise::viz::GridAxis gx = poise::viz::parse_grid_axis("1/5:1:3", "--x");
+  poise::viz::GridAxis gy = poise::viz::parse_grid_axis("0:0.46875:16", "--y");
+  poise::viz::SweepResult r = poise::viz::sweep_cg(s, gx, gy, 2);
+  std::size_t stable = 0;
+  for (std::size_t j = 0; j < gy.n; ++j) {
+    for (std::size_t i = 0; i < gx.n; ++i) {
+      auto v = poise::stability::stability_at(s, Point2(gx.at(i), gy.at(j)));
+      CHECK(poise::stability::to_string(r.at(i, j)) == poise::stability::to_string(v.stability));
+      stable += v.stability == CgClass::Stable;
+    }
+  }
+  CHECK(stable == 8);  // y = 0, 1/32, ..., 7/32 < X_y on x = 3/5 (8/32 = 0.25 > X_y)
+}
+
+
 #if defined(POISE_CLI)
 TEST_CASE("poise sweep: CSV classes agree with poise check at sampled grid points", "[viz]") {
   std::string scene = std::string(POISE_SOURCE_DIR) + "/examples/rocking_stone.json";

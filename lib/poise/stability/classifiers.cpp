@@ -77,7 +77,9 @@ StabilityClassifier::StabilityClassifier(StabilityRegion region) : region_(std::
   never_ = empty_ || detail::is_zero(R.L_W.squared_length());
   algebraic_ = region_.verdicts.algebraic;
   if (algebraic_) {
-    return;  // no interval filter on algebraic bounds: contains() and classify() go to the exact routines
+    // no interval filter on algebraic bounds: contains() and classify() go to the exact routines
+    exact_lock_ = std::make_shared<std::mutex>();
+    return;
   }
   const IntervalNT Lx = CGAL::to_interval(R.L_W.x()), Ly = CGAL::to_interval(R.L_W.y());
   Lx_inf_ = Lx.inf(), Lx_sup_ = Lx.sup(), Ly_inf_ = Ly.inf(), Ly_sup_ = Ly.sup();
@@ -124,6 +126,7 @@ bool StabilityClassifier::contains(const Point2& p_WG) const {
     return false;
   }
   if (algebraic_) {
+    const std::lock_guard<std::mutex> lock(*exact_lock_);
     return stability::contains(region_, p_WG);
   }
   bool undecided = false;
@@ -154,6 +157,7 @@ std::optional<Stability> StabilityClassifier::classify(const Point2& p_WG) const
     return std::nullopt;
   }
   if (algebraic_) {
+    const std::lock_guard<std::mutex> lock(*exact_lock_);
     return map_verdict(region_, p_WG);
   }
   // first line with s_line ≥ s (binary search; interval comparisons, exact when undecided)

@@ -3,8 +3,11 @@
 // arithmetic on s(G) = L × G against the region's bounds and, only when an interval comparison is undecided
 // (the CG within rounding of a bound), exactly. The exact path uses GMP rationals copied at construction
 // (never the region's lazy numbers), so one classifier may be shared by threads that each pass their own
-// points. Frame W, SI units.
+// points. On a region with algebraic bounds (irrational curvature terms) the answers come from the exact
+// routines of stability_region.hpp, under a lock (still shareable, serialised). Frame W, SI units.
 
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -68,6 +71,8 @@ class StabilityClassifier {
   bool never_ = false;          // empty equilibrium region or no load on the CG: contains() is false
   bool empty_ = false;          // empty equilibrium region: classify() is None
   bool algebraic_ = false;      // algebraic bounds (irrational curvature terms): the exact routines answer
+  // they read the region's lazy numbers, which threads must not evaluate at once: one lock per region
+  std::shared_ptr<std::mutex> exact_lock_;
   double Lx_inf_ = 0, Lx_sup_ = 0, Ly_inf_ = 0, Ly_sup_ = 0;
   ET Lx_, Ly_, upx_, upy_;
   std::vector<BandBounds> bands_;
