@@ -477,11 +477,13 @@ Root inverse(const Root& y) {
     POISE_CHECK_ARG(!CGAL::is_zero(y.rational_part()), "exact algebraic number: division by zero");
     return Root(FT(1) / y.rational_part());
   }
-  // y·ȳ = u² − b v² lies in the field without √b_j and is nonzero (the √b_S are independent)
+  // y·ȳ = u² − b v² (y = u + v√b_j) lies in the field without √b_j and is nonzero (the √b_S are
+  // independent); formed from u and v, not as y·ȳ, whose cancelling √b_j terms would each cost an exact
+  // zero test of the lazy rationals
   const std::size_t j = y.terms().back().m.top();
-  const Root conj = conjugate(y, j);
-  const Root norm = multiply(y, conj);
-  return multiply(conj, inverse(norm));
+  const auto [u, v] = split(y, j);
+  const Root norm = multiply(u, u) - scale(multiply(v, v), to_ft(y.field()->b[j]));
+  return multiply(conjugate(y, j), inverse(norm));
 }
 
 // ---- signs -------------------------------------------------------------------------------------------------

@@ -82,7 +82,7 @@ nlohmann::json motion_mode_json(const stability::Scene& scene, const stability::
     ids.push_back(scene.contacts[i].id);
   }
   j["persisting"] = ids;
-  // a point in Q(√m) (irrational curvature terms) as exact texts "a + b*sqrt(m)"
+  // a point with algebraic coordinates (irrational curvature terms) as exact texts "a + b*sqrt(m)"
   auto opt_point = [&](const char* key, const std::optional<geom::Point2>& p,
                        const std::optional<geom::RootPoint>& r) {
     if (r) {

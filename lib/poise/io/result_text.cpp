@@ -27,7 +27,7 @@ std::string pair_text(const FT& x, const FT& y, const TextOptions& o) {
   return o.exact && e != d ? d + " = " + e : d;
 }
 
-// a point in Q(√m) (irrational curvature terms)
+// a point with algebraic coordinates (irrational curvature terms)
 std::string root_point_text(const geom::RootPoint& p, const TextOptions& o) {
   const std::string d = "(" + geom::to_decimal_string(p.x) + ", " + geom::to_decimal_string(p.y) + ")";
   const std::string e = "(" + geom::to_exact_string(p.x) + ", " + geom::to_exact_string(p.y) + ")";
