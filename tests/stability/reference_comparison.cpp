@@ -11,6 +11,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/io/scene_reader.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/stability_at.hpp"
 #include "scene_builders.hpp"
 #include "stability/reference/reference.hpp"
@@ -149,6 +150,7 @@ Scene random_scene(std::mt19937& rng, std::size_t k) {
 
 TEST_CASE("reference comparison: every scene file of the repository", "[stability][reference]") {
   Tally t;
+  std::size_t algebraic = 0;
   const std::filesystem::path root = std::filesystem::path(POISE_SOURCE_DIR) / "examples";
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     if (entry.path().extension() != ".json") {
@@ -163,9 +165,15 @@ TEST_CASE("reference comparison: every scene file of the repository", "[stabilit
     if (s.contacts.size() > 10) {
       continue;
     }
+    if (st::scene_field(s)) {
+      // irrational curvature terms (an exactly rotated sole): the reference engine is rational-only; such
+      // scenes are checked against the oracle (tests/tools/oracle_curves.cpp) and by hand
+      ++algebraic;
+      continue;
+    }
     compare_scene(s, entry.path().string(), t);
   }
-  WARN("scene files: " << report(t));
+  WARN("scene files: " << report(t) << "; " << algebraic << " with irrational curvature terms not compared");
   CHECK(t.scenes >= 20);
 }
 

@@ -1,5 +1,7 @@
 #include "poise/stability/kinematic_disturbance.hpp"
 
+#include <vector>
+
 #include "poise/core/check.hpp"
 
 namespace poise::stability {
@@ -20,7 +22,14 @@ FT norm_of_normal(const Contact& c) {
 }
 
 void check_arc(const Contact& c, const Curve& curve) {
-  POISE_CHECK_ARG(curve.is_arc() && !CGAL::is_zero(curve.sigma.value_or(curve.rho)), "contact " + c.id + ": not an arc");
+  POISE_CHECK_ARG(curve.is_arc() && (curve.sigma_root || !CGAL::is_zero(curve.sigma.value_or(curve.rho))),
+                  "contact " + c.id + ": not an arc");
+}
+
+// whether the σ of side k of contact c is irrational: an algebraic σ, or a radius on an irrational |n|
+bool sigma_irrational(const Contact& c, const Curve& k) {
+  FT len;
+  return k.sigma_root.has_value() || (k.is_arc() && !k.sigma && !geom::exact_sqrt(c.n_W.squared_length(), len));
 }
 
 // the curvature terms from the σ of the arc sides (statics.md §3, radius form scaled by |n| with ρ = σ|n|,
@@ -78,6 +87,7 @@ std::string to_string(GapClass g) {
 
 FT arc_sigma(const Contact& c, const Curve& curve) {
   check_arc(c, curve);
+  POISE_CHECK_ARG(!curve.sigma_root, "contact " + c.id + ": its centre of curvature is irrational (arc_sigma_root)");
   return curve.sigma ? *curve.sigma : curve.rho / norm_of_normal(c);
 }
 
@@ -87,6 +97,9 @@ geom::Root arc_sigma_root(const Contact& c, const Curve& curve) {
   if (curve.sigma) {
     return geom::Root(*curve.sigma);
   }
+  if (curve.sigma_root) {
+    return *curve.sigma_root;
+  }
   const FT q = c.n_W.squared_length();
   return geom::sqrt_root(q) * (curve.rho / q);  // ρ/√q = (ρ/q)·√q
 }
@@ -94,25 +107,30 @@ geom::Root arc_sigma_root(const Contact& c, const Curve& curve) {
 
 FT arc_rho(const Contact& c, const Curve& curve) {
   check_arc(c, curve);
+  POISE_CHECK_ARG(!curve.sigma_root, "contact " + c.id + ": its radius of curvature is irrational");
   return curve.sigma ? *curve.sigma * norm_of_normal(c) : curve.rho;
 }
 
 
-bool sigma_rational(const Contact& c) {
-  FT len;
-  const bool radius_arc = (c.body.is_arc() && !c.body.sigma) || (c.ground.is_arc() && !c.ground.sigma);
-  return !radius_arc || geom::exact_sqrt(c.n_W.squared_length(), len);
-}
+bool sigma_rational(const Contact& c) { return !sigma_irrational(c, c.body) && !sigma_irrational(c, c.ground); }
 
 
 geom::FieldPtr scene_field(const Scene& scene) {
-  std::vector<FT> q;
+  std::vector<FT> q;  // n·n of the radius arcs on irrational |n|
+  geom::FieldPtr f;   // the fields of the algebraic σ
   for (const Contact& k : scene.contacts) {
-    if (!sigma_rational(k) && !CGAL::is_zero(k.n_W.squared_length())) {
-      q.push_back(k.n_W.squared_length());
+    if (CGAL::is_zero(k.n_W.squared_length())) {
+      continue;
+    }
+    for (const Curve* side : {&k.body, &k.ground}) {
+      if (side->sigma_root) {
+        f = geom::join(f, side->sigma_root->field());
+      } else if (sigma_irrational(k, *side)) {
+        q.push_back(k.n_W.squared_length());
+      }
     }
   }
-  return q.empty() ? nullptr : geom::field_of(q);
+  return q.empty() ? f : geom::join(f, geom::field_of(q));
 }
 
 
