@@ -646,6 +646,8 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   POISE_CHECK_ARG(scene.contacts.size() <= limits::max_contacts,
                   "the scene has " + std::to_string(scene.contacts.size()) + " contacts, more than the limit of " +
                       std::to_string(limits::max_contacts));
+  // interim guard (removed by the algebraic-point engine): never analyse the rational stand-in p_WC
+  POISE_CHECK_ARG(!scene.has_root_points(), "irrational contact points (Contact::p_root) are not supported yet");
   EquilibriumRegion region;
   const LoadResultants ld = load_resultants(scene);
   region.L_W = ld.L_W;

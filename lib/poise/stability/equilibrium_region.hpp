@@ -29,7 +29,10 @@ struct ConeEdge {
   /// Edge direction in W (exact, same scale as the contact normal) [-].
   Vector2 e_W(const Scene& scene) const;
   /// Moment about the W origin of the unit-coefficient force e at C: C × e [m].
+  /// \throws poise::InvalidArgument when C is irrational (Contact::p_root): use m_root.
   FT m(const Scene& scene) const;
+  /// The same exactly for any contact point, irrational or not [m].
+  geom::Root m_root(const Scene& scene) const;
 };
 
 /// A sparse nonnegative combination Σ α_k e_k of cone edges (indices into EquilibriumRegion::edges).
@@ -51,6 +54,18 @@ struct EquilibriumRegion {
   std::vector<ConeEdge> edges;  ///< all cone edges of the scene, in contact order
   std::optional<FT> s_lo, s_hi;  ///< bounds of s(G) = L × G [N m]; nullopt = −∞ / +∞
   EdgeCombination at_lo, at_hi;  ///< contact forces (Σ α e = R) attaining the bounds, when finite
+  /// On a scene with irrational contact points (Scene::has_root_points) a finite bound may be irrational:
+  /// it is then here exactly and s_lo / s_hi is nullopt on that side (which alone would read "unbounded":
+  /// use lo() / hi(), which give either form). The α of at_lo / at_hi stay rational (they solve the two
+  /// rational force rows); only the moments Σ α m are irrational.
+  std::optional<geom::Root> s_lo_root, s_hi_root;
+  /// The scene has irrational contact points: the bounds, side_of and the verdicts are computed in the
+  /// scene's field (scene_field).
+  bool algebraic = false;
+
+  /// The finite bounds in either form (nullopt = −∞ / +∞) [N m].
+  std::optional<geom::Root> lo() const;
+  std::optional<geom::Root> hi() const;
 
   /// s(G) = L × G [N m] for a CG in W [m].
   FT s_of(const Point2& p_WG) const;
@@ -59,9 +74,14 @@ struct EquilibriumRegion {
   /// Bounds as abscissae [m] when is_vertical() (x = s / (−L_y)); nullopt when unbounded on that side.
   std::optional<FT> x_lo() const;
   std::optional<FT> x_hi() const;
+  /// The same in either form (irrational bounds exactly) [m].
+  std::optional<geom::Root> x_lo_root() const;
+  std::optional<geom::Root> x_hi_root() const;
   /// A point in W on the bounding line s(G) = s [m] (the foot of the perpendicular from the origin).
   /// \pre L ≠ 0
   Point2 point_on_bound(const FT& s) const;
+  /// The same for an algebraic s [m]. \pre L ≠ 0
+  geom::RootPoint point_on_bound_root(const geom::Root& s) const;
   /// ON_BOUNDED_SIDE strictly inside, ON_BOUNDARY on a bounding line (or on the line region), else
   /// ON_UNBOUNDED_SIDE; exact.
   CGAL::Bounded_side side_of(const Point2& p_WG) const;
@@ -97,6 +117,10 @@ struct EquilibriumVerdict {
   std::vector<FT> normal_part, tangent_part;
   /// ν_i² = (f_i · n̂_i)² / W² (exact; ν_i itself is irrational when |n_i| is).
   std::vector<FT> nu_squared;
+  /// On a scene with irrational contact points the witness is irrational in general: then these hold it
+  /// exactly (one per contact, same meaning) and f_W, normal_part, tangent_part, nu_squared are empty.
+  std::vector<geom::RootPoint> f_root;
+  std::vector<geom::Root> normal_part_root, tangent_part_root, nu_squared_root;
   /// f_i ≠ 0 in the witness.
   std::vector<bool> active;
   std::string reason;  ///< why not, when !equilibrium; otherwise a short description

@@ -119,6 +119,9 @@ geom::FieldPtr scene_field(const Scene& scene) {
   std::vector<FT> q;  // n·n of the radius arcs on irrational |n|
   geom::FieldPtr f;   // the fields of the algebraic σ
   for (const Contact& k : scene.contacts) {
+    if (k.p_root) {
+      f = geom::join(f, geom::join(k.p_root->x.field(), k.p_root->y.field()));
+    }
     if (CGAL::is_zero(k.n_W.squared_length())) {
       continue;
     }

@@ -101,6 +101,7 @@ bool sigma_rational(const Contact& c);
 /// irrational length (q_i = n_i·n_i), joined with the fields of the algebraic σ (Curve::sigma_root), any
 /// number of square classes; null when every σ is rational (then the second-order analysis runs on rationals
 /// alone, its fast path).
+/// It also contains the coordinates of the irrational contact points (Contact::p_root).
 geom::FieldPtr scene_field(const Scene& scene);
 
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order

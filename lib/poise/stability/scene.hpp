@@ -74,6 +74,15 @@ struct Contact {
   Curve body;              ///< m-curve (moves with the body)
   Curve ground;            ///< f-curve (fixed)
   bool normal_from_deg = false;  ///< normal came from `normal_deg`: a rational unit vector within 1e-15 rad
+  /// The contact point exactly when it is irrational, with coordinates in a multi-quadratic field (the ends
+  /// of a flat sole on an incline whose direction has irrational length, a point on a fillet between legs
+  /// of irrational length, an algebraic point of a scene file). Then p_WC is a rational point within 1e-15 m
+  /// of it for drawing and double modules only: every certified computation uses point_root().
+  std::optional<geom::RootPoint> p_root;
+
+  bool has_root_point() const { return p_root.has_value(); }
+  /// The exact contact point, irrational or not [m, W].
+  geom::RootPoint point_root() const { return p_root ? *p_root : geom::RootPoint{p_WC.x(), p_WC.y()}; }
 
   bool is_frictionless() const { return CGAL::is_zero(mu); }
   /// Tangent t = (n_y, −n_x): (t, n) right-handed, |t| = |n|.
@@ -99,6 +108,13 @@ struct Scene {
 
   /// Weight W = m g [N].
   FT weight() const { return mass * gravity; }
+  /// Some contact point is irrational (Contact::p_root).
+  bool has_root_points() const {
+    for (const Contact& c : contacts) {
+      if (c.p_root) return true;
+    }
+    return false;
+  }
 };
 
 }  // namespace poise::stability

@@ -68,6 +68,7 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
                   "stability_at: " + std::to_string(c.n) + " contacts, more than the limit of " +
                       std::to_string(limits::max_contacts));
   POISE_CHECK_ARG(CGAL::is_positive(scene.weight()), "stability_at: the weight m g must be positive");
+  POISE_CHECK_ARG(!scene.has_root_points(), "irrational contact points (Contact::p_root) are not supported yet");
   c.W = scene.weight();
   c.rn.reserve(c.n);
   c.rt.reserve(c.n);
