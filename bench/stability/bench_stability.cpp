@@ -1,8 +1,10 @@
 // Benchmarks of the exact statics core, all in one run so the ratios compare like with like:
 //  * BM_EquilibriumRegion/k      exact region of k contacts (k = 1 … 1024), the dual 2-variable LPs
+//  * BM_EquilibriumRegionAlgebraic/k  the same feet at irrational abscissae (Contact::p_root), k = 8, 64, 512
+//  * BM_EquilibriumAt[Algebraic]/k    the per-CG witness (equilibrium_at, Simplex), rational / algebraic feet
 //  * BM_EquilibriumSideOf/k      per-CG equilibrium verdict against the computed region (region.side_of)
 //  * BM_EquilibriumClassify/k    the same verdict through certify.hpp's EquilibriumClassifier (interval filter,
-//                                exact fallback)
+//                                exact fallback); BM_EquilibriumClassifyAlgebraic/k on the algebraic feet
 //  * BM_LpEquilibrium/k          baseline: the per-CG equilibrium test by LP (GLPK simplex, built and solved
 //                                per CG, as peer tools do) on the same scenes and CGs
 //  * BM_LpEquilibriumWarm/k      kinder baseline: one LP per scene, warm-started re-solve per CG
@@ -62,14 +64,48 @@ std::vector<Point2> cgs(int n) {
   return out;
 }
 
-void BM_EquilibriumRegion(benchmark::State& state) {
-  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+void region_bench(benchmark::State& state, const st::Scene& s) {
   for (auto _ : state) {
     st::EquilibriumRegion r = st::equilibrium_region(s);
     benchmark::DoNotOptimize(r.kind);
   }
 }
+void BM_EquilibriumRegion(benchmark::State& state) { region_bench(state, feet_scene(static_cast<int>(state.range(0)))); }
 BENCHMARK(BM_EquilibriumRegion)->RangeMultiplier(2)->Range(1, 1024)->Arg(31)->Arg(33)->Unit(benchmark::kMicrosecond);
+
+// the same feet at irrational abscissae x = (i + √2/2)/k (Contact::p_root; p_WC a rational stand-in): the
+// algebraic path of the region (moments in Q(√2), the exact simplex with a Root objective)
+st::Scene feet_scene_algebraic(int k) {
+  st::Scene s = feet_scene(k);
+  const poise::geom::Root h = poise::geom::sqrt_root(FT(2)) / 2;
+  for (int i = 0; i < k; ++i) {
+    st::Contact& c = s.contacts[static_cast<std::size_t>(i)];
+    c.p_root = poise::geom::RootPoint{(poise::geom::Root(i) + h) / k, poise::geom::Root(c.p_WC.y())};
+    c.p_WC = Point2(FT(poise::geom::to_double(c.p_root->x)), c.p_WC.y());
+  }
+  return s;
+}
+
+void BM_EquilibriumRegionAlgebraic(benchmark::State& state) {
+  region_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EquilibriumRegionAlgebraic)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
+
+// the per-CG witness (equilibrium_at, Simplex) inside the strip, rational and algebraic feet
+void equilibrium_at_bench(benchmark::State& state, const st::Scene& s) {
+  const st::EquilibriumRegion r = st::equilibrium_region(s);
+  const Point2 G(FT(1) / FT(2) + FT(1) / FT(1000), 1);
+  for (auto _ : state) {
+    st::EquilibriumVerdict v = st::equilibrium_at(s, r, G);
+    benchmark::DoNotOptimize(v.equilibrium);
+  }
+}
+void BM_EquilibriumAt(benchmark::State& state) { equilibrium_at_bench(state, feet_scene(static_cast<int>(state.range(0)))); }
+void BM_EquilibriumAtAlgebraic(benchmark::State& state) {
+  equilibrium_at_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EquilibriumAt)->Arg(8)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquilibriumAtAlgebraic)->Arg(8)->Arg(64)->Unit(benchmark::kMicrosecond);
 
 void BM_EquilibriumSideOf(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
@@ -85,8 +121,7 @@ void BM_EquilibriumSideOf(benchmark::State& state) {
 }
 BENCHMARK(BM_EquilibriumSideOf)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
 
-void BM_EquilibriumClassify(benchmark::State& state) {
-  const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
+void classify_bench(benchmark::State& state, const st::Scene& s) {
   const st::EquilibriumClassifier C(st::equilibrium_region(s));
   const std::vector<Point2> G = cgs(64);
   std::size_t i = 0, inside = 0;
@@ -97,7 +132,16 @@ void BM_EquilibriumClassify(benchmark::State& state) {
   benchmark::DoNotOptimize(inside);
   state.SetItemsProcessed(state.iterations());
 }
+void BM_EquilibriumClassify(benchmark::State& state) {
+  classify_bench(state, feet_scene(static_cast<int>(state.range(0))));
+}
 BENCHMARK(BM_EquilibriumClassify)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32);
+
+// the classifier on the algebraic feet's region (interval filter on the Root bounds, exact fallback)
+void BM_EquilibriumClassifyAlgebraic(benchmark::State& state) {
+  classify_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EquilibriumClassifyAlgebraic)->Arg(8)->Arg(32);
 
 // the per-CG LP: find α ≥ 0 with Σ α e_j = R and Σ α m_j = L × G − m_F (feasibility, GLPK simplex)
 bool lp_equilibrium(const std::vector<std::array<double, 3>>& cols, double Rx, double Ry, double target) {

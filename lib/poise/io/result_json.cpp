@@ -47,28 +47,46 @@ nlohmann::json equilibrium_region_json(const stability::EquilibriumRegion& r) {
   j["load"] = exact_json(r.L_W);
   j["load_decimal"] = decimal_json(r.L_W);
   j["coordinate"] = "s(G) = L x G = L_x*y_G - L_y*x_G [N m]; the region is s_lo <= s(G) <= s_hi";
-  auto bound = [&](const std::optional<FT>& s) -> nlohmann::json {
-    if (!s) {
-      return nullptr;
-    }
-    return exact_json(*s);
-  };
-  j["s_lo"] = bound(r.s_lo);
-  j["s_hi"] = bound(r.s_hi);
+  // bounds rational, or algebraic ("4/5*sqrt(5)") on a scene with irrational contact points
+  j["s_lo"] = opt_exact(r.s_lo, r.s_lo_root);
+  j["s_hi"] = opt_exact(r.s_hi, r.s_hi_root);
+  if (r.algebraic) {
+    j["s_lo_decimal"] = opt_decimal(r.s_lo, r.s_lo_root);
+    j["s_hi_decimal"] = opt_decimal(r.s_hi, r.s_hi_root);
+  }
   if (r.kind != Kind::Empty && r.is_vertical()) {
-    auto xl = r.x_lo(), xh = r.x_hi();
-    j["x_lo"] = xl ? nlohmann::json(exact_json(*xl)) : nlohmann::json(nullptr);
-    j["x_hi"] = xh ? nlohmann::json(exact_json(*xh)) : nlohmann::json(nullptr);
-    j["x_lo_decimal"] = xl ? decimal_json(*xl) : nlohmann::json(nullptr);
-    j["x_hi_decimal"] = xh ? decimal_json(*xh) : nlohmann::json(nullptr);
+    if (r.algebraic) {
+      auto root_x = [](const std::optional<geom::Root>& x, bool exact) -> nlohmann::json {
+        if (!x) return nullptr;
+        return exact ? nlohmann::json(geom::to_exact_string(*x)) : nlohmann::json(geom::to_double(*x));
+      };
+      const auto xl = r.x_lo_root(), xh = r.x_hi_root();
+      j["x_lo"] = root_x(xl, true);
+      j["x_hi"] = root_x(xh, true);
+      j["x_lo_decimal"] = root_x(xl, false);
+      j["x_hi_decimal"] = root_x(xh, false);
+    } else {
+      auto xl = r.x_lo(), xh = r.x_hi();
+      j["x_lo"] = xl ? nlohmann::json(exact_json(*xl)) : nlohmann::json(nullptr);
+      j["x_hi"] = xh ? nlohmann::json(exact_json(*xh)) : nlohmann::json(nullptr);
+      j["x_lo_decimal"] = xl ? decimal_json(*xl) : nlohmann::json(nullptr);
+      j["x_hi_decimal"] = xh ? decimal_json(*xh) : nlohmann::json(nullptr);
+    }
   }
   nlohmann::json lines = nlohmann::json::array();
   if (r.kind != Kind::Empty && r.kind != Kind::Plane && !CGAL::is_zero(r.L_W.squared_length())) {
-    for (const auto& [side, s] : {std::pair{"lo", r.s_lo}, std::pair{"hi", r.s_hi}}) {
-      if (s) {
-        geom::Point2 p = r.point_on_bound(*s);
+    for (const auto& [side, s] : {std::pair{"lo", r.lo()}, std::pair{"hi", r.hi()}}) {
+      if (!s) {
+        continue;
+      }
+      if (const std::optional<FT> q = geom::rational_value(*s)) {
+        geom::Point2 p = r.point_on_bound(*q);
         lines.push_back({{"side", side}, {"point", exact_json(p)}, {"point_decimal", decimal_json(p)},
                          {"direction", exact_json(r.L_W)}});
+      } else {
+        const geom::RootPoint p = r.point_on_bound_root(*s);
+        lines.push_back({{"side", side}, {"point", opt_exact(std::nullopt, p)},
+                         {"point_decimal", opt_decimal(std::nullopt, p)}, {"direction", exact_json(r.L_W)}});
       }
     }
   }
@@ -83,6 +101,15 @@ nlohmann::json witness_json(const stability::Scene& scene, const stability::Equi
     nlohmann::json c;
     c["id"] = scene.contacts[i].id;
     c["active"] = v.active[i];
+    if (!v.f_root.empty()) {
+      // irrational contact points: the witness in the scene's field, exactly
+      c["force"] = opt_exact(std::nullopt, v.f_root[i]);
+      c["force_decimal"] = opt_decimal(std::nullopt, v.f_root[i]);
+      c["nu"] = stability::nu_text(v.nu_squared_root[i]);
+      c["nu_decimal"] = std::sqrt(geom::to_double(v.nu_squared_root[i]));
+      arr.push_back(c);
+      continue;
+    }
     c["force"] = exact_json(v.f_W[i]);
     c["force_decimal"] = decimal_json(v.f_W[i]);
     c["nu"] = stability::nu_text(v.nu_squared[i]);

@@ -68,6 +68,22 @@ std::string equilibrium_region_text(const stability::EquilibriumRegion& r, const
     return os.str();
   }
   auto show = [&](const std::optional<FT>& v, const char* inf) { return v ? number_text(*v, o) : std::string(inf); };
+  if (r.algebraic) {
+    // irrational contact points: a bound may be algebraic (exact text in the scene's field)
+    auto show_root = [&](const std::optional<geom::Root>& v, const char* inf) {
+      if (!v) return std::string(inf);
+      const std::optional<FT> q = geom::rational_value(*v);
+      return q ? number_text(*q, o) : root_number_text(*v, o);
+    };
+    if (r.is_vertical()) {
+      os << "\n  " << show_root(r.x_lo_root(), "-inf") << " <= x_G <= " << show_root(r.x_hi_root(), "+inf")
+         << "   [m]";
+    } else {
+      os << " between lines parallel to the CG load L = " << vector_text(r.L_W, o) << " N"
+         << "\n  " << show_root(r.lo(), "-inf") << " <= L x G <= " << show_root(r.hi(), "+inf") << "   [N m]";
+    }
+    return os.str();
+  }
   if (r.is_vertical()) {
     os << "\n  " << show(r.x_lo(), "-inf") << " <= x_G <= " << show(r.x_hi(), "+inf") << "   [m]";
   } else {
@@ -224,8 +240,15 @@ std::string check_text(const SceneReadResult& read, const geom::Point2& G, const
   os << "\n" << stability_verdict_text(scene, sv, o) << "\n";
   if (v.equilibrium) {
     for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
-      os << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded") << ", force "
-         << vector_text(v.f_W[i], o) << " N, nu = " << nu(v.nu_squared[i], o) << "\n";
+      os << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded") << ", force ";
+      if (!v.f_root.empty()) {  // irrational contact points: the witness in the scene's field
+        os << root_point_text(v.f_root[i], o) << " N, nu = "
+           << with_exact(decimal12(std::sqrt(geom::to_double(v.nu_squared_root[i]))),
+                         stability::nu_text(v.nu_squared_root[i]), o)
+           << "\n";
+        continue;
+      }
+      os << vector_text(v.f_W[i], o) << " N, nu = " << nu(v.nu_squared[i], o) << "\n";
     }
   }
   os << equilibrium_region_text(region, o) << "\n";

@@ -37,6 +37,18 @@ EquilibriumClassifier::EquilibriumClassifier(EquilibriumRegion region) : region_
     has_hi_ = true, hi_inf_ = i.first, hi_sup_ = i.second;
     hi_ = CGAL::exact(*region_.s_hi);
   }
+  if (region_.s_lo_root) {
+    const std::pair<double, double> i = geom::to_interval(*region_.s_lo_root);
+    has_lo_ = true, lo_inf_ = i.first, lo_sup_ = i.second;
+  }
+  if (region_.s_hi_root) {
+    const std::pair<double, double> i = geom::to_interval(*region_.s_hi_root);
+    has_hi_ = true, hi_inf_ = i.first, hi_sup_ = i.second;
+  }
+  root_bound_ = region_.s_lo_root || region_.s_hi_root;
+  if (root_bound_) {
+    exact_lock_ = std::make_shared<std::mutex>();
+  }
 }
 
 
@@ -59,6 +71,11 @@ CGAL::Bounded_side EquilibriumClassifier::side_of(const Point2& p_WG) const {
     if (in_lo && in_hi) {
       return CGAL::ON_BOUNDED_SIDE;
     }
+  }
+  if (root_bound_) {
+    // undecided near an irrational bound: exactly in the region's field
+    const std::lock_guard<std::mutex> lock(*exact_lock_);
+    return region_.side_of(p_WG);
   }
   // undecided by the intervals: exactly, on GMP rationals (L = 0 gives s ≡ 0)
   const ET s = Lx_ * CGAL::exact(p_WG.y()) - Ly_ * CGAL::exact(p_WG.x());

@@ -18,7 +18,7 @@
 
 namespace poise::stability {
 
-/// Per-CG equilibrium verdict: the same answer as region.side_of(p_WG).
+/// Per-CG equilibrium verdict: the same answer as region.side_of(p_WG), also on an algebraic region.
 class EquilibriumClassifier {
  public:
   /// \param[in] region  equilibrium_region(scene) of some scene (kept by value).
@@ -35,6 +35,10 @@ class EquilibriumClassifier {
   bool has_lo_ = false, has_hi_ = false;
   double lo_inf_ = 0, lo_sup_ = 0, hi_inf_ = 0, hi_sup_ = 0;
   ET Lx_, Ly_, lo_, hi_;
+  /// an irrational bound (irrational contact points): its interval from geom::to_interval, and the exact
+  /// comparison in the region's field by region_.side_of under this lock (the Root's numbers are shared)
+  bool root_bound_ = false;
+  std::shared_ptr<std::mutex> exact_lock_;
 };
 
 /// Per-CG stability: membership in the stability region (contains) and the full verdict class (classify)

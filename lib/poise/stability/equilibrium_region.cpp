@@ -11,6 +11,7 @@
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/exact_simplex.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/lazy_number.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
@@ -24,15 +25,17 @@ using geom::cross;
 
 // --- small exact dense linear algebra on 3-row column sets (for the per-CG witness) ---
 
-using Col = std::array<FT, 3>;
+template <class NT>
+using Col = std::array<NT, 3>;
 
 using detail::rref;
 
 // α > 0 with Σ α_j cols[j] = b, when the columns are independent and b is in their span with all
-// coefficients strictly positive
-bool positive_solution(const std::vector<Col>& cols, const Col& b, std::vector<FT>& alpha) {
+// coefficients strictly positive (NT: FT, or Root on scenes with irrational contact points)
+template <class NT>
+bool positive_solution(const std::vector<Col<NT>>& cols, const Col<NT>& b, std::vector<NT>& alpha) {
   const std::size_t k = cols.size();
-  std::vector<std::vector<FT>> M(3, std::vector<FT>(k + 1));
+  std::vector<std::vector<NT>> M(3, std::vector<NT>(k + 1));
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < k; ++j) {
       M[i][j] = cols[j][i];
@@ -48,7 +51,7 @@ bool positive_solution(const std::vector<Col>& cols, const Col& b, std::vector<F
       return false;
     }
   }
-  alpha.assign(k, FT(0));
+  alpha.assign(k, NT(0));
   for (std::size_t i = 0; i < k; ++i) {
     if (!CGAL::is_positive(M[i][k])) {
       return false;
@@ -59,9 +62,10 @@ bool positive_solution(const std::vector<Col>& cols, const Col& b, std::vector<F
 }
 
 // strictly positive null vector, when the null space of the columns is exactly one-dimensional
-bool positive_null_vector(const std::vector<Col>& cols, std::vector<FT>& alpha) {
+template <class NT>
+bool positive_null_vector(const std::vector<Col<NT>>& cols, std::vector<NT>& alpha) {
   const std::size_t k = cols.size();
-  std::vector<std::vector<FT>> M(3, std::vector<FT>(k));
+  std::vector<std::vector<NT>> M(3, std::vector<NT>(k));
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < k; ++j) {
       M[i][j] = cols[j][i];
@@ -80,12 +84,12 @@ bool positive_null_vector(const std::vector<Col>& cols, std::vector<FT>& alpha) 
       f = c;
     }
   }
-  alpha.assign(k, FT(0));
-  alpha[f] = FT(1);
+  alpha.assign(k, NT(0));
+  alpha[f] = NT(1);
   for (std::size_t i = 0; i < piv.size(); ++i) {
     alpha[piv[i]] = -M[i][f];
   }
-  for (const FT& a : alpha) {
+  for (const NT& a : alpha) {
     if (!CGAL::is_positive(a)) {
       return false;
     }
@@ -113,30 +117,30 @@ void for_each_subset(std::size_t n, std::size_t kmax,
   rec(0);
 }
 
-// a point of maximal support of P = {α ≥ 0 : Σ α_j (e_j, m_j) = (R, v)} over the allowed edges: the mean of
-// all vertices plus the sum of all extreme rays of the recession cone (a relative-interior point)
-bool max_support_point(const std::vector<std::array<FT::ET, 3>>& edges, const std::vector<bool>& allowed,
-                       const Vector2& R, const FT& v, std::vector<FT>& alpha) {
+// a point of maximal support of P = {α ≥ 0 : Σ α_j (e_j, m_j) = b = (R, v)} over the allowed edges: the mean
+// of all vertices plus the sum of all extreme rays of the recession cone (a relative-interior point). On an
+// algebraic scene the same enumeration runs on Root columns (the oracle of the algebraic Simplex path).
+template <class NT>
+bool max_support_point(const std::vector<Col<NT>>& edges, const std::vector<bool>& allowed, const Col<NT>& b,
+                       std::vector<NT>& alpha) {
   std::vector<std::size_t> ids;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     if (allowed[j]) {
       ids.push_back(j);
     }
   }
-  const Col b{R.x(), R.y(), v};
-  std::vector<FT> sum(edges.size(), FT(0));
+  std::vector<NT> sum(edges.size(), NT(0));
   std::size_t nvert = 0;
-  if (detail::is_zero(R.x()) && detail::is_zero(R.y()) && detail::is_zero(v)) {
+  if (detail::is_zero(b[0]) && detail::is_zero(b[1]) && detail::is_zero(b[2])) {
     ++nvert;  // α = 0
   }
-  std::vector<FT> rays(edges.size(), FT(0));
-  std::vector<Col> cols;
-  std::vector<FT> sol;
+  std::vector<NT> rays(edges.size(), NT(0));
+  std::vector<Col<NT>> cols;
+  std::vector<NT> sol;
   for_each_subset(ids.size(), 4, [&](const std::vector<std::size_t>& sub) {
     cols.clear();
     for (std::size_t s : sub) {
-      const auto& e = edges[ids[s]];
-      cols.push_back(Col{FT(e[0]), FT(e[1]), FT(e[2])});
+      cols.push_back(edges[ids[s]]);
     }
     if (sub.size() <= 3 && positive_solution(cols, b, sol)) {
       ++nvert;
@@ -153,9 +157,9 @@ bool max_support_point(const std::vector<std::array<FT::ET, 3>>& edges, const st
   if (nvert == 0) {
     return false;
   }
-  alpha.assign(edges.size(), FT(0));
+  alpha.assign(edges.size(), NT(0));
   for (std::size_t j = 0; j < edges.size(); ++j) {
-    alpha[j] = sum[j] / FT(static_cast<int>(nvert)) + rays[j];
+    alpha[j] = sum[j] / NT(static_cast<int>(nvert)) + rays[j];
   }
   return true;
 }
@@ -164,11 +168,14 @@ bool max_support_point(const std::vector<std::array<FT::ET, 3>>& edges, const st
 // maximal-support point by LP: a feasible point, then max Σ α_j over the generators U not yet in the support
 // until that maximum is 0 (no point or ray has any of U positive); each round adds at least one generator.
 // The mean of the points found plus the sum of the rays found has every possible generator positive.
-bool max_support_point_lp(const std::vector<std::array<FT::ET, 3>>& edges, const std::vector<bool>& allowed,
-                          const Vector2& R, const FT& v, std::vector<FT>& alpha) {
+// N = 3: the rows (e, m) = (R, v) of a rational scene; N = 2: the force rows e = R alone (an algebraic scene's
+// moment-free faces, whose generators are rational).
+template <std::size_t N>
+bool max_support_point_lp(const std::vector<std::array<FT::ET, N>>& edges, const std::vector<bool>& allowed,
+                          const std::array<FT::ET, N>& b, std::vector<FT>& alpha) {
   using ET = FT::ET;
   std::vector<std::size_t> ids;
-  std::vector<std::array<ET, 3>> cols;
+  std::vector<std::array<ET, N>> cols;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     if (allowed[j]) {
       ids.push_back(j);
@@ -176,9 +183,8 @@ bool max_support_point_lp(const std::vector<std::array<FT::ET, 3>>& edges, const
     }
   }
   const std::size_t k = ids.size();
-  const std::array<ET, 3> b{CGAL::exact(R.x()), CGAL::exact(R.y()), CGAL::exact(v)};
-  std::vector<SimplexRow> rows(3);
-  for (std::size_t i = 0; i < 3; ++i) {
+  std::vector<SimplexRow> rows(N);
+  for (std::size_t i = 0; i < N; ++i) {
     rows[i].a.resize(k);
     for (std::size_t j = 0; j < k; ++j) {
       rows[i].a[j] = cols[j][i];
@@ -306,6 +312,43 @@ std::optional<FT> EquilibriumRegion::x_hi() const {
 }
 
 
+std::optional<geom::Root> EquilibriumRegion::lo() const {
+  if (s_lo) {
+    return geom::Root(*s_lo);
+  }
+  return s_lo_root;
+}
+
+
+std::optional<geom::Root> EquilibriumRegion::hi() const {
+  if (s_hi) {
+    return geom::Root(*s_hi);
+  }
+  return s_hi_root;
+}
+
+
+std::optional<geom::Root> EquilibriumRegion::x_lo_root() const {
+  POISE_CHECK_ARG(is_vertical(), "x bounds exist only for a vertical strip (no CG force with x component)");
+  const std::optional<geom::Root> b = lo();
+  return b ? std::optional<geom::Root>(*b / -L_W.y()) : std::nullopt;
+}
+
+
+std::optional<geom::Root> EquilibriumRegion::x_hi_root() const {
+  POISE_CHECK_ARG(is_vertical(), "x bounds exist only for a vertical strip (no CG force with x component)");
+  const std::optional<geom::Root> b = hi();
+  return b ? std::optional<geom::Root>(*b / -L_W.y()) : std::nullopt;
+}
+
+
+geom::RootPoint EquilibriumRegion::point_on_bound_root(const geom::Root& s) const {
+  POISE_CHECK_ARG(!detail::is_zero(L_W.squared_length()), "the CG load L is zero: no bounding lines");
+  const geom::Root k = s / L_W.squared_length();
+  return {k * -L_W.y(), k * L_W.x()};
+}
+
+
 Point2 EquilibriumRegion::point_on_bound(const FT& s) const {
   POISE_CHECK_ARG(!detail::is_zero(L_W.squared_length()), "the CG load L is zero: no bounding lines");
   // G0 = s (−L_y, L_x)/|L|² satisfies L × G0 = s
@@ -322,8 +365,13 @@ CGAL::Bounded_side EquilibriumRegion::side_of(const Point2& p_WG) const {
     return CGAL::ON_BOUNDED_SIDE;
   }
   FT s = s_of(p_WG);
-  CGAL::Comparison_result lo = s_lo ? CGAL::compare(s, *s_lo) : CGAL::LARGER;
-  CGAL::Comparison_result hi = s_hi ? CGAL::compare(s, *s_hi) : CGAL::SMALLER;
+  // an irrational bound (algebraic scenes) compares exactly in the scene's field
+  CGAL::Comparison_result lo = s_lo        ? CGAL::compare(s, *s_lo)
+                               : s_lo_root ? geom::compare(geom::Root(s), *s_lo_root)
+                                           : CGAL::LARGER;
+  CGAL::Comparison_result hi = s_hi        ? CGAL::compare(s, *s_hi)
+                               : s_hi_root ? geom::compare(geom::Root(s), *s_hi_root)
+                                           : CGAL::SMALLER;
   if (lo == CGAL::SMALLER || hi == CGAL::LARGER) {
     return CGAL::ON_UNBOUNDED_SIDE;
   }
@@ -375,9 +423,18 @@ Vector2 ConeEdge::e_W(const Scene& scene) const {
 
 
 FT ConeEdge::m(const Scene& scene) const {
+  POISE_CHECK_ARG(!scene.contacts[contact].p_root,
+                  "contact " + scene.contacts[contact].id + ": the point is irrational, its moment needs m_root");
   FT ex, ey, mo;
   edge_numbers(scene, *this, ex, ey, mo);
   return mo;
+}
+
+
+geom::Root ConeEdge::m_root(const Scene& scene) const {
+  const geom::RootPoint C = scene.contacts[contact].point_root();
+  const Vector2 e = e_W(scene);
+  return C.x * e.y() - C.y * e.x();
 }
 
 
@@ -639,6 +696,141 @@ End strip_end(EdgeData& D, const Vector2& R_W, int sign) {
   return out;
 }
 
+// --- the algebraic path (Scene::has_root_points) ---
+// The edge directions e_j stay rational (normals and μ are), so the force rows Σ α e = R and every basic
+// solution α are rational; only the moments m_j = C_j × e_j lie in the scene's field. The strip ends are
+// the exact simplex over the two force rows with a Root objective (pricing signs in the field), and the
+// per-CG witness reduces to those ends and to rational maximal-support problems on the force rows.
+
+struct AlgebraicEdges {
+  std::vector<std::array<FT::ET, 2>> e;  // e_j exactly
+  std::vector<geom::Root> m;             // m_j on scene_field(scene)
+};
+
+AlgebraicEdges algebraic_edges(const Scene& scene, const std::vector<ConeEdge>& E) {
+  using ET = FT::ET;
+  const geom::FieldPtr field = scene_field(scene);
+  AlgebraicEdges X;
+  X.e.reserve(E.size());
+  X.m.reserve(E.size());
+  for (const ConeEdge& edge : E) {
+    const Contact& c = scene.contacts[edge.contact];
+    const auto& n = CGAL::exact(c.n_W);
+    const ET mu = CGAL::exact(c.mu) * edge.side;
+    const ET ex = n.x() + mu * n.y(), ey = n.y() - mu * n.x();
+    const geom::RootPoint C = c.point_root();
+    X.e.push_back({ex, ey});
+    X.m.push_back(geom::in_field(C.x, field) * FT(ey) - geom::in_field(C.y, field) * FT(ex));
+  }
+  return X;
+}
+
+// {α ≥ 0 over the generators ids : Σ α e = R}
+ExactSimplex force_lp(const AlgebraicEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W) {
+  const auto& R = CGAL::exact(R_W);
+  std::vector<SimplexRow> rows(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    rows[i].a.reserve(ids.size());
+    for (std::size_t j : ids) {
+      rows[i].a.push_back(X.e[j][i]);
+    }
+    rows[i].b = i == 0 ? R.x() : R.y();
+  }
+  return ExactSimplex(ids.size(), rows);
+}
+
+// max Σ α_j c_j over the force LP's feasible set (found already), from its current basis
+struct AlgebraicEnd {
+  bool bounded = false;
+  geom::Root value;               // the maximum, when bounded
+  std::vector<FT::ET> x;          // the optimal vertex (a feasible one when unbounded)
+  std::vector<FT::ET> ray;        // when unbounded: Σ ray e = 0, ray ≥ 0, Σ ray c > 0
+  std::vector<bool> tight;        // when bounded and asked for: reduced cost 0 (complementary slackness:
+                                  // the optimal face is the feasible α ≥ 0 on these generators)
+};
+
+AlgebraicEnd algebraic_end(ExactSimplex& lp, const std::vector<geom::Root>& c, bool want_tight) {
+  AlgebraicEnd out;
+  out.bounded = lp.maximize_root(c, &out.ray) == ExactSimplex::Result::Optimal;
+  out.x = lp.point();
+  if (!out.bounded) {
+    return out;
+  }
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    if (out.x[j] != 0) {
+      out.value += c[j] * FT(out.x[j]);
+    }
+  }
+  if (want_tight) {
+    out.tight.resize(c.size());
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      out.tight[j] = out.x[j] != 0 || detail::is_zero(lp.reduced_cost_root(c, j));
+    }
+  }
+  return out;
+}
+
+// the bounds; false when the force rows have no solution α ≥ 0 (an empty region)
+bool algebraic_bounds(const Scene& scene, EquilibriumRegion& region, const LoadResultants& ld) {
+  region.algebraic = true;
+  const AlgebraicEdges X = algebraic_edges(scene, region.edges);
+  const std::size_t k = X.m.size();
+  std::vector<std::size_t> ids(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    ids[j] = j;
+  }
+  ExactSimplex lp = force_lp(X, ids, ld.R_W);
+  if (!lp.find_feasible()) {
+    return false;
+  }
+  // s_lo − m_F = min Σ α m = −max Σ α (−m), s_hi − m_F = max Σ α m
+  std::vector<geom::Root> neg(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    neg[j] = -X.m[j];
+  }
+  auto store = [&](const AlgebraicEnd& end, const geom::Root& moment, std::optional<FT>& s,
+                   std::optional<geom::Root>& s_root, EdgeCombination& at) {
+    const geom::Root b = moment + ld.m_F;
+    if (const std::optional<FT> r = geom::rational_value(b)) {
+      s = *r;
+    } else {
+      s_root = b;
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      if (end.x[j] != 0) {
+        at.push_back({j, FT(end.x[j])});
+      }
+    }
+  };
+  const AlgebraicEnd lo = algebraic_end(lp, neg, false);
+  if (lo.bounded) {
+    store(lo, -lo.value, region.s_lo, region.s_lo_root, region.at_lo);
+  }
+  const AlgebraicEnd hi = algebraic_end(lp, X.m, false);
+  if (hi.bounded) {
+    store(hi, hi.value, region.s_hi, region.s_hi_root, region.at_hi);
+  }
+  return true;
+}
+
+// the region's kind from its bounds (NT: FT on the rational path, Root on the algebraic one)
+template <class NT>
+EquilibriumRegion::Kind kind_of(const std::optional<NT>& lo, const std::optional<NT>& hi, bool L_zero) {
+  using Kind = EquilibriumRegion::Kind;
+  if (L_zero) {
+    // s(G) ≡ 0: every CG or none
+    bool ok = (!lo || !CGAL::is_positive(*lo)) && (!hi || !CGAL::is_negative(*hi));
+    return ok ? Kind::Plane : Kind::Empty;
+  }
+  if (!lo && !hi) {
+    return Kind::Plane;
+  }
+  if (!lo || !hi) {
+    return Kind::HalfPlane;
+  }
+  return *lo == *hi ? Kind::Line : Kind::Strip;
+}
+
 }  // namespace
 
 
@@ -646,14 +838,19 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   POISE_CHECK_ARG(scene.contacts.size() <= limits::max_contacts,
                   "the scene has " + std::to_string(scene.contacts.size()) + " contacts, more than the limit of " +
                       std::to_string(limits::max_contacts));
-  // interim guard (removed by the algebraic-point engine): never analyse the rational stand-in p_WC
-  POISE_CHECK_ARG(!scene.has_root_points(), "irrational contact points (Contact::p_root) are not supported yet");
   EquilibriumRegion region;
   const LoadResultants ld = load_resultants(scene);
   region.L_W = ld.L_W;
   region.R_W = ld.R_W;
   region.m_F = ld.m_F;
   region.edges = cone_edges(scene);
+  const bool L_zero = detail::is_zero(ld.L_W.squared_length());
+  if (scene.has_root_points()) {
+    // never the rational stand-ins p_WC: the moments in the scene's field
+    region.kind = algebraic_bounds(scene, region, ld) ? kind_of(region.lo(), region.hi(), L_zero)
+                                                      : EquilibriumRegion::Kind::Empty;
+    return region;
+  }
   // s_lo − m_F = min Σ α m, s_hi − m_F = max Σ α m = −min Σ α (−m)
   EdgeData D(scene, region.edges);
   End lo = strip_end(D, ld.R_W, +1);
@@ -670,22 +867,7 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
     region.s_hi = -*hi.value + ld.m_F;
     region.at_hi = std::move(hi.comb);
   }
-  if (detail::is_zero(ld.L_W.squared_length())) {
-    // s(G) ≡ 0: every CG or none
-    bool ok = (!region.s_lo || !CGAL::is_positive(*region.s_lo)) &&
-              (!region.s_hi || !CGAL::is_negative(*region.s_hi));
-    region.kind = ok ? EquilibriumRegion::Kind::Plane : EquilibriumRegion::Kind::Empty;
-    return region;
-  }
-  if (!region.s_lo && !region.s_hi) {
-    region.kind = EquilibriumRegion::Kind::Plane;
-  } else if (!region.s_lo || !region.s_hi) {
-    region.kind = EquilibriumRegion::Kind::HalfPlane;
-  } else if (*region.s_lo == *region.s_hi) {
-    region.kind = EquilibriumRegion::Kind::Line;
-  } else {
-    region.kind = EquilibriumRegion::Kind::Strip;
-  }
+  region.kind = kind_of(region.s_lo, region.s_hi, L_zero);
   return region;
 }
 
@@ -783,14 +965,216 @@ bool interior_point(const EquilibriumRegion& region, const std::vector<std::arra
 }  // namespace
 
 
+namespace {
+
+// maximal-support witness; then drop contacts that can only carry load on a cone edge, until either no
+// loaded contact is saturated (not saturated: false) or the balance becomes infeasible (saturated: true,
+// `alpha` the first witness). solve(allowed, alpha) is a maximal-support point over the allowed edges.
+template <class NT, class Solve>
+bool saturation_search(const std::vector<ConeEdge>& edges, std::size_t n, const Solve& solve,
+                       std::vector<NT>& alpha) {
+  std::vector<bool> allowed(edges.size(), true);
+  std::vector<NT> first;
+  bool have_first = false;
+  while (true) {
+    if (!solve(allowed, alpha)) {
+      POISE_ASSERT(have_first);  // the full problem is feasible inside the region
+      alpha = first;
+      return true;
+    }
+    if (!have_first) {
+      first = alpha;
+      have_first = true;
+    }
+    // per-contact count of positive edges among the frictional ones
+    std::vector<int> pos(n, 0);
+    for (std::size_t j = 0; j < edges.size(); ++j) {
+      const ConeEdge& e = edges[j];
+      if (e.side != 0 && CGAL::is_positive(alpha[j])) {
+        ++pos[e.contact];
+      }
+    }
+    bool saturated = false;
+    for (std::size_t j = 0; j < edges.size(); ++j) {
+      const ConeEdge& e = edges[j];
+      if (e.side != 0 && pos[e.contact] == 1) {
+        saturated = true;
+        // a saturated contact must be unloaded in any unsaturated equilibrium: remove both its edges
+        allowed[j] = false;
+      }
+    }
+    if (!saturated) {
+      return false;
+    }
+  }
+}
+
+// A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R, Σ α m = v} on an algebraic scene, from
+// the force LP alone: its moment range [v_lo, v_hi] (Root ends). v outside: none. v at an end: the
+// equilibria are that end's optimal face, the balances of the forces on its tight generators (the moment is
+// constant there), a rational problem. v strictly inside: a generator that carries load in some balance α'
+// of the forces does so at the moment v too (mix α' with a balance whose moment lies beyond v), so the
+// support is the force rows' maximal one; its point α⁰ is moved to the moment v along the segment to the end
+// beyond v (or along a ray of the force rows when that end is infinite): α is then irrational in general.
+bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
+                           const FT& v_rat, std::vector<geom::Root>& alpha) {
+  using geom::Root;
+  const std::size_t ne = X.m.size();
+  std::vector<std::size_t> ids;
+  for (std::size_t j = 0; j < ne; ++j) {
+    if (allowed[j]) {
+      ids.push_back(j);
+    }
+  }
+  const std::size_t k = ids.size();
+  ExactSimplex lp = force_lp(X, ids, R_W);
+  if (!lp.find_feasible()) {
+    return false;
+  }
+  std::vector<Root> m(k), neg(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    m[i] = X.m[ids[i]];
+    neg[i] = -m[i];
+  }
+  const AlgebraicEnd lo = algebraic_end(lp, neg, true);
+  const AlgebraicEnd hi = algebraic_end(lp, m, true);
+  const Root v(v_rat);
+  const CGAL::Comparison_result clo = lo.bounded ? geom::compare(v, -lo.value) : CGAL::LARGER;
+  const CGAL::Comparison_result chi = hi.bounded ? geom::compare(v, hi.value) : CGAL::SMALLER;
+  if (clo == CGAL::SMALLER || chi == CGAL::LARGER) {
+    return false;
+  }
+  const auto& Re = CGAL::exact(R_W);
+  const std::array<FT::ET, 2> b{Re.x(), Re.y()};
+  std::vector<FT> a;
+  alpha.assign(ne, Root(0));
+  if (clo == CGAL::EQUAL || chi == CGAL::EQUAL) {
+    const AlgebraicEnd& end = clo == CGAL::EQUAL ? lo : hi;
+    std::vector<bool> face(ne, false);
+    for (std::size_t i = 0; i < k; ++i) {
+      face[ids[i]] = end.tight[i];
+    }
+    const bool ok = max_support_point_lp<2>(X.e, face, b, a);
+    POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
+    for (std::size_t j = 0; j < ne; ++j) {
+      alpha[j] = a[j];
+    }
+    return true;
+  }
+  const bool ok = max_support_point_lp<2>(X.e, allowed, b, a);
+  POISE_ASSERT(ok);
+  Root v0;
+  for (std::size_t j = 0; j < ne; ++j) {
+    alpha[j] = a[j];
+    if (!detail::is_zero(a[j])) {
+      v0 += X.m[j] * a[j];
+    }
+  }
+  const CGAL::Comparison_result c0 = geom::compare(v0, v);
+  if (c0 == CGAL::EQUAL) {
+    return true;
+  }
+  const AlgebraicEnd& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
+  if (end.bounded) {
+    // α = t α⁰ + (1 − t) x_end at the moment v: t = (v_end − v)/(v_end − v0) ∈ (0, 1)
+    const Root v_end = c0 == CGAL::SMALLER ? hi.value : -lo.value;
+    const Root t = (v_end - v) / (v_end - v0);
+    for (std::size_t j = 0; j < ne; ++j) {
+      alpha[j] *= t;
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      if (end.x[i] != 0) {
+        alpha[ids[i]] += (Root(1) - t) * FT(end.x[i]);
+      }
+    }
+  } else {
+    // α = α⁰ + τ β with the ray β (Σ β e = 0, its moment of the sign of v − v0): τ > 0
+    Root mb;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (end.ray[i] != 0) {
+        mb += m[i] * FT(end.ray[i]);
+      }
+    }
+    const Root tau = (v - v0) / mb;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (end.ray[i] != 0) {
+        alpha[ids[i]] += tau * FT(end.ray[i]);
+      }
+    }
+  }
+  return true;
+}
+
+// equilibrium_at's witness on an algebraic scene (Interior is Simplex there); fills the *_root fields
+void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, const FT& v, SupportMethod method,
+                       EquilibriumVerdict& out) {
+  using geom::Root;
+  const std::size_t n = scene.contacts.size();
+  const AlgebraicEdges X = algebraic_edges(scene, region.edges);
+  std::vector<Root> alpha;
+  if (method == SupportMethod::Enumeration) {
+    std::vector<Col<Root>> cols;
+    cols.reserve(X.m.size());
+    for (std::size_t j = 0; j < X.m.size(); ++j) {
+      cols.push_back({Root(FT(X.e[j][0])), Root(FT(X.e[j][1])), X.m[j]});
+    }
+    const Col<Root> b{Root(region.R_W.x()), Root(region.R_W.y()), Root(v)};
+    out.friction_saturated = saturation_search<Root>(
+        region.edges, n,
+        [&](const std::vector<bool>& allowed, std::vector<Root>& a) {
+          return max_support_point(cols, allowed, b, a);
+        },
+        alpha);
+  } else {
+    out.friction_saturated = saturation_search<Root>(
+        region.edges, n,
+        [&](const std::vector<bool>& allowed, std::vector<Root>& a) {
+          return max_support_point_alg(X, allowed, region.R_W, v, a);
+        },
+        alpha);
+  }
+  for (std::size_t j = 0; j < region.edges.size(); ++j) {
+    const ConeEdge& e = region.edges[j];
+    const Root& a = alpha[j];
+    if (detail::is_zero(a)) {
+      continue;
+    }
+    const std::size_t i = e.contact;
+    out.f_root[i].x += a * FT(X.e[j][0]);
+    out.f_root[i].y += a * FT(X.e[j][1]);
+    out.normal_part_root[i] += a;
+    if (e.side != 0) {
+      out.tangent_part_root[i] += e.side > 0 ? a : -a;
+    }
+    out.active[i] = true;
+  }
+  const FT W2 = scene.weight() * scene.weight();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Contact& c = scene.contacts[i];
+    out.tangent_part_root[i] *= c.mu;
+    // (f·n̂)² = (a |n|²)² / |n|² = a² |n|²
+    out.nu_squared_root[i] = out.normal_part_root[i] * out.normal_part_root[i] * (c.n_W.squared_length() / W2);
+  }
+}
+
+}  // namespace
+
+
 EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                                   SupportMethod method) {
   EquilibriumVerdict out;
   const std::size_t n = scene.contacts.size();
-  out.f_W.assign(n, Vector2(0, 0));
-  out.normal_part.assign(n, FT(0));
-  out.tangent_part.assign(n, FT(0));
-  out.nu_squared.assign(n, FT(0));
+  if (region.algebraic) {
+    out.f_root.assign(n, geom::RootPoint{geom::Root(0), geom::Root(0)});
+    out.normal_part_root.assign(n, geom::Root(0));
+    out.tangent_part_root.assign(n, geom::Root(0));
+    out.nu_squared_root.assign(n, geom::Root(0));
+  } else {
+    out.f_W.assign(n, Vector2(0, 0));
+    out.normal_part.assign(n, FT(0));
+    out.tangent_part.assign(n, FT(0));
+    out.nu_squared.assign(n, FT(0));
+  }
   out.active.assign(n, false);
   CGAL::Bounded_side side = region.side_of(p_WG);
   if (side == CGAL::ON_UNBOUNDED_SIDE) {
@@ -803,73 +1187,53 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   }
   out.equilibrium = true;
   out.on_boundary = side == CGAL::ON_BOUNDARY || region.kind == EquilibriumRegion::Kind::Line;
-
-  // maximal-support witness; then drop contacts that can only carry load on a cone edge, until either no
-  // loaded contact is saturated (not saturated) or the balance becomes infeasible (saturated)
   const FT v = region.s_of(p_WG) - region.m_F;
-  std::vector<std::array<FT::ET, 3>> cols;
+  auto finish = [&out] {
+    out.reason = out.friction_saturated ? "in equilibrium only with a contact force on a friction-cone edge"
+                                        : "in equilibrium";
+    if (out.on_boundary) {
+      out.reason += " (on the boundary of the equilibrium region)";
+    }
+    return out;
+  };
+  if (region.algebraic) {
+    algebraic_witness(scene, region, v, method, out);
+    return finish();
+  }
+
+  using ET = FT::ET;
+  std::vector<std::array<ET, 3>> cols;
   cols.reserve(region.edges.size());
   for (const ConeEdge& e : region.edges) {
     cols.push_back(edge_exact(scene, e));
   }
-  std::vector<bool> allowed(region.edges.size(), true);
-  std::vector<FT> alpha, first;
-  bool have_first = false;
-  std::vector<FT::ET> alpha_exact;
+  std::vector<FT> alpha;
+  std::vector<ET> alpha_exact;
   const bool full_support = method == SupportMethod::Interior && side == CGAL::ON_BOUNDED_SIDE &&
                             interior_point(region, cols, v, alpha_exact);
-  while (!full_support) {
-    bool feasible = method == SupportMethod::Enumeration
-                        ? max_support_point(cols, allowed, region.R_W, v, alpha)
-                        : max_support_point_lp(cols, allowed, region.R_W, v, alpha);
-    if (!feasible) {
-      POISE_ASSERT(have_first);  // the full problem is feasible inside the region
-      out.friction_saturated = true;
-      alpha = first;
-      break;
-    }
-    if (!have_first) {
-      first = alpha;
-      have_first = true;
-    }
-    // per-contact count of positive edges among the frictional ones
-    std::vector<int> pos(n, 0), total(n, 0);
-    for (std::size_t j = 0; j < region.edges.size(); ++j) {
-      const ConeEdge& e = region.edges[j];
-      if (e.side != 0) {
-        ++total[e.contact];
-        if (CGAL::is_positive(alpha[j])) {
-          ++pos[e.contact];
-        }
-      }
-    }
-    bool saturated = false;
-    for (std::size_t j = 0; j < region.edges.size(); ++j) {
-      const ConeEdge& e = region.edges[j];
-      if (e.side != 0 && pos[e.contact] == 1) {
-        saturated = true;
-      }
-    }
-    if (!saturated) {
-      break;
-    }
-    // a saturated contact must be unloaded in any unsaturated equilibrium: remove both its edges
-    for (std::size_t j = 0; j < region.edges.size(); ++j) {
-      const ConeEdge& e = region.edges[j];
-      if (e.side != 0 && pos[e.contact] == 1) {
-        allowed[j] = false;
-      }
-    }
-  }
-
-  // contact forces from the edge coefficients, summed per contact on rationals (one lazy number per output)
-  using ET = FT::ET;
   if (!full_support) {
+    const std::array<ET, 3> b{CGAL::exact(region.R_W.x()), CGAL::exact(region.R_W.y()), CGAL::exact(v)};
+    std::vector<Col<FT>> cols_ft;  // the enumeration's columns
+    if (method == SupportMethod::Enumeration) {
+      for (const auto& c : cols) {
+        cols_ft.push_back({FT(c[0]), FT(c[1]), FT(c[2])});
+      }
+    }
+    const Col<FT> b_ft{region.R_W.x(), region.R_W.y(), v};
+    out.friction_saturated = saturation_search<FT>(
+        region.edges, n,
+        [&](const std::vector<bool>& allowed, std::vector<FT>& a) {
+          return method == SupportMethod::Enumeration ? max_support_point(cols_ft, allowed, b_ft, a)
+                                                      : max_support_point_lp<3>(cols, allowed, b, a);
+        },
+        alpha);
     alpha_exact.reserve(alpha.size());
     for (const FT& a : alpha) {
       alpha_exact.push_back(CGAL::exact(a));
     }
   }
+
+  // contact forces from the edge coefficients, summed per contact on rationals (one lazy number per output)
   std::vector<std::array<ET, 4>> sums(n, {ET(0), ET(0), ET(0), ET(0)});  // f_x, f_y, normal, tangent part
   for (std::size_t j = 0; j < region.edges.size(); ++j) {
     const ConeEdge& e = region.edges[j];
@@ -898,12 +1262,7 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
     // (f·n̂)² = (a |n|²)² / |n|² = a² |n|²
     out.nu_squared[i] = out.normal_part[i] * out.normal_part[i] * scene.contacts[i].n_W.squared_length() / W2;
   }
-  out.reason = out.friction_saturated ? "in equilibrium only with a contact force on a friction-cone edge"
-                                      : "in equilibrium";
-  if (out.on_boundary) {
-    out.reason += " (on the boundary of the equilibrium region)";
-  }
-  return out;
+  return finish();
 }
 
 
@@ -913,6 +1272,13 @@ std::string nu_text(const FT& nu_squared) {
     return geom::to_rational_string(r);
   }
   return "sqrt(" + geom::to_rational_string(nu_squared) + ")";
+}
+
+std::string nu_text(const geom::Root& nu_squared) {
+  if (const std::optional<FT> q = geom::rational_value(nu_squared)) {
+    return nu_text(*q);
+  }
+  return "sqrt(" + geom::to_exact_string(nu_squared) + ")";
 }
 
 }  // namespace poise::stability

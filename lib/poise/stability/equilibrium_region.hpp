@@ -146,5 +146,8 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
 
 /// ν_i as exact text: "p/q" when ν_i² is a rational square, else "sqrt(p/q)".
 std::string nu_text(const FT& nu_squared);
+/// The same from an algebraic ν_i² (irrational contact points): as above when it is rational, else
+/// "sqrt(<ν_i² as geom::to_exact_string>)".
+std::string nu_text(const geom::Root& nu_squared);
 
 }  // namespace poise::stability

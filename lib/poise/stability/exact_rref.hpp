@@ -13,9 +13,10 @@ namespace poise::stability::detail {
 
 /// Brings M (rows of equal length) to reduced row echelon form in place, pivoting only in the first `ncols`
 /// columns (columns beyond are carried along, e.g. an augmented right-hand side).
-/// \return the pivot columns, in order.
-inline std::vector<std::size_t> rref(std::vector<std::vector<geom::FT>>& M, std::size_t ncols) {
-  using geom::FT;
+/// \return the pivot columns, in order. NT: geom::FT, or geom::Root on scenes with irrational contact points.
+template <class NT>
+std::vector<std::size_t> rref(std::vector<std::vector<NT>>& M, std::size_t ncols) {
+  using FT = NT;
   std::vector<std::size_t> pivots;
   std::size_t r = 0;
   for (std::size_t c = 0; c < ncols && r < M.size(); ++c) {

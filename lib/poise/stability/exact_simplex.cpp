@@ -1,6 +1,7 @@
 #include "poise/stability/exact_simplex.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <type_traits>
 
@@ -127,17 +128,99 @@ ExactSimplex::Result ExactSimplex::maximize(const std::vector<ET>& c, std::vecto
     return Result::Optimal;
   }
   if (ray) {
-    ray->assign(n_, ET(0));
-    if (entering_ < n_) {
-      (*ray)[entering_] = ET(1);
-    }
-    for (std::size_t i = 0; i < M_.size(); ++i) {
-      if (basis_[i] < n_) {
-        (*ray)[basis_[i]] = -quotient(M_[i][entering_], D_);
-      }
-    }
+    fill_ray(*ray);
   }
   return Result::Unbounded;
+}
+
+
+void ExactSimplex::fill_ray(std::vector<ET>& ray) const {
+  ray.assign(n_, ET(0));
+  if (entering_ < n_) {
+    ray[entering_] = ET(1);
+  }
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (basis_[i] < n_) {
+      ray[basis_[i]] = -quotient(M_[i][entering_], D_);
+    }
+  }
+}
+
+
+namespace {
+
+using Interval = CGAL::Interval_nt<false>;
+
+// an enclosure of an integer (mpz_get_d truncates: one ulp either side covers it; huge values give ±inf)
+Interval enclose(const mpz_class& z) {
+  const double d = z.get_d();
+  return Interval(std::nextafter(d, -HUGE_VAL), std::nextafter(d, HUGE_VAL));
+}
+
+}  // namespace
+
+
+geom::Root ExactSimplex::reduced_cost_root(const std::vector<geom::Root>& c, std::size_t j) const {
+  using geom::FT;
+  geom::Root d = j < n_ ? c[j] * FT(ET(D_)) : geom::Root(0);  // slacks cost nothing
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (basis_[i] < n_ && M_[i][j] != 0) {
+      d -= c[basis_[i]] * FT(ET(M_[i][j]));
+    }
+  }
+  return d / FT(ET(D_));
+}
+
+
+ExactSimplex::Result ExactSimplex::maximize_root(const std::vector<geom::Root>& c, std::vector<ET>* ray) {
+  POISE_CHECK_ARG(c.size() == n_, "exact simplex: the objective has the wrong number of coefficients");
+  std::vector<Interval> ci;
+  ci.reserve(n_);
+  for (const geom::Root& x : c) {
+    ci.emplace_back(geom::to_interval(x));
+  }
+  // sign of the reduced cost of a nonbasic variable j: sign(c_j D − Σ c_B(i) M_ij) · sign(D), filtered
+  auto improving = [&](std::size_t j) {
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      Interval d = j < n_ ? ci[j] * enclose(D_) : Interval(0);
+      for (std::size_t i = 0; i < M_.size(); ++i) {
+        if (basis_[i] < n_ && M_[i][j] != 0) {
+          d -= ci[basis_[i]] * enclose(M_[i][j]);
+        }
+      }
+      if (d.inf() > 0 || d.sup() < 0) {
+        return (d.inf() > 0) == (sgn(D_) > 0);
+      }
+    }
+    return reduced_cost_root(c, j).sign() == CGAL::POSITIVE;
+  };
+  std::vector<char> basic(width_, 0);
+  while (true) {
+    check_interrupt();
+    std::fill(basic.begin(), basic.end(), 0);
+    for (std::size_t b : basis_) {
+      basic[b] = 1;
+    }
+    std::size_t enter = art_;
+    for (std::size_t j = 0; j < art_ && enter == art_; ++j) {
+      if (!basic[j] && improving(j)) {
+        enter = j;
+      }
+    }
+    if (enter == art_) {
+      return Result::Optimal;
+    }
+    const std::size_t leave = leaving_row(enter);
+    if (leave == M_.size()) {
+      entering_ = enter;
+      if (ray) {
+        fill_ray(*ray);
+      }
+      return Result::Unbounded;
+    }
+    pivot(leave, enter);
+  }
 }
 
 
@@ -242,7 +325,6 @@ bool ExactSimplex::optimize(const std::vector<ET>& c_q, std::size_t ncols) {
     }
   }
   std::vector<char> basic(width_, 0);
-  mpz_class lhs, rhs;
   while (true) {
     check_interrupt();  // one exact pivot costs O(k) integer operations on k contacts
     std::fill(basic.begin(), basic.end(), 0);
@@ -258,31 +340,38 @@ bool ExactSimplex::optimize(const std::vector<ET>& c_q, std::size_t ncols) {
     if (enter == ncols) {
       return true;
     }
-    // ratio test over the rows with T_ie = M_ie / D > 0; ratios M_i,rhs / M_ie (denominators of one sign)
-    const int s = sgn(D_);
-    std::size_t leave = M_.size();
-    for (std::size_t i = 0; i < M_.size(); ++i) {
-      if (sgn(M_[i][enter]) * s <= 0) {
-        continue;
-      }
-      if (leave == M_.size()) {
-        leave = i;
-        continue;
-      }
-      // ratio_i < ratio_leave  ⇔  M_i,rhs M_leave,e < M_leave,rhs M_i,e  (the product of the denominators is > 0)
-      lhs = M_[i].back() * M_[leave][enter];
-      rhs = M_[leave].back() * M_[i][enter];
-      const int cmp_lr = cmp(lhs, rhs);
-      if (cmp_lr < 0 || (cmp_lr == 0 && basis_[i] < basis_[leave])) {
-        leave = i;
-      }
-    }
+    const std::size_t leave = leaving_row(enter);
     if (leave == M_.size()) {
       entering_ = enter;
       return false;
     }
     pivot(leave, enter);
   }
+}
+
+
+// ratio test over the rows with T_ie = M_ie / D > 0; ratios M_i,rhs / M_ie (denominators of one sign)
+std::size_t ExactSimplex::leaving_row(std::size_t enter) const {
+  const int s = sgn(D_);
+  std::size_t leave = M_.size();
+  mpz_class lhs, rhs;
+  for (std::size_t i = 0; i < M_.size(); ++i) {
+    if (sgn(M_[i][enter]) * s <= 0) {
+      continue;
+    }
+    if (leave == M_.size()) {
+      leave = i;
+      continue;
+    }
+    // ratio_i < ratio_leave  ⇔  M_i,rhs M_leave,e < M_leave,rhs M_i,e  (the product of the denominators is > 0)
+    lhs = M_[i].back() * M_[leave][enter];
+    rhs = M_[leave].back() * M_[i][enter];
+    const int cmp_lr = cmp(lhs, rhs);
+    if (cmp_lr < 0 || (cmp_lr == 0 && basis_[i] < basis_[leave])) {
+      leave = i;
+    }
+  }
+  return leave;
 }
 
 

@@ -17,6 +17,7 @@
 
 #include <gmpxx.h>
 
+#include "poise/geom/algebraic.hpp"
 #include "poise/geom/kernel.hpp"
 
 namespace poise::stability {
@@ -46,6 +47,14 @@ class ExactSimplex {
   /// (when given) is a recession direction over the variables with c·ray > 0, and the basis stays feasible.
   Result maximize(const std::vector<ET>& c, std::vector<ET>* ray = nullptr);
 
+  /// The same for an algebraic objective (one entry per variable): the constraints stay rational, so the
+  /// basic solutions and the ray do too; only the pricing signs are algebraic (an interval filter on
+  /// to_interval, else the exact sign). Used where the costs are moments about irrational contact points.
+  Result maximize_root(const std::vector<geom::Root>& c, std::vector<ET>* ray = nullptr);
+
+  /// The reduced cost c_j − c_B B⁻¹ A_j of variable j at the current basis, exactly (c as in maximize_root).
+  geom::Root reduced_cost_root(const std::vector<geom::Root>& c, std::size_t j) const;
+
   /// The current basic solution over the variables.
   std::vector<ET> point() const;
 
@@ -58,6 +67,9 @@ class ExactSimplex {
  private:
   void pivot(std::size_t r, std::size_t col);
   bool optimize(const std::vector<ET>& c, std::size_t ncols);
+  /// the ratio test's leaving row for the entering column (Bland's ties), M_.size() when unbounded
+  std::size_t leaving_row(std::size_t enter) const;
+  void fill_ray(std::vector<ET>& ray) const;
 
   using IT = mpz_class;
   /// sign of the reduced cost of column j for the integer objective c

@@ -285,22 +285,23 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
   }
   d.region = results.equilibrium;
   d.L = dbl(d.region.L_W);
-  if (d.region.s_lo) {
-    d.s_lo = to_double(*d.region.s_lo);
+  // the strip is drawn from doubles of the bounds, rational or algebraic (irrational contact points)
+  if (const auto lo = d.region.lo()) {
+    d.s_lo = geom::to_double(*lo);
   }
-  if (d.region.s_hi) {
-    d.s_hi = to_double(*d.region.s_hi);
+  if (const auto hi = d.region.hi()) {
+    d.s_hi = geom::to_double(*hi);
   }
   using K = stability::EquilibriumRegion::Kind;
   std::ostringstream rt;
   rt << "equilibrium: " << stability::to_string(d.region.kind);
   if (d.region.is_vertical() && d.region.kind != K::Empty && d.region.kind != K::Plane) {
-    auto xl = d.region.x_lo(), xh = d.region.x_hi();
+    auto xl = d.region.x_lo_root(), xh = d.region.x_hi_root();
     if (d.region.kind == K::Line && xl) {
-      rt << " x = " << fmt(to_double(*xl), 6);
+      rt << " x = " << fmt(geom::to_double(*xl), 6);
     } else {
-      rt << " x in [" << (xl ? fmt(to_double(*xl), 6) : "-inf") << ", " << (xh ? fmt(to_double(*xh), 6) : "+inf")
-         << "]";
+      rt << " x in [" << (xl ? fmt(geom::to_double(*xl), 6) : "-inf") << ", "
+         << (xh ? fmt(geom::to_double(*xh), 6) : "+inf") << "]";
     }
   }
   d.region_text = rt.str();
