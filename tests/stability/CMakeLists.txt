@@ -10,6 +10,7 @@ set(_deps poise_stability_reference)
 if("io" IN_LIST POISE_MODULES)
   list(APPEND _deps poise::io)
 else()
-  list(REMOVE_ITEM _srcs ${CMAKE_CURRENT_SOURCE_DIR}/reference_comparison.cpp)
+  list(REMOVE_ITEM _srcs ${CMAKE_CURRENT_SOURCE_DIR}/reference_comparison.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_algebraic_output.cpp)
 endif()
 poise_test(stability SOURCES ${_srcs} DEPS ${_deps})

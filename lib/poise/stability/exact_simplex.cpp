@@ -179,23 +179,22 @@ ExactSimplex::Result ExactSimplex::maximize_root(const std::vector<geom::Root>& 
   for (const geom::Root& x : c) {
     ci.emplace_back(geom::to_interval(x));
   }
-  // sign of the reduced cost of a nonbasic variable j: sign(c_j D − Σ c_B(i) M_ij) · sign(D), filtered
-  auto improving = [&](std::size_t j) {
-    {
-      CGAL::Protect_FPU_rounding<true> guard;
-      Interval d = j < n_ ? ci[j] * enclose(D_) : Interval(0);
-      for (std::size_t i = 0; i < M_.size(); ++i) {
-        if (basis_[i] < n_ && M_[i][j] != 0) {
-          d -= ci[basis_[i]] * enclose(M_[i][j]);
-        }
-      }
-      if (d.inf() > 0 || d.sup() < 0) {
-        return (d.inf() > 0) == (sgn(D_) > 0);
+  // an enclosure of the reduced cost of column j times |D|: (c_j D − Σ c_B(i) M_ij) · sign(D)
+  auto price = [&](std::size_t j, const Interval& eD) {
+    Interval d = j < n_ ? ci[j] * eD : Interval(0);
+    for (std::size_t i = 0; i < M_.size(); ++i) {
+      if (basis_[i] < n_ && M_[i][j] != 0) {
+        d -= ci[basis_[i]] * enclose(M_[i][j]);
       }
     }
-    return reduced_cost_root(c, j).sign() == CGAL::POSITIVE;
+    return sgn(D_) > 0 ? d : -d;
   };
+  // Dantzig's rule on the intervals (the largest certainly positive reduced cost enters; undecided columns
+  // are decided exactly only when none is certain) while pivots strictly improve; after a degenerate pivot
+  // Bland's rule (the first improving column) until the next strict improvement, which cannot cycle
   std::vector<char> basic(width_, 0);
+  std::vector<std::size_t> undecided;
+  bool bland = false;
   while (true) {
     check_interrupt();
     std::fill(basic.begin(), basic.end(), 0);
@@ -203,9 +202,45 @@ ExactSimplex::Result ExactSimplex::maximize_root(const std::vector<geom::Root>& 
       basic[b] = 1;
     }
     std::size_t enter = art_;
-    for (std::size_t j = 0; j < art_ && enter == art_; ++j) {
-      if (!basic[j] && improving(j)) {
-        enter = j;
+    undecided.clear();
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      const Interval eD = enclose(D_);
+      double best = 0;
+      for (std::size_t j = 0; j < art_; ++j) {
+        if (basic[j]) {
+          continue;
+        }
+        const Interval d = price(j, eD);
+        if (d.inf() > 0) {
+          if (enter == art_ || d.inf() > best) {
+            enter = j;
+            best = d.inf();
+          }
+          if (bland) {
+            break;
+          }
+        } else if (d.sup() > 0) {
+          undecided.push_back(j);
+          if (bland && enter == art_) {
+            break;  // Bland's rule needs this column's sign before any later one
+          }
+        }
+      }
+    }
+    if (bland && !undecided.empty() && (enter == art_ || undecided.front() < enter)) {
+      enter = art_;  // Bland: the first column whose reduced cost is positive
+      for (std::size_t j = undecided.front(); j < art_ && enter == art_; ++j) {
+        if (!basic[j] && reduced_cost_root(c, j).sign() == CGAL::POSITIVE) {
+          enter = j;
+        }
+      }
+    } else if (enter == art_) {
+      for (std::size_t j : undecided) {
+        if (reduced_cost_root(c, j).sign() == CGAL::POSITIVE) {
+          enter = j;
+          break;
+        }
       }
     }
     if (enter == art_) {
@@ -219,6 +254,7 @@ ExactSimplex::Result ExactSimplex::maximize_root(const std::vector<geom::Root>& 
       }
       return Result::Unbounded;
     }
+    bland = M_[leave].back() == 0;  // degenerate: the basic solution stays
     pivot(leave, enter);
   }
 }
