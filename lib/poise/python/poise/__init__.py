@@ -299,7 +299,8 @@ def equilibrium_region(scene):
     """The equilibrium region of CG positions (``equilibrium_region`` of ``poise check --json``).
 
     Keys: kind, load (L_W, exact), s_lo/s_hi (bounds of s(G) = L x G [N m]), x_lo/x_hi when vertical,
-    bounding_lines; exact values are Fractions, ``*_decimal`` floats.
+    bounding_lines; exact values are Fractions, ``*_decimal`` floats. On a scene with irrational contact
+    points an irrational bound stays exact text ("4/5*sqrt(5)"), with s_lo_decimal/s_hi_decimal beside it.
     """
     return _results(_as_scene(scene)._core.equilibrium_region_json())
 
