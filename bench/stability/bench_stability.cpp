@@ -70,7 +70,9 @@ void region_bench(benchmark::State& state, const st::Scene& s) {
     benchmark::DoNotOptimize(r.kind);
   }
 }
-void BM_EquilibriumRegion(benchmark::State& state) { region_bench(state, feet_scene(static_cast<int>(state.range(0)))); }
+void BM_EquilibriumRegion(benchmark::State& state) {
+  region_bench(state, feet_scene(static_cast<int>(state.range(0))));
+}
 BENCHMARK(BM_EquilibriumRegion)->RangeMultiplier(2)->Range(1, 1024)->Arg(31)->Arg(33)->Unit(benchmark::kMicrosecond);
 
 // the same feet at irrational abscissae x = (i + √2/2)/k (Contact::p_root; p_WC a rational stand-in): the
@@ -100,7 +102,9 @@ void equilibrium_at_bench(benchmark::State& state, const st::Scene& s) {
     benchmark::DoNotOptimize(v.equilibrium);
   }
 }
-void BM_EquilibriumAt(benchmark::State& state) { equilibrium_at_bench(state, feet_scene(static_cast<int>(state.range(0)))); }
+void BM_EquilibriumAt(benchmark::State& state) {
+  equilibrium_at_bench(state, feet_scene(static_cast<int>(state.range(0))));
+}
 void BM_EquilibriumAtAlgebraic(benchmark::State& state) {
   equilibrium_at_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
 }

@@ -2,6 +2,7 @@
 // whose directions have irrational lengths. Expected numbers: closed forms derived next to each check by hand,
 // and, on random scenes, an independent brute-force route coded here (every basic solution and extreme ray of
 // the strip-end LPs, in Root arithmetic) and the library's Enumeration support method against its Simplex.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -126,8 +127,9 @@ Brute brute_region(const Scene& s, const EquilibriumRegion& r) {
     for (std::size_t b = a + 1; b < k; ++b) {
       const FT d = cr(e[a], e[b]);
       if (d == 0) {
-        if (e[a] * e[b] < 0) {  // opposite: the ray |e_b| e_a + |e_a| e_b ∝ (e_b·e_b) e_a − (e_a·e_b) e_b... any positive multiple
-          const FT wa = -(e[a] * e[b]), wb = e[a].squared_length();  // wa e_a + wb e_b = 0
+        if (e[a] * e[b] < 0) {
+          // opposite generators: the ray wa e_a + wb e_b = 0
+          const FT wa = -(e[a] * e[b]), wb = e[a].squared_length();
           const Root mo = m[a] * wa + m[b] * wb;
           lo_inf = lo_inf || mo < Root(0);
           hi_inf = hi_inf || mo > Root(0);
@@ -290,6 +292,7 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
   const std::vector<const char*> mus{"0", "1/4", "1/2", "1", "2"};
   const std::vector<int> radicands{2, 5, 10};
   int scenes = 0, verdicts = 0, in_eq = 0, saturated = 0;
+  std::array<int, 5> kinds{};  // by EquilibriumRegion::Kind
   while (scenes < 220) {
     Scene s = unit_weight_scene();
     const int k = pick(2, 8);
@@ -308,6 +311,7 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
     const EquilibriumRegion r = equilibrium_region(s);
     const Brute b = brute_region(s, r);
     REQUIRE(r.algebraic);
+    ++kinds[static_cast<int>(r.kind)];
     CHECK((r.kind != Kind::Empty) == b.feasible);
     if (r.kind == Kind::Empty || !b.feasible) continue;
     const bool L_zero = r.L_W == Vector2(0, 0);
@@ -362,7 +366,12 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
   }
   std::printf("algebraic equilibrium random: %d scenes, %d verdicts, %d in equilibrium, %d saturated\n", scenes,
               verdicts, in_eq, saturated);
+  std::printf("  kinds: %d empty, %d line, %d strip, %d half-plane, %d plane\n", kinds[0], kinds[1], kinds[2],
+              kinds[3], kinds[4]);
   CHECK(in_eq > 100);
+  CHECK(kinds[static_cast<int>(Kind::Strip)] > 0);
+  CHECK(kinds[static_cast<int>(Kind::HalfPlane)] > 0);
+  CHECK(kinds[static_cast<int>(Kind::Plane)] > 0);
   CHECK(saturated >= 5);  // the saturated path is exercised
 }
 
