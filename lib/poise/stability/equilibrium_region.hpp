@@ -97,7 +97,11 @@ std::vector<ConeEdge> cone_edges(const Scene& scene);
 /// LP, a 2-variable LP over the k cone edges solved by Seidel's algorithm on interval enclosures of the
 /// contacts' data (exact rerun only when a sign is undecided): expected O(k). The bounds are exact (lazy
 /// rationals over the ≤ 2 generators that attain them, a primal certificate by complementary slackness).
-/// \note exact (Epeck rationals); no sampling, no tolerance.
+/// On a scene with irrational contact points (Scene::has_root_points) the edge directions and R stay rational
+/// and only the moments are in the scene's field: each end is then the exact simplex over the two force rows
+/// with an algebraic objective (ExactSimplex::maximize_root), the bound in s_lo_root / s_hi_root when it is
+/// irrational, its certificate α rational; p_WC is never read.
+/// \note exact (Epeck rationals, geom::Root); no sampling, no tolerance.
 EquilibriumRegion equilibrium_region(const Scene& scene);
 
 /// Equilibrium verdict for one CG, with an exact witness.
@@ -136,10 +140,15 @@ enum class SupportMethod {
   /// bound, a half-plane, fewer than three independent generators in the certificates) it is Simplex. The
   /// verdict (equilibrium, on_boundary, friction_saturated, active) is the same as Simplex's; the reported
   /// forces may be another maximal-support witness. Used by the stability region, one verdict per load line.
+  /// On an algebraic region (irrational contact points) it is Simplex.
   Interior,
 };
 
-/// Decides whether the CG at p_WG [m, W] is in equilibrium, exactly, with a witness.
+/// Decides whether the CG at p_WG [m, W] is in equilibrium, exactly, with a witness. On an algebraic region
+/// (irrational contact points) Simplex derives the witness from the force rows' moment range: at a bound the
+/// rational maximal-support point of that end's optimal face, strictly inside the force rows' maximal-support
+/// point moved to the CG's moment (irrational in general; the *_root fields); Enumeration runs on the Root
+/// columns (its oracle).
 /// \param[in] region  equilibrium_region(scene) of the same scene.
 EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                                   SupportMethod method = SupportMethod::Simplex);
