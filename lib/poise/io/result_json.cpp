@@ -151,7 +151,10 @@ nlohmann::json stability_verdict_json(const stability::Scene& scene, const stabi
   j["modes"] = modes;
   j["deciding_mode"] = v.deciding_mode ? nlohmann::json(v.modes[*v.deciding_mode].name) : nlohmann::json(nullptr);
   nlohmann::json mg;
-  if (v.strip_margin_squared) {
+  if (v.strip_margin_squared_root && !v.strip_margin_squared) {  // an irrational strip bound
+    mg["strip_margin_squared"] = geom::to_exact_string(*v.strip_margin_squared_root);
+    mg["strip_margin_decimal"] = std::sqrt(geom::to_double(*v.strip_margin_squared_root));
+  } else if (v.strip_margin_squared) {
     mg["strip_margin_squared"] = exact_json(*v.strip_margin_squared);
     mg["strip_margin_decimal"] = std::sqrt(geom::to_double(*v.strip_margin_squared));
   } else {

@@ -122,7 +122,13 @@ std::string stability_verdict_text(const stability::Scene& scene, const stabilit
     os << "\nneutral: " << n;
   }
   if (v.stability != stability::Stability::None) {
-    if (v.strip_margin_squared) {
+    if (v.strip_margin_squared_root && !v.strip_margin_squared) {  // an irrational strip bound
+      os << "\nmargin to the strip ends: " << decimal12(std::sqrt(geom::to_double(*v.strip_margin_squared_root)))
+         << " m";
+      if (o.exact) {
+        os << " (squared " << geom::to_exact_string(*v.strip_margin_squared_root) << ")";
+      }
+    } else if (v.strip_margin_squared) {
       os << "\nmargin to the strip ends: " << decimal12(std::sqrt(geom::to_double(*v.strip_margin_squared))) << " m";
       if (o.exact) {
         os << " (squared " << geom::to_rational_string(*v.strip_margin_squared) << ")";

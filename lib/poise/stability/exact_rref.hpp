@@ -13,9 +13,10 @@ namespace poise::stability::detail {
 
 /// Brings M (rows of equal length) to reduced row echelon form in place, pivoting only in the first `ncols`
 /// columns (columns beyond are carried along, e.g. an augmented right-hand side).
+/// T: geom::FT, or any exact field type (geom::Root).
 /// \return the pivot columns, in order.
-inline std::vector<std::size_t> rref(std::vector<std::vector<geom::FT>>& M, std::size_t ncols) {
-  using geom::FT;
+template <class T>
+std::vector<std::size_t> rref(std::vector<std::vector<T>>& M, std::size_t ncols) {
   std::vector<std::size_t> pivots;
   std::size_t r = 0;
   for (std::size_t c = 0; c < ncols && r < M.size(); ++c) {
@@ -27,13 +28,13 @@ inline std::vector<std::size_t> rref(std::vector<std::vector<geom::FT>>& M, std:
       continue;
     }
     std::swap(M[p], M[r]);
-    FT inv = FT(1) / M[r][c];
-    for (FT& v : M[r]) {
+    T inv = T(1) / M[r][c];
+    for (T& v : M[r]) {
       v *= inv;
     }
     for (std::size_t q = 0; q < M.size(); ++q) {
       if (q != r && !detail::is_zero(M[q][c])) {
-        FT f = M[q][c];
+        T f = M[q][c];
         for (std::size_t k = 0; k < M[q].size(); ++k) {
           M[q][k] -= f * M[r][k];
         }

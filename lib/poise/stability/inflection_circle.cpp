@@ -28,8 +28,8 @@ geom::Root sigma_of<geom::Root>(const Contact& c, const Curve& cv) {
 
 // J·N for a conjugate pair on the normal line through O = C + τ N (statics.md §4.4, rational form, with
 // the straight-edge and corner limits of §4.1); NT = Root when a σ is irrational (ρ on an irrational |n|)
-template <class NT>
-NT inflection_intercept_scaled(const Contact& c, const FT& tau) {
+template <class NT, class TT = FT>
+NT inflection_intercept_scaled(const Contact& c, const TT& tau) {
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
   const FT nn = c.n_W.squared_length();
@@ -61,6 +61,8 @@ struct FourBarPole {
   FT tau1, tau2;
 };
 FourBarPole four_bar_pole(const Contact& c1, const Contact& c2) {
+  POISE_CHECK_ARG(!c1.has_root_point() && !c2.has_root_point(),
+                  "four-bar: irrational contact points (Contact::p_root): use four_bar_inflection_circle_root");
   const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
   FT d = cross(N1, N2);
   POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
@@ -68,6 +70,23 @@ FourBarPole four_bar_pole(const Contact& c1, const Contact& c2) {
   FT tau1 = cross(c2.p_WC - c1.p_WC, N2) / d;
   Point2 O = c1.p_WC + tau1 * N1;
   FT tau2 = ((O - c2.p_WC) * N2) / N2.squared_length();
+  return {O, tau1, tau2};
+}
+
+// the same at exact points (irrational contact points: O and the τ_i in their field)
+struct FourBarPoleRoot {
+  geom::RootPoint O;
+  geom::Root tau1, tau2;
+};
+FourBarPoleRoot four_bar_pole_root(const Contact& c1, const Contact& c2) {
+  const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
+  FT d = cross(N1, N2);
+  POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
+  const geom::RootPoint C1 = c1.point_root(), C2 = c2.point_root();
+  const geom::Root dx = C2.x - C1.x, dy = C2.y - C1.y;
+  const geom::Root tau1 = (dx * N2.y() - dy * N2.x()) / d;  // O = C1 + τ1 N1 = C2 + τ2 N2
+  const geom::RootPoint O{C1.x + tau1 * N1.x(), C1.y + tau1 * N1.y()};
+  const geom::Root tau2 = ((O.x - C2.x) * N2.x() + (O.y - C2.y) * N2.y()) / N2.squared_length();
   return {O, tau1, tau2};
 }
 
@@ -143,6 +162,8 @@ Point2 InflectionCircle::J_g() const { return Point2(pole_W.x(), pole_W.y() + J_
 
 
 InflectionCircle rolling_inflection_circle(const Contact& c) {
+  POISE_CHECK_ARG(!c.has_root_point(), "contact " + c.id + ": irrational contact point (Contact::p_root): use "
+                                       "rolling_inflection_circle_root");
   // J = a_C/ω² = d n̂; |n| d = J·N/|n|... in rational form J = (J·N/|N|²) N with τ = 0
   FT JN = inflection_intercept_scaled<FT>(c, FT(0));
   return {c.p_WC, (JN / c.n_W.squared_length()) * c.n_W};
@@ -172,11 +193,17 @@ geom::RootPoint InflectionCircleRoot::J_g() const { return {pole_W.x, pole_W.y +
 InflectionCircleRoot rolling_inflection_circle_root(const Contact& c) {
   // as rolling_inflection_circle, with J·N in the field of the contact's σ
   const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.n_W.squared_length();
-  return {{c.p_WC.x(), c.p_WC.y()}, {k * c.n_W.x(), k * c.n_W.y()}};
+  return {c.point_root(), {k * c.n_W.x(), k * c.n_W.y()}};
 }
 
 
 InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Contact& c2) {
+  if (c1.has_root_point() || c2.has_root_point()) {
+    const FourBarPoleRoot p = four_bar_pole_root(c1, c2);
+    const auto J = solve_J<geom::Root>(c1.n_W, c2.n_W, inflection_intercept_scaled<geom::Root>(c1, p.tau1),
+                                       inflection_intercept_scaled<geom::Root>(c2, p.tau2));
+    return {p.O, {J[0], J[1]}};
+  }
   const FourBarPole p = four_bar_pole(c1, c2);
   const auto J = solve_J<geom::Root>(c1.n_W, c2.n_W, inflection_intercept_scaled<geom::Root>(c1, p.tau1),
                                      inflection_intercept_scaled<geom::Root>(c2, p.tau2));
@@ -203,7 +230,8 @@ DenFamily den_family(const Contact& c, const FT& h) {
 
 
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& G) {
-  if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene)) {
+  if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene) ||
+      scene.has_root_points()) {
     return std::nullopt;
   }
   EquilibriumRegion region = equilibrium_region(scene);

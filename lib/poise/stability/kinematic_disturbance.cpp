@@ -185,6 +185,9 @@ FT scaled_required_normal_acceleration(const Contact& c, const FT& p, const FT& 
 
 
 GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRate& zeta) {
+  POISE_CHECK_ARG(!c.has_root_point(), "kinematic_disturbance: contact " + c.id +
+                                          " has an irrational point (Contact::p_root): its gap series is not "
+                                          "rational; the stability analysis handles it in the scene's field");
   const Vector2 C = c.p_WC - CGAL::ORIGIN;
   const Vector2 v_C = xi.v_W + xi.omega * perp(C);
   const Vector2 a_C = zeta.a_W + zeta.alpha * perp(C) - (xi.omega * xi.omega) * C;

@@ -59,7 +59,8 @@ struct GapSeries {
 /// \return  the exact coefficients and the classification. D_Δ is the second-order coefficient of the gap
 ///          when C_Δ = 0 (the only case in which it decides).
 /// \throws  poise::InvalidArgument if the curves interpenetrate locally (k_m − k_f ≤ 0 is conforming or
-///          invalid), or for corner on corner or line on line.
+///          invalid), for corner on corner or line on line, or for an irrational contact point
+///          (Contact::p_root).
 /// \note    exact (rationals, or Q(√q) for an arc of rational radius on a normal of irrational length).
 /// \see     statics.md §3 (a_req, with its flat and corner limits).
 GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRate& zeta);

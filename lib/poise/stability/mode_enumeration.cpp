@@ -5,21 +5,27 @@
 
 namespace poise::stability::detail {
 
-bool same_normal_line(const TwistModel& c, std::size_t lo, std::size_t hi) {
-  const Vec3 &a = c.rn[lo], &b = c.rn[hi];
+using geom::Root;
+
+template <class RT>
+bool same_normal_line(const TwistModelT<RT>& c, std::size_t lo, std::size_t hi) {
+  const Vec3T<RT> &a = c.rn[lo], &b = c.rn[hi];
   return detail::is_zero(a[0] * b[1] - a[1] * b[0]) && detail::is_zero(a[0] * b[2] - a[2] * b[0]) &&
          detail::is_zero(a[1] * b[2] - a[2] * b[1]);
 }
 
-std::vector<PersistingSet> persisting_sets(const TwistModel& c) {
-  std::vector<PersistingSet> out;
+template <class RT>
+std::vector<PersistingSetT<RT>> persisting_sets(const TwistModelT<RT>& c) {
+  std::vector<PersistingSetT<RT>> out;
   for_each_persisting_set(c, [&](const Mask& S) {
     out.push_back({S.ids, nullspace(first_order_rows(c, S, true))});
   });
   return out;
 }
 
-std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints) {
+template <class RT>
+std::vector<PieceT<RT>> cone_pieces(const std::vector<Vec2T<RT>>& constraints) {
+  using Vec2 = Vec2T<RT>;
   std::vector<Vec2> a;
   for (const Vec2& x : constraints) {
     if (!is_zero2(x)) {
@@ -34,7 +40,7 @@ std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints) {
     }
     return true;
   };
-  const Vec2 e1{FT(1), FT(0)}, e2{FT(0), FT(1)};
+  const Vec2 e1{RT(1), RT(0)}, e2{RT(0), RT(1)};
   if (a.empty()) {
     return {{true, e1, e2}, {true, e2, neg2(e1)}, {true, neg2(e1), neg2(e2)}, {true, neg2(e2), e1}};
   }
@@ -72,5 +78,12 @@ std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints) {
   }
   return {{true, u, w}};
 }
+
+template bool same_normal_line<FT>(const TwistModelT<FT>&, std::size_t, std::size_t);
+template bool same_normal_line<Root>(const TwistModelT<Root>&, std::size_t, std::size_t);
+template std::vector<PersistingSetT<FT>> persisting_sets<FT>(const TwistModelT<FT>&);
+template std::vector<PersistingSetT<Root>> persisting_sets<Root>(const TwistModelT<Root>&);
+template std::vector<PieceT<FT>> cone_pieces<FT>(const std::vector<Vec2T<FT>>&);
+template std::vector<PieceT<Root>> cone_pieces<Root>(const std::vector<Vec2T<Root>>&);
 
 }  // namespace poise::stability::detail

@@ -17,13 +17,14 @@
 namespace poise::stability::detail {
 
 /// Whether the normal rows of contacts a and b are parallel (the same normal line: dependent rows).
-bool same_normal_line(const TwistModel& c, std::size_t a, std::size_t b);
+template <class RT>
+bool same_normal_line(const TwistModelT<RT>& c, std::size_t a, std::size_t b);
 
 /// Visits every persisting set (as a Mask) in the order of the binary numbers of their membership masks
 /// (by the largest index, then the smaller one): every contact alone, and every pair of frictionless
 /// contacts with distinct normal lines.
-template <class Visit>
-void for_each_persisting_set(const TwistModel& c, Visit&& visit) {
+template <class RT, class Visit>
+void for_each_persisting_set(const TwistModelT<RT>& c, Visit&& visit) {
   std::vector<std::size_t> frictionless_before;
   for (std::size_t hi = 0; hi < c.n; ++hi) {
     visit(Mask(c.n, {hi}));
@@ -40,25 +41,34 @@ void for_each_persisting_set(const TwistModel& c, Visit&& visit) {
 }
 
 /// A persisting set with its first-order twist space (independent of the CG: computed once per scene).
-struct PersistingSet {
+template <class RT>
+struct PersistingSetT {
   std::vector<std::size_t> ids;  ///< ascending
-  std::vector<Vec3> B;           ///< basis of its twists modulo the neutral symmetry (empty: immobile)
+  std::vector<Vec3T<RT>> B;      ///< basis of its twists modulo the neutral symmetry (empty: immobile)
 };
+using PersistingSet = PersistingSetT<FT>;
 
 /// Every persisting set of for_each_persisting_set, in its order, with its twist space.
-std::vector<PersistingSet> persisting_sets(const TwistModel& c);
+template <class RT>
+std::vector<PersistingSetT<RT>> persisting_sets(const TwistModelT<RT>& c);
 
 /// A piece of a 2-D cone {c : a_j·c ≥ 0}: a ray u (sector false) or a sector from u to w (angle < π).
-struct Piece {
+template <class RT>
+struct PieceT {
   bool sector = false;
-  Vec2 u{}, w{};
+  Vec2T<RT> u{}, w{};
 };
+using Piece = PieceT<FT>;
 
 /// The cone {c ∈ ℝ² : a_j·c ≥ 0 for all j} as rays and sectors (zero constraints ignored; the whole plane
 /// as four quadrants).
-std::vector<Piece> cone_pieces(const std::vector<Vec2>& constraints);
+template <class RT>
+std::vector<PieceT<RT>> cone_pieces(const std::vector<Vec2T<RT>>& constraints);
 
 /// Σ c_k B_k for a basis B of a twist plane.
-inline Vec3 lift(const std::vector<Vec3>& B, const Vec2& c) { return add3(scale3(c[0], B[0]), scale3(c[1], B[1])); }
+template <class RT>
+Vec3T<RT> lift(const std::vector<Vec3T<RT>>& B, const Vec2T<RT>& c) {
+  return add3(scale3(c[0], B[0]), scale3(c[1], B[1]));
+}
 
 }  // namespace poise::stability::detail

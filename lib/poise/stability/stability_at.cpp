@@ -26,9 +26,13 @@ namespace {
 
 using geom::cross;
 using namespace detail;
-using Ctx = TwistModel;
+using geom::Root;
+// RT: the number type of the twist rows (FT, or Root on a scene with irrational contact points)
+template <class RT>
+using CtxT = TwistModelT<RT>;
 
-std::string ids_of(const Ctx& c, const std::vector<std::size_t>& idx) {
+template <class RT>
+std::string ids_of(const CtxT<RT>& c, const std::vector<std::size_t>& idx) {
   std::string out;
   for (std::size_t i : idx) {
     out += (out.empty() ? "" : ", ") + c.scene.contacts[i].id;
@@ -36,11 +40,15 @@ std::string ids_of(const Ctx& c, const std::vector<std::size_t>& idx) {
   return out;
 }
 
-std::string point_text(const Point2& p) {
-  return "(" + geom::to_rational_string(p.x()) + ", " + geom::to_rational_string(p.y()) + ")";
+std::string point_text(const Vec2T<FT>& p) {
+  return "(" + geom::to_rational_string(p[0]) + ", " + geom::to_rational_string(p[1]) + ")";
+}
+std::string point_text(const Vec2T<Root>& p) {
+  return "(" + geom::to_exact_string(p[0]) + ", " + geom::to_exact_string(p[1]) + ")";
 }
 
-std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& lifting) {
+template <class RT>
+std::string mode_name(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const std::vector<std::size_t>& lifting) {
   std::vector<std::size_t> rolling, sliding;
   for (std::size_t i : S.ids) {
     (c.scene.contacts[i].is_frictionless() ? sliding : rolling).push_back(i);
@@ -57,10 +65,10 @@ std::string mode_name(const Ctx& c, const Mask& S, const Vec3& xi, const std::ve
     name = "move keeping " + ids_of(c, rolling) + (sliding.empty() ? "" : ", " + ids_of(c, sliding));
   } else if (sliding.size() == 1) {
     const Contact& k = c.scene.contacts[sliding[0]];
-    name = detail::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_of(xi));
+    name = detail::is_zero(xi[2]) ? "slide on " + k.id : "rock on " + k.id + " about " + point_text(pole_xy(xi));
   } else if (sliding.size() == 2 && !detail::is_zero(xi[2])) {
     name = "four-bar " + c.scene.contacts[sliding[0]].id + "-" + c.scene.contacts[sliding[1]].id + " about " +
-           point_text(pole_of(xi));
+           point_text(pole_xy(xi));
   } else {
     name = (detail::is_zero(xi[2]) ? "slide on " : "move keeping ") + ids_of(c, sliding);
   }
@@ -85,8 +93,8 @@ struct RayResult {
   std::string undecided_why;
 };
 
-template <class NT>
-RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
+template <class NT, class RT>
+RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
   RayResult<NT> r;
   std::vector<std::size_t> tight;
   for (std::size_t j = 0; j < c.n; ++j) {
@@ -123,11 +131,11 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
     r.kind = RayKind::RisesFirst;
     return r;
   }
-  LinSysT<NT> sys = second_order_system<NT>(c, S, xi, tight);
+  LinSysT<NT, RT> sys = second_order_system<NT>(c, S, xi, tight);
   // a frictional contact that slips on its tangent at first order (v_C·t ≠ 0) may not persist: it must
   // separate at second order (strictly); one ζ per such contact with a strict gap suffices (their mean is
   // strict for all, by convexity)
-  auto strictly_admissible_in = [&](const LinSysT<NT>& sy) {
+  auto strictly_admissible_in = [&](const LinSysT<NT, RT>& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
       if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
@@ -160,7 +168,7 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
   if (detail::is_zero(r.value)) {
     // V̈ = 0 only counts if it is attained with the slipping contacts strictly separating; otherwise every
     // admissible continuation has V̈ > 0
-    LinSysT<NT> opt = sys;
+    LinSysT<NT, RT> opt = sys;
     opt.E.push_back(c.g);
     opt.e.push_back(lp.value);
     if (!strictly_admissible_in(opt)) {
@@ -178,7 +186,8 @@ RayResult<NT> eval_ray_kinematic(const Ctx& c, const Mask& S, const Vec3& xi) {
 
 // whether the contacts kept along ξ (S and the tight ones that may persist) hold the body alone: an exact
 // equilibrium of the sub-scene at the CG
-bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector<std::size_t>& tight) {
+template <class RT>
+bool held_by_kept(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const std::vector<std::size_t>& tight) {
   Scene sub = c.scene;
   sub.contacts.clear();
   for (std::size_t i = 0; i < c.n; ++i) {
@@ -197,8 +206,8 @@ bool held_by_kept(const Ctx& c, const Mask& S, const Vec3& xi, const std::vector
 // found no realizable start), and a first-order neutral direction along which a contact separates that
 // every equilibrium needs loaded is not a motion either (at rest its force cannot vanish without an O(1)
 // acceleration, which would be a realizable start): such directions are dropped before the second order
-template <class NT>
-RayResult<NT> eval_ray(const Ctx& c, const Mask& S, const Vec3& xi) {
+template <class NT, class RT>
+RayResult<NT> eval_ray(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
   RayResult<NT> r = eval_ray_kinematic<NT>(c, S, xi);
   if (!c.dynamic) {
     return r;
@@ -230,9 +239,10 @@ int rank_of_kind(RayKind k) {
   }
 }
 
-double generalized_min_eig_2x2(double a, double b, double cc, const Vec3& u3, const Vec3& w3) {
+template <class RT>
+double generalized_min_eig_2x2(double a, double b, double cc, const Vec3T<RT>& u3, const Vec3T<RT>& w3) {
   // eigenvalues of M relative to the Gram matrix of the basis (u, w): det(M − λ Gm) = 0
-  auto d = [](const Vec3& x, const Vec3& y) {
+  auto d = [](const Vec3T<RT>& x, const Vec3T<RT>& y) {
     return geom::to_double(x[0] * y[0] + x[1] * y[1] + x[2] * y[2]);
   };
   double g11 = d(u3, u3), g12 = d(u3, w3), g22 = d(w3, w3);
@@ -246,7 +256,6 @@ double generalized_min_eig_2x2(double a, double b, double cc, const Vec3& u3, co
 
 // --- exact values in FT or geom::Root: the rational fields of the verdict, and their algebraic mirrors ---
 
-using geom::Root;
 template <class NT>
 using P2 = std::array<NT, 2>;
 
@@ -301,14 +310,36 @@ FT negative_point(const Root& A, const Root& B, const Root& C) {
 }
 
 // the centre of curvature of the body at contact k (the critical member's pole), σ_m = 0 for a corner
-P2<FT> body_centre(const Ctx&, const Contact& k, FT*) {
+P2<FT> body_centre(const CtxT<FT>&, const Contact& k, FT*) {
   FT sigma = k.body.is_arc() ? arc_sigma(k, k.body) : FT(0);
   Point2 A = k.p_WC + sigma * k.n_W;
   return {A.x(), A.y()};
 }
-P2<Root> body_centre(const Ctx& c, const Contact& k, Root*) {
+P2<Root> body_centre(const CtxT<FT>& c, const Contact& k, Root*) {
   Root sigma = k.body.is_arc() ? geom::in_field(arc_sigma_root(k, k.body), c.field) : Root(0);
   return {sigma * k.n_W.x() + k.p_WC.x(), sigma * k.n_W.y() + k.p_WC.y()};
+}
+P2<Root> body_centre(const CtxT<Root>& c, const Contact& k, Root*) {  // the exact contact point
+  Root sigma = k.body.is_arc() ? geom::in_field(arc_sigma_root(k, k.body), c.field) : Root(0);
+  const geom::RootPoint C = k.point_root();
+  return {sigma * k.n_W.x() + C.x, sigma * k.n_W.y() + C.y};
+}
+
+// the key's pole (rational in the rational engine; in the field otherwise, rational coordinates in pole_W)
+void put_pole(ModeKey& key, const Vec3& xi) { key.pole_W = pole_of(xi); }
+void put_pole(ModeKey& key, const Vec3T<Root>& xi) {
+  const P2<Root> O = pole_xy(xi);
+  if (std::optional<FT> x = geom::rational_value(O[0]), y = geom::rational_value(O[1]); x && y) {
+    key.pole_W = Point2(*x, *y);
+  } else {
+    key.pole_root = geom::RootPoint{O[0], O[1]};
+  }
+}
+
+// an optional bound in either form (eq5's lo()/hi() give the same; read here from the fields)
+std::optional<Root> bound_of(const std::optional<FT>& r, const std::optional<Root>& a) {
+  if (r) return Root(*r);
+  return a;
 }
 
 }  // namespace
@@ -319,7 +350,11 @@ bool operator==(const ModeKey& a, const ModeKey& b) {
       a.pole_W.has_value() != b.pole_W.has_value()) {
     return false;
   }
-  return !a.pole_W || *a.pole_W == *b.pole_W;
+  if (a.pole_root.has_value() != b.pole_root.has_value()) {
+    return false;
+  }
+  return (!a.pole_W || *a.pole_W == *b.pole_W) &&
+         (!a.pole_root || (a.pole_root->x == b.pole_root->x && a.pole_root->y == b.pole_root->y));
 }
 
 bool operator<(const ModeKey& a, const ModeKey& b) {
@@ -330,7 +365,17 @@ bool operator<(const ModeKey& a, const ModeKey& b) {
   if (a.pole_W.has_value() != b.pole_W.has_value()) {
     return !a.pole_W.has_value();
   }
-  return a.pole_W && CGAL::compare_xy(*a.pole_W, *b.pole_W) == CGAL::SMALLER;
+  if (a.pole_W) {
+    return CGAL::compare_xy(*a.pole_W, *b.pole_W) == CGAL::SMALLER;
+  }
+  if (a.pole_root.has_value() != b.pole_root.has_value()) {
+    return !a.pole_root.has_value();
+  }
+  if (!a.pole_root) {
+    return false;
+  }
+  const CGAL::Comparison_result cx = geom::compare(a.pole_root->x, b.pole_root->x);
+  return cx == CGAL::SMALLER || (cx == CGAL::EQUAL && geom::compare(a.pole_root->y, b.pole_root->y) == CGAL::SMALLER);
 }
 
 bool operator<(const StabilityVerdict::SampleKey& a, const StabilityVerdict::SampleKey& b) {
@@ -377,9 +422,20 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 
 
 struct VerdictContext::Impl {
-  detail::TwistModel model;
+  // the rational engine, or (irrational contact points) the algebraic one
+  std::optional<detail::TwistModel> model;
   std::vector<detail::PersistingSet> sets;
-  explicit Impl(const Scene& s) : model(twist_model(s, Point2(0, 0))), sets(persisting_sets(model)) {}
+  std::optional<detail::TwistModelRoot> model_root;
+  std::vector<detail::PersistingSetT<geom::Root>> sets_root;
+  explicit Impl(const Scene& s) {
+    if (s.has_root_points()) {
+      model_root.emplace(twist_model<geom::Root>(s, Point2(0, 0)));
+      sets_root = persisting_sets(*model_root);
+    } else {
+      model.emplace(twist_model(s, Point2(0, 0)));
+      sets = persisting_sets(*model);
+    }
+  }
 };
 
 VerdictContext::VerdictContext(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
@@ -390,9 +446,13 @@ VerdictContext& VerdictContext::operator=(VerdictContext&&) noexcept = default;
 
 namespace {
 
-template <class NT>
-StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const EquilibriumRegion& region,
+template <class NT, class RT>
+StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& sets, const EquilibriumRegion& region,
                          const Point2& p_WG, Criterion criterion, const EquilibriumVerdict& equilibrium) {
+  using Vec3 = Vec3T<RT>;
+  using Vec2 = Vec2T<RT>;
+  using Piece = PieceT<RT>;
+  using Ctx = CtxT<RT>;
   StabilityVerdict out;
   out.p_WG = p_WG;
   out.criterion = criterion;
@@ -431,12 +491,28 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
   // margins (statics.md §6.1): distance to the strip ends
   if (region.kind == EquilibriumRegion::Kind::Strip || region.kind == EquilibriumRegion::Kind::HalfPlane) {
     FT s = region.s_of(p_WG), L2 = region.L_W.squared_length();
-    for (const std::optional<FT>& b : {region.s_lo, region.s_hi}) {
-      if (b) {
-        FT d2 = (s - *b) * (s - *b) / L2;
-        if (!out.strip_margin_squared || d2 < *out.strip_margin_squared) {
-          out.strip_margin_squared = d2;
+    if (!region.s_lo_root && !region.s_hi_root) {
+      for (const std::optional<FT>& b : {region.s_lo, region.s_hi}) {
+        if (b) {
+          FT d2 = (s - *b) * (s - *b) / L2;
+          if (!out.strip_margin_squared || d2 < *out.strip_margin_squared) {
+            out.strip_margin_squared = d2;
+          }
         }
+      }
+    } else {
+      // an irrational bound: the margin in the field (and rational when it is)
+      std::optional<Root> m2;
+      for (const std::optional<Root>& b : {bound_of(region.s_lo, region.s_lo_root), bound_of(region.s_hi, region.s_hi_root)}) {
+        if (b) {
+          const Root d2 = (Root(s) - *b) * (Root(s) - *b) / L2;
+          if (!m2 || d2 < *m2) {
+            m2 = d2;
+          }
+        }
+      }
+      if (m2) {
+        put(out.strip_margin_squared, out.strip_margin_squared_root, *m2);
       }
     }
   }
@@ -478,7 +554,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
     m.key.lifting = rr.lifting;
     m.key.grazing = slipping;
     if (!detail::is_zero(xi[2])) {
-      m.key.pole_W = pole_of(xi);
+      put_pole(m.key, xi);
     }
     for (std::size_t k = 0; k < out.modes.size(); ++k) {
       if (out.modes[k].key == m.key) {
@@ -491,19 +567,19 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
     }
     m.persisting = S.ids;
     if (!detail::is_zero(xi[2])) {
-      Point2 O = *m.key.pole_W;
-      m.pole_W = O;
+      const P2<RT> O = pole_xy(xi);
+      put(m.pole_W, m.pole_root, O);
       bool conf = false;
       for (std::size_t i : m.persisting) {
         conf = conf || c.curv[i] == ContactCurvature::Conforming;
       }
       if (!conf) {
-        LinSysT<NT> sys = second_order_system<NT>(c, S, xi, {});
+        LinSysT<NT, RT> sys = second_order_system<NT>(c, S, xi, {});
         if (rank_of(sys.E) == 2) {
           auto z = solve_particular(sys.E, sys.e);
           if (z) {
             // a_O = a + α k×O − ω² O, J = a_O/ω²
-            const FT w2 = xi[2] * xi[2], Ox = O.x(), Oy = O.y();
+            const RT w2 = xi[2] * xi[2], Ox = O[0], Oy = O[1];
             const NT Jx = ((*z)[0] - (*z)[2] * Oy - NT(w2 * Ox)) / w2;
             const NT Jy = ((*z)[1] + (*z)[2] * Ox - NT(w2 * Oy)) / w2;
             put(m.inflection_pole_W, m.inflection_pole_root, P2<NT>{Jx + Ox, Jy + Oy});
@@ -520,7 +596,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
             if (cr && r2r) {
               m.inflection_circle_W = geom::Circle2(*cr, *r2r);
             }
-            if (detail::is_zero(cross(p_WG - O, region.L_W))) {
+            if (detail::is_zero((RT(p_WG.x()) - Ox) * region.L_W.y() - (RT(p_WG.y()) - Oy) * region.L_W.x())) {
               const NT s = (Jx * region.L_W.x() + Jy * region.L_W.y()) / L2;
               put(m.J_g_W, m.J_g_root, P2<NT>{s * region.L_W.x() + Ox, s * region.L_W.y() + Oy});
             }
@@ -533,7 +609,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
   };
 
   using Dir = StabilityVerdict::SampleKey::Direction;
-  for (const PersistingSet& P : sets) [&] {
+  for (const PersistingSetT<RT>& P : sets) [&] {
     check_interrupt();  // O(k^2) sets on k contacts
     const std::vector<Vec3>& B = P.B;
     if (B.empty()) {
@@ -572,11 +648,11 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
         // s_lim − s along the load line for a rotation mode whose load line passes through the pole
         if (!detail::is_zero(xi[2]) && L_rational) {
           const MotionMode& m = out.modes[mi];
-          if (m.J_g_W && m.pole_W && !m.J_g_root) {
+          if (m.J_g_W && m.pole_W && !m.J_g_root) {  // rational engine
             // V̈ = ω² W' (s_lim − s) · |L| / W' ... measured upwards along −L: (J_g − G)·(−L)/|L|
             consider_slim(NT(((*m.J_g_W - p_WG) * (-region.L_W)) / Llen));
           } else if constexpr (std::is_same_v<NT, Root>) {
-            if (m.J_g_root && m.pole_W) {
+            if (m.J_g_root && (m.pole_W || m.pole_root)) {
               const geom::RootPoint& J = *m.J_g_root;
               consider_slim(((J.x - Root(p_WG.x())) * (-region.L_W.x()) + (J.y - Root(p_WG.y())) * (-region.L_W.y())) /
                             Llen);
@@ -587,7 +663,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
     };
     if (B.size() == 1) {
       handle_ray(B[0], key_of(Dir::Plus));
-      handle_ray(scale3(FT(-1), B[0]), key_of(Dir::Minus));
+      handle_ray(scale3(RT(-1), B[0]), key_of(Dir::Minus));
       return;
     }
     POISE_ASSERT(B.size() == 2);
@@ -609,8 +685,8 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
         // interior candidates first, so that the reported motion separates the other contacts strictly
         std::vector<Vec2> cand;
         if (p.sector) {
-          FT gu = dot2(gB, p.u), gw = dot2(gB, p.w);
-          FT au = CGAL::abs(gu), aw = CGAL::abs(gw);
+          RT gu = dot2(gB, p.u), gw = dot2(gB, p.w);
+          RT au = CGAL::abs(gu), aw = CGAL::abs(gw);
           if (CGAL::is_negative(gu)) {
             cand.push_back(comb2(FT(1), p.u, au / (FT(2) * (au + aw)), p.w));
           }
@@ -642,7 +718,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
       return;
     }
     // V̇ ≡ 0 on the twist plane: second-order quadratic form from the multipliers
-    std::optional<MultiplierForm> mf = multipliers(c, S, true);
+    std::optional<MultiplierFormT<RT>> mf = multipliers(c, S, true);
     if (!mf || degenerate) {
       consider(RayKind::Undecided,
                "degenerate contact arrangement (contacts on one normal line): second order not decided",
@@ -796,23 +872,29 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
 
 StabilityVerdict stability_at(VerdictContext& context, const EquilibriumRegion& region, const Point2& p_WG,
                               Criterion criterion, const EquilibriumVerdict& equilibrium) {
-  Ctx& cm = context.impl_->model;
-  const std::vector<PersistingSet>& sets = context.impl_->sets;
-  return cm.field ? verdict<geom::Root>(cm, sets, region, p_WG, criterion, equilibrium)
-                 : verdict<FT>(cm, sets, region, p_WG, criterion, equilibrium);
+  VerdictContext::Impl& im = *context.impl_;
+  if (im.model_root) {
+    return verdict<geom::Root>(*im.model_root, im.sets_root, region, p_WG, criterion, equilibrium);
+  }
+  TwistModel& cm = *im.model;
+  return cm.field ? verdict<geom::Root>(cm, im.sets, region, p_WG, criterion, equilibrium)
+                 : verdict<FT>(cm, im.sets, region, p_WG, criterion, equilibrium);
 }
 
 
 
-std::vector<FT> first_order_breakpoints(const Scene& scene) {
-  const Ctx c = twist_model(scene, Point2(0, 0));
-  std::vector<FT> out;
+namespace {
+
+template <class RT>
+std::vector<RT> breakpoints(const CtxT<RT>& c) {
+  using Vec3 = Vec3T<RT>;
+  std::vector<RT> out;
   // g(s) = g(0) + s e_ω for a CG with L × G = s
   const Vec3& g0 = c.g;
   for_each_persisting_set(c, [&](const Mask& S) {
     check_interrupt();  // O(k^2) sets on k contacts
     std::vector<Vec3> B = nullspace(first_order_rows(c, S, true));
-    auto root = [&](const FT& a0, const FT& a1) {  // a0 + s a1 = 0
+    auto root = [&](const RT& a0, const RT& a1) {  // a0 + s a1 = 0
       if (!detail::is_zero(a1)) {
         out.push_back(-a0 / a1);
       }
@@ -820,18 +902,35 @@ std::vector<FT> first_order_breakpoints(const Scene& scene) {
     if (B.size() == 1) {
       root(dot3(g0, B[0]), B[0][2]);
     } else if (B.size() == 2) {
-      FT p0 = dot3(g0, B[0]), p1 = B[0][2], q0 = dot3(g0, B[1]), q1 = B[1][2];
+      RT p0 = dot3(g0, B[0]), p1 = B[0][2], q0 = dot3(g0, B[1]), q1 = B[1][2];
       root(p0, p1);
       root(q0, q1);
       for (std::size_t j = 0; j < c.n; ++j) {
         if (!in(S, j)) {
-          FT a1 = dot3(c.rn[j], B[0]), a2 = dot3(c.rn[j], B[1]);
+          RT a1 = dot3(c.rn[j], B[0]), a2 = dot3(c.rn[j], B[1]);
           root(p0 * a2 - q0 * a1, p1 * a2 - q1 * a1);
         }
       }
     }
   });
   return out;
+}
+
+}  // namespace
+
+std::vector<FT> first_order_breakpoints(const Scene& scene) {
+  POISE_CHECK_ARG(!scene.has_root_points(),
+                  "first_order_breakpoints: irrational contact points (Contact::p_root): use "
+                  "first_order_breakpoints_root");
+  return breakpoints(twist_model(scene, Point2(0, 0)));
+}
+
+std::vector<geom::Root> first_order_breakpoints_root(const Scene& scene) {
+  if (!scene.has_root_points()) {
+    const std::vector<FT> r = breakpoints(twist_model(scene, Point2(0, 0)));
+    return std::vector<geom::Root>(r.begin(), r.end());
+  }
+  return breakpoints(twist_model<geom::Root>(scene, Point2(0, 0)));
 }
 
 }  // namespace poise::stability

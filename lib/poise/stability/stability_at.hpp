@@ -44,6 +44,8 @@ struct ModeKey {
   std::vector<std::size_t> lifting;     ///< contacts separating at first order, ascending
   std::vector<std::size_t> grazing;     ///< frictional contacts tight at first order but slipping, ascending
   std::optional<Point2> pole_W;         ///< the velocity pole; nullopt for a translation or a family
+  /// the pole when it is irrational (scene with irrational contact points); then pole_W is nullopt
+  std::optional<geom::RootPoint> pole_root;
 };
 bool operator==(const ModeKey& a, const ModeKey& b);
 bool operator<(const ModeKey& a, const ModeKey& b);
@@ -77,6 +79,9 @@ struct StabilityVerdict {
   /// s_lim − s [m] along the load line, smallest eigenvalue of the second-order form (may be irrational:
   /// given as a double for people, never used for the verdict)
   std::optional<FT> strip_margin_squared;
+  /// the same exactly when a strip bound is irrational (then strip_margin_squared is set only if it is
+  /// rational)
+  std::optional<geom::Root> strip_margin_squared_root;
   std::optional<FT> s_lim_minus_s;
   std::optional<geom::Root> s_lim_minus_s_root;  ///< s_lim − s exactly (scene with irrational curvature)
   std::optional<double> min_eigenvalue;
@@ -133,7 +138,8 @@ struct StabilityVerdict {
 /// \throws poise::InvalidArgument for interpenetrating curves, corner/corner or line/line contacts, or more
 ///          than limits::max_contacts contacts.
 /// \note    exact (in the scene's field of square roots, scene_field, when arcs of rational radius sit on
-///          normals of irrational length, of any number of square classes);
+///          normals of irrational length, of any number of square classes, or contact points are
+///          irrational: Contact::p_root, then the poles and inflection data are in the *_root fields);
 ///          min_eigenvalue is a double for people only.
 StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 
@@ -186,6 +192,10 @@ bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::Sa
 /// vanishes identically (candidate boundaries of the stability region inside the equilibrium region; the
 /// gradient of V in twist coordinates is affine in s alone). Unsorted, may contain duplicates and values
 /// outside the equilibrium region.
+/// \throws poise::InvalidArgument on irrational contact points (use first_order_breakpoints_root).
 std::vector<FT> first_order_breakpoints(const Scene& scene);
+
+/// The same for any scene, exactly: irrational on irrational contact points (in scene_field), [N m].
+std::vector<geom::Root> first_order_breakpoints_root(const Scene& scene);
 
 }  // namespace poise::stability

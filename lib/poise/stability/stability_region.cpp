@@ -122,21 +122,31 @@ struct Cut {
   bool vanishing;
 };
 
-// The 1-D second-order value of `key` along the line s(G) = s is the minimum of an LP whose constraints do
-// not involve the CG and whose objective is affine in it: concave in τ. With g the secant through its values
-// v0, v1 at τ = 0, 1 and root r = v0/(v0 − v1) irrational, equality f = g at rationals τ_a < r < τ_b makes
-// the concave f − g vanish at four points, hence on their hull: f(r) = g(r) = 0 exactly.
-bool vanishes_at_root(const Frame& f, const StabilityVerdict::SampleKey& key, const FT& s, const Root& v0,
-                      const Root& v1, const Root& r) {
-  for (const FT& t : {geom::rational_between(r - Root(1), r), geom::rational_between(r, r + Root(1))}) {
-    auto m = samples(verdict(f, s, t));
-    auto it = m.find(key);
-    if (it == m.end() || it->second.dim != 1 ||
-        value_of(it->second, static_cast<Root*>(nullptr)) != v0 + (v1 - v0) * t) {
-      return false;
+// A second-order value of `key` is the minimum of an LP whose constraints do not involve the CG and whose
+// objective is affine in it: concave along a line s(G) = s (in τ) and across lines (in s, on a translation
+// mode, whose value does not depend on τ). Given its values v0, v1 at rationals x0 < x1, the secant g
+// through them and an irrational root r of g, where no rational CG lies to ask stability_at: f − g is
+// concave and zero at x0, x1; one more rational x2 with f(x2) = g(x2) chosen so that r lies in the hull of
+// {x0, x1, x2} makes three zeros of a concave function, which force it to vanish on their hull: f(r) = 0.
+// value_at(x) is the sample at x, when the key is there.
+template <class ValueAt>
+bool secant_vanishes(const FT& x0, const Root& v0, const FT& x1, const Root& v1, const Root& r, ValueAt value_at) {
+  const Root lo = Root(CGAL::min(x0, x1)), hi = Root(CGAL::max(x0, x1));
+  const FT x2 = r < lo ? geom::rational_between(r - Root(1), r)
+                : hi < r ? geom::rational_between(r, r + Root(1))
+                         : (x0 + x1) / FT(2);
+  const std::optional<Root> v = value_at(x2);
+  return v && *v == v0 + (v1 - v0) * ((x2 - x0) / (x1 - x0));
+}
+
+// the 1-D value of `key` in a verdict, if sampled there
+std::optional<Root> value_in(const StabilityVerdict& v, const StabilityVerdict::SampleKey& key) {
+  for (const Sample& smp : v.second_order) {
+    if (smp.key == key) {
+      return smp.dim == 1 ? std::optional<Root>(value_of(smp, static_cast<Root*>(nullptr))) : std::nullopt;
     }
   }
-  return true;
+  return std::nullopt;
 }
 
 // roots in τ of the second-order values along the line s (affine in τ; determinants of 2-D forms may be
@@ -169,8 +179,9 @@ std::vector<Cut<NT>> line_roots(const Frame& f, const FT& s, StabilityRegion& ou
       const NT va = value_of(a, tag), vb = value_of(b->second, tag);
       if constexpr (algebraic) {
         // an irrational root is kept as a non-stable point without a CG to ask: confirm that the value
-        // (an LP minimum, concave in τ) equals its secant there (vanishes_at_root)
-        if (va != vb && !rat(va / (va - vb)) && !vanishes_at_root(f, key, s, va, vb, va / (va - vb))) {
+        // (an LP minimum, concave in τ) equals its secant there (secant_vanishes)
+        const auto along_line = [&, k = key](const FT& t) { return value_in(verdict(f, s, t), k); };
+        if (va != vb && !rat(va / (va - vb)) && !secant_vanishes(FT(0), va, FT(1), vb, va / (va - vb), along_line)) {
           out.complete = false;
           out.notes.push_back("on the line s = " + geom::to_rational_string(s) + " N m a second-order value " +
                               "has the irrational root tau = " + geom::to_exact_string(va / (va - vb)) +
@@ -353,35 +364,10 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
 
 // A line s(G) = s* of irrational s* (a band cut) holds no rational CG to ask stability_at. It is a root
 // of a translation mode's second-order value, which does not depend on τ: the value vanishes along the
-// whole line, so no point of it is stable. The value is the minimum of an LP whose constraints do not
-// involve the CG and whose objective is affine in s, hence concave in s; where it equals the secant g
-// through two samples at rational s_a < s* < s_b with a sample point outside [s_a, s_b], concavity gives
-// value = g on [s_a, s_b], so value(s*) = g(s*) = 0 exactly. Returns whether that check holds.
-bool vanishes_on_line(const Frame& f, const StabilityVerdict::SampleKey& key, const FT& s0, const Root& v0,
-                      const FT& s1, const Root& v1, const Root& root) {
-  auto g = [&](const FT& s) { return v0 + (v1 - v0) * ((s - s0) / (s1 - s0)); };
-  std::optional<Root> lo, hi;  // sample points below and above the root
-  for (const FT& x : {s0, s1}) {
-    if (Root(x) < root) {
-      if (!lo || *lo < Root(x)) lo = Root(x);
-    } else if (!hi || Root(x) < *hi) {
-      hi = Root(x);
-    }
-  }
-  const FT sa = inside(lo ? lo : std::optional<Root>(root - Root(1)), root);
-  const FT sb = inside(root, hi ? hi : std::optional<Root>(root + Root(1)));
-  for (const FT& x : {sa, sb}) {
-    auto m = samples(verdict(f, x, 0));
-    auto it = m.find(key);
-    if (it == m.end() || it->second.dim != 1 || value_of(it->second, static_cast<Root*>(nullptr)) != g(x)) {
-      return false;
-    }
-  }
-  return true;
-}
+// whole line (secant_vanishes across lines, in s), so no point of it is stable.
 
 // roots in s of the second-order values of translation modes (affine in s inside a band); an irrational
-// one comes with whether vanishes_on_line confirmed it
+// one comes with whether secant_vanishes confirmed it
 template <class NT>
 std::vector<std::pair<NT, bool>> band_roots(const Frame& f, const FT& s0, const FT& s1) {
   auto m0 = samples(verdict(f, s0, 0)), m1 = samples(verdict(f, s1, 0));
@@ -398,7 +384,8 @@ std::vector<std::pair<NT, bool>> band_roots(const Frame& f, const FT& s0, const 
       const NT r = NT(s0) - va * (s1 - s0) / (vb - va);
       bool ok = true;
       if constexpr (std::is_same_v<NT, Root>) {
-        ok = rat(r) || vanishes_on_line(f, key, s0, va, s1, vb, r);
+        const auto across = [&, k = key](const FT& x) { return value_in(verdict(f, x, 0), k); };
+        ok = rat(r) || secant_vanishes(s0, va, s1, vb, r, across);
       }
       roots.emplace_back(r, ok);
     }
@@ -406,9 +393,23 @@ std::vector<std::pair<NT, bool>> band_roots(const Frame& f, const FT& s0, const 
   return roots;
 }
 
+// the bounds of the equilibrium region in NT (irrational ones only on a scene with irrational contact points,
+// analysed in Root)
+template <class NT>
+std::optional<NT> region_bound(const std::optional<FT>& r, const std::optional<Root>& a) {
+  if (r) return NT(*r);
+  if constexpr (std::is_same_v<NT, Root>) {
+    return a;
+  } else {
+    POISE_ASSERT(!a);
+    return std::nullopt;
+  }
+}
+
 template <class NT>
 bool inside_open(const EquilibriumRegion& r, const NT& s) {
-  return (!r.s_lo || NT(*r.s_lo) < s) && (!r.s_hi || s < NT(*r.s_hi));
+  const std::optional<NT> lo = region_bound<NT>(r.s_lo, r.s_lo_root), hi = region_bound<NT>(r.s_hi, r.s_hi_root);
+  return (!lo || *lo < s) && (!hi || s < *hi);
 }
 
 // the bands, lines and pieces of a strip, half-plane or plane region (R.kind not Line)
@@ -417,15 +418,24 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
   const EquilibriumRegion& R = out.equilibrium;
   constexpr bool algebraic = std::is_same_v<NT, Root>;
   const bool dynamic = f.criterion == Criterion::Dynamic;
-  const std::optional<NT> R_lo = R.s_lo ? std::optional<NT>(NT(*R.s_lo)) : std::nullopt;
-  const std::optional<NT> R_hi = R.s_hi ? std::optional<NT>(NT(*R.s_hi)) : std::nullopt;
+  const std::optional<NT> R_lo = region_bound<NT>(R.s_lo, R.s_lo_root);
+  const std::optional<NT> R_hi = region_bound<NT>(R.s_hi, R.s_hi_root);
 
-  // band boundaries: region bounds, first-order roots (rational), translation-mode second-order roots
+  // band boundaries: region bounds, first-order roots (rational, or algebraic on irrational contact
+  // points), translation-mode second-order roots
   std::vector<NT> cuts;
   std::vector<NT> unconfirmed;  // irrational cuts whose line could not be shown to vanish
-  for (const FT& s : first_order_breakpoints(scene)) {
-    if (inside_open(R, s)) {
-      cuts.push_back(NT(s));
+  if constexpr (algebraic) {
+    for (const Root& s : first_order_breakpoints_root(scene)) {
+      if (inside_open(R, s)) {
+        cuts.push_back(s);
+      }
+    }
+  } else {
+    for (const FT& s : first_order_breakpoints(scene)) {
+      if (inside_open(R, s)) {
+        cuts.push_back(NT(s));
+      }
     }
   }
   sort_unique(cuts);
@@ -491,7 +501,8 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
       it.full = it.pieces.size() == 1 && it.pieces[0].kind == StabilityPiece::Kind::Line;
       return it;
     }
-    // an irrational line: no rational CG, no piece (vanishes_on_line); the map holds it as not stable
+    // an irrational line: no rational CG, no piece (secant_vanishes, or an irrational bound of the equilibrium
+    // region); the map holds it as not stable
     VerdictMap::Line line;
     if constexpr (algebraic) {
       line.s_root = s;
@@ -671,7 +682,7 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
                         "load line; use stability_at for a given CG");
     return out;
   }
-  const bool algebraic = scene_field(scene) != nullptr;
+  const bool algebraic = scene_field(scene) != nullptr || scene.has_root_points();
   const bool dynamic = criterion == Criterion::Dynamic;
   if (algebraic && dynamic) {
     out.complete = false;
@@ -692,8 +703,19 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
                         "certified region is the box quadtree of dynamic_region (poise region --criterion dynamic)");
   }
   if (R.kind == EquilibriumRegion::Kind::Line) {
-    out.pieces = algebraic ? analyse_line<Root>(f, *R.s_lo, out) : analyse_line<FT>(f, *R.s_lo, out);
     out.verdicts.bands = {Stability::None, Stability::None};
+    if (!R.s_lo) {
+      // an irrational line (irrational contact points): no rational CG on it, nothing to certify
+      VerdictMap::Line line;
+      line.s_root = R.s_lo_root;
+      line.elements.push_back(std::nullopt);
+      out.verdicts.lines.push_back(std::move(line));
+      out.complete = false;
+      out.notes.push_back("the equilibrium region is the irrational line s = " + geom::to_exact_string(*R.s_lo_root) +
+                          " N m: it holds no rational CG, so no piece is certified on it");
+      return out;
+    }
+    out.pieces = algebraic ? analyse_line<Root>(f, *R.s_lo, out) : analyse_line<FT>(f, *R.s_lo, out);
     return out;
   }
   if (algebraic) {

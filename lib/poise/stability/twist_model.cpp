@@ -1,6 +1,7 @@
 #include "poise/stability/twist_model.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
@@ -12,29 +13,37 @@ namespace poise::stability::detail {
 
 using geom::cross;
 
+using geom::Root;
+
 Vec3 row_of(const Vector2& d, const Point2& C) { return {d.x(), d.y(), cross(C - CGAL::ORIGIN, d)}; }
 
-std::size_t rank_of(const std::vector<Vec3>& rows) {
-  std::vector<std::vector<FT>> M;
-  for (const Vec3& r : rows) {
+Vec3T<Root> row_of(const Vector2& d, const geom::RootPoint& C) {
+  return {Root(d.x()), Root(d.y()), C.x * d.y() - C.y * d.x()};
+}
+
+template <class RT>
+std::size_t rank_of(const std::vector<Vec3T<RT>>& rows) {
+  std::vector<std::vector<RT>> M;
+  for (const Vec3T<RT>& r : rows) {
     M.push_back({r[0], r[1], r[2]});
   }
   return rref(M, 3).size();
 }
 
-std::vector<Vec3> nullspace(const std::vector<Vec3>& rows) {
-  std::vector<std::vector<FT>> M;
-  for (const Vec3& r : rows) {
+template <class RT>
+std::vector<Vec3T<RT>> nullspace(const std::vector<Vec3T<RT>>& rows) {
+  std::vector<std::vector<RT>> M;
+  for (const Vec3T<RT>& r : rows) {
     M.push_back({r[0], r[1], r[2]});
   }
   std::vector<std::size_t> piv = rref(M, 3);
-  std::vector<Vec3> basis;
+  std::vector<Vec3T<RT>> basis;
   for (std::size_t f = 0; f < 3; ++f) {
     if (std::find(piv.begin(), piv.end(), f) != piv.end()) {
       continue;
     }
-    Vec3 x{FT(0), FT(0), FT(0)};
-    x[f] = FT(1);
+    Vec3T<RT> x{RT(0), RT(0), RT(0)};
+    x[f] = RT(1);
     for (std::size_t i = 0; i < piv.size(); ++i) {
       x[piv[i]] = -M[i][f];
     }
@@ -43,8 +52,9 @@ std::vector<Vec3> nullspace(const std::vector<Vec3>& rows) {
   return basis;
 }
 
-std::optional<Vec3> solve_particular(const std::vector<Vec3>& rows, const std::vector<FT>& rhs) {
-  std::vector<std::vector<FT>> M;
+template <class RT>
+std::optional<Vec3T<RT>> solve_particular(const std::vector<Vec3T<RT>>& rows, const std::vector<RT>& rhs) {
+  std::vector<std::vector<RT>> M;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     M.push_back({rows[i][0], rows[i][1], rows[i][2], rhs[i]});
   }
@@ -54,21 +64,46 @@ std::optional<Vec3> solve_particular(const std::vector<Vec3>& rows, const std::v
       return std::nullopt;
     }
   }
-  Vec3 x{FT(0), FT(0), FT(0)};
+  Vec3T<RT> x{RT(0), RT(0), RT(0)};
   for (std::size_t i = 0; i < piv.size(); ++i) {
     x[piv[i]] = M[i][3];
   }
   return x;
 }
 
-TwistModel twist_model(const Scene& scene, const Point2& G) {
-  TwistModel c(scene, G);
+namespace {
+
+// the contact's rows and C·n, C·t in RT: the rational point (FT), or the exact one (Root, on `field`)
+void put_rows(TwistModelT<FT>& c, const Contact& k) {
+  c.rn.push_back(row_of(k.n_W, k.p_WC));
+  c.rt.push_back(row_of(k.t_W(), k.p_WC));
+  c.C_n.push_back((k.p_WC - CGAL::ORIGIN) * k.n_W);
+  c.C_t.push_back((k.p_WC - CGAL::ORIGIN) * k.t_W());
+}
+void put_rows(TwistModelT<Root>& c, const Contact& k) {
+  const geom::RootPoint p = k.point_root();
+  const geom::RootPoint C{geom::in_field(p.x, c.field), geom::in_field(p.y, c.field)};
+  const Vector2 t = k.t_W();
+  c.rn.push_back(row_of(k.n_W, C));
+  c.rt.push_back(row_of(t, C));
+  c.C_n.push_back(C.x * k.n_W.x() + C.y * k.n_W.y());
+  c.C_t.push_back(C.x * t.x() + C.y * t.y());
+}
+
+}  // namespace
+
+template <class RT>
+TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
+  TwistModelT<RT> c(scene, G);
   c.n = scene.contacts.size();
   POISE_CHECK_ARG(c.n <= limits::max_contacts,
                   "stability_at: " + std::to_string(c.n) + " contacts, more than the limit of " +
                       std::to_string(limits::max_contacts));
   POISE_CHECK_ARG(CGAL::is_positive(scene.weight()), "stability_at: the weight m g must be positive");
-  POISE_CHECK_ARG(!scene.has_root_points(), "irrational contact points (Contact::p_root) are not supported yet");
+  if constexpr (std::is_same_v<RT, FT>) {
+    POISE_CHECK_ARG(!scene.has_root_points(),
+                    "internal: the rational twist model on irrational contact points (use twist_model<Root>)");
+  }
   c.W = scene.weight();
   c.rn.reserve(c.n);
   c.rt.reserve(c.n);
@@ -76,8 +111,7 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   c.field = scene_field(scene);
   for (const Contact& k : scene.contacts) {
     POISE_CHECK_ARG(!detail::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
-    c.rn.push_back(row_of(k.n_W, k.p_WC));
-    c.rt.push_back(row_of(k.t_W(), k.p_WC));
+    put_rows(c, k);
     ContactCurvature cc = contact_curvature(k);
     POISE_CHECK_ARG(cc != ContactCurvature::Invalid,
                     "contact " + k.id + ": the body and ground curves interpenetrate (need k_m - k_f > 0; " +
@@ -85,11 +119,9 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
     c.curv.push_back(cc);
     const bool adm = cc == ContactCurvature::Admissible;
     c.req.push_back(adm && sigma_rational(k) ? required_acceleration(k) : RequiredAcceleration{});
-    if (c.field) {
+    if (c.field || std::is_same_v<RT, geom::Root>) {  // (the algebraic rows need them even on rationals)
       c.req_root.push_back(adm ? required_acceleration_root(k, c.field) : RequiredAccelerationT<geom::Root>{});
     }
-    c.C_n.push_back((k.p_WC - CGAL::ORIGIN) * k.n_W);
-    c.C_t.push_back((k.p_WC - CGAL::ORIGIN) * k.t_W());
   }
   // loads: L travels with the CG; fixed forces F at P
   const LoadResultants ld = load_resultants(scene);
@@ -119,11 +151,12 @@ TwistModel twist_model(const Scene& scene, const Point2& G) {
   return c;
 }
 
-void set_cg(TwistModel& c, const Point2& G) {
+template <class RT>
+void set_cg(TwistModelT<RT>& c, const Point2& G) {
   c.G = G;
   const Vector2 Gv = G - CGAL::ORIGIN;
-  c.g = {-c.T.x(), -c.T.y(), -(c.L * Vector2(-Gv.y(), Gv.x()) + c.m_F)};
-  c.c0 = c.L * Gv + c.w_F;
+  c.g = {RT(-c.T.x()), RT(-c.T.y()), RT(-(c.L * Vector2(-Gv.y(), Gv.x()) + c.m_F))};
+  c.c0 = RT(c.L * Gv + c.w_F);
 }
 
 Mask::Mask(std::size_t n, std::vector<std::size_t> sorted_ids) : ids(std::move(sorted_ids)), member(n, 0) {
@@ -139,8 +172,9 @@ void Mask::insert(std::size_t i) {
   }
 }
 
-std::vector<Vec3> first_order_rows(const TwistModel& c, const Mask& S, bool with_quotient) {
-  std::vector<Vec3> rows;
+template <class RT>
+std::vector<Vec3T<RT>> first_order_rows(const TwistModelT<RT>& c, const Mask& S, bool with_quotient) {
+  std::vector<Vec3T<RT>> rows;
   for (std::size_t i : S.ids) {
     rows.push_back(c.rn[i]);
     if (!c.scene.contacts[i].is_frictionless()) {
@@ -152,5 +186,17 @@ std::vector<Vec3> first_order_rows(const TwistModel& c, const Mask& S, bool with
   }
   return rows;
 }
+
+#define POISE_TWIST_MODEL_INST(RT)                                                                          \
+  template std::size_t rank_of<RT>(const std::vector<Vec3T<RT>>&);                                          \
+  template std::vector<Vec3T<RT>> nullspace<RT>(const std::vector<Vec3T<RT>>&);                             \
+  template std::optional<Vec3T<RT>> solve_particular<RT>(const std::vector<Vec3T<RT>>&,                     \
+                                                         const std::vector<RT>&);                           \
+  template TwistModelT<RT> twist_model<RT>(const Scene&, const Point2&);                                    \
+  template void set_cg<RT>(TwistModelT<RT>&, const Point2&);                                                \
+  template std::vector<Vec3T<RT>> first_order_rows<RT>(const TwistModelT<RT>&, const Mask&, bool);
+POISE_TWIST_MODEL_INST(FT)
+POISE_TWIST_MODEL_INST(Root)
+#undef POISE_TWIST_MODEL_INST
 
 }  // namespace poise::stability::detail
