@@ -11,6 +11,9 @@
 //  * BM_CheckTwoContacts         full `check`: stability_at from a parsed scene with 2 contacts
 //  * BM_StabilityAt/k            full verdict from a parsed scene, k feet (modes, second order, margins)
 //  * BM_StabilityAtFlatSoles/k   the same on two flat soles: all corners collinear, parallel normals
+//  * BM_VerdictSoleRoot/k        the verdict assembly (prepared context, region given) on a sole of k corners
+//                                at irrational points (an incline of direction (2, 1)): the algebraic engine
+//  * BM_VerdictSoleRational/k    the same on the rational incline (3, 4)/5: the rational engine, same call
 //  * BM_StabilityRegion/k        the exact stability region (with the verdict map), k = 2 … 128, one iteration
 //  * BM_SweepTwoContacts, BM_SweepFeet/32   10^6-CG sweep on one thread, the analysis included
 // Scenes: k point feet (corners) with friction on gently tilted straight ground, deterministic.
@@ -296,6 +299,57 @@ void BM_StabilityAtFlatSoles(benchmark::State& state) {
   benchmark::DoNotOptimize(stable);
 }
 BENCHMARK(BM_StabilityAtFlatSoles)->RangeMultiplier(2)->Range(2, 256)->Unit(benchmark::kMillisecond);
+
+// a sole of k corners on the incline through the origin of unit direction u (irrational on (2, 1)/√5, or
+// the rational (3, 4)/5), corner i at (i/(k − 1)) u; its strip 0 ≤ x ≤ u_x (μ = 2 holds both inclines)
+st::Scene sole(int k, bool irrational) {
+  using poise::geom::Root;
+  const Root r5 = poise::geom::sqrt_root(FT(5));
+  const Root ux = irrational ? Root(FT(2)) / r5 : Root(FT(3) / FT(5)), uy = irrational ? Root(FT(1)) / r5 : Root(FT(4) / FT(5));
+  st::Scene s;
+  for (int i = 0; i < k; ++i) {
+    st::Contact c;
+    c.id = "c" + std::to_string(i + 1);
+    const FT f = FT(i) / FT(k - 1);
+    if (irrational) {
+      c.p_root = poise::geom::RootPoint{ux * f, uy * f};
+      c.p_WC = Point2(FT(poise::geom::to_double(c.p_root->x)), FT(poise::geom::to_double(c.p_root->y)));
+      c.n_W = Vector2(FT(-1), FT(2));
+    } else {
+      c.p_WC = Point2(*poise::geom::rational_value(ux) * f, *poise::geom::rational_value(uy) * f);
+      c.n_W = Vector2(FT(-4), FT(3));
+    }
+    c.mu = FT(2);
+    c.body = st::Curve::corner();
+    c.ground = st::Curve::line();
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+void verdict_sole(benchmark::State& state, bool irrational) {
+  const int k = static_cast<int>(state.range(0));
+  const st::Scene s = sole(k, irrational);
+  st::EquilibriumRegion R;  // the strip by hand (the same for both engines: the verdict assembly is measured)
+  R.kind = st::EquilibriumRegion::Kind::Strip;
+  R.L_W = Vector2(0, -s.weight());
+  R.R_W = Vector2(0, s.weight());
+  R.m_F = FT(0);
+  R.s_lo = FT(0);
+  st::EquilibriumVerdict e;
+  e.equilibrium = true;
+  const Point2 G(FT(1) / FT(2), FT(1));
+  std::size_t stable = 0;
+  for (auto _ : state) {
+    st::VerdictContext ctx(s);
+    stable += st::stability_at(ctx, R, G, st::Criterion::Kinematic, e).stability == st::Stability::Stable;
+  }
+  if (static_cast<benchmark::IterationCount>(stable) != state.iterations()) state.SkipWithError("not stable");
+}
+void BM_VerdictSoleRoot(benchmark::State& state) { verdict_sole(state, true); }
+void BM_VerdictSoleRational(benchmark::State& state) { verdict_sole(state, false); }
+BENCHMARK(BM_VerdictSoleRoot)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VerdictSoleRational)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_StabilityRegion(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));

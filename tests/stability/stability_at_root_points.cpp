@@ -287,6 +287,20 @@ TEST_CASE("root points: a disc rolling on the sqrt 5 incline under a load along 
     }
     CHECK(dim1 == 2);  // ±ω
   }
+  // the §4.5 form on {c1} (rolling): the 1×1 matrix [−5t] on the basis ξ = (C_y, −C_x, 1) (rotation about C)
+  for (const char* t : {"-1/10", "1/3"}) {
+    const Point2 G = Point2(1, 2) + q(t) * Vector2(-1, 2);
+    const auto f = st::second_order_form_root(s, G, {0});
+    CHECK(f.basis.empty());
+    REQUIRE(f.basis_root.size() == 1);
+    CHECK(f.basis_root[0][0] == c.p_root->y);
+    CHECK(f.basis_root[0][1] == -c.p_root->x);
+    CHECK(f.basis_root[0][2] == Root(1));
+    REQUIRE(f.first_order_vanishes);
+    REQUIRE(f.matrix.size() == 1);
+    CHECK(f.matrix[0][0] == Root(FT(-5) * q(t)));
+    CHECK_THROWS_AS(st::second_order_form(s, G, {0}), poise::InvalidArgument);
+  }
   // the inflection circle by itself (closed form §4.2: f flat, J = ρ_m n̂, so O + J = A)
   const st::InflectionCircleRoot ic = st::rolling_inflection_circle_root(c);
   CHECK(ic.pole_W.x == c.p_root->x);

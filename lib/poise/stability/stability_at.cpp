@@ -422,14 +422,15 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 
 
 struct VerdictContext::Impl {
-  // the rational engine, or (irrational contact points) the algebraic one
+  // the rational engine, or (irrational contact points) the algebraic one, allocated apart: a large Impl
+  // makes every verdict's allocation a large one (malloc consolidation, +40% on two contacts)
   std::optional<detail::TwistModel> model;
   std::vector<detail::PersistingSet> sets;
-  std::optional<detail::TwistModelRoot> model_root;
+  std::unique_ptr<detail::TwistModelRoot> model_root;
   std::vector<detail::PersistingSetT<geom::Root>> sets_root;
   explicit Impl(const Scene& s) {
     if (s.has_root_points()) {
-      model_root.emplace(twist_model<geom::Root>(s, Point2(0, 0)));
+      model_root = std::make_unique<detail::TwistModelRoot>(twist_model<geom::Root>(s, Point2(0, 0)));
       sets_root = persisting_sets(*model_root);
     } else {
       model.emplace(twist_model(s, Point2(0, 0)));
