@@ -13,7 +13,10 @@
 #include "poise/geom/algebraic.hpp"
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/inflection_circle.hpp"
+#include "poise/stability/certify.hpp"
+#include "poise/stability/classifiers.hpp"
 #include "poise/stability/second_order.hpp"
+#include "poise/stability/stability_region.hpp"
 #include "poise/stability/stability_at.hpp"
 #include "poise/stability/twist_model.hpp"
 
@@ -443,4 +446,64 @@ TEST_CASE("root points: a long sole of 256 irrational corners (timing logged)", 
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   WARN("stability_at on " << k << " irrational corners: " << ms << " ms");
   CHECK(v.stability == Stability::Stable);
+}
+
+// --- with the library's equilibrium region on algebraic points ---
+
+TEST_CASE("root points: the sole's equilibrium region and verdicts, end to end", "[stability]") {
+  // the strip 0 ≤ x ≤ 2√5/5 of the closed form above (μ = 1 > 1/2), now from equilibrium_region
+  const Scene s = sole_on_sqrt5_incline(1);
+  const st::EquilibriumRegion R = st::equilibrium_region(s);
+  REQUIRE(R.kind == st::EquilibriumRegion::Kind::Strip);
+  REQUIRE(R.lo());
+  REQUIRE(R.hi());
+  CHECK(*R.lo() == Root(0));
+  CHECK(*R.hi() == sqrt5 * FT(2) / FT(5));
+  for (const char* x : {"-1/100", "1/100", "1/2", "89/100", "9/10"}) {
+    const Point2 G(q(x), 1);
+    INFO("x = " << x);
+    const StabilityVerdict v = st::stability_at(s, G);
+    const StabilityVerdict w = verdict_with(s, sole_region(s), sole_equilibrium(G, 1), G);  // by hand
+    CHECK(v.stability == w.stability);
+    CHECK(v.stability == (sole_equilibrium(G, 1).equilibrium ? Stability::Stable : Stability::None));
+  }
+}
+
+TEST_CASE("root points: the stability region of the sole has an irrational band bound", "[stability]") {
+  // the region is the open band 0 < x < 2√5/5 (stable strictly inside the strip, closed form above); its
+  // upper bound is irrational: checked against stability_at at rational CGs within 1/1000 either side
+  const Scene s = sole_on_sqrt5_incline(1);
+  const st::StabilityRegion region = st::stability_region(s);
+  REQUIRE(region.pieces.size() == 1);
+  const st::StabilityPiece& p = region.pieces[0];
+  CHECK(p.kind == st::StabilityPiece::Kind::Band);
+  REQUIRE(st::band_lo(p));
+  REQUIRE(st::band_hi(p));
+  CHECK(*st::band_lo(p) == Root(0));
+  CHECK(*st::band_hi(p) == sqrt5 * FT(2) / FT(5));
+  CHECK_FALSE(p.s_hi.has_value());  // irrational: only the root form
+  const Root x_hi = sqrt5 * FT(2) / FT(5), eps(FT(1) / FT(1000));
+  const st::StabilityClassifier cls(region);
+  for (const FT& x : {poise::geom::rational_between(x_hi - eps, x_hi), poise::geom::rational_between(x_hi, x_hi + eps),
+                      FT(1) / FT(1000), FT(-1) / FT(1000), FT(1) / FT(2)}) {
+    for (const FT& y : {FT(0), FT(3)}) {
+      const Point2 G(x, y);
+      INFO("G = (" << poise::geom::to_rational_string(x) << ", " << poise::geom::to_rational_string(y) << ")");
+      const Stability v = st::stability_at(s, G).stability;
+      CHECK(st::contains(region, G) == (v == Stability::Stable));
+      CHECK(cls.contains(G) == (v == Stability::Stable));
+      const std::optional<Stability> m = st::map_verdict(region, G);
+      REQUIRE(m);
+      CHECK(*m == v);
+    }
+  }
+  // certify: a box inside the band is certified (exit status 0 of `poise certify`), one across the
+  // irrational bound is not (exit status 1), with an exact rational counterexample beyond it
+  const st::Certificate in = st::certify(s, region, st::CgBox{FT(1) / FT(10), FT(0), FT(8) / FT(10), FT(2)});
+  CHECK(in.certified);
+  const st::Certificate across = st::certify(s, region, st::CgBox{FT(1) / FT(10), FT(0), FT(9) / FT(10), FT(2)});
+  CHECK_FALSE(across.certified);
+  REQUIRE(across.counterexample);
+  CHECK(Root(across.counterexample->p_WG.x()) >= x_hi);
+  CHECK(st::stability_at(s, across.counterexample->p_WG).stability != Stability::Stable);
 }

@@ -222,12 +222,14 @@ std::optional<Certificate> cover(const Scene& scene, const StabilityRegion& regi
     }
     const std::optional<FT> ar = rat(a);
     if (!ar) {
-      // an irrational line between two bands: a translation mode's second-order value vanishes along it
-      // (stability_region.hpp), so its CGs in the box are not stable, but none of them is rational
+      // an irrational line between two bands, left out of the region: a translation mode's second-order
+      // value vanishes along it (not stable), or (irrational contact points) its verdict is undecided; none
+      // of its CGs is rational
       Certificate c;
       c.explanation = "the box meets the line L x G = " + text(a) +
-                      " N m between the stability region's bands, where a second-order value vanishes (not "
-                      "stable); no CG on it is rational, so no exact counterexample is given";
+                      " N m between the stability region's bands, which the region leaves out (a second-order "
+                      "value vanishes along it, or it is undecided: see the region's notes); no CG on it is "
+                      "rational, so no exact counterexample is given";
       return c;
     }
     // an isolated value: the chord of the box on that line must lie in the line pieces at s = a

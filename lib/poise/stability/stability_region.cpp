@@ -425,6 +425,7 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
   // points), translation-mode second-order roots
   std::vector<NT> cuts;
   std::vector<NT> unconfirmed;  // irrational cuts whose line could not be shown to vanish
+  std::vector<NT> vanishing;    // irrational cuts along which a second-order value vanishes (not stable)
   if constexpr (algebraic) {
     for (const Root& s : first_order_breakpoints_root(scene)) {
       if (inside_open(R, s)) {
@@ -475,9 +476,7 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
         const std::optional<NT> lo = bound_lo(i, cuts), hi = bound_hi(i, cuts);
         if ((!lo || *lo < s) && (!hi || s < *hi)) {
           extra.push_back(s);
-          if (!confirmed) {
-            unconfirmed.push_back(s);
-          }
+          (confirmed ? vanishing : unconfirmed).push_back(s);
         }
       }
     }
@@ -501,8 +500,9 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
       it.full = it.pieces.size() == 1 && it.pieces[0].kind == StabilityPiece::Kind::Line;
       return it;
     }
-    // an irrational line: no rational CG, no piece (secant_vanishes, or an irrational bound of the equilibrium
-    // region); the map holds it as not stable
+    // an irrational line: no rational CG, no piece; the map leaves it unknown. Not stable where a
+    // second-order value vanishes along it (secant_vanishes); a first-order breakpoint or an equilibrium bound
+    // on irrational contact points is undecided (no rational CG lies on it to ask stability_at)
     VerdictMap::Line line;
     if constexpr (algebraic) {
       line.s_root = s;
@@ -511,6 +511,11 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
         out.notes.push_back("the band boundary s = " + geom::to_exact_string(s) +
                             " N m is irrational and the second-order value there could not be shown to vanish "
                             "along it; the line is left out");
+      } else if (std::find(vanishing.begin(), vanishing.end(), s) == vanishing.end()) {
+        out.complete = false;
+        out.notes.push_back("the line s = " + geom::to_exact_string(s) + " N m (a band boundary: an equilibrium " +
+                            "bound or a first-order breakpoint at irrational contact points) holds no rational " +
+                            "CG; its verdict is not decided and the line is left out of the region");
       }
     }
     line.elements.push_back(std::nullopt);
