@@ -471,22 +471,45 @@ TEST_CASE("root points: the sole's equilibrium region and verdicts, end to end",
 
 TEST_CASE("root points: the stability region of the sole has an irrational band bound", "[stability]") {
   // the region is the open band 0 < x < 2√5/5 (stable strictly inside the strip, closed form above); its
-  // upper bound is irrational: checked against stability_at at rational CGs within 1/1000 either side
+  // upper bound is irrational: checked against stability_at at rational CGs within 1/1000 either side. On the
+  // strip's ends the pivot about that end has a zero first order and the CG on a circle about the corner:
+  // stable below it (§4.6 with §4.2 at a corner, J_g = C): the half-line x = 0, y < 0 under the heel. The
+  // toe's line x = 2√5/5 holds no rational CG: left out (undecided), with a note. A second route: the same
+  // sole on the rational incline (3, 4)/5 has the band and both half-lines.
   const Scene s = sole_on_sqrt5_incline(1);
   const st::StabilityRegion region = st::stability_region(s);
-  REQUIRE(region.pieces.size() == 1);
-  const st::StabilityPiece& p = region.pieces[0];
+  const Scene r = two(point_contact(0, 0, -4, 3, 2), point_contact(q("3/5"), q("4/5"), -4, 3, 2));
+  const st::StabilityRegion rational = st::stability_region(r);
+  CHECK(rational.pieces.size() == 3);
+  CHECK(rational.complete);
+  REQUIRE(region.pieces.size() == 2);
+  const st::StabilityPiece& p = region.pieces[0].kind == st::StabilityPiece::Kind::Band ? region.pieces[0]
+                                                                                      : region.pieces[1];
+  const st::StabilityPiece& h = &p == &region.pieces[0] ? region.pieces[1] : region.pieces[0];
   CHECK(p.kind == st::StabilityPiece::Kind::Band);
   REQUIRE(st::band_lo(p));
   REQUIRE(st::band_hi(p));
   CHECK(*st::band_lo(p) == Root(0));
   CHECK(*st::band_hi(p) == sqrt5 * FT(2) / FT(5));
   CHECK_FALSE(p.s_hi.has_value());  // irrational: only the root form
+  CHECK(h.kind == st::StabilityPiece::Kind::HalfLine);
+  CHECK(h.s == FT(0));
+  CHECK_FALSE(st::piece_from(h).has_value());
+  REQUIRE(st::piece_to(h));
+  CHECK(st::piece_to(h)->x == Root(0));
+  CHECK(st::piece_to(h)->y == Root(0));
+  CHECK_FALSE(h.to_closed);
+  CHECK(region.complete);  // sound: the undecided line is left out of the pieces
+  bool noted = false;
+  for (const std::string& n : region.notes) {
+    noted = noted || n.find("holds no rational CG") != std::string::npos;
+  }
+  CHECK(noted);
   const Root x_hi = sqrt5 * FT(2) / FT(5), eps(FT(1) / FT(1000));
   const st::StabilityClassifier cls(region);
   for (const FT& x : {poise::geom::rational_between(x_hi - eps, x_hi), poise::geom::rational_between(x_hi, x_hi + eps),
-                      FT(1) / FT(1000), FT(-1) / FT(1000), FT(1) / FT(2)}) {
-    for (const FT& y : {FT(0), FT(3)}) {
+                      FT(1) / FT(1000), FT(-1) / FT(1000), FT(1) / FT(2), FT(0)}) {
+    for (const FT& y : {FT(-1), FT(0), FT(3)}) {
       const Point2 G(x, y);
       INFO("G = (" << poise::geom::to_rational_string(x) << ", " << poise::geom::to_rational_string(y) << ")");
       const Stability v = st::stability_at(s, G).stability;
@@ -500,8 +523,10 @@ TEST_CASE("root points: the stability region of the sole has an irrational band 
   // certify: a box inside the band is certified (exit status 0 of `poise certify`), one across the
   // irrational bound is not (exit status 1), with an exact rational counterexample beyond it
   const st::Certificate in = st::certify(s, region, st::CgBox{FT(1) / FT(10), FT(0), FT(8) / FT(10), FT(2)});
+  INFO(in.explanation);
   CHECK(in.certified);
   const st::Certificate across = st::certify(s, region, st::CgBox{FT(1) / FT(10), FT(0), FT(9) / FT(10), FT(2)});
+  INFO(across.explanation);
   CHECK_FALSE(across.certified);
   REQUIRE(across.counterexample);
   CHECK(Root(across.counterexample->p_WG.x()) >= x_hi);

@@ -336,11 +336,6 @@ void put_pole(ModeKey& key, const Vec3T<Root>& xi) {
   }
 }
 
-// an optional bound in either form (eq5's lo()/hi() give the same; read here from the fields)
-std::optional<Root> bound_of(const std::optional<FT>& r, const std::optional<Root>& a) {
-  if (r) return Root(*r);
-  return a;
-}
 
 }  // namespace
 
@@ -504,7 +499,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
     } else {
       // an irrational bound: the margin in the field (and rational when it is)
       std::optional<Root> m2;
-      for (const std::optional<Root>& b : {bound_of(region.s_lo, region.s_lo_root), bound_of(region.s_hi, region.s_hi_root)}) {
+      for (const std::optional<Root>& b : {region.lo(), region.hi()}) {
         if (b) {
           const Root d2 = (Root(s) - *b) * (Root(s) - *b) / L2;
           if (!m2 || d2 < *m2) {

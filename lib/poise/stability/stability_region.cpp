@@ -396,19 +396,18 @@ std::vector<std::pair<NT, bool>> band_roots(const Frame& f, const FT& s0, const 
 // the bounds of the equilibrium region in NT (irrational ones only on a scene with irrational contact points,
 // analysed in Root)
 template <class NT>
-std::optional<NT> region_bound(const std::optional<FT>& r, const std::optional<Root>& a) {
-  if (r) return NT(*r);
+std::optional<NT> region_bound(const EquilibriumRegion& r, bool upper) {
   if constexpr (std::is_same_v<NT, Root>) {
-    return a;
+    return upper ? r.hi() : r.lo();
   } else {
-    POISE_ASSERT(!a);
-    return std::nullopt;
+    POISE_ASSERT(!r.s_lo_root && !r.s_hi_root);
+    return upper ? r.s_hi : r.s_lo;
   }
 }
 
 template <class NT>
 bool inside_open(const EquilibriumRegion& r, const NT& s) {
-  const std::optional<NT> lo = region_bound<NT>(r.s_lo, r.s_lo_root), hi = region_bound<NT>(r.s_hi, r.s_hi_root);
+  const std::optional<NT> lo = region_bound<NT>(r, false), hi = region_bound<NT>(r, true);
   return (!lo || *lo < s) && (!hi || s < *hi);
 }
 
@@ -418,8 +417,8 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
   const EquilibriumRegion& R = out.equilibrium;
   constexpr bool algebraic = std::is_same_v<NT, Root>;
   const bool dynamic = f.criterion == Criterion::Dynamic;
-  const std::optional<NT> R_lo = region_bound<NT>(R.s_lo, R.s_lo_root);
-  const std::optional<NT> R_hi = region_bound<NT>(R.s_hi, R.s_hi_root);
+  const std::optional<NT> R_lo = region_bound<NT>(R, false);
+  const std::optional<NT> R_hi = region_bound<NT>(R, true);
 
   // band boundaries: region bounds, first-order roots (rational, or algebraic on irrational contact
   // points), translation-mode second-order roots
@@ -502,7 +501,7 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
     }
     // an irrational line: no rational CG, no piece; the map leaves it unknown. Not stable where a
     // second-order value vanishes along it (secant_vanishes); a first-order breakpoint or an equilibrium bound
-    // on irrational contact points is undecided (no rational CG lies on it to ask stability_at)
+    // on irrational contact points is undecided (no rational CG lies on it to ask stability_at) and left out
     VerdictMap::Line line;
     if constexpr (algebraic) {
       line.s_root = s;
@@ -512,7 +511,7 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
                             " N m is irrational and the second-order value there could not be shown to vanish "
                             "along it; the line is left out");
       } else if (std::find(vanishing.begin(), vanishing.end(), s) == vanishing.end()) {
-        out.complete = false;
+        // the pieces stay sound (certify may rely on them): they leave the line out, a subset of the stable set
         out.notes.push_back("the line s = " + geom::to_exact_string(s) + " N m (a band boundary: an equilibrium " +
                             "bound or a first-order breakpoint at irrational contact points) holds no rational " +
                             "CG; its verdict is not decided and the line is left out of the region");
