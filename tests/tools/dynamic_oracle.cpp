@@ -946,3 +946,79 @@ TEST_CASE("dynamic criterion: the exact brute-force start problem agrees with th
   CHECK(60 - skipped - with_start > 0);
   CHECK(skipped <= 30);
 }
+
+TEST_CASE("dynamic criterion: starts on irrational contact points against the brute force fed decimals",
+          "[tools][random][dynamic]") {
+  // Random algebraic scenes (issue 11): 2–3 contacts whose points have coordinates a + b√q (q = 2, 3, 5:
+  // Contact::p_root; p_WC their decimals), on normals of rational or irrational length; the library decides
+  // "some start is realizable" for the scene's inertia exactly in the field Q(√2, √3, √5). The brute force
+  // above (its own code) is fed the scene as decimals: points and unit normals rounded to 1e-12, and twice
+  // more with the points moved by (±1e-9, 1e-9) m. Declared band: the three feeds disagree, or one of them
+  // has a degenerate pattern (the brute force does not decide it); every other scene must agree.
+  Gen g(1414213);
+  static const int dirs[][2] = {{0, 1}, {1, 2}, {-1, 2}, {3, 4}, {-3, 4}, {1, 3}, {-2, 1}, {2, 1}, {1, 0}, {-1, 0}, {0, 1}};
+  static const char* mus[] = {"0", "1/10", "1/4", "1/2", "1", "2"};
+  static const long radicands[] = {2, 3, 5};
+  auto dec = [](double x, double shift) { return FT(std::round((x + shift) * 1e12)) / FT(1e12); };
+  int agree = 0, disagree = 0, band = 0, with_start = 0, compared = 0;
+  std::ostringstream failures;
+  for (int sc = 0; sc < 240; ++sc) {
+    st::Scene s;
+    s.mass = FT(1);
+    s.gravity = FT(981) / FT(100);
+    s.inertia = g.frac(2, 20, 40);
+    const long n = g.uni(2, 3);
+    for (long i = 0; i < n; ++i) {
+      st::Contact c;
+      c.id = "c" + std::to_string(i + 1);
+      auto coord = [&](long lo, long hi) {
+        return poise::geom::Root(g.frac(lo, hi, 8)) +
+               poise::geom::sqrt_root(FT(radicands[g.uni(0, 2)])) * g.frac(-4, 4, 8);
+      };
+      c.p_root = poise::geom::RootPoint{coord(-8, 8), coord(-4, 4)};
+      c.p_WC = Point2(dec(poise::geom::to_double(c.p_root->x), 0), dec(poise::geom::to_double(c.p_root->y), 0));
+      const auto& dd = dirs[g.uni(0, 10)];
+      c.n_W = Vector2(dd[0], dd[1]);
+      c.mu = *poise::geom::parse_exact(mus[g.uni(0, 5)]);
+      c.body = st::Curve::corner();
+      c.ground = st::Curve::line();
+      s.contacts.push_back(c);
+    }
+    const Point2 G(g.frac(-16, 16, 8), g.frac(-4, 12, 8));
+    int answers[3] = {0, 0, 0};
+    bool degenerate = false;
+    for (int feed = 0; feed < 3; ++feed) {
+      const double sx = feed == 0 ? 0 : feed == 1 ? 1e-9 : -1e-9, sy = feed == 0 ? 0 : 1e-9;
+      std::vector<ExactContact> cs;
+      for (const st::Contact& c : s.contacts) {
+        const double nx = d(c.n_W.x()), ny = d(c.n_W.y()), len = std::sqrt(nx * nx + ny * ny);
+        cs.push_back({dec(poise::geom::to_double(c.p_root->x), sx), dec(poise::geom::to_double(c.p_root->y), sy),
+                      dec(nx / len, 0), dec(ny / len, 0), c.mu});
+      }
+      const ExactStarts e = exact_starts(cs, s.mass, *s.inertia, s.gravity, G.x(), G.y());
+      degenerate = degenerate || e.degenerate > 0;
+      answers[feed] = e.realizable > 0;
+    }
+    if (degenerate || answers[0] != answers[1] || answers[0] != answers[2]) {
+      ++band;
+      continue;
+    }
+    const std::vector<st::DynamicStart> starts = st::realizable_starts(s, G, st::inertia_of(s), true);
+    const bool lib = !starts.empty();
+    ++compared;
+    with_start += lib;
+    if (lib == (answers[0] != 0)) {
+      ++agree;
+    } else {
+      ++disagree;
+      failures << "scene " << sc << ": library " << lib << ", brute force " << answers[0] << "\n";
+    }
+  }
+  WARN("irrational contact points: " << agree << " of " << compared << " agree with the brute force on decimals ("
+                                     << with_start << " with a start), " << band << " in the declared band");
+  INFO(failures.str());
+  CHECK(disagree == 0);
+  CHECK(compared >= 200);
+  CHECK(with_start > 20);
+  CHECK(compared - with_start > 20);
+}

@@ -7,61 +7,113 @@
 #include "poise/core/check.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/exact_simplex.hpp"
+#include "poise/stability/field_simplex.hpp"
 
 namespace poise::stability {
 
 namespace {
 
 using geom::cross;
+using geom::Root;
 using ET = FT::ET;
-using Vec3 = std::array<FT, 3>;
+template <class NT>
+using Vec3T = std::array<NT, 3>;
+using Vec3 = Vec3T<FT>;
 
-FT dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+template <class NT>
+NT dot3(const Vec3T<NT>& a, const Vec3T<NT>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// --- the number type: FT on rational scenes (the fast path, exact_simplex), geom::Root on scenes with
+// irrational contact points (Contact::p_root): the moment rows (C − G) × d lie in the scene's field ---
+
+// a force or witness vector: Vector2 over FT, a pair of field numbers over Root
+template <class NT>
+struct VecOf {
+  using type = Vector2;
+};
+template <>
+struct VecOf<Root> {
+  using type = geom::RootPoint;
+};
+template <class NT>
+using Vec = typename VecOf<NT>::type;
+
+Vector2 zero_vec(FT*) { return Vector2(0, 0); }
+geom::RootPoint zero_vec(Root*) { return geom::RootPoint{Root(0), Root(0)}; }
+Vector2 add_scaled(const Vector2& acc, const FT& x, const Vector2& d) { return acc + x * d; }
+geom::RootPoint add_scaled(const geom::RootPoint& acc, const Root& x, const Vector2& d) {
+  return geom::RootPoint{acc.x + x * d.x(), acc.y + x * d.y()};
+}
+
+// the contact point: p_WC on rational scenes; the exact point, on the scene's field, otherwise
+const Point2& contact_point(const Contact& c, const geom::FieldPtr&, FT*) { return c.p_WC; }
+geom::RootPoint contact_point(const Contact& c, const geom::FieldPtr& F, Root*) {
+  const geom::RootPoint p = c.point_root();
+  return geom::RootPoint{geom::in_field(p.x, F), geom::in_field(p.y, F)};
+}
+
+// a_C·d = row·(a_G, α) with row = (d, (C − G) × d)
+Vec3 row_at(const Vector2& d, const Point2& C, const Point2& G) { return {d.x(), d.y(), cross(C - G, d)}; }
+Vec3T<Root> row_at(const Vector2& d, const geom::RootPoint& C, const Point2& G) {
+  return {Root(d.x()), Root(d.y()), (C.x - G.x()) * d.y() - (C.y - G.y()) * d.x()};
+}
+
+template <class NT>
+Vec3T<NT> lift(const Vec3& r) {
+  return {NT(r[0]), NT(r[1]), NT(r[2])};
+}
 
 // --- the scene at the CG: rows in CG twist coordinates u = (a_Gx, a_Gy, α) ---
 
+template <class NT>
 struct Setup {
   const Scene& scene;
   Point2 G;
   FT m;
-  std::vector<Vec3> rn, rt;  // a_C·n = rn·ζ_G, a_C·t = rt·ζ_G
-  Vec3 w0{};                 // load wrench at G: (F_x, F_y, τ_G)
+  std::vector<Vec3T<NT>> rn, rt;  // a_C·n = rn·ζ_G, a_C·t = rt·ζ_G
+  Vec3T<NT> w0{};                 // load wrench at G: (F_x, F_y, τ_G)
   Setup(const Scene& s, const Point2& p) : scene(s), G(p), m(s.mass) {}
 };
 
-Vec3 row_at(const Vector2& d, const Point2& C, const Point2& G) { return {d.x(), d.y(), cross(C - G, d)}; }
-
-Setup make_setup(const Scene& scene, const Point2& G, const InertiaModel& inertia) {
+template <class NT>
+Setup<NT> make_setup(const Scene& scene, const Point2& G, const InertiaModel& inertia, const geom::FieldPtr& F) {
   POISE_CHECK_ARG(CGAL::is_positive(scene.mass), "dynamic criterion: the mass must be positive");
   POISE_CHECK_ARG(!inertia.I_G || CGAL::is_positive(*inertia.I_G),
                   "dynamic criterion: the rotational inertia about the CG must be positive");
-  Setup s(scene, G);
+  Setup<NT> s(scene, G);
+  NT* tag = nullptr;
   for (const Contact& c : scene.contacts) {
     POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
-    s.rn.push_back(row_at(c.n_W, c.p_WC, G));
-    s.rt.push_back(row_at(c.t_W(), c.p_WC, G));
+    const auto& C = contact_point(c, F, tag);
+    s.rn.push_back(row_at(c.n_W, C, G));
+    s.rt.push_back(row_at(c.t_W(), C, G));
   }
-  Vector2 F(0, -scene.weight());
+  Vector2 Fl(0, -scene.weight());
   FT tau(0);
   for (const AppliedForce& a : scene.applied) {
-    F = F + a.f_W;
+    Fl = Fl + a.f_W;
     if (!a.at_cg) {
       tau += cross(a.p_WP - G, a.f_W);
     }
   }
-  s.w0 = {F.x(), F.y(), tau};
+  s.w0 = {NT(Fl.x()), NT(Fl.y()), NT(tau)};
   return s;
 }
 
 // force directions a start allows at each contact (0, 1 or 2 generators)
+template <class NT>
 struct Generator {
   std::size_t contact;
-  Vector2 f_W;  // unit-multiplier force
-  Vec3 wrench;  // (f, (C − G) × f)
+  Vector2 f_W;      // unit-multiplier force (rational: normals and μ are)
+  Vec3T<NT> wrench;  // (f, (C − G) × f)
 };
 
-std::vector<Generator> generators(const Setup& s, const MotionStart& st) {
-  std::vector<Generator> out;
+template <class NT>
+std::vector<Generator<NT>> generators(const Setup<NT>& s, const MotionStart& st, const geom::FieldPtr& F) {
+  std::vector<Generator<NT>> out;
+  NT* tag = nullptr;
   for (std::size_t i = 0; i < st.contacts.size(); ++i) {
     const Contact& c = s.scene.contacts[i];
     std::vector<Vector2> dirs;
@@ -73,19 +125,21 @@ std::vector<Generator> generators(const Setup& s, const MotionStart& st) {
       case ContactStart::SlipsNegative: dirs.push_back(c.n_W + c.mu * c.t_W()); break;
     }
     for (const Vector2& d : dirs) {
-      out.push_back({i, d, row_at(d, c.p_WC, s.G)});
+      out.push_back({i, d, row_at(d, contact_point(c, F, tag), s.G)});
     }
   }
   return out;
 }
 
 // the status cone K of u: equalities p·u = 0 and strict inequalities p·u > 0
+template <class NT>
 struct StatusCone {
-  std::vector<Vec3> eq, pos;
+  std::vector<Vec3T<NT>> eq, pos;
 };
 
-StatusCone status_cone(const Setup& s, const MotionStart& st) {
-  StatusCone k;
+template <class NT>
+StatusCone<NT> status_cone(const Setup<NT>& s, const MotionStart& st) {
+  StatusCone<NT> k;
   for (std::size_t i = 0; i < st.contacts.size(); ++i) {
     switch (st.contacts[i]) {
       case ContactStart::Separates: k.pos.push_back(s.rn[i]); break;
@@ -100,7 +154,7 @@ StatusCone status_cone(const Setup& s, const MotionStart& st) {
         break;
       case ContactStart::SlipsNegative: {
         k.eq.push_back(s.rn[i]);
-        const Vec3& r = s.rt[i];
+        const Vec3T<NT>& r = s.rt[i];
         k.pos.push_back({-r[0], -r[1], -r[2]});
         break;
       }
@@ -120,24 +174,56 @@ std::vector<ET> ets(const std::vector<FT>& v) {
   return out;
 }
 
+// one LP row in the solver's form: the fraction-free rational simplex on FT, the field simplex on Root
+SimplexRow lp_row(const std::vector<FT>& a, SimplexRow::Rel r, const FT& b) { return {ets(a), r, CGAL::exact(b)}; }
+FieldRow<Root> lp_row(const std::vector<Root>& a, SimplexRow::Rel r, const Root& b) { return {a, r, b}; }
+template <class NT>
+using LpRow = decltype(lp_row(std::vector<NT>(), SimplexRow::Rel::Eq, NT()));
+
+// maximise c·x: (status optimal, value > 0, x) in NT
+struct LpResult {
+  bool optimal = false, positive = false;
+};
+LpResult lp_max(std::size_t n, const std::vector<SimplexRow>& rows, const std::vector<FT>& c, std::vector<FT>* x) {
+  const SimplexSolution sol = simplex_maximize(n, rows, ets(c));
+  LpResult r{sol.status == SimplexSolution::Status::Optimal, sol.status == SimplexSolution::Status::Optimal && sol.value > 0};
+  if (x && r.optimal) {
+    x->clear();
+    for (const ET& v : sol.x) x->push_back(FT(v));
+  }
+  return r;
+}
+LpResult lp_max(std::size_t n, const std::vector<FieldRow<Root>>& rows, const std::vector<Root>& c,
+                std::vector<Root>* x) {
+  FieldSolution<Root> sol = field_simplex_maximize(n, rows, c);
+  LpResult r{sol.status == SimplexSolution::Status::Optimal,
+             sol.status == SimplexSolution::Status::Optimal && CGAL::is_positive(sol.value)};
+  if (x && r.optimal) {
+    *x = std::move(sol.x);
+  }
+  return r;
+}
+
 // One LP: variables α (one per generator), [ω_aux], t. u = (w0_F + Σ α F_k, Ω) with Ω = κ τ_G(α) (known),
 // ±ω_aux (unknown, τ_G ≷ 0 strictly, ω_aux > 0), or 0 (unknown, τ_G = 0). Maximise t ≤ 1 over p·u ≥ t on
 // the strict rows. Realizable iff max t > 0. Every coefficient is a polynomial in the CG of degree ≤ 2 (the
 // rows p and the moments τ_G are affine in G; the known case multiplies them), which the box certificates use.
+template <class NT>
 struct CaseLp {
   std::size_t na = 0, nv = 0, it = 0;
-  std::array<std::vector<FT>, 3> U;  // u_k = u0_k + Σ U[k][j] x_j
-  Vec3 u0{};
-  std::vector<FT> tau;  // τ_G(α) − τ0
-  FT tau0;
-  std::vector<std::vector<FT>> A;  // rows A x (rel) b; the last one is t ≤ 1
+  std::array<std::vector<NT>, 3> U;  // u_k = u0_k + Σ U[k][j] x_j
+  Vec3T<NT> u0{};
+  std::vector<NT> tau;  // τ_G(α) − τ0
+  NT tau0;
+  std::vector<std::vector<NT>> A;  // rows A x (rel) b; the last one is t ≤ 1
   std::vector<SimplexRow::Rel> rel;
-  std::vector<FT> b;
+  std::vector<NT> b;
 };
 
-CaseLp build_case(const Setup& s, const std::vector<Generator>& gens, const StatusCone& K, OmegaCase oc,
-                  const std::optional<FT>& kappa) {
-  CaseLp L;
+template <class NT>
+CaseLp<NT> build_case(const Setup<NT>& s, const std::vector<Generator<NT>>& gens, const StatusCone<NT>& K,
+                      OmegaCase oc, const std::optional<FT>& kappa) {
+  CaseLp<NT> L;
   const std::size_t na = gens.size();
   const bool aux = oc == OmegaCase::Positive || oc == OmegaCase::Negative;
   const std::size_t iw = na, it = na + (aux ? 1 : 0), nv = it + 1;
@@ -145,19 +231,19 @@ CaseLp build_case(const Setup& s, const std::vector<Generator>& gens, const Stat
   L.nv = nv;
   L.it = it;
   auto& U = L.U;
-  Vec3& u0 = L.u0;
-  u0 = {s.w0[0], s.w0[1], FT(0)};
+  Vec3T<NT>& u0 = L.u0;
+  u0 = {s.w0[0], s.w0[1], NT(0)};
   for (auto& r : U) {
-    r.assign(nv, FT(0));
+    r.assign(nv, NT(0));
   }
-  std::vector<FT>& tau = L.tau;
-  tau.assign(nv, FT(0));
+  std::vector<NT>& tau = L.tau;
+  tau.assign(nv, NT(0));
   for (std::size_t j = 0; j < na; ++j) {
     U[0][j] = gens[j].wrench[0];
     U[1][j] = gens[j].wrench[1];
     tau[j] = gens[j].wrench[2];
   }
-  const FT tau0 = s.w0[2];
+  const NT tau0 = s.w0[2];
   L.tau0 = tau0;
   switch (oc) {
     case OmegaCase::Known:
@@ -166,112 +252,130 @@ CaseLp build_case(const Setup& s, const std::vector<Generator>& gens, const Stat
       }
       u0[2] = *kappa * tau0;
       break;
-    case OmegaCase::Positive: U[2][iw] = FT(1); break;
-    case OmegaCase::Negative: U[2][iw] = FT(-1); break;
+    case OmegaCase::Positive: U[2][iw] = NT(1); break;
+    case OmegaCase::Negative: U[2][iw] = NT(-1); break;
     case OmegaCase::Zero: break;
   }
   using Rel = SimplexRow::Rel;
-  auto add_row = [&](const std::vector<FT>& a, Rel r, const FT& rhs) {
+  auto add_row = [&](const std::vector<NT>& a, Rel r, const NT& rhs) {
     L.A.push_back(a);
     L.rel.push_back(r);
     L.b.push_back(rhs);
   };
-  auto functional = [&](const Vec3& p) {  // coefficients and constant of p·u
-    std::vector<FT> a(nv, FT(0));
+  auto functional = [&](const Vec3T<NT>& p) {  // coefficients and constant of p·u
+    std::vector<NT> a(nv, NT(0));
     for (std::size_t j = 0; j < nv; ++j) {
       a[j] = p[0] * U[0][j] + p[1] * U[1][j] + p[2] * U[2][j];
     }
     return std::make_pair(a, dot3(p, u0));
   };
-  for (const Vec3& p : K.eq) {
+  for (const Vec3T<NT>& p : K.eq) {
     auto [a, c] = functional(p);
     add_row(a, Rel::Eq, -c);
   }
-  for (const Vec3& p : K.pos) {
+  for (const Vec3T<NT>& p : K.pos) {
     auto [a, c] = functional(p);
-    a[it] -= FT(1);
+    a[it] -= NT(1);
     add_row(a, Rel::Ge, -c);
   }
   if (aux) {
     // ω_aux ≥ t and ±τ_G ≥ t
-    std::vector<FT> a(nv, FT(0));
-    a[iw] = FT(1);
-    a[it] = FT(-1);
-    add_row(a, Rel::Ge, FT(0));
-    std::vector<FT> bb = tau;
-    FT sg = oc == OmegaCase::Positive ? FT(1) : FT(-1);
-    for (FT& v : bb) {
+    std::vector<NT> a(nv, NT(0));
+    a[iw] = NT(1);
+    a[it] = NT(-1);
+    add_row(a, Rel::Ge, NT(0));
+    std::vector<NT> bb = tau;
+    NT sg = oc == OmegaCase::Positive ? NT(1) : NT(-1);
+    for (NT& v : bb) {
       v *= sg;
     }
-    bb[it] = FT(-1);
+    bb[it] = NT(-1);
     add_row(bb, Rel::Ge, -sg * tau0);
   } else if (oc == OmegaCase::Zero) {
     add_row(tau, Rel::Eq, -tau0);
   }
-  std::vector<FT> tmax(nv, FT(0));
-  tmax[it] = FT(1);
-  add_row(tmax, Rel::Le, FT(1));
+  std::vector<NT> tmax(nv, NT(0));
+  tmax[it] = NT(1);
+  add_row(tmax, Rel::Le, NT(1));
   return L;
 }
 
-std::optional<DynamicStart> solve_case(const Setup& s, const MotionStart& st, const std::vector<Generator>& gens,
-                                       const StatusCone& K, OmegaCase oc, const std::optional<FT>& kappa) {
-  const CaseLp L = build_case(s, gens, K, oc, kappa);
+// the witness fields of a DynamicStart: the rational ones, or their exact mirrors on an algebraic scene
+void put_witness(DynamicStart& d, const Vec3& zeta, const std::vector<Vector2>& f, const FT& I) {
+  d.zeta_G = zeta;
+  d.f_W = f;
+  d.I_G = I;
+}
+void put_witness(DynamicStart& d, const Vec3T<Root>& zeta, const std::vector<geom::RootPoint>& f, const Root& I) {
+  d.zeta_G_root = zeta;
+  d.f_W_root = f;
+  d.I_G_root = I;
+  d.f_W.assign(f.size(), Vector2(0, 0));
+}
+
+template <class NT>
+std::optional<DynamicStart> solve_case(const Setup<NT>& s, const MotionStart& st,
+                                       const std::vector<Generator<NT>>& gens, const StatusCone<NT>& K, OmegaCase oc,
+                                       const std::optional<FT>& kappa) {
+  const CaseLp<NT> L = build_case(s, gens, K, oc, kappa);
   const std::size_t na = L.na, nv = L.nv, it = L.it;
   const auto& U = L.U;
   const auto& tau = L.tau;
-  std::vector<SimplexRow> rows;
+  std::vector<LpRow<NT>> rows;
   for (std::size_t r = 0; r < L.A.size(); ++r) {
-    rows.push_back({ets(L.A[r]), L.rel[r], CGAL::exact(L.b[r])});
+    rows.push_back(lp_row(L.A[r], L.rel[r], L.b[r]));
   }
-  std::vector<ET> c(nv, ET(0));
-  c[it] = ET(1);
-  const SimplexSolution sol = simplex_maximize(nv, rows, c);
-  if (sol.status != SimplexSolution::Status::Optimal || !(sol.value > 0)) {
+  std::vector<NT> c(nv, NT(0));
+  c[it] = NT(1);
+  std::vector<NT> x;
+  if (!lp_max(nv, rows, c, &x).positive) {
     return std::nullopt;
   }
   // the witness: u = m ζ_G for κ = m / I_G
   DynamicStart d;
   d.start = st;
-  d.f_W.assign(s.scene.contacts.size(), Vector2(0, 0));
-  Vec3 u = L.u0;
-  FT tauG = L.tau0;
+  NT* tag = nullptr;
+  std::vector<Vec<NT>> f(s.scene.contacts.size(), zero_vec(tag));
+  Vec3T<NT> u = L.u0;
+  NT tauG = L.tau0;
   for (std::size_t j = 0; j < nv; ++j) {
-    FT x(sol.x[j]);
     for (std::size_t k = 0; k < 3; ++k) {
-      u[k] += U[k][j] * x;
+      u[k] += U[k][j] * x[j];
     }
-    tauG += tau[j] * x;
+    tauG += tau[j] * x[j];
     if (j < na) {
-      d.f_W[gens[j].contact] = d.f_W[gens[j].contact] + x * gens[j].f_W;
+      f[gens[j].contact] = add_scaled(f[gens[j].contact], x[j], gens[j].f_W);
     }
   }
-  d.zeta_G = {u[0] / s.m, u[1] / s.m, u[2] / s.m};
+  Vec3T<NT> zeta{u[0] / s.m, u[1] / s.m, u[2] / s.m};
+  NT I_G;
   if (oc == OmegaCase::Known) {
-    d.I_G = s.m / *kappa;
+    I_G = NT(s.m / *kappa);
   } else if (oc == OmegaCase::Zero) {
-    d.I_G = s.m;  // any inertia: α = 0; one metre of radius of gyration for the record
-    d.zeta_G[2] = FT(0);
+    I_G = NT(s.m);  // any inertia: α = 0; one metre of radius of gyration for the record
+    zeta[2] = NT(0);
   } else {
     // κ τ_G = u_ω  ⇒  I_G = m τ_G / u_ω
-    d.I_G = s.m * tauG / u[2];
+    I_G = s.m * tauG / u[2];
   }
+  put_witness(d, zeta, f, I_G);
   return d;
 }
 
 // the cases of a pattern's LP in a fixed order (the same shapes at every CG): with no strict row, one per
 // signed coordinate of u (u ≠ 0); per cone, the given inertia or the three cases of an unknown one
-template <class Fn>
-bool for_each_case(const Setup& s, const MotionStart& st, const InertiaModel& inertia, Fn&& fn) {
-  std::vector<Generator> gens = generators(s, st);
-  StatusCone K = status_cone(s, st);
-  std::vector<StatusCone> cones;
+template <class NT, class Fn>
+bool for_each_case(const Setup<NT>& s, const MotionStart& st, const InertiaModel& inertia, const geom::FieldPtr& F,
+                   Fn&& fn) {
+  std::vector<Generator<NT>> gens = generators(s, st, F);
+  StatusCone<NT> K = status_cone(s, st);
+  std::vector<StatusCone<NT>> cones;
   if (K.pos.empty()) {
     for (std::size_t k = 0; k < 3; ++k) {
       for (int sg : {1, -1}) {
-        StatusCone c = K;
-        Vec3 p{FT(0), FT(0), FT(0)};
-        p[k] = FT(sg);
+        StatusCone<NT> c = K;
+        Vec3T<NT> p{NT(0), NT(0), NT(0)};
+        p[k] = NT(sg);
         c.pos.push_back(p);
         cones.push_back(c);
       }
@@ -279,7 +383,7 @@ bool for_each_case(const Setup& s, const MotionStart& st, const InertiaModel& in
   } else {
     cones.push_back(K);
   }
-  for (const StatusCone& c : cones) {
+  for (const StatusCone<NT>& c : cones) {
     if (inertia.known()) {
       if (fn(gens, c, OmegaCase::Known, std::optional<FT>(s.m / *inertia.I_G))) {
         return true;
@@ -295,15 +399,21 @@ bool for_each_case(const Setup& s, const MotionStart& st, const InertiaModel& in
   return false;
 }
 
-std::optional<DynamicStart> solve_pattern(const Setup& s, const MotionStart& st, const InertiaModel& inertia) {
+template <class NT>
+std::optional<DynamicStart> solve_pattern(const Setup<NT>& s, const MotionStart& st, const InertiaModel& inertia,
+                                          const geom::FieldPtr& F) {
   std::optional<DynamicStart> d;
-  for_each_case(s, st, inertia,
-                [&](const std::vector<Generator>& gens, const StatusCone& c, OmegaCase oc, const std::optional<FT>& k) {
+  for_each_case(s, st, inertia, F,
+                [&](const std::vector<Generator<NT>>& gens, const StatusCone<NT>& c, OmegaCase oc,
+                    const std::optional<FT>& k) {
                   d = solve_case(s, st, gens, c, oc, k);
                   return d.has_value();
                 });
   return d;
 }
+
+// the field of a scene with irrational contact points (null on rational scenes: the FT path)
+geom::FieldPtr point_field(const Scene& scene) { return scene.has_root_points() ? scene_field(scene) : nullptr; }
 
 std::string start_name(const Scene& scene, const MotionStart& st) {
   std::vector<std::string> kept, lifted;
@@ -346,36 +456,11 @@ void check_start(const Scene& scene, const MotionStart& st) {
   }
 }
 
-}  // namespace
 
-
-std::string to_string(ContactStart s) {
-  switch (s) {
-    case ContactStart::Separates: return "separates";
-    case ContactStart::Slides: return "slides";
-    case ContactStart::Sticks: return "sticks";
-    case ContactStart::SlipsPositive: return "slips +t";
-    case ContactStart::SlipsNegative: return "slips -t";
-  }
-  return "?";
-}
-
-
-std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
-                                          const MotionStart& start) {
-  check_start(scene, start);
-  const Setup s = make_setup(scene, p_WG, inertia);
-  std::optional<DynamicStart> d = solve_pattern(s, start, inertia);
-  if (d) {
-    d->name = start_name(scene, start);
-  }
-  return d;
-}
-
-
-std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
-                                              const Twist& xi) {
-  const Setup s = make_setup(scene, p_WG, inertia);
+template <class NT>
+std::optional<DynamicStart> realize_direction_t(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                                const Twist& xi, const geom::FieldPtr& F) {
+  const Setup<NT> s = make_setup<NT>(scene, p_WG, inertia, F);
   // ξ at the CG: v_G = v_O + ω k×G
   Vector2 Gv = p_WG - CGAL::ORIGIN;
   Vec3 u{xi.v_W.x() - xi.omega * Gv.y(), xi.v_W.y() + xi.omega * Gv.x(), xi.omega};
@@ -383,7 +468,7 @@ std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& 
                   "realize_direction: the twist direction must be nonzero");
   MotionStart st;
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
-    CGAL::Sign sn = CGAL::sign(dot3(s.rn[i], u));
+    CGAL::Sign sn = CGAL::sign(dot3(s.rn[i], lift<NT>(u)));
     if (sn == CGAL::NEGATIVE) {
       return std::nullopt;  // penetrates
     }
@@ -392,14 +477,14 @@ std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& 
     } else if (scene.contacts[i].is_frictionless()) {
       st.contacts.push_back(ContactStart::Slides);
     } else {
-      CGAL::Sign stt = CGAL::sign(dot3(s.rt[i], u));
+      CGAL::Sign stt = CGAL::sign(dot3(s.rt[i], lift<NT>(u)));
       st.contacts.push_back(stt == CGAL::ZERO       ? ContactStart::Sticks
                             : stt == CGAL::POSITIVE ? ContactStart::SlipsPositive
                                                     : ContactStart::SlipsNegative);
     }
   }
   // ζ ∥ u: the two functionals of u^⊥ (the nullspace of the row u) vanish on ζ
-  std::vector<Vec3> eq;
+  std::vector<Vec3T<NT>> eq;
   {
     std::vector<std::vector<FT>> M{{u[0], u[1], u[2]}};
     std::vector<std::size_t> piv = detail::rref(M, 3);
@@ -410,14 +495,14 @@ std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& 
       Vec3 x{FT(0), FT(0), FT(0)};
       x[f] = FT(1);
       x[piv[0]] = -M[0][f];
-      eq.push_back(x);
+      eq.push_back(lift<NT>(x));
     }
   }
   // the direction itself: u·ζ > 0 (with ζ ∥ u this fixes the sense)
-  std::vector<Generator> gens = generators(s, st);
-  StatusCone K = status_cone(s, st);
+  std::vector<Generator<NT>> gens = generators(s, st, F);
+  StatusCone<NT> K = status_cone(s, st);
   K.eq.insert(K.eq.end(), eq.begin(), eq.end());
-  K.pos.push_back(u);
+  K.pos.push_back(lift<NT>(u));
   std::optional<DynamicStart> d;
   if (inertia.known()) {
     d = solve_case(s, st, gens, K, OmegaCase::Known, s.m / *inertia.I_G);
@@ -435,19 +520,20 @@ std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& 
 }
 
 
-std::vector<MotionStart> candidate_starts(const Scene& scene) {
+template <class NT>
+std::vector<MotionStart> candidate_starts_t(const Scene& scene, const geom::FieldPtr& F) {
   const std::size_t n = scene.contacts.size();
-  POISE_CHECK_ARG(n <= max_dynamic_contacts,
-                  "dynamic criterion: at most " + std::to_string(max_dynamic_contacts) + " contacts, got " +
-                      std::to_string(n));
+  using Vec3 = Vec3T<NT>;
+  NT* tag = nullptr;
   // rows in the origin's twist-rate coordinates z = (a_Ox, a_Oy, α): a_C·n = N·z, a_C·t = T·z
   std::vector<Vec3> N, T;
   std::vector<Vec3> planes;
   for (const Contact& c : scene.contacts) {
     POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
     const Point2 O(0, 0);
-    N.push_back(row_at(c.n_W, c.p_WC, O));
-    T.push_back(row_at(c.t_W(), c.p_WC, O));
+    const auto& C = contact_point(c, F, tag);
+    N.push_back(row_at(c.n_W, C, O));
+    T.push_back(row_at(c.t_W(), C, O));
     planes.push_back(N.back());
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -492,19 +578,20 @@ std::vector<MotionStart> candidate_starts(const Scene& scene) {
   // (poles moving along the normal line of i), and the non-penetration of the others cuts it to a 2-D cone
   for (std::size_t i = 0; i < n; ++i) {
     // basis (e1, e2) of the plane: the free coordinates of N_i's echelon form
-    std::vector<std::vector<FT>> M{{N[i][0], N[i][1], N[i][2]}};
-    const std::size_t piv = detail::rref(M, 3).front();
+    // (the first nonzero coordinate of N_i, a normal's: rational and nonzero)
+    const std::size_t piv = CGAL::is_zero(N[i][0]) ? 1 : 0;
+    const NT inv = NT(1) / N[i][piv];
     std::array<Vec3, 2> e;
     for (std::size_t k = 0, f = 0; f < 3; ++f) {
       if (f == piv) {
         continue;
       }
-      e[k] = {FT(0), FT(0), FT(0)};
-      e[k][f] = FT(1);
-      e[k][piv] = -M[0][f];
+      e[k] = {NT(0), NT(0), NT(0)};
+      e[k][f] = NT(1);
+      e[k][piv] = -(N[i][f] * inv);
       ++k;
     }
-    using V2 = std::array<FT, 2>;
+    using V2 = std::array<NT, 2>;
     auto restrict = [&](const Vec3& r) { return V2{dot3(r, e[0]), dot3(r, e[1])}; };
     auto cross2 = [](const V2& a, const V2& b) { return a[0] * b[1] - a[1] * b[0]; };
     auto dot2 = [](const V2& a, const V2& b) { return a[0] * b[0] + a[1] * b[1]; };
@@ -546,7 +633,7 @@ std::vector<MotionStart> candidate_starts(const Scene& scene) {
           break;
         }
         case Cone::Wedge: {
-          const FT a1 = dot2(a, r1), a2 = dot2(a, r2);
+          const NT a1 = dot2(a, r1), a2 = dot2(a, r2);
           if (CGAL::is_negative(a1) && CGAL::is_negative(a2)) {
             kind = Cone::Zero;
           } else if (CGAL::is_negative(a1) || CGAL::is_negative(a2)) {
@@ -615,7 +702,7 @@ std::vector<MotionStart> candidate_starts(const Scene& scene) {
     };
     std::vector<V2> reps = cuts;
     if (cuts.empty()) {
-      reps.push_back(kind == Cone::Ray || kind == Cone::Line ? r1 : kind == Cone::Half ? h : V2{FT(1), FT(0)});
+      reps.push_back(kind == Cone::Ray || kind == Cone::Line ? r1 : kind == Cone::Half ? h : V2{NT(1), NT(0)});
     }
     for (std::size_t k = 0; k < cuts.size(); ++k) {
       // the open arc from cuts[k] counter-clockwise to the next one
@@ -657,26 +744,6 @@ std::vector<MotionStart> candidate_starts(const Scene& scene) {
 }
 
 
-std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
-                                            bool first_only) {
-  const std::vector<MotionStart> candidates = candidate_starts(scene);
-  const Setup s = make_setup(scene, p_WG, inertia);
-  std::vector<DynamicStart> out;
-  for (const MotionStart& st : candidates) {
-    if (std::optional<DynamicStart> d = solve_pattern(s, st, inertia)) {
-      d->name = start_name(scene, st);
-      out.push_back(*d);
-      if (first_only) {
-        break;
-      }
-    }
-  }
-  return out;
-}
-
-
-namespace {
-
 // Bernstein coefficients of bidegree (3, 3) on the box from the values on the 4×4 grid of parameters i/3:
 // every LP coefficient is a polynomial of degree ≤ 2 in the CG and a bilinear witness raises it to (3, 3), so
 // the grid determines it and the coefficients bound it on the box (convex hull property).
@@ -704,14 +771,16 @@ const std::array<std::array<FT, 4>, 4>& grid_to_bernstein() {
   return Binv;
 }
 
-using Grid = std::array<std::array<FT, 4>, 4>;  // values at (x_i, y_j)
+template <class NT>
+using Grid = std::array<std::array<NT, 4>, 4>;  // values at (x_i, y_j)
 
-std::array<FT, 16> bernstein(const Grid& v) {
+template <class NT>
+std::array<NT, 16> bernstein(const Grid<NT>& v) {
   const auto& B = grid_to_bernstein();
-  std::array<FT, 16> out;
+  std::array<NT, 16> out;
   for (int k = 0; k < 4; ++k) {
     for (int l = 0; l < 4; ++l) {
-      FT acc(0);
+      NT acc(0);
       for (int i = 0; i < 4; ++i) {
         if (CGAL::is_zero(B[k][i])) continue;
         for (int j = 0; j < 4; ++j) {
@@ -725,16 +794,21 @@ std::array<FT, 16> bernstein(const Grid& v) {
 }
 
 // the case LPs of one pattern at the 16 grid CGs of the box (same order and shapes at every CG)
-std::vector<std::array<std::array<CaseLp, 4>, 4>> grid_cases(const Scene& scene, const CgRect& box,
-                                                             const InertiaModel& inertia, const MotionStart& st) {
-  std::vector<std::array<std::array<CaseLp, 4>, 4>> out;
+template <class NT>
+using GridCases = std::array<std::array<CaseLp<NT>, 4>, 4>;
+
+template <class NT>
+std::vector<GridCases<NT>> grid_cases(const Scene& scene, const CgRect& box, const InertiaModel& inertia,
+                                      const MotionStart& st, const geom::FieldPtr& F) {
+  std::vector<GridCases<NT>> out;
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
       const Point2 G(box.x_lo + (box.x_hi - box.x_lo) * FT(i) / FT(3), box.y_lo + (box.y_hi - box.y_lo) * FT(j) / FT(3));
-      const Setup s = make_setup(scene, G, inertia);
+      const Setup<NT> s = make_setup<NT>(scene, G, inertia, F);
       std::size_t k = 0;
-      for_each_case(s, st, inertia,
-                    [&](const std::vector<Generator>& gens, const StatusCone& c, OmegaCase oc, const std::optional<FT>& kp) {
+      for_each_case(s, st, inertia, F,
+                    [&](const std::vector<Generator<NT>>& gens, const StatusCone<NT>& c, OmegaCase oc,
+                        const std::optional<FT>& kp) {
                       if (k == out.size()) out.emplace_back();
                       out[k++][i][j] = build_case(s, gens, c, oc, kp);
                       return false;
@@ -747,8 +821,9 @@ std::vector<std::array<std::array<CaseLp, 4>, 4>> grid_cases(const Scene& scene,
 // Dual certificate on the box: multipliers π (π ≥ 0 on ≤ rows, ≤ 0 on ≥ rows, free on = rows), the same for
 // every CG, with Σ_r π_r A_rj(G) ≥ c_j and Σ_r π_r b_r(G) ≤ 0 for all G in the box (Bernstein coefficients):
 // weak duality then bounds max t ≤ 0 at every CG, so the case is not realizable anywhere in the box.
-bool dual_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
-  const CaseLp& L0 = g[0][0];
+template <class NT>
+bool dual_certificate(const GridCases<NT>& g) {
+  const CaseLp<NT>& L0 = g[0][0];
   const std::size_t R = L0.A.size(), nv = L0.nv;
   // dual variables: per row one (sign-fixed) or two (free)
   std::vector<std::pair<std::size_t, int>> vars;  // (row, sign of π in this variable)
@@ -762,11 +837,11 @@ bool dual_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
         break;
     }
   }
-  std::vector<SimplexRow> rows;
+  std::vector<LpRow<NT>> rows;
   auto coeffs = [&](auto value_of) {  // Bernstein coefficients of one LP entry per dual variable
-    std::vector<std::array<FT, 16>> per_row(R);
+    std::vector<std::array<NT, 16>> per_row(R);
     for (std::size_t r = 0; r < R; ++r) {
-      Grid v;
+      Grid<NT> v;
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) v[i][j] = value_of(g[i][j], r);
       per_row[r] = bernstein(v);
@@ -774,33 +849,29 @@ bool dual_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
     return per_row;
   };
   for (std::size_t j = 0; j < nv; ++j) {
-    const auto per_row = coeffs([&](const CaseLp& L, std::size_t r) { return L.A[r][j]; });
+    const auto per_row = coeffs([&](const CaseLp<NT>& L, std::size_t r) { return L.A[r][j]; });
     for (int b = 0; b < 16; ++b) {
-      SimplexRow row;
-      for (const auto& [r, sg] : vars) row.a.push_back(CGAL::exact(FT(sg) * per_row[r][b]));
-      row.rel = SimplexRow::Rel::Ge;
-      row.b = j == L0.it ? ET(1) : ET(0);
-      rows.push_back(std::move(row));
+      std::vector<NT> a;
+      for (const auto& [r, sg] : vars) a.push_back(sg > 0 ? per_row[r][b] : -per_row[r][b]);
+      rows.push_back(lp_row(a, SimplexRow::Rel::Ge, j == L0.it ? NT(1) : NT(0)));
     }
   }
-  const auto per_row = coeffs([&](const CaseLp& L, std::size_t r) { return L.b[r]; });
+  const auto per_row = coeffs([&](const CaseLp<NT>& L, std::size_t r) { return L.b[r]; });
   for (int b = 0; b < 16; ++b) {
-    SimplexRow row;
-    for (const auto& [r, sg] : vars) row.a.push_back(CGAL::exact(FT(sg) * per_row[r][b]));
-    row.rel = SimplexRow::Rel::Le;
-    row.b = ET(0);
-    rows.push_back(std::move(row));
+    std::vector<NT> a;
+    for (const auto& [r, sg] : vars) a.push_back(sg > 0 ? per_row[r][b] : -per_row[r][b]);
+    rows.push_back(lp_row(a, SimplexRow::Rel::Le, NT(0)));
   }
-  const SimplexSolution sol = simplex_maximize(vars.size(), rows, std::vector<ET>(vars.size(), ET(0)));
-  return sol.status == SimplexSolution::Status::Optimal;
+  return lp_max(vars.size(), rows, std::vector<NT>(vars.size(), NT(0)), nullptr).optimal;
 }
 
 // Primal certificate on the box: a witness bilinear in the CG (its values at the 4 corners ≥ 0) of the
 // homogenised LP, A(G) x(G) (rel) b(G) σ(G), with σ ≥ τ and t ≥ τ at the corners, the = rows zero on the
 // whole 4×4 grid (hence identically) and the ≥ rows' Bernstein coefficients ≥ 0; τ > 0 makes x/σ a strict
 // solution at every CG of the box.
-bool primal_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
-  const CaseLp& L0 = g[0][0];
+template <class NT>
+bool primal_certificate(const GridCases<NT>& g) {
+  const CaseLp<NT>& L0 = g[0][0];
   const std::size_t R = L0.A.size() - 1, nv = L0.nv;  // the last row (t ≤ 1) is left out
   const std::size_t nx = 4 * (nv + 1), itau = nx, nvar = nx + 1;
   auto var = [&](std::size_t j, int corner) { return 4 * j + static_cast<std::size_t>(corner); };  // j = nv: σ
@@ -808,15 +879,15 @@ bool primal_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
     const FT u = FT(i) / FT(3), v = FT(j) / FT(3);
     return std::array<FT, 4>{(FT(1) - u) * (FT(1) - v), u * (FT(1) - v), (FT(1) - u) * v, u * v};
   };
-  std::vector<SimplexRow> rows;
+  std::vector<LpRow<NT>> rows;
   for (std::size_t r = 0; r < R; ++r) {
     // the grid values of row r as linear forms in the corner coefficients
-    std::array<std::array<std::vector<FT>, 4>, 4> val;
+    std::array<std::array<std::vector<NT>, 4>, 4> val;
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) {
-        std::vector<FT> a(nvar, FT(0));
+        std::vector<NT> a(nvar, NT(0));
         const auto w = weights(i, j);
-        const CaseLp& L = g[i][j];
+        const CaseLp<NT>& L = g[i][j];
         for (std::size_t c = 0; c < nv; ++c) {
           if (CGAL::is_zero(L.A[r][c])) continue;
           for (int k = 0; k < 4; ++k) a[var(c, k)] += L.A[r][c] * w[k];
@@ -828,7 +899,7 @@ bool primal_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
     if (L0.rel[r] == SimplexRow::Rel::Eq) {
       for (int i = 0; i < 4; ++i) {
         for (int j = 0; j < 4; ++j) {
-          rows.push_back({ets(val[i][j]), SimplexRow::Rel::Eq, ET(0)});
+          rows.push_back(lp_row(val[i][j], SimplexRow::Rel::Eq, NT(0)));
         }
       }
       continue;
@@ -837,42 +908,56 @@ bool primal_certificate(const std::array<std::array<CaseLp, 4>, 4>& g) {
     const auto& B = grid_to_bernstein();
     for (int k = 0; k < 4; ++k) {
       for (int l = 0; l < 4; ++l) {
-        std::vector<FT> a(nvar, FT(0));
+        std::vector<NT> a(nvar, NT(0));
         for (int i = 0; i < 4; ++i)
           for (int j = 0; j < 4; ++j) {
             const FT w = B[k][i] * B[l][j];
             if (CGAL::is_zero(w)) continue;
             for (std::size_t c = 0; c < nvar; ++c) a[c] += sg * w * val[i][j][c];
           }
-        rows.push_back({ets(a), SimplexRow::Rel::Ge, ET(0)});
+        rows.push_back(lp_row(a, SimplexRow::Rel::Ge, NT(0)));
       }
     }
   }
   for (std::size_t j : {L0.it, nv}) {  // t and σ at least τ at the corners
     for (int k = 0; k < 4; ++k) {
-      std::vector<FT> a(nvar, FT(0));
-      a[var(j, k)] = FT(1);
-      a[itau] = FT(-1);
-      rows.push_back({ets(a), SimplexRow::Rel::Ge, ET(0)});
+      std::vector<NT> a(nvar, NT(0));
+      a[var(j, k)] = NT(1);
+      a[itau] = NT(-1);
+      rows.push_back(lp_row(a, SimplexRow::Rel::Ge, NT(0)));
     }
   }
-  std::vector<FT> a(nvar, FT(0));
-  a[itau] = FT(1);
-  rows.push_back({ets(a), SimplexRow::Rel::Le, ET(1)});
-  std::vector<ET> c(nvar, ET(0));
-  c[itau] = ET(1);
-  const SimplexSolution sol = simplex_maximize(nvar, rows, c);
-  return sol.status == SimplexSolution::Status::Optimal && sol.value > 0;
+  std::vector<NT> a(nvar, NT(0));
+  a[itau] = NT(1);
+  rows.push_back(lp_row(a, SimplexRow::Rel::Le, NT(1)));
+  std::vector<NT> c(nvar, NT(0));
+  c[itau] = NT(1);
+  return lp_max(nvar, rows, c, nullptr).positive;
 }
 
-}  // namespace
 
+template <class NT>
+std::vector<DynamicStart> realizable_starts_t(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                              bool first_only, const geom::FieldPtr& F) {
+  const std::vector<MotionStart> candidates = candidate_starts_t<NT>(scene, F);
+  const Setup<NT> s = make_setup<NT>(scene, p_WG, inertia, F);
+  std::vector<DynamicStart> out;
+  for (const MotionStart& st : candidates) {
+    if (std::optional<DynamicStart> d = solve_pattern(s, st, inertia, F)) {
+      d->name = start_name(scene, st);
+      out.push_back(*d);
+      if (first_only) {
+        break;
+      }
+    }
+  }
+  return out;
+}
 
-BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel& inertia, const MotionStart& start,
-                       bool try_realizable) {
-  check_start(scene, start);
-  POISE_CHECK_ARG(box.x_lo <= box.x_hi && box.y_lo <= box.y_hi, "start_on_box: the box needs lo <= hi");
-  const auto g = grid_cases(scene, box, inertia, start);
+template <class NT>
+BoxStarts start_on_box_t(const Scene& scene, const CgRect& box, const InertiaModel& inertia, const MotionStart& start,
+                         bool try_realizable, const geom::FieldPtr& F) {
+  const auto g = grid_cases<NT>(scene, box, inertia, start, F);
   if (try_realizable) {
     for (const auto& c : g) {
       if (primal_certificate(c)) {
@@ -888,5 +973,75 @@ BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel
   }
   return BoxStarts::Nowhere;
 }
+
+}  // namespace
+
+std::string to_string(ContactStart s) {
+  switch (s) {
+    case ContactStart::Separates: return "separates";
+    case ContactStart::Slides: return "slides";
+    case ContactStart::Sticks: return "sticks";
+    case ContactStart::SlipsPositive: return "slips +t";
+    case ContactStart::SlipsNegative: return "slips -t";
+  }
+  return "?";
+}
+
+
+std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                          const MotionStart& start) {
+  check_start(scene, start);
+  std::optional<DynamicStart> d;
+  if (scene.has_root_points()) {
+    const geom::FieldPtr F = point_field(scene);
+    d = solve_pattern(make_setup<Root>(scene, p_WG, inertia, F), start, inertia, F);
+  } else {
+    d = solve_pattern(make_setup<FT>(scene, p_WG, inertia, nullptr), start, inertia, nullptr);
+  }
+  if (d) {
+    d->name = start_name(scene, start);
+  }
+  return d;
+}
+
+
+std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                              const Twist& xi) {
+  return scene.has_root_points() ? realize_direction_t<Root>(scene, p_WG, inertia, xi, point_field(scene))
+                                 : realize_direction_t<FT>(scene, p_WG, inertia, xi, nullptr);
+}
+
+
+std::vector<MotionStart> candidate_starts(const Scene& scene) {
+  const std::size_t n = scene.contacts.size();
+  POISE_CHECK_ARG(n <= max_dynamic_contacts,
+                  "dynamic criterion: at most " + std::to_string(max_dynamic_contacts) + " contacts, got " +
+                      std::to_string(n));
+  return scene.has_root_points() ? candidate_starts_t<Root>(scene, point_field(scene))
+                                 : candidate_starts_t<FT>(scene, nullptr);
+}
+
+
+std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
+                                            bool first_only) {
+  POISE_CHECK_ARG(scene.contacts.size() <= max_dynamic_contacts,
+                  "dynamic criterion: at most " + std::to_string(max_dynamic_contacts) + " contacts, got " +
+                      std::to_string(scene.contacts.size()));
+  return scene.has_root_points() ? realizable_starts_t<Root>(scene, p_WG, inertia, first_only, point_field(scene))
+                                 : realizable_starts_t<FT>(scene, p_WG, inertia, first_only, nullptr);
+}
+
+
+BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel& inertia, const MotionStart& start,
+                       bool try_realizable) {
+  check_start(scene, start);
+  POISE_CHECK_ARG(box.x_lo <= box.x_hi && box.y_lo <= box.y_hi, "start_on_box: the box needs lo <= hi");
+  return scene.has_root_points()
+             ? start_on_box_t<Root>(scene, box, inertia, start, try_realizable, point_field(scene))
+             : start_on_box_t<FT>(scene, box, inertia, start, try_realizable, nullptr);
+}
+
+
+geom::Root DynamicStart::inertia() const { return I_G_root ? *I_G_root : geom::Root(I_G); }
 
 }  // namespace poise::stability

@@ -59,6 +59,14 @@ struct DynamicStart {
   FT I_G = FT(0);              ///< rotational inertia about the CG [kg m²] of the witness: the given one, or
                                ///< one that realizes the start when the inertia is unknown
   std::string name;            ///< the start for people ("slip on c1 (+t), lifting c2")
+  /// On a scene with irrational contact points (Scene::has_root_points) the witness's moments lie in the
+  /// scene's field and so do its unknowns: the witness is exact here instead (zeta_G and I_G are then zero,
+  /// f_W holds zero vectors); use inertia() for I_G in either case.
+  std::optional<std::array<geom::Root, 3>> zeta_G_root;
+  std::vector<geom::RootPoint> f_W_root;
+  std::optional<geom::Root> I_G_root;
+  /// I_G of the witness exactly (rational or algebraic) [kg m²].
+  geom::Root inertia() const;
 };
 
 /// Which inertia the dynamic criterion decides for.
@@ -75,7 +83,8 @@ struct InertiaModel {
 ///                     frictional ones.
 /// \return  a witness, or nullopt when no admissible forces realize it.
 /// \throws  poise::InvalidArgument for a status that does not fit its contact, a wrong count, I_G ≤ 0.
-/// \note    exact (rational simplex, Bland's rule).
+/// \note    exact (rational simplex, Bland's rule; on irrational contact points, Contact::p_root, the same LPs
+///          over the scene's field: field_simplex.hpp, the contact points exactly, never p_WC).
 std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
                                           const MotionStart& start);
 
@@ -141,7 +150,8 @@ enum class BoxStarts {
 ///   Nowhere: dual multipliers, the same at every CG, bounding max t ≤ 0 by weak duality (every case);
 ///   RealizableEverywhere (only when try_realizable): a primal witness bilinear in the CG of the homogenised
 ///   LP with its scale and strictness at least τ > 0 on the box (one case suffices).
-/// \note exact (rationals only); sound, not complete: near a boundary of the realizable set it says Undecided.
+/// \note exact (rationals, or the scene's field on irrational contact points); sound, not complete: near a
+///       boundary of the realizable set it says Undecided.
 BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel& inertia, const MotionStart& start,
                        bool try_realizable);
 

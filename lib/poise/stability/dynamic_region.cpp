@@ -23,6 +23,7 @@ Point2 centre(const CgRect& b) { return Point2((b.x_lo + b.x_hi) / FT(2), (b.y_l
 }  // namespace
 
 
+// (a window, not a certified number: the rational p_WC of irrational contact points will do)
 CgRect default_dynamic_window(const Scene& scene) {
   POISE_CHECK_ARG(!scene.contacts.empty(), "dynamic region: the scene has no contact");
   FT x0 = scene.contacts[0].p_WC.x(), x1 = x0, y0 = scene.contacts[0].p_WC.y(), y1 = y0;
@@ -56,13 +57,43 @@ DynamicRegion dynamic_region(const Scene& scene, const StabilityRegion& region, 
   out.depth = depth;
   out.inertia_basis = scene.inertia ? "the scene's inertia I_G = " + text(*scene.inertia) + " kg m^2"
                                     : "every positive mass and rotational inertia";
+  // the band lines and strip ends: rationals (the fast path), or exact algebraic numbers on a scene with
+  // irrational curvature terms or contact points (a box straddling an irrational line is split like any other)
+  const bool algebraic = region.verdicts.algebraic || R.algebraic;
   std::vector<FT> lines;
+  std::vector<geom::Root> lines_root;
   for (const VerdictMap::Line& l : region.verdicts.lines) {
-    lines.push_back(l.s);
+    if (algebraic) {
+      lines_root.push_back(l.s_root ? *l.s_root : geom::Root(l.s));
+    } else {
+      lines.push_back(l.s);
+    }
   }
+  // (the fields themselves rather than lo() / hi(), which the equilibrium part defines)
+  auto exact_bound = [](const std::optional<geom::Root>& r, const std::optional<FT>& q) {
+    return r ? r : q ? std::optional<geom::Root>(geom::Root(*q)) : std::nullopt;
+  };
+  const std::optional<geom::Root> R_lo = exact_bound(R.s_lo_root, R.s_lo), R_hi = exact_bound(R.s_hi_root, R.s_hi);
+  auto below_strip = [&](const FT& smax) { return algebraic ? R_lo && geom::Root(smax) < *R_lo : R.s_lo && smax < *R.s_lo; };
+  auto above_strip = [&](const FT& smin) { return algebraic ? R_hi && *R_hi < geom::Root(smin) : R.s_hi && smin > *R.s_hi; };
+  auto inside_strip = [&](const FT& smin, const FT& smax) {
+    return algebraic ? (!R_lo || *R_lo < geom::Root(smin)) && (!R_hi || geom::Root(smax) < *R_hi)
+                     : (!R.s_lo || *R.s_lo < smin) && (!R.s_hi || smax < *R.s_hi);
+  };
+  auto meets_line = [&](const FT& smin, const FT& smax) {
+    if (algebraic) {
+      return std::any_of(lines_root.begin(), lines_root.end(),
+                         [&](const geom::Root& l) { return geom::Root(smin) <= l && l <= geom::Root(smax); });
+    }
+    return std::any_of(lines.begin(), lines.end(), [&](const FT& l) { return smin <= l && l <= smax; });
+  };
   // D per band (the index of the first line above it): the verdict at a CG of the band with no start
   std::map<std::size_t, StabilityVerdict> band_verdict;
   auto band_of = [&](const FT& s) {
+    if (algebraic) {
+      return static_cast<std::size_t>(std::count_if(lines_root.begin(), lines_root.end(),
+                                                    [&](const geom::Root& l) { return l < geom::Root(s); }));
+    }
     return static_cast<std::size_t>(std::count_if(lines.begin(), lines.end(), [&](const FT& l) { return l < s; }));
   };
   std::vector<Item> stack{{window, 0, {}}};
@@ -99,14 +130,12 @@ DynamicRegion dynamic_region(const Scene& scene, const StabilityRegion& region, 
       first = false;
     }
     // outside the closed equilibrium strip: none, exactly
-    if (R.kind == EquilibriumRegion::Kind::Empty || (R.s_lo && smax < *R.s_lo) || (R.s_hi && smin > *R.s_hi)) {
+    if (R.kind == EquilibriumRegion::Kind::Empty || below_strip(smax) || above_strip(smin)) {
       out.not_stable.push_back({b, Stability::None, "outside the equilibrium strip"});
       continue;
     }
     // inside one open band of the strip, or subdivide
-    const bool inside = R.kind != EquilibriumRegion::Kind::Line && (!R.s_lo || *R.s_lo < smin) &&
-                        (!R.s_hi || smax < *R.s_hi) &&
-                        std::none_of(lines.begin(), lines.end(), [&](const FT& l) { return smin <= l && l <= smax; });
+    const bool inside = R.kind != EquilibriumRegion::Kind::Line && inside_strip(smin, smax) && !meets_line(smin, smax);
     if (!inside || CGAL::is_zero(R.L_W.squared_length())) {
       split(it);
       continue;

@@ -19,7 +19,9 @@
 //   undecided   when neither holds at the depth limit: together these boxes form the undecided band, each
 //               of side at most window / 2^depth (the region's boundaries, the band lines, the algebraic
 //               boundaries of the realizable starts).
-// Only rationals: no rounding enters a certificate. The method is sound, not complete (a certificate may fail
+// Boxes and CGs are rational; on a scene with irrational curvature terms or contact points the band lines
+// and strip ends are exact algebraic numbers (a box meeting one is split) and the certificates' LPs are
+// over the scene's field (start_on_box). No rounding enters a certificate. The method is sound, not complete (a certificate may fail
 // to exist on a box that straddles nothing).
 
 #include <functional>

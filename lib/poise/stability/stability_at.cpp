@@ -419,7 +419,7 @@ StabilityVerdict verdict(Ctx& cm, const std::vector<PersistingSet>& sets, const 
       out.stability = Stability::Unstable;
       out.reason = starts.front().name + " starts from rest (dynamically realizable for " +
                    (scene.inertia ? "the given inertia"
-                                  : "I_G = " + geom::to_rational_string(starts.front().I_G) + " kg m^2") +
+                                  : "I_G = " + geom::to_exact_string(starts.front().inertia()) + " kg m^2") +
                    ")";
       return out;
     }

@@ -673,13 +673,6 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
   }
   const bool algebraic = scene_field(scene) != nullptr;
   const bool dynamic = criterion == Criterion::Dynamic;
-  if (algebraic && dynamic) {
-    out.complete = false;
-    out.notes.push_back("dynamic criterion on a scene with irrational curvature terms (an arc given by its "
-                        "radius on a normal of irrational length): the region is not computed; stability_at "
-                        "(poise analyze, sweep) decides every given CG exactly");
-    return out;
-  }
   const Frame f{scene, R, -R.L_W, criterion};
   // the dynamic verdicts are exact at every CG asked, but the map between them is sampled: not resolved
   out.verdicts.resolved = !dynamic;

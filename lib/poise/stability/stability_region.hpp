@@ -19,7 +19,10 @@
 // translation mode's value, which vanishes along all of it: no piece lies on it. Both vanishings are
 // checked, not assumed: a 1-D value is an LP minimum, concave in the CG, and equal to its secant at rational
 // CGs on both sides of the root it vanishes there exactly (else a note and `complete` false). The dynamic
-// criterion's region on such scenes is not computed (a note; stability_at decides each CG exactly).
+// criterion runs the same bands and lines with its extra samples (realizability of starts needs only the
+// contact points, normals and μ: rational there); an irrational root of a sector form's edge is then kept
+// as not stable although the dynamic criterion may drop that edge's direction (conservative: a point left
+// out, never a false `stable`).
 
 #include <optional>
 #include <string>

@@ -1,0 +1,194 @@
+#pragma once
+// A dense two-phase simplex over an exact ordered field NT: maximise c·x subject to rows a·x (=, ≥, ≤) b and
+// x ≥ 0 (Dantzig's pricing, Bland's rule against cycling). Its user: the dynamic criterion on scenes with
+// irrational contact points, whose LP coefficients lie in a multi-quadratic field (geom::Root: exact field
+// arithmetic and signs). Rational LPs keep exact_simplex.hpp (fraction-free integers, far faster); this one
+// only needs +, −, ×, ÷ and an exact sign, and is checked against exact_simplex on rational LPs
+// (tests/stability/dynamic_algebraic.cpp).
+
+#include <cstddef>
+#include <vector>
+
+#include "poise/geom/algebraic.hpp"
+#include "poise/stability/exact_simplex.hpp"
+
+namespace poise::stability {
+
+/// Replaces the lazy rationals inside x by their exact values (fresh leaves): a tableau entry is the end of a
+/// chain of pivots, and lazy expression DAGs would grow with every pivot and be re-evaluated by exact signs.
+inline void field_normalize(geom::FT& x) { x = geom::FT(CGAL::exact(x)); }
+inline void field_normalize(geom::Root& x) {
+  if (x.is_rational()) {
+    x = geom::Root(geom::FT(CGAL::exact(x.rational_part())));
+    return;
+  }
+  geom::Root::Terms t = x.terms();
+  for (geom::Root::Term& term : t) {
+    term.c = geom::FT(CGAL::exact(term.c));
+  }
+  x = geom::Root::from_parts(geom::FT(CGAL::exact(x.rational_part())), std::move(t), x.field());
+}
+
+/// One row a·x (rel) b over NT.
+template <class NT>
+struct FieldRow {
+  std::vector<NT> a;
+  SimplexRow::Rel rel = SimplexRow::Rel::Eq;
+  NT b = NT(0);
+};
+
+/// Solution of one LP over NT (as SimplexSolution).
+template <class NT>
+struct FieldSolution {
+  SimplexSolution::Status status = SimplexSolution::Status::Infeasible;
+  std::vector<NT> x;  ///< an optimal vertex when Optimal
+  NT value = NT(0);   ///< c·x
+};
+
+/// Maximises c·x over {x ≥ 0 : rows}, exactly over NT.
+template <class NT>
+FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldRow<NT>>& rows,
+                                         const std::vector<NT>& c) {
+  using Rel = SimplexRow::Rel;
+  const std::size_t m = rows.size();
+  // columns: x (n), one slack or surplus per inequality row, one artificial per ≥ or = row (rows with b ≥ 0)
+  std::vector<int> sgn(m, 1);
+  std::vector<Rel> rel(m);
+  std::size_t ns = 0, na = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    rel[i] = rows[i].rel;
+    if (CGAL::is_negative(rows[i].b)) {
+      sgn[i] = -1;
+      rel[i] = rel[i] == Rel::Le ? Rel::Ge : rel[i] == Rel::Ge ? Rel::Le : Rel::Eq;
+    }
+    ns += rel[i] != Rel::Eq;
+    na += rel[i] != Rel::Le;
+  }
+  const std::size_t first_art = n + ns, width = n + ns + na, rhs = width;
+  std::vector<std::vector<NT>> T(m, std::vector<NT>(width + 1, NT(0)));
+  std::vector<std::size_t> basis(m);
+  for (std::size_t i = 0, s = n, a = first_art; i < m; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!CGAL::is_zero(rows[i].a[j])) T[i][j] = sgn[i] < 0 ? -rows[i].a[j] : rows[i].a[j];
+    }
+    T[i][rhs] = sgn[i] < 0 ? -rows[i].b : rows[i].b;
+    for (std::size_t j = 0; j < n; ++j) field_normalize(T[i][j]);
+    field_normalize(T[i][rhs]);
+    if (rel[i] == Rel::Le) {
+      T[i][s] = NT(1);
+      basis[i] = s++;
+    } else {
+      if (rel[i] == Rel::Ge) T[i][s++] = NT(-1);
+      T[i][a] = NT(1);
+      basis[i] = a++;
+    }
+  }
+  std::vector<NT> z(width + 1, NT(0));  // reduced costs c_B B⁻¹A_j − c_j, and the objective value
+  auto pivot = [&](std::size_t r, std::size_t col) {
+    const NT p = T[r][col];
+    for (NT& v : T[r]) {
+      if (!CGAL::is_zero(v)) {
+        v /= p;
+        field_normalize(v);
+      }
+    }
+    auto eliminate = [&](std::vector<NT>& row) {
+      if (CGAL::is_zero(row[col])) return;
+      const NT f = row[col];
+      for (std::size_t k = 0; k <= width; ++k) {
+        if (!CGAL::is_zero(T[r][k])) {
+          row[k] -= f * T[r][k];
+          field_normalize(row[k]);
+        }
+      }
+    };
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i != r) eliminate(T[i]);
+    }
+    eliminate(z);
+    basis[r] = col;
+  };
+  // maximises obj over the columns below `allowed`; false when unbounded
+  auto optimize = [&](const std::vector<NT>& obj, std::size_t allowed) {
+    for (std::size_t j = 0; j <= width; ++j) {
+      NT v = j < width ? -obj[j] : NT(0);
+      for (std::size_t i = 0; i < m; ++i) {
+        if (!CGAL::is_zero(obj[basis[i]]) && !CGAL::is_zero(T[i][j])) v += obj[basis[i]] * T[i][j];
+      }
+      z[j] = v;
+    }
+    // pricing: Dantzig's most negative reduced cost (chosen on double approximations: the choice is free,
+    // every sign is exact) while the objective improves; after a run of degenerate pivots Bland's rule (the
+    // first negative one) until it improves again, which rules out cycling
+    int degenerate = 0;
+    for (;;) {
+      std::size_t e = allowed;
+      if (degenerate < 8) {
+        double best = 0;
+        for (std::size_t j = 0; j < allowed; ++j) {
+          if (!CGAL::is_negative(z[j])) continue;
+          const double v = CGAL::to_interval(z[j]).first;  // a filter bound: cheap, any choice is correct
+          if (e == allowed || v < best) {
+            e = j;
+            best = v;
+          }
+        }
+      } else {
+        for (std::size_t j = 0; j < allowed && e == allowed; ++j) {
+          if (CGAL::is_negative(z[j])) e = j;
+        }
+      }
+      if (e == allowed) return true;
+      std::size_t r = m;
+      for (std::size_t i = 0; i < m; ++i) {
+        if (!CGAL::is_positive(T[i][e])) continue;
+        if (r == m) {
+          r = i;
+          continue;
+        }
+        // T[i][rhs]/T[i][e] against T[r][rhs]/T[r][e], both denominators positive; ties: lower basis index
+        const CGAL::Sign d = CGAL::sign(T[i][rhs] * T[r][e] - T[r][rhs] * T[i][e]);
+        if (d == CGAL::NEGATIVE || (d == CGAL::ZERO && basis[i] < basis[r])) r = i;
+      }
+      if (r == m) return false;
+      degenerate = CGAL::is_zero(T[r][rhs]) ? degenerate + 1 : 0;
+      pivot(r, e);
+    }
+  };
+  FieldSolution<NT> out;
+  if (na > 0) {
+    std::vector<NT> phase1(width, NT(0));
+    for (std::size_t j = first_art; j < width; ++j) phase1[j] = NT(-1);
+    optimize(phase1, width);
+    if (CGAL::is_negative(z[rhs])) {
+      return out;  // infeasible
+    }
+    // drive the artificials (at zero) out of the basis; a row with none of the other columns is redundant
+    for (std::size_t i = 0; i < m; ++i) {
+      if (basis[i] < first_art) continue;
+      for (std::size_t j = 0; j < first_art; ++j) {
+        if (!CGAL::is_zero(T[i][j])) {
+          pivot(i, j);
+          break;
+        }
+      }
+    }
+  }
+  std::vector<NT> obj(width, NT(0));
+  for (std::size_t j = 0; j < n; ++j) obj[j] = c[j];
+  if (!optimize(obj, first_art)) {
+    out.status = SimplexSolution::Status::Unbounded;
+    return out;
+  }
+  out.status = SimplexSolution::Status::Optimal;
+  out.x.assign(n, NT(0));
+  for (std::size_t i = 0; i < m; ++i) {
+    if (basis[i] < n) out.x[basis[i]] = T[i][rhs];
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!CGAL::is_zero(c[j])) out.value += c[j] * out.x[j];
+  }
+  return out;
+}
+
+}  // namespace poise::stability
