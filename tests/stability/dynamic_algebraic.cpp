@@ -299,6 +299,30 @@ TEST_CASE("dynamic box region in Q(sqrt 5): certified boxes against stability_at
       CHECK(dyn(s, R, G) != Stability::Stable);
     }
   }
+  // a band line at an irrational s: no box meeting it is certified inside a band (it is split down to the
+  // undecided band). The line x = √5/3 ≈ 0.745 (s = L × G = x_G here) is added to the map by hand; the bands
+  // on both sides keep their verdicts, so the certified boxes must stay valid as well
+  REQUIRE(R.L_W == Vector2(0, -1));
+  st::StabilityRegion cut = region;
+  const Root x_line = r5 / FT(3);
+  st::VerdictMap::Line l;
+  l.s_root = x_line;
+  l.elements.push_back(std::nullopt);
+  auto& ls = cut.verdicts.lines;
+  std::size_t at = 0;
+  while (at < ls.size() && (ls[at].s_root ? *ls[at].s_root : Root(ls[at].s)) < x_line) ++at;
+  ls.insert(ls.begin() + static_cast<std::ptrdiff_t>(at), l);
+  cut.verdicts.bands.insert(cut.verdicts.bands.begin() + static_cast<std::ptrdiff_t>(at), cut.verdicts.bands[at]);
+  const st::DynamicRegion rc = st::dynamic_region(s, cut, window, 3);
+  auto meets = [&](const st::CgRect& b) { return Root(b.x_lo) <= x_line && x_line <= Root(b.x_hi); };
+  std::size_t undecided_on_line = 0;
+  for (const auto& b : rc.stable) CHECK_FALSE(meets(b.box));
+  for (const auto& b : rc.not_stable) {
+    if (b.reason.rfind("band verdict", 0) == 0) CHECK_FALSE(meets(b.box));
+  }
+  for (const auto& b : rc.undecided) undecided_on_line += meets(b);
+  CHECK(undecided_on_line >= 2);
+  CHECK(rc.stable.size() + rc.not_stable.size() > 0);
 }
 
 TEST_CASE("dynamic realizability on Q(sqrt 5) points: a flat sole on the incline (2, 1), closed forms",

@@ -6,6 +6,7 @@
 // only needs +, −, ×, ÷ and an exact sign, and is checked against exact_simplex on rational LPs
 // (tests/stability/dynamic_algebraic.cpp).
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -47,9 +48,22 @@ struct FieldSolution {
 
 /// Maximises c·x over {x ≥ 0 : rows}, exactly over NT.
 template <class NT>
-FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldRow<NT>>& rows,
+FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldRow<NT>>& all_rows,
                                          const std::vector<NT>& c) {
   using Rel = SimplexRow::Rel;
+  // repeated rows (frequent in the box certificates: the Bernstein coefficients of an entry constant on the
+  // box are all equal) say nothing new; each costs a tableau row and, for ≥ and =, an artificial
+  std::vector<FieldRow<NT>> rows;
+  for (const FieldRow<NT>& r : all_rows) {
+    const bool repeated = std::any_of(rows.begin(), rows.end(), [&](const FieldRow<NT>& q) {
+      if (q.rel != r.rel || q.b != r.b) return false;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (q.a[j] != r.a[j]) return false;
+      }
+      return true;
+    });
+    if (!repeated) rows.push_back(r);
+  }
   const std::size_t m = rows.size();
   // columns: x (n), one slack or surplus per inequality row, one artificial per ≥ or = row (rows with b ≥ 0)
   std::vector<int> sgn(m, 1);
