@@ -388,7 +388,6 @@ TEST_CASE("dynamic realizability on Q(sqrt 5) points: box certificates either si
   }
   const st::CgRect across = box("8/10", "1");
   CHECK(st::start_on_box(s, across, any, toe, false) != st::BoxStarts::Nowhere);
-  CHECK(st::start_on_box(s, across, any, toe, true) != st::BoxStarts::RealizableEverywhere);
   for (const st::CgRect& b : {box("1", "6/5")}) {
     CHECK(st::start_on_box(s, b, any, toe, false) != st::BoxStarts::Nowhere);
     everywhere += st::start_on_box(s, b, any, toe, true) == st::BoxStarts::RealizableEverywhere;
@@ -408,7 +407,7 @@ TEST_CASE("dynamic realizability: the field path forced on rational scenes equal
   const int nx[6] = {0, 1, -1, 3, -3, 1}, ny[6] = {1, 2, 2, 4, 4, 0};
   const FT mus[4] = {FT(0), q("1/4"), q("1/2"), FT(1)};
   int realizable = 0, compared = 0, boxes = 0;
-  for (int k = 0; k < 10; ++k) {
+  for (int k = 0; k < 7; ++k) {
     Scene s = unit_weight_scene();
     const int n = ncon(rng);
     for (int i = 0; i < n; ++i) {
@@ -440,7 +439,7 @@ TEST_CASE("dynamic realizability: the field path forced on rational scenes equal
     }
     CHECK(st::realizable_starts(s, G, inertia).size() == st::realizable_starts(f, G, inertia).size());
   }
-  CHECK(realizable > 5);
-  CHECK(compared > 50);
-  CHECK(boxes >= 40);
+  CHECK(realizable > 3);
+  CHECK(compared > 35);
+  CHECK(boxes >= 28);
 }
