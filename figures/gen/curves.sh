@@ -21,3 +21,5 @@ fig rock_profile_biped
 fig elliptic_wheel_parabolic_valley
 fig thesis_curved_ground_ellipse
 fig filleted_curb_biped
+fig flat_soles_incline_half
+fig filleted_irrational_legs

@@ -2,6 +2,7 @@
 // rational, and a spline against the circle it samples.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 
 #include "poise/core/check.hpp"
@@ -146,6 +147,18 @@ TEST_CASE("sigma_along: centre = p + sigma n for either orientation of n", "[cur
 // ---- polyline with fillets ---------------------------------------------------------------------------------
 #include "poise/geom/curves/fillet_polyline.hpp"
 
+namespace {
+// a rational point of the exact fillet data (rational legs)
+Point2 rp(const RootPoint& p) {
+  REQUIRE(rational_value(p.x));
+  REQUIRE(rational_value(p.y));
+  return Point2(*rational_value(p.x), *rational_value(p.y));
+}
+Root rcross(const Vector2& d, const RootPoint& a, const Point2& o) { return (a.x - o.x()) * d.y() - (a.y - o.y()) * d.x(); }
+Root rdot(const Vector2& d, const RootPoint& a, const Point2& o) { return (a.x - o.x()) * d.x() + (a.y - o.y()) * d.y(); }
+Root dist2(const RootPoint& a, const RootPoint& b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
+}  // namespace
+
 TEST_CASE("fillet polyline: a right-angle corner's fillet centre is at (r, r) from its legs", "[curves]") {
   // legs along (3, 4) and (4, −3) (rational lengths 5): a convex right angle at V = (3, 4); and a concave one
   // at V = (3, 0) between (3, −4) and (4, 3). Closed form: the square on the legs, C = V + r(d̂_out − d̂_in),
@@ -157,16 +170,17 @@ TEST_CASE("fillet polyline: a right-angle corner's fillet centre is at (r, r) fr
     FilletPolyline p = make_fillet_polyline({a, v, b}, {r});
     const Fillet& f = p.fillets[1];
     const Vector2 din = (v - a) / FT(5), dout = (b - v) / FT(5);
-    CHECK(f.exact);
+    CHECK(f.rational);
     CHECK(f.convex == convex);
     CHECK(f.tan_half == FT(1));
-    CHECK(f.t_in == v - r * din);
-    CHECK(f.t_out == v + r * dout);
-    CHECK(f.centre == v + r * (dout - din));
+    CHECK(rp(f.t_in) == v - r * din);
+    CHECK(rp(f.t_out) == v + r * dout);
+    const Point2 c = rp(f.centre);
+    CHECK(c == v + r * (dout - din));
     // (r, r) in the legs' frame: distance r from each leg's line, on the inside of the turn
-    CHECK(cross(din, f.centre - a) * cross(din, f.centre - a) == r * r);
-    CHECK(cross(dout, f.centre - v) * cross(dout, f.centre - v) == r * r);
-    CHECK(CGAL::is_negative(cross(din, f.centre - a)) == convex);
+    CHECK(cross(din, c - a) * cross(din, c - a) == r * r);
+    CHECK(cross(dout, c - v) * cross(dout, c - v) == r * r);
+    CHECK(CGAL::is_negative(cross(din, c - a)) == convex);
   }
 }
 
@@ -176,25 +190,29 @@ TEST_CASE("fillet polyline: a generic angle, tangent distance r tan(phi/2), cent
   FilletPolyline p = make_fillet_polyline({Point2(-2, 0), Point2(0, 0), Point2(7, 24)}, {r});
   const Fillet& f = p.fillets[1];
   CHECK(f.tan_half == q(3, 4));
-  CHECK(f.t_in == Point2(q(-3, 4), 0));
-  CHECK(f.centre == Point2(q(-3, 4), 1));
+  CHECK(rp(f.t_in) == Point2(q(-3, 4), 0));
+  const Point2 c = rp(f.centre);
+  CHECK(c == Point2(q(-3, 4), 1));
   // |VC|² = r²/cos²(φ/2) = r²(1 + tan²(φ/2)) = 25/16
-  CHECK((f.centre - CGAL::ORIGIN).squared_length() == q(25, 16));
-  CHECK((f.t_out - f.centre).squared_length() == r * r);
+  CHECK((c - CGAL::ORIGIN).squared_length() == q(25, 16));
+  CHECK((rp(f.t_out) - c).squared_length() == r * r);
   // the bisector point: tan(φ/4) = 1/3 (2·(1/3)/(1 − 1/9) = 3/4), so s = (1/3)/(3/4) = 4/9 turns the normal by
   // φ/2: the point lies on the line VC at distance r from C, P = C − r (C − V)/|C − V| = (−3/20, 1/5)
   GroundPoint g = on_fillet(p, 1, q(4, 9));
   CHECK(g.p == Point2(q(-3, 20), q(1, 5)));
-  CHECK(CGAL::is_zero(cross(g.n, f.centre - g.p)));
-  CHECK(CGAL::is_positive(g.n * (f.centre - g.p)));  // concave: the centre on the body side
+  CHECK_FALSE(g.p_root);
+  CHECK_FALSE(g.normal_rounded);
+  CHECK(CGAL::is_zero(cross(g.n, c - g.p)));
+  CHECK(CGAL::is_positive(g.n * (c - g.p)));  // concave: the centre on the body side
+  CHECK_FALSE(g.convex);
   REQUIRE(g.centre);
   CHECK(g.radius == r);
   for (FT s : {q(1, 100), q(1, 3), q(99, 100)}) {
     GroundPoint h = on_fillet(p, 1, s);
-    CHECK((h.p - f.centre).squared_length() == r * r);
+    CHECK((h.p - c).squared_length() == r * r);
     CHECK(h.n.squared_length() == FT(1));
-    CHECK(h.p.x() > f.t_in.x());
-    CHECK(h.p.x() < f.t_out.x());
+    CHECK(f.t_in.x < h.p.x());
+    CHECK(h.p.x() < f.t_out.x);
   }
   // the legs: exact points and left normals
   GroundPoint l = at_x(p, q(-3, 2));
@@ -206,18 +224,92 @@ TEST_CASE("fillet polyline: a generic angle, tangent distance r tan(phi/2), cent
   CHECK(CGAL::is_zero(m.n * Vector2(7, 24)));
 }
 
-TEST_CASE("fillet polyline: legs of irrational length round the directions, the fillet stays a true circle", "[curves]") {
-  // the symmetric valley |x| with r = 1: closed form C = (0, √2) (r/cos 45°), tangent points (∓1/√2, 1/√2)
-  FilletPolyline p = make_fillet_polyline({Point2(-1, 1), Point2(0, 0), Point2(1, 1)}, {FT(1)});
+TEST_CASE("fillet polyline: legs of irrational length give the exact fillet in the field of their lengths", "[curves]") {
+  // the symmetric valley |x| with r = 1: closed form C = (0, √2) (r/cos 45°), tangent points (∓1/√2, 1/√2),
+  // tan(φ/2) = tan 45° = 1
+  {
+    FilletPolyline p = make_fillet_polyline({Point2(-1, 1), Point2(0, 0), Point2(1, 1)}, {FT(1)});
+    const Fillet& f = p.fillets[1];
+    const Root s2 = sqrt_root(FT(2));
+    CHECK_FALSE(f.rational);
+    CHECK(f.tan_half == FT(1));
+    CHECK(f.centre.x == FT(0));
+    CHECK(f.centre.y == s2);
+    CHECK(f.t_in.x == -s2 / FT(2));
+    CHECK(f.t_in.y == s2 / FT(2));
+    CHECK(f.t_out.x == s2 / FT(2));
+    CHECK(dist2(f.t_in, f.centre) == FT(1));
+  }
+  // legs d_in = (1, −2) (|d| = √5) and d_out = (3, 1) (|d| = √10) at V = (0, 0), r = 1/3: the fillet in
+  // Q(√2, √5). Independent checks: the centre is r from both leg lines, ((C − V)·n)² = r²(n·n) for the legs'
+  // normals n = (2, 1) and (−1, 3) (not the builder's unit normals); each tangent point lies on its leg
+  // ((T − V) × d = 0) at the foot of the centre's perpendicular ((T − C)·d = 0); and the half-angle identity
+  // tan²(φ/2)(1 + cos φ) = 1 − cos φ with cos φ = d_in·d_out/(|d_in||d_out|) = 1/√50
+  const FT r = q(1, 3);
+  const Point2 V(0, 0);
+  const Vector2 din(1, -2), dout(3, 1);
+  FilletPolyline p = make_fillet_polyline({V - din, V, V + dout}, {r});
   const Fillet& f = p.fillets[1];
-  CHECK_FALSE(f.exact);
-  CHECK(to_double(f.centre.x()) == Approx(0).margin(1e-14));
-  CHECK(to_double(f.centre.y()) == Approx(std::sqrt(2.0)).epsilon(1e-14));
-  CHECK(to_double(f.t_in.x()) == Approx(-1 / std::sqrt(2.0)).epsilon(1e-14));
-  CHECK((f.t_in - f.centre).squared_length() == FT(1));
-  CHECK((f.t_out - f.centre).squared_length() == FT(1));
-  GroundPoint g = on_fillet(p, 1, q(1, 2));
-  CHECK((g.p - f.centre).squared_length() == FT(1));
+  CHECK_FALSE(f.rational);
+  CHECK_FALSE(f.convex);  // a left turn: a valley, the centre above
+  for (const Vector2& n : {Vector2(2, 1), Vector2(-1, 3)}) {
+    const Root d = rdot(n, f.centre, V);
+    CHECK(d * d == r * r * n.squared_length());
+    CHECK(CGAL::is_positive(d));  // on the body side of both legs
+  }
+  CHECK(CGAL::is_zero(rcross(din, f.t_in, V)));
+  CHECK(CGAL::is_zero(rcross(dout, f.t_out, V)));
+  CHECK(CGAL::is_zero((f.t_in.x - f.centre.x) * din.x() + (f.t_in.y - f.centre.y) * din.y()));
+  CHECK(CGAL::is_zero((f.t_out.x - f.centre.x) * dout.x() + (f.t_out.y - f.centre.y) * dout.y()));
+  CHECK(dist2(f.t_in, f.centre) == r * r);
+  const Root cos_phi = Root(FT(1)) / sqrt_root(FT(50));
+  CHECK(f.tan_half * f.tan_half * (Root(1) + cos_phi) == Root(1) - cos_phi);
+  CHECK(to_string(join(f.centre.x.field(), f.centre.y.field())) == "Q(sqrt(2), sqrt(5))");
+  // a point on it at t: the normal there is irrational, so on_fillet places the exact fillet point whose
+  // normal is a rational unit vector within 1e-14 rad of it: on the circle exactly, normal through the centre
+  for (FT s : {q(1, 1000), q(1, 2), q(999, 1000)}) {
+    GroundPoint g = on_fillet(p, 1, s);
+    CHECK(g.normal_rounded);
+    REQUIRE(g.p_root);
+    CHECK(g.n.squared_length() == FT(1));
+    CHECK(dist2(*g.p_root, f.centre) == r * r);
+    CHECK(f.centre.x - g.p_root->x == r * g.n.x());  // C = P + r n̂ (concave)
+    CHECK(f.centre.y - g.p_root->y == r * g.n.y());
+    CHECK(f.t_in.x < g.p_root->x);
+    CHECK(g.p_root->x < f.t_out.x);
+    // the requested normal, in long double: turned from the incoming leg's by θ = 2 atan(s tan(φ/2))
+    const long double phi = std::acos(1.0L / std::sqrt(50.0L));
+    const long double a_in = std::atan2(1.0L, 2.0L);  // the incoming leg's left normal (2, 1)/√5
+    const long double a = a_in + 2 * std::atan(static_cast<long double>(to_double(s)) * std::tan(phi / 2));
+    const long double a_n = std::atan2(static_cast<long double>(to_double(g.n.y())),
+                                       static_cast<long double>(to_double(g.n.x())));
+    CHECK(std::fabs(a_n - a) < 1e-14L);
+    // the rational p_WC stand-in within 1e-15 m
+    CHECK(std::hypot(to_double(g.p_root->x - g.p.x()), to_double(g.p_root->y - g.p.y())) < 1e-15);
+  }
+  // a leg point is rational; a point within the fillet's span is refused exactly
+  GroundPoint l = at_x(p, q(-1, 2));
+  CHECK(l.p == Point2(q(-1, 2), 1));
+  CHECK_THROWS_AS(at_x(p, q(-1, 100)), poise::InvalidArgument);
+}
+
+TEST_CASE("fillet polyline: 2000 vertices on legs of irrational length, exact, in bounded time", "[curves]") {
+  // a zigzag x = i/10, y = (i mod 2)/20 (legs (1/10, ±1/20), length √5/20) with r = 1/100 everywhere: every
+  // fillet exact in Q(√5) (tan(φ/2) by the half-angle identity, as above: cos φ = 3/5, tan(φ/2) = 1/2)
+  std::vector<Point2> pts;
+  for (int i = 0; i < 2000; ++i) pts.emplace_back(q(i, 10), q(i % 2, 20));
+  const auto t0 = std::chrono::steady_clock::now();
+  FilletPolyline p = make_fillet_polyline(pts, std::vector<FT>(pts.size() - 2, q(1, 100)));
+  GroundPoint g = on_fillet(p, 1000, q(1, 3));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WARN("2000-vertex polyline with irrational legs and its fillets built in " << s << " s");
+  CHECK(s < 30);
+  for (std::size_t i = 1; i + 1 < pts.size(); i += 333) {
+    CHECK(p.fillets[i].tan_half == q(1, 2));
+    CHECK_FALSE(p.fillets[i].rational);
+  }
+  REQUIRE(g.p_root);
+  CHECK(dist2(*g.p_root, p.fillets[1000].centre) == q(1, 10000));
 }
 
 TEST_CASE("fillet polyline: bad input", "[curves]") {
@@ -228,6 +320,9 @@ TEST_CASE("fillet polyline: bad input", "[curves]") {
                   InvalidArgument);
   CHECK_NOTHROW(make_fillet_polyline({Point2(0, 0), Point2(3, 4), Point2(4, 4), Point2(8, 1)}, {FT(1), FT(1)}));
   CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(1, 1), Point2(2, 2)}, {FT(1)}), InvalidArgument);
+  // legs of length √2 at a right angle (tan 45° = 1): r ≤ √2 fits exactly, r = 1.415 > √2 does not
+  CHECK_NOTHROW(make_fillet_polyline({Point2(-1, 1), Point2(0, 0), Point2(1, 1)}, {q(1414, 1000)}));
+  CHECK_THROWS_AS(make_fillet_polyline({Point2(-1, 1), Point2(0, 0), Point2(1, 1)}, {q(1415, 1000)}), InvalidArgument);
   CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(0, 1)}, {}), InvalidArgument);
   CHECK_THROWS_AS(make_fillet_polyline({Point2(0, 0), Point2(1, 1), Point2(2, 0)}, {FT(-1)}), InvalidArgument);
   FilletPolyline sharp = make_fillet_polyline({Point2(-1, 0), Point2(0, 0), Point2(3, 4)}, {FT(0)});

@@ -292,16 +292,51 @@ TEST_CASE("curve builders: polyline with a fillet, against closed forms and the 
   CHECK(legs.read.notes.empty());
 }
 
-TEST_CASE("curve builders: a fillet between legs of irrational length says it is rounded; bad polylines",
-          "[io][curves]") {
+TEST_CASE("curve builders: a fillet between legs of irrational length is exact; bad polylines", "[io][curves]") {
+  // the valley |x| with r = 1/2: legs of length √2, closed form centre (0, r√2) = (0, √2/2), tangent points
+  // (∓r/√2·... ) = (∓1/4·√2, 1/4·√2). A point foot at t = 1/2 stands at the exact fillet point of a rational unit
+  // normal near the normal at t (noted); a foot on a leg is rational
   io::BuiltScene b = build(
       "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 1], [0, 0], [1, 1]], \"fillets\": [\"1/2\"]},"
-      "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": \"1/2\"}]");
-  CHECK(any_note_contains(b, "fillet at vertex 1: a leg has irrational length"));
-  CHECK(any_note_contains(b, "contacts on it are exact for that circle"));
-  const stability::Contact& c = b.read.scene.contacts[0];
+      "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": \"1/2\"}, {\"type\": \"point\", \"x\": \"9/10\"}]");
+  CHECK_FALSE(any_note_contains(b, "rounded"));
+  CHECK(any_note_contains(b, "feet[0].t: foot f1: the fillet at vertex 1 lies between legs of irrational length"));
+  CHECK(any_note_contains(b, "within 1e-14 rad of the normal at t"));
+  CHECK(b.read.notes.size() == 1);
+  const stability::Contact& c = b.read.scene.contacts.at(0);
   REQUIRE(c.ground.is_arc());
   CHECK(stability::arc_rho(c, c.ground) == FT(1) / FT(2));
+  REQUIRE(c.p_root);
+  CHECK(c.n_W.squared_length() == FT(1));
+  // the centre C = P + r n̂ (concave) is the closed-form centre (0, √2/2), exactly
+  const FT r = FT(1) / FT(2);
+  CHECK(c.p_root->x + r * c.n_W.x() == FT(0));
+  CHECK(c.p_root->y + r * c.n_W.y() == geom::sqrt_root(FT(2)) / FT(2));
+  // at t = 1/2 the normal turns by θ = 2 atan(tan(45°)/2) from the left leg's (1, 1)/√2 (long double)
+  const long double want = std::atan2(1.0L, 1.0L) + 2 * std::atan(0.5L);
+  CHECK(std::fabs(std::atan2(static_cast<long double>(geom::to_double(c.n_W.y())),
+                             static_cast<long double>(geom::to_double(c.n_W.x()))) - want) < 1e-14L);
+  const stability::Contact& leg = b.read.scene.contacts.at(1);
+  CHECK_FALSE(leg.p_root);
+  CHECK(leg.p_WC == Point2(FT(9) / FT(10), FT(9) / FT(10)));
+  CHECK(leg.n_W == Vector2(-1, 1));
+  // an arc foot and a curve sole on the same fillet: the exact point too; the written scene reads back the same
+  io::BuiltScene s = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 1], [0, 0], [2, 1]], \"fillets\": [\"1/3\"]},"
+      "\"feet\": [{\"type\": \"arc\", \"radius\": \"1/10\", \"vertex\": 1, \"t\": \"1/3\"},"
+      "           {\"type\": \"ellipse\", \"semi_axes\": [0.05, 0.04], \"vertex\": 1, \"t\": \"2/3\"}]");
+  REQUIRE(s.read.scene.contacts.size() == 2);
+  const std::string text = io::scene_to_json(s.read.scene);
+  const stability::Scene back = io::read_scene_string(text, "back.json").scene;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& k = s.read.scene.contacts[i];
+    REQUIRE(k.p_root);
+    REQUIRE(back.contacts[i].p_root);
+    CHECK(back.contacts[i].p_root->x == k.p_root->x);
+    CHECK(back.contacts[i].p_root->y == k.p_root->y);
+    CHECK(back.contacts[i].n_W == k.n_W);
+  }
+  CHECK(io::scene_to_json(back) == text);
   auto err = [&](const std::string& body, const std::string& what) {
     try {
       build(body);

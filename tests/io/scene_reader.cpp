@@ -223,6 +223,74 @@ TEST_CASE("read_scene_string: normal_deg gives a rational unit vector and a note
   CHECK(r.warnings.empty());
 }
 
+TEST_CASE("read_scene_string: algebraic contact points are exact (p_root), with a rational stand-in and a note", "[io]") {
+  using poise::geom::Root;
+  using poise::geom::sqrt_root;
+  SceneReadResult r = read_scene_string(
+      R"J({"format": "poise-scene/1", "contacts": [
+           {"point": ["1/2 + 1/5*sqrt(5)", "3"], "normal": [0, 1], "body": {"shape": "corner"}, "ground": {"shape": "line"}},
+           {"point": ["sqrt(4)", "-sqrt(2) + sqrt(3)"], "normal": [1, 2], "body": {"shape": "corner"}, "ground": {"shape": "line"}},
+           {"point": ["sqrt(9/4)", 0], "normal": [0, 1], "body": {"shape": "corner"}, "ground": {"shape": "line"}}]})J",
+      "t.json");
+  const auto& cs = r.scene.contacts;
+  REQUIRE(cs[0].p_root);
+  CHECK(cs[0].p_root->x == FT(1) / FT(2) + sqrt_root(FT(5)) / FT(5));
+  CHECK(cs[0].p_root->y == FT(3));
+  REQUIRE(cs[1].p_root);
+  CHECK(cs[1].p_root->x == FT(2));
+  CHECK(cs[1].p_root->y == sqrt_root(FT(3)) - sqrt_root(FT(2)));
+  // a text with square roots that is rational is an ordinary point
+  CHECK_FALSE(cs[2].p_root);
+  CHECK(cs[2].p_WC == Point2(FT(3) / FT(2), 0));
+  // the rational stand-in within 1e-15 m, against long double values of the closed forms
+  const long double x0 = 0.5L + std::sqrt(5.0L) / 5, y1 = std::sqrt(3.0L) - std::sqrt(2.0L);
+  CHECK(std::fabs(static_cast<long double>(poise::geom::to_double(cs[0].p_WC.x())) - x0) < 1e-15L);
+  CHECK(cs[0].p_WC.y() == FT(3));
+  CHECK(std::fabs(static_cast<long double>(poise::geom::to_double(cs[1].p_WC.y())) - y1) < 1e-15L);
+  REQUIRE(r.notes.size() == 2);
+  CHECK(r.notes[0].rfind("t.json: contacts[0].point: the point of contact c1 is algebraic, [1/2 + 1/5*sqrt(5), 3]", 0) == 0);
+  CHECK(r.notes[0].find("within 1e-15 m") != std::string::npos);
+  CHECK(r.scene.has_root_points());
+  // a centre of curvature is on the normal line through the exact point: C = P + σ n with σ = 1/10
+  SceneReadResult c = read_scene_string(
+      R"J({"format": "poise-scene/1", "contacts": [{"point": ["sqrt(5)", 0], "normal": [1, 2],
+           "body": {"shape": "arc", "centre": ["1/10 + sqrt(5)", "1/5"]}, "ground": {"shape": "line"}}]})J",
+      "t.json");
+  REQUIRE(c.scene.contacts[0].body.sigma);
+  CHECK(*c.scene.contacts[0].body.sigma == FT(1) / FT(10));
+  // the same centre through the rational stand-in would be off the line: the check uses the exact point
+  check_error(one_contact(R"J("point": ["sqrt(5)", 0], "normal": [1, 2], "body": {"shape": "arc", "centre": ["1/10", "1/5"]}, "ground": {"shape": "line"})J"),
+              "contacts[0].body.centre", "a centre of curvature on the contact's normal line, other than the contact point",
+              "[1/10, 1/5] (off the normal line: (C - P) x n = -2*sqrt(5), not 0)");
+}
+
+TEST_CASE("read_scene_string: bad algebraic points name the coordinate, as for centres", "[io]") {
+  const std::string alg = "an exact number, or an algebraic number \"a + b*sqrt(m)\" (rationals a, b; m > 0)";
+  auto pt = [](const std::string& x) {
+    return one_contact(R"J("point": [)J" + x + R"J(, 0], "normal": [0, 1], )J" + kCornerOnLine);
+  };
+  check_error(pt(R"J("1/2 + sqrt(")J"), "contacts[0].point[0]", alg,
+              "\"1/2 + sqrt(\" (malformed at character 12: expected a radicand (a number > 0) after 'sqrt(')");
+  check_error(pt(R"J("sqrt(-5)")J"), "contacts[0].point[0]", alg,
+              "\"sqrt(-5)\" (a radicand m > 0, found the negative radicand -5)");
+  check_error(pt(R"J("sqrt(2) sqrt(3)")J"), "contacts[0].point[0]", alg,
+              "\"sqrt(2) sqrt(3)\" (malformed at character 9: expected '+', '-' or the end)");
+  std::string many = "sqrt(2)";
+  for (int i = 0; i < 64; ++i) {
+    many += " + 1";
+  }
+  InputError e = error_of(pt("\"" + many + "\""));
+  CHECK(e.json_path() == "contacts[0].point[0]");
+  CHECK(e.found().find("(at most 64 terms)") != std::string::npos);
+  std::string longer = "sqrt(2)" + std::string(5000, ' ');
+  InputError l = error_of(pt("\"" + longer + "\""));
+  CHECK(l.json_path() == "contacts[0].point[0]");
+  CHECK(l.found().find("(at most 4096 characters, found 5007)") != std::string::npos);
+  // the second coordinate too; and a string without sqrt is a number as before
+  check_error(one_contact(R"J("point": [0, "sqrt(2"], "normal": [0, 1], )J" + kCornerOnLine), "contacts[0].point[1]",
+              alg, "\"sqrt(2\" (malformed at character 7: expected ')' closing sqrt()");
+}
+
 TEST_CASE("read_scene_string: unknown fields are warnings and never errors", "[io]") {
   SceneReadResult r = read_scene_string(
       R"({"format": "poise-scene/1", "comment": "hi", "my key": 1, "contacts": [

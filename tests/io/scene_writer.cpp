@@ -12,6 +12,7 @@
 #include "poise/core/input_error.hpp"
 #include "poise/io/scene_reader.hpp"
 #include "poise/io/stance_builder.hpp"
+#include "poise/stability/kinematic_disturbance.hpp"
 
 using poise::geom::FT;
 using poise::io::read_scene_file;
@@ -82,6 +83,39 @@ TEST_CASE("scene_to_json: read(write(read(x))) equals read(x) field by field", "
   CHECK(first.scene.contacts[2].normal_from_deg);
   CHECK_FALSE(second.scene.contacts[2].normal_from_deg);
   // the writer is a fixed point after one round
+  CHECK(scene_to_json(second.scene) == written);
+}
+
+TEST_CASE("scene_to_json: algebraic points are written exactly and read back identical", "[io]") {
+  // an algebraic point with a radius-form arc on an irrational |n| (its derived centre from the exact point),
+  // one with an algebraic centre (σ = √5/50 in centre form), and a rational centre on an irrational |n|
+  const std::string text = R"J({"format": "poise-scene/1", "contacts": [
+      {"id": "a", "point": ["1/2 + 1/5*sqrt(5)", "1/3"], "normal": [1, 2], "friction": 0.5,
+       "body": {"shape": "arc", "radius": 0.2, "side": "convex"}, "ground": {"shape": "line"}},
+      {"id": "b", "point": ["sqrt(2)", "-sqrt(3)"], "normal": [0, 1],
+       "body": {"shape": "arc", "centre": ["sqrt(2)", "-sqrt(3) + 1/50*sqrt(5)"]}, "ground": {"shape": "line"}},
+      {"id": "c", "point": ["sqrt(2)", 0], "normal": [1, 1],
+       "body": {"shape": "arc", "centre": ["1/4 + sqrt(2)", "1/4"]}, "ground": {"shape": "line"}}]})J";
+  auto first = read_scene_string(text, "t.json");
+  const std::string written = scene_to_json(first.scene);
+  CHECK(written.find("\"1/2 + 1/5*sqrt(5)\"") != std::string::npos);
+  CHECK(written.find("\"point_decimal\"") != std::string::npos);
+  auto second = read_scene_string(written, "written.json");
+  CHECK(second.warnings.empty());  // "derived" is known to the reader
+  REQUIRE(second.scene.contacts.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& a = first.scene.contacts[i];
+    const auto& b = second.scene.contacts[i];
+    REQUIRE(a.p_root);
+    REQUIRE(b.p_root);
+    CHECK(a.p_root->x == b.p_root->x);
+    CHECK(a.p_root->y == b.p_root->y);
+    CHECK(a.p_WC == b.p_WC);
+    CHECK(poise::stability::arc_sigma_root(a, a.body) == poise::stability::arc_sigma_root(b, b.body));
+  }
+  // contact b's σ by hand: (C − P)·n/(n·n) = √5/50; contact c's: (1/4, 1/4)·(1, 1)/2 = 1/4
+  CHECK(*second.scene.contacts[1].body.sigma_root == poise::geom::sqrt_root(FT(5)) / FT(50));
+  CHECK(*second.scene.contacts[2].body.sigma == FT(1) / FT(4));
   CHECK(scene_to_json(second.scene) == written);
 }
 

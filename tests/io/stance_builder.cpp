@@ -1,9 +1,13 @@
 // Scene builders (io/stance_builder): derived contacts against hand-computed exact values.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <string>
+#include <tuple>
 
 #include "poise/geom/exact_input.hpp"
+#include "poise/io/scene_reader.hpp"
 #include "poise/io/scene_writer.hpp"
 #include "poise/io/stance_builder.hpp"
 #include "poise/stability/equilibrium_region.hpp"
@@ -96,20 +100,80 @@ TEST_CASE("stance_builder: incline by rise/run, point and flat feet", "[io]") {
 }
 
 
-TEST_CASE("stance_builder: incline with an irrational slope length keeps the feet on the line", "[io]") {
-  // rise/run = 2/1: |(1, 2)| = √5 is irrational, so the sole length is approximate (noted) but both ends lie
-  // exactly on y = 2x and the normal is exactly perpendicular to the slope
-  BuiltScene b = build(R"({"type": "incline", "rise": 2, "run": 1})", R"([{"type": "flat", "length": 1, "x": 0}])");
-  const auto& c = b.read.scene.contacts;
-  REQUIRE(c.size() == 2);
-  for (const auto& k : c) {
-    CHECK(k.p_WC.y() == FT(2) * k.p_WC.x());
-    CHECK(k.n_W * Vector2(1, 2) == FT(0));
+TEST_CASE("stance_builder: incline with an irrational slope length: the sole's ends exact in Q(sqrt 5)", "[io]") {
+  // rise/run = 2/1 and 1/2: |u| = √5. Closed form: the ends P ∓ (L/2)·u/|u| of a sole of length L centred at
+  // P = (x, slope·x); checked here by what must hold exactly: toe − heel = L·u/|u| (squared length L², parallel
+  // to u), both ends on the ground line y = slope·x, and the heel left of P by (L/2)/|u|·u_x = L/(2√5)·u_x
+  using poise::geom::Root;
+  using poise::geom::sqrt_root;
+  for (const auto& [rise, run, x, L] : {std::tuple{2, 1, FT(0), FT(1)}, std::tuple{1, 2, FT(3) / FT(7), FT(2) / FT(5)}}) {
+    const std::string terrain = R"({"type": "incline", "rise": )" + std::to_string(rise) + R"(, "run": )" +
+                                std::to_string(run) + "}";
+    BuiltScene b = build(terrain, R"([{"type": "flat", "length": ")" + poise::geom::to_rational_string(L) +
+                                      R"(", "x": ")" + poise::geom::to_rational_string(x) + R"("}])");
+    const auto& c = b.read.scene.contacts;
+    REQUIRE(c.size() == 2);
+    const FT slope = FT(rise) / FT(run);
+    const Vector2 u(run, rise);
+    for (const auto& k : c) {
+      REQUIRE(k.p_root);
+      CHECK(k.p_root->y == slope * k.p_root->x);            // on the ground line, exactly
+      CHECK(k.n_W * u == FT(0));                            // the normal perpendicular to the slope
+      CHECK(std::hypot(poise::geom::to_double(k.p_root->x - k.p_WC.x()),
+                       poise::geom::to_double(k.p_root->y - k.p_WC.y())) < 1e-15);  // the drawing point
+    }
+    const Root dx = c[1].p_root->x - c[0].p_root->x, dy = c[1].p_root->y - c[0].p_root->y;
+    CHECK(dx * dx + dy * dy == L * L);                     // exactly L apart
+    CHECK(dx * u.y() - dy * u.x() == FT(0));               // along u
+    CHECK(CGAL::is_positive(dx));                          // heel left of toe
+    CHECK(x - c[0].p_root->x == L * FT(run) / (FT(2) * sqrt_root(FT(5))));
+    CHECK(b.read.notes.empty());                           // nothing is rounded any more
+    CHECK(b.read.scene.has_root_points());
+    // `poise contacts` writes the exact ends; reading them back gives the same points and scene text
+    const std::string text = poise::io::scene_to_json(b.read.scene);
+    CHECK(text.find("sqrt(5)") != std::string::npos);
+    const auto back = poise::io::read_scene_string(text, "back.json");
+    REQUIRE(back.scene.contacts.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+      REQUIRE(back.scene.contacts[i].p_root);
+      CHECK(back.scene.contacts[i].p_root->x == c[i].p_root->x);
+      CHECK(back.scene.contacts[i].p_root->y == c[i].p_root->y);
+      CHECK(back.scene.contacts[i].p_WC == c[i].p_WC);
+    }
+    CHECK(poise::io::scene_to_json(back.scene) == text);
   }
-  double len = std::sqrt(poise::geom::to_double((c[1].p_WC - c[0].p_WC).squared_length()));
-  CHECK(len == Approx(1.0).margin(1e-15));
-  REQUIRE(b.read.notes.size() == 1);
-  CHECK(b.read.notes[0].find("within 1e-15 m") != std::string::npos);
+  // a rational direction length (3, 4): the ends stay rational, no p_root
+  BuiltScene r = build(R"({"type": "incline", "rise": 4, "run": 3})", R"([{"type": "flat", "length": 1, "x": 0}])");
+  REQUIRE(r.read.scene.contacts.size() == 2);
+  CHECK_FALSE(r.read.scene.has_root_points());
+  CHECK(r.read.scene.contacts[0].p_WC == Point2(FT(-3) / FT(10), FT(-4) / FT(10)));  // −(1/2)(3, 4)/5
+}
+
+
+TEST_CASE("stance_builder: 256 flat soles on an irrational incline: 512 algebraic points, written and read back", "[io]") {
+  // the size users reach (k = 512 contacts with irrational points): every end exact on the line y = x/2 and
+  // L = 1/10 from its partner (closed form as above), the scene text a fixed point of write ∘ read
+  std::string feet = "[";
+  for (int i = 0; i < 256; ++i) {
+    feet += std::string(i ? "," : "") + R"({"type": "flat", "length": "1/10", "x": ")" + std::to_string(i) + "/5\"}";
+  }
+  feet += "]";
+  const auto t0 = std::chrono::steady_clock::now();
+  BuiltScene b = build(R"({"type": "incline", "rise": 1, "run": 2})", feet);
+  const auto& c = b.read.scene.contacts;
+  REQUIRE(c.size() == 512);
+  for (std::size_t i = 0; i < c.size(); i += 2) {
+    REQUIRE(c[i].p_root);
+    CHECK(c[i].p_root->y * 2 == c[i].p_root->x);
+    const poise::geom::Root dx = c[i + 1].p_root->x - c[i].p_root->x, dy = c[i + 1].p_root->y - c[i].p_root->y;
+    CHECK(dx * dx + dy * dy == FT(1) / FT(100));
+  }
+  const std::string text = poise::io::scene_to_json(b.read.scene);
+  const auto back = poise::io::read_scene_string(text, "back.json");
+  CHECK(poise::io::scene_to_json(back.scene) == text);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WARN("512 algebraic contact points built, written, read and written again in " << s << " s");
+  CHECK(s < 60);  // generous: a few seconds on a shared CI core; a hang or quadratic blow-up fails
 }
 
 

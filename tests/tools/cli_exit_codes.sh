@@ -92,6 +92,21 @@ expect_text "$tmp/out" 'half-line: x_G = 0\.6 \(= 3/5\), from infinitely far bel
 expect 0 "certify the V-groove below X_y" -- "$poise" certify "$groove" --cg-box 0.6,0,0.6,0.234
 expect 1 "certify the V-groove across X_y" -- "$poise" certify "$groove" --cg-box 0.6,0,0.6,0.235
 
+# algebraic contact points (issue 11): the flat soles on the slope 1/2 have their ends P ∓ 0.12 (2, 1)/sqrt(5);
+# by hand the left heel is (-1/4 - 6/125 sqrt(5), -1/8 - 3/125 sqrt(5)). `poise contacts` writes them exactly
+# (with decimals), its output read again gives the same text, and a malformed algebraic point exits 2
+incline=$data/../../../examples/curves/flat_soles_incline_half.json
+expect 0 "contacts writes algebraic heel and toe" -- "$poise" contacts "$incline" -o "$tmp/incline_contacts.json"
+expect_text "$tmp/incline_contacts.json" '"-1/4 - 6/125\*sqrt\(5\)"' "the heel's x exactly in Q(sqrt(5))"
+expect_text "$tmp/incline_contacts.json" '"-1/8 - 3/125\*sqrt\(5\)"' "the heel's y exactly in Q(sqrt(5))"
+expect_text "$tmp/incline_contacts.json" '"point_decimal"' "the points' decimals beside them"
+expect 0 "contacts of the written scene" -- "$poise" contacts "$tmp/incline_contacts.json" -o "$tmp/incline_again.json"
+expect 0 "the written algebraic points read back to the same text" -- cmp "$tmp/incline_contacts.json" "$tmp/incline_again.json"
+printf '%s\n' '{"format": "poise-scene/1", "contacts": [{"point": ["1/2 + sqrt(", 0], "normal": [0, 1],' \
+  '"body": {"shape": "corner"}, "ground": {"shape": "line"}}]}' >"$tmp/bad_algebraic_point.json"
+expect 2 "a malformed algebraic point" -- "$poise" contacts "$tmp/bad_algebraic_point.json"
+expect_text "$tmp/err" 'contacts\[0\]\.point\[0\]: expected an exact number, or an algebraic number' "names the coordinate"
+
 # bad input: exit 2, message naming the file and the JSON path
 bad() {  # bad FILE JSON_PATH_REGEX
   local f=$data/$1

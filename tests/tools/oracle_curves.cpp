@@ -4,7 +4,9 @@
 // below (its own Horner, its own natural-spline solve, the ellipse's closed-form radius of curvature), never
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
 // normals of irrational length, and arcs given by a rational radius on such normals (formerly refused; exact
-// in the scene's field of square roots, one or several square classes). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
+// in the scene's field of square roots, one or several square classes). Also algebraic contact points: flat
+// soles on inclines of irrational direction length and fillets between legs of irrational length (the
+// oracle's geometry in long double; the library's exact in the field of the square roots). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
 // saturated friction), a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
 // LP tolerance cannot tell its side), and a double CG within 1e-9 m of (not on) the vertical through a
 // contact (its first order about the contact is below the oracle's tolerance) — such CGs are skipped and
@@ -257,18 +259,36 @@ Case random_case(Gen& g) {
 }
 
 // polyline terrain with fillets: 4 vertices at x = −2, −2/3, 2/3, 2 with random heights (legs mostly of
-// irrational length: the rounded path) and fillet radii at the two interior vertices; feet on a fillet
+// irrational length: the fillet in the field of their lengths, its contacts algebraic points) and fillet radii at the two interior vertices; feet on a fillet
 // (vertex, t) or on a leg (x). The oracle's own fillet: centre V + r/cos(φ/2) · (b̂ − â)/|b̂ − â| on the
 // inside bisector, tangent points V ∓ r tan(φ/2) â, b̂, and the point at t where the normal has turned by
 // θ = 2 atan(t tan(φ/2)) (the documented parametrisation), by trigonometry.
-Case fillet_case(Gen& g) {
+// whether a leg of the fillet polylines below (dx = 4/3, dy = p/100) has rational length:
+// |d|² = (160000 + 9p²)/300², a square iff 160000 + 9p² is
+bool rational_leg(long p) {
+  const long q = 160000 + 9 * p * p;
+  long r = static_cast<long>(std::llround(std::sqrt(static_cast<double>(q))));
+  return r * r == q;
+}
+
+Case fillet_scene(Gen& g, bool irrational_legs) {
   Case c;
   std::ostringstream js;
   js << "{\"format\":\"poise-scene/1\",\"gravity\":1,\"terrain\":{\"type\":\"polyline\",\"points\":";
   std::vector<Rat> xs{{-2, 1}, {-2, 3}, {2, 3}, {2, 1}}, ys{g.rat(-30, 30, 100), {0, 1}, g.rat(-30, 30, 100),
                                                              g.rat(-30, 30, 100)};
-  // no straight vertex (collinear legs take no fillet): y_{i+1} − y_i ≠ y_i − y_{i−1} (equal x spacing)
-  while (ys[2].p == -ys[0].p || 2 * ys[2].p == ys[3].p) ys[2] = g.rat(-30, 30, 100);
+  // no straight vertex (collinear legs take no fillet): y_{i+1} − y_i ≠ y_i − y_{i−1} (equal x spacing); with
+  // irrational_legs every leg of irrational length (the fillets then lie in Q(√|d_i|², ...), the fillet
+  // contacts are algebraic points)
+  auto bad = [&] {
+    return ys[2].p == -ys[0].p || 2 * ys[2].p == ys[3].p ||
+           (irrational_legs && (rational_leg(ys[0].p) || rational_leg(ys[2].p) || rational_leg(ys[3].p - ys[2].p)));
+  };
+  while (bad()) {
+    ys[0] = g.rat(-30, 30, 100);
+    ys[2] = g.rat(-30, 30, 100);
+    ys[3] = g.rat(-30, 30, 100);
+  }
   std::vector<Rat> radii{g.rat(5, 40, 100), g.rat(5, 40, 100)};
   js << points(xs, ys) << ",\"fillets\":" << list(radii) << "}";
   struct OFillet {
@@ -299,7 +319,7 @@ Case fillet_case(Gen& g) {
   for (int f = 0; f < nf; ++f) {
     orc::Contact k;
     std::string place;
-    if (g.chance(50)) {
+    if (g.chance(irrational_legs ? 70 : 50)) {
       const int v = static_cast<int>(g.uni(1, 2));
       const OFillet& o = fl[static_cast<std::size_t>(v - 1)];
       Rat t = g.rat(5, 95, 100);
@@ -333,6 +353,56 @@ Case fillet_case(Gen& g) {
     }
     add_sole(g, k, js, f, place);
     c.oracle.push_back(k);
+  }
+  js << "]}";
+  c.json = js.str();
+  return c;
+}
+
+Case fillet_case(Gen& g) { return fillet_scene(g, false); }
+Case fillet_irrational_case(Gen& g) { return fillet_scene(g, true); }
+
+// flat soles (and point feet) on an incline whose direction (run, rise) has irrational length: the sole's ends
+// P ∓ (L/2)·u/|u| are algebraic points. The oracle's own geometry: the ends in long double, corners on a line
+// of unit normal (−rise, run)/|u|.
+Case incline_flat_case(Gen& g) {
+  static const long dirs[][2] = {{2, 1}, {1, 2}, {3, 1}, {1, 3}, {3, 2}, {2, 3}, {1, 1}, {4, 1}, {2, -1}, {3, -1}, {3, -2}};
+  const long* d = dirs[g.uni(0, 10)];
+  const Rat oy = g.rat(-20, 20, 100);
+  const Real len = std::sqrt(static_cast<Real>(d[0] * d[0] + d[1] * d[1]));
+  const Real ux = d[0] / len, uy = d[1] / len;
+  Case c;
+  std::ostringstream js;
+  js << "{\"format\":\"poise-scene/1\",\"gravity\":1,\"terrain\":{\"type\":\"incline\",\"origin\":[0," << oy.s()
+     << "],\"rise\":" << d[1] << ",\"run\":" << d[0] << "},\"feet\":[";
+  const int nf = g.chance(40) ? 1 : 2;
+  for (int f = 0; f < nf; ++f) {
+    const Rat x = nf == 1 ? g.rat(-40, 40, 100) : (f == 0 ? g.rat(-100, -50, 100) : g.rat(50, 100, 100));
+    const Rat mu = g.chance(30) ? Rat{0, 1} : g.rat(20, 100, 100);
+    const Real px = x.r(), py = oy.r() + x.r() * d[1] / d[0];
+    orc::Contact k;
+    k.nx = -uy;
+    k.ny = ux;
+    k.mu = mu.r();
+    k.body = orc::Side::Corner;
+    k.ground = orc::Side::Line;
+    const bool flat = f == 0 || g.chance(60);
+    js << (f ? "," : "") << "{\"id\":\"f" << f << "\",\"x\":" << x.s() << ",\"friction\":" << mu.s();
+    if (flat) {
+      const Rat L = g.rat(10, 60, 100);
+      js << ",\"type\":\"flat\",\"length\":" << L.s() << "}";
+      for (int e : {-1, 1}) {
+        k.cx = px + e * L.r() / 2 * ux;
+        k.cy = py + e * L.r() / 2 * uy;
+        c.oracle.push_back(k);
+      }
+    } else {
+      js << ",\"type\":\"point\"}";
+      k.cx = px;
+      k.cy = py;
+      c.oracle.push_back(k);
+      c.exact_x.push_back(x);  // a rational contact: CGs right above it
+    }
   }
   js << "]}";
   c.json = js.str();
@@ -592,6 +662,22 @@ TEST_CASE("curve sides: the builders' contacts agree with an oracle on the real 
 TEST_CASE("polylines with fillets: the builders' contacts agree with the oracle's own fillet geometry",
           "[tools][random][oracle][curves]") {
   oracle_run("polylines with fillets", 141421, fillet_case);
+}
+
+TEST_CASE("flat soles on inclines of irrational direction length (algebraic contact points) agree with the oracle",
+          "[tools][random][oracle][curves][algebraic-points]") {
+  // 1,000 scenes by default: the heel and toe are exact in Q(√(run² + rise²))
+  oracle_run("flat soles on inclines of irrational direction length (exact points in Q(sqrt m))", 314159,
+             incline_flat_case, 1000);
+}
+
+TEST_CASE("fillets between legs of irrational length (algebraic contact points) agree with the oracle",
+          "[tools][random][oracle][curves][algebraic-points]") {
+  // 1,000 scenes by default: every leg of irrational length, the fillet exact in the field of the legs'
+  // lengths; a foot at t stands at the exact fillet point of a rational normal within 1e-14 rad of the one at
+  // t (its note), inside the oracle's band (which takes the normal at t itself)
+  oracle_run("fillets on legs of irrational length (exact points in Q(sqrt b_1, ...))", 271801, fillet_irrational_case,
+             1000);
 }
 
 TEST_CASE("arcs on normals of irrational length (centre form) agree with the oracle", "[tools][random][oracle][curves]") {

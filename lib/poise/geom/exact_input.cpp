@@ -159,6 +159,10 @@ ET simplest_rational(const ET& lo, const ET& hi) {
 
 }  // namespace
 
+FT simplest_rational(const FT& lo, const FT& hi) {
+  return FT(simplest_rational(CGAL::exact(lo), CGAL::exact(hi)));
+}
+
 
 Vector2 unit_vector_from_deg(const FT& deg_in) {
   // reduce exactly to (-180, 180]: deg − 360·floor(deg/360) ∈ [0, 360), then shift the upper half

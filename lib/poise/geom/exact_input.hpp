@@ -13,6 +13,9 @@ namespace poise::geom {
 /// \return nullopt when the text is not such a number (or the denominator is zero).
 std::optional<FT> parse_exact(const std::string& text);
 
+/// The rational with the smallest denominator in [lo, hi] (lo ≤ hi), by continued fractions.
+FT simplest_rational(const FT& lo, const FT& hi);
+
 /// Rational unit vector (c, s) with c² + s² = 1 exactly, within 1e-15 rad of the angle `deg` [°]: the
 /// rational parametrisation of the circle at q ≈ tan(θ/2), q the rational with the smallest denominator
 /// within 0.4e-15 rad (so the components have the smallest denominators the bound allows).

@@ -291,7 +291,7 @@ bool is_curve_sole_type(const std::string& t) { return t == "ellipse" || t == "p
 
 
 CurveTerrain read_curve_piece(JsonChecker& j, const JsonValue& v, const std::string& path, const std::string& type,
-                              const std::string& piece_id) {
+                              const std::string& /*piece_id: no notes since the fillets are exact*/) {
   CurveTerrain t;
   if (type == "polynomial") {
     j.warn_unknown(v, path, {"id", "type", "coefficients", "from", "to"});
@@ -344,17 +344,6 @@ CurveTerrain read_curve_piece(JsonChecker& j, const JsonValue& v, const std::str
     t.polyline = checked(j, v.find("fillets") ? fp : pp,
                          "vertices with x strictly increasing and fillets that fit on their legs",
                          [&] { return gc::make_fillet_polyline(pts, radii); });
-    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
-      const gc::Fillet& f = t.polyline.fillets[i];
-      if (CGAL::is_positive(f.radius) && !f.exact) {
-        j.note(index(fp, i - 1),
-               "piece " + piece_id + ", fillet at vertex " + std::to_string(i) + ": a leg has irrational length, so "
-               "the legs' directions are rounded to rational unit vectors within 2e-15 rad and the fillet (radius " +
-               geom::to_rational_string(f.radius) + ", centre (" + geom::to_decimal_string(f.centre.x()) + ", " +
-               geom::to_decimal_string(f.centre.y()) + ")) is tangent to the legs so turned about the vertex; "
-               "contacts on it are exact for that circle");
-      }
-    }
   } else {
     POISE_ASSERT(type == "ellipse");
     j.warn_unknown(v, path, {"id", "type", "center", "semi_axes", "side"});
@@ -460,10 +449,24 @@ GroundPlacement place_on_curve(const Diagnostics& j, const CurveTerrain& t, cons
     }
     GroundPlacement g;
     g.p_W = q.p;
+    g.p_root = q.p_root;
     g.n_W = q.n;
     // on a fillet |n| = 1: concave (centre on the body side) ρ = +r, convex ρ = −r
-    g.ground = !q.centre ? stability::Curve::line()
-                         : stability::Curve::arc(CGAL::is_positive((*q.centre - q.p) * q.n) ? q.radius : -q.radius);
+    g.ground = !q.centre ? stability::Curve::line() : stability::Curve::arc(q.convex ? -q.radius : q.radius);
+    if (q.normal_rounded) {
+      // the normal at t is in the legs' field, but a contact's normal is a rational direction
+      const std::string where = q.p_root ? "(" + geom::to_exact_string(q.p_root->x) + ", " +
+                                               geom::to_exact_string(q.p_root->y) + ")"
+                                         : "(" + geom::to_rational_string(q.p.x()) + ", " +
+                                               geom::to_rational_string(q.p.y()) + ")";
+      g.note = "the fillet at vertex " + std::to_string(*v.vertex) + " lies between legs of irrational length, so "
+               "its normal at t = " + exact_text(*v.t) + " is irrational; the foot stands instead at the exact "
+               "fillet point " + where + " (about (" + geom::to_decimal_string(q.p.x()) + ", " +
+               geom::to_decimal_string(q.p.y()) + ")) whose normal is the rational unit vector (" +
+               geom::to_rational_string(q.n.x()) + ", " + geom::to_rational_string(q.n.y()) +
+               "), within 1e-14 rad of the normal at t (the point within r*1e-14 m of it along the fillet); the "
+               "analysis is exact for that contact";
+    }
     return g;
   }
   if (t.kind == CurveTerrain::Kind::Polynomial || t.kind == CurveTerrain::Kind::Spline) {
@@ -729,6 +732,8 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
   f.centre_W = CGAL::ORIGIN + p_WF;
   stability::Curve body = stability::Curve::line();
   if (so.centre) {
+    // c_W − p_W = R(centre − S) exactly, whatever p_W is: exact also where g.p_W is the rational stand-in of an
+    // algebraic placement point (g.p_root)
     const Point2 c_W = CGAL::ORIGIN + p_WF + rotate(R, *so.centre - CGAL::ORIGIN);
     FT sigma = ((c_W - g.p_W) * g.n_W) / g.n_W.squared_length();
     body = stability::Curve::centred(sigma);

@@ -46,9 +46,11 @@ void draw_curve_piece(const CurveTerrain& t, TerrainPiece& draw);
 
 /// A placement point on the terrain: contact point, normal (ground into body) and the ground's side.
 struct GroundPlacement {
-  geom::Point2 p_W = geom::Point2(0, 0);
+  geom::Point2 p_W = geom::Point2(0, 0);  ///< the point; a rational within 1e-15 m of p_root when that is set
+  std::optional<geom::RootPoint> p_root;  ///< the exact point when it is irrational (a fillet on irrational legs)
   geom::Vector2 n_W = geom::Vector2(0, 0);
   stability::Curve ground;
+  std::string note;  ///< what the placement had to choose (a rational normal near the requested one), or ""
 };
 
 /// The placement on a curve piece given by the foot's `x` (graphs, polyline legs), `t` (conic, ellipse),

@@ -13,6 +13,7 @@
 #include "poise/core/input_file.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/geom/algebraic_parse.hpp"
+#include "poise/geom/curves/jet.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/scene_document.hpp"
@@ -103,6 +104,34 @@ class Reader : public JsonChecker {
     return geom::Root(number(v, path));
   }
 
+  // the contact point: rational, or with algebraic coordinates (then Contact::p_root, and p_WC a rational point
+  // within 1e-15 m of it for drawing and double modules, a note says so)
+  void contact_point(const JsonValue& v, const std::string& path, Contact& c) {
+    if (v.kind != Kind::Array || v.items.size() != 2) {
+      c.p_WC = point(v, path);  // fails with the messages of every [x, y]
+    }
+    // a string with "sqrt" is algebraic; any other value is read (and refused) as a number, as before
+    auto coord = [&](const JsonValue& x, const std::string& xpath) {
+      return x.kind == Kind::String && x.text.find("sqrt") != std::string::npos ? coordinate(x, xpath)
+                                                                                : geom::Root(number(x, xpath));
+    };
+    const geom::RootPoint p{coord(v.items[0], index(path, 0)), coord(v.items[1], index(path, 1))};
+    if (p.x.is_rational() && p.y.is_rational()) {
+      c.p_WC = Point2(p.x.rational_part(), p.y.rational_part());
+      return;
+    }
+    try {
+      c.p_WC = geom::curves::rational_near(p);
+    } catch (const poise::InvalidArgument& e) {
+      fail(path, "an algebraic point within double range (the rational point drawn beside it)", e.what());
+    }
+    c.p_root = p;
+    note(path, "the point of contact " + c.id + " is algebraic, [" + geom::to_exact_string(p.x) + ", " +
+                   geom::to_exact_string(p.y) + "]: the analysis uses it exactly; drawings use the rational point [" +
+                   geom::to_decimal_string(c.p_WC.x()) + ", " + geom::to_decimal_string(c.p_WC.y()) +
+                   "] within 1e-15 m of it");
+  }
+
   // the centre form: the centre of curvature C, on the normal line, gives σ = (C − P)·n/(n·n), exactly (in
   // a multi-quadratic field when C is written with square roots)
   Curve centre_curve(const JsonValue& v, const std::string& path, const Contact& c) const {
@@ -113,7 +142,8 @@ class Reader : public JsonChecker {
     const geom::Root x = coordinate(v.items[0], index(path, 0));
     const geom::Root y = coordinate(v.items[1], index(path, 1));
     const std::string shown = "[" + geom::to_exact_string(x) + ", " + geom::to_exact_string(y) + "]";
-    const geom::Root dx = x - c.p_WC.x(), dy = y - c.p_WC.y();
+    const geom::RootPoint p = c.point_root();  // the exact contact point (algebraic or rational)
+    const geom::Root dx = x - p.x, dy = y - p.y;
     const bool at_point = CGAL::is_zero(dx) && CGAL::is_zero(dy);
     const geom::Root off = dx * c.n_W.y() - dy * c.n_W.x();  // (C − P) × n
     if (at_point || !CGAL::is_zero(off)) {
@@ -139,7 +169,7 @@ class Reader : public JsonChecker {
                   std::map<std::string, std::string>& id_paths) {
     require_object(v, path, "a contact object {\"point\": ..., \"normal\": ..., \"body\": ..., \"ground\": ...}");
     warn_unknown(v, path,
-                 {"id", "point", "normal", "normal_deg", "friction", "body", "ground", "kappa_m", "kappa_f"});
+                 {"id", "point", "normal", "normal_deg", "friction", "body", "ground", "kappa_m", "kappa_f", "derived"});
     Contact c;
     // id
     std::string id_path = join(path, "id");
@@ -156,8 +186,8 @@ class Reader : public JsonChecker {
       std::string what = v.find("id") ? quote_json(c.id) : "missing (default " + quote_json(c.id) + ")";
       fail(id_path, "an id no other contact has", what + ", already the id of " + it->second);
     }
-    // point
-    c.p_WC = point(require(v, path, "point", "[x, y]: an array of 2 numbers"), join(path, "point"));
+    // point: exact numbers, or algebraic numbers "a + b*sqrt(m)" (the extension sigma4 made for centres)
+    contact_point(require(v, path, "point", "[x, y]: an array of 2 numbers"), join(path, "point"), c);
     // normal: exactly one of normal / normal_deg
     const JsonValue* normal = v.find("normal");
     const JsonValue* normal_deg = v.find("normal_deg");

@@ -19,6 +19,7 @@ ojson pair(const FT& a, const FT& b) { return ojson::array({to_rational_string(a
 
 // inverse of the reader's sign convention: body convex → rho = +r, ground convex → rho = −r
 ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
+  const geom::RootPoint P = k.point_root();  // exact, also where the point is algebraic
   if (c.is_corner()) {
     return ojson{{"shape", "corner"}};
   }
@@ -30,7 +31,7 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
     // an algebraic centre (the extension of scene-format.md): its exact coordinates as "a + b*sqrt(m)"; the
     // reader gives back σ = (C − P)·n/(n·n), the same number
     const geom::Root& sigma = *c.sigma_root;
-    const geom::Root x = sigma * k.n_W.x() + k.p_WC.x(), y = sigma * k.n_W.y() + k.p_WC.y();
+    const geom::Root x = sigma * k.n_W.x() + P.x, y = sigma * k.n_W.y() + P.y;
     return ojson{{"shape", "arc"},
                  {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})},
                  {"derived", ojson{{"sigma", geom::to_exact_string(sigma)},
@@ -42,8 +43,8 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
     FT len;
     if (!geom::exact_sqrt(k.n_W.squared_length(), len)) {
       // centre form (the extension of scene-format.md): exact where |n|, so the radius, is irrational
-      const geom::Point2 q = k.p_WC + *c.sigma * k.n_W;
-      return ojson{{"shape", "arc"}, {"centre", pair(q.x(), q.y())}};
+      const geom::Root x = *c.sigma * k.n_W.x() + P.x, y = *c.sigma * k.n_W.y() + P.y;
+      return ojson{{"shape", "arc"}, {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})}};
     }
     rho = *c.sigma * len;  // a radius v1 can express: written as v1
   }
@@ -54,7 +55,7 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
   if (!c.sigma && !geom::exact_sqrt(k.n_W.squared_length(), len)) {
     // |n| irrational: σ = ρ/|n| and the centre C + σ n lie in Q(√(n·n)); for people (the reader ignores it)
     const geom::Root sigma = stability::arc_sigma_root(k, c);
-    const geom::Root x = sigma * k.n_W.x() + k.p_WC.x(), y = sigma * k.n_W.y() + k.p_WC.y();
+    const geom::Root x = sigma * k.n_W.x() + P.x, y = sigma * k.n_W.y() + P.y;
     out["derived"] = ojson{{"sigma", geom::to_exact_string(sigma)},
                            {"sigma_decimal", geom::to_decimal_string(sigma)},
                            {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})},
@@ -79,11 +80,20 @@ std::string scene_to_json(const stability::Scene& scene) {
   for (const stability::Contact& c : scene.contacts) {
     ojson jc;
     jc["id"] = c.id;
-    jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
+    if (c.p_root) {
+      // an algebraic point (the extension of scene-format.md): exact strings "a + b*sqrt(m)", read back as is
+      jc["point"] = ojson::array({geom::to_exact_string(c.p_root->x), geom::to_exact_string(c.p_root->y)});
+    } else {
+      jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
+    }
     jc["normal"] = pair(c.n_W.x(), c.n_W.y());
     jc["friction"] = to_rational_string(c.mu);
     jc["body"] = curve(c, c.body, true);
     jc["ground"] = curve(c, c.ground, false);
+    if (c.p_root) {
+      jc["derived"] = ojson{{"point_decimal", ojson::array({geom::to_decimal_string(c.p_root->x),
+                                                            geom::to_decimal_string(c.p_root->y)})}};
+    }
     contacts.push_back(std::move(jc));
   }
   doc["contacts"] = std::move(contacts);

@@ -10,7 +10,10 @@ namespace poise::io {
 /// The scene as poise-scene/1 JSON text (2-space indented, trailing newline). Every number is written as
 /// its exact rational in a string ("981/100", "-1/3", "0"), so reading the text back gives the same scene
 /// field by field. A normal that came from `normal_deg` is written as its exact rational vector, so the
-/// re-read contact has normal_from_deg = false (nothing is approximated any more).
+/// re-read contact has normal_from_deg = false (nothing is approximated any more). An algebraic contact point
+/// (Contact::p_root) is written as its exact coordinates "a + b*sqrt(m)" (the reader gives back the same
+/// p_root and the same rational p_WC near it), with its decimals under the contact's "derived" (ignored on
+/// reading); centres of curvature are computed from the exact point.
 /// \throws poise::InvalidArgument for a scene no reader could have produced (an arc with rho = 0).
 std::string scene_to_json(const stability::Scene& scene);
 

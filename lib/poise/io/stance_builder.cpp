@@ -4,6 +4,7 @@
 #include <initializer_list>
 #include <set>
 
+#include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/curve_builders.hpp"
@@ -23,17 +24,6 @@ using Type = TerrainPieceSpec::Type;
 
 std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
 std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
-
-// a rational within ~1e-16 (relative) of sqrt(x), x > 0; exact when x is a rational square
-FT sqrt_near(const FT& x, bool& exact) {
-  FT r;
-  if (geom::exact_sqrt(x, r)) {
-    exact = true;
-    return r;
-  }
-  exact = false;
-  return FT(std::sqrt(geom::to_double(x)));  // FT(double) is exact: the rounding is only in std::sqrt
-}
 
 // one terrain piece, ready for placing feet
 struct Piece {
@@ -191,6 +181,7 @@ class Builder : public Diagnostics {
     const std::string on_piece = "a " + p.draw.type + " piece";
     // placement point, normal and ground curve
     Curve ground = Curve::line();
+    std::optional<geom::RootPoint> p_root;  // the exact placement point when irrational (f.p_W: near it)
     bool from_deg = s.type == Type::Incline && s.direction_from_deg;
     Vector2 n = p.n_W, u = p.u_W;
     if (s.type == Type::Curve) {
@@ -200,6 +191,10 @@ class Builder : public Diagnostics {
       }
       GroundPlacement g = place_on_curve(*this, s.curve, v, path);
       f.p_W = g.p_W;
+      p_root = g.p_root;
+      if (!g.note.empty()) {
+        note(join(path, "t"), "foot " + f.id + ": " + g.note);
+      }
       n = g.n_W;
       u = Vector2(n.y(), -n.x());
       ground = g.ground;
@@ -253,7 +248,9 @@ class Builder : public Diagnostics {
     }
     f.n_W = n;
     // the contacts
-    auto add = [&](const std::string& id, const Point2& c, const Curve& body) {
+    // c: the contact point, rational, or within 1e-15 m of c_root when that is given (irrational)
+    auto add = [&](const std::string& id, const Point2& c, const Curve& body,
+                   const std::optional<geom::RootPoint>& c_root) {
       if (!ids.insert(id).second) {
         fail(join(path, "id"), "a contact id no other contact has", quote_json(id) + ", already used");
       }
@@ -264,6 +261,7 @@ class Builder : public Diagnostics {
       Contact ct;
       ct.id = id;
       ct.p_WC = c;
+      ct.p_root = c_root;
       ct.n_W = n;
       ct.mu = mu;
       ct.body = body;
@@ -280,14 +278,14 @@ class Builder : public Diagnostics {
       }
     };
     if (f.kind == FootShape::Kind::Sole) {
-      add(f.id, f.p_W, place_sole(*this, v, f.id, path, GroundPlacement{f.p_W, n, ground}, f));
+      add(f.id, f.p_W, place_sole(*this, v, f.id, path, GroundPlacement{f.p_W, p_root, n, ground, ""}, f), p_root);
       check_curvature();
     } else if (f.kind == FootShape::Kind::Point) {
-      add(f.id, f.p_W, Curve::corner());
+      add(f.id, f.p_W, Curve::corner(), p_root);
     } else if (f.kind == FootShape::Kind::Arc && s.type == Type::Curve) {
       // the radius is exact on any |n|: the centre C + (r/|n|) n is rational when |n| is, else in Q(√(n·n)),
       // where the second order is decided exactly (kinematic_disturbance.hpp arc_sigma_root)
-      add(f.id, f.p_W, arc_sole(n, radius, path, f.id));
+      add(f.id, f.p_W, arc_sole(n, radius, path, f.id), p_root);
       FT len;
       if (geom::exact_sqrt(n.squared_length(), len)) {
         f.centre_W = f.p_W + (radius / len) * n;
@@ -299,7 +297,7 @@ class Builder : public Diagnostics {
                                        geom::to_rational_string(s.radius) + ")",
              exact_text(radius) + (radius == s.radius ? " (conforming)" : " (interpenetrating)"));
       }
-      add(f.id, f.p_W, arc_sole(n, radius, path, f.id));
+      add(f.id, f.p_W, arc_sole(n, radius, path, f.id), p_root);
       FT len;
       if (geom::exact_sqrt(n.squared_length(), len)) {
         f.centre_W = f.p_W + (radius / len) * n;
@@ -311,22 +309,25 @@ class Builder : public Diagnostics {
                                    "ends: give them as two point feet)", "\"flat\"");
         }
         // a flat sole tangent to a hill: one line-on-arc contact at the placement point
-        add(f.id, f.p_W, Curve::line());
+        add(f.id, f.p_W, Curve::line(), p_root);
         f.heel_W = f.p_W - (length / FT(2)) * u;
         f.toe_W = f.p_W + (length / FT(2)) * u;
       } else {
-        bool exact = false;
-        FT len = sqrt_near(u.squared_length(), exact);
-        if (!exact) {
-          note(join(path, "length"), "foot " + f.id + ": |slope direction| is irrational, so the sole's ends lie "
-                                     "exactly on the ground but the sole length is within 1e-15 m of " +
-                                     geom::to_rational_string(length));
+        // the ends P ∓ (L/2)·u/|u|: rational when |u| is, else exact in Q(√(u·u)) (on the ground line exactly,
+        // L apart exactly); heel_W/toe_W (drawing) are rational points within 1e-15 m of them
+        const geom::Root k = geom::Root(length / FT(2)) / geom::sqrt_root(u.squared_length());
+        const geom::RootPoint heel{f.p_W.x() - k * u.x(), f.p_W.y() - k * u.y()};
+        const geom::RootPoint toe{f.p_W.x() + k * u.x(), f.p_W.y() + k * u.y()};
+        const bool rational = k.is_rational();
+        try {
+          f.heel_W = geom::curves::rational_near(heel);
+          f.toe_W = geom::curves::rational_near(toe);
+        } catch (const poise::InvalidArgument& e) {
+          fail(join(path, "x"), "a flat foot within double range (its ends are drawn as rational points near them)",
+               e.what());
         }
-        Vector2 half = (length / (FT(2) * len)) * u;
-        f.heel_W = f.p_W - half;
-        f.toe_W = f.p_W + half;
-        add(f.id + ".heel", f.heel_W, Curve::corner());
-        add(f.id + ".toe", f.toe_W, Curve::corner());
+        add(f.id + ".heel", f.heel_W, Curve::corner(), rational ? std::nullopt : std::optional<geom::RootPoint>(heel));
+        add(f.id + ".toe", f.toe_W, Curve::corner(), rational ? std::nullopt : std::optional<geom::RootPoint>(toe));
       }
     }
     out.geometry.feet.push_back(f);

@@ -135,7 +135,9 @@ struct FootShape {
   std::string id;                    ///< the foot's id ("f1", ... by default)
   geom::Point2 p_W = geom::Point2(0, 0);  ///< placement point in W [m] (Point/Arc: the contact; Flat: foot centre)
   geom::Vector2 n_W = geom::Vector2(0, 0);  ///< terrain normal at the placement point (into the body) [-], any length
-  geom::Point2 heel_W = geom::Point2(0, 0), toe_W = geom::Point2(0, 0);  ///< Flat: the foot's two ends in W [m] (heel = left end)
+  /// Flat: the foot's two ends in W [m] (heel = left end); on an incline whose direction has irrational length
+  /// rational points within 1e-15 m of the exact ends (the contacts' p_root), for drawing
+  geom::Point2 heel_W = geom::Point2(0, 0), toe_W = geom::Point2(0, 0);
   geom::FT radius = geom::FT(0);     ///< Arc: sole radius [m]; its centre is p_W + radius n̂
   std::optional<geom::Point2> centre_W;  ///< Arc: centre of the sole circle in W [m] when rational
   std::vector<std::size_t> contacts; ///< indices into Scene::contacts of the contacts this foot made
@@ -156,7 +158,8 @@ struct StanceGeometry {
 struct BuiltStance {
   std::vector<stability::Contact> contacts;
   StanceGeometry geometry;  ///< FootShape::contacts index the given contacts followed by `contacts`
-  /// facts the output must state ("FILE: PATH: ..."), e.g. that a sole length is within 1e-15 m of the given one
+  /// facts the output must state ("FILE: PATH: ..."), e.g. that a foot on a fillet between irrational legs
+  /// stands where the fillet's normal is a rational direction near the requested one
   std::vector<std::string> notes;
 };
 

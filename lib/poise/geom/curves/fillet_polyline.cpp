@@ -4,38 +4,46 @@
 #include <string>
 
 #include "poise/core/check.hpp"
-#include "poise/core/constants.hpp"
 #include "poise/geom/exact_input.hpp"
 
 namespace poise::geom::curves {
 
 namespace {
 
-Vector2 left(const Vector2& v) { return Vector2(-v.y(), v.x()); }
+// exact vector arithmetic on RootPoint (a point or a vector of the legs' field)
+RootPoint add(const RootPoint& a, const RootPoint& b) { return {a.x + b.x, a.y + b.y}; }
+RootPoint sub(const RootPoint& a, const RootPoint& b) { return {a.x - b.x, a.y - b.y}; }
+RootPoint scale(const Root& k, const RootPoint& v) { return {k * v.x, k * v.y}; }
+RootPoint left(const RootPoint& v) { return {-v.y, v.x}; }
+Root cross(const RootPoint& a, const RootPoint& b) { return a.x * b.y - a.y * b.x; }
+RootPoint root_point(const Point2& p) { return {Root(p.x()), Root(p.y())}; }
+bool equal(const RootPoint& a, const RootPoint& b) { return a.x == b.x && a.y == b.y; }
 
-// the unit direction of d (d_x > 0): exact when |d| is rational, else a rational unit vector within 2e-15 rad
-// (the angle from the exact slope d_y/d_x, finite as a double or ±∞; the bound is checked exactly)
-Vector2 unit_direction(const Vector2& d, bool& exact) {
-  FT len;
-  if (exact_sqrt(d.squared_length(), len)) {
-    return d / len;
-  }
-  exact = false;
-  const Vector2 u = unit_vector_from_deg(FT(std::atan(to_double(d.y() / d.x())) * 180.0 / kPi));
-  const FT bound = FT(2) / FT(1e15);  // 1e15 is an exact double
-  POISE_CHECK_ARG(CGAL::is_positive(u * d) && cross(u, d) * cross(u, d) < bound * bound * d.squared_length(),
-                  "a leg direction that a rational unit vector within 2e-15 rad can stand for");
-  return u;
+// rotation by θ with tan(θ/2) = τ (sign: the sense), as (cos θ, sin θ)
+RootPoint half_tangent_rotation(const Root& tau) {
+  const Root d = Root(1) + tau * tau;
+  return {(Root(1) - tau * tau) / d, Root(2) * tau / d};
 }
 
-// rotation by θ with tan(θ/2) = τ (sign: the sense), as (cos θ, sin θ), rational
-Vector2 half_tangent_rotation(const FT& tau) {
-  const FT d = FT(1) + tau * tau;
-  return Vector2((FT(1) - tau * tau) / d, FT(2) * tau / d);
+RootPoint rotate(const RootPoint& r, const RootPoint& v) {
+  return {r.x * v.x - r.y * v.y, r.y * v.x + r.x * v.y};
 }
 
-Vector2 rotate(const Vector2& r, const Vector2& v) {
-  return Vector2(r.x() * v.x() - r.y() * v.y(), r.y() * v.x() + r.x() * v.y());
+Point2 rational_point(const RootPoint& p) { return Point2(*rational_value(p.x), *rational_value(p.y)); }
+Vector2 rational_vector(const RootPoint& p) { return Vector2(*rational_value(p.x), *rational_value(p.y)); }
+
+// a rational unit vector m within kFilletNormalBound rad of the unit vector u: the half-angle tangent of u
+// (of −u when u_x < 0, so that it stays in [−1, 1]) rounded within kFilletNormalBound/2, since
+// |α − α'| = 2|atan τ − atan τ'| ≤ 2|τ − τ'|
+Vector2 rational_unit_near(const RootPoint& u) {
+  const bool flip = u.x.sign() == CGAL::NEGATIVE;
+  const RootPoint w = flip ? RootPoint{-u.x, -u.y} : u;
+  const Root tau = w.y / (Root(1) + w.x);
+  // FT(double) is exact; a quarter of the bound: margin below it
+  const FT t = rational_within(tau, FT(kFilletNormalBound) / FT(4));
+  const FT d = FT(1) + t * t;
+  const Vector2 m((FT(1) - t * t) / d, FT(2) * t / d);
+  return flip ? -m : m;
 }
 
 }  // namespace
@@ -54,17 +62,19 @@ FilletPolyline make_fillet_polyline(std::vector<Point2> points, const std::vecto
   FilletPolyline out;
   out.points = std::move(points);
   out.fillets.resize(n);
-  std::vector<Vector2> dir(n - 1);  // unit leg directions
-  std::vector<bool> dir_exact(n - 1, true);
+  // the legs d_i, their exact lengths (√(d·d), rational or in Q(√(d·d))) and unit directions
+  std::vector<Vector2> leg(n - 1);
+  std::vector<Root> len(n - 1);
+  std::vector<RootPoint> dir(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    bool exact = true;
-    dir[i] = unit_direction(out.points[i + 1] - out.points[i], exact);
-    dir_exact[i] = exact;
+    leg[i] = out.points[i + 1] - out.points[i];
+    len[i] = sqrt_root(leg[i].squared_length());
+    dir[i] = {Root(leg[i].x()) / len[i], Root(leg[i].y()) / len[i]};
   }
   for (std::size_t i = 0; i < n; ++i) {
     Fillet& f = out.fillets[i];
-    const Point2& v = out.points[i];
-    f.t_in = f.t_out = v;
+    const RootPoint v = root_point(out.points[i]);
+    f.t_in = f.t_out = f.centre = v;
     f.u_in = left(dir[i == 0 ? 0 : i - 1]);
     f.u_out = left(dir[i + 1 == n ? n - 2 : i]);
     if (i == 0 || i + 1 == n) {
@@ -72,32 +82,33 @@ FilletPolyline make_fillet_polyline(std::vector<Point2> points, const std::vecto
     }
     f.radius = radii[i - 1];
     POISE_CHECK_ARG(!CGAL::is_negative(f.radius), "fillet radius >= 0 at vertex " + std::to_string(i));
-    f.exact = dir_exact[i - 1] && dir_exact[i];
-    const FT c = cross(dir[i - 1], dir[i]), e = dir[i - 1] * dir[i];
+    f.rational = len[i - 1].is_rational() && len[i].is_rational();
+    const FT c = geom::cross(leg[i - 1], leg[i]), e = leg[i - 1] * leg[i];
     f.straight = CGAL::is_zero(c);
     f.convex = CGAL::is_negative(c);
     if (f.straight) {
       POISE_CHECK_ARG(CGAL::is_zero(f.radius), "no fillet at vertex " + std::to_string(i) + ": its legs are collinear");
       continue;
     }
-    f.tan_half = CGAL::abs(c) / (FT(1) + e);  // e > −1: x increases along both legs
+    // tan(φ/2) = sin φ/(1 + cos φ) = |c|/(|d_in||d_out| + e) = (|d_in||d_out| − e)/|c| (|d_in|²|d_out|² − e² = c²)
+    f.tan_half = (len[i - 1] * len[i] - e) / CGAL::abs(c);
     if (CGAL::is_zero(f.radius)) {
       continue;
     }
-    const FT a = f.radius * f.tan_half;
-    f.t_in = v - a * dir[i - 1];
-    f.t_out = v + a * dir[i];
+    const Root a = f.tan_half * f.radius;
+    f.t_in = sub(v, scale(a, dir[i - 1]));
+    f.t_out = add(v, scale(a, dir[i]));
     // the centre: r from both legs, on the inside of the turn (body side for a left turn)
-    f.centre = f.convex ? f.t_in - f.radius * f.u_in : f.t_in + f.radius * f.u_in;
-    POISE_ASSERT(f.centre == (f.convex ? f.t_out - f.radius * f.u_out : f.t_out + f.radius * f.u_out));
+    const Root r(f.convex ? -f.radius : f.radius);
+    f.centre = add(f.t_in, scale(r, f.u_in));
+    POISE_ASSERT(equal(f.centre, add(f.t_out, scale(r, f.u_out))));
   }
-  // the fillets fit on each leg: the two tangent distances within the leg's length (squared, exactly)
+  // the fillets fit on each leg: the two tangent distances within the leg's length (exactly)
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const FT used = out.fillets[i].radius * out.fillets[i].tan_half +
-                    out.fillets[i + 1].radius * out.fillets[i + 1].tan_half;
-    POISE_CHECK_ARG(!((out.points[i + 1] - out.points[i]).squared_length() < used * used),
-                    "fillets that fit on leg " + std::to_string(i) + " (their tangent distances r tan(phi/2) add up "
-                    "to more than its length)");
+    const Root used = out.fillets[i].tan_half * out.fillets[i].radius +
+                      out.fillets[i + 1].tan_half * out.fillets[i + 1].radius;
+    POISE_CHECK_ARG(!(len[i] < used), "fillets that fit on leg " + std::to_string(i) +
+                                          " (their tangent distances r tan(phi/2) add up to more than its length)");
   }
   return out;
 }
@@ -114,10 +125,10 @@ GroundPoint at_x(const FilletPolyline& p, const FT& x) {
         POISE_CHECK_ARG(x != p.points[i].x(), "a point off the sharp vertex " + std::to_string(i) +
                                                   " (a corner of the ground has no normal: give it a fillet radius)");
       } else {
-        POISE_CHECK_ARG(x != f.t_in.x() && x != f.t_out.x(),
+        POISE_CHECK_ARG(f.t_in.x != x && f.t_out.x != x,
                         "a point off the tangent points of the fillet at vertex " + std::to_string(i) +
                             " (the curvature jumps there)");
-        POISE_CHECK_ARG(!(f.t_in.x() < x && x < f.t_out.x()),
+        POISE_CHECK_ARG(!(f.t_in.x < x && x < f.t_out.x),
                         "a point on a straight leg (x is on the fillet at vertex " + std::to_string(i) +
                             ": place the foot there by vertex and t)");
       }
@@ -131,7 +142,7 @@ GroundPoint at_x(const FilletPolyline& p, const FT& x) {
   const Vector2 d = b - a;
   GroundPoint g;
   g.p = Point2(x, a.y() + (x - a.x()) * d.y() / d.x());
-  g.n = left(d);
+  g.n = Vector2(-d.y(), d.x());
   return g;
 }
 
@@ -142,19 +153,38 @@ GroundPoint on_fillet(const FilletPolyline& p, std::size_t i, const FT& s) {
                   "a fillet parameter t in (0, 1) (its ends are the tangent points, where the curvature jumps)");
   const Fillet& f = p.fillets[i];
   // the normal turns with the legs: counter-clockwise on a left turn, clockwise on a right turn
-  const FT tau = s * f.tan_half;
-  const Vector2 u = rotate(half_tangent_rotation(f.convex ? -tau : tau), f.u_in);
+  const Root tau = f.tan_half * s;
+  const RootPoint u = rotate(half_tangent_rotation(f.convex ? -tau : tau), f.u_in);
+  const Root r(f.convex ? f.radius : -f.radius);
   GroundPoint g;
-  g.p = f.convex ? f.centre + f.radius * u : f.centre - f.radius * u;
-  g.n = u;
   g.centre = f.centre;
   g.radius = f.radius;
+  g.convex = f.convex;
+  if (f.rational) {
+    g.n = rational_vector(u);
+    g.p = rational_point(add(f.centre, scale(r, u)));
+    return g;
+  }
+  // u is irrational: the exact fillet point whose normal is a rational unit vector near u
+  g.n = rational_unit_near(u);
+  g.normal_rounded = true;
+  const RootPoint m{Root(g.n.x()), Root(g.n.y())};
+  const CGAL::Sign sense = f.convex ? CGAL::NEGATIVE : CGAL::POSITIVE;
+  POISE_CHECK_ARG(cross(f.u_in, m).sign() == sense && cross(m, f.u_out).sign() == sense,
+                  "a fillet parameter t farther from 0 and 1 (its normal, rounded to a rational direction, leaves "
+                  "the fillet)");
+  g.p_root = add(f.centre, scale(r, m));
+  g.p = rational_near(*g.p_root);
+  if (rational_value(g.p_root->x) && rational_value(g.p_root->y)) {
+    g.p_root.reset();
+  }
   return g;
 }
 
 std::vector<Sample> sample(const FilletPolyline& p, int n) {
   std::vector<Sample> out;
   auto put = [&](const Point2& q) { out.push_back({to_double(q.x()), to_double(q.y())}); };
+  auto put_root = [&](const RootPoint& q) { out.push_back({to_double(q.x), to_double(q.y)}); };
   put(p.points.front());
   for (std::size_t i = 1; i + 1 < p.points.size(); ++i) {
     const Fillet& f = p.fillets[i];
@@ -162,16 +192,16 @@ std::vector<Sample> sample(const FilletPolyline& p, int n) {
       put(p.points[i]);
       continue;
     }
-    put(f.t_in);
-    const double cx = to_double(f.centre.x()), cy = to_double(f.centre.y()), r = to_double(f.radius);
+    put_root(f.t_in);
+    const double cx = to_double(f.centre.x), cy = to_double(f.centre.y), r = to_double(f.radius);
     const double sign = f.convex ? 1.0 : -1.0;
-    const double a0 = std::atan2(sign * to_double(f.u_in.y()), sign * to_double(f.u_in.x()));
+    const double a0 = std::atan2(sign * to_double(f.u_in.y), sign * to_double(f.u_in.x));
     const double phi = 2 * std::atan(to_double(f.tan_half)) * (f.convex ? -1.0 : 1.0);
     for (int k = 1; k < n; ++k) {
       const double a = a0 + phi * k / n;
       out.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
     }
-    put(f.t_out);
+    put_root(f.t_out);
   }
   put(p.points.back());
   return out;

@@ -1,6 +1,9 @@
 #include "poise/geom/curves/jet.hpp"
 
+#include <cmath>
+
 #include "poise/core/check.hpp"
+#include "poise/geom/exact_input.hpp"
 
 namespace poise::geom::curves {
 
@@ -17,6 +20,23 @@ Osculating osculating(const Jet& j) {
     o.centre = o.p + *o.lambda * o.normal_left;
   }
   return o;
+}
+
+FT rational_within(const Root& x, const FT& e) {
+  if (std::optional<FT> r = rational_value(x)) {
+    return *r;
+  }
+  const std::pair<double, double> b = to_interval(x);  // rational_between starts from double bounds
+  POISE_CHECK_ARG(std::isfinite(b.first) && std::isfinite(b.second) && std::fabs(b.first) < 1e300 &&
+                      std::fabs(b.second) < 1e300,
+                  "an irrational coordinate within double range (|x| < 1e300), found about " + to_decimal_string(x));
+  // a rational bracket [lo, hi] of x inside (x − e, x + e), then its simplest rational (short text)
+  return simplest_rational(rational_between(x - e, x), rational_between(x, x + e));
+}
+
+Point2 rational_near(const RootPoint& p) {
+  const FT e = FT(1) / FT(2e15);  // 5e-16 per coordinate: the distance stays below 1e-15 (√2·5e-16)
+  return Point2(rational_within(p.x, e), rational_within(p.y, e));
 }
 
 std::optional<FT> sigma_along(const Osculating& o, const Vector2& n) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "poise/geom/algebraic.hpp"
 #include "poise/geom/kernel.hpp"
 
 namespace poise::geom::curves {
@@ -37,6 +38,15 @@ Osculating osculating(const Jet& j);
 /// the form in which the stability analysis takes a side (centre of curvature C + σ n, rational).
 /// \return nullopt where the curvature is zero (a straight side).
 std::optional<FT> sigma_along(const Osculating& o, const Vector2& n);
+
+/// The rational of smallest denominator within e (> 0) of x, x itself when rational.
+/// \throws poise::InvalidArgument for an irrational x beyond double range (|x| ≥ 1e300).
+FT rational_within(const Root& x, const FT& e);
+
+/// A rational point within 1e-15 m of p (each coordinate within 5e-16 m; p itself when rational): the
+/// Contact::p_WC of an irrational contact point, for drawing and double modules only.
+/// \throws poise::InvalidArgument for an irrational coordinate beyond double range (|x| ≥ 1e300).
+Point2 rational_near(const RootPoint& p);
 
 /// A point for drawing, metres (double: drawing only).
 using Sample = std::array<double, 2>;
