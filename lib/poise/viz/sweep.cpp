@@ -45,6 +45,11 @@ stability::Scene deep_copy(const stability::Scene& s) {
         cv->sigma_root = geom::parse_root(geom::to_exact_string(*cv->sigma_root), error)->value;
       }
     }
+    if (k.p_root) {  // an algebraic contact point: rebuilt from its exact text as well
+      std::string error;
+      k.p_root = geom::RootPoint{geom::parse_root(geom::to_exact_string(k.p_root->x), error)->value,
+                                 geom::parse_root(geom::to_exact_string(k.p_root->y), error)->value};
+    }
   }
   for (auto& a : c.applied) {
     a.f_W = fresh(a.f_W);
