@@ -13,6 +13,8 @@
 #include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/stability_at.hpp"
 
+#include "../stability/same_verdicts.hpp"
+
 using namespace poise;
 using geom::FT;
 using geom::Point2;
@@ -493,25 +495,7 @@ namespace {
 // the verdicts at several CGs, modes and J_g of two scenes are identical (exactly)
 void same_verdicts(const stability::Scene& a, const stability::Scene& b, const std::vector<Point2>& cgs) {
   for (const Point2& G : cgs) {
-    INFO("G = (" << geom::to_double(G.x()) << ", " << geom::to_double(G.y()) << ")");
-    auto va = stability::stability_at(a, G), vb = stability::stability_at(b, G);
-    CHECK(va.stability == vb.stability);
-    CHECK(va.reason == vb.reason);
-    REQUIRE(va.modes.size() == vb.modes.size());
-    for (std::size_t k = 0; k < va.modes.size(); ++k) {
-      CHECK(va.modes[k].key == vb.modes[k].key);
-      CHECK(va.modes[k].name == vb.modes[k].name);
-      CHECK(va.modes[k].J_g_W == vb.modes[k].J_g_W);
-      REQUIRE(va.modes[k].J_g_root.has_value() == vb.modes[k].J_g_root.has_value());
-      if (va.modes[k].J_g_root) {
-        CHECK(va.modes[k].J_g_root->x == vb.modes[k].J_g_root->x);
-        CHECK(va.modes[k].J_g_root->y == vb.modes[k].J_g_root->y);
-      }
-    }
-    REQUIRE(va.second_order.size() == vb.second_order.size());
-    for (std::size_t k = 0; k < va.second_order.size(); ++k) {
-      CHECK(va.second_order[k].value_root == vb.second_order[k].value_root);
-    }
+    poise::test::check_same_verdict(a, b, G);
   }
 }
 }  // namespace

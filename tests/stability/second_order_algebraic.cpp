@@ -10,6 +10,7 @@
 #include "poise/stability/second_order.hpp"
 #include "poise/stability/stability_at.hpp"
 
+#include "same_verdicts.hpp"
 #include "scene_builders.hpp"
 
 using namespace poise::test;
@@ -83,23 +84,7 @@ TEST_CASE("second order in Q(sqrt m): a contact by radius and by centre gives th
                     point_contact(2, 0, 0, 1, 1, Curve::arc(q("1/2")), Curve::line()));
       Scene b = two(point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()),
                     point_contact(2, 0, 0, 1, 1, Curve::centred(q("1/2")), Curve::line()));
-      auto va = stability_at(a, G), vb = stability_at(b, G);
-      CHECK(va.stability == vb.stability);
-      CHECK(va.reason == vb.reason);
-      REQUIRE(va.modes.size() == vb.modes.size());
-      for (std::size_t k = 0; k < va.modes.size(); ++k) {
-        CHECK(va.modes[k].key == vb.modes[k].key);
-        CHECK(va.modes[k].name == vb.modes[k].name);
-        CHECK(va.modes[k].J_g_root.has_value() == vb.modes[k].J_g_root.has_value());
-        if (va.modes[k].J_g_root && vb.modes[k].J_g_root) {
-          CHECK(va.modes[k].J_g_root->x == vb.modes[k].J_g_root->x);
-          CHECK(va.modes[k].J_g_root->y == vb.modes[k].J_g_root->y);
-        }
-      }
-      REQUIRE(va.second_order.size() == vb.second_order.size());
-      for (std::size_t k = 0; k < va.second_order.size(); ++k) {
-        CHECK(va.second_order[k].value_root == vb.second_order[k].value_root);
-      }
+      check_same_verdict(a, b, G);
     }
   }
 }
