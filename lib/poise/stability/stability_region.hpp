@@ -98,7 +98,10 @@ struct StabilityRegion {
   std::vector<StabilityPiece> pieces;  ///< disjoint, in order of s then along the lines
   std::vector<MotionMode> modes;       ///< modes examined on the region's boundary lines, with circles
   std::vector<std::string> notes;      ///< limits of the computation (e.g. an unresolved band)
-  /// True unless a note says a part could not be resolved exactly.
+  /// True unless a note says a part could not be resolved exactly. Completeness is over rational CGs (every
+  /// CG a file or a box corner can give): a band line at an irrational s holds none, and on irrational contact
+  /// points one whose verdict is undecided is left out of the pieces with a note while this stays true
+  /// (sound for certify, which then refuses a box meeting it).
   bool complete = true;
   /// The criterion of the verdicts.
   Criterion criterion = Criterion::Kinematic;
