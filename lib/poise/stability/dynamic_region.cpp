@@ -69,11 +69,7 @@ DynamicRegion dynamic_region(const Scene& scene, const StabilityRegion& region, 
       lines.push_back(l.s);
     }
   }
-  // (the fields themselves rather than lo() / hi(), which the equilibrium part defines)
-  auto exact_bound = [](const std::optional<geom::Root>& r, const std::optional<FT>& q) {
-    return r ? r : q ? std::optional<geom::Root>(geom::Root(*q)) : std::nullopt;
-  };
-  const std::optional<geom::Root> R_lo = exact_bound(R.s_lo_root, R.s_lo), R_hi = exact_bound(R.s_hi_root, R.s_hi);
+  const std::optional<geom::Root> R_lo = R.lo(), R_hi = R.hi();
   auto below_strip = [&](const FT& smax) { return algebraic ? R_lo && geom::Root(smax) < *R_lo : R.s_lo && smax < *R.s_lo; };
   auto above_strip = [&](const FT& smin) { return algebraic ? R_hi && *R_hi < geom::Root(smin) : R.s_hi && smin > *R.s_hi; };
   auto inside_strip = [&](const FT& smin, const FT& smax) {
