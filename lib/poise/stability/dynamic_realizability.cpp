@@ -79,6 +79,8 @@ struct Setup {
 
 template <class NT>
 Setup<NT> make_setup(const Scene& scene, const Point2& G, const InertiaModel& inertia, const geom::FieldPtr& F) {
+  // interim guard of the n_root contract (removed as the dynamic criterion takes algebraic normals)
+  POISE_CHECK_ARG(!scene.has_root_normals(), "dynamic realizability: irrational contact normals (Contact::n_root) are not supported here yet");
   POISE_CHECK_ARG(CGAL::is_positive(scene.mass), "dynamic criterion: the mass must be positive");
   POISE_CHECK_ARG(!inertia.I_G || CGAL::is_positive(*inertia.I_G),
                   "dynamic criterion: the rotational inertia about the CG must be positive");
@@ -522,6 +524,7 @@ std::optional<DynamicStart> realize_direction_t(const Scene& scene, const Point2
 
 template <class NT>
 std::vector<MotionStart> candidate_starts_t(const Scene& scene, const geom::FieldPtr& F) {
+  POISE_CHECK_ARG(!scene.has_root_normals(), "dynamic realizability: irrational contact normals (Contact::n_root) are not supported here yet");
   const std::size_t n = scene.contacts.size();
   using Vec3 = Vec3T<NT>;
   NT* tag = nullptr;

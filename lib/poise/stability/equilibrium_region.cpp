@@ -439,6 +439,8 @@ geom::Root ConeEdge::m_root(const Scene& scene) const {
 
 
 std::vector<ConeEdge> cone_edges(const Scene& scene) {
+  // interim guard of the n_root contract (removed as the equilibrium engine takes algebraic normals)
+  POISE_CHECK_ARG(!scene.has_root_normals(), "equilibrium: irrational contact normals (Contact::n_root) are not supported here yet");
   std::vector<ConeEdge> edges;
   edges.reserve(2 * scene.contacts.size());
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {

@@ -162,6 +162,8 @@ Point2 InflectionCircle::J_g() const { return Point2(pole_W.x(), pole_W.y() + J_
 
 
 InflectionCircle rolling_inflection_circle(const Contact& c) {
+  POISE_CHECK_ARG(!c.has_root_normal(), "contact " + c.id + ": irrational normal (Contact::n_root): use "
+                                        "rolling_inflection_circle_root");
   POISE_CHECK_ARG(!c.has_root_point(), "contact " + c.id + ": irrational contact point (Contact::p_root): use "
                                        "rolling_inflection_circle_root");
   // J = a_C/ω² = d n̂; |n| d = J·N/|n|... in rational form J = (J·N/|N|²) N with τ = 0
@@ -171,6 +173,8 @@ InflectionCircle rolling_inflection_circle(const Contact& c) {
 
 
 InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2) {
+  POISE_CHECK_ARG(!c1.has_root_normal() && !c2.has_root_normal(),
+                  "irrational contact normal (Contact::n_root): use four_bar_inflection_circle_root");
   const FourBarPole p = four_bar_pole(c1, c2);
   const auto J = solve_J<FT>(c1.n_W, c2.n_W, inflection_intercept_scaled<FT>(c1, p.tau1),
                              inflection_intercept_scaled<FT>(c2, p.tau2));
@@ -191,6 +195,7 @@ geom::RootPoint InflectionCircleRoot::J_g() const { return {pole_W.x, pole_W.y +
 
 
 InflectionCircleRoot rolling_inflection_circle_root(const Contact& c) {
+  POISE_CHECK_ARG(!c.has_root_normal(), "contact " + c.id + ": irrational contact normals (Contact::n_root) are not supported here yet");  // interim guard of the n_root contract
   // as rolling_inflection_circle, with J·N in the field of the contact's σ
   const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.n_W.squared_length();
   return {c.point_root(), {k * c.n_W.x(), k * c.n_W.y()}};
@@ -198,6 +203,8 @@ InflectionCircleRoot rolling_inflection_circle_root(const Contact& c) {
 
 
 InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Contact& c2) {
+  POISE_CHECK_ARG(!c1.has_root_normal() && !c2.has_root_normal(),
+                  "irrational contact normals (Contact::n_root) are not supported here yet");  // interim guard
   if (c1.has_root_point() || c2.has_root_point()) {
     const FourBarPoleRoot p = four_bar_pole_root(c1, c2);
     const auto J = solve_J<geom::Root>(c1.n_W, c2.n_W, inflection_intercept_scaled<geom::Root>(c1, p.tau1),
@@ -230,6 +237,7 @@ DenFamily den_family(const Contact& c, const FT& h) {
 
 
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& G) {
+  POISE_CHECK_ARG(!scene.has_root_normals(), "closed-form stability: irrational contact normals (Contact::n_root) are not supported here yet");
   if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene) ||
       scene.has_root_points()) {
     return std::nullopt;

@@ -122,6 +122,9 @@ geom::FieldPtr scene_field(const Scene& scene) {
     if (k.p_root) {
       f = geom::join(f, geom::join(k.p_root->x.field(), k.p_root->y.field()));
     }
+    if (k.n_root) {
+      f = geom::join(f, geom::join(k.n_root->x.field(), k.n_root->y.field()));
+    }
     if (CGAL::is_zero(k.n_W.squared_length())) {
       continue;
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "poise/core/check.hpp"
 #include "poise/geom/algebraic.hpp"
 #include "poise/geom/kernel.hpp"
 
@@ -80,12 +81,34 @@ struct Contact {
   /// of it for drawing and double modules only: every certified computation uses point_root().
   std::optional<geom::RootPoint> p_root;
 
+  /// The contact normal exactly when its direction is irrational (coordinates in a multi-quadratic field):
+  /// the normal of a fillet between legs of irrational length at a parameter t, an algebraic normal of a
+  /// scene file. Its squared length n·n is rational (checked where it is made: a unit normal has n·n = 1),
+  /// so that σ = ρ/|n| stays in a multi-quadratic field. Then n_W is a rational direction within 1e-15 rad
+  /// of it, for drawing and double modules only: every certified computation uses normal_root().
+  std::optional<geom::RootPoint> n_root;
+
   bool has_root_point() const { return p_root.has_value(); }
   /// The exact contact point, irrational or not [m, W].
   geom::RootPoint point_root() const { return p_root ? *p_root : geom::RootPoint{p_WC.x(), p_WC.y()}; }
+  bool has_root_normal() const { return n_root.has_value(); }
+  /// The exact contact normal (a vector, any length), irrational or not [-, W].
+  geom::RootPoint normal_root() const { return n_root ? *n_root : geom::RootPoint{n_W.x(), n_W.y()}; }
+  /// The exact tangent (n_y, −n_x) of normal_root() [-, W].
+  geom::RootPoint tangent_root() const {
+    const geom::RootPoint n = normal_root();
+    return {n.y, -n.x};
+  }
+  /// n·n of the exact normal, rational by the contract of n_root [-].
+  FT normal_squared_length() const {
+    if (!n_root) return n_W.squared_length();
+    const std::optional<FT> q = geom::rational_value(n_root->x * n_root->x + n_root->y * n_root->y);
+    POISE_CHECK_ARG(q.has_value(), "contact " + id + ": the squared length of its algebraic normal is irrational");
+    return *q;
+  }
 
   bool is_frictionless() const { return CGAL::is_zero(mu); }
-  /// Tangent t = (n_y, −n_x): (t, n) right-handed, |t| = |n|.
+  /// Tangent t = (n_y, −n_x): (t, n) right-handed, |t| = |n|. The rational stand-in when n_root is set.
   Vector2 t_W() const { return Vector2(n_W.y(), -n_W.x()); }
 };
 
@@ -112,6 +135,13 @@ struct Scene {
   bool has_root_points() const {
     for (const Contact& c : contacts) {
       if (c.p_root) return true;
+    }
+    return false;
+  }
+  /// Some contact normal has an irrational direction (Contact::n_root).
+  bool has_root_normals() const {
+    for (const Contact& c : contacts) {
+      if (c.n_root) return true;
     }
     return false;
   }

@@ -94,6 +94,8 @@ void put_rows(TwistModelT<Root>& c, const Contact& k) {
 
 template <class RT>
 TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
+  // interim guard of the n_root contract (removed as the first order takes algebraic normals)
+  POISE_CHECK_ARG(!scene.has_root_normals(), "twist model: irrational contact normals (Contact::n_root) are not supported here yet");
   TwistModelT<RT> c(scene, G);
   c.n = scene.contacts.size();
   POISE_CHECK_ARG(c.n <= limits::max_contacts,
