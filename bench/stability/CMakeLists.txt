@@ -7,6 +7,7 @@ add_executable(bench_stability bench_stability.cpp)
 target_link_libraries(bench_stability PRIVATE poise::stability poise::io poise::viz benchmark::benchmark poise_warnings
   ${POISE_BENCH_GLPK_LIBRARY})
 target_include_directories(bench_stability PRIVATE ${POISE_BENCH_GLPK_INCLUDE_DIR})
+target_compile_definitions(bench_stability PRIVATE POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # example scenes
 # bench_dynamic: the dynamic criterion's verdict against the kinematic one on the same scenes
 add_executable(bench_dynamic bench_dynamic.cpp)
 target_link_libraries(bench_dynamic PRIVATE poise::stability benchmark::benchmark poise_warnings)

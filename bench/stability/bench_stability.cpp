@@ -17,6 +17,9 @@
 //                                at irrational points (an incline of direction (2, 1)): the algebraic engine
 //  * BM_VerdictSoleRational/k    the same on the rational incline (3, 4)/5: the rational engine, same call
 //  * BM_StabilityRegion/k        the exact stability region (with the verdict map), k = 2 … 128, one iteration
+//  * BM_StabilityRegionSole{Root,Rational}/k  the region of the sole of k corners (an irrational toe line
+//                                decided by translation / the rational incline); BM_StabilityRegionFlatSolesIncline:
+//                                the example flat_soles_incline_half.json (four irrational lines)
 //  * BM_SweepTwoContacts, BM_SweepFeet/32   10^6-CG sweep on one thread, the analysis included
 // Scenes: k point feet (corners) with friction on gently tilted straight ground, deterministic.
 #include <glpk.h>
@@ -407,6 +410,31 @@ void BM_StabilityRegion(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StabilityRegion)->RangeMultiplier(2)->Range(2, 128)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// the stability region of the sole of k corners: on (2, 1)/√5 its toe's line x = 2√5/5 is irrational and
+// decided in the translated scene; on (3, 4)/5 every line is rational (the rational engine, same call)
+void region_sole(benchmark::State& state, bool irrational) {
+  const st::Scene s = sole(static_cast<int>(state.range(0)), irrational);
+  for (auto _ : state) {
+    st::StabilityRegion r = st::stability_region(s);
+    if (r.pieces.size() != 3) state.SkipWithError("expected a band and two half-lines");
+  }
+}
+void BM_StabilityRegionSoleRoot(benchmark::State& state) { region_sole(state, true); }
+void BM_StabilityRegionSoleRational(benchmark::State& state) { region_sole(state, false); }
+BENCHMARK(BM_StabilityRegionSoleRoot)->Arg(8)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StabilityRegionSoleRational)->Arg(8)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
+
+// examples/curves/flat_soles_incline_half.json: four irrational lines (strip ends, inner heel and toe)
+void BM_StabilityRegionFlatSolesIncline(benchmark::State& state) {
+  const st::Scene s =
+      poise::io::read_scene_file(std::string(POISE_SOURCE_DIR) + "/examples/curves/flat_soles_incline_half.json").scene;
+  for (auto _ : state) {
+    st::StabilityRegion r = st::stability_region(s);
+    benchmark::DoNotOptimize(r.pieces.size());
+  }
+}
+BENCHMARK(BM_StabilityRegionFlatSolesIncline)->Unit(benchmark::kMillisecond);
 
 // a 1000 × 1000 CG sweep on one thread, the analysis (regions, classifiers) included
 void sweep_bench(benchmark::State& state, const st::Scene& s) {

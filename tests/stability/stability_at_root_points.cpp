@@ -474,18 +474,18 @@ TEST_CASE("root points: the stability region of the sole has an irrational band 
   // upper bound is irrational: checked against stability_at at rational CGs within 1/1000 either side. On the
   // strip's ends the pivot about that end has a zero first order and the CG on a circle about the corner:
   // stable below it (§4.6 with §4.2 at a corner, J_g = C): the half-line x = 0, y < 0 under the heel. The
-  // toe's line x = 2√5/5 holds no rational CG: left out (undecided), with a note. A second route: the same
-  // sole on the rational incline (3, 4)/5 has the band and both half-lines.
+  // toe's line x = 2√5/5 holds no rational CG: decided in the translated scene (its half-line below the toe:
+  // stability_region_lines.cpp). A second route: the same sole on the rational incline (3, 4)/5 has the band
+  // and both half-lines.
   const Scene s = sole_on_sqrt5_incline(1);
   const st::StabilityRegion region = st::stability_region(s);
   const Scene r = two(point_contact(0, 0, -4, 3, 2), point_contact(q("3/5"), q("4/5"), -4, 3, 2));
   const st::StabilityRegion rational = st::stability_region(r);
   CHECK(rational.pieces.size() == 3);
   CHECK(rational.complete);
-  REQUIRE(region.pieces.size() == 2);
-  const st::StabilityPiece& p = region.pieces[0].kind == st::StabilityPiece::Kind::Band ? region.pieces[0]
-                                                                                      : region.pieces[1];
-  const st::StabilityPiece& h = &p == &region.pieces[0] ? region.pieces[1] : region.pieces[0];
+  REQUIRE(region.pieces.size() == 3);  // heel half-line, band, toe half-line (ascending s)
+  const st::StabilityPiece& p = region.pieces[1];
+  const st::StabilityPiece& h = region.pieces[0];
   CHECK(p.kind == st::StabilityPiece::Kind::Band);
   REQUIRE(st::band_lo(p));
   REQUIRE(st::band_hi(p));
@@ -499,12 +499,13 @@ TEST_CASE("root points: the stability region of the sole has an irrational band 
   CHECK(st::piece_to(h)->x == Root(0));
   CHECK(st::piece_to(h)->y == Root(0));
   CHECK_FALSE(h.to_closed);
-  CHECK(region.complete);  // sound: the undecided line is left out of the pieces
+  CHECK(region.complete);
+  CHECK(region.pieces[2].s_root.has_value());  // the toe's line, irrational
   bool noted = false;
   for (const std::string& n : region.notes) {
     noted = noted || n.find("holds no rational CG") != std::string::npos;
   }
-  CHECK(noted);
+  CHECK_FALSE(noted);
   const Root x_hi = sqrt5 * FT(2) / FT(5), eps(FT(1) / FT(1000));
   const st::StabilityClassifier cls(region);
   for (const FT& x : {poise::geom::rational_between(x_hi - eps, x_hi), poise::geom::rational_between(x_hi, x_hi + eps),

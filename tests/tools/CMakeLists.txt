@@ -11,7 +11,7 @@ if(NOT "stability" IN_LIST POISE_MODULES OR NOT "io" IN_LIST POISE_MODULES)
 endif()
 set(_tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium_random.cpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle_curves.cpp)
 list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/oracle_random.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dynamic_oracle.cpp)
-list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/oracle_root_points.cpp)
+list(APPEND _tools_sources ${CMAKE_CURRENT_SOURCE_DIR}/oracle_root_points.cpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle_lines.cpp)
 add_executable(test_tools ${_tools_sources} $<TARGET_OBJECTS:poise_test_main>)
 target_link_libraries(test_tools PRIVATE poise::poise Catch2::Catch2 poise_warnings ${POISE_GLPK_LIBRARY} ${POISE_GMPXX_LIBRARY}
   ${POISE_GMP_LIBRARY})

@@ -15,9 +15,6 @@ nlohmann::json decimal_json(const geom::Vector2& v) { return {decimal_json(v.x()
 
 namespace {
 
-nlohmann::json opt_exact(const std::optional<FT>& x) { return x ? exact_json(*x) : nlohmann::json(nullptr); }
-nlohmann::json opt_decimal(const std::optional<FT>& x) { return x ? decimal_json(*x) : nlohmann::json(nullptr); }
-
 // a bound or end given exactly as a rational or, on a scene with irrational curvature terms, as an algebraic
 // number ("1/2 - 2/5*sqrt(5)", geom::to_exact_string); null when absent (unbounded)
 nlohmann::json opt_exact(const std::optional<FT>& q, const std::optional<geom::Root>& r) {
@@ -222,9 +219,12 @@ nlohmann::json stability_region_json(const stability::Scene& scene, const stabil
       q["x_hi_decimal"] = opt_decimal(p.x_hi, p.x_hi_root);
       q["ends"] = "open";
     } else {
-      q["s"] = exact_json(p.s);
-      q["x"] = opt_exact(p.x);
-      q["x_decimal"] = opt_decimal(p.x);
+      // s and x exactly: rational, or algebraic on a line decided in the translated scene (s_root)
+      const std::optional<FT> s_rational = p.s_root ? std::nullopt : std::optional<FT>(p.s);
+      q["s"] = opt_exact(s_rational, p.s_root);
+      q["s_decimal"] = opt_decimal(s_rational, p.s_root);
+      q["x"] = opt_exact(p.x, p.x_root);
+      q["x_decimal"] = opt_decimal(p.x, p.x_root);
       q["direction"] = exact_json(p.up_W);
       const bool from = p.from_W || p.from_root, to = p.to_W || p.to_root;
       q["from"] = opt_exact(p.from_W, p.from_root);

@@ -196,10 +196,10 @@ std::string stability_region_text(const stability::Scene& scene, const stability
       }
       continue;
     }
-    if (p.x) {
-      os << "x_G = " << number_text(*p.x, o);
+    if (p.x || p.x_root) {
+      os << "x_G = " << bound(p.x, p.x_root, "");
     } else {
-      os << "L x G = " << number_text(p.s, o);
+      os << "L x G = " << bound(p.s_root ? std::nullopt : std::optional<FT>(p.s), p.s_root, "");
     }
     if (p.kind == K::Point) {
       os << ", the point " << end_text(p.from_W, p.from_root);

@@ -10,6 +10,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/stability/lazy_number.hpp"
+#include "poise/stability/translated_scene.hpp"
 
 namespace poise::stability {
 
@@ -145,6 +146,65 @@ Certificate fail(const Scene& scene, const Point2& G, const std::string& where,
   return c;
 }
 
+// The box meets the irrational line s(G) = s between two bands: its chord there, G(λ) = P + λ up with P =
+// point_on_bound_root(s) and λ in [lo, hi] (algebraic ends), must lie in the line's pieces (decided in the
+// translated scene, stability_region). An uncovered point is algebraic, not a rational CG: the failure says
+// which point and its verdict (stability_at_root), without a counterexample. nullopt: covered.
+std::optional<Certificate> cover_irrational_line(const Scene& scene, const StabilityRegion& region, const CgBox& box,
+                                                 const Root& s, const std::vector<const StabilityPiece*>& lines,
+                                                 std::string& covered) {
+  const EquilibriumRegion& R = region.equilibrium;
+  const geom::RootPoint P = R.point_on_bound_root(s);
+  const Vector2 up = -R.L_W;
+  const FT uu = up.squared_length();
+  // clip P + λ up to the box, coordinate by coordinate (up ≠ 0)
+  std::optional<Root> l0, l1;
+  auto clip_root = [&](const Root& p, const FT& d, const FT& lo, const FT& hi) {
+    if (detail::is_zero(d)) return Root(lo) <= p && p <= Root(hi);
+    Root a = (Root(lo) - p) / d, b = (Root(hi) - p) / d;
+    if (b < a) std::swap(a, b);
+    if (!l0 || *l0 < a) l0 = a;
+    if (!l1 || b < *l1) l1 = b;
+    return true;
+  };
+  const std::string name = "the line L x G = " + geom::to_exact_string(s) + " N m";
+  if (!clip_root(P.x, up.x(), box.x_min, box.x_max) || !clip_root(P.y, up.y(), box.y_min, box.y_max) || *l1 < *l0) {
+    return std::nullopt;  // s(G) = s only at a corner's s range end, not in the box (cannot happen: s is inside)
+  }
+  std::vector<Interval<Root>> on_line;
+  for (const StabilityPiece* p : lines) {
+    if (!p->s_root || *p->s_root != s) continue;
+    Interval<Root> iv;
+    auto coord = [&](const geom::RootPoint& q) { return ((q.x - P.x) * up.x() + (q.y - P.y) * up.y()) / uu; };
+    if (auto q = piece_from(*p)) iv.lo = coord(*q), iv.lo_closed = p->from_closed;
+    if (auto q = piece_to(*p)) iv.hi = coord(*q), iv.hi_closed = p->to_closed;
+    on_line.push_back(iv);
+  }
+  if (std::optional<Root> lam = first_uncovered<Root>(on_line, *l0, *l1)) {
+    Certificate c;
+    const geom::RootPoint G{P.x + *lam * up.x(), P.y + *lam * up.y()};
+    const std::string g = "(" + geom::to_exact_string(G.x) + ", " + geom::to_exact_string(G.y) + ")";
+    if (!translates_exactly(scene, G)) {
+      c.explanation = "the box meets " + name + " between the stability region's bands, which the region leaves "
+                      "out (undecided: see the region's notes); no CG on it is rational, so no exact "
+                      "counterexample is given";
+      return c;
+    }
+    const StabilityVerdict v = stability_at_root(scene, G);
+    if (v.stability == Stability::Stable) {
+      throw InternalError("certify: the stability region excludes the algebraic CG " + g + " on " + name +
+                          " but its verdict in the translated scene is stable");
+    }
+    c.explanation = "the box meets " + name + " between the stability region's bands at the algebraic CG " + g +
+                    ", outside the region's pieces there: " + to_string(v.stability) + " (" + v.reason +
+                    "; exact, in the scene translated onto it); no CG on that line is rational, so no rational "
+                    "counterexample is given";
+    return c;
+  }
+  covered = "the box lies in the stability region (it meets " + name + " only inside the region's pieces there)";
+  return std::nullopt;
+}
+
 // Whether the box lies in the region's pieces (NT: FT for rational bounds, Root for algebraic ones): the
 // failure with its counterexample, or nullopt with `covered` saying how the box is covered.
 template <class NT>
@@ -209,7 +269,9 @@ std::optional<Certificate> cover(const Scene& scene, const StabilityRegion& regi
       // a gap of positive width: pick a rational s in (a, b) that no line piece has
       FT t = inside(a, b);
       for (std::size_t tries = 0; tries <= lines.size(); ++tries) {
-        bool on_piece = std::any_of(lines.begin(), lines.end(), [&](const StabilityPiece* p) { return p->s == t; });
+        bool on_piece = std::any_of(lines.begin(), lines.end(), [&](const StabilityPiece* p) {
+          return !p->s_root && p->s == t;  // a rational t is never on an irrational line
+        });
         if (!on_piece) break;
         t = inside(a, NT(t));
       }
@@ -221,16 +283,13 @@ std::optional<Certificate> cover(const Scene& scene, const StabilityRegion& regi
                       to_rational_string(t) + " N m");
     }
     const std::optional<FT> ar = rat(a);
-    if (!ar) {
-      // an irrational line between two bands, left out of the region: a translation mode's second-order
-      // value vanishes along it (not stable), or (irrational contact points) its verdict is undecided; none
-      // of its CGs is rational
-      Certificate c;
-      c.explanation = "the box meets the line L x G = " + text(a) +
-                      " N m between the stability region's bands, which the region leaves out (a second-order "
-                      "value vanishes along it, or it is undecided: see the region's notes); no CG on it is "
-                      "rational, so no exact counterexample is given";
-      return c;
+    if constexpr (std::is_same_v<NT, Root>) {
+      if (!ar) {
+        // an isolated irrational line between two bands: none of its CGs is rational
+        std::optional<Certificate> c = cover_irrational_line(scene, region, box, a, lines, covered);
+        if (c) return c;
+        continue;
+      }
     }
     // an isolated value: the chord of the box on that line must lie in the line pieces at s = a
     std::optional<Chord> ch = chord(R, box, *ar);
@@ -238,7 +297,7 @@ std::optional<Certificate> cover(const Scene& scene, const StabilityRegion& regi
     std::vector<Interval<NT>> on_line;
     const FT uu = ch->up.squared_length();
     for (const StabilityPiece* p : lines) {
-      if (p->s != *ar) continue;
+      if (p->s_root || p->s != *ar) continue;
       Interval<NT> iv;
       // pieces are ordered along up_W = −L, the chord's direction too; λ of an end on the line
       if constexpr (std::is_same_v<NT, Root>) {

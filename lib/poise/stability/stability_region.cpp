@@ -8,6 +8,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/stability/lazy_number.hpp"
+#include "poise/stability/translated_scene.hpp"
 
 namespace poise::stability {
 
@@ -30,7 +31,15 @@ struct Frame {
   mutable std::map<FT, EquilibriumVerdict, LessFT> equilibria{};
   // the CG-independent part of every verdict (twist rows, persisting sets, twist spaces), once
   mutable std::unique_ptr<VerdictContext> context{};
+  // a frame translated by −offset (analyse_translated_line): the line s = 0 here is s(G) = line_s in W
+  std::optional<Root> line_s{};
+  std::optional<geom::RootPoint> offset{};
 };
+
+// the line s(G) = s of this frame, in W, for notes
+std::string line_text(const Frame& f, const FT& s) {
+  return f.line_s ? geom::to_exact_string(*f.line_s) : geom::to_rational_string(s);
+}
 
 Point2 at(const Frame& f, const FT& s, const FT& tau) { return f.region.point_on_bound(s) + tau * f.up; }
 
@@ -101,8 +110,11 @@ void set_value(std::optional<FT>& q, std::optional<Root>& r, const Root& v) {
   }
 }
 
-void add_modes(StabilityRegion& out, const StabilityVerdict& v) {
-  for (const MotionMode& m : v.modes) {
+void add_modes(const Frame& f, StabilityRegion& out, const StabilityVerdict& v) {
+  for (MotionMode m : v.modes) {
+    if (f.offset) {
+      translate_back(m, *f.offset);  // a translated frame's poles and circles, back in W
+    }
     bool dup = false;
     for (const MotionMode& k : out.modes) {
       dup = dup || k.key == m.key;
@@ -155,7 +167,7 @@ template <class NT>
 std::vector<Cut<NT>> line_roots(const Frame& f, const FT& s, StabilityRegion& out) {
   constexpr bool algebraic = std::is_same_v<NT, Root>;
   StabilityVerdict v0 = verdict(f, s, 0), v1 = verdict(f, s, 1), v2 = verdict(f, s, 2);
-  add_modes(out, v0);
+  add_modes(f, out, v0);
   auto m0 = samples(v0), m1 = samples(v1), m2 = samples(v2);
   std::vector<Cut<NT>> roots;
   auto affine_root = [&](const NT& a0, const NT& a1, bool vanishing) {
@@ -183,7 +195,7 @@ std::vector<Cut<NT>> line_roots(const Frame& f, const FT& s, StabilityRegion& ou
         const auto along_line = [&, k = key](const FT& t) { return value_in(verdict(f, s, t), k); };
         if (va != vb && !rat(va / (va - vb)) && !secant_vanishes(FT(0), va, FT(1), vb, va / (va - vb), along_line)) {
           out.complete = false;
-          out.notes.push_back("on the line s = " + geom::to_rational_string(s) + " N m a second-order value " +
+          out.notes.push_back("on the line s = " + line_text(f, s) + " N m a second-order value " +
                               "has the irrational root tau = " + geom::to_exact_string(va / (va - vb)) +
                               " but is not affine around it; the line's pieces there may be wrong");
         }
@@ -234,7 +246,7 @@ std::vector<Cut<NT>> line_roots(const Frame& f, const FT& s, StabilityRegion& ou
       det_root((-qb + NT(r)) / (qa * FT(2)));
     } else {
       out.complete = false;
-      out.notes.push_back("a second-order boundary on the line s = " + geom::to_rational_string(s) +
+      out.notes.push_back("a second-order boundary on the line s = " + line_text(f, s) +
                           " is irrational (discriminant " + geom::to_exact_string(Root(disc)) +
                           "); the pieces there are not split at it");
     }
@@ -362,9 +374,46 @@ std::vector<StabilityPiece> analyse_line(const Frame& f, const FT& s, StabilityR
   return pieces;
 }
 
-// A line s(G) = s* of irrational s* (a band cut) holds no rational CG to ask stability_at. It is a root
-// of a translation mode's second-order value, which does not depend on τ: the value vanishes along the
-// whole line (secant_vanishes across lines, in s), so no point of it is stable.
+// A line s(G) = s* of irrational s* holds no rational CG of W. In the scene translated by −P, P =
+// point_on_bound_root(s*) (the foot of the perpendicular from the origin, so τ keeps its meaning), it is the
+// line s' = 0 through the new origin (s' = s − s*: the loads that travel with the CG do not change, L × P =
+// s*), and its points τ·up are rational there: analyse_line runs on it unchanged. `on_bound`: the line is an
+// end of the equilibrium strip (else strictly inside it), checked on the translated region. The map line and
+// the pieces come back with s_root = s* and their ends (and the modes, add_modes) moved by +P.
+std::vector<StabilityPiece> analyse_translated_line(const Frame& f, const Root& s, bool on_bound,
+                                                    StabilityRegion& out) {
+  const geom::RootPoint P = f.region.point_on_bound_root(s);
+  const Scene t = translated_scene(f.scene, P);
+  const EquilibriumRegion Rt = equilibrium_region(t);
+  const Point2 O(0, 0);
+  if (Rt.L_W != f.region.L_W || Rt.side_of(O) != (on_bound ? CGAL::ON_BOUNDARY : CGAL::ON_BOUNDED_SIDE)) {
+    throw InternalError("stability region: the scene translated onto the line s = " + geom::to_exact_string(s) +
+                        " N m does not have that line " + (on_bound ? "as a bound" : "inside") +
+                        " of its equilibrium region");
+  }
+  const Frame g{t, Rt, f.up, f.criterion, {}, {}, s, P};
+  std::vector<StabilityPiece> pieces = analyse_line<Root>(g, FT(0), out);
+  VerdictMap::Line& line = out.verdicts.lines.back();
+  line.s = FT(0);
+  line.s_root = s;
+  auto back = [&](std::optional<Point2>& q, std::optional<geom::RootPoint>& r) {
+    if (!q && !r) return;
+    const geom::RootPoint m = r ? *r : geom::RootPoint{Root(q->x()), Root(q->y())};
+    r = geom::RootPoint{m.x + P.x, m.y + P.y};
+    q.reset();  // an end on an irrational line is irrational
+  };
+  for (StabilityPiece& p : pieces) {
+    p.s = FT(0);
+    p.s_root = s;
+    p.x.reset();
+    if (f.region.is_vertical()) {
+      p.x_root = s / -f.region.L_W.y();
+    }
+    back(p.from_W, p.from_root);
+    back(p.to_W, p.to_root);
+  }
+  return pieces;
+}
 
 // roots in s of the second-order values of translation modes (affine in s inside a band); an irrational
 // one comes with whether secant_vanishes confirmed it
@@ -493,28 +542,36 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
     bool full = false;                   // band stable / line stable everywhere
   };
   std::vector<Item> items;
-  auto line_item = [&](const NT& s) {
-    if (std::optional<FT> sr = rat(s)) {
-      Item it{false, analyse_line<NT>(f, *sr, out)};
+  auto line_item = [&](const NT& s, bool on_bound) {
+    auto item = [](std::vector<StabilityPiece> pieces) {
+      Item it{false, std::move(pieces)};
       it.full = it.pieces.size() == 1 && it.pieces[0].kind == StabilityPiece::Kind::Line;
       return it;
+    };
+    if (std::optional<FT> sr = rat(s)) {
+      return item(analyse_line<NT>(f, *sr, out));
     }
-    // an irrational line: no rational CG, no piece; the map leaves it unknown. Not stable where a
-    // second-order value vanishes along it (secant_vanishes); a first-order breakpoint or an equilibrium bound
-    // on irrational contact points is undecided (no rational CG lies on it to ask stability_at) and left out
+    // an irrational line: no rational CG. Not stable where a second-order value vanishes along it
+    // (secant_vanishes: no piece, the map leaves it unknown); every other one is decided in the translated
+    // scene, unless a force at a fixed point makes the translation inexact: then it is left out
     VerdictMap::Line line;
     if constexpr (algebraic) {
       line.s_root = s;
+      const bool confirmed = std::find(vanishing.begin(), vanishing.end(), s) != vanishing.end();
+      if (!confirmed && translates_exactly(scene, R.point_on_bound_root(s))) {
+        return item(analyse_translated_line(f, s, on_bound, out));
+      }
       if (std::find(unconfirmed.begin(), unconfirmed.end(), s) != unconfirmed.end()) {
         out.complete = false;
         out.notes.push_back("the band boundary s = " + geom::to_exact_string(s) +
                             " N m is irrational and the second-order value there could not be shown to vanish "
                             "along it; the line is left out");
-      } else if (std::find(vanishing.begin(), vanishing.end(), s) == vanishing.end()) {
+      } else if (!confirmed) {
         // the pieces stay sound (certify may rely on them): they leave the line out, a subset of the stable set
         out.notes.push_back("the line s = " + geom::to_exact_string(s) + " N m (a band boundary: an equilibrium " +
                             "bound or a first-order breakpoint at irrational contact points) holds no rational " +
-                            "CG; its verdict is not decided and the line is left out of the region");
+                            "CG, and a force applied at a fixed point keeps the scene from being translated onto "
+                            "it exactly; its verdict is not decided and the line is left out of the region");
       }
     }
     line.elements.push_back(std::nullopt);
@@ -523,7 +580,7 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
   };
   if (R_lo) {
     out.verdicts.bands.push_back(Stability::None);
-    items.push_back(line_item(*R_lo));
+    items.push_back(line_item(*R_lo, true));
   }
   for (std::size_t i = 0; i <= cuts.size(); ++i) {
     FT a, b;
@@ -560,11 +617,11 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
     }
     items.push_back(it);
     if (i < cuts.size()) {
-      items.push_back(line_item(cuts[i]));
+      items.push_back(line_item(cuts[i], false));
     }
   }
   if (R_hi) {
-    items.push_back(line_item(*R_hi));
+    items.push_back(line_item(*R_hi, true));
     out.verdicts.bands.push_back(Stability::None);
   }
   // merge stable bands across fully stable cut lines
@@ -623,7 +680,11 @@ bool contains_in(const StabilityRegion& region, const FT& s, const Point2& p_WG)
       }
       continue;
     }
-    if (s != p.s) {
+    if constexpr (std::is_same_v<NT, Root>) {
+      if (Root(s) != piece_s(p)) {
+        continue;  // a rational CG is never on an irrational line
+      }
+    } else if (s != p.s) {
       continue;
     }
     const FT t = (p_WG - CGAL::ORIGIN) * p.up_W;
@@ -701,8 +762,13 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
   }
   if (R.kind == EquilibriumRegion::Kind::Line) {
     out.verdicts.bands = {Stability::None, Stability::None};
+    if (!R.s_lo && translates_exactly(scene, R.point_on_bound_root(*R.s_lo_root))) {
+      // an irrational line (irrational contact points): decided in the translated scene
+      out.pieces = analyse_translated_line(f, *R.s_lo_root, true, out);
+      return out;
+    }
     if (!R.s_lo) {
-      // an irrational line (irrational contact points): no rational CG on it, nothing to certify
+      // the same with a force at a fixed point (no exact translation): no rational CG on it, nothing to certify
       VerdictMap::Line line;
       line.s_root = R.s_lo_root;
       line.elements.push_back(std::nullopt);
@@ -734,6 +800,10 @@ std::optional<geom::RootPoint> piece_from(const StabilityPiece& p) {
   if (p.from_root) return p.from_root;
   if (p.from_W) return geom::RootPoint{Root(p.from_W->x()), Root(p.from_W->y())};
   return std::nullopt;
+}
+geom::Root piece_s(const StabilityPiece& p) { return p.s_root ? *p.s_root : Root(p.s); }
+std::optional<geom::Root> piece_x(const StabilityPiece& p) {
+  return p.x_root ? p.x_root : (p.x ? std::optional<Root>(Root(*p.x)) : std::nullopt);
 }
 std::optional<geom::RootPoint> piece_to(const StabilityPiece& p) {
   if (p.to_root) return p.to_root;

@@ -15,14 +15,20 @@
 // scene's algebraic field (geom::Root): bands and line pieces then carry algebraic bounds exactly (the
 // `_root` fields), each band and segment is decided at rational CGs strictly between consecutive roots,
 // and an end at an algebraic root is open: a second-order value of an admissible direction vanishes
-// there, so the CG is not stable. A line s(G) = s of irrational s holds no rational CG; it is a root of a
-// translation mode's value, which vanishes along all of it: no piece lies on it. Both vanishings are
+// there, so the CG is not stable. A line s(G) = s of irrational s holds no rational CG; where it is a root of a
+// translation mode's value, that value vanishes along all of it: no piece lies on it. Both vanishings are
 // checked, not assumed: a 1-D value is an LP minimum, concave in the CG, and equal to its secant at rational
 // CGs on both sides of the root it vanishes there exactly (else a note and `complete` false). The dynamic
 // criterion runs the same bands and lines with its extra samples (realizability of starts needs only the
 // contact points, normals and μ: rational there); an irrational root of a sector form's edge is then kept
 // as not stable although the dynamic criterion may drop that edge's direction (conservative: a point left
 // out, never a false `stable`).
+//
+// Every other irrational line (a first-order breakpoint or an equilibrium bound at irrational contact points,
+// or a root whose vanishing the secant test cannot confirm) is decided in the scene translated by −P, P =
+// point_on_bound_root(s) (translated_scene.hpp): the contacts become exact p_root points, the line runs
+// through the new origin, its CGs τ·up are rational, and the line analysis above runs there unchanged; its
+// pieces, roots and modes are moved back to W.
 
 #include <optional>
 #include <string>
@@ -57,6 +63,10 @@ struct StabilityPiece {
   std::optional<geom::Root> s_lo_root, s_hi_root;   ///< Band [N m]
   std::optional<geom::Root> x_lo_root, x_hi_root;   ///< Band, vertical load [m]
   std::optional<geom::RootPoint> from_root, to_root;  ///< line pieces, in W [m]
+  /// Line pieces on a line s(G) = s of irrational s (a band boundary decided by translation): s exactly, and
+  /// the abscissa for a vertical load; `s` is then 0 and `x` unset (use piece_s / piece_x). Such a line holds
+  /// no rational CG, so its ends are in from_root / to_root.
+  std::optional<geom::Root> s_root, x_root;
 };
 
 /// The finite lower/upper band bound s [N m] of a piece exactly (rational or algebraic), nullopt if unbounded.
@@ -65,6 +75,10 @@ std::optional<geom::Root> band_hi(const StabilityPiece& p);
 /// The end points of a line piece exactly [m, W], nullopt where unbounded.
 std::optional<geom::RootPoint> piece_from(const StabilityPiece& p);
 std::optional<geom::RootPoint> piece_to(const StabilityPiece& p);
+/// The s [N m] of a line piece exactly (rational or algebraic).
+geom::Root piece_s(const StabilityPiece& p);
+/// The abscissa [m] of a line piece under a vertical load exactly, nullopt for another load.
+std::optional<geom::Root> piece_x(const StabilityPiece& p);
 
 /// "band", "line", "half-line", "segment", "point"; with the band's own name "strip"/"half-plane"/"plane".
 std::string to_string(StabilityPiece::Kind k);
@@ -75,10 +89,12 @@ std::string describe_kind(const StabilityPiece& p);
 /// lines s(G) = s, and on each line the elements between its roots (along up = −L).
 struct VerdictMap {
   struct Line {
-    FT s;                            ///< the line s(G) = s [N m] (rational lines)
+    FT s;                            ///< the line s(G) = s [N m] (rational lines; 0 when s_root is irrational)
     std::vector<FT> roots;           ///< ascending τ of the points G = point_on_bound(s) + τ up splitting it
     /// 2 roots.size() + 1 verdicts: (−∞, r_0), r_0, (r_0, r_1), ..., (r_last, ∞); nullopt at an irrational
-    /// point or line, where no rational CG lies (not stable: a second-order value vanishes there)
+    /// point, or along an irrational line where a second-order value vanishes (not stable), or one left
+    /// undecided (a force applied at a fixed point, see StabilityRegion::notes). The other irrational lines
+    /// are decided in the translated scene (translated_scene.hpp), τ from point_on_bound_root(s).
     std::vector<std::optional<Stability>> elements;
     /// algebraic maps: s and every root exactly (then `roots` is empty and `s` holds s only when rational)
     std::optional<geom::Root> s_root;
@@ -98,10 +114,13 @@ struct StabilityRegion {
   std::vector<StabilityPiece> pieces;  ///< disjoint, in order of s then along the lines
   std::vector<MotionMode> modes;       ///< modes examined on the region's boundary lines, with circles
   std::vector<std::string> notes;      ///< limits of the computation (e.g. an unresolved band)
-  /// True unless a note says a part could not be resolved exactly. Completeness is over rational CGs (every
-  /// CG a file or a box corner can give): a band line at an irrational s holds none, and on irrational contact
-  /// points one whose verdict is undecided is left out of the pieces with a note while this stays true
-  /// (sound for certify, which then refuses a box meeting it).
+  /// True unless a note says a part could not be resolved exactly. A band line at an irrational s (a
+  /// first-order breakpoint or an equilibrium bound at irrational contact points, or a second-order root)
+  /// holds no rational CG: it is decided at the rational points of the scene translated by −P, P a point of
+  /// the line (translated_scene.hpp), where the line runs through the origin, and its pieces carry s_root.
+  /// Where that translation is not exact (a force applied at a fixed point: its point would be irrational)
+  /// the line is left out of the pieces with a note while this stays true: completeness is then over
+  /// rational CGs (every CG a file or a box corner can give), and certify refuses a box meeting that line.
   bool complete = true;
   /// The criterion of the verdicts.
   Criterion criterion = Criterion::Kinematic;

@@ -321,7 +321,7 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
       if (const auto hi = stability::band_hi(pc)) {
         q.s_hi = geom::to_double(*hi);
       }
-      q.s = to_double(pc.s);
+      q.s = geom::to_double(stability::piece_s(pc));  // an irrational line's s too (s_root)
       if (const auto from = stability::piece_from(pc)) {
         q.from = dbl(*from);
       }
@@ -339,8 +339,8 @@ Data prepare(const stability::Scene& scene, const PlotResults& results, const Pl
           return v ? to_double(*v) : geom::to_double(*r);
         };
         t += " x in (" + fmt(x(pc.x_lo, pc.x_lo_root)) + ", " + fmt(x(pc.x_hi, pc.x_hi_root)) + ")";
-      } else if (!q.band && pc.x) {
-        t += " x = " + fmt(to_double(*pc.x));
+      } else if (!q.band && stability::piece_x(pc)) {
+        t += " x = " + fmt(geom::to_double(*stability::piece_x(pc)));
         if (q.to && !q.from) {
           t += std::string(", y ") + (q.to_closed ? "<= " : "< ") + fmt(q.to->y);
         } else if (q.from && !q.to) {

@@ -1,0 +1,101 @@
+#include "poise/stability/translated_scene.hpp"
+
+#include "poise/core/check.hpp"
+
+namespace poise::stability {
+
+namespace {
+
+using geom::Root;
+using geom::RootPoint;
+
+std::optional<Point2> rational_point(const RootPoint& p) {
+  const std::optional<FT> x = geom::rational_value(p.x), y = geom::rational_value(p.y);
+  return x && y ? std::optional<Point2>(Point2(*x, *y)) : std::nullopt;
+}
+
+RootPoint plus(const RootPoint& a, const RootPoint& b) { return {a.x + b.x, a.y + b.y}; }
+RootPoint of(const Point2& p) { return {Root(p.x()), Root(p.y())}; }
+
+// a point field pair (rational q, algebraic r; exclusive, as the engine fills them) moved by P
+void shift(std::optional<Point2>& q, std::optional<RootPoint>& r, const RootPoint& P) {
+  if (!q && !r) return;
+  const RootPoint m = plus(r ? *r : of(*q), P);
+  q = rational_point(m);
+  if (q) {
+    r.reset();
+  } else {
+    r = m;
+  }
+}
+
+}  // namespace
+
+
+bool translates_exactly(const Scene& scene, const RootPoint& P) {
+  if (rational_point(P)) return true;
+  for (const AppliedForce& a : scene.applied) {
+    if (!a.at_cg) return false;
+  }
+  return true;
+}
+
+
+Scene translated_scene(const Scene& scene, const RootPoint& P) {
+  POISE_CHECK_ARG(translates_exactly(scene, P),
+                  "translated scene: a force applied at a fixed point would need the irrational point p_WP - (" +
+                      geom::to_exact_string(P.x) + ", " + geom::to_exact_string(P.y) + ")");
+  const std::optional<Point2> Pr = rational_point(P);
+  Scene t = scene;
+  for (Contact& c : t.contacts) {
+    const RootPoint p = c.point_root();
+    c.p_root = RootPoint{p.x - P.x, p.y - P.y};
+    // for drawing only (the engine reads point_root() on such scenes)
+    c.p_WC = Point2(FT(geom::to_double(c.p_root->x)), FT(geom::to_double(c.p_root->y)));
+  }
+  for (AppliedForce& a : t.applied) {
+    if (!a.at_cg) a.p_WP = a.p_WP - (*Pr - CGAL::ORIGIN);
+  }
+  if (t.p_WG) {
+    t.p_WG = Pr ? std::optional<Point2>(*t.p_WG - (*Pr - CGAL::ORIGIN)) : std::nullopt;
+  }
+  return t;
+}
+
+
+void translate_back(MotionMode& m, const RootPoint& P) {
+  shift(m.key.pole_W, m.key.pole_root, P);
+  shift(m.pole_W, m.pole_root, P);
+  shift(m.inflection_pole_W, m.inflection_pole_root, P);
+  shift(m.J_g_W, m.J_g_root, P);
+  if (m.inflection_circle_W || m.inflection_centre_root) {
+    const RootPoint c = plus(m.inflection_centre_root ? *m.inflection_centre_root
+                                                      : of(m.inflection_circle_W->center()),
+                             P);
+    const Root r2 = m.inflection_radius_squared_root ? *m.inflection_radius_squared_root
+                                                     : Root(m.inflection_circle_W->squared_radius());
+    const std::optional<Point2> cr = rational_point(c);
+    const std::optional<FT> r2r = geom::rational_value(r2);
+    if (cr && r2r) {
+      m.inflection_circle_W = geom::Circle2(*cr, *r2r);
+      m.inflection_centre_root.reset();
+      m.inflection_radius_squared_root.reset();
+    } else {
+      m.inflection_circle_W.reset();
+      m.inflection_centre_root = c;
+      m.inflection_radius_squared_root = r2;
+    }
+  }
+}
+
+
+StabilityVerdict stability_at_root(const Scene& scene, const RootPoint& G, Criterion criterion) {
+  const Scene t = translated_scene(scene, G);
+  StabilityVerdict v = stability_at(t, equilibrium_region(t), Point2(0, 0), criterion);
+  for (MotionMode& m : v.modes) {
+    translate_back(m, G);
+  }
+  return v;
+}
+
+}  // namespace poise::stability
