@@ -278,3 +278,31 @@ TEST_CASE("irrational lines: the flat soles on the incline, and the wide box cer
   const st::Certificate narrow = st::certify(s, r, st::CgBox{q("-0.1"), q("0.9"), q("0.1"), q("1.1")});
   CHECK(narrow.certified);
 }
+
+TEST_CASE("irrational lines: a strip end held by one saturated corner is critical below it", "[stability]") {
+  // c1 on the ground of normal (1, 1) (μ = 1: its cone edges (2, 0) and (0, 2)), a sole c2-c3 on the incline
+  // (2, 1)/√5 (μ = 1: edges (1, 3), (−3, 1)). About C1 every edge of c2 and c3 has a positive moment (the
+  // smallest, c2's (−3, 1): Δx + 3Δy = 3/2 − √2/4 − √5/2 ≈ 0.028 > 0), so on the strip end x = C1_x only c1
+  // carries the load, vertically: on its cone edge (0, 2), so at most critical (scene-format.md). The pivot
+  // about c1 then raises a CG below C1 (critical) and lowers one above it (unstable) (closed form above).
+  // This is the case where the long-double oracle's saturation test is below its LP's resolution
+  // (tests/tools/oracle_lines.cpp: its band on strip ends).
+  const Root r2 = sqrt_root(FT(2));
+  Scene s = unit_weight_scene();
+  add(s, corner_at({Root(FT(-7) / FT(4)) - r2 / FT(8), r2 / FT(8)}, 1, 1, 1));
+  add(s, corner_at({Root(FT(1) / FT(2)) - sqrt5 / FT(5), Root(FT(-1) / FT(4)) - sqrt5 / FT(10)}, -1, 2, 1));
+  add(s, corner_at({Root(FT(1) / FT(2)), Root(FT(-1) / FT(4))}, -1, 2, 1));
+  CHECK(Root(FT(3) / FT(2)) - r2 / FT(4) - sqrt5 / FT(2) > Root(0));
+  const RootPoint C1 = *s.contacts[0].p_root;
+  const st::StabilityRegion r = st::stability_region(s);
+  REQUIRE(r.equilibrium.lo());
+  CHECK(*r.equilibrium.lo() == C1.x);
+  const st::VerdictMap::Line& l = r.verdicts.lines.front();
+  REQUIRE(l.s_root);
+  CHECK(*l.s_root == C1.x);
+  REQUIRE(l.elements.size() == 3);
+  CHECK(l.elements[0] == std::optional<Stability>(Stability::Critical));
+  CHECK(l.elements[2] == std::optional<Stability>(Stability::Unstable));
+  CHECK(st::stability_at_root(s, {C1.x, C1.y - Root(FT(1) / FT(10))}).equilibrium.friction_saturated);
+  CHECK(line_piece_at(r, C1.x) == nullptr);  // nothing stable on it
+}

@@ -15,6 +15,7 @@
 #include "poise/geom/algebraic.hpp"
 #include "poise/io/scene_reader.hpp"
 #include "poise/stability/stability_region.hpp"
+#include "poise/stability/translated_scene.hpp"
 
 namespace {
 
@@ -54,7 +55,7 @@ std::vector<orc::Contact> oracle_contacts(const st::Scene& s) {
 }
 
 struct Tally {
-  std::size_t lines = 0, agree = 0, skipped = 0, disagree = 0, stable = 0, not_stable = 0;
+  std::size_t lines = 0, interior = 0, agree = 0, skipped = 0, disagree = 0, stable = 0, not_stable = 0, bound_saturation = 0;
   std::ostringstream failures;
 };
 
@@ -71,6 +72,11 @@ void check_lines(const st::Scene& s, const st::StabilityRegion& r, Tally& t) {
     for (const auto& e : l.elements) decided = decided || e.has_value();
     if (!decided) continue;  // a vanishing line (not stable, no element to ask): not this test's subject
     ++t.lines;
+    // a strip end: every CG of it is within the oracle's LP margin of the bound (its declared band), where
+    // whether friction must saturate (critical, not stable) can be below its LP's resolution; there its
+    // stable and critical are one answer, unstable and none stay exact
+    const bool bound = (R.lo() && *R.lo() == *l.s_root) || (R.hi() && *R.hi() == *l.s_root);
+    t.interior += !bound;
     const RootPoint P = R.point_on_bound_root(*l.s_root);
     const long double px = to_double(P.x), py = to_double(P.y);
     // the roots as distances along the unit direction up/|up| [m]
@@ -86,12 +92,21 @@ void check_lines(const st::Scene& s, const st::StabilityRegion& r, Tally& t) {
         return;
       }
       const std::string got = st::to_string(*want_exact);
-      if (o == got) {
+      const bool merged = bound && o != got && (o == "stable" || o == "critical") && (got == "stable" || got == "critical");
+      if (merged) {
+        ++t.bound_saturation;
+      } else if (o == got) {
         ++t.agree;
         (got == "stable" ? t.stable : t.not_stable)++;
       } else if (++t.disagree <= 10) {
         t.failures << "line s = " << poise::geom::to_exact_string(*l.s_root) << " at " << static_cast<double>(d)
-                   << " m along up: region " << got << ", oracle " << o << " (" << why << ")\n";
+                   << " m along up: region " << got << ", oracle " << o << " (" << why << "); contacts:";
+        for (const st::Contact& c : s.contacts) {
+          t.failures << " [" << poise::geom::to_exact_string(c.point_root().x) << ", "
+                     << poise::geom::to_exact_string(c.point_root().y) << "] n (" << c.n_W << ") mu "
+                     << c.mu << (c.body.is_arc() ? " arc " + poise::geom::to_rational_string(c.body.rho) : "");
+        }
+        t.failures << "\n";
       }
     };
     const std::size_t k = rho.size();
@@ -191,11 +206,13 @@ TEST_CASE("irrational band lines of random stances agree with the long-double or
     with_lines += t.lines > before;
   }
   WARN(scenes << " random stances, " << with_lines << " with decided irrational lines (" << t.lines
-              << " lines): agree " << t.agree << " (stable " << t.stable << ", not stable " << t.not_stable
-              << "), in-band skipped " << t.skipped << ", disagree " << t.disagree);
+              << " lines, " << t.interior << " inside the strip): agree " << t.agree << " (stable " << t.stable << ", not stable " << t.not_stable
+              << "), in-band skipped " << t.skipped << " (and " << t.bound_saturation
+              << " stable/critical on a strip end), disagree " << t.disagree);
   INFO(t.failures.str());
   CHECK(t.disagree == 0);
   CHECK(with_lines >= 300);
   CHECK(t.stable >= 20);
   CHECK(t.not_stable >= 20);
+  CHECK(t.interior >= 100);
 }
