@@ -9,6 +9,7 @@
 #include <random>
 
 #include "poise/core/check.hpp"
+#include "poise/io/scene_reader.hpp"
 #include "poise/testing.hpp"
 #include "scene_builders.hpp"
 
@@ -225,4 +226,42 @@ TEST_CASE("certify: random scenes and boxes, certificates never refuted by sampl
                           << " refused with a verified counterexample");
   CHECK(certified >= 20);
   CHECK(refused >= 100);
+}
+
+TEST_CASE("certify: a box across an irrational band line is decided on the line's own pieces", "[stability]") {
+  // examples/curves/flat_soles_incline_half.json: its strip interior is stable across the inner heel line
+  // x = xi = 1/4 − 6/125·√5 (decided by translation; the long-double oracle agrees, tests/tools/oracle_lines.cpp).
+  // The same region written unmerged (two bands and the whole line s = W xi between them) makes certify
+  // cover the box's chord on that irrational line; the line cut to a half-line y < 1 excludes the algebraic
+  // CG (xi, 1), which the exact verdict there (stable, by translation) contradicts: an InternalError, not a
+  // refusal (certify checks what it excludes)
+  using poise::geom::Root;
+  using Kind = poise::stability::StabilityPiece::Kind;
+  const Scene s =
+      poise::io::read_scene_file(std::string(POISE_SOURCE_DIR) + "/examples/curves/flat_soles_incline_half.json").scene;
+  const poise::stability::StabilityRegion merged = poise::stability::stability_region(s);
+  REQUIRE(merged.pieces.size() == 3);
+  REQUIRE(merged.pieces[1].kind == Kind::Band);
+  const Root xi = Root(FT(1) / FT(4)) - poise::geom::sqrt_root(FT(5)) * FT(6) / FT(125), si = xi * s.weight();
+  poise::stability::StabilityRegion split = merged;
+  poise::stability::StabilityPiece left = merged.pieces[1], right = merged.pieces[1], line;
+  left.s_hi_root = si;
+  left.x_hi_root = xi;
+  right.s_lo_root = si;
+  right.x_lo_root = xi;
+  line.kind = Kind::Line;
+  line.s_root = si;
+  line.x_root = xi;
+  line.up_W = merged.pieces[1].up_W;
+  split.pieces = {merged.pieces[0], left, line, right, merged.pieces[2]};
+  const CgBox wide = box("-0.2", "0.9", "0.2", "1.1");
+  const Certificate c = certify(s, split, wide);
+  INFO(c.explanation);
+  CHECK(c.certified);
+  CHECK(c.explanation.find("only inside the region's pieces there") != std::string::npos);
+  split.pieces[2].kind = Kind::HalfLine;
+  split.pieces[2].to_root = poise::geom::RootPoint{xi, Root(1)};
+  CHECK_THROWS_AS(certify(s, split, wide), poise::InternalError);
+  CHECK_THROWS_WITH(certify(s, split, wide), Catch::Contains("excludes the algebraic CG"));
+  CHECK(certify(s, merged, wide).certified);
 }
