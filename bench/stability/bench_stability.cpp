@@ -422,8 +422,8 @@ void region_sole(benchmark::State& state, bool irrational) {
 }
 void BM_StabilityRegionSoleRoot(benchmark::State& state) { region_sole(state, true); }
 void BM_StabilityRegionSoleRational(benchmark::State& state) { region_sole(state, false); }
-BENCHMARK(BM_StabilityRegionSoleRoot)->Arg(8)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StabilityRegionSoleRational)->Arg(8)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StabilityRegionSoleRoot)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);  // 256: minutes
+BENCHMARK(BM_StabilityRegionSoleRational)->Arg(8)->Arg(32)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
 
 // examples/curves/flat_soles_incline_half.json: four irrational lines (strip ends, inner heel and toe)
 void BM_StabilityRegionFlatSolesIncline(benchmark::State& state) {

@@ -10,6 +10,9 @@
 // an isolated value s leaves the box's chord on the line s(G) = s, which must then lie in that line's
 // pieces (open/closed ends respected). A counterexample is therefore a box corner, a point where the box
 // leaves the region, or a point in a gap; each is verified with stability_at and returned with its verdict.
+// An isolated value s that is irrational (a band line decided in the translated scene, stability_region.hpp)
+// holds no rational CG: the chord is covered by that line's pieces exactly, and a point it leaves uncovered is
+// an algebraic CG, whose exact verdict (stability_at_root) the explanation gives without a counterexample.
 
 #include <cstddef>
 #include <functional>
