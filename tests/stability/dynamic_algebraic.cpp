@@ -16,6 +16,7 @@
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/field_simplex.hpp"
 #include "poise/stability/stability_region.hpp"
+#include "dynamic_algebraic_witness.hpp"
 #include "scene_builders.hpp"
 
 using namespace poise::test;
@@ -68,47 +69,6 @@ Contact root_contact(const RootPoint& p, const FT& nx, const FT& ny, const FT& m
 Scene incline_sole(const FT& L, const FT& mu) {
   const RootPoint H{Root(0), Root(0)}, T{r5 * (FT(2) * L / FT(5)), r5 * (L / FT(5))};
   return two(root_contact(H, -1, 2, mu), root_contact(T, -1, 2, mu));
-}
-
-// the witness satisfies m a_G = F, I α = τ_G exactly in the field, every force fits its status, every contact
-// acceleration its status (recomputed here from the exact points)
-void require_valid_witness(const Scene& s, const Point2& G, const st::DynamicStart& d) {
-  REQUIRE(d.zeta_G_root);
-  REQUIRE(d.I_G_root);
-  REQUIRE(d.f_W_root.size() == s.contacts.size());
-  Root Fx(0), Fy(-s.weight()), tau(0);
-  const Root ax = (*d.zeta_G_root)[0], ay = (*d.zeta_G_root)[1], alpha = (*d.zeta_G_root)[2];
-  REQUIRE(CGAL::is_positive(*d.I_G_root));
-  for (std::size_t i = 0; i < s.contacts.size(); ++i) {
-    const Contact& c = s.contacts[i];
-    const RootPoint C = c.point_root();
-    const RootPoint& f = d.f_W_root[i];
-    const Root rx = C.x - Root(G.x()), ry = C.y - Root(G.y());
-    Fx += f.x;
-    Fy += f.y;
-    tau += rx * f.y - ry * f.x;
-    const Root acx = ax - alpha * ry, acy = ay + alpha * rx;
-    const Root an = acx * c.n_W.x() + acy * c.n_W.y(), at = acx * c.t_W().x() + acy * c.t_W().y();
-    const Root fn = f.x * c.n_W.x() + f.y * c.n_W.y(), ft = f.x * c.t_W().x() + f.y * c.t_W().y();
-    // the status's conditions: kept (a_C·n = 0) or lifting (> 0, no force); no tangential acceleration
-    // when sticking, a slip sense and a force on the cone edge opposing it when slipping
-    const CS k = d.start.contacts[i];
-    const bool slips = k == CS::SlipsPositive || k == CS::SlipsNegative;
-    if (k == CS::Separates) {
-      CHECK((CGAL::is_positive(an) && CGAL::is_zero(fn) && CGAL::is_zero(ft)));
-      continue;
-    }
-    CHECK((CGAL::is_zero(an) && !CGAL::is_negative(fn)));
-    if (k == CS::Slides) CHECK(CGAL::is_zero(ft));
-    if (k == CS::Sticks) CHECK((CGAL::is_zero(at) && CGAL::abs(ft) <= fn * c.mu));
-    if (slips) {
-      const FT sg = k == CS::SlipsPositive ? FT(1) : FT(-1);
-      CHECK((CGAL::is_positive(at * sg) && ft == -(fn * (sg * c.mu))));
-    }
-  }
-  CHECK(ax * s.mass == Fx);
-  CHECK(ay * s.mass == Fy);
-  CHECK(*d.I_G_root * alpha == tau);
 }
 
 // the same scene with every contact point given as an exact (rational) p_root: forces the field path

@@ -21,6 +21,7 @@
 #include "poise/stability/twist_model.hpp"
 
 #include "scene_builders.hpp"
+#include "stability_at_compare.hpp"
 
 using namespace poise::test;
 using poise::geom::Root;
@@ -73,70 +74,12 @@ st::EquilibriumVerdict sole_equilibrium(const Point2& G, const FT& mu) {
   return e;
 }
 
-// the verdict of the algebraic engine with a region and an equilibrium verdict given
-StabilityVerdict verdict_with(const Scene& s, const st::EquilibriumRegion& R, const st::EquilibriumVerdict& e,
-                              const Point2& G) {
-  return st::stability_at(s, R, G, st::Criterion::Kinematic, e);
-}
-
 std::vector<std::string> mode_names(const StabilityVerdict& v) {
   std::vector<std::string> out;
   for (const st::MotionMode& m : v.modes) {
     out.push_back(m.name);
   }
   return out;
-}
-
-Root sample_value(const StabilityVerdict::SecondOrderSample& smp) {
-  return smp.value_root ? *smp.value_root : Root(smp.value);
-}
-
-std::optional<Root> either(const std::optional<FT>& r, const std::optional<Root>& a) {
-  if (a) return a;
-  if (r) return Root(*r);
-  return std::nullopt;
-}
-
-bool same_point(const std::optional<Point2>& p, const std::optional<RootPoint>& pr, const std::optional<Point2>& q,
-                const std::optional<RootPoint>& qr) {
-  std::optional<RootPoint> a = pr, b = qr;
-  if (!a && p) a = RootPoint{p->x(), p->y()};
-  if (!b && q) b = RootPoint{q->x(), q->y()};
-  if (a.has_value() != b.has_value()) return false;
-  return !a || (a->x == b->x && a->y == b->y);
-}
-
-// every field of two verdicts of one scene (the rational engine's and the algebraic one's) agrees exactly
-void check_same(const StabilityVerdict& a, const StabilityVerdict& b) {
-  CHECK(a.stability == b.stability);
-  CHECK(a.reason == b.reason);
-  CHECK(a.neutral == b.neutral);
-  CHECK(mode_names(a) == mode_names(b));
-  CHECK(a.deciding_mode == b.deciding_mode);
-  REQUIRE(a.modes.size() == b.modes.size());
-  for (std::size_t i = 0; i < a.modes.size(); ++i) {
-    const st::MotionMode &m = a.modes[i], &n = b.modes[i];
-    CHECK(m.key.persisting == n.key.persisting);
-    CHECK(same_point(m.pole_W, m.pole_root, n.pole_W, n.pole_root));
-    CHECK(same_point(m.inflection_pole_W, m.inflection_pole_root, n.inflection_pole_W, n.inflection_pole_root));
-    CHECK(same_point(m.J_g_W, m.J_g_root, n.J_g_W, n.J_g_root));
-  }
-  REQUIRE(a.second_order.size() == b.second_order.size());
-  for (std::size_t i = 0; i < a.second_order.size(); ++i) {
-    const auto &x = a.second_order[i], &y = b.second_order[i];
-    CHECK(x.key == y.key);
-    CHECK(x.dim == y.dim);
-    if (x.dim == 1) {
-      CHECK(sample_value(x) == sample_value(y));
-    } else {
-      for (std::size_t k = 0; k < 3; ++k) {
-        CHECK((x.form_root ? (*x.form_root)[k] : Root(x.form[k])) == (y.form_root ? (*y.form_root)[k] : Root(y.form[k])));
-      }
-    }
-  }
-  CHECK(either(a.s_lim_minus_s, a.s_lim_minus_s_root) == either(b.s_lim_minus_s, b.s_lim_minus_s_root));
-  CHECK(either(a.strip_margin_squared, a.strip_margin_squared_root) ==
-        either(b.strip_margin_squared, b.strip_margin_squared_root));
 }
 
 // the scene with every point also given as (rational) p_root: the algebraic engine on the same numbers
@@ -363,48 +306,18 @@ TEST_CASE("root points: the algebraic engine on rational points agrees with the 
   // rational p_root runs the algebraic instantiation (rows in geom::Root) and must give the same verdict,
   // modes, second-order values and margins as the filtered rational engine
   std::mt19937 rng(20261220);
-  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-  std::size_t compared = 0, scenes = 0;
-  while (scenes < 120) {
-    Scene s = unit_weight_scene();
-    const int k = pick(2, 5);
-    for (int i = 0; i < k; ++i) {
-      const FT x = FT(pick(-6, 6)) / FT(4), y = FT(pick(-2, 2)) / FT(4);
-      const FT nx = FT(pick(-2, 2)), ny = FT(pick(1, 3));
-      const FT mu = pick(0, 2) == 0 ? FT(0) : FT(pick(1, 4)) / FT(2);
-      Curve body = pick(0, 1) ? Curve::corner() : (pick(0, 1) ? Curve::arc(FT(pick(1, 4)) / FT(2))
-                                                              : Curve::centred(FT(pick(1, 4)) / FT(2)));
-      Curve ground = pick(0, 2) ? Curve::line() : Curve::arc(-FT(pick(1, 4)));
-      add(s, point_contact(x, y, nx, ny, mu, body, ground));
-    }
-    st::EquilibriumRegion R;
-    try {
-      R = st::equilibrium_region(s);
-    } catch (const poise::InvalidArgument&) {
-      continue;
-    }
-    ++scenes;
-    if (R.kind == st::EquilibriumRegion::Kind::Empty) {
-      continue;
-    }
-    const Scene a = with_rational_roots(s);
-    // CGs on lines across the region (s = W x for the vertical load)
-    const FT lo = R.s_lo.value_or(FT(-2)), hi = R.s_hi.value_or(FT(2));
-    for (int j = 0; j <= 4; ++j) {
-      const Point2 G(lo + (hi - lo) * FT(j) / FT(4), FT(pick(-2, 6)) / FT(2));
-      const st::EquilibriumVerdict e = st::equilibrium_at(s, R, G);
-      StabilityVerdict v1, v2;
-      try {
-        v1 = st::stability_at(s, R, G, st::Criterion::Kinematic, e);
-      } catch (const poise::InvalidArgument&) {
-        CHECK_THROWS_AS(st::stability_at(a, R, G, st::Criterion::Kinematic, e), poise::InvalidArgument);
-        continue;
-      }
-      v2 = st::stability_at(a, R, G, st::Criterion::Kinematic, e);
-      check_same(v1, v2);
-      ++compared;
-    }
-  }
+  std::size_t compared = 0;
+  for_random_verdicts(
+      rng, 120,
+      [&](const Scene& s, const st::EquilibriumRegion& R, const Point2& G, const st::EquilibriumVerdict& e,
+          const StabilityVerdict& v1) {
+        check_same(v1, st::stability_at(with_rational_roots(s), R, G, st::Criterion::Kinematic, e));
+        ++compared;
+      },
+      [&](const Scene& s, const st::EquilibriumRegion& R, const Point2& G, const st::EquilibriumVerdict& e) {
+        CHECK_THROWS_AS(st::stability_at(with_rational_roots(s), R, G, st::Criterion::Kinematic, e),
+                        poise::InvalidArgument);
+      });
   CHECK(compared >= 300);
   // the breakpoints of the first order, in both engines
   Scene s = two(point_contact(0, 0, 0, 1, 0, Curve::arc(1)), point_contact(2, 0, 1, 2, 0, Curve::arc(1)));

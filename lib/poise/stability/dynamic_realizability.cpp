@@ -26,7 +26,8 @@ NT dot3(const Vec3T<NT>& a, const Vec3T<NT>& b) {
 }
 
 // --- the number type: FT on rational scenes (the fast path, exact_simplex), geom::Root on scenes with
-// irrational contact points (Contact::p_root): the moment rows (C − G) × d lie in the scene's field ---
+// irrational contact points or normal directions (Contact::p_root, Contact::n_root): the rows (d, (C − G) × d)
+// and the force directions n ± μ t lie in the scene's field ---
 
 // a force or witness vector: Vector2 over FT, a pair of field numbers over Root
 template <class NT>
@@ -43,8 +44,8 @@ using Vec = typename VecOf<NT>::type;
 Vector2 zero_vec(FT*) { return Vector2(0, 0); }
 geom::RootPoint zero_vec(Root*) { return geom::RootPoint{Root(0), Root(0)}; }
 Vector2 add_scaled(const Vector2& acc, const FT& x, const Vector2& d) { return acc + x * d; }
-geom::RootPoint add_scaled(const geom::RootPoint& acc, const Root& x, const Vector2& d) {
-  return geom::RootPoint{acc.x + x * d.x(), acc.y + x * d.y()};
+geom::RootPoint add_scaled(const geom::RootPoint& acc, const Root& x, const geom::RootPoint& d) {
+  return geom::RootPoint{acc.x + x * d.x, acc.y + x * d.y};
 }
 
 // the contact point: p_WC on rational scenes; the exact point, on the scene's field, otherwise
@@ -54,10 +55,26 @@ geom::RootPoint contact_point(const Contact& c, const geom::FieldPtr& F, Root*) 
   return geom::RootPoint{geom::in_field(p.x, F), geom::in_field(p.y, F)};
 }
 
+// the contact normal and tangent: n_W, t_W() on rational scenes; the exact ones (normal_root), on the
+// scene's field, otherwise
+const Vector2& contact_normal(const Contact& c, const geom::FieldPtr&, FT*) { return c.n_W; }
+geom::RootPoint contact_normal(const Contact& c, const geom::FieldPtr& F, Root*) {
+  const geom::RootPoint n = c.normal_root();
+  return geom::RootPoint{geom::in_field(n.x, F), geom::in_field(n.y, F)};
+}
+Vector2 tangent_of(const Vector2& n) { return Vector2(n.y(), -n.x()); }
+geom::RootPoint tangent_of(const geom::RootPoint& n) { return geom::RootPoint{n.y, -n.x}; }
+// the friction-cone edge n + s μ t (s = ±1)
+Vector2 cone_edge(const Vector2& n, const FT& mu, int s) { return s > 0 ? n + mu * tangent_of(n) : n - mu * tangent_of(n); }
+geom::RootPoint cone_edge(const geom::RootPoint& n, const FT& mu, int s) {
+  const geom::RootPoint t = tangent_of(n);
+  return geom::RootPoint{n.x + t.x * (FT(s) * mu), n.y + t.y * (FT(s) * mu)};
+}
+
 // a_C·d = row·(a_G, α) with row = (d, (C − G) × d)
 Vec3 row_at(const Vector2& d, const Point2& C, const Point2& G) { return {d.x(), d.y(), cross(C - G, d)}; }
-Vec3T<Root> row_at(const Vector2& d, const geom::RootPoint& C, const Point2& G) {
-  return {Root(d.x()), Root(d.y()), (C.x - G.x()) * d.y() - (C.y - G.y()) * d.x()};
+Vec3T<Root> row_at(const geom::RootPoint& d, const geom::RootPoint& C, const Point2& G) {
+  return {d.x, d.y, (C.x - G.x()) * d.y - (C.y - G.y()) * d.x};
 }
 
 template <class NT>
@@ -79,18 +96,17 @@ struct Setup {
 
 template <class NT>
 Setup<NT> make_setup(const Scene& scene, const Point2& G, const InertiaModel& inertia, const geom::FieldPtr& F) {
-  // interim guard of the n_root contract (removed as the dynamic criterion takes algebraic normals)
-  POISE_CHECK_ARG(!scene.has_root_normals(), "dynamic realizability: irrational contact normals (Contact::n_root) are not supported here yet");
   POISE_CHECK_ARG(CGAL::is_positive(scene.mass), "dynamic criterion: the mass must be positive");
   POISE_CHECK_ARG(!inertia.I_G || CGAL::is_positive(*inertia.I_G),
                   "dynamic criterion: the rotational inertia about the CG must be positive");
   Setup<NT> s(scene, G);
   NT* tag = nullptr;
   for (const Contact& c : scene.contacts) {
-    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
+    POISE_CHECK_ARG(!CGAL::is_zero(c.normal_squared_length()), "contact " + c.id + ": zero normal");
     const auto& C = contact_point(c, F, tag);
-    s.rn.push_back(row_at(c.n_W, C, G));
-    s.rt.push_back(row_at(c.t_W(), C, G));
+    const auto& n = contact_normal(c, F, tag);
+    s.rn.push_back(row_at(n, C, G));
+    s.rt.push_back(row_at(tangent_of(n), C, G));
   }
   Vector2 Fl(0, -scene.weight());
   FT tau(0);
@@ -108,7 +124,7 @@ Setup<NT> make_setup(const Scene& scene, const Point2& G, const InertiaModel& in
 template <class NT>
 struct Generator {
   std::size_t contact;
-  Vector2 f_W;      // unit-multiplier force (rational: normals and μ are)
+  Vec<NT> f_W;      // unit-multiplier force (rational, or in the field on irrational normals)
   Vec3T<NT> wrench;  // (f, (C − G) × f)
 };
 
@@ -118,15 +134,16 @@ std::vector<Generator<NT>> generators(const Setup<NT>& s, const MotionStart& st,
   NT* tag = nullptr;
   for (std::size_t i = 0; i < st.contacts.size(); ++i) {
     const Contact& c = s.scene.contacts[i];
-    std::vector<Vector2> dirs;
+    std::vector<Vec<NT>> dirs;
+    const auto& n = contact_normal(c, F, tag);
     switch (st.contacts[i]) {
       case ContactStart::Separates: break;
-      case ContactStart::Slides: dirs.push_back(c.n_W); break;
-      case ContactStart::Sticks: dirs = {c.n_W + c.mu * c.t_W(), c.n_W - c.mu * c.t_W()}; break;
-      case ContactStart::SlipsPositive: dirs.push_back(c.n_W - c.mu * c.t_W()); break;
-      case ContactStart::SlipsNegative: dirs.push_back(c.n_W + c.mu * c.t_W()); break;
+      case ContactStart::Slides: dirs.push_back(n); break;
+      case ContactStart::Sticks: dirs = {cone_edge(n, c.mu, 1), cone_edge(n, c.mu, -1)}; break;
+      case ContactStart::SlipsPositive: dirs.push_back(cone_edge(n, c.mu, -1)); break;
+      case ContactStart::SlipsNegative: dirs.push_back(cone_edge(n, c.mu, 1)); break;
     }
-    for (const Vector2& d : dirs) {
+    for (const Vec<NT>& d : dirs) {
       out.push_back({i, d, row_at(d, contact_point(c, F, tag), s.G)});
     }
   }
@@ -414,8 +431,10 @@ std::optional<DynamicStart> solve_pattern(const Setup<NT>& s, const MotionStart&
   return d;
 }
 
-// the field of a scene with irrational contact points (null on rational scenes: the FT path)
-geom::FieldPtr point_field(const Scene& scene) { return scene.has_root_points() ? scene_field(scene) : nullptr; }
+// whether the scene needs the field path: irrational contact points or normals (Contact::p_root, n_root)
+bool algebraic(const Scene& scene) { return scene.has_root_points() || scene.has_root_normals(); }
+// the field of such a scene (null on rational scenes: the FT path)
+geom::FieldPtr point_field(const Scene& scene) { return algebraic(scene) ? scene_field(scene) : nullptr; }
 
 std::string start_name(const Scene& scene, const MotionStart& st) {
   std::vector<std::string> kept, lifted;
@@ -524,7 +543,6 @@ std::optional<DynamicStart> realize_direction_t(const Scene& scene, const Point2
 
 template <class NT>
 std::vector<MotionStart> candidate_starts_t(const Scene& scene, const geom::FieldPtr& F) {
-  POISE_CHECK_ARG(!scene.has_root_normals(), "dynamic realizability: irrational contact normals (Contact::n_root) are not supported here yet");
   const std::size_t n = scene.contacts.size();
   using Vec3 = Vec3T<NT>;
   NT* tag = nullptr;
@@ -532,11 +550,12 @@ std::vector<MotionStart> candidate_starts_t(const Scene& scene, const geom::Fiel
   std::vector<Vec3> N, T;
   std::vector<Vec3> planes;
   for (const Contact& c : scene.contacts) {
-    POISE_CHECK_ARG(!CGAL::is_zero(c.n_W.squared_length()), "contact " + c.id + ": zero normal");
+    POISE_CHECK_ARG(!CGAL::is_zero(c.normal_squared_length()), "contact " + c.id + ": zero normal");
     const Point2 O(0, 0);
     const auto& C = contact_point(c, F, tag);
-    N.push_back(row_at(c.n_W, C, O));
-    T.push_back(row_at(c.t_W(), C, O));
+    const auto& nc = contact_normal(c, F, tag);
+    N.push_back(row_at(nc, C, O));
+    T.push_back(row_at(tangent_of(nc), C, O));
     planes.push_back(N.back());
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -995,7 +1014,7 @@ std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG
                                           const MotionStart& start) {
   check_start(scene, start);
   std::optional<DynamicStart> d;
-  if (scene.has_root_points()) {
+  if (algebraic(scene)) {
     const geom::FieldPtr F = point_field(scene);
     d = solve_pattern(make_setup<Root>(scene, p_WG, inertia, F), start, inertia, F);
   } else {
@@ -1010,7 +1029,7 @@ std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG
 
 std::optional<DynamicStart> realize_direction(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
                                               const Twist& xi) {
-  return scene.has_root_points() ? realize_direction_t<Root>(scene, p_WG, inertia, xi, point_field(scene))
+  return algebraic(scene) ? realize_direction_t<Root>(scene, p_WG, inertia, xi, point_field(scene))
                                  : realize_direction_t<FT>(scene, p_WG, inertia, xi, nullptr);
 }
 
@@ -1020,7 +1039,7 @@ std::vector<MotionStart> candidate_starts(const Scene& scene) {
   POISE_CHECK_ARG(n <= max_dynamic_contacts,
                   "dynamic criterion: at most " + std::to_string(max_dynamic_contacts) + " contacts, got " +
                       std::to_string(n));
-  return scene.has_root_points() ? candidate_starts_t<Root>(scene, point_field(scene))
+  return algebraic(scene) ? candidate_starts_t<Root>(scene, point_field(scene))
                                  : candidate_starts_t<FT>(scene, nullptr);
 }
 
@@ -1030,7 +1049,7 @@ std::vector<DynamicStart> realizable_starts(const Scene& scene, const Point2& p_
   POISE_CHECK_ARG(scene.contacts.size() <= max_dynamic_contacts,
                   "dynamic criterion: at most " + std::to_string(max_dynamic_contacts) + " contacts, got " +
                       std::to_string(scene.contacts.size()));
-  return scene.has_root_points() ? realizable_starts_t<Root>(scene, p_WG, inertia, first_only, point_field(scene))
+  return algebraic(scene) ? realizable_starts_t<Root>(scene, p_WG, inertia, first_only, point_field(scene))
                                  : realizable_starts_t<FT>(scene, p_WG, inertia, first_only, nullptr);
 }
 
@@ -1039,7 +1058,7 @@ BoxStarts start_on_box(const Scene& scene, const CgRect& box, const InertiaModel
                        bool try_realizable) {
   check_start(scene, start);
   POISE_CHECK_ARG(box.x_lo <= box.x_hi && box.y_lo <= box.y_hi, "start_on_box: the box needs lo <= hi");
-  return scene.has_root_points()
+  return algebraic(scene)
              ? start_on_box_t<Root>(scene, box, inertia, start, try_realizable, point_field(scene))
              : start_on_box_t<FT>(scene, box, inertia, start, try_realizable, nullptr);
 }

@@ -59,7 +59,8 @@ struct DynamicStart {
   FT I_G = FT(0);              ///< rotational inertia about the CG [kg m²] of the witness: the given one, or
                                ///< one that realizes the start when the inertia is unknown
   std::string name;            ///< the start for people ("slip on c1 (+t), lifting c2")
-  /// On a scene with irrational contact points (Scene::has_root_points) the witness's moments lie in the
+  /// On a scene with irrational contact points or normals (Scene::has_root_points, has_root_normals) the
+  /// witness's moments (and, on irrational normals, its force directions) lie in the
   /// scene's field and so do its unknowns: the witness is exact here instead (zeta_G and I_G are then zero,
   /// f_W holds zero vectors); use inertia() for I_G in either case.
   std::optional<std::array<geom::Root, 3>> zeta_G_root;
@@ -83,8 +84,9 @@ struct InertiaModel {
 ///                     frictional ones.
 /// \return  a witness, or nullopt when no admissible forces realize it.
 /// \throws  poise::InvalidArgument for a status that does not fit its contact, a wrong count, I_G ≤ 0.
-/// \note    exact (rational simplex, Bland's rule; on irrational contact points, Contact::p_root, the same LPs
-///          over the scene's field: field_simplex.hpp, the contact points exactly, never p_WC).
+/// \note    exact (rational simplex, Bland's rule; on irrational contact points or normals, Contact::p_root,
+///          Contact::n_root, the same LPs over the scene's field: field_simplex.hpp, the contact points and
+///          normals exactly, never p_WC / n_W).
 std::optional<DynamicStart> realize_start(const Scene& scene, const Point2& p_WG, const InertiaModel& inertia,
                                           const MotionStart& start);
 

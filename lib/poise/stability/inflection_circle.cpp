@@ -32,7 +32,7 @@ template <class NT, class TT = FT>
 NT inflection_intercept_scaled(const Contact& c, const TT& tau) {
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
-  const FT nn = c.n_W.squared_length();
+  const FT nn = c.normal_squared_length();  // the exact normal's, rational also for Contact::n_root
   const Curve &m = c.body, &f = c.ground;
   if (m.is_arc() && f.is_arc()) {
     NT sm = sigma_of<NT>(c, m), sf = sigma_of<NT>(c, f);
@@ -73,28 +73,34 @@ FourBarPole four_bar_pole(const Contact& c1, const Contact& c2) {
   return {O, tau1, tau2};
 }
 
-// the same at exact points (irrational contact points: O and the τ_i in their field)
+// the same at exact points and normals (irrational contact points or normals: O and the τ_i in their field;
+// N_i·N_i is rational by the n_root contract)
 struct FourBarPoleRoot {
   geom::RootPoint O;
   geom::Root tau1, tau2;
 };
 FourBarPoleRoot four_bar_pole_root(const Contact& c1, const Contact& c2) {
-  const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
-  FT d = cross(N1, N2);
-  POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
+  const geom::RootPoint N1 = c1.normal_root(), N2 = c2.normal_root();
+  const geom::Root d = N1.x * N2.y - N1.y * N2.x;
+  POISE_CHECK_ARG(!CGAL::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
   const geom::RootPoint C1 = c1.point_root(), C2 = c2.point_root();
   const geom::Root dx = C2.x - C1.x, dy = C2.y - C1.y;
-  const geom::Root tau1 = (dx * N2.y() - dy * N2.x()) / d;  // O = C1 + τ1 N1 = C2 + τ2 N2
-  const geom::RootPoint O{C1.x + tau1 * N1.x(), C1.y + tau1 * N1.y()};
-  const geom::Root tau2 = ((O.x - C2.x) * N2.x() + (O.y - C2.y) * N2.y()) / N2.squared_length();
+  const geom::Root tau1 = (dx * N2.y - dy * N2.x) / d;  // O = C1 + τ1 N1 = C2 + τ2 N2
+  const geom::RootPoint O{C1.x + tau1 * N1.x, C1.y + tau1 * N1.y};
+  const geom::Root tau2 = ((O.x - C2.x) * N2.x + (O.y - C2.y) * N2.y) / c2.normal_squared_length();
   return {O, tau1, tau2};
 }
 
-// J from J·N1 = w1, J·N2 = w2 (Cramer)
+// J from J·N1 = w1, J·N2 = w2 (Cramer), on rational normals or exact ones (geom::RootPoint)
 template <class NT>
 std::array<NT, 2> solve_J(const Vector2& N1, const Vector2& N2, const NT& w1, const NT& w2) {
   const FT det = N1.x() * N2.y() - N1.y() * N2.x();
   return {(w1 * N2.y() - w2 * N1.y()) / det, (w2 * N1.x() - w1 * N2.x()) / det};
+}
+std::array<geom::Root, 2> solve_J(const geom::RootPoint& N1, const geom::RootPoint& N2, const geom::Root& w1,
+                                  const geom::Root& w2) {
+  const geom::Root det = N1.x * N2.y - N1.y * N2.x;
+  return {(w1 * N2.y - w2 * N1.y) / det, (w2 * N1.x - w1 * N2.x) / det};
 }
 
 // signed curvature k = 1/ρ along n̂ [1/m]; corners as ±infinity flags
@@ -195,16 +201,20 @@ geom::RootPoint InflectionCircleRoot::J_g() const { return {pole_W.x, pole_W.y +
 
 
 InflectionCircleRoot rolling_inflection_circle_root(const Contact& c) {
-  POISE_CHECK_ARG(!c.has_root_normal(), "contact " + c.id + ": irrational contact normals (Contact::n_root) are not supported here yet");  // interim guard of the n_root contract
-  // as rolling_inflection_circle, with J·N in the field of the contact's σ
-  const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.n_W.squared_length();
-  return {c.point_root(), {k * c.n_W.x(), k * c.n_W.y()}};
+  // as rolling_inflection_circle, with J·N in the field of the contact's σ, along the exact normal
+  const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.normal_squared_length();
+  const geom::RootPoint n = c.normal_root();
+  return {c.point_root(), {k * n.x, k * n.y}};
 }
 
 
 InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Contact& c2) {
-  POISE_CHECK_ARG(!c1.has_root_normal() && !c2.has_root_normal(),
-                  "irrational contact normals (Contact::n_root) are not supported here yet");  // interim guard
+  if (c1.has_root_normal() || c2.has_root_normal()) {
+    const FourBarPoleRoot p = four_bar_pole_root(c1, c2);
+    const auto J = solve_J(c1.normal_root(), c2.normal_root(), inflection_intercept_scaled<geom::Root>(c1, p.tau1),
+                           inflection_intercept_scaled<geom::Root>(c2, p.tau2));
+    return {p.O, {J[0], J[1]}};
+  }
   if (c1.has_root_point() || c2.has_root_point()) {
     const FourBarPoleRoot p = four_bar_pole_root(c1, c2);
     const auto J = solve_J<geom::Root>(c1.n_W, c2.n_W, inflection_intercept_scaled<geom::Root>(c1, p.tau1),
@@ -219,8 +229,8 @@ InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Co
 
 
 DenFamily den_family(const Contact& c, const FT& h) {
-  POISE_CHECK_ARG(detail::is_zero(c.n_W.x()) && CGAL::is_positive(c.n_W.y()),
-                  "den_family: the normal must be vertical, pointing up");
+  const geom::RootPoint n = c.normal_root();  // exact (a stand-in n_W of an n_root is never quite vertical)
+  POISE_CHECK_ARG(CGAL::is_zero(n.x) && CGAL::is_positive(n.y), "den_family: the normal must be vertical, pointing up");
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
   K km = curvature(c, c.body, true), kf = curvature(c, c.ground, false);
@@ -237,9 +247,8 @@ DenFamily den_family(const Contact& c, const FT& h) {
 
 
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& G) {
-  POISE_CHECK_ARG(!scene.has_root_normals(), "closed-form stability: irrational contact normals (Contact::n_root) are not supported here yet");
   if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene) ||
-      scene.has_root_points()) {
+      scene.has_root_points() || scene.has_root_normals()) {
     return std::nullopt;
   }
   EquilibriumRegion region = equilibrium_region(scene);

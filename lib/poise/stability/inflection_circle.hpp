@@ -32,20 +32,21 @@ struct InflectionCircle {
 /// §4.2: pure rolling on one contact: pole C, J = d n̂ = σ_m σ_f/(σ_f − σ_m) n (rational form; corner
 /// d = 0; f flat d = ρ_m; m flat d = −ρ_f).
 /// \throws poise::InvalidArgument for conforming/invalid curvatures, an arc with an irrational |n| or an
-///         irrational contact point (rolling_inflection_circle_root).
+///         irrational contact point or normal (rolling_inflection_circle_root).
 InflectionCircle rolling_inflection_circle(const Contact& c);
 
 /// §4.4: the four-bar of two frictionless contacts with non-parallel normals: pole O = intersection of the
 /// normal lines, J from J·N_i = (σ_m,i − τ_i)(σ_f,i − τ_i)|N_i|²/(σ_f,i − σ_m,i) (O = C_i + τ_i N_i),
 /// with the straight-edge and corner limits.
 /// \throws poise::InvalidArgument for parallel normals, conforming curves, irrational |n| on arcs or
-///         irrational contact points (four_bar_inflection_circle_root).
+///         irrational contact points or normals (four_bar_inflection_circle_root).
 InflectionCircle four_bar_inflection_circle(const Contact& c1, const Contact& c2);
 
 /// The same circles exactly for any admissible contact, including arcs given by a rational radius on a
-/// normal of irrational length (σ = ρ/|n| irrational) and irrational contact points (Contact::p_root): pole
-/// and J with coordinates in the field of square roots of the contacts' σ and points (geom::Root; rational
-/// coordinates are Roots with no irrational part).
+/// normal of irrational length (σ = ρ/|n| irrational), irrational contact points (Contact::p_root) and
+/// irrational normal directions (Contact::n_root, J along the exact normal, solve_J on the exact normals):
+/// pole and J with coordinates in the field of square roots of the contacts' σ, points and normals
+/// (geom::Root; rational coordinates are Roots with no irrational part).
 struct InflectionCircleRoot {
   geom::RootPoint pole_W;  ///< velocity pole O in W [m] (rational unless a contact point is irrational)
   geom::RootPoint J_W;     ///< inflection pole relative to O, J = a_O/ω², in W [m]
@@ -84,7 +85,7 @@ DenFamily den_family(const Contact& c, const FT& h);
 /// Closed-form verdicts (§4.2, §4.3, §4.4, §4.6 first order with second order on the pivot lines), for
 /// scenes with gravity only. Return nullopt when the scene is outside the closed form's scope (other
 /// contact counts, applied forces, conforming contacts, degenerate pivots on a normal line, irrational
-/// contact points).
+/// contact points or normals: the general routine stability_at decides those exactly).
 /// The CG must be in equilibrium for a stability answer; otherwise Stability::None.
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& p_WG);
 

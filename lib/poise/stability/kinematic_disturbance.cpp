@@ -15,7 +15,7 @@ Vector2 perp(const Vector2& x) { return Vector2(-x.y(), x.x()); }
 
 FT norm_of_normal(const Contact& c) {
   FT r;
-  POISE_CHECK_ARG(geom::exact_sqrt(c.n_W.squared_length(), r),
+  POISE_CHECK_ARG(geom::exact_sqrt(c.normal_squared_length(), r),
                   "contact " + c.id + ": the normal has irrational length, so this arc's radius is irrational "
                   "(its centre of curvature is exact: use the centre form)");
   return r;
@@ -27,16 +27,17 @@ void check_arc(const Contact& c, const Curve& curve) {
 }
 
 // whether the σ of side k of contact c is irrational: an algebraic σ, or a radius on an irrational |n|
+// (|n|² = normal_squared_length(): rational also for an irrational normal, Contact::n_root)
 bool sigma_irrational(const Contact& c, const Curve& k) {
   FT len;
-  return k.sigma_root.has_value() || (k.is_arc() && !k.sigma && !geom::exact_sqrt(c.n_W.squared_length(), len));
+  return k.sigma_root.has_value() || (k.is_arc() && !k.sigma && !geom::exact_sqrt(c.normal_squared_length(), len));
 }
 
 // the curvature terms from the σ of the arc sides (statics.md §3, radius form scaled by |n| with ρ = σ|n|,
-// P = p/|n|); sigma(curve) gives σ in NT
+// P = p/|n|); sigma(curve) gives σ in NT; n·n is the exact normal's (rational by the n_root contract)
 template <class NT, class Sigma>
 RequiredAccelerationT<NT> required_from(const Contact& c, Sigma sigma) {
-  const FT nn = c.n_W.squared_length();
+  const FT nn = c.normal_squared_length();
   const Curve &m = c.body, &f = c.ground;
   RequiredAccelerationT<NT> q;
   if (m.is_arc() && f.is_arc()) {
@@ -100,7 +101,7 @@ geom::Root arc_sigma_root(const Contact& c, const Curve& curve) {
   if (curve.sigma_root) {
     return *curve.sigma_root;
   }
-  const FT q = c.n_W.squared_length();
+  const FT q = c.normal_squared_length();
   return geom::sqrt_root(q) * (curve.rho / q);  // ρ/√q = (ρ/q)·√q
 }
 
@@ -125,14 +126,15 @@ geom::FieldPtr scene_field(const Scene& scene) {
     if (k.n_root) {
       f = geom::join(f, geom::join(k.n_root->x.field(), k.n_root->y.field()));
     }
-    if (CGAL::is_zero(k.n_W.squared_length())) {
+    const FT nn = k.normal_squared_length();
+    if (CGAL::is_zero(nn)) {
       continue;
     }
     for (const Curve* side : {&k.body, &k.ground}) {
       if (side->sigma_root) {
         f = geom::join(f, side->sigma_root->field());
       } else if (sigma_irrational(k, *side)) {
-        q.push_back(k.n_W.squared_length());
+        q.push_back(nn);
       }
     }
   }
@@ -191,6 +193,9 @@ GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRa
   POISE_CHECK_ARG(!c.has_root_point(), "kinematic_disturbance: contact " + c.id +
                                           " has an irrational point (Contact::p_root): its gap series is not "
                                           "rational; the stability analysis handles it in the scene's field");
+  POISE_CHECK_ARG(!c.has_root_normal(), "kinematic_disturbance: contact " + c.id +
+                                           " has an irrational normal (Contact::n_root): its gap series is not "
+                                           "rational; the stability analysis handles it in the scene's field");
   const Vector2 C = c.p_WC - CGAL::ORIGIN;
   const Vector2 v_C = xi.v_W + xi.omega * perp(C);
   const Vector2 a_C = zeta.a_W + zeta.alpha * perp(C) - (xi.omega * xi.omega) * C;

@@ -59,8 +59,8 @@ struct GapSeries {
 /// \return  the exact coefficients and the classification. D_Δ is the second-order coefficient of the gap
 ///          when C_Δ = 0 (the only case in which it decides).
 /// \throws  poise::InvalidArgument if the curves interpenetrate locally (k_m − k_f ≤ 0 is conforming or
-///          invalid), for corner on corner or line on line, or for an irrational contact point
-///          (Contact::p_root).
+///          invalid), for corner on corner or line on line, or for an irrational contact point or normal
+///          (Contact::p_root, Contact::n_root: the stability analysis decides those in scene_field).
 /// \note    exact (rationals, or Q(√q) for an arc of rational radius on a normal of irrational length).
 /// \see     statics.md §3 (a_req, with its flat and corner limits).
 GapSeries kinematic_disturbance(const Contact& c, const Twist& xi, const TwistRate& zeta);
@@ -102,7 +102,8 @@ bool sigma_rational(const Contact& c);
 /// irrational length (q_i = n_i·n_i), joined with the fields of the algebraic σ (Curve::sigma_root), any
 /// number of square classes; null when every σ is rational (then the second-order analysis runs on rationals
 /// alone, its fast path).
-/// It also contains the coordinates of the irrational contact points (Contact::p_root).
+/// It also contains the coordinates of the irrational contact points and normals (Contact::p_root,
+/// Contact::n_root). On an irrational normal, |n|² is its rational normal_squared_length() and σ is along it.
 geom::FieldPtr scene_field(const Scene& scene);
 
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order

@@ -413,8 +413,9 @@ SecondOrderFormT<NT> form_of(const detail::TwistModelT<RT>& c, const std::vector
 
 SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG,
                                   const std::vector<std::size_t>& persisting) {
-  POISE_CHECK_ARG(!scene.has_root_points(),
-                  "second_order_form: irrational contact points (Contact::p_root): use second_order_form_root");
+  POISE_CHECK_ARG(!scene.has_root_points() && !scene.has_root_normals(),
+                  "second_order_form: irrational contact points or normals (Contact::p_root, Contact::n_root): "
+                  "use second_order_form_root");
   detail::TwistModel c = detail::twist_model(scene, p_WG);
   c.quotient.reset();
   return form_of<FT>(c, persisting);
@@ -423,7 +424,7 @@ SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG,
 
 SecondOrderFormT<geom::Root> second_order_form_root(const Scene& scene, const Point2& p_WG,
                                                     const std::vector<std::size_t>& persisting) {
-  if (scene.has_root_points()) {
+  if (scene.has_root_points() || scene.has_root_normals()) {
     detail::TwistModelRoot c = detail::twist_model<geom::Root>(scene, p_WG);
     c.quotient.reset();
     return form_of<geom::Root>(c, persisting);

@@ -13,8 +13,9 @@
 // scene's field of square roots (NT = geom::Root, kinematic_disturbance.hpp scene_field). The rational path
 // is the engine's fast one (Seidel's LP, lp2.hpp); the algebraic path solves the same LP exactly along each constraint
 // line, O(m²) in its m constraints (the contacts tight along one motion, usually few).
-// On a scene with irrational contact points (Contact::p_root) the rows themselves are algebraic (RT =
-// geom::Root, twist_model.hpp): then NT = RT = geom::Root, with the same vertex LP on algebraic rows.
+// On a scene with irrational contact points (Contact::p_root) or normal directions (Contact::n_root) the rows
+// themselves are algebraic (RT = geom::Root, twist_model.hpp): then NT = RT = geom::Root, with the same
+// vertex LP on algebraic rows, and |n|² = normal_squared_length() (rational) in the curvature terms.
 
 #include <array>
 #include <optional>
@@ -33,7 +34,7 @@ namespace poise::stability {
 template <class NT>
 struct SecondOrderFormT {
   std::vector<std::array<FT, 3>> basis;  ///< basis of T (reduced row echelon nullspace), [m/s, m/s, rad/s]
-  /// the basis on a scene with irrational contact points (then `basis` is empty): algebraic in general
+  /// the basis on a scene with irrational contact points or normals (then `basis` is empty): algebraic
   std::vector<std::array<geom::Root, 3>> basis_root;
   bool first_order_vanishes = false;     ///< V̇ = 0 on all of T (then `matrix` is set)
   std::vector<std::vector<NT>> matrix;   ///< symmetric, V̈/W = cᵀ M c for ξ = Σ c_k basis_k [m]
@@ -42,11 +43,11 @@ using SecondOrderForm = SecondOrderFormT<FT>;
 
 /// The §4.5 form for the persisting set at CG p_WG (no symmetry quotient, no separating contacts).
 /// \throws poise::InvalidArgument if the persisting constraints are dependent or a contact is invalid, or
-///         if the scene's curvature terms are irrational (second_order_form_root).
+///         if the scene's curvature terms, contact points or normals are irrational (second_order_form_root).
 SecondOrderForm second_order_form(const Scene& scene, const Point2& p_WG, const std::vector<std::size_t>& persisting);
 
 /// The same form exactly for any scene (in scene_field(scene), or rationals when there is none), including
-/// irrational contact points (then the basis is in basis_root).
+/// irrational contact points and normals (then the basis is in basis_root).
 /// \throws as second_order_form, except for irrational curvature terms.
 SecondOrderFormT<geom::Root> second_order_form_root(const Scene& scene, const Point2& p_WG,
                                                     const std::vector<std::size_t>& persisting);

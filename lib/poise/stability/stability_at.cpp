@@ -319,10 +319,10 @@ P2<Root> body_centre(const CtxT<FT>& c, const Contact& k, Root*) {
   Root sigma = k.body.is_arc() ? geom::in_field(arc_sigma_root(k, k.body), c.field) : Root(0);
   return {sigma * k.n_W.x() + k.p_WC.x(), sigma * k.n_W.y() + k.p_WC.y()};
 }
-P2<Root> body_centre(const CtxT<Root>& c, const Contact& k, Root*) {  // the exact contact point
+P2<Root> body_centre(const CtxT<Root>& c, const Contact& k, Root*) {  // the exact contact point and normal
   Root sigma = k.body.is_arc() ? geom::in_field(arc_sigma_root(k, k.body), c.field) : Root(0);
-  const geom::RootPoint C = k.point_root();
-  return {sigma * k.n_W.x() + C.x, sigma * k.n_W.y() + C.y};
+  const geom::RootPoint C = k.point_root(), n = k.normal_root();
+  return {sigma * n.x + C.x, sigma * n.y + C.y};
 }
 
 // the key's pole (rational in the rational engine; in the field otherwise, rational coordinates in pole_W)
@@ -417,14 +417,14 @@ StabilityVerdict stability_at(const Scene& scene, const EquilibriumRegion& regio
 
 
 struct VerdictContext::Impl {
-  // the rational engine, or (irrational contact points) the algebraic one, allocated apart: a large Impl
+  // the rational engine, or (irrational contact points or normals) the algebraic one, allocated apart: a large Impl
   // makes every verdict's allocation a large one (malloc consolidation, +40% on two contacts)
   std::optional<detail::TwistModel> model;
   std::vector<detail::PersistingSet> sets;
   std::unique_ptr<detail::TwistModelRoot> model_root;
   std::vector<detail::PersistingSetT<geom::Root>> sets_root;
   explicit Impl(const Scene& s) {
-    if (s.has_root_points()) {
+    if (s.has_root_points() || s.has_root_normals()) {
       model_root = std::make_unique<detail::TwistModelRoot>(twist_model<geom::Root>(s, Point2(0, 0)));
       sets_root = persisting_sets(*model_root);
     } else {
@@ -915,14 +915,14 @@ std::vector<RT> breakpoints(const CtxT<RT>& c) {
 }  // namespace
 
 std::vector<FT> first_order_breakpoints(const Scene& scene) {
-  POISE_CHECK_ARG(!scene.has_root_points(),
-                  "first_order_breakpoints: irrational contact points (Contact::p_root): use "
-                  "first_order_breakpoints_root");
+  POISE_CHECK_ARG(!scene.has_root_points() && !scene.has_root_normals(),
+                  "first_order_breakpoints: irrational contact points or normals (Contact::p_root, "
+                  "Contact::n_root): use first_order_breakpoints_root");
   return breakpoints(twist_model(scene, Point2(0, 0)));
 }
 
 std::vector<geom::Root> first_order_breakpoints_root(const Scene& scene) {
-  if (!scene.has_root_points()) {
+  if (!scene.has_root_points() && !scene.has_root_normals()) {
     const std::vector<FT> r = breakpoints(twist_model(scene, Point2(0, 0)));
     return std::vector<geom::Root>(r.begin(), r.end());
   }

@@ -44,7 +44,7 @@ struct ModeKey {
   std::vector<std::size_t> lifting;     ///< contacts separating at first order, ascending
   std::vector<std::size_t> grazing;     ///< frictional contacts tight at first order but slipping, ascending
   std::optional<Point2> pole_W;         ///< the velocity pole; nullopt for a translation or a family
-  /// the pole when it is irrational (scene with irrational contact points); then pole_W is nullopt
+  /// the pole when it is irrational (scene with irrational contact points or normals); then pole_W is nullopt
   std::optional<geom::RootPoint> pole_root;
 };
 bool operator==(const ModeKey& a, const ModeKey& b);
@@ -138,8 +138,9 @@ struct StabilityVerdict {
 /// \throws poise::InvalidArgument for interpenetrating curves, corner/corner or line/line contacts, or more
 ///          than limits::max_contacts contacts.
 /// \note    exact (in the scene's field of square roots, scene_field, when arcs of rational radius sit on
-///          normals of irrational length, of any number of square classes, or contact points are
-///          irrational: Contact::p_root, then the poles and inflection data are in the *_root fields);
+///          normals of irrational length, of any number of square classes, or contact points or normal
+///          directions are irrational: Contact::p_root, Contact::n_root, then the poles and inflection data
+///          are in the *_root fields; certified numbers never read p_WC / n_W of such contacts);
 ///          min_eigenvalue is a double for people only.
 StabilityVerdict stability_at(const Scene& scene, const Point2& p_WG);
 
@@ -192,10 +193,11 @@ bool operator==(const StabilityVerdict::SampleKey& a, const StabilityVerdict::Sa
 /// vanishes identically (candidate boundaries of the stability region inside the equilibrium region; the
 /// gradient of V in twist coordinates is affine in s alone). Unsorted, may contain duplicates and values
 /// outside the equilibrium region.
-/// \throws poise::InvalidArgument on irrational contact points (use first_order_breakpoints_root).
+/// \throws poise::InvalidArgument on irrational contact points or normals (use first_order_breakpoints_root).
 std::vector<FT> first_order_breakpoints(const Scene& scene);
 
-/// The same for any scene, exactly: irrational on irrational contact points (in scene_field), [N m].
+/// The same for any scene, exactly: irrational on irrational contact points or normals (in scene_field),
+/// [N m].
 std::vector<geom::Root> first_order_breakpoints_root(const Scene& scene);
 
 }  // namespace poise::stability

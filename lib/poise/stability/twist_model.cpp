@@ -21,6 +21,8 @@ Vec3T<Root> row_of(const Vector2& d, const geom::RootPoint& C) {
   return {Root(d.x()), Root(d.y()), C.x * d.y() - C.y * d.x()};
 }
 
+Vec3T<Root> row_of(const geom::RootPoint& d, const geom::RootPoint& C) { return {d.x, d.y, C.x * d.y - C.y * d.x}; }
+
 template <class RT>
 std::size_t rank_of(const std::vector<Vec3T<RT>>& rows) {
   std::vector<std::vector<RT>> M;
@@ -81,21 +83,39 @@ void put_rows(TwistModelT<FT>& c, const Contact& k) {
   c.C_t.push_back((k.p_WC - CGAL::ORIGIN) * k.t_W());
 }
 void put_rows(TwistModelT<Root>& c, const Contact& k) {
+  // the exact point and normal (Contact::p_root, Contact::n_root), never p_WC / n_W, on the scene's field
   const geom::RootPoint p = k.point_root();
   const geom::RootPoint C{geom::in_field(p.x, c.field), geom::in_field(p.y, c.field)};
-  const Vector2 t = k.t_W();
-  c.rn.push_back(row_of(k.n_W, C));
+  const geom::RootPoint m = k.normal_root();
+  const geom::RootPoint n{geom::in_field(m.x, c.field), geom::in_field(m.y, c.field)};
+  const geom::RootPoint t{n.y, -n.x};
+  c.rn.push_back(row_of(n, C));
   c.rt.push_back(row_of(t, C));
-  c.C_n.push_back(C.x * k.n_W.x() + C.y * k.n_W.y());
-  c.C_t.push_back(C.x * t.x() + C.y * t.y());
+  c.C_n.push_back(C.x * n.x + C.y * n.y);
+  c.C_t.push_back(C.x * t.x + C.y * t.y);
+}
+
+// the exact symmetry's conditions on the normals: T·t_0 = 0 and every n_k ∥ n_0 (rationals on the rational
+// path; the exact normals when some are irrational, Contact::n_root)
+bool load_along_normals(const Scene& scene, const Vector2& T) {
+  if (!scene.has_root_normals()) {
+    for (const Contact& k : scene.contacts) {
+      if (!detail::is_zero(cross(k.n_W, scene.contacts[0].n_W))) return false;
+    }
+    return detail::is_zero(T * scene.contacts[0].t_W());
+  }
+  const geom::RootPoint n0 = scene.contacts[0].normal_root();
+  for (const Contact& k : scene.contacts) {
+    const geom::RootPoint n = k.normal_root();
+    if (!CGAL::is_zero(n.x * n0.y - n.y * n0.x)) return false;
+  }
+  return CGAL::is_zero(n0.y * T.x() - n0.x * T.y());
 }
 
 }  // namespace
 
 template <class RT>
 TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
-  // interim guard of the n_root contract (removed as the first order takes algebraic normals)
-  POISE_CHECK_ARG(!scene.has_root_normals(), "twist model: irrational contact normals (Contact::n_root) are not supported here yet");
   TwistModelT<RT> c(scene, G);
   c.n = scene.contacts.size();
   POISE_CHECK_ARG(c.n <= limits::max_contacts,
@@ -103,8 +123,9 @@ TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
                       std::to_string(limits::max_contacts));
   POISE_CHECK_ARG(CGAL::is_positive(scene.weight()), "stability_at: the weight m g must be positive");
   if constexpr (std::is_same_v<RT, FT>) {
-    POISE_CHECK_ARG(!scene.has_root_points(),
-                    "internal: the rational twist model on irrational contact points (use twist_model<Root>)");
+    POISE_CHECK_ARG(!scene.has_root_points() && !scene.has_root_normals(),
+                    "internal: the rational twist model on irrational contact points or normals (use "
+                    "twist_model<Root>)");
   }
   c.W = scene.weight();
   c.rn.reserve(c.n);
@@ -112,7 +133,7 @@ TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
   c.curv.reserve(c.n);
   c.field = scene_field(scene);
   for (const Contact& k : scene.contacts) {
-    POISE_CHECK_ARG(!detail::is_zero(k.n_W.squared_length()), "contact " + k.id + ": zero normal");
+    POISE_CHECK_ARG(!detail::is_zero(k.normal_squared_length()), "contact " + k.id + ": zero normal");
     put_rows(c, k);
     ContactCurvature cc = contact_curvature(k);
     POISE_CHECK_ARG(cc != ContactCurvature::Invalid,
@@ -136,16 +157,15 @@ TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
   // exact symmetry: all contacts frictionless on straight ground with parallel normals, and the total load
   // has no component along the common tangent (scene-format.md `neutral`)
   if (c.n > 0) {
-    bool sym = detail::is_zero(T * scene.contacts[0].t_W());
+    bool sym = true;
     std::string ids;
     for (const Contact& k : scene.contacts) {
-      sym = sym && k.is_frictionless() && k.ground.is_line() &&
-            detail::is_zero(cross(k.n_W, scene.contacts[0].n_W));
+      sym = sym && k.is_frictionless() && k.ground.is_line();
       ids += (ids.empty() ? "" : ", ") + k.id;
     }
-    if (sym) {
+    if (sym && load_along_normals(scene, T)) {
       c.quotient = c.rt[0];
-      bool horizontal = detail::is_zero(scene.contacts[0].n_W.x());
+      bool horizontal = CGAL::is_zero(scene.contacts[0].normal_root().x);
       c.neutral_text = "slide along the " + std::string(horizontal ? "horizontal " : "") +
                        "straight frictionless ground of " + ids;
     }

@@ -22,9 +22,11 @@
 
 namespace poise::stability::detail {
 
-// Number type RT of the rows: FT (rational contact points, the fast path with its interval filters), or
-// geom::Root on a scene with irrational contact points (Contact::p_root): then r = (n, C×n) lies in the
-// scene's field (scene_field) and the whole first order (rows, twist spaces, poles) runs there.
+// Number type RT of the rows: FT (rational contact points and normals, the fast path with its interval
+// filters), or geom::Root on a scene with irrational contact points (Contact::p_root) or irrational normal
+// directions (Contact::n_root): then r = (n, C×n) and t = (n_y, −n_x, C×t) are built from point_root() and
+// normal_root() (never p_WC, n_W) in the scene's field (scene_field), and the whole first order (rows,
+// twist spaces, poles) runs there.
 template <class RT>
 using Vec3T = std::array<RT, 3>;
 template <class RT>
@@ -92,6 +94,8 @@ bool same_direction2(const Vec2T<RT>& a, const Vec2T<RT>& b) {
 Vec3 row_of(const Vector2& d, const Point2& C);
 /// The same at an algebraic point.
 Vec3T<geom::Root> row_of(const Vector2& d, const geom::RootPoint& C);
+/// The same for an algebraic direction (an irrational contact normal or tangent, Contact::n_root).
+Vec3T<geom::Root> row_of(const geom::RootPoint& d, const geom::RootPoint& C);
 
 // exact dense linear algebra on 3 columns (RT = FT or geom::Root; instantiated in twist_model.cpp)
 template <class RT>
@@ -103,7 +107,8 @@ std::vector<Vec3T<RT>> nullspace(const std::vector<Vec3T<RT>>& rows);
 template <class RT>
 std::optional<Vec3T<RT>> solve_particular(const std::vector<Vec3T<RT>>& rows, const std::vector<RT>& rhs);
 
-/// The scene at one CG in twist coordinates; RT = geom::Root on a scene with irrational contact points.
+/// The scene at one CG in twist coordinates; RT = geom::Root on a scene with irrational contact points or
+/// normals.
 template <class RT>
 struct TwistModelT {
   const Scene& scene;
@@ -133,10 +138,10 @@ using TwistModel = TwistModelT<FT>;
 using TwistModelRoot = TwistModelT<geom::Root>;
 
 /// The twist model of the scene at the CG G [m, W], with the exact neutral symmetry when there is one:
-/// RT = FT needs rational contact points (Scene::has_root_points false), RT = geom::Root takes any scene
-/// (the rows on scene_field).
+/// RT = FT needs rational contact points and normals (Scene::has_root_points and has_root_normals false),
+/// RT = geom::Root takes any scene (the rows on scene_field, from the exact points and normals).
 /// \throws poise::InvalidArgument for too many contacts, a nonpositive weight, a zero normal or
-///         interpenetrating curves, or irrational contact points for RT = FT.
+///         interpenetrating curves, or irrational contact points or normals for RT = FT.
 template <class RT = FT>
 TwistModelT<RT> twist_model(const Scene& scene, const Point2& G);
 
