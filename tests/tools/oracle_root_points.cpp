@@ -151,12 +151,17 @@ void run_family(std::mt19937_64& rng, std::size_t count, Draw draw_scene, Tally&
   auto &scenes = t.scenes, &agree = t.agree, &skipped = t.skipped, &disagree = t.disagree, &by_stable = t.by_stable,
        &by_unstable = t.by_unstable, &non_empty = t.non_empty;
   std::ostringstream& failures = t.failures;
+  std::size_t refused = 0;
   while (scenes < count) {
     Drawn d = draw_scene(rng);
     st::EquilibriumRegion R;
     try {
       R = st::equilibrium_region(d.scene);
-    } catch (const poise::InvalidArgument&) {
+    } catch (const poise::InvalidArgument& e) {
+      if (++refused > 10 * count) {  // a family the library refuses wholesale: fail, never loop forever
+        FAIL_CHECK("the library refuses every scene of the family: " << e.what());
+        return;
+      }
       continue;  // e.g. interpenetrating curves drawn
     }
     ++scenes;
