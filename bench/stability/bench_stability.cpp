@@ -375,9 +375,31 @@ st::Scene sole(int k, bool irrational) {
   return s;
 }
 
-void verdict_sole(benchmark::State& state, bool irrational) {
+// the same sole on the line of irrational DIRECTION through the origin, unit normal u = (−√(1/3), √(2/3))
+// (Contact::n_root) and corners at (i/(k − 1))·t, t = (√(2/3), √(1/3)): its strip 0 ≤ x ≤ √(2/3) (μ = 2)
+st::Scene sole_root_normals(int k) {
+  using poise::geom::Root;
+  const Root r13 = poise::geom::sqrt_root(FT(1) / FT(3)), r23 = poise::geom::sqrt_root(FT(2) / FT(3));
+  st::Scene s;
+  for (int i = 0; i < k; ++i) {
+    st::Contact c;
+    c.id = "c" + std::to_string(i + 1);
+    const FT f = FT(i) / FT(k - 1);
+    c.p_root = poise::geom::RootPoint{r23 * f, r13 * f};
+    c.p_WC = Point2(FT(poise::geom::to_double(c.p_root->x)), FT(poise::geom::to_double(c.p_root->y)));
+    c.n_root = poise::geom::RootPoint{-r13, r23};
+    c.n_W = Vector2(FT(poise::geom::to_double(-r13)), FT(poise::geom::to_double(r23)));  // stand-in
+    c.mu = FT(2);
+    c.body = st::Curve::corner();
+    c.ground = st::Curve::line();
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+void verdict_sole(benchmark::State& state, bool irrational, bool root_normals = false) {
   const int k = static_cast<int>(state.range(0));
-  const st::Scene s = sole(k, irrational);
+  const st::Scene s = root_normals ? sole_root_normals(k) : sole(k, irrational);
   st::EquilibriumRegion R;  // the strip by hand (the same for both engines: the verdict assembly is measured)
   R.kind = st::EquilibriumRegion::Kind::Strip;
   R.L_W = Vector2(0, -s.weight());
@@ -396,8 +418,10 @@ void verdict_sole(benchmark::State& state, bool irrational) {
 }
 void BM_VerdictSoleRoot(benchmark::State& state) { verdict_sole(state, true); }
 void BM_VerdictSoleRational(benchmark::State& state) { verdict_sole(state, false); }
+void BM_VerdictSoleRootNormals(benchmark::State& state) { verdict_sole(state, true, true); }
 BENCHMARK(BM_VerdictSoleRoot)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VerdictSoleRational)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VerdictSoleRootNormals)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_StabilityRegion(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));

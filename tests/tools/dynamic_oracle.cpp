@@ -29,7 +29,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <random>
+#include <utility>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -947,78 +949,163 @@ TEST_CASE("dynamic criterion: the exact brute-force start problem agrees with th
   CHECK(skipped <= 30);
 }
 
+namespace {
+
+// The brute force on three decimal feeds of an algebraic scene: the exact points and unit normals rounded to
+// 1e-12, and twice more with the points moved by (±1e-9, 1e-9) m (and, with `turn`, the normals turned by
+// ±1e-9 rad). nullopt in the declared band (the feeds disagree, or one has a degenerate pattern).
+std::optional<bool> brute_force_on_decimals(const st::Scene& s, const Point2& G, bool turn) {
+  auto dec = [](double x, double shift) { return FT(std::round((x + shift) * 1e12)) / FT(1e12); };
+  int answers[3] = {0, 0, 0};
+  bool degenerate = false;
+  for (int feed = 0; feed < 3; ++feed) {
+    const double sx = feed == 0 ? 0 : feed == 1 ? 1e-9 : -1e-9, sy = feed == 0 ? 0 : 1e-9, th = turn ? sx : 0;
+    std::vector<ExactContact> cs;
+    for (const st::Contact& c : s.contacts) {
+      const poise::geom::RootPoint C = c.point_root(), N = c.normal_root();
+      const double nx = poise::geom::to_double(N.x), ny = poise::geom::to_double(N.y), len = std::sqrt(nx * nx + ny * ny);
+      const double ux = nx / len, uy = ny / len;
+      cs.push_back({dec(poise::geom::to_double(C.x), sx), dec(poise::geom::to_double(C.y), sy), dec(ux - th * uy, 0),
+                    dec(uy + th * ux, 0), c.mu});
+    }
+    const ExactStarts e = exact_starts(cs, s.mass, *s.inertia, s.gravity, G.x(), G.y());
+    degenerate = degenerate || e.degenerate > 0;
+    answers[feed] = e.realizable > 0;
+  }
+  if (degenerate || answers[0] != answers[1] || answers[0] != answers[2]) {
+    return std::nullopt;
+  }
+  return answers[0] != 0;
+}
+
+struct DecimalTally {
+  int agree = 0, disagree = 0, band = 0, with_start = 0, compared = 0;
+  std::ostringstream failures;
+};
+
+// `count` scenes of draw(g) (a scene with its inertia, and a CG): "some start is realizable for the scene's
+// inertia" by the library, exactly, against the brute force on decimals
+template <class Draw>
+void run_decimal_family(Gen& g, int count, Draw draw, bool turn, DecimalTally& t) {
+  for (int sc = 0; sc < count; ++sc) {
+    const std::pair<st::Scene, Point2> sg = draw(g);
+    const st::Scene& s = sg.first;
+    const Point2& G = sg.second;
+    const std::optional<bool> want = brute_force_on_decimals(s, G, turn);
+    if (!want) {
+      ++t.band;
+      continue;
+    }
+    const bool lib = !st::realizable_starts(s, G, st::inertia_of(s), true).empty();
+    ++t.compared;
+    t.with_start += lib;
+    if (lib == *want) {
+      ++t.agree;
+    } else {
+      ++t.disagree;
+      t.failures << "scene " << sc << ": library " << lib << ", brute force " << *want << "\n";
+    }
+  }
+}
+
+// the tally's report: no disagreement, enough compared scenes with and without a start
+void check_decimal_family(const char* what, const DecimalTally& t) {
+  WARN(what << ": " << t.agree << " of " << t.compared << " agree with the brute force on decimals (" << t.with_start
+            << " with a start), " << t.band << " in the declared band");
+  INFO(t.failures.str());
+  CHECK(t.disagree == 0);
+  CHECK(t.compared >= 200);
+  CHECK(t.with_start > 20);
+  CHECK(t.compared - t.with_start > 20);
+}
+
+st::Scene decimal_family_scene(Gen& g) {
+  st::Scene s;
+  s.mass = FT(1);
+  s.gravity = FT(981) / FT(100);
+  s.inertia = g.frac(2, 20, 40);
+  return s;
+}
+
+}  // namespace
+
 TEST_CASE("dynamic criterion: starts on irrational contact points against the brute force fed decimals",
           "[tools][random][dynamic]") {
   // Random algebraic scenes (issue 11): 2–3 contacts whose points have coordinates a + b√q (q = 2, 3, 5:
   // Contact::p_root; p_WC their decimals), on normals of rational or irrational length; the library decides
   // "some start is realizable" for the scene's inertia exactly in the field Q(√2, √3, √5). The brute force
-  // above (its own code) is fed the scene as decimals: points and unit normals rounded to 1e-12, and twice
-  // more with the points moved by (±1e-9, 1e-9) m. Declared band: the three feeds disagree, or one of them
-  // has a degenerate pattern (the brute force does not decide it); every other scene must agree.
+  // above (its own code) is fed the scene as decimals (brute_force_on_decimals, its declared band).
   Gen g(1414213);
   static const int dirs[][2] = {{0, 1}, {1, 2}, {-1, 2}, {3, 4}, {-3, 4}, {1, 3}, {-2, 1}, {2, 1}, {1, 0}, {-1, 0}, {0, 1}};
   static const char* mus[] = {"0", "1/10", "1/4", "1/2", "1", "2"};
   static const long radicands[] = {2, 3, 5};
-  auto dec = [](double x, double shift) { return FT(std::round((x + shift) * 1e12)) / FT(1e12); };
-  int agree = 0, disagree = 0, band = 0, with_start = 0, compared = 0;
-  std::ostringstream failures;
-  for (int sc = 0; sc < 240; ++sc) {
-    st::Scene s;
-    s.mass = FT(1);
-    s.gravity = FT(981) / FT(100);
-    s.inertia = g.frac(2, 20, 40);
-    const long n = g.uni(2, 3);
-    for (long i = 0; i < n; ++i) {
-      st::Contact c;
-      c.id = "c" + std::to_string(i + 1);
-      auto coord = [&](long lo, long hi) {
-        return poise::geom::Root(g.frac(lo, hi, 8)) +
-               poise::geom::sqrt_root(FT(radicands[g.uni(0, 2)])) * g.frac(-4, 4, 8);
-      };
-      c.p_root = poise::geom::RootPoint{coord(-8, 8), coord(-4, 4)};
-      c.p_WC = Point2(dec(poise::geom::to_double(c.p_root->x), 0), dec(poise::geom::to_double(c.p_root->y), 0));
-      const auto& dd = dirs[g.uni(0, 10)];
-      c.n_W = Vector2(dd[0], dd[1]);
-      c.mu = *poise::geom::parse_exact(mus[g.uni(0, 5)]);
-      c.body = st::Curve::corner();
-      c.ground = st::Curve::line();
-      s.contacts.push_back(c);
-    }
-    const Point2 G(g.frac(-16, 16, 8), g.frac(-4, 12, 8));
-    int answers[3] = {0, 0, 0};
-    bool degenerate = false;
-    for (int feed = 0; feed < 3; ++feed) {
-      const double sx = feed == 0 ? 0 : feed == 1 ? 1e-9 : -1e-9, sy = feed == 0 ? 0 : 1e-9;
-      std::vector<ExactContact> cs;
-      for (const st::Contact& c : s.contacts) {
-        const double nx = d(c.n_W.x()), ny = d(c.n_W.y()), len = std::sqrt(nx * nx + ny * ny);
-        cs.push_back({dec(poise::geom::to_double(c.p_root->x), sx), dec(poise::geom::to_double(c.p_root->y), sy),
-                      dec(nx / len, 0), dec(ny / len, 0), c.mu});
-      }
-      const ExactStarts e = exact_starts(cs, s.mass, *s.inertia, s.gravity, G.x(), G.y());
-      degenerate = degenerate || e.degenerate > 0;
-      answers[feed] = e.realizable > 0;
-    }
-    if (degenerate || answers[0] != answers[1] || answers[0] != answers[2]) {
-      ++band;
-      continue;
-    }
-    const std::vector<st::DynamicStart> starts = st::realizable_starts(s, G, st::inertia_of(s), true);
-    const bool lib = !starts.empty();
-    ++compared;
-    with_start += lib;
-    if (lib == (answers[0] != 0)) {
-      ++agree;
-    } else {
-      ++disagree;
-      failures << "scene " << sc << ": library " << lib << ", brute force " << answers[0] << "\n";
-    }
-  }
-  WARN("irrational contact points: " << agree << " of " << compared << " agree with the brute force on decimals ("
-                                     << with_start << " with a start), " << band << " in the declared band");
-  INFO(failures.str());
-  CHECK(disagree == 0);
-  CHECK(compared >= 200);
-  CHECK(with_start > 20);
-  CHECK(compared - with_start > 20);
+  auto dec = [](double x) { return FT(std::round(x * 1e12)) / FT(1e12); };
+  DecimalTally t;
+  run_decimal_family(
+      g, 240,
+      [&](Gen& gen) {
+        st::Scene s = decimal_family_scene(gen);
+        const long n = gen.uni(2, 3);
+        for (long i = 0; i < n; ++i) {
+          st::Contact c;
+          c.id = "c" + std::to_string(i + 1);
+          auto coord = [&](long lo, long hi) {
+            return poise::geom::Root(gen.frac(lo, hi, 8)) +
+                   poise::geom::sqrt_root(FT(radicands[gen.uni(0, 2)])) * gen.frac(-4, 4, 8);
+          };
+          c.p_root = poise::geom::RootPoint{coord(-8, 8), coord(-4, 4)};
+          c.p_WC = Point2(dec(poise::geom::to_double(c.p_root->x)), dec(poise::geom::to_double(c.p_root->y)));
+          const auto& dd = dirs[gen.uni(0, 10)];
+          c.n_W = Vector2(dd[0], dd[1]);
+          c.mu = *poise::geom::parse_exact(mus[gen.uni(0, 5)]);
+          c.body = st::Curve::corner();
+          c.ground = st::Curve::line();
+          s.contacts.push_back(c);
+        }
+        return std::make_pair(s, Point2(gen.frac(-16, 16, 8), gen.frac(-4, 12, 8)));
+      },
+      false, t);
+  check_decimal_family("irrational contact points", t);
+}
+
+TEST_CASE("dynamic criterion: starts on irrational contact normals against the brute force fed decimals",
+          "[tools][random][dynamic]") {
+  // Random scenes of 2–3 contacts with normals of irrational DIRECTION (Contact::n_root): n = √m (±√p,
+  // √(1 − p)), p ∈ {1/3, 2/5, 1/6}, m ∈ {1, 2, 3} (n·n = m), at rational points or on the line through one
+  // along the exact tangent (then Contact::p_root too); the library decides in Q(√2, √3, √5). The brute force
+  // is fed decimals, its feeds also turning the normals by ±1e-9 rad.
+  Gen g(1732050);
+  static const int ps[][2] = {{1, 3}, {2, 5}, {1, 6}};
+  static const char* mus[] = {"0", "1/10", "1/4", "1/2", "1", "2"};
+  DecimalTally t;
+  run_decimal_family(
+      g, 240,
+      [&](Gen& gen) {
+        using poise::geom::Root;
+        st::Scene s = decimal_family_scene(gen);
+        const long n = gen.uni(2, 3);
+        for (long i = 0; i < n; ++i) {
+          st::Contact c;
+          c.id = "c" + std::to_string(i + 1);
+          const auto& pp = ps[gen.uni(0, 2)];
+          const FT p = FT(pp[0]) / FT(pp[1]);
+          const Root lam = poise::geom::sqrt_root(FT(gen.uni(1, 3)));
+          const poise::geom::RootPoint N{lam * poise::geom::sqrt_root(p) * FT(gen.uni(0, 1) ? 1 : -1),
+                                         lam * poise::geom::sqrt_root(FT(1) - p)};
+          c.n_root = N;
+          c.n_W = Vector2(FT(poise::geom::to_double(N.x)), FT(poise::geom::to_double(N.y)));  // stand-in only
+          const FT px = gen.frac(-8, 8, 8), py = gen.frac(-4, 4, 8), tau = gen.frac(-2, 2, 4);
+          c.p_WC = Point2(px, py);
+          if (!CGAL::is_zero(tau)) {
+            c.p_root = poise::geom::RootPoint{Root(px) + N.y * tau, Root(py) - N.x * tau};
+          }
+          c.mu = *poise::geom::parse_exact(mus[gen.uni(0, 5)]);
+          c.body = st::Curve::corner();
+          c.ground = st::Curve::line();
+          s.contacts.push_back(c);
+        }
+        return std::make_pair(s, Point2(gen.frac(-16, 16, 8), gen.frac(-4, 12, 8)));
+      },
+      true, t);
+  check_decimal_family("irrational contact normals", t);
 }
