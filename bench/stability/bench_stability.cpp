@@ -1,7 +1,10 @@
 // Benchmarks of the exact statics core, all in one run so the ratios compare like with like:
 //  * BM_EquilibriumRegion/k      exact region of k contacts (k = 1 … 1024), the dual 2-variable LPs
 //  * BM_EquilibriumRegionAlgebraic/k  the same feet at irrational abscissae (Contact::p_root), k = 8, 64, 512
-//  * BM_EquilibriumAt[Algebraic]/k    the per-CG witness (equilibrium_at, Simplex), rational / algebraic feet
+//  * BM_EquilibriumRegionRootNormals/k  the same feet with normals of irrational direction (Contact::n_root),
+//                                k = 8, 64, 512: the field path (field simplex over algebraic force rows)
+//  * BM_EquilibriumAt[Algebraic|RootNormals]/k  the per-CG witness (equilibrium_at, Simplex), rational /
+//                                algebraic-point / algebraic-normal feet
 //  * BM_EquilibriumSideOf/k      per-CG equilibrium verdict against the computed region (region.side_of)
 //  * BM_EquilibriumClassify/k    the same verdict through certify.hpp's EquilibriumClassifier (interval filter,
 //                                exact fallback); BM_EquilibriumClassifyAlgebraic/k on the algebraic feet
@@ -96,6 +99,25 @@ void BM_EquilibriumRegionAlgebraic(benchmark::State& state) {
 }
 BENCHMARK(BM_EquilibriumRegionAlgebraic)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
 
+// the same feet with the normals (tilt·√2/2, 20) (Contact::n_root: n·n = tilt²/2 + 400 rational, the
+// direction irrational unless tilt = 0; n_W a rational stand-in): the field path of the region
+st::Scene feet_scene_root_normals(int k) {
+  st::Scene s = feet_scene(k);
+  const poise::geom::Root h = poise::geom::sqrt_root(FT(2)) / 2;
+  for (st::Contact& c : s.contacts) {
+    if (c.n_W.x() != 0) {
+      c.n_root = poise::geom::RootPoint{h * c.n_W.x(), poise::geom::Root(c.n_W.y())};
+      c.n_W = Vector2(FT(poise::geom::to_double(c.n_root->x)), c.n_W.y());
+    }
+  }
+  return s;
+}
+
+void BM_EquilibriumRegionRootNormals(benchmark::State& state) {
+  region_bench(state, feet_scene_root_normals(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EquilibriumRegionRootNormals)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
+
 // the per-CG witness (equilibrium_at, Simplex) inside the strip, rational and algebraic feet
 void equilibrium_at_bench(benchmark::State& state, const st::Scene& s) {
   const st::EquilibriumRegion r = st::equilibrium_region(s);
@@ -112,7 +134,11 @@ void BM_EquilibriumAtAlgebraic(benchmark::State& state) {
   equilibrium_at_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
 }
 BENCHMARK(BM_EquilibriumAt)->Arg(8)->Arg(64)->Unit(benchmark::kMicrosecond);
+void BM_EquilibriumAtRootNormals(benchmark::State& state) {
+  equilibrium_at_bench(state, feet_scene_root_normals(static_cast<int>(state.range(0))));
+}
 BENCHMARK(BM_EquilibriumAtAlgebraic)->Arg(8)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquilibriumAtRootNormals)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
 
 void BM_EquilibriumSideOf(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));
@@ -149,6 +175,12 @@ void BM_EquilibriumClassifyAlgebraic(benchmark::State& state) {
   classify_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
 }
 BENCHMARK(BM_EquilibriumClassifyAlgebraic)->Arg(8)->Arg(32);
+
+// the classifier on the algebraic-normal feet's region
+void BM_EquilibriumClassifyRootNormals(benchmark::State& state) {
+  classify_bench(state, feet_scene_root_normals(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EquilibriumClassifyRootNormals)->Arg(8)->Arg(32);
 
 // the per-CG LP: find α ≥ 0 with Σ α e_j = R and Σ α m_j = L × G − m_F (feasibility, GLPK simplex)
 bool lp_equilibrium(const std::vector<std::array<double, 3>>& cols, double Rx, double Ry, double target) {

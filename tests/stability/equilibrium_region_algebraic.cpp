@@ -1,7 +1,8 @@
 // The equilibrium region and verdicts on irrational contact points (Contact::p_root): flat soles on inclines
 // whose directions have irrational lengths. Expected numbers: closed forms derived next to each check by hand,
-// and, on random scenes, an independent brute-force route coded here (every basic solution and extreme ray of
-// the strip-end LPs, in Root arithmetic) and the library's Enumeration support method against its Simplex.
+// and, on random scenes, an independent brute-force route (equilibrium_checks.hpp: every basic solution and
+// extreme ray of the strip-end LPs, in Root arithmetic) and the library's Enumeration support method against
+// its Simplex.
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -12,18 +13,10 @@
 #include "poise/geom/algebraic.hpp"
 #include "poise/stability/classifiers.hpp"
 #include "poise/stability/equilibrium_region.hpp"
+#include "equilibrium_checks.hpp"
 #include "scene_builders.hpp"
 
-using namespace poise::test;
-using poise::geom::Root;
-using poise::geom::RootPoint;
-using poise::geom::sqrt_root;
-using poise::geom::to_exact_string;
-using poise::stability::EquilibriumRegion;
-using poise::stability::EquilibriumVerdict;
-using poise::stability::SupportMethod;
-using poise::stability::equilibrium_at;
-using poise::stability::equilibrium_region;
+using namespace poise::test;  // with the names of equilibrium_checks.hpp
 using Kind = EquilibriumRegion::Kind;
 
 namespace {
@@ -44,116 +37,6 @@ void add_sole(Scene& s, const RootPoint& H, const FT& dx, const FT& dy, const FT
   const RootPoint T{H.x + len * dx / u, H.y + len * dy / u};
   add(s, root_contact(H, -dy, dx, mu));
   add(s, root_contact(T, -dy, dx, mu));
-}
-
-std::string text(const std::optional<Root>& x) { return x ? to_exact_string(*x) : std::string("inf"); }
-
-// the witness checked independently: force and moment balance recomputed here in Root, forces in the cones,
-// the reported parts consistent with the forces
-void check_witness(const Scene& s, const Point2& G, const EquilibriumVerdict& v) {
-  REQUIRE(v.f_root.size() == s.contacts.size());
-  CHECK(v.f_W.empty());
-  Root fx, fy, moment;
-  for (std::size_t i = 0; i < s.contacts.size(); ++i) {
-    const Contact& c = s.contacts[i];
-    const RootPoint& f = v.f_root[i];
-    const RootPoint C = c.point_root();
-    fx += f.x;
-    fy += f.y;
-    moment += C.x * f.y - C.y * f.x;
-    const Root fn = f.x * c.n_W.x() + f.y * c.n_W.y();
-    const Root ft = f.x * c.t_W().x() + f.y * c.t_W().y();
-    CHECK(fn >= Root(0));
-    CHECK(ft * ft <= c.mu * c.mu * fn * fn);
-    // f = normal_part n + tangent_part t, |t| = |n|
-    CHECK(v.normal_part_root[i] * c.n_W.squared_length() == fn);
-    CHECK(v.tangent_part_root[i] * c.n_W.squared_length() == ft);
-    CHECK(v.active[i] == (f.x != Root(0) || f.y != Root(0)));
-  }
-  FT ax = 0, ay = -s.weight(), am = -G.x() * s.weight();
-  for (const auto& a : s.applied) {
-    const Point2 p = a.at_cg ? G : a.p_WP;
-    ax += a.f_W.x();
-    ay += a.f_W.y();
-    am += p.x() * a.f_W.y() - p.y() * a.f_W.x();
-  }
-  CHECK(fx + ax == Root(0));
-  CHECK(fy + ay == Root(0));
-  CHECK(moment + am == Root(0));
-}
-
-// the verdict of two support methods (the witnesses may differ)
-void same_verdict(const EquilibriumVerdict& a, const EquilibriumVerdict& b) {
-  CHECK(a.equilibrium == b.equilibrium);
-  CHECK(a.on_boundary == b.on_boundary);
-  CHECK(a.friction_saturated == b.friction_saturated);
-  CHECK(a.active == b.active);
-}
-
-// CGs on the load line direction near s: a rational s' on either side of an irrational s (and s itself when
-// rational)
-std::vector<FT> around(const Root& s) {
-  std::vector<FT> out;
-  if (const auto r = poise::geom::rational_value(s)) out.push_back(*r);
-  out.push_back(poise::geom::rational_between(s - Root(FT(1) / FT(1000)), s));
-  out.push_back(poise::geom::rational_between(s, s + Root(FT(1) / FT(1000))));
-  return out;
-}
-
-// Brute-force strip ends (independent of the simplex): min and max of Σ α m over the basic solutions of
-// Σ α e = R (one generator along R, or two with R in their cone), −∞ / +∞ when an extreme ray of
-// {β ≥ 0 : Σ β e = 0} (two opposite generators, or three positively spanning 0) has a moment of that sign.
-struct Brute {
-  bool feasible = false;
-  std::optional<Root> lo, hi;
-};
-Brute brute_region(const Scene& s, const EquilibriumRegion& r) {
-  std::vector<Vector2> e;
-  std::vector<Root> m;
-  for (const auto& edge : r.edges) {
-    e.push_back(edge.e_W(s));
-    const RootPoint C = s.contacts[edge.contact].point_root();
-    m.push_back(C.x * e.back().y() - C.y * e.back().x());
-  }
-  const Vector2 R = r.R_W;
-  const std::size_t k = e.size();
-  auto cr = [](const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); };
-  Brute out;
-  bool lo_inf = false, hi_inf = false;
-  std::vector<Root> vals;
-  if (R == Vector2(0, 0)) vals.push_back(Root(0));
-  for (std::size_t a = 0; a < k; ++a) {
-    if (cr(e[a], R) == 0 && e[a] * R > 0) vals.push_back(m[a] * ((e[a] * R) / e[a].squared_length()));
-    for (std::size_t b = a + 1; b < k; ++b) {
-      const FT d = cr(e[a], e[b]);
-      if (d == 0) {
-        if (e[a] * e[b] < 0) {
-          // opposite generators: the ray wa e_a + wb e_b = 0
-          const FT wa = -(e[a] * e[b]), wb = e[a].squared_length();
-          const Root mo = m[a] * wa + m[b] * wb;
-          lo_inf = lo_inf || mo < Root(0);
-          hi_inf = hi_inf || mo > Root(0);
-        }
-        continue;
-      }
-      const FT x = cr(R, e[b]) / d, y = cr(e[a], R) / d;
-      if (x >= 0 && y >= 0) vals.push_back(m[a] * x + m[b] * y);
-      for (std::size_t c = b + 1; c < k; ++c) {
-        // 0 = x e_a + y e_b + e_c with x, y > 0
-        const FT xa = cr(e[b], e[c]) / d, yb = cr(e[c], e[a]) / d;  // −e_c = xa e_a + yb e_b
-        if (xa > 0 && yb > 0) {
-          const Root mo = m[a] * xa + m[b] * yb + m[c];
-          lo_inf = lo_inf || mo < Root(0);
-          hi_inf = hi_inf || mo > Root(0);
-        }
-      }
-    }
-  }
-  if (vals.empty()) return out;
-  out.feasible = true;
-  if (!lo_inf) out.lo = *std::min_element(vals.begin(), vals.end()) + Root(r.m_F);
-  if (!hi_inf) out.hi = *std::max_element(vals.begin(), vals.end()) + Root(r.m_F);
-  return out;
 }
 
 }  // namespace
@@ -291,7 +174,8 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
   const std::vector<std::array<int, 2>> normals{{0, 1}, {-1, 2}, {1, 2}, {1, 1}, {-1, 1}, {1, 3}, {2, -1}, {-1, 0}};
   const std::vector<const char*> mus{"0", "1/4", "1/2", "1", "2"};
   const std::vector<int> radicands{2, 5, 10};
-  int scenes = 0, verdicts = 0, in_eq = 0, saturated = 0;
+  int scenes = 0;
+  VerdictCounts counts;
   std::array<int, 5> kinds{};  // by EquilibriumRegion::Kind
   while (scenes < 220) {
     Scene s = unit_weight_scene();
@@ -309,7 +193,7 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
     if (!s.has_root_points()) continue;
     ++scenes;
     const EquilibriumRegion r = equilibrium_region(s);
-    const Brute b = brute_region(s, r);
+    const Brute b = brute_region(s);
     REQUIRE(r.algebraic);
     ++kinds[static_cast<int>(r.kind)];
     CHECK((r.kind != Kind::Empty) == b.feasible);
@@ -335,44 +219,17 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
       CHECK(mo == *bound);
     }
     if (L_zero) continue;
-    const poise::stability::EquilibriumClassifier cls(r);
-    std::vector<FT> ss{FT(0), FT(1), FT(-1)};
-    for (const auto& bound : {r.lo(), r.hi()}) {
-      if (bound) for (const FT& t : around(*bound)) ss.push_back(t);
-    }
-    for (const FT& t : ss) {
-      const Point2 G = r.point_on_bound(t) + FT(pick(-2, 2)) / FT(2) * (-r.L_W);
-      // the exact side of s(G) = t from the brute-force bounds
-      const Root sv(t);
-      const bool out = (b.lo && sv < *b.lo) || (b.hi && sv > *b.hi);
-      const bool on = (b.lo && sv == *b.lo) || (b.hi && sv == *b.hi);
-      const auto want = out ? CGAL::ON_UNBOUNDED_SIDE : on ? CGAL::ON_BOUNDARY : CGAL::ON_BOUNDED_SIDE;
-      CHECK(r.side_of(G) == want);
-      CHECK(cls.side_of(G) == want);
-      const EquilibriumVerdict a = equilibrium_at(s, r, G, SupportMethod::Simplex);
-      const EquilibriumVerdict e = equilibrium_at(s, r, G, SupportMethod::Enumeration);
-      const EquilibriumVerdict i = equilibrium_at(s, r, G, SupportMethod::Interior);
-      ++verdicts;
-      CHECK(a.equilibrium == !out);
-      same_verdict(a, e);
-      same_verdict(a, i);
-      if (a.equilibrium) {
-        ++in_eq;
-        saturated += a.friction_saturated ? 1 : 0;
-        check_witness(s, G, a);
-        check_witness(s, G, e);
-      }
-    }
+    check_verdicts_around(s, r, b, pick, counts);
   }
   std::printf("algebraic equilibrium random: %d scenes, %d verdicts, %d in equilibrium, %d saturated\n", scenes,
-              verdicts, in_eq, saturated);
+              counts.verdicts, counts.in_eq, counts.saturated);
   std::printf("  kinds: %d empty, %d line, %d strip, %d half-plane, %d plane\n", kinds[0], kinds[1], kinds[2],
               kinds[3], kinds[4]);
-  CHECK(in_eq > 100);
+  CHECK(counts.in_eq > 100);
   CHECK(kinds[static_cast<int>(Kind::Strip)] > 0);
   CHECK(kinds[static_cast<int>(Kind::HalfPlane)] > 0);
   CHECK(kinds[static_cast<int>(Kind::Plane)] > 0);
-  CHECK(saturated >= 5);  // the saturated path is exercised
+  CHECK(counts.saturated >= 5);  // the saturated path is exercised
 }
 
 TEST_CASE("algebraic equilibrium: 1024 irrational points (timed in the log)", "[stability]") {

@@ -11,6 +11,7 @@
 #include "poise/core/limits.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/exact_simplex.hpp"
+#include "poise/stability/field_simplex.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 #include "poise/stability/lazy_number.hpp"
 #include "poise/stability/loads.hpp"
@@ -115,6 +116,17 @@ void for_each_subset(std::size_t n, std::size_t kmax,
     }
   };
   rec(0);
+}
+
+// the indices j with allowed[j]
+std::vector<std::size_t> allowed_ids(const std::vector<bool>& allowed) {
+  std::vector<std::size_t> ids;
+  for (std::size_t j = 0; j < allowed.size(); ++j) {
+    if (allowed[j]) {
+      ids.push_back(j);
+    }
+  }
+  return ids;
 }
 
 // a point of maximal support of P = {α ≥ 0 : Σ α_j (e_j, m_j) = b = (R, v)} over the allowed edges: the mean
@@ -416,6 +428,8 @@ std::array<FT::ET, 3> edge_exact(const Scene& scene, const ConeEdge& edge) {
 
 
 Vector2 ConeEdge::e_W(const Scene& scene) const {
+  POISE_CHECK_ARG(!scene.contacts[contact].n_root,
+                  "contact " + scene.contacts[contact].id + ": the normal is irrational, its edges need e_root");
   FT ex, ey, mo;
   edge_numbers(scene, *this, ex, ey, mo);
   return Vector2(ex, ey);
@@ -425,28 +439,41 @@ Vector2 ConeEdge::e_W(const Scene& scene) const {
 FT ConeEdge::m(const Scene& scene) const {
   POISE_CHECK_ARG(!scene.contacts[contact].p_root,
                   "contact " + scene.contacts[contact].id + ": the point is irrational, its moment needs m_root");
+  POISE_CHECK_ARG(!scene.contacts[contact].n_root,
+                  "contact " + scene.contacts[contact].id + ": the normal is irrational, its moment needs m_root");
   FT ex, ey, mo;
   edge_numbers(scene, *this, ex, ey, mo);
   return mo;
 }
 
 
+geom::RootPoint ConeEdge::e_root(const Scene& scene) const {
+  const Contact& c = scene.contacts[contact];
+  const geom::RootPoint n = c.normal_root();
+  if (side == 0) {
+    return n;
+  }
+  const FT mu = side > 0 ? c.mu : FT(-c.mu);
+  return {n.x + n.y * mu, n.y - n.x * mu};
+}
+
+
 geom::Root ConeEdge::m_root(const Scene& scene) const {
   const geom::RootPoint C = scene.contacts[contact].point_root();
-  const Vector2 e = e_W(scene);
-  return C.x * e.y() - C.y * e.x();
+  const geom::RootPoint e = e_root(scene);
+  return C.x * e.y - C.y * e.x;
 }
 
 
 std::vector<ConeEdge> cone_edges(const Scene& scene) {
-  // interim guard of the n_root contract (removed as the equilibrium engine takes algebraic normals)
-  POISE_CHECK_ARG(!scene.has_root_normals(), "equilibrium: irrational contact normals (Contact::n_root) are not supported here yet");
   std::vector<ConeEdge> edges;
   edges.reserve(2 * scene.contacts.size());
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
     const Contact& c = scene.contacts[i];
     const auto& n = CGAL::approx(c.n_W);
-    POISE_CHECK_ARG(!n.x().do_overlap(0) || !n.y().do_overlap(0) || !detail::is_zero(c.n_W.squared_length()),
+    // an algebraic normal: its exact n·n (rational by the contract of n_root, checked there)
+    POISE_CHECK_ARG(c.n_root ? CGAL::is_positive(c.normal_squared_length())
+                             : !n.x().do_overlap(0) || !n.y().do_overlap(0) || !detail::is_zero(c.n_W.squared_length()),
                     "contact " + c.id + ": zero normal");
     POISE_CHECK_ARG(!CGAL::is_negative(c.mu), "contact " + c.id + ": negative friction");
     if (c.is_frictionless()) {
@@ -772,6 +799,15 @@ AlgebraicEnd algebraic_end(ExactSimplex& lp, const std::vector<geom::Root>& c, b
   return out;
 }
 
+// a finite bound b: in s when rational, else in s_root
+void set_bound(const geom::Root& b, std::optional<FT>& s, std::optional<geom::Root>& s_root) {
+  if (const std::optional<FT> r = geom::rational_value(b)) {
+    s = *r;
+  } else {
+    s_root = b;
+  }
+}
+
 // the bounds; false when the force rows have no solution α ≥ 0 (an empty region)
 bool algebraic_bounds(const Scene& scene, EquilibriumRegion& region, const LoadResultants& ld) {
   region.algebraic = true;
@@ -792,12 +828,7 @@ bool algebraic_bounds(const Scene& scene, EquilibriumRegion& region, const LoadR
   }
   auto store = [&](const AlgebraicEnd& end, const geom::Root& moment, std::optional<FT>& s,
                    std::optional<geom::Root>& s_root, EdgeCombination& at) {
-    const geom::Root b = moment + ld.m_F;
-    if (const std::optional<FT> r = geom::rational_value(b)) {
-      s = *r;
-    } else {
-      s_root = b;
-    }
+    set_bound(moment + ld.m_F, s, s_root);
     for (std::size_t j = 0; j < k; ++j) {
       if (end.x[j] != 0) {
         at.push_back({j, FT(end.x[j])});
@@ -811,6 +842,87 @@ bool algebraic_bounds(const Scene& scene, EquilibriumRegion& region, const LoadR
   const AlgebraicEnd hi = algebraic_end(lp, X.m, false);
   if (hi.bounded) {
     store(hi, hi.value, region.s_hi, region.s_hi_root, region.at_hi);
+  }
+  return true;
+}
+
+// --- the field path (Scene::has_root_normals) ---
+// The edge directions e_j = n ± μ t of a contact with an algebraic normal are algebraic, so are the force rows
+// Σ α e = R, the basic solutions α and the moments: everything lives in scene_field(scene). Each strip end is
+// the field simplex over the two force rows with the moments as objective; the per-CG witness reduces, as on
+// the algebraic-point path, to those ends and to the force rows' maximal-support point, which in the plane
+// follows from the cone's geometry (force_support_point).
+
+struct FieldEdges {
+  std::vector<geom::RootPoint> e;  // e_j on scene_field(scene)
+  std::vector<geom::Root> m;       // m_j = C_j × e_j on scene_field(scene)
+};
+
+FieldEdges field_edges(const Scene& scene, const std::vector<ConeEdge>& E) {
+  const geom::FieldPtr field = scene_field(scene);
+  FieldEdges X;
+  X.e.reserve(E.size());
+  X.m.reserve(E.size());
+  for (const ConeEdge& edge : E) {
+    const geom::RootPoint e = edge.e_root(scene);
+    const geom::RootPoint C = scene.contacts[edge.contact].point_root();
+    geom::RootPoint ef{geom::in_field(e.x, field), geom::in_field(e.y, field)};
+    geom::Root m = geom::in_field(C.x, field) * ef.y - geom::in_field(C.y, field) * ef.x;
+    field_normalize(ef.x);
+    field_normalize(ef.y);
+    field_normalize(m);
+    X.e.push_back(std::move(ef));
+    X.m.push_back(std::move(m));
+  }
+  return X;
+}
+
+// max Σ α_j c_j over {α ≥ 0 on the generators ids : Σ α e = R} (c one entry per id)
+FieldSolution<geom::Root> field_end(const FieldEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W,
+                                    const std::vector<geom::Root>& c) {
+  std::vector<FieldRow<geom::Root>> rows(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    rows[i].a.reserve(ids.size());
+    for (std::size_t j : ids) {
+      rows[i].a.push_back(i == 0 ? X.e[j].x : X.e[j].y);
+    }
+    rows[i].b = geom::Root(i == 0 ? R_W.x() : R_W.y());
+  }
+  return field_simplex_maximize<geom::Root>(ids.size(), rows, c);
+}
+
+// the bounds and their certificates; false when the force rows have no solution α ≥ 0 (an empty region)
+bool field_bounds(const Scene& scene, EquilibriumRegion& region, const LoadResultants& ld) {
+  using Status = SimplexSolution::Status;
+  region.algebraic = true;
+  const FieldEdges X = field_edges(scene, region.edges);
+  const std::size_t k = X.m.size();
+  std::vector<std::size_t> ids(k);
+  std::vector<geom::Root> neg(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    ids[j] = j;
+    neg[j] = -X.m[j];
+  }
+  // s_lo − m_F = min Σ α m = −max Σ α (−m), s_hi − m_F = max Σ α m
+  const FieldSolution<geom::Root> lo = field_end(X, ids, ld.R_W, neg);
+  if (lo.status == Status::Infeasible) {
+    return false;
+  }
+  const FieldSolution<geom::Root> hi = field_end(X, ids, ld.R_W, X.m);
+  auto store = [&](const FieldSolution<geom::Root>& end, const geom::Root& moment, std::optional<FT>& s,
+                   std::optional<geom::Root>& s_root, EdgeCombinationRoot& at) {
+    set_bound(moment + ld.m_F, s, s_root);
+    for (std::size_t j = 0; j < k; ++j) {
+      if (!detail::is_zero(end.x[j])) {
+        at.push_back({j, end.x[j]});
+      }
+    }
+  };
+  if (lo.status == Status::Optimal) {
+    store(lo, -lo.value, region.s_lo, region.s_lo_root, region.at_lo_root);
+  }
+  if (hi.status == Status::Optimal) {
+    store(hi, hi.value, region.s_hi, region.s_hi_root, region.at_hi_root);
   }
   return true;
 }
@@ -847,6 +959,12 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   region.m_F = ld.m_F;
   region.edges = cone_edges(scene);
   const bool L_zero = detail::is_zero(ld.L_W.squared_length());
+  if (scene.has_root_normals()) {
+    // never the rational stand-ins n_W, p_WC: edges, moments and certificates in the scene's field
+    region.kind = field_bounds(scene, region, ld) ? kind_of(region.lo(), region.hi(), L_zero)
+                                                  : EquilibriumRegion::Kind::Empty;
+    return region;
+  }
   if (scene.has_root_points()) {
     // never the rational stand-ins p_WC: the moments in the scene's field
     region.kind = algebraic_bounds(scene, region, ld) ? kind_of(region.lo(), region.hi(), L_zero)
@@ -1022,12 +1140,7 @@ bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& all
                            const FT& v_rat, std::vector<geom::Root>& alpha) {
   using geom::Root;
   const std::size_t ne = X.m.size();
-  std::vector<std::size_t> ids;
-  for (std::size_t j = 0; j < ne; ++j) {
-    if (allowed[j]) {
-      ids.push_back(j);
-    }
-  }
+  const std::vector<std::size_t> ids = allowed_ids(allowed);
   const std::size_t k = ids.size();
   ExactSimplex lp = force_lp(X, ids, R_W);
   if (!lp.find_feasible()) {
@@ -1107,18 +1220,230 @@ bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& all
   return true;
 }
 
-// equilibrium_at's witness on an algebraic scene (Interior is Simplex there); fills the *_root fields
+// A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R} with algebraic e (2 rows): the
+// generators that carry load in some balance are those in the smallest face F of K = cone(e) containing R.
+// With P = R^⊥ (R ≠ 0): if every generator lies on one side of the line of R (P·e ≥ 0, or ≤ 0), then P
+// exposes F = K ∩ line(R): the generators along ±R (balances need one along +R); otherwise generators lie
+// strictly on both sides, so R, when in K, is interior and every generator can carry load. The point is then
+// ε 𝟙 + β with Σ β e = R − ε E (E = Σ e) on two generators of a basis in which R's coefficients are positive
+// where E's are, ε small. R = 0 (a cone of balances): rounds of the field simplex. O(k) for R ≠ 0.
+bool force_support_point(const std::vector<geom::RootPoint>& e, const std::vector<bool>& allowed,
+                         const geom::RootPoint& R, std::vector<geom::Root>& alpha) {
+  using geom::Root;
+  const std::size_t ne = e.size();
+  auto cr = [](const geom::RootPoint& a, const geom::RootPoint& b) { return a.x * b.y - a.y * b.x; };
+  auto dot = [](const geom::RootPoint& a, const geom::RootPoint& b) { return a.x * b.x + a.y * b.y; };
+  alpha.assign(ne, Root(0));
+  const std::vector<std::size_t> ids = allowed_ids(allowed);
+  if (detail::is_zero(R.x) && detail::is_zero(R.y)) {
+    // α = 0 balances; add the optimum of max Σ_U α (Σ_U α ≤ 1) over the generators U not yet loaded until
+    // it is 0: the sum of balances is one, and every generator that can carry load does
+    const std::size_t k = ids.size();
+    std::vector<bool> loaded(k, false);
+    while (true) {
+      std::vector<FieldRow<Root>> rows(3);
+      std::vector<Root> c(k, Root(0));
+      bool any = false;
+      for (std::size_t i = 0; i < k; ++i) {
+        rows[0].a.push_back(e[ids[i]].x);
+        rows[1].a.push_back(e[ids[i]].y);
+        rows[2].a.push_back(Root(loaded[i] ? 0 : 1));
+        c[i] = rows[2].a.back();
+        any = any || !loaded[i];
+      }
+      if (!any) {
+        break;
+      }
+      rows[2].rel = SimplexRow::Rel::Le;
+      rows[2].b = Root(1);
+      const FieldSolution<Root> sol = field_simplex_maximize<Root>(k, rows, c);
+      POISE_ASSERT(sol.status == SimplexSolution::Status::Optimal);
+      if (detail::is_zero(sol.value)) {
+        break;
+      }
+      for (std::size_t i = 0; i < k; ++i) {
+        if (CGAL::is_positive(sol.x[i])) {
+          loaded[i] = true;
+          alpha[ids[i]] += sol.x[i];
+        }
+      }
+    }
+    return true;
+  }
+  std::optional<std::size_t> left, right, along;  // nearest to R on either side; a generator along +R
+  for (std::size_t j : ids) {
+    const CGAL::Sign s = CGAL::sign(cr(R, e[j]));
+    if (s == CGAL::ZERO) {
+      if (!along && CGAL::is_positive(dot(R, e[j]))) {
+        along = j;
+      }
+    } else if (s == CGAL::POSITIVE) {
+      if (!left || CGAL::is_positive(cr(e[j], e[*left]))) {
+        left = j;
+      }
+    } else if (!right || CGAL::is_negative(cr(e[j], e[*right]))) {
+      right = j;
+    }
+  }
+  if (!left || !right) {
+    // F = K ∩ line(R): the generators along ±R, e_j = c_j R; α_j = ε off `along`, α_along = (1 − ε S)/c_along
+    if (!along) {
+      return false;
+    }
+    const Root RR = dot(R, R);
+    Root S;
+    std::vector<std::size_t> line;
+    for (std::size_t j : ids) {
+      if (detail::is_zero(cr(R, e[j])) && j != *along) {
+        line.push_back(j);
+        S += dot(R, e[j]) / RR;
+      }
+    }
+    const Root eps = CGAL::is_positive(S) ? Root(1) / (S * 2) : Root(1);
+    for (std::size_t j : line) {
+      alpha[j] = eps;
+    }
+    alpha[*along] = (Root(1) - eps * S) / (dot(R, e[*along]) / RR);
+    return true;
+  }
+  geom::RootPoint E{Root(0), Root(0)};
+  for (std::size_t j : ids) {
+    E.x += e[j].x;
+    E.y += e[j].y;
+  }
+  // a basis (a, b) with R = x e_a + y e_b, x > 0, y ≥ 0, and E's coefficient on b ≤ 0 where y = 0
+  std::size_t a = *right, b = *left;
+  if (!CGAL::is_positive(cr(e[a], e[b]))) {
+    // the nearest generators span π or more: R is in K only along a generator (else it lies outside); then
+    // the side of E decides the partner (E's coefficient on it ≤ 0)
+    if (!along) {
+      return false;
+    }
+    a = *along;
+    b = CGAL::is_positive(cr(R, E)) ? *right : *left;
+  }
+  const Root d = cr(e[a], e[b]);
+  const Root x = cr(R, e[b]) / d, y = cr(e[a], R) / d;
+  const Root u = cr(E, e[b]) / d, w = cr(e[a], E) / d;
+  Root eps(1);
+  if (CGAL::is_positive(u) && x < eps * u * 2) {
+    eps = x / (u * 2);
+  }
+  if (CGAL::is_positive(w) && y < eps * w * 2) {
+    eps = y / (w * 2);
+  }
+  for (std::size_t j : ids) {
+    alpha[j] = eps;
+  }
+  alpha[a] += x - eps * u;
+  alpha[b] += y - eps * w;
+  return true;
+}
+
+// max_support_point_alg with algebraic force rows (irrational contact normals): the moment range by the field
+// simplex, the faces and the interior by force_support_point
+bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
+                             const FT& v_rat, std::vector<geom::Root>& alpha) {
+  using geom::Root;
+  using Status = SimplexSolution::Status;
+  const std::size_t ne = X.m.size();
+  const std::vector<std::size_t> ids = allowed_ids(allowed);
+  const std::size_t k = ids.size();
+  std::vector<Root> m(k), neg(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    m[i] = X.m[ids[i]];
+    neg[i] = -m[i];
+  }
+  const FieldSolution<Root> lo = field_end(X, ids, R_W, neg);
+  if (lo.status == Status::Infeasible) {
+    return false;
+  }
+  const FieldSolution<Root> hi = field_end(X, ids, R_W, m);
+  const Root v(v_rat);
+  const CGAL::Comparison_result clo = lo.status == Status::Optimal ? geom::compare(v, -lo.value) : CGAL::LARGER;
+  const CGAL::Comparison_result chi = hi.status == Status::Optimal ? geom::compare(v, hi.value) : CGAL::SMALLER;
+  if (clo == CGAL::SMALLER || chi == CGAL::LARGER) {
+    return false;
+  }
+  const geom::RootPoint R{Root(R_W.x()), Root(R_W.y())};
+  if (clo == CGAL::EQUAL || chi == CGAL::EQUAL) {
+    // the end's optimal face: the balances on the generators of zero reduced cost (constant moment v)
+    const FieldSolution<Root>& end = clo == CGAL::EQUAL ? lo : hi;
+    std::vector<bool> face(ne, false);
+    for (std::size_t i = 0; i < k; ++i) {
+      face[ids[i]] = detail::is_zero(end.reduced[i]);
+    }
+    const bool ok = force_support_point(X.e, face, R, alpha);
+    POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
+    return true;
+  }
+  const bool ok = force_support_point(X.e, allowed, R, alpha);
+  POISE_ASSERT(ok);
+  Root v0;
+  for (std::size_t j = 0; j < ne; ++j) {
+    if (!detail::is_zero(alpha[j])) {
+      v0 += X.m[j] * alpha[j];
+    }
+  }
+  const CGAL::Comparison_result c0 = geom::compare(v0, v);
+  if (c0 == CGAL::EQUAL) {
+    return true;
+  }
+  const FieldSolution<Root>& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
+  if (end.status == Status::Optimal) {
+    // α = t α⁰ + (1 − t) x_end at the moment v: t = (v_end − v)/(v_end − v0) ∈ (0, 1)
+    const Root v_end = c0 == CGAL::SMALLER ? hi.value : -lo.value;
+    const Root t = (v_end - v) / (v_end - v0);
+    for (std::size_t j = 0; j < ne; ++j) {
+      alpha[j] *= t;
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!detail::is_zero(end.x[i])) {
+        alpha[ids[i]] += (Root(1) - t) * end.x[i];
+      }
+    }
+  } else {
+    // α = α⁰ + τ β with the ray β (Σ β e = 0, its moment of the sign of v − v0): τ > 0
+    Root mb;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!detail::is_zero(end.ray[i])) {
+        mb += m[i] * end.ray[i];
+      }
+    }
+    const Root tau = (v - v0) / mb;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!detail::is_zero(end.ray[i])) {
+        alpha[ids[i]] += tau * end.ray[i];
+      }
+    }
+  }
+  return true;
+}
+
+// equilibrium_at's witness on an algebraic scene (Interior is Simplex there); fills the *_root fields.
+// Simplex: max_support_point_field on irrational normals, max_support_point_alg (rational force rows) else.
 void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, const FT& v, SupportMethod method,
                        EquilibriumVerdict& out) {
   using geom::Root;
   const std::size_t n = scene.contacts.size();
-  const AlgebraicEdges X = algebraic_edges(scene, region.edges);
+  const bool root_normals = scene.has_root_normals();
+  AlgebraicEdges A;
+  FieldEdges X;  // the edges as Root columns either way
+  if (root_normals) {
+    X = field_edges(scene, region.edges);
+  } else {
+    A = algebraic_edges(scene, region.edges);
+    X.m = A.m;
+    for (const auto& e : A.e) {
+      X.e.push_back({Root(FT(e[0])), Root(FT(e[1]))});
+    }
+  }
   std::vector<Root> alpha;
   if (method == SupportMethod::Enumeration) {
     std::vector<Col<Root>> cols;
     cols.reserve(X.m.size());
     for (std::size_t j = 0; j < X.m.size(); ++j) {
-      cols.push_back({Root(FT(X.e[j][0])), Root(FT(X.e[j][1])), X.m[j]});
+      cols.push_back({X.e[j].x, X.e[j].y, X.m[j]});
     }
     const Col<Root> b{Root(region.R_W.x()), Root(region.R_W.y()), Root(v)};
     out.friction_saturated = saturation_search<Root>(
@@ -1131,7 +1456,8 @@ void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, cons
     out.friction_saturated = saturation_search<Root>(
         region.edges, n,
         [&](const std::vector<bool>& allowed, std::vector<Root>& a) {
-          return max_support_point_alg(X, allowed, region.R_W, v, a);
+          return root_normals ? max_support_point_field(X, allowed, region.R_W, v, a)
+                              : max_support_point_alg(A, allowed, region.R_W, v, a);
         },
         alpha);
   }
@@ -1142,8 +1468,8 @@ void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, cons
       continue;
     }
     const std::size_t i = e.contact;
-    out.f_root[i].x += a * FT(X.e[j][0]);
-    out.f_root[i].y += a * FT(X.e[j][1]);
+    out.f_root[i].x += a * X.e[j].x;
+    out.f_root[i].y += a * X.e[j].y;
     out.normal_part_root[i] += a;
     if (e.side != 0) {
       out.tangent_part_root[i] += e.side > 0 ? a : -a;
@@ -1154,8 +1480,8 @@ void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, cons
   for (std::size_t i = 0; i < n; ++i) {
     const Contact& c = scene.contacts[i];
     out.tangent_part_root[i] *= c.mu;
-    // (f·n̂)² = (a |n|²)² / |n|² = a² |n|²
-    out.nu_squared_root[i] = out.normal_part_root[i] * out.normal_part_root[i] * (c.n_W.squared_length() / W2);
+    // (f·n̂)² = (a |n|²)² / |n|² = a² |n|², with the exact n·n (rational also for an algebraic normal)
+    out.nu_squared_root[i] = out.normal_part_root[i] * out.normal_part_root[i] * (c.normal_squared_length() / W2);
   }
 }
 

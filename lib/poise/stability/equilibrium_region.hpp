@@ -27,16 +27,22 @@ struct ConeEdge {
   int side;             ///< +1: e = n + μ t, −1: e = n − μ t, 0: frictionless e = n
 
   /// Edge direction in W (exact, same scale as the contact normal) [-].
+  /// \throws poise::InvalidArgument when the normal is irrational (Contact::n_root): use e_root.
   Vector2 e_W(const Scene& scene) const;
   /// Moment about the W origin of the unit-coefficient force e at C: C × e [m].
-  /// \throws poise::InvalidArgument when C is irrational (Contact::p_root): use m_root.
+  /// \throws poise::InvalidArgument when C is irrational (Contact::p_root) or the normal is (Contact::n_root):
+  /// use m_root.
   FT m(const Scene& scene) const;
-  /// The same exactly for any contact point, irrational or not [m].
+  /// The edge direction exactly for any contact normal: n ± μ t from Contact::normal_root() [-].
+  geom::RootPoint e_root(const Scene& scene) const;
+  /// The moment C × e exactly for any contact point and normal, irrational or not [m].
   geom::Root m_root(const Scene& scene) const;
 };
 
 /// A sparse nonnegative combination Σ α_k e_k of cone edges (indices into EquilibriumRegion::edges).
 using EdgeCombination = std::vector<std::pair<std::size_t, FT>>;
+/// The same with algebraic coefficients (scenes with irrational contact normals).
+using EdgeCombinationRoot = std::vector<std::pair<std::size_t, geom::Root>>;
 
 /// The exact equilibrium region {G : s_lo ≤ L × G ≤ s_hi} (bounds absent = unbounded).
 struct EquilibriumRegion {
@@ -59,8 +65,12 @@ struct EquilibriumRegion {
   /// use lo() / hi(), which give either form). The α of at_lo / at_hi stay rational (they solve the two
   /// rational force rows); only the moments Σ α m are irrational.
   std::optional<geom::Root> s_lo_root, s_hi_root;
-  /// The scene has irrational contact points: the bounds, side_of and the verdicts are computed in the
-  /// scene's field (scene_field).
+  /// On a scene with irrational contact normals (Scene::has_root_normals) the edge directions, and so the α
+  /// that balance R, are algebraic: the certificates of the finite bounds are here (Σ α e_root = R, Σ α m_root
+  /// = bound − m_F) and at_lo / at_hi stay empty. Empty on every other scene.
+  EdgeCombinationRoot at_lo_root, at_hi_root;
+  /// The scene has irrational contact points or normals: the bounds, side_of and the verdicts are computed in
+  /// the scene's field (scene_field).
   bool algebraic = false;
 
   /// The finite bounds in either form (nullopt = −∞ / +∞) [N m].
@@ -101,6 +111,10 @@ std::vector<ConeEdge> cone_edges(const Scene& scene);
 /// and only the moments are in the scene's field: each end is then the exact simplex over the two force rows
 /// with an algebraic objective (ExactSimplex::maximize_root), the bound in s_lo_root / s_hi_root when it is
 /// irrational, its certificate α rational; p_WC is never read.
+/// On a scene with irrational contact normals (Scene::has_root_normals, with or without irrational points) the
+/// edge directions e_root are algebraic too: each end is the field simplex (field_simplex.hpp) over the two
+/// force rows with the moments as objective, all in scene_field(scene), its certificate in at_lo_root /
+/// at_hi_root; n_W, t_W() and p_WC are never read.
 /// \note exact (Epeck rationals, geom::Root); no sampling, no tolerance.
 EquilibriumRegion equilibrium_region(const Scene& scene);
 
@@ -121,8 +135,9 @@ struct EquilibriumVerdict {
   std::vector<FT> normal_part, tangent_part;
   /// ν_i² = (f_i · n̂_i)² / W² (exact; ν_i itself is irrational when |n_i| is).
   std::vector<FT> nu_squared;
-  /// On a scene with irrational contact points the witness is irrational in general: then these hold it
-  /// exactly (one per contact, same meaning) and f_W, normal_part, tangent_part, nu_squared are empty.
+  /// On a scene with irrational contact points or normals the witness is irrational in general: then these
+  /// hold it exactly (one per contact, same meaning, on the exact normal_root() and tangent_root(); ν² from
+  /// normal_squared_length()) and f_W, normal_part, tangent_part, nu_squared are empty.
   std::vector<geom::RootPoint> f_root;
   std::vector<geom::Root> normal_part_root, tangent_part_root, nu_squared_root;
   /// f_i ≠ 0 in the witness.
@@ -140,15 +155,18 @@ enum class SupportMethod {
   /// bound, a half-plane, fewer than three independent generators in the certificates) it is Simplex. The
   /// verdict (equilibrium, on_boundary, friction_saturated, active) is the same as Simplex's; the reported
   /// forces may be another maximal-support witness. Used by the stability region, one verdict per load line.
-  /// On an algebraic region (irrational contact points) it is Simplex.
+  /// On an algebraic region (irrational contact points or normals) it is Simplex.
   Interior,
 };
 
 /// Decides whether the CG at p_WG [m, W] is in equilibrium, exactly, with a witness. On an algebraic region
-/// (irrational contact points) Simplex derives the witness from the force rows' moment range: at a bound the
-/// rational maximal-support point of that end's optimal face, strictly inside the force rows' maximal-support
-/// point moved to the CG's moment (irrational in general; the *_root fields); Enumeration runs on the Root
-/// columns (its oracle).
+/// of irrational contact points (rational normals) Simplex derives the witness from the force rows' moment
+/// range: at a bound the rational maximal-support point of that end's optimal face, strictly inside the force
+/// rows' maximal-support point moved to the CG's moment (irrational in general; the *_root fields);
+/// Enumeration runs on the Root columns (its oracle). On irrational contact normals the same reduction runs
+/// on algebraic force rows: the moment range by the field simplex, the force rows' maximal-support point by
+/// the geometry of their 2-D cone (the generators in the smallest face of the cone containing R), O(k) per
+/// round; Enumeration on the Root columns.
 /// \param[in] region  equilibrium_region(scene) of the same scene.
 EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                                   SupportMethod method = SupportMethod::Simplex);

@@ -44,6 +44,11 @@ struct FieldSolution {
   SimplexSolution::Status status = SimplexSolution::Status::Infeasible;
   std::vector<NT> x;  ///< an optimal vertex when Optimal
   NT value = NT(0);   ///< c·x
+  /// When Optimal: the reduced costs c_B B⁻¹A_j − c_j ≥ 0 of the n variables at the optimal basis. By
+  /// complementary slackness the optimal face is the feasible x with x_j = 0 wherever reduced[j] > 0.
+  std::vector<NT> reduced;
+  /// When Unbounded: a recession direction over the n variables (d ≥ 0, slacks dropped) with c·d > 0.
+  std::vector<NT> ray;
 };
 
 /// Maximises c·x over {x ≥ 0 : rows}, exactly over NT.
@@ -122,6 +127,7 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
     eliminate(z);
     basis[r] = col;
   };
+  std::size_t unbounded_col = width;  // the entering column that found the objective unbounded
   // maximises obj over the columns below `allowed`; false when unbounded
   auto optimize = [&](const std::vector<NT>& obj, std::size_t allowed) {
     for (std::size_t j = 0; j <= width; ++j) {
@@ -164,7 +170,10 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
         const CGAL::Sign d = CGAL::sign(T[i][rhs] * T[r][e] - T[r][rhs] * T[i][e]);
         if (d == CGAL::NEGATIVE || (d == CGAL::ZERO && basis[i] < basis[r])) r = i;
       }
-      if (r == m) return false;
+      if (r == m) {
+        unbounded_col = e;
+        return false;
+      }
       degenerate = CGAL::is_zero(T[r][rhs]) ? degenerate + 1 : 0;
       pivot(r, e);
     }
@@ -192,6 +201,12 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
   for (std::size_t j = 0; j < n; ++j) obj[j] = c[j];
   if (!optimize(obj, first_art)) {
     out.status = SimplexSolution::Status::Unbounded;
+    // the entering column of the last ratio test had no positive entry: raising it keeps every row
+    out.ray.assign(n, NT(0));
+    if (unbounded_col < n) out.ray[unbounded_col] = NT(1);
+    for (std::size_t i = 0; i < m; ++i) {
+      if (basis[i] < n) out.ray[basis[i]] = -T[i][unbounded_col];
+    }
     return out;
   }
   out.status = SimplexSolution::Status::Optimal;
@@ -199,6 +214,7 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
   for (std::size_t i = 0; i < m; ++i) {
     if (basis[i] < n) out.x[basis[i]] = T[i][rhs];
   }
+  out.reduced.assign(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(n));
   for (std::size_t j = 0; j < n; ++j) {
     if (!CGAL::is_zero(c[j])) out.value += c[j] * out.x[j];
   }
