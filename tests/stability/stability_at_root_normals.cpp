@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <random>
 
 #include "poise/core/check.hpp"
@@ -25,6 +26,7 @@
 #include "poise/stability/twist_model.hpp"
 
 #include "dynamic_algebraic_witness.hpp"
+#include "same_verdicts.hpp"
 #include "scene_builders.hpp"
 #include "stability_at_compare.hpp"
 
@@ -205,8 +207,6 @@ TEST_CASE("root normals: a disc rolling on the line of normal u, against the clo
     CHECK(ic.J_g().y == hJ);
     CHECK(ic.squared_radius() == Root(rho * rho / FT(4)));
     CHECK_THROWS_AS(st::rolling_inflection_circle(s.contacts[0]), poise::InvalidArgument);
-    // outside the closed forms' scope (the general routine decides it)
-    CHECK_FALSE(st::closed_form_stability(s, Point2(0, 0)).has_value());
   }
 }
 
@@ -463,6 +463,146 @@ TEST_CASE("root normals: a corner on the line of normal u slips from rest iff μ
     CHECK(!d.empty() == slips);
     for (const st::DynamicStart& x : d) {
       require_valid_witness(s, G, x);
+    }
+  }
+}
+
+// --- with the library's equilibrium on algebraic normals ---
+
+TEST_CASE("root normals: the closed forms agree with the general routine on random scenes", "[stability]") {
+  // closed_form_stability (Euler–Savary circles, §4.2–4.6, exactly in the field) against stability_at (the
+  // mode enumeration and the second-order LPs) with the library's equilibrium, on normals n = √m (±√p, √(1 − p))
+  // (p ∈ {1/3, 2/5, 1/6}, m ∈ {1, 2, 3}: σ = ρ/√m irrational for m > 1): one frictional contact with CGs on
+  // the vertical through it around J_g; two frictionless contacts on mirrored normals (the pole on the
+  // mirror axis x = 0) with CGs on the axis around J_g; two frictional corners with CGs around the pivots'
+  // verticals
+  std::mt19937 rng(1861);
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  static const int ps[][2] = {{1, 3}, {2, 5}, {1, 6}};
+  auto normal = [&](int side) {  // side: the sign of n_x
+    const auto& pp = ps[pick(0, 2)];
+    const FT p = FT(pp[0]) / FT(pp[1]);
+    const Root lam = sqrt_root(FT(pick(1, 3)));
+    return RootPoint{lam * sqrt_root(p) * FT(side), lam * sqrt_root(FT(1) - p)};
+  };
+  auto contact = [&](const FT& x, const FT& y, const RootPoint& n, const FT& mu, bool corner) {
+    const Curve body = corner || pick(0, 1) ? Curve::corner() : Curve::arc(FT(pick(1, 4)) / FT(2));
+    const Curve ground = pick(0, 2) ? Curve::line() : Curve::arc(-FT(pick(1, 4)));
+    return with_normal(point_contact(x, y, 0, 1, mu, body, ground), n);
+  };
+  auto near = [&](const Root& v) {  // rationals within 1/100 on either side of v
+    const Root e(FT(1) / FT(100));
+    return std::vector<FT>{poise::geom::rational_between(v - e, v), poise::geom::rational_between(v, v + e)};
+  };
+  std::size_t compared = 0, undecided = 0;
+  std::map<Stability, std::size_t> seen;
+  for (int iter = 0; iter < 90; ++iter) {
+    Scene s = unit_weight_scene();
+    std::vector<Point2> cgs;
+    const int type = iter % 3;
+    if (type == 0) {
+      const FT x = FT(pick(-4, 4)) / FT(4), y = FT(pick(-2, 2)) / FT(4);
+      add(s, contact(x, y, normal(pick(0, 1) ? 1 : -1), FT(pick(1, 6)) / FT(2), false));
+      // the equilibrium line x_G = x_C; heights either side of J_g, and far
+      for (const FT& h : near(st::rolling_inflection_circle_root(s.contacts[0]).J_g().y)) cgs.push_back(Point2(x, h));
+      cgs.push_back(Point2(x, y + FT(3)));
+      cgs.push_back(Point2(x, y - FT(2)));
+    } else if (type == 1) {
+      const FT a = FT(pick(1, 6)) / FT(4), y = FT(pick(-2, 2)) / FT(4);
+      const RootPoint n = normal(-1);
+      add(s, contact(-a, y, n, 0, false));
+      add(s, contact(a, y, RootPoint{-n.x, n.y}, 0, false));
+      for (const FT& h : near(st::four_bar_inflection_circle_root(s.contacts[0], s.contacts[1]).J_g().y)) {
+        cgs.push_back(Point2(0, h));
+      }
+      cgs.push_back(Point2(0, FT(pick(-8, 8)) / FT(2)));
+    } else {
+      const RootPoint n = normal(pick(0, 1) ? 1 : -1);
+      const FT mu = FT(pick(1, 6)) / FT(2), len = FT(pick(1, 4)) / FT(2);
+      add(s, contact(0, 0, n, mu, true));
+      Contact toe = contact(0, 0, n, mu, true);  // along the exact tangent t = (n_y, −n_x)
+      toe.p_root = RootPoint{n.y * len, -n.x * len};
+      toe.p_WC = Point2(FT(poise::geom::to_double(toe.p_root->x)), FT(poise::geom::to_double(toe.p_root->y)));
+      add(s, toe);
+      for (const Root& x : {Root(0), toe.p_root->x, toe.p_root->x / FT(2)}) {
+        for (const FT& xg : near(x)) cgs.push_back(Point2(xg, FT(pick(-4, 8)) / FT(4)));
+      }
+    }
+    for (const Point2& G : cgs) {
+      const std::optional<Stability> cf = st::closed_form_stability(s, G);
+      if (!cf) {
+        ++undecided;
+        continue;
+      }
+      INFO("type " << type << " iter " << iter << " G (" << poise::geom::to_rational_string(G.x()) << ", "
+                   << poise::geom::to_rational_string(G.y()) << ")");
+      CHECK(*cf == st::stability_at(s, G).stability);
+      ++compared;
+      ++seen[*cf];
+    }
+  }
+  CHECK(compared >= 300);
+  CHECK(seen[Stability::Stable] >= 30);
+  CHECK(seen[Stability::Unstable] >= 30);
+  CHECK(seen[Stability::None] >= 10);
+  WARN("closed forms on irrational normals: " << compared << " compared, " << undecided << " outside their scope");
+}
+
+TEST_CASE("root normals: end to end with the library's equilibrium, against the hand-made equilibria", "[stability]") {
+  // the disc, the ridge four-bar and the tipping sole above, now with equilibrium_region/equilibrium_at on the
+  // algebraic normals: the same verdicts as with the equilibria by hand, and none off the equilibrium sets
+  const Scene disc = one(with_normal(point_contact(0, 0, 0, 1, 1, Curve::arc(1), Curve::line()), u_left));
+  const Scene ridge = two(corner_on_line(-1, 0, u_left, 0), corner_on_line(1, 0, u_right, 0));
+  const Scene sole = sole_on_u_line(1);
+  st::EquilibriumVerdict on;
+  on.equilibrium = true;
+  on.on_boundary = true;
+  st::EquilibriumVerdict inside;
+  inside.equilibrium = true;
+  for (const char* y : {"-1", "4/5", "9/10", "3"}) {  // ρ√(2/3) ≈ 0.816 (disc), √2/2 ≈ 0.707 (ridge)
+    const Point2 G(0, q(y));
+    INFO("y = " << y);
+    CHECK(st::stability_at(disc, G).stability == verdict_with(disc, line_region(FT(0)), on, G).stability);
+    CHECK(st::stability_at(ridge, G).stability == verdict_with(ridge, line_region(FT(0)), on, G).stability);
+    CHECK(st::stability_at(disc, Point2(q("1/100"), q(y))).stability == Stability::None);
+    CHECK(st::stability_at(ridge, Point2(q("-1/100"), q(y))).stability == Stability::None);
+  }
+  const st::EquilibriumRegion R = st::equilibrium_region(sole);
+  REQUIRE(R.kind == st::EquilibriumRegion::Kind::Strip);
+  REQUIRE(R.lo());
+  REQUIRE(R.hi());
+  CHECK(*R.lo() == Root(0));
+  CHECK(*R.hi() == r23);  // the toe's vertical x = √(2/3) (W = 1)
+  for (const char* x : {"-1/100", "1/100", "1/2", "81/100", "82/100"}) {
+    const Point2 G(q(x), 1);
+    INFO("x = " << x);
+    const bool in = Root(q(x)) > Root(0) && Root(q(x)) < r23;
+    CHECK(st::stability_at(sole, G).stability == (in ? Stability::Stable : Stability::None));
+  }
+}
+
+TEST_CASE("root normals: route (1) end to end (check_same_verdict), with the dynamic criterion", "[stability]") {
+  // the rational scenes n_W = (a, b) (arcs by radius on normals of irrational length: the algebraic second
+  // order on both sides) and the same with n_root = (√2/2)(a, b): the same verdict, modes, J_g and
+  // second-order values with the library's own equilibria; and the same dynamic verdict
+  Scene s = unit_weight_scene();
+  add(s, point_contact(0, 0, 1, 2, 1, Curve::arc(1), Curve::line()));
+  add(s, point_contact(2, 0, -1, 1, q("1/2"), Curve::arc(q("1/2")), Curve::arc(-2)));
+  Scene f = unit_weight_scene();  // two frictionless arcs: a four-bar with a second-order boundary
+  add(f, point_contact(-1, 0, 1, 1, 0, Curve::arc(q("1/2")), Curve::line()));
+  add(f, point_contact(1, 0, -1, 1, 0, Curve::corner(), Curve::arc(-1)));
+  for (const Scene* sc : {&s, &f}) {
+    const Scene a = common_root_normals(*sc);
+    const st::EquilibriumRegion R = st::equilibrium_region(*sc);
+    const FT lo = R.s_lo.value_or(FT(-2)), hi = R.s_hi.value_or(FT(2));
+    for (int j = 0; j <= 4; ++j) {
+      for (const char* y : {"-1", "1/2", "2"}) {
+        const Point2 G(lo + (hi - lo) * FT(j) / FT(4), q(y));
+        check_same_verdict(*sc, a, G);
+        const st::EquilibriumRegion Ra = st::equilibrium_region(a);
+        CHECK(st::stability_at(*sc, R, G, st::Criterion::Dynamic).stability ==
+              st::stability_at(a, Ra, G, st::Criterion::Dynamic).stability);
+      }
     }
   }
 }

@@ -1,6 +1,7 @@
 #include "poise/stability/inflection_circle.hpp"
 
 #include <array>
+#include <utility>
 
 #include "poise/core/check.hpp"
 #include "poise/stability/equilibrium_region.hpp"
@@ -147,6 +148,94 @@ Stability below_rolling_jg(const Point2& G, const Contact& c, bool saturated) {
   return compare_below(geom::Root(G.y()), rolling_inflection_circle_root(c).J_g().y, saturated);
 }
 
+// §4.6 (first order, pivot-and-lift) on two frictional contacts: rolling about C_i lifts C_j for ω σ_ij > 0,
+// σ_ij = sign((C_j − C_i) × n_j); the CG rises iff σ_ij (x_G − x_i) > 0; second order (§4.2 at C_i) on
+// x_G = x_i. signs(ci, cj) gives (σ_ij, sign(x_G − x_i)), below(ci) the §4.2 verdict at C_i; nullopt when
+// C_j slides on its tangent at first order (σ_ij = 0: outside the closed form)
+template <class Signs, class Below>
+std::optional<Stability> pivot_and_lift(const Scene& scene, bool saturated, Signs signs, Below below) {
+  Stability out = saturated ? Stability::Critical : Stability::Stable;
+  for (int k = 0; k < 2; ++k) {
+    const Contact& ci = scene.contacts[k];
+    const auto [sigma, side] = signs(ci, scene.contacts[1 - k]);
+    if (sigma == CGAL::ZERO) {
+      return std::nullopt;
+    }
+    const CGAL::Sign first = sigma * side;
+    if (first == CGAL::NEGATIVE) {
+      return Stability::Unstable;
+    }
+    if (first == CGAL::ZERO) {
+      const Stability s = below(ci);
+      if (s == Stability::Unstable) {
+        return s;
+      }
+      if (s == Stability::Critical) {
+        out = Stability::Critical;
+      }
+    }
+  }
+  return out;
+}
+
+// ρ = σ|n| of an arc side exactly (|n|² = normal_squared_length(), rational)
+geom::Root rho_root(const Contact& c, const Curve& cv) {
+  return arc_sigma_root(c, cv) * geom::sqrt_root(c.normal_squared_length());
+}
+
+// the closed forms on a scene with irrational normal directions (Contact::n_root), exactly in their field:
+// the same cases as the rational path below, from the exact points and normals (never p_WC, n_W); two parallel
+// frictionless normals are left to the general routine
+std::optional<Stability> closed_form_algebraic(const Scene& scene, const Point2& G, const EquilibriumVerdict& eq) {
+  using geom::Root;
+  const Root gx(G.x()), gy(G.y());
+  const Contact& c1 = scene.contacts[0];
+  if (scene.contacts.size() == 1) {
+    const geom::RootPoint n = c1.normal_root(), C = c1.point_root();
+    if (!c1.is_frictionless()) {
+      // §4.2: marginal when |β| = atan μ: t_y² = n_x² against μ² n_y²
+      const bool saturated = n.x * n.x == n.y * n.y * (c1.mu * c1.mu);
+      return compare_below(gy, rolling_inflection_circle_root(c1).J_g().y, saturated);
+    }
+    // §4.3 (the normal is vertical in equilibrium): stable iff k_m k_f > 0 or flat ground, and h < ρ_m
+    const Root h = gy - C.y;
+    const Root rho_m = c1.body.is_arc() ? rho_root(c1, c1.body) : Root(0);
+    if (!c1.ground.is_line() && !c1.body.is_corner() && !c1.ground.is_corner()) {
+      const Root rho_f = rho_root(c1, c1.ground);
+      if (CGAL::sign(rho_m) * CGAL::sign(rho_f) != CGAL::POSITIVE) {
+        return Stability::Unstable;
+      }
+    } else if (c1.ground.is_corner() || (c1.ground.is_arc() && c1.body.is_corner())) {
+      // a corner side: k_m = +∞ with k_f of the ground, or k_f = −∞ with k_m of the body
+      const CGAL::Sign km = c1.body.is_corner() ? CGAL::POSITIVE : CGAL::sign(rho_m);
+      const CGAL::Sign kf = c1.ground.is_corner() ? CGAL::NEGATIVE : CGAL::sign(rho_root(c1, c1.ground));
+      if (km * kf != CGAL::POSITIVE) {
+        return Stability::Unstable;
+      }
+    }
+    return compare_below(h, rho_m, false);
+  }
+  const Contact& c2 = scene.contacts[1];
+  if (c1.is_frictionless() && c2.is_frictionless()) {
+    const geom::RootPoint n1 = c1.normal_root(), n2 = c2.normal_root();
+    if (CGAL::is_zero(n1.x * n2.y - n1.y * n2.x) || CGAL::is_zero(n1.x) || CGAL::is_zero(n2.x)) {
+      return std::nullopt;  // parallel normals (§4.4 degenerate case 1), or a vertical one
+    }
+    return compare_below(gy, four_bar_inflection_circle_root(c1, c2).J_g().y, false);  // §4.4
+  }
+  if (c1.is_frictionless() || c2.is_frictionless()) {
+    return std::nullopt;
+  }
+  // §4.6 as on the rational path, on the exact points and normals
+  return pivot_and_lift(
+      scene, eq.friction_saturated,
+      [&](const Contact& ci, const Contact& cj) {
+        const geom::RootPoint Ci = ci.point_root(), Cj = cj.point_root(), nj = cj.normal_root();
+        return std::make_pair(CGAL::sign((Cj.x - Ci.x) * nj.y - (Cj.y - Ci.y) * nj.x), CGAL::sign(gx - Ci.x));
+      },
+      [&](const Contact& ci) { return compare_below(gy, rolling_inflection_circle_root(ci).J_g().y, false); });
+}
+
 bool has_conforming(const Scene& s) {
   for (const Contact& c : s.contacts) {
     if (contact_curvature(c) != ContactCurvature::Admissible) {
@@ -248,13 +337,16 @@ DenFamily den_family(const Contact& c, const FT& h) {
 
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& G) {
   if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene) ||
-      scene.has_root_points() || scene.has_root_normals()) {
+      (scene.has_root_points() && !scene.has_root_normals())) {
     return std::nullopt;
   }
   EquilibriumRegion region = equilibrium_region(scene);
   EquilibriumVerdict eq = equilibrium_at(scene, region, G);
   if (!eq.equilibrium) {
     return Stability::None;
+  }
+  if (scene.has_root_normals()) {
+    return closed_form_algebraic(scene, G, eq);
   }
   const Contact& c1 = scene.contacts[0];
   if (scene.contacts.size() == 1) {
@@ -311,31 +403,13 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
   if (c1.is_frictionless() || c2.is_frictionless()) {
     return std::nullopt;
   }
-  // §4.6 (first order, pivot-and-lift): rolling about C_i lifts C_j for ω σ_ij > 0, σ_ij =
-  // sign((C_j − C_i) × n_j); the CG rises iff σ_ij (x_G − x_i) > 0; second order (§4.2 at C_i) on x_G = x_i
-  Stability out = eq.friction_saturated ? Stability::Critical : Stability::Stable;
-  for (int k = 0; k < 2; ++k) {
-    const Contact& ci = scene.contacts[k];
-    const Contact& cj = scene.contacts[1 - k];
-    CGAL::Sign sigma = CGAL::sign(cross(cj.p_WC - ci.p_WC, cj.n_W));
-    if (sigma == CGAL::ZERO) {
-      return std::nullopt;  // C_j slides on its tangent at first order: outside the closed form
-    }
-    CGAL::Sign first = sigma * CGAL::sign(G.x() - ci.p_WC.x());
-    if (first == CGAL::NEGATIVE) {
-      return Stability::Unstable;
-    }
-    if (first == CGAL::ZERO) {
-      Stability s = below_rolling_jg(G, ci, false);
-      if (s == Stability::Unstable) {
-        return s;
-      }
-      if (s == Stability::Critical) {
-        out = Stability::Critical;
-      }
-    }
-  }
-  return out;
+  // §4.6 (first order, pivot-and-lift)
+  return pivot_and_lift(
+      scene, eq.friction_saturated,
+      [&](const Contact& ci, const Contact& cj) {
+        return std::make_pair(CGAL::sign(cross(cj.p_WC - ci.p_WC, cj.n_W)), CGAL::sign(G.x() - ci.p_WC.x()));
+      },
+      [&](const Contact& ci) { return below_rolling_jg(G, ci, false); });
 }
 
 }  // namespace poise::stability

@@ -85,7 +85,9 @@ DenFamily den_family(const Contact& c, const FT& h);
 /// Closed-form verdicts (§4.2, §4.3, §4.4, §4.6 first order with second order on the pivot lines), for
 /// scenes with gravity only. Return nullopt when the scene is outside the closed form's scope (other
 /// contact counts, applied forces, conforming contacts, degenerate pivots on a normal line, irrational
-/// contact points or normals: the general routine stability_at decides those exactly).
+/// contact points on rational normals, two parallel frictionless irrational normals: the general routine
+/// stability_at decides those exactly). On irrational normal directions (Contact::n_root) the closed forms
+/// run exactly in their field, from the exact points and normals.
 /// The CG must be in equilibrium for a stability answer; otherwise Stability::None.
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& p_WG);
 
