@@ -1,6 +1,7 @@
 #include "poise/stability/inflection_circle.hpp"
 
 #include <array>
+#include <utility>
 
 #include "poise/core/check.hpp"
 #include "poise/stability/equilibrium_region.hpp"
@@ -32,7 +33,7 @@ template <class NT, class TT = FT>
 NT inflection_intercept_scaled(const Contact& c, const TT& tau) {
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
-  const FT nn = c.n_W.squared_length();
+  const FT nn = c.normal_squared_length();  // the exact normal's, rational also for Contact::n_root
   const Curve &m = c.body, &f = c.ground;
   if (m.is_arc() && f.is_arc()) {
     NT sm = sigma_of<NT>(c, m), sf = sigma_of<NT>(c, f);
@@ -73,28 +74,34 @@ FourBarPole four_bar_pole(const Contact& c1, const Contact& c2) {
   return {O, tau1, tau2};
 }
 
-// the same at exact points (irrational contact points: O and the τ_i in their field)
+// the same at exact points and normals (irrational contact points or normals: O and the τ_i in their field;
+// N_i·N_i is rational by the n_root contract)
 struct FourBarPoleRoot {
   geom::RootPoint O;
   geom::Root tau1, tau2;
 };
 FourBarPoleRoot four_bar_pole_root(const Contact& c1, const Contact& c2) {
-  const Vector2 &N1 = c1.n_W, &N2 = c2.n_W;
-  FT d = cross(N1, N2);
-  POISE_CHECK_ARG(!detail::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
+  const geom::RootPoint N1 = c1.normal_root(), N2 = c2.normal_root();
+  const geom::Root d = N1.x * N2.y - N1.y * N2.x;
+  POISE_CHECK_ARG(!CGAL::is_zero(d), "four-bar: parallel normals (the pole is at infinity)");
   const geom::RootPoint C1 = c1.point_root(), C2 = c2.point_root();
   const geom::Root dx = C2.x - C1.x, dy = C2.y - C1.y;
-  const geom::Root tau1 = (dx * N2.y() - dy * N2.x()) / d;  // O = C1 + τ1 N1 = C2 + τ2 N2
-  const geom::RootPoint O{C1.x + tau1 * N1.x(), C1.y + tau1 * N1.y()};
-  const geom::Root tau2 = ((O.x - C2.x) * N2.x() + (O.y - C2.y) * N2.y()) / N2.squared_length();
+  const geom::Root tau1 = (dx * N2.y - dy * N2.x) / d;  // O = C1 + τ1 N1 = C2 + τ2 N2
+  const geom::RootPoint O{C1.x + tau1 * N1.x, C1.y + tau1 * N1.y};
+  const geom::Root tau2 = ((O.x - C2.x) * N2.x + (O.y - C2.y) * N2.y) / c2.normal_squared_length();
   return {O, tau1, tau2};
 }
 
-// J from J·N1 = w1, J·N2 = w2 (Cramer)
+// J from J·N1 = w1, J·N2 = w2 (Cramer), on rational normals or exact ones (geom::RootPoint)
 template <class NT>
 std::array<NT, 2> solve_J(const Vector2& N1, const Vector2& N2, const NT& w1, const NT& w2) {
   const FT det = N1.x() * N2.y() - N1.y() * N2.x();
   return {(w1 * N2.y() - w2 * N1.y()) / det, (w2 * N1.x() - w1 * N2.x()) / det};
+}
+std::array<geom::Root, 2> solve_J(const geom::RootPoint& N1, const geom::RootPoint& N2, const geom::Root& w1,
+                                  const geom::Root& w2) {
+  const geom::Root det = N1.x * N2.y - N1.y * N2.x;
+  return {(w1 * N2.y - w2 * N1.y) / det, (w2 * N1.x - w1 * N2.x) / det};
 }
 
 // signed curvature k = 1/ρ along n̂ [1/m]; corners as ±infinity flags
@@ -139,6 +146,94 @@ Stability below_rolling_jg(const Point2& G, const Contact& c, bool saturated) {
     return compare_below(G.y(), rolling_inflection_circle(c).J_g().y(), saturated);
   }
   return compare_below(geom::Root(G.y()), rolling_inflection_circle_root(c).J_g().y, saturated);
+}
+
+// §4.6 (first order, pivot-and-lift) on two frictional contacts: rolling about C_i lifts C_j for ω σ_ij > 0,
+// σ_ij = sign((C_j − C_i) × n_j); the CG rises iff σ_ij (x_G − x_i) > 0; second order (§4.2 at C_i) on
+// x_G = x_i. signs(ci, cj) gives (σ_ij, sign(x_G − x_i)), below(ci) the §4.2 verdict at C_i; nullopt when
+// C_j slides on its tangent at first order (σ_ij = 0: outside the closed form)
+template <class Signs, class Below>
+std::optional<Stability> pivot_and_lift(const Scene& scene, bool saturated, Signs signs, Below below) {
+  Stability out = saturated ? Stability::Critical : Stability::Stable;
+  for (int k = 0; k < 2; ++k) {
+    const Contact& ci = scene.contacts[k];
+    const auto [sigma, side] = signs(ci, scene.contacts[1 - k]);
+    if (sigma == CGAL::ZERO) {
+      return std::nullopt;
+    }
+    const CGAL::Sign first = sigma * side;
+    if (first == CGAL::NEGATIVE) {
+      return Stability::Unstable;
+    }
+    if (first == CGAL::ZERO) {
+      const Stability s = below(ci);
+      if (s == Stability::Unstable) {
+        return s;
+      }
+      if (s == Stability::Critical) {
+        out = Stability::Critical;
+      }
+    }
+  }
+  return out;
+}
+
+// ρ = σ|n| of an arc side exactly (|n|² = normal_squared_length(), rational)
+geom::Root rho_root(const Contact& c, const Curve& cv) {
+  return arc_sigma_root(c, cv) * geom::sqrt_root(c.normal_squared_length());
+}
+
+// the closed forms on a scene with irrational normal directions (Contact::n_root), exactly in their field:
+// the same cases as the rational path below, from the exact points and normals (never p_WC, n_W); two parallel
+// frictionless normals are left to the general routine
+std::optional<Stability> closed_form_algebraic(const Scene& scene, const Point2& G, const EquilibriumVerdict& eq) {
+  using geom::Root;
+  const Root gx(G.x()), gy(G.y());
+  const Contact& c1 = scene.contacts[0];
+  if (scene.contacts.size() == 1) {
+    const geom::RootPoint n = c1.normal_root(), C = c1.point_root();
+    if (!c1.is_frictionless()) {
+      // §4.2: marginal when |β| = atan μ: t_y² = n_x² against μ² n_y²
+      const bool saturated = n.x * n.x == n.y * n.y * (c1.mu * c1.mu);
+      return compare_below(gy, rolling_inflection_circle_root(c1).J_g().y, saturated);
+    }
+    // §4.3 (the normal is vertical in equilibrium): stable iff k_m k_f > 0 or flat ground, and h < ρ_m
+    const Root h = gy - C.y;
+    const Root rho_m = c1.body.is_arc() ? rho_root(c1, c1.body) : Root(0);
+    if (!c1.ground.is_line() && !c1.body.is_corner() && !c1.ground.is_corner()) {
+      const Root rho_f = rho_root(c1, c1.ground);
+      if (CGAL::sign(rho_m) * CGAL::sign(rho_f) != CGAL::POSITIVE) {
+        return Stability::Unstable;
+      }
+    } else if (c1.ground.is_corner() || (c1.ground.is_arc() && c1.body.is_corner())) {
+      // a corner side: k_m = +∞ with k_f of the ground, or k_f = −∞ with k_m of the body
+      const CGAL::Sign km = c1.body.is_corner() ? CGAL::POSITIVE : CGAL::sign(rho_m);
+      const CGAL::Sign kf = c1.ground.is_corner() ? CGAL::NEGATIVE : CGAL::sign(rho_root(c1, c1.ground));
+      if (km * kf != CGAL::POSITIVE) {
+        return Stability::Unstable;
+      }
+    }
+    return compare_below(h, rho_m, false);
+  }
+  const Contact& c2 = scene.contacts[1];
+  if (c1.is_frictionless() && c2.is_frictionless()) {
+    const geom::RootPoint n1 = c1.normal_root(), n2 = c2.normal_root();
+    if (CGAL::is_zero(n1.x * n2.y - n1.y * n2.x) || CGAL::is_zero(n1.x) || CGAL::is_zero(n2.x)) {
+      return std::nullopt;  // parallel normals (§4.4 degenerate case 1), or a vertical one
+    }
+    return compare_below(gy, four_bar_inflection_circle_root(c1, c2).J_g().y, false);  // §4.4
+  }
+  if (c1.is_frictionless() || c2.is_frictionless()) {
+    return std::nullopt;
+  }
+  // §4.6 as on the rational path, on the exact points and normals
+  return pivot_and_lift(
+      scene, eq.friction_saturated,
+      [&](const Contact& ci, const Contact& cj) {
+        const geom::RootPoint Ci = ci.point_root(), Cj = cj.point_root(), nj = cj.normal_root();
+        return std::make_pair(CGAL::sign((Cj.x - Ci.x) * nj.y - (Cj.y - Ci.y) * nj.x), CGAL::sign(gx - Ci.x));
+      },
+      [&](const Contact& ci) { return compare_below(gy, rolling_inflection_circle_root(ci).J_g().y, false); });
 }
 
 bool has_conforming(const Scene& s) {
@@ -195,16 +290,20 @@ geom::RootPoint InflectionCircleRoot::J_g() const { return {pole_W.x, pole_W.y +
 
 
 InflectionCircleRoot rolling_inflection_circle_root(const Contact& c) {
-  POISE_CHECK_ARG(!c.has_root_normal(), "contact " + c.id + ": irrational contact normals (Contact::n_root) are not supported here yet");  // interim guard of the n_root contract
-  // as rolling_inflection_circle, with J·N in the field of the contact's σ
-  const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.n_W.squared_length();
-  return {c.point_root(), {k * c.n_W.x(), k * c.n_W.y()}};
+  // as rolling_inflection_circle, with J·N in the field of the contact's σ, along the exact normal
+  const geom::Root k = inflection_intercept_scaled<geom::Root>(c, FT(0)) / c.normal_squared_length();
+  const geom::RootPoint n = c.normal_root();
+  return {c.point_root(), {k * n.x, k * n.y}};
 }
 
 
 InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Contact& c2) {
-  POISE_CHECK_ARG(!c1.has_root_normal() && !c2.has_root_normal(),
-                  "irrational contact normals (Contact::n_root) are not supported here yet");  // interim guard
+  if (c1.has_root_normal() || c2.has_root_normal()) {
+    const FourBarPoleRoot p = four_bar_pole_root(c1, c2);
+    const auto J = solve_J(c1.normal_root(), c2.normal_root(), inflection_intercept_scaled<geom::Root>(c1, p.tau1),
+                           inflection_intercept_scaled<geom::Root>(c2, p.tau2));
+    return {p.O, {J[0], J[1]}};
+  }
   if (c1.has_root_point() || c2.has_root_point()) {
     const FourBarPoleRoot p = four_bar_pole_root(c1, c2);
     const auto J = solve_J<geom::Root>(c1.n_W, c2.n_W, inflection_intercept_scaled<geom::Root>(c1, p.tau1),
@@ -219,8 +318,8 @@ InflectionCircleRoot four_bar_inflection_circle_root(const Contact& c1, const Co
 
 
 DenFamily den_family(const Contact& c, const FT& h) {
-  POISE_CHECK_ARG(detail::is_zero(c.n_W.x()) && CGAL::is_positive(c.n_W.y()),
-                  "den_family: the normal must be vertical, pointing up");
+  const geom::RootPoint n = c.normal_root();  // exact (a stand-in n_W of an n_root is never quite vertical)
+  POISE_CHECK_ARG(CGAL::is_zero(n.x) && CGAL::is_positive(n.y), "den_family: the normal must be vertical, pointing up");
   POISE_CHECK_ARG(contact_curvature(c) == ContactCurvature::Admissible,
                   "contact " + c.id + ": conforming or interpenetrating curves");
   K km = curvature(c, c.body, true), kf = curvature(c, c.ground, false);
@@ -237,15 +336,17 @@ DenFamily den_family(const Contact& c, const FT& h) {
 
 
 std::optional<Stability> closed_form_stability(const Scene& scene, const Point2& G) {
-  POISE_CHECK_ARG(!scene.has_root_normals(), "closed-form stability: irrational contact normals (Contact::n_root) are not supported here yet");
   if (!scene.applied.empty() || scene.contacts.empty() || scene.contacts.size() > 2 || has_conforming(scene) ||
-      scene.has_root_points()) {
+      (scene.has_root_points() && !scene.has_root_normals())) {
     return std::nullopt;
   }
   EquilibriumRegion region = equilibrium_region(scene);
   EquilibriumVerdict eq = equilibrium_at(scene, region, G);
   if (!eq.equilibrium) {
     return Stability::None;
+  }
+  if (scene.has_root_normals()) {
+    return closed_form_algebraic(scene, G, eq);
   }
   const Contact& c1 = scene.contacts[0];
   if (scene.contacts.size() == 1) {
@@ -302,31 +403,13 @@ std::optional<Stability> closed_form_stability(const Scene& scene, const Point2&
   if (c1.is_frictionless() || c2.is_frictionless()) {
     return std::nullopt;
   }
-  // §4.6 (first order, pivot-and-lift): rolling about C_i lifts C_j for ω σ_ij > 0, σ_ij =
-  // sign((C_j − C_i) × n_j); the CG rises iff σ_ij (x_G − x_i) > 0; second order (§4.2 at C_i) on x_G = x_i
-  Stability out = eq.friction_saturated ? Stability::Critical : Stability::Stable;
-  for (int k = 0; k < 2; ++k) {
-    const Contact& ci = scene.contacts[k];
-    const Contact& cj = scene.contacts[1 - k];
-    CGAL::Sign sigma = CGAL::sign(cross(cj.p_WC - ci.p_WC, cj.n_W));
-    if (sigma == CGAL::ZERO) {
-      return std::nullopt;  // C_j slides on its tangent at first order: outside the closed form
-    }
-    CGAL::Sign first = sigma * CGAL::sign(G.x() - ci.p_WC.x());
-    if (first == CGAL::NEGATIVE) {
-      return Stability::Unstable;
-    }
-    if (first == CGAL::ZERO) {
-      Stability s = below_rolling_jg(G, ci, false);
-      if (s == Stability::Unstable) {
-        return s;
-      }
-      if (s == Stability::Critical) {
-        out = Stability::Critical;
-      }
-    }
-  }
-  return out;
+  // §4.6 (first order, pivot-and-lift)
+  return pivot_and_lift(
+      scene, eq.friction_saturated,
+      [&](const Contact& ci, const Contact& cj) {
+        return std::make_pair(CGAL::sign(cross(cj.p_WC - ci.p_WC, cj.n_W)), CGAL::sign(G.x() - ci.p_WC.x()));
+      },
+      [&](const Contact& ci) { return below_rolling_jg(G, ci, false); });
 }
 
 }  // namespace poise::stability
