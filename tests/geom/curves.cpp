@@ -201,7 +201,7 @@ TEST_CASE("fillet polyline: a generic angle, tangent distance r tan(phi/2), cent
   GroundPoint g = on_fillet(p, 1, q(4, 9));
   CHECK(g.p == Point2(q(-3, 20), q(1, 5)));
   CHECK_FALSE(g.p_root);
-  CHECK_FALSE(g.normal_rounded);
+  CHECK_FALSE(g.n_root);
   CHECK(CGAL::is_zero(cross(g.n, c - g.p)));
   CHECK(CGAL::is_positive(g.n * (c - g.p)));  // concave: the centre on the body side
   CHECK_FALSE(g.convex);
@@ -265,32 +265,67 @@ TEST_CASE("fillet polyline: legs of irrational length give the exact fillet in t
   const Root cos_phi = Root(FT(1)) / sqrt_root(FT(50));
   CHECK(f.tan_half * f.tan_half * (Root(1) + cos_phi) == Root(1) - cos_phi);
   CHECK(to_string(join(f.centre.x.field(), f.centre.y.field())) == "Q(sqrt(2), sqrt(5))");
-  // a point on it at t: the normal there is irrational, so on_fillet places the exact fillet point whose
-  // normal is a rational unit vector within 1e-14 rad of it: on the circle exactly, normal through the centre
+  // a point on it at t: the unit normal u there is irrational, exact in the legs' field (n_root), the point
+  // exact on the circle (p_root). Independent route: tan(φ/2) = (1 − cos φ)/sin φ = (√50 − 1)/7 from
+  // cos φ = 1/√50, sin φ = (d_in × d_out)/(|d_in||d_out|) = 7/√50, and u = the incoming leg's left normal
+  // (2, 1)/√5 turned by θ with tan(θ/2) = s·tan(φ/2), (cos θ, sin θ) = (1 − τ², 2τ)/(1 + τ²)
+  const Root tan_half_by_hand = (sqrt_root(FT(50)) - Root(1)) / FT(7);
+  CHECK(f.tan_half == tan_half_by_hand);
   for (FT s : {q(1, 1000), q(1, 2), q(999, 1000)}) {
     GroundPoint g = on_fillet(p, 1, s);
-    CHECK(g.normal_rounded);
+    REQUIRE(g.n_root);
     REQUIRE(g.p_root);
-    CHECK(g.n.squared_length() == FT(1));
+    const Root tau = tan_half_by_hand * s, d = Root(1) + tau * tau;
+    const Root c = (Root(1) - tau * tau) / d, sn = Root(2) * tau / d;
+    const Root ux = Root(2) / sqrt_root(FT(5)), uy = Root(1) / sqrt_root(FT(5));
+    CHECK(g.n_root->x == c * ux - sn * uy);
+    CHECK(g.n_root->y == sn * ux + c * uy);
+    CHECK(g.n_root->x * g.n_root->x + g.n_root->y * g.n_root->y == FT(1));
     CHECK(dist2(*g.p_root, f.centre) == r * r);
-    CHECK(f.centre.x - g.p_root->x == r * g.n.x());  // C = P + r n̂ (concave)
-    CHECK(f.centre.y - g.p_root->y == r * g.n.y());
+    CHECK(f.centre.x - g.p_root->x == r * g.n_root->x);  // C = P + r u (concave)
+    CHECK(f.centre.y - g.p_root->y == r * g.n_root->y);
     CHECK(f.t_in.x < g.p_root->x);
     CHECK(g.p_root->x < f.t_out.x);
-    // the requested normal, in long double: turned from the incoming leg's by θ = 2 atan(s tan(φ/2))
-    const long double phi = std::acos(1.0L / std::sqrt(50.0L));
-    const long double a_in = std::atan2(1.0L, 2.0L);  // the incoming leg's left normal (2, 1)/√5
-    const long double a = a_in + 2 * std::atan(static_cast<long double>(to_double(s)) * std::tan(phi / 2));
-    const long double a_n = std::atan2(static_cast<long double>(to_double(g.n.y())),
-                                       static_cast<long double>(to_double(g.n.x())));
-    CHECK(std::fabs(a_n - a) < 1e-14L);
-    // the rational p_WC stand-in within 1e-15 m
+    // the rational stand-ins: n_W a unit vector within 1e-15 rad of u (|n_W × u| < 1e-15, same side, exactly),
+    // p_WC within 1e-15 m
+    CHECK(g.n.squared_length() == FT(1));
+    const Root sin_err = Root(g.n.x()) * g.n_root->y - Root(g.n.y()) * g.n_root->x;
+    CHECK(sin_err * sin_err < Root(FT(1) / FT(1e30)));
+    CHECK(CGAL::is_positive(Root(g.n.x()) * g.n_root->x + Root(g.n.y()) * g.n_root->y));
     CHECK(std::hypot(to_double(g.p_root->x - g.p.x()), to_double(g.p_root->y - g.p.y())) < 1e-15);
+    // and u in long double: turned from the incoming leg's by θ = 2 atan(s tan(φ/2)) (φ by acos)
+    const long double phi = std::acos(1.0L / std::sqrt(50.0L));
+    const long double a = std::atan2(1.0L, 2.0L) + 2 * std::atan(static_cast<long double>(to_double(s)) * std::tan(phi / 2));
+    CHECK(std::fabs(std::atan2(static_cast<long double>(to_double(g.n_root->y)),
+                               static_cast<long double>(to_double(g.n_root->x))) - a) < 1e-15L);
   }
   // a leg point is rational; a point within the fillet's span is refused exactly
   GroundPoint l = at_x(p, q(-1, 2));
   CHECK(l.p == Point2(q(-1, 2), 1));
   CHECK_THROWS_AS(at_x(p, q(-1, 100)), poise::InvalidArgument);
+}
+
+TEST_CASE("rational_direction_near: a rational direction within 1e-15 rad of an algebraic normal", "[curves]") {
+  // u = (√(2/3), √(1/3)) (u·u = 1, slope 1/√2), 2u (n·n = 4: the stand-in of length 2), (1, √2) (n·n = 3, √3
+  // irrational: a unit stand-in), −u (the left half plane); exact checks: |m × n|² < 1e-30 |m|²|n|², m·n > 0
+  const Root a = sqrt_root(q(2, 3)), b = sqrt_root(q(1, 3));
+  struct Case {
+    RootPoint n;
+    FT len2;  // the stand-in's squared length
+  };
+  for (const Case& k : {Case{{a, b}, FT(1)}, Case{{Root(2) * a, Root(2) * b}, FT(4)}, Case{{Root(1), sqrt_root(FT(2))}, FT(1)},
+                        Case{{-a, -b}, FT(1)}, Case{{-b, a}, FT(1)}, Case{{Root(0), -sqrt_root(FT(2))}, FT(1)}}) {
+    const Vector2 m = rational_direction_near(k.n);
+    CHECK(m.squared_length() == k.len2);
+    const Root cr = Root(m.x()) * k.n.y - Root(m.y()) * k.n.x;
+    const Root nn = k.n.x * k.n.x + k.n.y * k.n.y;
+    CHECK(cr * cr < Root(m.squared_length() / FT(1e30)) * nn);
+    CHECK(CGAL::is_positive(Root(m.x()) * k.n.x + Root(m.y()) * k.n.y));
+  }
+  // a rational direction is itself; a zero or irrational-length normal is refused
+  CHECK(rational_direction_near({Root(3), Root(-4)}) == Vector2(3, -4));
+  CHECK_THROWS_AS(rational_direction_near({Root(0), Root(0)}), poise::InvalidArgument);
+  CHECK_THROWS_AS(rational_direction_near({Root(1) + sqrt_root(FT(2)), Root(1)}), poise::InvalidArgument);
 }
 
 TEST_CASE("fillet polyline: 2000 vertices on legs of irrational length, exact, in bounded time", "[curves]") {
@@ -309,7 +344,9 @@ TEST_CASE("fillet polyline: 2000 vertices on legs of irrational length, exact, i
     CHECK_FALSE(p.fillets[i].rational);
   }
   REQUIRE(g.p_root);
+  REQUIRE(g.n_root);
   CHECK(dist2(*g.p_root, p.fillets[1000].centre) == q(1, 10000));
+  CHECK(g.n_root->x * g.n_root->x + g.n_root->y * g.n_root->y == FT(1));
 }
 
 TEST_CASE("fillet polyline: bad input", "[curves]") {

@@ -295,29 +295,31 @@ TEST_CASE("curve builders: polyline with a fillet, against closed forms and the 
 }
 
 TEST_CASE("curve builders: a fillet between legs of irrational length is exact; bad polylines", "[io][curves]") {
-  // the valley |x| with r = 1/2: legs of length √2, closed form centre (0, r√2) = (0, √2/2), tangent points
-  // (∓r/√2·... ) = (∓1/4·√2, 1/4·√2). A point foot at t = 1/2 stands at the exact fillet point of a rational unit
-  // normal near the normal at t (noted); a foot on a leg is rational
+  // the valley |x| with r = 1/2: legs of length √2, closed form centre (0, r√2) = (0, √2/2). A point foot at
+  // t = 1/2 stands at the exact fillet point with the exact normal (no note); a foot on a leg is rational.
+  // By hand: tan(φ/2) = tan 45° = 1, τ = 1/2 turns the left leg's normal (1, 1)/√2 by (cos θ, sin θ) =
+  // (3/5, 4/5): u = (−1, 7)/(5√2) = (−√2/10, 7√2/10) (u·u = 50/50 = 1), P = C − r u = (√2/20, 3√2/20)
   io::BuiltScene b = build(
       "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 1], [0, 0], [1, 1]], \"fillets\": [\"1/2\"]},"
       "\"feet\": [{\"type\": \"point\", \"vertex\": 1, \"t\": \"1/2\"}, {\"type\": \"point\", \"x\": \"9/10\"}]");
-  CHECK_FALSE(any_note_contains(b, "rounded"));
-  CHECK(any_note_contains(b, "feet[0].t: foot f1: the fillet at vertex 1 lies between legs of irrational length"));
-  CHECK(any_note_contains(b, "within 1e-14 rad of the normal at t"));
-  CHECK(b.read.notes.size() == 1);
+  CHECK(b.read.notes.empty());
   const stability::Contact& c = b.read.scene.contacts.at(0);
-  REQUIRE(c.ground.is_arc());
-  CHECK(stability::arc_rho(c, c.ground) == FT(1) / FT(2));
+  const geom::Root s2 = geom::sqrt_root(FT(2));
+  REQUIRE(c.n_root);
   REQUIRE(c.p_root);
+  CHECK(c.n_root->x == -s2 / FT(10));
+  CHECK(c.n_root->y == FT(7) * s2 / FT(10));
+  CHECK(c.normal_squared_length() == FT(1));
+  CHECK(c.p_root->x == s2 / FT(20));
+  CHECK(c.p_root->y == FT(3) * s2 / FT(20));
+  REQUIRE(c.ground.is_arc());
+  REQUIRE(c.ground.sigma);
+  CHECK(*c.ground.sigma == FT(1) / FT(2));  // concave, |u| = 1: σ = ρ = r
+  CHECK(c.ground.rho == FT(1) / FT(2));
+  // the drawing stand-in: a rational unit vector within 1e-15 rad of u, in long double (atan2(7, −1))
   CHECK(c.n_W.squared_length() == FT(1));
-  // the centre C = P + r n̂ (concave) is the closed-form centre (0, √2/2), exactly
-  const FT r = FT(1) / FT(2);
-  CHECK(c.p_root->x + r * c.n_W.x() == FT(0));
-  CHECK(c.p_root->y + r * c.n_W.y() == geom::sqrt_root(FT(2)) / FT(2));
-  // at t = 1/2 the normal turns by θ = 2 atan(tan(45°)/2) from the left leg's (1, 1)/√2 (long double)
-  const long double want = std::atan2(1.0L, 1.0L) + 2 * std::atan(0.5L);
   CHECK(std::fabs(std::atan2(static_cast<long double>(geom::to_double(c.n_W.y())),
-                             static_cast<long double>(geom::to_double(c.n_W.x()))) - want) < 1e-14L);
+                             static_cast<long double>(geom::to_double(c.n_W.x()))) - std::atan2(7.0L, -1.0L)) < 1e-15L);
   const stability::Contact& leg = b.read.scene.contacts.at(1);
   CHECK_FALSE(leg.p_root);
   CHECK(leg.p_WC == Point2(FT(9) / FT(10), FT(9) / FT(10)));
@@ -336,8 +338,31 @@ TEST_CASE("curve builders: a fillet between legs of irrational length is exact; 
     REQUIRE(back.contacts[i].p_root);
     CHECK(back.contacts[i].p_root->x == k.p_root->x);
     CHECK(back.contacts[i].p_root->y == k.p_root->y);
+    REQUIRE(k.n_root);
+    REQUIRE(back.contacts[i].n_root);
+    CHECK(back.contacts[i].n_root->x == k.n_root->x);
+    CHECK(back.contacts[i].n_root->y == k.n_root->y);
     CHECK(back.contacts[i].n_W == k.n_W);
+    CHECK(stability::arc_sigma_root(back.contacts[i], back.contacts[i].body) == stability::arc_sigma_root(k, k.body));
+    CHECK(stability::arc_sigma_root(back.contacts[i], back.contacts[i].ground) == stability::arc_sigma_root(k, k.ground));
   }
+  // an ellipse sole by tangency on the same fillet: the tangent point of the rational stand-in (a note), σ the
+  // ellipse's radius of curvature where its outward normal is −u, a²b²/(a²u_x² + b²u_y²)^{3/2} (closed form,
+  // long double; the stand-in moves it by a relative 1e-15 at most)
+  io::BuiltScene tg = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 1], [0, 0], [2, 1]], \"fillets\": [\"1/3\"]},"
+      "\"feet\": [{\"type\": \"ellipse\", \"semi_axes\": [0.05, 0.04], \"tangency\": true, \"vertex\": 1, \"t\": \"1/3\"}]");
+  CHECK(any_note_contains(tg, "feet[0].tangency: foot f1: the terrain normal here is irrational"));
+  const stability::Contact& tc = tg.read.scene.contacts.at(0);
+  REQUIRE(tc.n_root);
+  {
+    const long double ux = geom::to_double(tc.n_root->x), uy = geom::to_double(tc.n_root->y), a = 0.05L, bb = 0.04L;
+    const long double rho = a * a * bb * bb / std::pow(a * a * ux * ux + bb * bb * uy * uy, 1.5L);
+    CHECK(std::fabs(geom::to_double(stability::arc_sigma_root(tc, tc.body)) - rho) < 1e-12L);
+  }
+  // the arc foot r = 1/10 on |u| = 1: σ = 1/10; the concave fillet r = 1/3: σ = 1/3
+  CHECK(*s.read.scene.contacts[0].body.sigma == FT(1) / FT(10));
+  CHECK(*s.read.scene.contacts[0].ground.sigma == FT(1) / FT(3));
   CHECK(io::scene_to_json(back) == text);
   auto err = [&](const std::string& body, const std::string& what) {
     try {
@@ -433,6 +458,31 @@ TEST_CASE("curve builders: the examples in examples/curves read without warnings
   CHECK(stability::arc_rho(R, R.body) == FT(6) / FT(100));
   CHECK(stability::arc_rho(R, R.ground) == FT(-1) / FT(10));
   CHECK(c.read.notes.empty());  // legs of rational length, an exact tangency and an exact rotation
+  // the ridge on irrational legs: both feet on fillets at t, exact unit normals and points, no note
+  io::BuiltScene ridge = io::read_scene_with_builders_file(dir + "filleted_irrational_legs.json");
+  CHECK(ridge.read.warnings.empty());
+  CHECK(ridge.read.notes.empty());
+  for (const auto& k : ridge.read.scene.contacts) {
+    REQUIRE(k.n_root);
+    REQUIRE(k.p_root);
+    CHECK(k.normal_squared_length() == FT(1));
+  }
+  // the groove: algebraic unit normals u = (±√3/3, √6/3) (u·u = 3/9 + 6/9 = 1) at the points
+  // (∓√6/6, √3/6) of the faces through the origin (P·u = ∓√18/18 ± √18/18 = 0); σ = ρ = 1/20 on |u| = 1
+  io::BuiltScene groove = io::read_scene_with_builders_file(dir + "groove_algebraic_normals.json");
+  CHECK(groove.read.warnings.empty());
+  CHECK(groove.read.notes.size() == 4);  // two algebraic points, two algebraic normals
+  REQUIRE(groove.read.scene.contacts.size() == 2);
+  for (const auto& k : groove.read.scene.contacts) {
+    REQUIRE(k.n_root);
+    REQUIRE(k.p_root);
+    CHECK(k.normal_squared_length() == FT(1));
+    CHECK(CGAL::is_zero(k.p_root->x * k.n_root->x + k.p_root->y * k.n_root->y));
+    REQUIRE(k.body.sigma);
+    CHECK(*k.body.sigma == FT(1) / FT(20));
+  }
+  CHECK(groove.read.scene.contacts[0].n_root->x == geom::sqrt_root(FT(3)) / FT(3));
+  CHECK(groove.read.scene.contacts[1].n_root->y == geom::sqrt_root(FT(6)) / FT(3));
 }
 
 TEST_CASE("curve builders: numbers beyond double range give a scene or an input error, nothing else",

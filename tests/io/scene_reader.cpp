@@ -264,6 +264,77 @@ TEST_CASE("read_scene_string: algebraic contact points are exact (p_root), with 
               "[1/10, 1/5] (off the normal line: (C - P) x n = -2*sqrt(5), not 0)");
 }
 
+TEST_CASE("read_scene_string: algebraic contact normals are exact (n_root), of rational n.n, with a note", "[io]") {
+  using poise::geom::Root;
+  using poise::geom::sqrt_root;
+  // u = (√6/3, √3/3) = (√(2/3), √(1/3)): u·u = 6/9 + 3/9 = 1; (√2, √2): n·n = 4 (|n| = 2, a radius r gives
+  // σ = r/2); (1, √2): n·n = 3 (σ = r/√3 = (r/3)·√3); [sqrt(4), 0] is the rational (2, 0)
+  SceneReadResult r = read_scene_string(
+      R"J({"format": "poise-scene/1", "contacts": [
+           {"point": [0, 0], "normal": ["1/3*sqrt(6)", "1/3*sqrt(3)"], "body": {"shape": "corner"}, "ground": {"shape": "line"}},
+           {"point": [1, 0], "normal": ["sqrt(2)", "sqrt(2)"], "body": {"shape": "arc", "radius": 0.2, "side": "convex"}, "ground": {"shape": "line"}},
+           {"point": [2, 0], "normal": [1, "sqrt(2)"], "body": {"shape": "arc", "radius": 0.2, "side": "convex"}, "kappa_f": -1},
+           {"point": [3, 0], "normal": ["sqrt(4)", 0], "body": {"shape": "corner"}, "ground": {"shape": "line"}},
+           {"point": ["sqrt(2)", 0], "normal": ["1/3*sqrt(6)", "1/3*sqrt(3)"],
+            "body": {"shape": "arc", "centre": ["sqrt(2) + 1/6*sqrt(6)", "1/6*sqrt(3)"]}, "ground": {"shape": "line"}}]})J",
+      "t.json");
+  const auto& cs = r.scene.contacts;
+  REQUIRE(cs.size() == 5);
+  REQUIRE(cs[0].n_root);
+  CHECK(cs[0].n_root->x == sqrt_root(FT(6)) / FT(3));
+  CHECK(cs[0].n_root->y == sqrt_root(FT(3)) / FT(3));
+  CHECK(cs[0].normal_squared_length() == FT(1));
+  CHECK_FALSE(cs[0].p_root);
+  // the rational stand-in: a unit vector within 1e-15 rad, against the angle atan(1/√2) in long double
+  CHECK(cs[0].n_W.squared_length() == FT(1));
+  CHECK(std::fabs(std::atan2(static_cast<long double>(poise::geom::to_double(cs[0].n_W.y())),
+                             static_cast<long double>(poise::geom::to_double(cs[0].n_W.x()))) -
+                  std::atan(1 / std::sqrt(2.0L))) < 1e-15L);
+  // radius and kappa arcs on an algebraic normal are in centre form along it: σ = ρ/|n|
+  REQUIRE(cs[1].n_root);
+  CHECK(cs[1].normal_squared_length() == FT(4));
+  CHECK(cs[1].n_W.squared_length() == FT(4));  // the stand-in has the length 2 too
+  REQUIRE(cs[1].body.sigma);
+  CHECK(*cs[1].body.sigma == FT(1) / FT(10));
+  CHECK(cs[1].body.rho == FT(1) / FT(5));
+  REQUIRE(cs[2].body.sigma_root);
+  CHECK(*cs[2].body.sigma_root == sqrt_root(FT(3)) / FT(15));
+  REQUIRE(cs[2].ground.sigma_root);
+  CHECK(*cs[2].ground.sigma_root == -sqrt_root(FT(3)) / FT(3));  // k = −1: ρ = −1, σ = −1/√3
+  CHECK_FALSE(cs[3].n_root);
+  CHECK(cs[3].n_W == Vector2(2, 0));
+  // a centre on the exact normal line through the exact point: C − P = (1/2) u, so σ = 1/2
+  REQUIRE(cs[4].n_root);
+  REQUIRE(cs[4].p_root);
+  REQUIRE(cs[4].body.sigma);
+  CHECK(*cs[4].body.sigma == FT(1) / FT(2));
+  CHECK(cs[4].body.rho == FT(1) / FT(2));
+  CHECK(r.scene.has_root_normals());
+  // one note per algebraic normal, one for the algebraic point
+  REQUIRE(r.notes.size() == 5);
+  CHECK(r.notes[0].rfind("t.json: contacts[0].normal: the normal of contact c1 is algebraic, [1/3*sqrt(6), "
+                         "1/3*sqrt(3)] (n.n = 1): the analysis uses it exactly; drawings use the rational direction",
+                         0) == 0);
+  CHECK(r.notes[0].find("within 1e-15 rad of it") != std::string::npos);
+  CHECK(r.warnings.empty());
+}
+
+TEST_CASE("read_scene_string: bad algebraic normals: irrational n.n, zero, malformed", "[io]") {
+  auto nl = [](const std::string& n) { return one_contact(R"J("point": [0, 0], "normal": )J" + n + ", " + kCornerOnLine); };
+  // (1 + √2)² + 1 = 4 + 2√2: σ = ρ/|n| would need a square root of an irrational number
+  check_error(nl(R"J(["1 + sqrt(2)", 1])J"), "contacts[0].normal",
+              "a normal whose squared length is rational (e.g. a unit normal, n.n = 1)",
+              "[1 + sqrt(2), 1] (n.n = 4 + 2*sqrt(2))");
+  check_error(nl(R"J(["sqrt(2) - sqrt(2)", 0])J"), "contacts[0].normal", "a nonzero vector [nx, ny]", "[0, 0]");
+  check_error(nl(R"J([0, "sqrt(2"])J"), "contacts[0].normal[1]",
+              "an exact number, or an algebraic number \"a + b*sqrt(m)\" (rationals a, b; m > 0)",
+              "\"sqrt(2\" (malformed at character 7: expected ')' closing sqrt()");
+  // the old messages for rational normals are unchanged
+  check_error(nl("[0, 0]"), "contacts[0].normal", "a nonzero vector [nx, ny]", "[0, 0]");
+  InputError e = error_of(nl(R"J(["sqrt(2)"])J"));
+  CHECK(e.json_path() == "contacts[0].normal");
+}
+
 TEST_CASE("read_scene_string: bad algebraic points name the coordinate, as for centres", "[io]") {
   const std::string alg = "an exact number, or an algebraic number \"a + b*sqrt(m)\" (rationals a, b; m > 0)";
   auto pt = [](const std::string& x) {

@@ -86,6 +86,40 @@ TEST_CASE("scene_to_json: read(write(read(x))) equals read(x) field by field", "
   CHECK(scene_to_json(second.scene) == written);
 }
 
+namespace {
+
+// a scene read, written and read back: the exact data of every contact are the same in both reads
+struct RoundTrip {
+  poise::io::SceneReadResult first, second;
+  std::string written;
+};
+RoundTrip round_trip(const std::string& text, std::size_t contacts, const std::vector<std::string>& written_has) {
+  RoundTrip rt;
+  rt.first = read_scene_string(text, "t.json");
+  rt.written = scene_to_json(rt.first.scene);
+  for (const std::string& w : written_has) CHECK(rt.written.find(w) != std::string::npos);
+  rt.second = read_scene_string(rt.written, "written.json");
+  CHECK(rt.second.warnings.empty());  // "derived" is known to the reader
+  REQUIRE(rt.second.scene.contacts.size() == contacts);
+  for (std::size_t i = 0; i < contacts; ++i) {
+    const auto& a = rt.first.scene.contacts[i];
+    const auto& b = rt.second.scene.contacts[i];
+    CHECK(a.point_root().x == b.point_root().x);
+    CHECK(a.point_root().y == b.point_root().y);
+    CHECK(a.p_root.has_value() == b.p_root.has_value());
+    CHECK(a.normal_root().x == b.normal_root().x);
+    CHECK(a.normal_root().y == b.normal_root().y);
+    CHECK(a.n_root.has_value() == b.n_root.has_value());
+    CHECK(a.p_WC == b.p_WC);
+    CHECK(a.n_W == b.n_W);
+    CHECK(a.mu == b.mu);
+    if (a.body.is_arc()) CHECK(poise::stability::arc_sigma_root(a, a.body) == poise::stability::arc_sigma_root(b, b.body));
+  }
+  return rt;
+}
+
+}  // namespace
+
 TEST_CASE("scene_to_json: algebraic points are written exactly and read back identical", "[io]") {
   // an algebraic point with a radius-form arc on an irrational |n| (its derived centre from the exact point),
   // one with an algebraic centre (σ = √5/50 in centre form), and a rational centre on an irrational |n|
@@ -96,27 +130,36 @@ TEST_CASE("scene_to_json: algebraic points are written exactly and read back ide
        "body": {"shape": "arc", "centre": ["sqrt(2)", "-sqrt(3) + 1/50*sqrt(5)"]}, "ground": {"shape": "line"}},
       {"id": "c", "point": ["sqrt(2)", 0], "normal": [1, 1],
        "body": {"shape": "arc", "centre": ["1/4 + sqrt(2)", "1/4"]}, "ground": {"shape": "line"}}]})J";
-  auto first = read_scene_string(text, "t.json");
-  const std::string written = scene_to_json(first.scene);
-  CHECK(written.find("\"1/2 + 1/5*sqrt(5)\"") != std::string::npos);
-  CHECK(written.find("\"point_decimal\"") != std::string::npos);
-  auto second = read_scene_string(written, "written.json");
-  CHECK(second.warnings.empty());  // "derived" is known to the reader
-  REQUIRE(second.scene.contacts.size() == 3);
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto& a = first.scene.contacts[i];
-    const auto& b = second.scene.contacts[i];
-    REQUIRE(a.p_root);
-    REQUIRE(b.p_root);
-    CHECK(a.p_root->x == b.p_root->x);
-    CHECK(a.p_root->y == b.p_root->y);
-    CHECK(a.p_WC == b.p_WC);
-    CHECK(poise::stability::arc_sigma_root(a, a.body) == poise::stability::arc_sigma_root(b, b.body));
-  }
+  const RoundTrip rt = round_trip(text, 3, {"\"1/2 + 1/5*sqrt(5)\"", "\"point_decimal\""});
+  for (const auto& k : rt.first.scene.contacts) CHECK(k.p_root);
+  const auto& second = rt.second;
   // contact b's σ by hand: (C − P)·n/(n·n) = √5/50; contact c's: (1/4, 1/4)·(1, 1)/2 = 1/4
   CHECK(*second.scene.contacts[1].body.sigma_root == poise::geom::sqrt_root(FT(5)) / FT(50));
   CHECK(*second.scene.contacts[2].body.sigma == FT(1) / FT(4));
-  CHECK(scene_to_json(second.scene) == written);
+  CHECK(scene_to_json(second.scene) == rt.written);
+}
+
+TEST_CASE("scene_to_json: algebraic normals are written exactly and read back identical", "[io]") {
+  // a unit normal in Q(√2, √3) with a radius arc (centre form σ = ρ on |n| = 1), one of n·n = 3 with an
+  // algebraic point and a radius arc (σ = (ρ/3)·√3, written as an algebraic centre), and a centre-form arc
+  const std::string text = R"J({"format": "poise-scene/1", "contacts": [
+      {"id": "a", "point": [0, 0], "normal": ["1/3*sqrt(6)", "1/3*sqrt(3)"], "friction": 0.5,
+       "body": {"shape": "arc", "radius": 0.2, "side": "convex"}, "ground": {"shape": "line"}},
+      {"id": "b", "point": ["sqrt(5)", 1], "normal": [1, "sqrt(2)"],
+       "body": {"shape": "arc", "radius": 0.3, "side": "convex"}, "ground": {"shape": "arc", "radius": 2, "side": "concave"}},
+      {"id": "c", "point": [1, 0], "normal": ["1/3*sqrt(6)", "1/3*sqrt(3)"],
+       "body": {"shape": "arc", "centre": ["1 + 1/6*sqrt(6)", "1/6*sqrt(3)"]}, "ground": {"shape": "line"}}]})J";
+  const RoundTrip rt = round_trip(text, 3, {"\"1/3*sqrt(6)\"", "\"normal_decimal\""});
+  for (const auto& k : rt.first.scene.contacts) CHECK(k.n_root);
+  const auto& second = rt.second;
+  // by hand: a's σ = ρ/|n| = 1/5; b's σ_m = (3/10)/√3 = √3/10, σ_f = 2/√3 = 2√3/3 (concave ground: ρ = +2);
+  // c's σ = (C − P)·u = 1/2
+  CHECK(*second.scene.contacts[0].body.sigma == FT(1) / FT(5));
+  CHECK(*second.scene.contacts[1].body.sigma_root == poise::geom::sqrt_root(FT(3)) / FT(10));
+  CHECK(poise::stability::arc_sigma_root(second.scene.contacts[1], second.scene.contacts[1].ground) ==
+        FT(2) * poise::geom::sqrt_root(FT(3)) / FT(3));
+  CHECK(*second.scene.contacts[2].body.sigma == FT(1) / FT(2));
+  CHECK(scene_to_json(second.scene) == rt.written);
 }
 
 TEST_CASE("scene_to_json: every example survives a round trip", "[io]") {

@@ -283,6 +283,21 @@ std::optional<double> first_root(F f, double a, double b) {
 }  // namespace
 
 
+stability::Curve centred_on_normal(const stability::Contact& c, const stability::Curve& k) {
+  if (!k.is_arc() || k.is_centred()) {
+    return k;
+  }
+  const FT q = c.normal_squared_length();
+  FT len;
+  if (geom::exact_sqrt(q, len)) {
+    stability::Curve out = stability::Curve::centred(k.rho / len);
+    out.rho = k.rho;
+    return out;
+  }
+  return stability::Curve::centred(geom::sqrt_root(q) * (k.rho / q));  // ρ/√q = (ρ/q)·√q
+}
+
+
 bool is_curve_piece_type(const std::string& t) {
   return t == "polynomial" || t == "spline" || t == "conic" || t == "ellipse" || t == "polyline";
 }
@@ -451,21 +466,11 @@ GroundPlacement place_on_curve(const Diagnostics& j, const CurveTerrain& t, cons
     g.p_W = q.p;
     g.p_root = q.p_root;
     g.n_W = q.n;
-    // on a fillet |n| = 1: concave (centre on the body side) ρ = +r, convex ρ = −r
-    g.ground = !q.centre ? stability::Curve::line() : stability::Curve::arc(q.convex ? -q.radius : q.radius);
-    if (q.normal_rounded) {
-      // the normal at t is in the legs' field, but a contact's normal is a rational direction
-      const std::string where = q.p_root ? "(" + geom::to_exact_string(q.p_root->x) + ", " +
-                                               geom::to_exact_string(q.p_root->y) + ")"
-                                         : "(" + geom::to_rational_string(q.p.x()) + ", " +
-                                               geom::to_rational_string(q.p.y()) + ")";
-      g.note = "the fillet at vertex " + std::to_string(*v.vertex) + " lies between legs of irrational length, so "
-               "its normal at t = " + exact_text(*v.t) + " is irrational; the foot stands instead at the exact "
-               "fillet point " + where + " (about (" + geom::to_decimal_string(q.p.x()) + ", " +
-               geom::to_decimal_string(q.p.y()) + ")) whose normal is the rational unit vector (" +
-               geom::to_rational_string(q.n.x()) + ", " + geom::to_rational_string(q.n.y()) +
-               "), within 1e-14 rad of the normal at t (the point within r*1e-14 m of it along the fillet); the "
-               "analysis is exact for that contact";
+    g.n_root = q.n_root;
+    // on a fillet |n| = 1 (exactly, and n_W too): concave (centre on the body side) σ = ρ = +r, convex −r
+    if (q.centre) {
+      g.ground = stability::Curve::centred(q.convex ? -q.radius : q.radius);
+      g.ground.rho = *g.ground.sigma;
     }
     return g;
   }
@@ -588,6 +593,12 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
     return "(" + geom::to_rational_string(d.x()) + ", " + geom::to_rational_string(d.y()) + ")";
   };
 
+  // the exact normal's squared length: σ = ρ/|n| depends on the direction through nothing else
+  FT q_n = g.n_W.squared_length();
+  if (g.n_root) {
+    const std::optional<FT> q = geom::rational_value(g.n_root->x * g.n_root->x + g.n_root->y * g.n_root->y);
+    POISE_CHECK_ARG(q && *q == q_n, "place_sole: an irrational normal needs a rational stand-in of its length");
+  }
   // the sole point: given, or by tangency with the foot frame at angle_deg
   gc::Jet sj;
   if (!sole.tangency && sole.frame_rotation) {
@@ -611,7 +622,13 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
     if (R0.squared_length() != FT(1)) {
       j.fail(join(path, "angle_deg"), "a rational unit vector (cos, sin)", vec(R0));
     }
-    // required outward sole normal in F: R0ᵀ(−n)
+    if (g.n_root) {
+      j.note(join(path, "tangency"),
+             "foot " + foot_id + ": the terrain normal here is irrational; the sole touches at its tangent point "
+             "for the rational unit normal within 1e-15 rad of it, turned by less than 1e-15 rad from its frame "
+             "angle (angle_deg, default 0) to touch along the exact normal (the analysis is exact for that pose)");
+    }
+    // required outward sole normal in F: R0ᵀ(−n) (the stand-in n_W on an irrational normal: of the same length)
     const Vector2 mn = -g.n_W;
     const Vector2 m(R0.x() * mn.x() + R0.y() * mn.y(), -R0.y() * mn.x() + R0.x() * mn.y());
     if (type == "ellipse") {
@@ -626,7 +643,7 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
         // contact is the terrain's point and normal, and the sole's curvature there is exact: the radius of
         // curvature of the ellipse where its outward unit normal is m̂ is a²b²/(a²m̂_x² + b²m̂_y²)^{3/2} =
         // a²b²|m|³/D^{3/2}, along n (|m| = |n|), so σ = ρ/|n| = a²b²q/D^{3/2} = (a²b²q/D²)·√D, q = n·n
-        const FT D = d.squared_length(), q = g.n_W.squared_length();
+        const FT D = d.squared_length(), q = q_n;
         const geom::Root sigma = geom::sqrt_root(D) * (e.a * e.a * e.b * e.b * q / (D * D));
         // the foot frame (drawing only): F rotated by R0 with S on the contact point, S in doubles
         const double sq = std::sqrt(geom::to_double(D));
@@ -718,16 +735,17 @@ stability::Curve place_sole(Diagnostics& j, const FootSpec& v, const std::string
   const Vector2 p_WF = (g.p_W - CGAL::ORIGIN) - rotate(R, so.p - CGAL::ORIGIN);
   // the sole's centre S + λN_F lands at P + λ|N_F|/|n|·n (R N_F = (|N_F|/|n|) n): σ = λ|N_F|/|n| =
   // (λ/q)·√(N_F²·q), q = n·n, exact whatever the rotation; the placed frame is for drawing only
-  const FT Q = so.normal_left.squared_length() * g.n_W.squared_length();
-  if (!exact) {
-    certify_rotation(j, path, R, so.normal_left, g.n_W);
+  const FT Q = so.normal_left.squared_length() * q_n;
+  if (!exact || g.n_root) {
+    // an irrational normal: R (onto the stand-in n_W) only draws; σ from |n| as above
+    if (!exact) certify_rotation(j, path, R, so.normal_left, g.n_W);
     // the rational rotation R within 1e-14 rad of the exact one places the drawn sole
     f.centre_W = CGAL::ORIGIN + p_WF;
     draw_sole(sole, R, f);
     if (!so.lambda) {
       return stability::Curve::line();
     }
-    return stability::Curve::centred(geom::sqrt_root(Q) * (*so.lambda / g.n_W.squared_length()));
+    return stability::Curve::centred(geom::sqrt_root(Q) * (*so.lambda / q_n));
   }
   f.centre_W = CGAL::ORIGIN + p_WF;
   stability::Curve body = stability::Curve::line();

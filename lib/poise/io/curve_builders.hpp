@@ -48,9 +48,11 @@ void draw_curve_piece(const CurveTerrain& t, TerrainPiece& draw);
 struct GroundPlacement {
   geom::Point2 p_W = geom::Point2(0, 0);  ///< the point; a rational within 1e-15 m of p_root when that is set
   std::optional<geom::RootPoint> p_root;  ///< the exact point when it is irrational (a fillet on irrational legs)
+  /// the normal (ground into body); a rational unit vector within 1e-15 rad of n_root when that is set
   geom::Vector2 n_W = geom::Vector2(0, 0);
+  std::optional<geom::RootPoint> n_root;  ///< the exact unit normal when it is irrational (a fillet on irrational legs)
   stability::Curve ground;
-  std::string note;  ///< what the placement had to choose (a rational normal near the requested one), or ""
+  std::string note;  ///< what the placement had to choose, or ""
 };
 
 /// The placement on a curve piece given by the foot's `x` (graphs, polyline legs), `t` (conic, ellipse),
@@ -58,7 +60,9 @@ struct GroundPlacement {
 GroundPlacement place_on_curve(const Diagnostics& d, const CurveTerrain& t, const FootSpec& foot,
                                const std::string& path);
 
-/// Places the curve sole of `foot` at the placement g: by its given sole point or by tangency. Sets
+/// Places the curve sole of `foot` at the placement g: by its given sole point or by tangency (on an
+/// irrational normal g.n_root: the tangent point of the rational stand-in g.n_W, noted; the exact pose then
+/// turns the sole by less than 1e-15 rad to touch along g.n_root, and σ depends on |n| only). Sets
 /// f.outline_W, f.centre_W (foot frame origin in W, for drawing: a rounded rotation or doubles where the exact
 /// pose is irrational) and returns the body side at the contact: exact, with an algebraic σ
 /// (Curve::sigma_root) where the sole is rotated onto an irrational direction (σ in Q(√(N_F²·n²))) or touches
@@ -68,6 +72,11 @@ stability::Curve place_sole(Diagnostics& d, const FootSpec& foot, const std::str
                             const GroundPlacement& g, FootShape& f);
 
 // ---- shared by the builders ----------------------------------------------------------------------------------
+
+/// An arc side of contact c in centre form along c's exact normal: σ = ρ/|n| (and ρ kept) when |n| is
+/// rational, else σ = (ρ/q)·√q (q = n·n, Curve::sigma_root); other sides and centre-form arcs unchanged.
+/// For contacts with an irrational normal (Contact::n_root), so that no engine path meets ρ with n_W.
+stability::Curve centred_on_normal(const stability::Contact& c, const stability::Curve& side);
 
 /// The placement field of `foot` named by its JSON key ("x", "step", "at", "vertex", "t", "tilt_deg", "at_deg") as text
 /// for "found ...", or nullopt when it is not set.

@@ -15,6 +15,7 @@
 #include "poise/geom/algebraic_parse.hpp"
 #include "poise/geom/curves/jet.hpp"
 #include "poise/geom/exact_input.hpp"
+#include "poise/io/curve_builders.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/scene_document.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
@@ -104,18 +105,71 @@ class Reader : public JsonChecker {
     return geom::Root(number(v, path));
   }
 
+  static bool is_algebraic_text(const JsonValue& x) {
+    return x.kind == Kind::String && x.text.find("sqrt") != std::string::npos;
+  }
+
+  // a coordinate of a point or normal: a string with "sqrt" is algebraic; any other value is read (and refused)
+  // as a number, as before
+  geom::Root any_coordinate(const JsonValue& x, const std::string& xpath) const {
+    return is_algebraic_text(x) ? coordinate(x, xpath) : geom::Root(number(x, xpath));
+  }
+
+  // the contact normal: rational, or with algebraic coordinates of rational squared length (then
+  // Contact::n_root, and n_W the rational direction within 1e-15 rad of it for drawing and double modules, a
+  // note says so); an algebraic text that is rational gives an ordinary normal
+  void contact_normal(const JsonValue& v, const std::string& path, Contact& c) {
+    const bool algebraic = v.kind == Kind::Array && v.items.size() == 2 &&
+                           (is_algebraic_text(v.items[0]) || is_algebraic_text(v.items[1]));
+    if (!algebraic) {
+      auto n = pair(v, path, "[nx, ny]");
+      if (CGAL::is_zero(n.first) && CGAL::is_zero(n.second)) {
+        fail(path, "a nonzero vector [nx, ny]",
+             "[" + describe_json(v.items[0]) + ", " + describe_json(v.items[1]) + "]");
+      }
+      c.n_W = Vector2(n.first, n.second);
+      return;
+    }
+    const geom::RootPoint n{any_coordinate(v.items[0], index(path, 0)), any_coordinate(v.items[1], index(path, 1))};
+    const std::string shown = "[" + geom::to_exact_string(n.x) + ", " + geom::to_exact_string(n.y) + "]";
+    if (CGAL::is_zero(n.x) && CGAL::is_zero(n.y)) {
+      fail(path, "a nonzero vector [nx, ny]", shown);
+    }
+    if (n.x.is_rational() && n.y.is_rational()) {
+      c.n_W = Vector2(n.x.rational_part(), n.y.rational_part());
+      return;
+    }
+    geom::Root q;
+    try {  // a product of coordinates with many square classes may exceed the exact type's term limit
+      q = n.x * n.x + n.y * n.y;
+    } catch (const poise::InvalidArgument& e) {
+      fail(path, "a normal whose exact squared length stays within " + std::to_string(limits::max_algebraic_terms) +
+                     " terms", e.what());
+    }
+    // σ = ρ/|n| of the contact's curves stays in a multi-quadratic field only when n·n is rational
+    if (!q.is_rational()) {
+      fail(path, "a normal whose squared length is rational (e.g. a unit normal, n.n = 1)",
+           shown + " (n.n = " + geom::to_exact_string(q) + ")");
+    }
+    try {
+      c.n_W = geom::curves::rational_direction_near(n);
+    } catch (const poise::InvalidArgument& e) {
+      fail(path, "an algebraic normal within double range (the rational direction drawn beside it)", e.what());
+    }
+    c.n_root = n;
+    note(path, "the normal of contact " + c.id + " is algebraic, " + shown + " (n.n = " +
+                   geom::to_rational_string(q.rational_part()) + "): the analysis uses it exactly; drawings use the "
+                   "rational direction [" + geom::to_decimal_string(c.n_W.x()) + ", " +
+                   geom::to_decimal_string(c.n_W.y()) + "] within 1e-15 rad of it");
+  }
+
   // the contact point: rational, or with algebraic coordinates (then Contact::p_root, and p_WC a rational point
   // within 1e-15 m of it for drawing and double modules, a note says so)
   void contact_point(const JsonValue& v, const std::string& path, Contact& c) {
     if (v.kind != Kind::Array || v.items.size() != 2) {
       c.p_WC = point(v, path);  // fails with the messages of every [x, y]
     }
-    // a string with "sqrt" is algebraic; any other value is read (and refused) as a number, as before
-    auto coord = [&](const JsonValue& x, const std::string& xpath) {
-      return x.kind == Kind::String && x.text.find("sqrt") != std::string::npos ? coordinate(x, xpath)
-                                                                                : geom::Root(number(x, xpath));
-    };
-    const geom::RootPoint p{coord(v.items[0], index(path, 0)), coord(v.items[1], index(path, 1))};
+    const geom::RootPoint p{any_coordinate(v.items[0], index(path, 0)), any_coordinate(v.items[1], index(path, 1))};
     if (p.x.is_rational() && p.y.is_rational()) {
       c.p_WC = Point2(p.x.rational_part(), p.y.rational_part());
       return;
@@ -143,17 +197,19 @@ class Reader : public JsonChecker {
     const geom::Root y = coordinate(v.items[1], index(path, 1));
     const std::string shown = "[" + geom::to_exact_string(x) + ", " + geom::to_exact_string(y) + "]";
     const geom::RootPoint p = c.point_root();  // the exact contact point (algebraic or rational)
+    const geom::RootPoint n = c.normal_root();  // the exact normal (algebraic or rational)
+    const FT q = c.normal_squared_length();
     const geom::Root dx = x - p.x, dy = y - p.y;
     const bool at_point = CGAL::is_zero(dx) && CGAL::is_zero(dy);
-    const geom::Root off = dx * c.n_W.y() - dy * c.n_W.x();  // (C − P) × n
+    const geom::Root off = dx * n.y - dy * n.x;  // (C − P) × n
     if (at_point || !CGAL::is_zero(off)) {
       fail(path, "a centre of curvature on the contact's normal line, other than the contact point",
            shown + (at_point ? " (the contact point)"
                              : " (off the normal line: (C - P) x n = " + geom::to_exact_string(off) + ", not 0)"));
     }
-    Curve cv = Curve::centred((dx * c.n_W.x() + dy * c.n_W.y()) / c.n_W.squared_length());
+    Curve cv = Curve::centred((dx * n.x + dy * n.y) / q);
     FT len;
-    if (cv.sigma && geom::exact_sqrt(c.n_W.squared_length(), len)) {
+    if (cv.sigma && geom::exact_sqrt(q, len)) {
       cv.rho = *cv.sigma * len;
     }
     return cv;
@@ -198,13 +254,8 @@ class Reader : public JsonChecker {
       fail(join(path, "normal"), "[nx, ny]: an array of 2 numbers (or normal_deg)", "missing");
     }
     if (normal) {
-      std::string npath = join(path, "normal");
-      auto n = pair(*normal, npath, "[nx, ny]");
-      if (CGAL::is_zero(n.first) && CGAL::is_zero(n.second)) {
-        fail(npath, "a nonzero vector [nx, ny]",
-             "[" + describe_json(normal->items[0]) + ", " + describe_json(normal->items[1]) + "]");
-      }
-      c.n_W = Vector2(n.first, n.second);
+      // exact numbers, or algebraic numbers "a + b*sqrt(m)" of rational n·n (Contact::n_root)
+      contact_normal(*normal, join(path, "normal"), c);
     } else {
       std::string dpath = join(path, "normal_deg");
       FT deg = number(*normal_deg, dpath);
@@ -225,6 +276,10 @@ class Reader : public JsonChecker {
     // curves: body or kappa_m, ground or kappa_f
     c.body = side_curve(v, path, "body", "kappa_m", true, c);
     c.ground = side_curve(v, path, "ground", "kappa_f", false, c);
+    if (c.n_root) {  // radius and kappa arcs in centre form along the exact normal (σ = ρ/|n|)
+      c.body = centred_on_normal(c, c.body);
+      c.ground = centred_on_normal(c, c.ground);
+    }
     bool kappa_given = v.find("kappa_m") || v.find("kappa_f");
     if (kappa_given && (c.body.is_corner() || c.ground.is_corner())) {
       const char* kfield = v.find("kappa_m") ? "kappa_m" : "kappa_f";

@@ -5,7 +5,6 @@
 #include "poise/core/check.hpp"
 #include "poise/geom/algebraic.hpp"
 #include "poise/geom/kernel.hpp"
-#include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
 
@@ -19,7 +18,9 @@ ojson pair(const FT& a, const FT& b) { return ojson::array({to_rational_string(a
 
 // inverse of the reader's sign convention: body convex → rho = +r, ground convex → rho = −r
 ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
-  const geom::RootPoint P = k.point_root();  // exact, also where the point is algebraic
+  const geom::RootPoint P = k.point_root();   // exact, also where the point is algebraic
+  const geom::RootPoint n = k.normal_root();  // exact, also where the normal is algebraic
+  const FT q = k.normal_squared_length();
   if (c.is_corner()) {
     return ojson{{"shape", "corner"}};
   }
@@ -31,7 +32,7 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
     // an algebraic centre (the extension of scene-format.md): its exact coordinates as "a + b*sqrt(m)"; the
     // reader gives back σ = (C − P)·n/(n·n), the same number
     const geom::Root& sigma = *c.sigma_root;
-    const geom::Root x = sigma * k.n_W.x() + P.x, y = sigma * k.n_W.y() + P.y;
+    const geom::Root x = sigma * n.x + P.x, y = sigma * n.y + P.y;
     return ojson{{"shape", "arc"},
                  {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})},
                  {"derived", ojson{{"sigma", geom::to_exact_string(sigma)},
@@ -41,9 +42,9 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
   }
   if (c.sigma) {
     FT len;
-    if (!geom::exact_sqrt(k.n_W.squared_length(), len)) {
+    if (!geom::exact_sqrt(q, len)) {
       // centre form (the extension of scene-format.md): exact where |n|, so the radius, is irrational
-      const geom::Root x = *c.sigma * k.n_W.x() + P.x, y = *c.sigma * k.n_W.y() + P.y;
+      const geom::Root x = *c.sigma * n.x + P.x, y = *c.sigma * n.y + P.y;
       return ojson{{"shape", "arc"}, {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})}};
     }
     rho = *c.sigma * len;  // a radius v1 can express: written as v1
@@ -52,10 +53,11 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
   bool convex = CGAL::is_positive(rho) == body;
   ojson out{{"shape", "arc"}, {"radius", to_rational_string(CGAL::abs(rho))}, {"side", convex ? "convex" : "concave"}};
   FT len;
-  if (!c.sigma && !geom::exact_sqrt(k.n_W.squared_length(), len)) {
-    // |n| irrational: σ = ρ/|n| and the centre C + σ n lie in Q(√(n·n)); for people (the reader ignores it)
-    const geom::Root sigma = stability::arc_sigma_root(k, c);
-    const geom::Root x = sigma * k.n_W.x() + P.x, y = sigma * k.n_W.y() + P.y;
+  if (!c.sigma && !geom::exact_sqrt(q, len)) {
+    // |n| irrational: σ = ρ/|n| = (ρ/q)·√q and the centre C + σ n lie in Q(√q); for people (the reader
+    // ignores it)
+    const geom::Root sigma = geom::sqrt_root(q) * (rho / q);
+    const geom::Root x = sigma * n.x + P.x, y = sigma * n.y + P.y;
     out["derived"] = ojson{{"sigma", geom::to_exact_string(sigma)},
                            {"sigma_decimal", geom::to_decimal_string(sigma)},
                            {"centre", ojson::array({geom::to_exact_string(x), geom::to_exact_string(y)})},
@@ -86,13 +88,26 @@ std::string scene_to_json(const stability::Scene& scene) {
     } else {
       jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
     }
-    jc["normal"] = pair(c.n_W.x(), c.n_W.y());
+    if (c.n_root) {
+      // an algebraic normal (the same extension): exact strings, read back as is (n·n rational)
+      jc["normal"] = ojson::array({geom::to_exact_string(c.n_root->x), geom::to_exact_string(c.n_root->y)});
+    } else {
+      jc["normal"] = pair(c.n_W.x(), c.n_W.y());
+    }
     jc["friction"] = to_rational_string(c.mu);
     jc["body"] = curve(c, c.body, true);
     jc["ground"] = curve(c, c.ground, false);
-    if (c.p_root) {
-      jc["derived"] = ojson{{"point_decimal", ojson::array({geom::to_decimal_string(c.p_root->x),
-                                                            geom::to_decimal_string(c.p_root->y)})}};
+    if (c.p_root || c.n_root) {
+      ojson derived = ojson::object();
+      if (c.p_root) {
+        derived["point_decimal"] =
+            ojson::array({geom::to_decimal_string(c.p_root->x), geom::to_decimal_string(c.p_root->y)});
+      }
+      if (c.n_root) {
+        derived["normal_decimal"] =
+            ojson::array({geom::to_decimal_string(c.n_root->x), geom::to_decimal_string(c.n_root->y)});
+      }
+      jc["derived"] = std::move(derived);
     }
     contacts.push_back(std::move(jc));
   }

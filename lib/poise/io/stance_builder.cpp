@@ -182,6 +182,7 @@ class Builder : public Diagnostics {
     // placement point, normal and ground curve
     Curve ground = Curve::line();
     std::optional<geom::RootPoint> p_root;  // the exact placement point when irrational (f.p_W: near it)
+    std::optional<geom::RootPoint> n_root;  // the exact normal when irrational (n: its rational stand-in)
     bool from_deg = s.type == Type::Incline && s.direction_from_deg;
     Vector2 n = p.n_W, u = p.u_W;
     if (s.type == Type::Curve) {
@@ -196,6 +197,7 @@ class Builder : public Diagnostics {
         note(join(path, "t"), "foot " + f.id + ": " + g.note);
       }
       n = g.n_W;
+      n_root = g.n_root;
       u = Vector2(n.y(), -n.x());
       ground = g.ground;
       from_deg = false;
@@ -263,9 +265,14 @@ class Builder : public Diagnostics {
       ct.p_WC = c;
       ct.p_root = c_root;
       ct.n_W = n;
+      ct.n_root = n_root;
       ct.mu = mu;
       ct.body = body;
       ct.ground = ground;
+      if (n_root) {  // radius-form arcs (an arc foot) in centre form along the exact normal
+        ct.body = centred_on_normal(ct, ct.body);
+        ct.ground = centred_on_normal(ct, ct.ground);
+      }
       ct.normal_from_deg = from_deg;
       f.contacts.push_back(given + out.contacts.size());
       out.contacts.push_back(ct);
@@ -278,7 +285,8 @@ class Builder : public Diagnostics {
       }
     };
     if (f.kind == FootShape::Kind::Sole) {
-      add(f.id, f.p_W, place_sole(*this, v, f.id, path, GroundPlacement{f.p_W, p_root, n, ground, ""}, f), p_root);
+      const GroundPlacement g{f.p_W, p_root, n, n_root, ground, ""};
+      add(f.id, f.p_W, place_sole(*this, v, f.id, path, g, f), p_root);
       check_curvature();
     } else if (f.kind == FootShape::Kind::Point) {
       add(f.id, f.p_W, Curve::corner(), p_root);

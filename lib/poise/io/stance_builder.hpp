@@ -134,7 +134,9 @@ struct FootShape {
   Kind kind = Kind::Point;
   std::string id;                    ///< the foot's id ("f1", ... by default)
   geom::Point2 p_W = geom::Point2(0, 0);  ///< placement point in W [m] (Point/Arc: the contact; Flat: foot centre)
-  geom::Vector2 n_W = geom::Vector2(0, 0);  ///< terrain normal at the placement point (into the body) [-], any length
+  /// terrain normal at the placement point (into the body) [-], any length; for drawing, a rational unit vector
+  /// within 1e-15 rad of the contacts' exact n_root where that is set (a fillet between irrational legs)
+  geom::Vector2 n_W = geom::Vector2(0, 0);
   /// Flat: the foot's two ends in W [m] (heel = left end); on an incline whose direction has irrational length
   /// rational points within 1e-15 m of the exact ends (the contacts' p_root), for drawing
   geom::Point2 heel_W = geom::Point2(0, 0), toe_W = geom::Point2(0, 0);

@@ -15,7 +15,6 @@ RootPoint add(const RootPoint& a, const RootPoint& b) { return {a.x + b.x, a.y +
 RootPoint sub(const RootPoint& a, const RootPoint& b) { return {a.x - b.x, a.y - b.y}; }
 RootPoint scale(const Root& k, const RootPoint& v) { return {k * v.x, k * v.y}; }
 RootPoint left(const RootPoint& v) { return {-v.y, v.x}; }
-Root cross(const RootPoint& a, const RootPoint& b) { return a.x * b.y - a.y * b.x; }
 RootPoint root_point(const Point2& p) { return {Root(p.x()), Root(p.y())}; }
 bool equal(const RootPoint& a, const RootPoint& b) { return a.x == b.x && a.y == b.y; }
 
@@ -29,22 +28,9 @@ RootPoint rotate(const RootPoint& r, const RootPoint& v) {
   return {r.x * v.x - r.y * v.y, r.y * v.x + r.x * v.y};
 }
 
-Point2 rational_point(const RootPoint& p) { return Point2(*rational_value(p.x), *rational_value(p.y)); }
-Vector2 rational_vector(const RootPoint& p) { return Vector2(*rational_value(p.x), *rational_value(p.y)); }
-
-// a rational unit vector m within kFilletNormalBound rad of the unit vector u: the half-angle tangent of u
-// (of −u when u_x < 0, so that it stays in [−1, 1]) rounded within kFilletNormalBound/2, since
-// |α − α'| = 2|atan τ − atan τ'| ≤ 2|τ − τ'|
-Vector2 rational_unit_near(const RootPoint& u) {
-  const bool flip = u.x.sign() == CGAL::NEGATIVE;
-  const RootPoint w = flip ? RootPoint{-u.x, -u.y} : u;
-  const Root tau = w.y / (Root(1) + w.x);
-  // FT(double) is exact; a quarter of the bound: margin below it
-  const FT t = rational_within(tau, FT(kFilletNormalBound) / FT(4));
-  const FT d = FT(1) + t * t;
-  const Vector2 m((FT(1) - t * t) / d, FT(2) * t / d);
-  return flip ? -m : m;
-}
+bool is_rational(const RootPoint& p) { return p.x.is_rational() && p.y.is_rational(); }
+Point2 rational_point(const RootPoint& p) { return Point2(p.x.rational_part(), p.y.rational_part()); }
+Vector2 rational_vector(const RootPoint& p) { return Vector2(p.x.rational_part(), p.y.rational_part()); }
 
 }  // namespace
 
@@ -160,23 +146,19 @@ GroundPoint on_fillet(const FilletPolyline& p, std::size_t i, const FT& s) {
   g.centre = f.centre;
   g.radius = f.radius;
   g.convex = f.convex;
-  if (f.rational) {
+  // u·u = 1 exactly (a rotation of the unit u_in); irrational only where the legs are
+  if (is_rational(u)) {
     g.n = rational_vector(u);
-    g.p = rational_point(add(f.centre, scale(r, u)));
-    return g;
+  } else {
+    g.n_root = u;
+    g.n = rational_direction_near(u);
   }
-  // u is irrational: the exact fillet point whose normal is a rational unit vector near u
-  g.n = rational_unit_near(u);
-  g.normal_rounded = true;
-  const RootPoint m{Root(g.n.x()), Root(g.n.y())};
-  const CGAL::Sign sense = f.convex ? CGAL::NEGATIVE : CGAL::POSITIVE;
-  POISE_CHECK_ARG(cross(f.u_in, m).sign() == sense && cross(m, f.u_out).sign() == sense,
-                  "a fillet parameter t farther from 0 and 1 (its normal, rounded to a rational direction, leaves "
-                  "the fillet)");
-  g.p_root = add(f.centre, scale(r, m));
-  g.p = rational_near(*g.p_root);
-  if (rational_value(g.p_root->x) && rational_value(g.p_root->y)) {
-    g.p_root.reset();
+  const RootPoint q = add(f.centre, scale(r, u));
+  if (is_rational(q)) {
+    g.p = rational_point(q);
+  } else {
+    g.p_root = q;
+    g.p = rational_near(q);
   }
   return g;
 }

@@ -5,9 +5,8 @@
 // tangent points are V ∓ r·tan(φ/2)·d̂ and the centre lies at distance r from both legs on the inside of the
 // turn. Everything is exact: tan(φ/2) = (|d_in||d_out| − d_in·d_out)/|d_in × d_out| and d̂ = d/|d| lie in the
 // field Q(√(d_in·d_in), √(d_out·d_out)) of the legs' lengths (geom::Root), rational when both legs have
-// rational length (`rational`). A point on a fillet at a parameter has a normal in that field; a contact
-// needs a rational normal direction, so on irrational legs on_fillet places the point whose normal is a
-// rational unit vector within kFilletNormalBound of the requested one (the point itself exact, in the field).
+// rational length (`rational`). A point on a fillet at a parameter has its unit normal and the point in that
+// field too: on irrational legs on_fillet gives both exactly (the contact's n_root and p_root).
 // Frame: W (terrain), metres.
 
 #include <vector>
@@ -29,9 +28,6 @@ struct Fillet {
   RootPoint centre;      ///< centre of the fillet circle [m] (r > 0), exact
 };
 
-/// The bound on the angle between the normal on_fillet places and the requested one, on irrational legs [rad].
-constexpr double kFilletNormalBound = 1e-14;
-
 struct FilletPolyline {
   std::vector<Point2> points;    ///< vertices [m], x strictly increasing
   std::vector<Fillet> fillets;   ///< one per point; the two ends have radius 0
@@ -43,31 +39,30 @@ struct FilletPolyline {
 /// distances r·tan(φ/2) of its two ends exceed its length).
 FilletPolyline make_fillet_polyline(std::vector<Point2> points, const std::vector<FT>& radii);
 
-/// A point of the ground with its left normal (into the body, any length, rational) and the ground side:
-/// straight (centre nullopt) or the fillet circle (centre, radius; convex: centre inside the ground).
+/// A point of the ground with its left normal (into the body) and the ground side: straight (centre nullopt)
+/// or the fillet circle (centre, radius; convex: centre inside the ground).
 struct GroundPoint {
   Point2 p;                          ///< the point; a rational within 1e-15 m of p_root when that is set
   std::optional<RootPoint> p_root;   ///< the exact point when it is irrational (a fillet on irrational legs)
+  /// the normal (any length); a rational unit vector within 1e-15 rad of n_root when that is set
   Vector2 n;
+  std::optional<RootPoint> n_root;   ///< the exact unit normal when it is irrational (a fillet on irrational legs)
   std::optional<RootPoint> centre;   ///< the fillet circle's centre, exact
   FT radius = FT(0);
   bool convex = false;               ///< on a fillet: convex (the centre inside the ground)
-  /// on_fillet on irrational legs: n is a rational unit vector within kFilletNormalBound of the normal at the
-  /// requested parameter (the point is the exact fillet point of normal n)
-  bool normal_rounded = false;
 };
 
 /// The leg point at abscissa x (rational: the leg's vertices are). \throws poise::InvalidArgument outside [x_0, x_n], at a sharp vertex (no
 /// normal), at a tangent point (the curvature jumps there), or inside a fillet's span (place on the fillet).
 GroundPoint at_x(const FilletPolyline& p, const FT& x);
 
-/// The fillet point of vertex i at s ∈ (0, 1): the normal turns from u_in to u_out by θ with
-/// tan(θ/2) = s·tan(φ/2), a rational rotation, so on rational legs the point C ∓ r·u is rational. On
-/// irrational legs u is irrational: n is then the rational unit vector m of half-angle tangent within
-/// kFilletNormalBound/2 of u's (so m within kFilletNormalBound rad of u) and the point the exact C ∓ r·m
-/// (normal_rounded; within r·kFilletNormalBound m of the requested point along the fillet).
-/// \throws poise::InvalidArgument for a vertex without a fillet, s outside (0, 1), or an s so close to an end
-/// that the rounded normal leaves the fillet.
+/// The fillet point of vertex i at s ∈ (0, 1): the unit normal u turns from u_in to u_out by θ with
+/// tan(θ/2) = s·tan(φ/2), a rotation in the field of tan(φ/2), so the point C ∓ r·u is rational on rational
+/// legs. On irrational legs u (u·u = 1) and the point are exact in the legs' field: n_root = u and p_root
+/// (each only where irrational), n then the rational unit vector within 1e-15 rad of u and p the rational
+/// point within 1e-15 m of p_root, for drawing.
+/// \throws poise::InvalidArgument for a vertex without a fillet, s outside (0, 1), or a point beyond double
+/// range.
 GroundPoint on_fillet(const FilletPolyline& p, std::size_t i, const FT& s);
 
 /// The outline, legs and fillets (n points per fillet), left to right, for drawing.

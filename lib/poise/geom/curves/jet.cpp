@@ -39,6 +39,29 @@ Point2 rational_near(const RootPoint& p) {
   return Point2(rational_within(p.x, e), rational_within(p.y, e));
 }
 
+Vector2 rational_direction_near(const RootPoint& n) {
+  POISE_CHECK_ARG(!(CGAL::is_zero(n.x) && CGAL::is_zero(n.y)), "a nonzero normal");
+  const std::optional<FT> rx = rational_value(n.x), ry = rational_value(n.y);
+  if (rx && ry) {
+    return Vector2(*rx, *ry);
+  }
+  const std::optional<FT> q = rational_value(n.x * n.x + n.y * n.y);
+  POISE_CHECK_ARG(q.has_value(), "a normal whose squared length is rational");
+  // the half-angle tangent τ = w_y/(|w| + w_x) of w = ±n (w_x ≥ 0, so that τ ∈ [−1, 1]); the angle of the
+  // unit vector ((1 − τ²), 2τ)/(1 + τ²) moves by 2|Δatan τ| ≤ 2|Δτ| ≤ 5e-16 rad
+  const bool flip = n.x.sign() == CGAL::NEGATIVE;
+  const RootPoint w = flip ? RootPoint{-n.x, -n.y} : n;
+  const Root tau = w.y / (sqrt_root(*q) + w.x);
+  const FT t = rational_within(tau, FT(1) / FT(4e15));
+  const FT d = FT(1) + t * t;
+  Vector2 m((FT(1) - t * t) / d, FT(2) * t / d);
+  FT len;
+  if (exact_sqrt(*q, len)) {
+    m = len * m;
+  }
+  return flip ? -m : m;
+}
+
 std::optional<FT> sigma_along(const Osculating& o, const Vector2& n) {
   POISE_CHECK_ARG(CGAL::is_zero(cross(n, o.normal_left)) && !(CGAL::is_zero(n.x()) && CGAL::is_zero(n.y())),
                   "sigma_along: the normal must be a nonzero multiple of the curve's normal");

@@ -48,6 +48,13 @@ FT rational_within(const Root& x, const FT& e);
 /// \throws poise::InvalidArgument for an irrational coordinate beyond double range (|x| ≥ 1e300).
 Point2 rational_near(const RootPoint& p);
 
+/// The rational direction within 1e-15 rad of a nonzero vector n of rational squared length q = n·n: a
+/// rational unit vector (its half-angle tangent rounded within 2.5e-16, the angle moving by at most twice
+/// that), times √q when √q is rational (then of n's length). The Contact::n_W of an irrational normal
+/// (Contact::n_root), for drawing and double modules only; n itself when it is rational.
+/// \throws poise::InvalidArgument for n = 0, an irrational n·n, or a direction beyond double range.
+Vector2 rational_direction_near(const RootPoint& n);
+
 /// A point for drawing, metres (double: drawing only).
 using Sample = std::array<double, 2>;
 
