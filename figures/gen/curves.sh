@@ -23,3 +23,4 @@ fig thesis_curved_ground_ellipse
 fig filleted_curb_biped
 fig flat_soles_incline_half
 fig filleted_irrational_legs
+fig groove_algebraic_normals

@@ -2,6 +2,7 @@
 // same verdicts as the osculating circles given by hand, CSV profiles, and bad input.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -386,6 +387,43 @@ TEST_CASE("curve builders: a fillet between legs of irrational length is exact; 
       "\"feet\": [{\"type\": \"point\", \"x\": 3}]", "strictly increasing");
   err("\"terrain\": {\"type\": \"polyline\", \"points\": [[-4, 3], [0, 0], [4, 3]]},"
       "\"feet\": [{\"type\": \"point\", \"x\": 0}]", "sharp vertex");
+}
+
+TEST_CASE("curve builders: 512 feet on fillets between irrational legs: 512 exact normals, written and read back",
+          "[io][curves]") {
+  // the size users reach (k = 512 contacts with irrational normals): a zigzag x = i/10, y = (i mod 2)/20 (legs
+  // (1/10, ±1/20) of length √5/20) with r = 1/100 at each of its 512 interior vertices and a point foot at t = 1/2
+  // on each. Closed forms: u·u = 1; σ = ±r (|u| = 1: the centre P + σu is r from the point, the sign by the
+  // turn); the scene text is a fixed point of write ∘ read
+  std::string pts = "[", radii = "[", feet = "[";
+  for (int i = 0; i < 514; ++i) {
+    pts += std::string(i ? "," : "") + "[\"" + std::to_string(i) + "/10\", \"" + std::to_string(i % 2) + "/20\"]";
+  }
+  for (int i = 1; i <= 512; ++i) {
+    radii += std::string(i > 1 ? "," : "") + "\"1/100\"";
+    feet += std::string(i > 1 ? "," : "") + "{\"type\": \"point\", \"vertex\": " + std::to_string(i) + ", \"t\": \"1/2\"}";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  io::BuiltScene b = build("\"terrain\": {\"type\": \"polyline\", \"points\": " + pts + "], \"fillets\": " + radii +
+                           "]}, \"feet\": " + feet + "]");
+  const auto& c = b.read.scene.contacts;
+  REQUIRE(c.size() == 512);
+  const FT r = FT(1) / FT(100);
+  for (const auto& k : c) {
+    REQUIRE(k.n_root);
+    REQUIRE(k.p_root);
+    CHECK(k.normal_squared_length() == FT(1));
+    REQUIRE(k.ground.sigma);
+    CHECK(CGAL::abs(*k.ground.sigma) == r);
+  }
+  CHECK(b.read.notes.empty());
+  const std::string text = io::scene_to_json(b.read.scene);
+  const auto back = io::read_scene_string(text, "back.json");
+  CHECK(io::scene_to_json(back.scene) == text);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WARN("512 contacts with exact irrational normals built, written, read and written again in " << s << " s");
+  CHECK(s < 60);  // generous: a hang or a quadratic blow-up fails
+  CHECK(back.scene.has_root_normals());
 }
 
 TEST_CASE("scene writer: centre-form sides are written as v1 radius + side where the radius is rational",

@@ -154,7 +154,8 @@ class Reader : public JsonChecker {
     try {
       c.n_W = geom::curves::rational_direction_near(n);
     } catch (const poise::InvalidArgument& e) {
-      fail(path, "an algebraic normal within double range (the rational direction drawn beside it)", e.what());
+      fail(path, "an algebraic normal within double range and the exact type's term limit (the rational direction "
+                 "drawn beside it)", e.what());
     }
     c.n_root = n;
     note(path, "the normal of contact " + c.id + " is algebraic, " + shown + " (n.n = " +
@@ -201,13 +202,24 @@ class Reader : public JsonChecker {
     const FT q = c.normal_squared_length();
     const geom::Root dx = x - p.x, dy = y - p.y;
     const bool at_point = CGAL::is_zero(dx) && CGAL::is_zero(dy);
-    const geom::Root off = dx * n.y - dy * n.x;  // (C − P) × n
+    geom::Root off, sigma;
+    try {  // products of an algebraic centre, point and normal may exceed the exact type's term limit
+      off = dx * n.y - dy * n.x;  // (C − P) × n
+      sigma = (dx * n.x + dy * n.y) / q;
+      if (c.n_root) {  // σ·n + P: what the writer prints, built once here
+        (void)(sigma * n.x + p.x);
+        (void)(sigma * n.y + p.y);
+      }
+    } catch (const poise::InvalidArgument& e) {
+      fail(path, "a centre whose exact values stay within " + std::to_string(limits::max_algebraic_terms) +
+                     " terms (square roots of at most about 10 square classes with the point and normal)", e.what());
+    }
     if (at_point || !CGAL::is_zero(off)) {
       fail(path, "a centre of curvature on the contact's normal line, other than the contact point",
            shown + (at_point ? " (the contact point)"
                              : " (off the normal line: (C - P) x n = " + geom::to_exact_string(off) + ", not 0)"));
     }
-    Curve cv = Curve::centred((dx * n.x + dy * n.y) / q);
+    Curve cv = Curve::centred(sigma);
     FT len;
     if (cv.sigma && geom::exact_sqrt(q, len)) {
       cv.rho = *cv.sigma * len;

@@ -50,6 +50,11 @@ stability::Scene deep_copy(const stability::Scene& s) {
       k.p_root = geom::RootPoint{geom::parse_root(geom::to_exact_string(k.p_root->x), error)->value,
                                  geom::parse_root(geom::to_exact_string(k.p_root->y), error)->value};
     }
+    if (k.n_root) {  // an algebraic contact normal: the same
+      std::string error;
+      k.n_root = geom::RootPoint{geom::parse_root(geom::to_exact_string(k.n_root->x), error)->value,
+                                 geom::parse_root(geom::to_exact_string(k.n_root->y), error)->value};
+    }
   }
   for (auto& a : c.applied) {
     a.f_W = fresh(a.f_W);
