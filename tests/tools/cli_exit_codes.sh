@@ -107,6 +107,25 @@ printf '%s\n' '{"format": "poise-scene/1", "contacts": [{"point": ["1/2 + sqrt("
 expect 2 "a malformed algebraic point" -- "$poise" contacts "$tmp/bad_algebraic_point.json"
 expect_text "$tmp/err" 'contacts\[0\]\.point\[0\]: expected an exact number, or an algebraic number' "names the coordinate"
 
+# algebraic contact normals (issue 11): the groove's unit normals (±√3/3, √6/3) by hand (u·u = 1/3 + 2/3 = 1),
+# and the filleted ridge's exact u(t) between legs of irrational length; `poise contacts` writes them exactly,
+# its output reads back to the same text; a normal of irrational n·n exits 2 naming the path
+groove_n=$data/../../../examples/curves/groove_algebraic_normals.json
+ridge=$data/../../../examples/curves/filleted_irrational_legs.json
+expect 0 "contacts writes algebraic normals" -- "$poise" contacts "$groove_n" -o "$tmp/groove_contacts.json"
+expect_text "$tmp/groove_contacts.json" '"-1/3\*sqrt\(3\)"' "the right normal's x exactly in Q(sqrt(3))"
+expect_text "$tmp/groove_contacts.json" '"normal_decimal"' "the normals' decimals beside them"
+expect 0 "contacts of the written groove" -- "$poise" contacts "$tmp/groove_contacts.json" -o "$tmp/groove_again.json"
+expect 0 "the written algebraic normals read back to the same text" -- cmp "$tmp/groove_contacts.json" "$tmp/groove_again.json"
+expect 0 "contacts of the ridge: exact fillet normals" -- "$poise" contacts "$ridge" -o "$tmp/ridge_contacts.json"
+expect_text "$tmp/ridge_contacts.json" '"normal_decimal"' "the fillet normals written as exact strings (with decimals)"
+expect 0 "contacts of the written ridge" -- "$poise" contacts "$tmp/ridge_contacts.json" -o "$tmp/ridge_again.json"
+expect 0 "the ridge reads back to the same text" -- cmp "$tmp/ridge_contacts.json" "$tmp/ridge_again.json"
+printf '%s\n' '{"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": ["1 + sqrt(2)", 1],' \
+  '"body": {"shape": "corner"}, "ground": {"shape": "line"}}]}' >"$tmp/bad_algebraic_normal.json"
+expect 2 "a normal of irrational squared length" -- "$poise" contacts "$tmp/bad_algebraic_normal.json"
+expect_text "$tmp/err" 'contacts\[0\]\.normal: expected a normal whose squared length is rational' "names the normal"
+
 # bad input: exit 2, message naming the file and the JSON path
 bad() {  # bad FILE JSON_PATH_REGEX
   local f=$data/$1
