@@ -426,6 +426,27 @@ TEST_CASE("curve builders: 512 feet on fillets between irrational legs: 512 exac
   CHECK(back.scene.has_root_normals());
 }
 
+TEST_CASE("curve builders: an exact contact a scene file cannot hold is an input error (fuzz finding)", "[io][curves]") {
+  // tests/fuzz/regressions/scene-fillet-long-decimal-vertex.json: a vertex y of 120 decimals makes the legs
+  // irrational and the fillet point's coefficients 1539 digits long; the reader refuses more than 1000, so the
+  // builder refuses the foot (before: a scene whose written text did not read back)
+  try {
+    io::read_scene_with_builders_file(std::string(POISE_SOURCE_DIR) +
+                                      "/tests/fuzz/regressions/scene-fillet-long-decimal-vertex.json");
+    FAIL("no error");
+  } catch (const poise::InputError& e) {
+    CHECK(e.json_path() == "feet[1]");
+    CHECK_THAT(e.found(), Catch::StartsWith("point[0]: a coefficient of at most 1000 digits, found 1539"));
+  }
+  // the same ridge with a short vertex reads, and its text reads back
+  io::BuiltScene b = build(
+      "\"terrain\": {\"type\": \"polyline\", \"points\": [[-1, 0], [0, 0], [0.15, \"1/3\"], [1, 0.2]], \"fillets\": [0.1, 0.1]},"
+      "\"feet\": [{\"type\": \"arc\", \"radius\": 0.06, \"vertex\": 2, \"t\": 0.5}]");
+  REQUIRE(b.read.scene.contacts.at(0).n_root);
+  const std::string text = io::scene_to_json(b.read.scene);
+  CHECK(io::scene_to_json(io::read_scene_string(text, "back.json").scene) == text);
+}
+
 TEST_CASE("scene writer: centre-form sides are written as v1 radius + side where the radius is rational",
           "[io][curves]") {
   // a body arc given by its centre (0, 1/4) over the contact (0, 0) with n = (0, 2): σ = 1/8, ρ = σ|n| = 1/4;

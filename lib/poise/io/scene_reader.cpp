@@ -18,6 +18,7 @@
 #include "poise/io/curve_builders.hpp"
 #include "poise/io/json_exact.hpp"
 #include "poise/io/scene_document.hpp"
+#include "poise/io/scene_writer.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
@@ -34,6 +35,9 @@ using stability::Scene;
 using Kind = JsonValue::Kind;
 
 const char* const kFormatTag = "poise-scene/1";
+const char* const kWritableExpected =
+    "a contact whose exact numbers a scene file can hold (written out: coefficients of at most 1000 digits, "
+    "64 terms, 4096 characters)";
 
 std::string join(const std::string& path, const std::string& key) { return json_path_member(path, key); }
 std::string index(const std::string& path, std::size_t i) { return json_path_index(path, i); }
@@ -300,6 +304,7 @@ class Reader : public JsonChecker {
            std::string(c.body.is_corner() ? "body" : "ground") + " is a corner");
     }
     check_non_penetration(c, path);
+    check_writable(c, path);
     return c;
   }
 
@@ -320,6 +325,17 @@ class Reader : public JsonChecker {
            "missing");
     }
     return curve(*cv, join(path, curve_key), body, c);
+  }
+
+  // an algebraic contact's exact strings must read back (a coefficient "1e-1500" is short to write in, 1501
+  // digits written out): refused here, so that writer → reader gives the same scene
+  void check_writable(const Contact& c, const std::string& path) const {
+    if (!c.p_root && !c.n_root && !c.body.sigma_root && !c.ground.sigma_root) {
+      return;  // rational data: as before
+    }
+    if (std::optional<std::string> why = unwritable_contact(c)) {
+      fail(path, kWritableExpected, *why);
+    }
   }
 
   // local non-penetration: k_m − k_f > 0 with k = 1/rho (line 0, body corner +inf, ground corner −inf)

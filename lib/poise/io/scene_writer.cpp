@@ -4,6 +4,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/geom/algebraic.hpp"
+#include "poise/geom/algebraic_parse.hpp"
 #include "poise/geom/kernel.hpp"
 
 namespace poise::io {
@@ -69,6 +70,73 @@ ojson curve(const stability::Contact& k, const stability::Curve& c, bool body) {
 }  // namespace
 
 
+namespace {
+
+// the contact object of the writer ("derived" included)
+ojson contact_json(const stability::Contact& c) {
+  ojson jc;
+  jc["id"] = c.id;
+  if (c.p_root) {
+    // an algebraic point (the extension of scene-format.md): exact strings "a + b*sqrt(m)", read back as is
+    jc["point"] = ojson::array({geom::to_exact_string(c.p_root->x), geom::to_exact_string(c.p_root->y)});
+  } else {
+    jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
+  }
+  if (c.n_root) {
+    // an algebraic normal (the same extension): exact strings, read back as is (n·n rational)
+    jc["normal"] = ojson::array({geom::to_exact_string(c.n_root->x), geom::to_exact_string(c.n_root->y)});
+  } else {
+    jc["normal"] = pair(c.n_W.x(), c.n_W.y());
+  }
+  jc["friction"] = to_rational_string(c.mu);
+  jc["body"] = curve(c, c.body, true);
+  jc["ground"] = curve(c, c.ground, false);
+  if (c.p_root || c.n_root) {
+    ojson derived = ojson::object();
+    if (c.p_root) {
+      derived["point_decimal"] =
+          ojson::array({geom::to_decimal_string(c.p_root->x), geom::to_decimal_string(c.p_root->y)});
+    }
+    if (c.n_root) {
+      derived["normal_decimal"] =
+          ojson::array({geom::to_decimal_string(c.n_root->x), geom::to_decimal_string(c.n_root->y)});
+    }
+    jc["derived"] = std::move(derived);
+  }
+  return jc;
+}
+
+}  // namespace
+
+
+std::optional<std::string> unwritable_contact(const stability::Contact& c) {
+  const ojson jc = contact_json(c);
+  std::optional<std::string> why;
+  auto check = [&](const ojson& v, const std::string& field) {
+    std::string error;
+    if (!why && v.is_string() && !geom::parse_root(v.get<std::string>(), error)) {
+      why = field + ": " + error;
+    }
+  };
+  for (const char* key : {"point", "normal"}) {
+    check(jc[key][0], std::string(key) + "[0]");
+    check(jc[key][1], std::string(key) + "[1]");
+  }
+  check(jc["friction"], "friction");
+  for (const char* side : {"body", "ground"}) {
+    const ojson& s = jc[side];
+    if (s.contains("centre")) {
+      check(s["centre"][0], std::string(side) + ".centre[0]");
+      check(s["centre"][1], std::string(side) + ".centre[1]");
+    }
+    if (s.contains("radius")) {
+      check(s["radius"], std::string(side) + ".radius");
+    }
+  }
+  return why;
+}
+
+
 std::string scene_to_json(const stability::Scene& scene) {
   ojson doc;
   doc["format"] = "poise-scene/1";
@@ -80,35 +148,7 @@ std::string scene_to_json(const stability::Scene& scene) {
   }
   ojson contacts = ojson::array();
   for (const stability::Contact& c : scene.contacts) {
-    ojson jc;
-    jc["id"] = c.id;
-    if (c.p_root) {
-      // an algebraic point (the extension of scene-format.md): exact strings "a + b*sqrt(m)", read back as is
-      jc["point"] = ojson::array({geom::to_exact_string(c.p_root->x), geom::to_exact_string(c.p_root->y)});
-    } else {
-      jc["point"] = pair(c.p_WC.x(), c.p_WC.y());
-    }
-    if (c.n_root) {
-      // an algebraic normal (the same extension): exact strings, read back as is (n·n rational)
-      jc["normal"] = ojson::array({geom::to_exact_string(c.n_root->x), geom::to_exact_string(c.n_root->y)});
-    } else {
-      jc["normal"] = pair(c.n_W.x(), c.n_W.y());
-    }
-    jc["friction"] = to_rational_string(c.mu);
-    jc["body"] = curve(c, c.body, true);
-    jc["ground"] = curve(c, c.ground, false);
-    if (c.p_root || c.n_root) {
-      ojson derived = ojson::object();
-      if (c.p_root) {
-        derived["point_decimal"] =
-            ojson::array({geom::to_decimal_string(c.p_root->x), geom::to_decimal_string(c.p_root->y)});
-      }
-      if (c.n_root) {
-        derived["normal_decimal"] =
-            ojson::array({geom::to_decimal_string(c.n_root->x), geom::to_decimal_string(c.n_root->y)});
-      }
-      jc["derived"] = std::move(derived);
-    }
+    ojson jc = contact_json(c);
     contacts.push_back(std::move(jc));
   }
   doc["contacts"] = std::move(contacts);

@@ -1,6 +1,7 @@
 #pragma once
 // Writer for scene files, version 1 (shared spec scene-format.md): the inverse of read_scene_string.
 
+#include <optional>
 #include <string>
 
 #include "poise/stability/scene.hpp"
@@ -16,5 +17,11 @@ namespace poise::io {
 /// reading); centres of curvature are computed from the exact point.
 /// \throws poise::InvalidArgument for a scene no reader could have produced (an arc with rho = 0).
 std::string scene_to_json(const stability::Scene& scene);
+
+/// Why the exact strings scene_to_json writes for contact c (point, normal, centres, radii, friction) would
+/// not read back within the reader's limits (core/limits.hpp: coefficients of at most 1000 digits, 64 terms,
+/// 4096 characters), naming the field ("point[0]: ..."); nullopt when they all do. The reader and the
+/// builders refuse such a contact, so that every scene they make survives writer → reader.
+std::optional<std::string> unwritable_contact(const stability::Contact& c);
 
 }  // namespace poise::io

@@ -9,6 +9,7 @@
 #include "poise/geom/exact_input.hpp"
 #include "poise/io/curve_builders.hpp"
 #include "poise/io/json_exact.hpp"
+#include "poise/io/scene_writer.hpp"
 #include "poise/stability/kinematic_disturbance.hpp"
 
 namespace poise::io {
@@ -272,6 +273,13 @@ class Builder : public Diagnostics {
       if (n_root) {  // radius-form arcs (an arc foot) in centre form along the exact normal
         ct.body = centred_on_normal(ct, ct.body);
         ct.ground = centred_on_normal(ct, ct.ground);
+      }
+      // an algebraic contact must survive writer → reader (long input decimals give long exact coefficients)
+      if (ct.p_root || ct.n_root || ct.body.sigma_root || ct.ground.sigma_root) {
+        if (std::optional<std::string> why = unwritable_contact(ct)) {
+          fail(path, "a foot whose exact contact a scene file can hold (written out: coefficients of at most "
+                     "1000 digits, 64 terms, 4096 characters)", *why);
+        }
       }
       ct.normal_from_deg = from_deg;
       f.contacts.push_back(given + out.contacts.size());
