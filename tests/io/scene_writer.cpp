@@ -162,6 +162,17 @@ TEST_CASE("scene_to_json: algebraic normals are written exactly and read back id
   CHECK(scene_to_json(second.scene) == rt.written);
 }
 
+TEST_CASE("scene_to_json: a radius on an algebraic normal with a large square factor is a fixed point (fuzz finding)",
+          "[io]") {
+  // tests/fuzz/regressions/scene-normal-large-square-factor.json: n = (0, K√6) with K = 1333...3/3 (110
+  // digits), n·n = 6K²: σ = ρ/|n| must be (ρ/(6K²))·K√6 in the normal's field, not √(6K²) on a radicand whose
+  // square factor K² a factorisation would not find (then the re-read σ, from the centre, printed otherwise)
+  const std::string file = std::string(POISE_SOURCE_DIR) + "/tests/fuzz/regressions/scene-normal-large-square-factor.json";
+  const std::string once = scene_to_json(read_scene_file(file).scene);
+  CHECK(scene_to_json(read_scene_string(once, "once.json").scene) == once);
+  CHECK(once.find("*sqrt(6)\"") != std::string::npos);
+}
+
 TEST_CASE("scene_to_json: every example survives a round trip", "[io]") {
   // every scene file shipped (builders included: the derived low-level scene is what is written)
   std::vector<std::string> files;

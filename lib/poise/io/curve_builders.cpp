@@ -294,7 +294,10 @@ stability::Curve centred_on_normal(const stability::Contact& c, const stability:
     out.rho = k.rho;
     return out;
   }
-  return stability::Curve::centred(geom::sqrt_root(q) * (k.rho / q));  // ρ/√q = (ρ/q)·√q
+  // ρ/√q = (ρ/q)·√q, √q expressed in the normal's field: a radicand like 6K² (n = (0, K√6)) is then K√6,
+  // the same number the reader gets back from the written centre
+  const geom::RootPoint n = c.normal_root();
+  return stability::Curve::centred(geom::sqrt_root(q, geom::join(n.x.field(), n.y.field())) * (k.rho / q));
 }
 
 
