@@ -5,8 +5,9 @@
 // the library's; then decides the verdict with its own gap model. Also arcs given by a centre of curvature on
 // normals of irrational length, and arcs given by a rational radius on such normals (formerly refused; exact
 // in the scene's field of square roots, one or several square classes). Also algebraic contact points: flat
-// soles on inclines of irrational direction length and fillets between legs of irrational length (the
-// oracle's geometry in long double; the library's exact in the field of the square roots). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
+// soles on inclines of irrational direction length, and fillets between legs of irrational length with the
+// exact irrational normal u(t) of a foot at t (the oracle's geometry in long double; the library's exact in
+// the field of the square roots). Declared band: oracle_random.cpp's (1e-9 < |x| < 1e-6,
 // saturated friction), a CG given as a double within 1e-6 m of the equilibrium region's boundary (the
 // LP tolerance cannot tell its side), and a double CG within 1e-9 m of (not on) the vertical through a
 // contact (its first order about the contact is below the oracle's tolerance) — such CGs are skipped and
@@ -529,6 +530,88 @@ Case radius_classes_case(Gen& g) {
   return radius_scene(g, dirs);
 }
 
+// exact unit normals with irrational coordinates (u·u = 1), as terms c·√m of each coordinate (m = 1: a
+// rational term): the scene file writes them as "a*sqrt(m) + ...", the oracle takes their long-double values
+struct Term {
+  long p, q, m;
+};
+struct UnitNormal {
+  std::vector<Term> x, y;
+};
+const UnitNormal kUnitNormals[] = {
+    {{{1, 3, 6}}, {{1, 3, 3}}},                 // (√(2/3), √(1/3))
+    {{{1, 3, 3}}, {{1, 3, 6}}},                 // (√(1/3), √(2/3))
+    {{{1, 2, 2}}, {{1, 2, 2}}},                 // 45°
+    {{{1, 2, 1}}, {{1, 2, 3}}},                 // 60°
+    {{{1, 2, 3}}, {{1, 2, 1}}},                 // 30°
+    {{{-1, 4, 2}, {1, 4, 6}}, {{1, 4, 2}, {1, 4, 6}}},  // 75°: ((√6 − √2)/4, (√6 + √2)/4)
+    {{{1, 5, 5}}, {{2, 5, 5}}},                 // (1, 2)/√5
+    {{{3, 10, 10}}, {{1, 10, 10}}},             // (3, 1)/√10
+};
+std::string terms_text(const std::vector<Term>& t, long sign) {
+  std::string out;
+  for (const Term& k : t) {
+    const long p = sign * k.p;
+    out += (out.empty() ? (p < 0 ? "-" : "") : (p < 0 ? " - " : " + ")) + std::to_string(std::labs(p)) + "/" +
+           std::to_string(k.q) + (k.m == 1 ? "" : "*sqrt(" + std::to_string(k.m) + ")");
+  }
+  return "\"" + out + "\"";
+}
+Real terms_value(const std::vector<Term>& t, long sign) {
+  Real v = 0;
+  for (const Term& k : t) v += sign * static_cast<Real>(k.p) / k.q * std::sqrt(static_cast<Real>(k.m));
+  return v;
+}
+
+// one to three low-level contacts whose normals are exact irrational unit vectors (Contact::n_root): corners
+// or arcs by radius on lines or arcs by radius, some at algebraic points (x + √2/10)
+Case algebraic_normal_case(Gen& g) {
+  Case c;
+  std::ostringstream js;
+  js << "{\"format\":\"poise-scene/1\",\"gravity\":1,\"contacts\":[";
+  const int n = g.chance(25) ? 1 : (g.chance(70) ? 2 : 3);
+  for (int i = 0; i < n; ++i) {
+    const UnitNormal& u = kUnitNormals[g.uni(0, 7)];
+    const long sx = (n == 1 || i >= 2) ? (g.chance(50) ? 1 : -1) : (i == 0 ? 1 : -1);
+    const Rat px = i == 0 ? g.rat(-100, 0, 100) : (i == 1 ? g.rat(0, 100, 100) : g.rat(-50, 50, 100));
+    const Rat py = g.rat(-20, 20, 100);
+    const bool alg_point = g.chance(25);
+    orc::Contact k;
+    k.cx = px.r() + (alg_point ? std::sqrt(2.0L) / 10 : 0);
+    k.cy = py.r();
+    k.nx = terms_value(u.x, sx);
+    k.ny = terms_value(u.y, 1);
+    if (!alg_point) c.exact_x.push_back(px);
+    const Rat mu = g.chance(40) ? Rat{0, 1} : g.rat(30, 100, 100);
+    k.mu = mu.r();
+    js << (i ? "," : "") << "{\"point\":[" << (alg_point ? "\"" + std::to_string(px.p) + "/" + std::to_string(px.q) +
+                                                          " + 1/10*sqrt(2)\""
+                                                    : px.s())
+       << "," << py.s() << "],\"normal\":[" << terms_text(u.x, sx) << "," << terms_text(u.y, 1)
+       << "],\"friction\":" << mu.s();
+    const bool corner = g.chance(40);
+    const Rat rm = g.rat(2, 60, 100), rf = g.rat(5, 200, 100);
+    const int ground = g.uni(0, 2);  // 0 line, 1 convex, 2 concave
+    const bool concave = ground == 2 && (corner || rm.r() < rf.r());
+    const bool line = ground == 0 || (ground == 2 && !concave);
+    k.body = corner ? orc::Side::Corner : orc::Side::Arc;
+    k.rho_body = corner ? 0 : rm.r();
+    k.ground = line ? orc::Side::Line : orc::Side::Arc;
+    k.rho_ground = line ? 0 : (concave ? rf.r() : -rf.r());  // scene.hpp: ground convex → −r, concave → +r
+    js << ",\"body\":"
+       << (corner ? std::string("{\"shape\":\"corner\"}")
+                  : "{\"shape\":\"arc\",\"radius\":" + rm.s() + ",\"side\":\"convex\"}")
+       << ",\"ground\":"
+       << (line ? std::string("{\"shape\":\"line\"}")
+                : "{\"shape\":\"arc\",\"radius\":" + rf.s() + ",\"side\":\"" + (concave ? "concave" : "convex") + "\"}")
+       << "}";
+    c.oracle.push_back(k);
+  }
+  js << "]}";
+  c.json = js.str();
+  return c;
+}
+
 struct Tally {
   long agree = 0, skipped = 0, near_boundary = 0, disagree = 0, threw = 0, rejected = 0, by[4] = {0, 0, 0, 0};
   std::ostringstream failures;
@@ -671,13 +754,21 @@ TEST_CASE("flat soles on inclines of irrational direction length (algebraic cont
              incline_flat_case, 1000);
 }
 
-TEST_CASE("fillets between legs of irrational length (algebraic contact points) agree with the oracle",
-          "[tools][random][oracle][curves][algebraic-points]") {
+TEST_CASE("fillets between legs of irrational length (algebraic contact normals and points) agree with the oracle",
+          "[tools][random][oracle][curves][algebraic-points][algebraic-normals]") {
   // 1,000 scenes by default: every leg of irrational length, the fillet exact in the field of the legs'
-  // lengths; a foot at t stands at the exact fillet point of a rational normal within 1e-14 rad of the one at
-  // t (its note), inside the oracle's band (which takes the normal at t itself)
-  oracle_run("fillets on legs of irrational length (exact points in Q(sqrt b_1, ...))", 271801, fillet_irrational_case,
-             1000);
+  // lengths; a foot at t has the exact unit normal u(t) and point C ∓ r·u(t) there (Contact::n_root, p_root),
+  // the oracle the same normal at t from its own long-double fillet geometry
+  oracle_run("fillets on legs of irrational length (exact normals and points in Q(sqrt b_1, ...))", 271801,
+             fillet_irrational_case, 1000);
+}
+
+TEST_CASE("low-level contacts with exact irrational unit normals (scene files) agree with the oracle",
+          "[tools][random][oracle][curves][algebraic-normals]") {
+  // 1,000 scenes by default: normals such as (√(2/3), √(1/3)) and ((√6 − √2)/4, (√6 + √2)/4) written as
+  // algebraic text (Contact::n_root), corners and arcs by radius, some at algebraic points
+  oracle_run("low-level contacts with exact irrational unit normals (Q(sqrt 2, sqrt 3, sqrt 5, ...))", 577215,
+             algebraic_normal_case, 1000);
 }
 
 TEST_CASE("arcs on normals of irrational length (centre form) agree with the oracle", "[tools][random][oracle][curves]") {
