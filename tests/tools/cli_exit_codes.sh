@@ -121,6 +121,15 @@ expect 0 "contacts of the ridge: exact fillet normals" -- "$poise" contacts "$ri
 expect_text "$tmp/ridge_contacts.json" '"normal_decimal"' "the fillet normals written as exact strings (with decimals)"
 expect 0 "contacts of the written ridge" -- "$poise" contacts "$tmp/ridge_contacts.json" -o "$tmp/ridge_again.json"
 expect 0 "the ridge reads back to the same text" -- cmp "$tmp/ridge_contacts.json" "$tmp/ridge_again.json"
+# `check` on the groove: the strip ends are where the cone edges of the two feet meet, by hand x = ±0.2383556157
+# (normals 35.26° = atan(1/√2) from vertical, friction edges ±atan(0.3), contact points (∓√6/6, √3/6)); at
+# x_G = 0 the load splits evenly (49.05 N up at each foot, by symmetry) and the inflection circles of rolling on
+# a line have radius r/2 = 0.025
+expect 0 "check on algebraic normals" -- "$poise" check "$groove_n" --cg 0,0.6
+expect_text "$tmp/out" '^equilibrium region: strip' "the groove's equilibrium region is a strip"
+expect_text "$tmp/out" '-0\.23835561572 <= x_G <= 0\.23835561572' "the strip ends as by hand"
+expect_text "$tmp/out" 'left: active, force \([0-9.]+, 49\.05\) N' "half the weight on the left foot"
+expect_text "$tmp/out" 'radius 0\.025$' "inflection circle of rolling on a line: r/2"
 printf '%s\n' '{"format": "poise-scene/1", "contacts": [{"point": [0, 0], "normal": ["1 + sqrt(2)", 1],' \
   '"body": {"shape": "corner"}, "ground": {"shape": "line"}}]}' >"$tmp/bad_algebraic_normal.json"
 expect 2 "a normal of irrational squared length" -- "$poise" contacts "$tmp/bad_algebraic_normal.json"
