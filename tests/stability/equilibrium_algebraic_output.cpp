@@ -82,3 +82,41 @@ TEST_CASE("algebraic equilibrium output: JSON and text of the region and the wit
   }
   CHECK(fy == Root(1));  // the unit weight
 }
+
+TEST_CASE("algebraic equilibrium output: irrational contact normals", "[stability]") {
+  // a flat sole on the 30° incline (d = (√3/2, 1/2), normal u = (−1/2, √3/2)) from H = (1, 2), length 2, μ = 1:
+  // the strip x ∈ [1, 1 + √3] (the sole's closed form, equilibrium_root_normals.cpp); the toe is irrational
+  Scene s = unit_weight_scene();
+  const Root r3 = sqrt_root(3);
+  for (const RootPoint& P : {RootPoint{Root(1), Root(2)}, RootPoint{Root(1) + r3, Root(3)}}) {
+    Contact c = point_contact(FT(poise::geom::to_double(P.x)), FT(poise::geom::to_double(P.y)), q("-1/2"),
+                              FT(poise::geom::to_double(r3 / 2)), 1);
+    if (!P.x.is_rational()) c.p_root = P;
+    c.n_root = RootPoint{Root(FT(-1) / FT(2)), r3 / 2};
+    add(s, c);
+  }
+  const auto region = poise::stability::equilibrium_region(s);
+  REQUIRE(region.algebraic);
+  const nlohmann::json j = nlohmann::json::parse(poise::io::equilibrium_region_json(region).dump());
+  CHECK(j["kind"] == "strip");
+  agrees(j["x_lo"], j["x_lo_decimal"], Root(1));
+  agrees(j["x_hi"], j["x_hi_decimal"], Root(1) + r3);
+  const std::string text = poise::io::equilibrium_region_text(region, {true});
+  INFO(text);
+  CHECK(text.find("(= 1 + sqrt(3))") != std::string::npos);
+  // the witness at G = (2, 0): exact forces that parse back, balance the unit weight, ν as exact text
+  const auto v = poise::stability::equilibrium_at(s, region, Point2(2, 0));
+  REQUIRE(v.equilibrium);
+  const nlohmann::json w = nlohmann::json::parse(poise::io::witness_json(s, v).dump());
+  REQUIRE(w.size() == 2);
+  Root fx, fy;
+  for (std::size_t i = 0; i < 2; ++i) {
+    agrees(w[i]["force"][0], w[i]["force_decimal"][0], v.f_root[i].x);
+    agrees(w[i]["force"][1], w[i]["force_decimal"][1], v.f_root[i].y);
+    fx += v.f_root[i].x;
+    fy += v.f_root[i].y;
+    CHECK(w[i]["nu"] == poise::stability::nu_text(v.nu_squared_root[i]));
+  }
+  CHECK(fx == Root(0));
+  CHECK(fy == Root(1));
+}

@@ -3,6 +3,7 @@
 // normals): the witness's balance and cones recomputed in Root, a brute-force region (every basic solution
 // and extreme ray of the strip-end LPs), rational CGs around an irrational bound.
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -142,6 +143,22 @@ inline Brute brute_region(const Scene& s) {
   if (!lo_inf) out.lo = *std::min_element(vals.begin(), vals.end()) + Root(mF);
   if (!hi_inf) out.hi = *std::max_element(vals.begin(), vals.end()) + Root(mF);
   return out;
+}
+
+// The region of s against the brute-force one (its kind counted in kinds): the same feasibility, and the same
+// bounds when L ≠ 0. Returns b, or nullopt when either is empty.
+inline std::optional<Brute> check_against_brute(const Scene& s, const EquilibriumRegion& r,
+                                                std::array<int, 5>& kinds) {
+  const Brute b = brute_region(s);
+  REQUIRE(r.algebraic);
+  ++kinds[static_cast<int>(r.kind)];
+  CHECK((r.kind != EquilibriumRegion::Kind::Empty) == b.feasible);
+  if (r.kind == EquilibriumRegion::Kind::Empty || !b.feasible) return std::nullopt;
+  if (r.L_W != Vector2(0, 0)) {
+    CHECK(text(r.lo()) == text(b.lo));
+    CHECK(text(r.hi()) == text(b.hi));
+  }
+  return b;
 }
 
 struct VerdictCounts {

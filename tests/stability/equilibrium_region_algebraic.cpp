@@ -193,16 +193,9 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
     if (!s.has_root_points()) continue;
     ++scenes;
     const EquilibriumRegion r = equilibrium_region(s);
-    const Brute b = brute_region(s);
-    REQUIRE(r.algebraic);
-    ++kinds[static_cast<int>(r.kind)];
-    CHECK((r.kind != Kind::Empty) == b.feasible);
-    if (r.kind == Kind::Empty || !b.feasible) continue;
+    const std::optional<Brute> b = check_against_brute(s, r, kinds);
+    if (!b) continue;
     const bool L_zero = r.L_W == Vector2(0, 0);
-    if (!L_zero) {
-      CHECK(text(r.lo()) == text(b.lo));
-      CHECK(text(r.hi()) == text(b.hi));
-    }
     // the certificates attain the bounds: Σ α e = R, Σ α m + m_F = bound
     for (int end = 0; end < 2; ++end) {
       const auto bound = end == 0 ? r.lo() : r.hi();
@@ -219,7 +212,7 @@ TEST_CASE("algebraic equilibrium: random scenes, Simplex against Enumeration and
       CHECK(mo == *bound);
     }
     if (L_zero) continue;
-    check_verdicts_around(s, r, b, pick, counts);
+    check_verdicts_around(s, r, *b, pick, counts);
   }
   std::printf("algebraic equilibrium random: %d scenes, %d verdicts, %d in equilibrium, %d saturated\n", scenes,
               counts.verdicts, counts.in_eq, counts.saturated);

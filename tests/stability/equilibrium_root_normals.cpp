@@ -296,19 +296,12 @@ TEST_CASE("root normals equilibrium: random scenes, Simplex against Enumeration 
     zero_R += s.applied.size() == 1 && s.applied[0].f_W == Vector2(0, 1) ? 1 : 0;
     with_points += s.has_root_points() ? 1 : 0;
     const EquilibriumRegion r = equilibrium_region(s);
-    const Brute b = brute_region(s);
-    REQUIRE(r.algebraic);
-    ++kinds[static_cast<int>(r.kind)];
-    CHECK((r.kind != Kind::Empty) == b.feasible);
-    if (r.kind == Kind::Empty || !b.feasible) continue;
+    const std::optional<Brute> b = check_against_brute(s, r, kinds);
+    if (!b) continue;
     const bool L_zero = r.L_W == Vector2(0, 0);
-    if (!L_zero) {
-      CHECK(text(r.lo()) == text(b.lo));
-      CHECK(text(r.hi()) == text(b.hi));
-    }
     check_certificates(s, r);
     if (L_zero) continue;
-    check_verdicts_around(s, r, b, pick, counts);
+    check_verdicts_around(s, r, *b, pick, counts);
   }
   std::printf("root normals equilibrium random: %d scenes (%d with irrational points, %d with R = 0), %d "
               "verdicts, %d in equilibrium, %d saturated\n",
