@@ -854,8 +854,10 @@ bool algebraic_bounds(const Scene& scene, EquilibriumRegion& region, const LoadR
 // follows from the cone's geometry (force_support_point).
 
 struct FieldEdges {
+  using Interval = CGAL::Interval_nt<false>;
   std::vector<geom::RootPoint> e;  // e_j on scene_field(scene)
   std::vector<geom::Root> m;       // m_j = C_j × e_j on scene_field(scene)
+  std::vector<std::array<Interval, 3>> approx;  // enclosures of e_x, e_y, m (the strip ends' filter)
 };
 
 FieldEdges field_edges(const Scene& scene, const std::vector<ConeEdge>& E) {
@@ -871,16 +873,105 @@ FieldEdges field_edges(const Scene& scene, const std::vector<ConeEdge>& E) {
     field_normalize(ef.x);
     field_normalize(ef.y);
     field_normalize(m);
+    X.approx.push_back({FieldEdges::Interval(geom::to_interval(ef.x)), FieldEdges::Interval(geom::to_interval(ef.y)),
+                        FieldEdges::Interval(geom::to_interval(m))});
     X.e.push_back(std::move(ef));
     X.m.push_back(std::move(m));
   }
   return X;
 }
 
-// max Σ α_j c_j over {α ≥ 0 on the generators ids : Σ α e = R} (c one entry per id)
-FieldSolution<geom::Root> field_end(const FieldEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W,
-                                    const std::vector<geom::Root>& c) {
+// one strip end over the generators ids: max Σ α_i c_i (c = sign·m) over {α ≥ 0 : Σ α e = R}
+struct FieldEnd {
+  SimplexSolution::Status status = SimplexSolution::Status::Infeasible;
+  geom::Root value;              // the maximum, when Optimal
+  std::vector<geom::Root> x;     // an optimal vertex, when Optimal (one entry per id)
+  std::vector<bool> tight;       // when Optimal: reduced cost 0 (the optimal face: α ≥ 0 on these balancing R)
+  std::vector<geom::Root> ray;   // when Unbounded: Σ ray e = 0, ray ≥ 0, Σ ray c > 0
+};
+
+// The common case fast: a basis {p, q} proposed by the simplex in floating point, certified exactly — the
+// primal α_p, α_q ≥ 0 (Cramer on R = α_p e_p + α_q e_q) and every reduced cost y·e_j − c_j ≥ 0 for the dual
+// y of the basis (y·e_p = c_p, y·e_q = c_q), by intervals, exactly where they cannot decide. Weak duality
+// makes it optimal. nullopt when the proposal is not a 2-column basis or fails a check.
+std::optional<FieldEnd> certified_end(const FieldEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W,
+                                      int sign) {
+  using geom::Root;
+  using Interval = FieldEdges::Interval;
+  const std::size_t k = ids.size();
+  if (k < 2 || X.approx.size() != X.m.size()) {
+    return std::nullopt;
+  }
+  std::vector<FieldRow<double>> rows(2);
+  std::vector<double> c(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const auto& a = X.approx[ids[i]];
+    rows[0].a.push_back(CGAL::to_double(a[0]));
+    rows[1].a.push_back(CGAL::to_double(a[1]));
+    c[i] = sign * CGAL::to_double(a[2]);
+  }
+  rows[0].b = CGAL::to_double(R_W.x());
+  rows[1].b = CGAL::to_double(R_W.y());
+  const FieldSolution<double> d = field_simplex_maximize<double>(k, rows, c, 4 * k + 32);
+  if (d.stopped || d.status != SimplexSolution::Status::Optimal || d.basis.size() != 2 || d.basis[0] >= k ||
+      d.basis[1] >= k) {
+    return std::nullopt;
+  }
+  const std::size_t p = d.basis[0], q = d.basis[1];
+  const geom::RootPoint &ep = X.e[ids[p]], &eq = X.e[ids[q]];
+  const Root det = ep.x * eq.y - ep.y * eq.x;
+  if (detail::is_zero(det)) {
+    return std::nullopt;
+  }
+  const Root ap = (R_W.x() * eq.y - R_W.y() * eq.x) / det, aq = (ep.x * R_W.y() - ep.y * R_W.x()) / det;
+  if (CGAL::is_negative(ap) || CGAL::is_negative(aq)) {
+    return std::nullopt;
+  }
+  const Root cp = X.m[ids[p]] * sign, cq = X.m[ids[q]] * sign;
+  Root yx = (cp * eq.y - cq * ep.y) / det, yy = (ep.x * cq - eq.x * cp) / det;
+  field_normalize(yx);
+  field_normalize(yy);
+  FieldEnd out;
+  out.tight.assign(k, false);
+  std::vector<std::size_t> undecided;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const Interval Yx(geom::to_interval(yx)), Yy(geom::to_interval(yy));
+    for (std::size_t i = 0; i < k; ++i) {
+      const auto& a = X.approx[ids[i]];
+      const Interval z = Yx * a[0] + Yy * a[1] - (sign > 0 ? a[2] : -a[2]);
+      if (!(z.inf() > 0)) {
+        undecided.push_back(i);
+      }
+    }
+  }
+  for (std::size_t i : undecided) {
+    const geom::RootPoint& e = X.e[ids[i]];
+    const Root z = yx * e.x + yy * e.y - X.m[ids[i]] * sign;
+    if (CGAL::is_negative(z)) {
+      return std::nullopt;
+    }
+    out.tight[i] = detail::is_zero(z);
+  }
+  out.status = SimplexSolution::Status::Optimal;
+  out.x.assign(k, Root(0));
+  out.x[p] = ap;
+  out.x[q] = aq;
+  out.value = ap * cp + aq * cq;
+  return out;
+}
+
+// max Σ α_i sign·m_i over {α ≥ 0 on the generators ids : Σ α e = R}: certified_end, else the field simplex
+FieldEnd field_end(const FieldEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W, int sign) {
+  if (std::optional<FieldEnd> fast = certified_end(X, ids, R_W, sign)) {
+    return std::move(*fast);
+  }
   std::vector<FieldRow<geom::Root>> rows(2);
+  std::vector<geom::Root> c;
+  c.reserve(ids.size());
+  for (std::size_t j : ids) {
+    c.push_back(X.m[j] * sign);
+  }
   for (std::size_t i = 0; i < 2; ++i) {
     rows[i].a.reserve(ids.size());
     for (std::size_t j : ids) {
@@ -888,7 +979,16 @@ FieldSolution<geom::Root> field_end(const FieldEdges& X, const std::vector<std::
     }
     rows[i].b = geom::Root(i == 0 ? R_W.x() : R_W.y());
   }
-  return field_simplex_maximize<geom::Root>(ids.size(), rows, c);
+  FieldSolution<geom::Root> sol = field_simplex_maximize<geom::Root>(ids.size(), rows, c);
+  FieldEnd out;
+  out.status = sol.status;
+  out.value = std::move(sol.value);
+  out.x = std::move(sol.x);
+  out.ray = std::move(sol.ray);
+  for (const geom::Root& z : sol.reduced) {
+    out.tight.push_back(detail::is_zero(z));
+  }
+  return out;
 }
 
 // the bounds and their certificates; false when the force rows have no solution α ≥ 0 (an empty region)
@@ -898,18 +998,16 @@ bool field_bounds(const Scene& scene, EquilibriumRegion& region, const LoadResul
   const FieldEdges X = field_edges(scene, region.edges);
   const std::size_t k = X.m.size();
   std::vector<std::size_t> ids(k);
-  std::vector<geom::Root> neg(k);
   for (std::size_t j = 0; j < k; ++j) {
     ids[j] = j;
-    neg[j] = -X.m[j];
   }
   // s_lo − m_F = min Σ α m = −max Σ α (−m), s_hi − m_F = max Σ α m
-  const FieldSolution<geom::Root> lo = field_end(X, ids, ld.R_W, neg);
+  const FieldEnd lo = field_end(X, ids, ld.R_W, -1);
   if (lo.status == Status::Infeasible) {
     return false;
   }
-  const FieldSolution<geom::Root> hi = field_end(X, ids, ld.R_W, X.m);
-  auto store = [&](const FieldSolution<geom::Root>& end, const geom::Root& moment, std::optional<FT>& s,
+  const FieldEnd hi = field_end(X, ids, ld.R_W, +1);
+  auto store = [&](const FieldEnd& end, const geom::Root& moment, std::optional<FT>& s,
                    std::optional<geom::Root>& s_root, EdgeCombinationRoot& at) {
     set_bound(moment + ld.m_F, s, s_root);
     for (std::size_t j = 0; j < k; ++j) {
@@ -1349,16 +1447,11 @@ bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allow
   const std::size_t ne = X.m.size();
   const std::vector<std::size_t> ids = allowed_ids(allowed);
   const std::size_t k = ids.size();
-  std::vector<Root> m(k), neg(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    m[i] = X.m[ids[i]];
-    neg[i] = -m[i];
-  }
-  const FieldSolution<Root> lo = field_end(X, ids, R_W, neg);
+  const FieldEnd lo = field_end(X, ids, R_W, -1);
   if (lo.status == Status::Infeasible) {
     return false;
   }
-  const FieldSolution<Root> hi = field_end(X, ids, R_W, m);
+  const FieldEnd hi = field_end(X, ids, R_W, +1);
   const Root v(v_rat);
   const CGAL::Comparison_result clo = lo.status == Status::Optimal ? geom::compare(v, -lo.value) : CGAL::LARGER;
   const CGAL::Comparison_result chi = hi.status == Status::Optimal ? geom::compare(v, hi.value) : CGAL::SMALLER;
@@ -1368,10 +1461,10 @@ bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allow
   const geom::RootPoint R{Root(R_W.x()), Root(R_W.y())};
   if (clo == CGAL::EQUAL || chi == CGAL::EQUAL) {
     // the end's optimal face: the balances on the generators of zero reduced cost (constant moment v)
-    const FieldSolution<Root>& end = clo == CGAL::EQUAL ? lo : hi;
+    const FieldEnd& end = clo == CGAL::EQUAL ? lo : hi;
     std::vector<bool> face(ne, false);
     for (std::size_t i = 0; i < k; ++i) {
-      face[ids[i]] = detail::is_zero(end.reduced[i]);
+      face[ids[i]] = end.tight[i];
     }
     const bool ok = force_support_point(X.e, face, R, alpha);
     POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
@@ -1389,7 +1482,7 @@ bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allow
   if (c0 == CGAL::EQUAL) {
     return true;
   }
-  const FieldSolution<Root>& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
+  const FieldEnd& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
   if (end.status == Status::Optimal) {
     // α = t α⁰ + (1 − t) x_end at the moment v: t = (v_end − v)/(v_end − v0) ∈ (0, 1)
     const Root v_end = c0 == CGAL::SMALLER ? hi.value : -lo.value;
@@ -1407,7 +1500,7 @@ bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allow
     Root mb;
     for (std::size_t i = 0; i < k; ++i) {
       if (!detail::is_zero(end.ray[i])) {
-        mb += m[i] * end.ray[i];
+        mb += X.m[ids[i]] * end.ray[i];
       }
     }
     const Root tau = (v - v0) / mb;

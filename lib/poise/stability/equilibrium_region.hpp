@@ -112,9 +112,10 @@ std::vector<ConeEdge> cone_edges(const Scene& scene);
 /// with an algebraic objective (ExactSimplex::maximize_root), the bound in s_lo_root / s_hi_root when it is
 /// irrational, its certificate α rational; p_WC is never read.
 /// On a scene with irrational contact normals (Scene::has_root_normals, with or without irrational points) the
-/// edge directions e_root are algebraic too: each end is the field simplex (field_simplex.hpp) over the two
-/// force rows with the moments as objective, all in scene_field(scene), its certificate in at_lo_root /
-/// at_hi_root; n_W, t_W() and p_WC are never read.
+/// edge directions e_root are algebraic too: each end is a 2-column basis of the two force rows proposed by
+/// the simplex in floating point and certified exactly in scene_field(scene) (primal α ≥ 0 by Cramer's rule,
+/// every reduced cost ≥ 0 by intervals, exactly where they cannot decide), else the exact field simplex
+/// (field_simplex.hpp); the certificate in at_lo_root / at_hi_root; n_W, t_W() and p_WC are never read.
 /// \note exact (Epeck rationals, geom::Root); no sampling, no tolerance.
 EquilibriumRegion equilibrium_region(const Scene& scene);
 

@@ -1,10 +1,11 @@
 #pragma once
 // A dense two-phase simplex over an exact ordered field NT: maximise c·x subject to rows a·x (=, ≥, ≤) b and
-// x ≥ 0 (Dantzig's pricing, Bland's rule against cycling). Its user: the dynamic criterion on scenes with
+// x ≥ 0 (Dantzig's pricing, Bland's rule against cycling). Its users: the dynamic criterion on scenes with
 // irrational contact points, whose LP coefficients lie in a multi-quadratic field (geom::Root: exact field
-// arithmetic and signs). Rational LPs keep exact_simplex.hpp (fraction-free integers, far faster); this one
-// only needs +, −, ×, ÷ and an exact sign, and is checked against exact_simplex on rational LPs
-// (tests/stability/dynamic_algebraic.cpp).
+// arithmetic and signs), and the equilibrium region's strip ends on irrational contact normals (there also
+// on doubles, as a proposal that an exact check certifies). Rational LPs keep exact_simplex.hpp
+// (fraction-free integers, far faster); this one only needs +, −, ×, ÷ and an exact sign, and is checked
+// against exact_simplex on rational LPs (tests/stability/dynamic_algebraic.cpp).
 
 #include <algorithm>
 #include <cstddef>
@@ -18,6 +19,8 @@ namespace poise::stability {
 /// Replaces the lazy rationals inside x by their exact values (fresh leaves): a tableau entry is the end of a
 /// chain of pivots, and lazy expression DAGs would grow with every pivot and be re-evaluated by exact signs.
 inline void field_normalize(geom::FT& x) { x = geom::FT(CGAL::exact(x)); }
+/// double: nothing to normalise (a floating-point run proposes a basis that an exact check certifies).
+inline void field_normalize(double&) {}
 inline void field_normalize(geom::Root& x) {
   if (x.is_rational()) {
     x = geom::Root(geom::FT(CGAL::exact(x.rational_part())));
@@ -49,12 +52,18 @@ struct FieldSolution {
   std::vector<NT> reduced;
   /// When Unbounded: a recession direction over the n variables (d ≥ 0, slacks dropped) with c·d > 0.
   std::vector<NT> ray;
+  /// When Optimal: the basic column of each (kept) row; ≥ n for a slack or an artificial.
+  std::vector<std::size_t> basis;
+  /// max_pivots was reached: status and the other fields say nothing.
+  bool stopped = false;
 };
 
-/// Maximises c·x over {x ≥ 0 : rows}, exactly over NT.
+/// Maximises c·x over {x ≥ 0 : rows}, exactly over NT (NT = double: a floating-point proposal only, which
+/// max_pivots bounds).
 template <class NT>
 FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldRow<NT>>& all_rows,
-                                         const std::vector<NT>& c) {
+                                         const std::vector<NT>& c,
+                                         std::size_t max_pivots = static_cast<std::size_t>(-1)) {
   using Rel = SimplexRow::Rel;
   // repeated rows (frequent in the box certificates: the Bernstein coefficients of an entry constant on the
   // box are all equal) say nothing new; each costs a tableau row and, for ≥ and =, an artificial
@@ -103,7 +112,9 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
     }
   }
   std::vector<NT> z(width + 1, NT(0));  // reduced costs c_B B⁻¹A_j − c_j, and the objective value
+  std::size_t pivots = 0;
   auto pivot = [&](std::size_t r, std::size_t col) {
+    ++pivots;
     const NT p = T[r][col];
     for (NT& v : T[r]) {
       if (!CGAL::is_zero(v)) {
@@ -159,6 +170,7 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
         }
       }
       if (e == allowed) return true;
+      if (pivots >= max_pivots) return true;  // stopped: the caller reads `stopped`
       std::size_t r = m;
       for (std::size_t i = 0; i < m; ++i) {
         if (!CGAL::is_positive(T[i][e])) continue;
@@ -183,6 +195,10 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
     std::vector<NT> phase1(width, NT(0));
     for (std::size_t j = first_art; j < width; ++j) phase1[j] = NT(-1);
     optimize(phase1, width);
+    if (pivots >= max_pivots) {
+      out.stopped = true;
+      return out;
+    }
     if (CGAL::is_negative(z[rhs])) {
       return out;  // infeasible
     }
@@ -199,7 +215,12 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
   }
   std::vector<NT> obj(width, NT(0));
   for (std::size_t j = 0; j < n; ++j) obj[j] = c[j];
-  if (!optimize(obj, first_art)) {
+  const bool bounded = optimize(obj, first_art);
+  if (pivots >= max_pivots) {
+    out.stopped = true;
+    return out;
+  }
+  if (!bounded) {
     out.status = SimplexSolution::Status::Unbounded;
     // the entering column of the last ratio test had no positive entry: raising it keeps every row
     out.ray.assign(n, NT(0));
@@ -215,6 +236,7 @@ FieldSolution<NT> field_simplex_maximize(std::size_t n, const std::vector<FieldR
     if (basis[i] < n) out.x[basis[i]] = T[i][rhs];
   }
   out.reduced.assign(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(n));
+  out.basis = basis;
   for (std::size_t j = 0; j < n; ++j) {
     if (!CGAL::is_zero(c[j])) out.value += c[j] * out.x[j];
   }
