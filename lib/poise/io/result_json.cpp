@@ -44,7 +44,7 @@ nlohmann::json equilibrium_region_json(const stability::EquilibriumRegion& r) {
   j["load"] = exact_json(r.L_W);
   j["load_decimal"] = decimal_json(r.L_W);
   j["coordinate"] = "s(G) = L x G = L_x*y_G - L_y*x_G [N m]; the region is s_lo <= s(G) <= s_hi";
-  // bounds rational, or algebraic ("4/5*sqrt(5)") on a scene with irrational contact points
+  // bounds rational, or algebraic ("4/5*sqrt(5)") on a scene with irrational contact points or normals
   j["s_lo"] = opt_exact(r.s_lo, r.s_lo_root);
   j["s_hi"] = opt_exact(r.s_hi, r.s_hi_root);
   if (r.algebraic) {
@@ -99,7 +99,7 @@ nlohmann::json witness_json(const stability::Scene& scene, const stability::Equi
     c["id"] = scene.contacts[i].id;
     c["active"] = v.active[i];
     if (!v.f_root.empty()) {
-      // irrational contact points: the witness in the scene's field, exactly
+      // irrational contact points or normals: the witness in the scene's field, exactly
       c["force"] = opt_exact(std::nullopt, v.f_root[i]);
       c["force_decimal"] = opt_decimal(std::nullopt, v.f_root[i]);
       c["nu"] = stability::nu_text(v.nu_squared_root[i]);

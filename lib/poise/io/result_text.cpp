@@ -69,7 +69,7 @@ std::string equilibrium_region_text(const stability::EquilibriumRegion& r, const
   }
   auto show = [&](const std::optional<FT>& v, const char* inf) { return v ? number_text(*v, o) : std::string(inf); };
   if (r.algebraic) {
-    // irrational contact points: a bound may be algebraic (exact text in the scene's field)
+    // irrational contact points or normals: a bound may be algebraic (exact text in the scene's field)
     auto show_root = [&](const std::optional<geom::Root>& v, const char* inf) {
       if (!v) return std::string(inf);
       const std::optional<FT> q = geom::rational_value(*v);
@@ -247,7 +247,7 @@ std::string check_text(const SceneReadResult& read, const geom::Point2& G, const
   if (v.equilibrium) {
     for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
       os << "  " << scene.contacts[i].id << ": " << (v.active[i] ? "active" : "unloaded") << ", force ";
-      if (!v.f_root.empty()) {  // irrational contact points: the witness in the scene's field
+      if (!v.f_root.empty()) {  // irrational contact points or normals: the witness in the scene's field
         os << root_point_text(v.f_root[i], o) << " N, nu = "
            << with_exact(decimal12(std::sqrt(geom::to_double(v.nu_squared_root[i]))),
                          stability::nu_text(v.nu_squared_root[i]), o)
