@@ -1227,6 +1227,93 @@ bool saturation_search(const std::vector<ConeEdge>& edges, std::size_t n, const 
   }
 }
 
+// an end of the rational force rows (algebraic points) in the field path's form
+FieldEnd field_end_of(const AlgebraicEnd& end) {
+  FieldEnd out;
+  out.status = end.bounded ? SimplexSolution::Status::Optimal : SimplexSolution::Status::Unbounded;
+  out.value = end.value;
+  out.tight = end.tight;
+  out.x.assign(end.x.size(), geom::Root(0));
+  for (std::size_t i = 0; i < end.x.size(); ++i) {
+    if (end.x[i] != 0) out.x[i] = FT(end.x[i]);
+  }
+  out.ray.assign(end.ray.size(), geom::Root(0));
+  for (std::size_t i = 0; i < end.ray.size(); ++i) {
+    if (end.ray[i] != 0) out.ray[i] = FT(end.ray[i]);
+  }
+  return out;
+}
+
+// The moment step shared by max_support_point_alg and max_support_point_field: lo, hi the ends of the force
+// rows over the generators ids (feasible; index i of x, ray, tight is generator ids[i]), m the moments of all
+// generators, support(on, α) the force rows' maximal-support point on the generators `on`.
+template <class Support>
+bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::size_t>& ids, const FieldEnd& lo,
+                       const FieldEnd& hi, const FT& v_rat, const Support& support, const std::vector<bool>& allowed,
+                       std::vector<geom::Root>& alpha) {
+  using geom::Root;
+  using Status = SimplexSolution::Status;
+  const std::size_t ne = m.size(), k = ids.size();
+  const Root v(v_rat);
+  const CGAL::Comparison_result clo = lo.status == Status::Optimal ? geom::compare(v, -lo.value) : CGAL::LARGER;
+  const CGAL::Comparison_result chi = hi.status == Status::Optimal ? geom::compare(v, hi.value) : CGAL::SMALLER;
+  if (clo == CGAL::SMALLER || chi == CGAL::LARGER) {
+    return false;
+  }
+  if (clo == CGAL::EQUAL || chi == CGAL::EQUAL) {
+    // the end's optimal face: the balances on the generators of zero reduced cost (constant moment v)
+    const FieldEnd& end = clo == CGAL::EQUAL ? lo : hi;
+    std::vector<bool> face(ne, false);
+    for (std::size_t i = 0; i < k; ++i) {
+      face[ids[i]] = end.tight[i];
+    }
+    const bool ok = support(face, alpha);
+    POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
+    return true;
+  }
+  const bool ok = support(allowed, alpha);
+  POISE_ASSERT(ok);
+  Root v0;
+  for (std::size_t j = 0; j < ne; ++j) {
+    if (!detail::is_zero(alpha[j])) {
+      v0 += m[j] * alpha[j];
+    }
+  }
+  const CGAL::Comparison_result c0 = geom::compare(v0, v);
+  if (c0 == CGAL::EQUAL) {
+    return true;
+  }
+  const FieldEnd& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
+  if (end.status == Status::Optimal) {
+    // α = t α⁰ + (1 − t) x_end at the moment v: t = (v_end − v)/(v_end − v0) ∈ (0, 1)
+    const Root v_end = c0 == CGAL::SMALLER ? hi.value : -lo.value;
+    const Root t = (v_end - v) / (v_end - v0);
+    for (std::size_t j = 0; j < ne; ++j) {
+      alpha[j] *= t;
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!detail::is_zero(end.x[i])) {
+        alpha[ids[i]] += (Root(1) - t) * end.x[i];
+      }
+    }
+  } else {
+    // α = α⁰ + τ β with the ray β (Σ β e = 0, its moment of the sign of v − v0): τ > 0
+    Root mb;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!detail::is_zero(end.ray[i])) {
+        mb += m[ids[i]] * end.ray[i];
+      }
+    }
+    const Root tau = (v - v0) / mb;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!detail::is_zero(end.ray[i])) {
+        alpha[ids[i]] += tau * end.ray[i];
+      }
+    }
+  }
+  return true;
+}
+
 // A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R, Σ α m = v} on an algebraic scene, from
 // the force LP alone: its moment range [v_lo, v_hi] (Root ends). v outside: none. v at an end: the
 // equilibria are that end's optimal face, the balances of the forces on its tight generators (the moment is
@@ -1249,73 +1336,24 @@ bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& all
     m[i] = X.m[ids[i]];
     neg[i] = -m[i];
   }
-  const AlgebraicEnd lo = algebraic_end(lp, neg, true);
-  const AlgebraicEnd hi = algebraic_end(lp, m, true);
-  const Root v(v_rat);
-  const CGAL::Comparison_result clo = lo.bounded ? geom::compare(v, -lo.value) : CGAL::LARGER;
-  const CGAL::Comparison_result chi = hi.bounded ? geom::compare(v, hi.value) : CGAL::SMALLER;
-  if (clo == CGAL::SMALLER || chi == CGAL::LARGER) {
-    return false;
-  }
   const auto& Re = CGAL::exact(R_W);
   const std::array<FT::ET, 2> b{Re.x(), Re.y()};
-  std::vector<FT> a;
-  alpha.assign(ne, Root(0));
-  if (clo == CGAL::EQUAL || chi == CGAL::EQUAL) {
-    const AlgebraicEnd& end = clo == CGAL::EQUAL ? lo : hi;
-    std::vector<bool> face(ne, false);
-    for (std::size_t i = 0; i < k; ++i) {
-      face[ids[i]] = end.tight[i];
+  // the rational force rows' maximal-support point (rational α) on a set of generators
+  auto support = [&](const std::vector<bool>& on, std::vector<Root>& out) {
+    std::vector<FT> a;
+    if (!max_support_point_lp<2>(X.e, on, b, a)) {
+      return false;
     }
-    const bool ok = max_support_point_lp<2>(X.e, face, b, a);
-    POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
+    out.assign(ne, Root(0));
     for (std::size_t j = 0; j < ne; ++j) {
-      alpha[j] = a[j];
+      out[j] = a[j];
     }
     return true;
-  }
-  const bool ok = max_support_point_lp<2>(X.e, allowed, b, a);
-  POISE_ASSERT(ok);
-  Root v0;
-  for (std::size_t j = 0; j < ne; ++j) {
-    alpha[j] = a[j];
-    if (!detail::is_zero(a[j])) {
-      v0 += X.m[j] * a[j];
-    }
-  }
-  const CGAL::Comparison_result c0 = geom::compare(v0, v);
-  if (c0 == CGAL::EQUAL) {
-    return true;
-  }
-  const AlgebraicEnd& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
-  if (end.bounded) {
-    // α = t α⁰ + (1 − t) x_end at the moment v: t = (v_end − v)/(v_end − v0) ∈ (0, 1)
-    const Root v_end = c0 == CGAL::SMALLER ? hi.value : -lo.value;
-    const Root t = (v_end - v) / (v_end - v0);
-    for (std::size_t j = 0; j < ne; ++j) {
-      alpha[j] *= t;
-    }
-    for (std::size_t i = 0; i < k; ++i) {
-      if (end.x[i] != 0) {
-        alpha[ids[i]] += (Root(1) - t) * FT(end.x[i]);
-      }
-    }
-  } else {
-    // α = α⁰ + τ β with the ray β (Σ β e = 0, its moment of the sign of v − v0): τ > 0
-    Root mb;
-    for (std::size_t i = 0; i < k; ++i) {
-      if (end.ray[i] != 0) {
-        mb += m[i] * FT(end.ray[i]);
-      }
-    }
-    const Root tau = (v - v0) / mb;
-    for (std::size_t i = 0; i < k; ++i) {
-      if (end.ray[i] != 0) {
-        alpha[ids[i]] += tau * FT(end.ray[i]);
-      }
-    }
-  }
-  return true;
+  };
+  // in this order: the second end starts from the first one's basis
+  const FieldEnd lo = field_end_of(algebraic_end(lp, neg, true));
+  const FieldEnd hi = field_end_of(algebraic_end(lp, m, true));
+  return support_at_moment(X.m, ids, lo, hi, v_rat, support, allowed, alpha);
 }
 
 // A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R} with algebraic e (2 rows): the
@@ -1442,75 +1480,16 @@ bool force_support_point(const std::vector<geom::RootPoint>& e, const std::vecto
 // simplex, the faces and the interior by force_support_point
 bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
                              const FT& v_rat, std::vector<geom::Root>& alpha) {
-  using geom::Root;
-  using Status = SimplexSolution::Status;
-  const std::size_t ne = X.m.size();
   const std::vector<std::size_t> ids = allowed_ids(allowed);
-  const std::size_t k = ids.size();
   const FieldEnd lo = field_end(X, ids, R_W, -1);
-  if (lo.status == Status::Infeasible) {
+  if (lo.status == SimplexSolution::Status::Infeasible) {
     return false;
   }
-  const FieldEnd hi = field_end(X, ids, R_W, +1);
-  const Root v(v_rat);
-  const CGAL::Comparison_result clo = lo.status == Status::Optimal ? geom::compare(v, -lo.value) : CGAL::LARGER;
-  const CGAL::Comparison_result chi = hi.status == Status::Optimal ? geom::compare(v, hi.value) : CGAL::SMALLER;
-  if (clo == CGAL::SMALLER || chi == CGAL::LARGER) {
-    return false;
-  }
-  const geom::RootPoint R{Root(R_W.x()), Root(R_W.y())};
-  if (clo == CGAL::EQUAL || chi == CGAL::EQUAL) {
-    // the end's optimal face: the balances on the generators of zero reduced cost (constant moment v)
-    const FieldEnd& end = clo == CGAL::EQUAL ? lo : hi;
-    std::vector<bool> face(ne, false);
-    for (std::size_t i = 0; i < k; ++i) {
-      face[ids[i]] = end.tight[i];
-    }
-    const bool ok = force_support_point(X.e, face, R, alpha);
-    POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
-    return true;
-  }
-  const bool ok = force_support_point(X.e, allowed, R, alpha);
-  POISE_ASSERT(ok);
-  Root v0;
-  for (std::size_t j = 0; j < ne; ++j) {
-    if (!detail::is_zero(alpha[j])) {
-      v0 += X.m[j] * alpha[j];
-    }
-  }
-  const CGAL::Comparison_result c0 = geom::compare(v0, v);
-  if (c0 == CGAL::EQUAL) {
-    return true;
-  }
-  const FieldEnd& end = c0 == CGAL::SMALLER ? hi : lo;  // the end beyond v
-  if (end.status == Status::Optimal) {
-    // α = t α⁰ + (1 − t) x_end at the moment v: t = (v_end − v)/(v_end − v0) ∈ (0, 1)
-    const Root v_end = c0 == CGAL::SMALLER ? hi.value : -lo.value;
-    const Root t = (v_end - v) / (v_end - v0);
-    for (std::size_t j = 0; j < ne; ++j) {
-      alpha[j] *= t;
-    }
-    for (std::size_t i = 0; i < k; ++i) {
-      if (!detail::is_zero(end.x[i])) {
-        alpha[ids[i]] += (Root(1) - t) * end.x[i];
-      }
-    }
-  } else {
-    // α = α⁰ + τ β with the ray β (Σ β e = 0, its moment of the sign of v − v0): τ > 0
-    Root mb;
-    for (std::size_t i = 0; i < k; ++i) {
-      if (!detail::is_zero(end.ray[i])) {
-        mb += X.m[ids[i]] * end.ray[i];
-      }
-    }
-    const Root tau = (v - v0) / mb;
-    for (std::size_t i = 0; i < k; ++i) {
-      if (!detail::is_zero(end.ray[i])) {
-        alpha[ids[i]] += tau * end.ray[i];
-      }
-    }
-  }
-  return true;
+  const geom::RootPoint R{geom::Root(R_W.x()), geom::Root(R_W.y())};
+  auto support = [&](const std::vector<bool>& on, std::vector<geom::Root>& out) {
+    return force_support_point(X.e, on, R, out);
+  };
+  return support_at_moment(X.m, ids, lo, field_end(X, ids, R_W, +1), v_rat, support, allowed, alpha);
 }
 
 // equilibrium_at's witness on an algebraic scene (Interior is Simplex there); fills the *_root fields.
