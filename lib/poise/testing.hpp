@@ -98,13 +98,19 @@ inline std::string scene_key(const stability::Scene& s) {
     return std::to_string(static_cast<int>(c.shape)) + ":" + q(c.rho) + ":" + (c.sigma ? q(*c.sigma) : "-") + ":" +
            (c.sigma_root ? geom::to_exact_string(*c.sigma_root) : "-");
   };
+  // the exact points and normals: their rational stand-ins alone would merge scenes that differ
+  auto root_point = [](const std::optional<geom::RootPoint>& p) {
+    return p ? geom::to_exact_string(p->x) + "," + geom::to_exact_string(p->y) : std::string("-");
+  };
   std::string k = q(s.mass) + "|" + q(s.gravity) + "|" + (s.inertia ? q(*s.inertia) : "-");
   for (const stability::Contact& c : s.contacts) {
     k += "|c " + c.id + " " + q(c.p_WC.x()) + " " + q(c.p_WC.y()) + " " + q(c.n_W.x()) + " " + q(c.n_W.y()) + " " +
-         q(c.mu) + " " + curve(c.body) + " " + curve(c.ground);
+         q(c.mu) + " " + curve(c.body) + " " + curve(c.ground) + " " + root_point(c.p_root) + " " +
+         root_point(c.n_root);
   }
   for (const stability::AppliedForce& f : s.applied) {
-    k += "|f " + q(f.f_W.x()) + " " + q(f.f_W.y()) + " " + (f.at_cg ? "cg" : q(f.p_WP.x()) + " " + q(f.p_WP.y()));
+    k += "|f " + q(f.f_W.x()) + " " + q(f.f_W.y()) + " " +
+         (f.at_cg ? "cg" : q(f.p_WP.x()) + " " + q(f.p_WP.y()) + " " + root_point(f.p_root));
   }
   return k;
 }

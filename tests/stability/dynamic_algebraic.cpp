@@ -16,6 +16,7 @@
 #include "poise/stability/equilibrium_region.hpp"
 #include "poise/stability/field_simplex.hpp"
 #include "poise/stability/stability_region.hpp"
+#include "poise/stability/translated_scene.hpp"
 #include "dynamic_algebraic_witness.hpp"
 #include "scene_builders.hpp"
 
@@ -87,6 +88,34 @@ std::vector<std::vector<int>> keys(const std::vector<st::MotionStart>& v) {
     out.push_back(k);
   }
   return out;
+}
+
+// a unit-weight scene of n_lo..n_hi point contacts at random rational points, normals and μ
+Scene random_contacts(std::mt19937_64& rng, int n_lo, int n_hi) {
+  std::uniform_int_distribution<int> crd(-8, 8), nsel(0, 5), musel(0, 3), ncon(n_lo, n_hi);
+  const int nx[6] = {0, 1, -1, 3, -3, 1}, ny[6] = {1, 2, 2, 4, 4, 0};
+  const FT mus[4] = {FT(0), q("1/4"), q("1/2"), FT(1)};
+  Scene s = unit_weight_scene();
+  const int n = ncon(rng);
+  for (int i = 0; i < n; ++i) {
+    const int j = nsel(rng);
+    add(s, point_contact(FT(crd(rng)) / 4, FT(crd(rng)) / 8, nx[j], ny[j], mus[musel(rng)]));
+  }
+  return s;
+}
+
+// every start of cs realizable on s at G iff on f (the same scene on the field path), f's witnesses valid
+void compare_starts(const Scene& s, const Scene& f, const Point2& G, const st::InertiaModel& inertia,
+                    const std::vector<st::MotionStart>& cs, int& realizable, int& compared) {
+  for (const auto& m : cs) {
+    const auto a = st::realize_start(s, G, inertia, m), b = st::realize_start(f, G, inertia, m);
+    CHECK(a.has_value() == b.has_value());
+    if (b) {
+      require_valid_witness(f, G, *b);
+      ++realizable;
+    }
+    ++compared;
+  }
 }
 
 }  // namespace
@@ -363,17 +392,10 @@ TEST_CASE("dynamic realizability: the field path forced on rational scenes equal
   // (field_simplex) instead of the fraction-free rational simplex; realizability per pattern, the candidate
   // list and the box certificates are properties of the LPs, so they must agree exactly
   std::mt19937_64 rng(777);
-  std::uniform_int_distribution<int> crd(-8, 8), nsel(0, 5), musel(0, 3), ncon(2, 3);
-  const int nx[6] = {0, 1, -1, 3, -3, 1}, ny[6] = {1, 2, 2, 4, 4, 0};
-  const FT mus[4] = {FT(0), q("1/4"), q("1/2"), FT(1)};
+  std::uniform_int_distribution<int> crd(-8, 8);
   int realizable = 0, compared = 0, boxes = 0;
   for (int k = 0; k < 7; ++k) {
-    Scene s = unit_weight_scene();
-    const int n = ncon(rng);
-    for (int i = 0; i < n; ++i) {
-      const int j = nsel(rng);
-      add(s, point_contact(FT(crd(rng)) / 4, FT(crd(rng)) / 8, nx[j], ny[j], mus[musel(rng)]));
-    }
+    Scene s = random_contacts(rng, 2, 3);
     if (k % 2 == 0) s.inertia = q("3/7");
     const Scene f = forced_field(s);
     REQUIRE(f.has_root_points());
@@ -381,15 +403,7 @@ TEST_CASE("dynamic realizability: the field path forced on rational scenes equal
     REQUIRE(keys(cs) == keys(st::candidate_starts(f)));
     const st::InertiaModel inertia = st::inertia_of(s);
     const Point2 G(FT(crd(rng)) / 5, FT(crd(rng) + 9) / 5);
-    for (const auto& m : cs) {
-      const auto a = st::realize_start(s, G, inertia, m), b = st::realize_start(f, G, inertia, m);
-      CHECK(a.has_value() == b.has_value());
-      if (b) {
-        require_valid_witness(f, G, *b);
-        ++realizable;
-      }
-      ++compared;
-    }
+    compare_starts(s, f, G, inertia, cs, realizable, compared);
     const st::CgRect box{G.x(), G.y(), G.x() + q("1/4"), G.y() + q("1/4")};
     for (std::size_t m = 0; m < cs.size() && m < 2; ++m) {
       for (bool t : {false, true}) {
@@ -402,4 +416,56 @@ TEST_CASE("dynamic realizability: the field path forced on rational scenes equal
   CHECK(realizable > 3);
   CHECK(compared > 35);
   CHECK(boxes >= 28);
+}
+
+TEST_CASE("dynamic realizability: forces at irrational fixed points (translated scenes)", "[stability][dynamic]") {
+  // random rational scenes with one or two forces at fixed rational points. Route 1 (rational scene, fraction-
+  // free simplex): the same scene with each force point slid along its line of action by an irrational
+  // λ f (p_root = P + λ f, λ = √2/3) has the same wrench (P + λ f − G) × f = (P − G) × f, so the same starts
+  // from rest exactly, though its τ is summed in the field. Route 2: the scene translated by −(√2/7, √3/5)
+  // (irrational contact and force points) at the CG G − (√2/7, √3/5) is the scene at G: stability_at_root with
+  // the dynamic criterion equals the rational stability_at. Every algebraic witness is re-checked exactly
+  // (require_valid_witness: Newton–Euler with the forces at their exact points).
+  std::mt19937_64 rng(1107);
+  std::uniform_int_distribution<int> crd(-8, 8), fsel(-3, 3);
+  const Root lambda = poise::geom::sqrt_root(FT(2)) / FT(3);
+  const RootPoint P{poise::geom::sqrt_root(FT(2)) / FT(7), poise::geom::sqrt_root(FT(3)) / FT(5)};
+  int realizable = 0, compared = 0, verdicts = 0;
+  for (int k = 0; k < 10; ++k) {
+    Scene s = random_contacts(rng, 1, 3);
+    for (int i = 0; i < 1 + k % 2; ++i) {
+      add_force(s, FT(fsel(rng)) / 10, FT(fsel(rng)) / 10, FT(crd(rng)) / 4, FT(crd(rng) + 8) / 4);
+    }
+    if (k % 2 == 0) s.inertia = q("3/7");
+    Scene slid = s;
+    for (st::AppliedForce& a : slid.applied) {
+      a.p_root = RootPoint{Root(a.p_WP.x()) + lambda * a.f_W.x(), Root(a.p_WP.y()) + lambda * a.f_W.y()};
+    }
+    REQUIRE(slid.has_root_points());
+    const st::InertiaModel inertia = st::inertia_of(s);
+    const auto cs = st::candidate_starts(s);
+    REQUIRE(keys(cs) == keys(st::candidate_starts(slid)));
+    for (int g = 0; g < 2; ++g) {
+      const Point2 G(FT(crd(rng)) / 5, FT(crd(rng) + 9) / 5);
+      compare_starts(s, slid, G, inertia, cs, realizable, compared);
+      const st::StabilityVerdict v = st::stability_at(s, st::equilibrium_region(s), G, st::Criterion::Dynamic);
+      const Scene t = st::translated_scene(s, P);
+      REQUIRE(t.has_root_points());
+      const st::StabilityVerdict u = st::stability_at_root(t, RootPoint{Root(G.x()) - P.x, Root(G.y()) - P.y},
+                                                           st::Criterion::Dynamic);
+      CHECK(u.stability == v.stability);
+      // t at the rational G (s at G + P): irrational force points at a CG off the origin, against s
+      // translated onto G + P (translation invariance; both on the algebraic path)
+      CHECK(st::stability_at(t, st::equilibrium_region(t), G, st::Criterion::Dynamic).stability ==
+            st::stability_at_root(s, RootPoint{Root(G.x()) + P.x, Root(G.y()) + P.y}, st::Criterion::Dynamic)
+                .stability);
+      for (const st::DynamicStart& d : st::realizable_starts(t, G, inertia)) {
+        require_valid_witness(t, G, d);
+      }
+      ++verdicts;
+    }
+  }
+  CHECK(realizable > 3);
+  CHECK(compared > 40);
+  CHECK(verdicts == 20);
 }

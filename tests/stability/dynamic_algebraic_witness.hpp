@@ -11,7 +11,8 @@ namespace poise::test {
 
 /// CHECKs that d satisfies m a_G = F, I α = τ_G exactly, every force fits its contact's status (no force when
 /// separating, along the normal when sliding, inside the cone when sticking, on the edge opposing the slip)
-/// and every contact acceleration its status (recomputed here from the exact points and normals).
+/// and every contact acceleration its status (recomputed here from the exact points and normals); the applied
+/// forces at their exact points.
 inline void require_valid_witness(const stability::Scene& s, const geom::Point2& G, const stability::DynamicStart& d) {
   using CS = stability::ContactStart;
   using geom::Root;
@@ -20,6 +21,14 @@ inline void require_valid_witness(const stability::Scene& s, const geom::Point2&
   REQUIRE(d.I_G_root);
   REQUIRE(d.f_W_root.size() == s.contacts.size());
   Root Fx(0), Fy(-s.weight()), tau(0);
+  for (const stability::AppliedForce& a : s.applied) {  // at the exact point when irrational (AppliedForce::p_root)
+    Fx += a.f_W.x();
+    Fy += a.f_W.y();
+    if (!a.at_cg) {
+      const RootPoint P = a.point_root();
+      tau += (P.x - Root(G.x())) * a.f_W.y() - (P.y - Root(G.y())) * a.f_W.x();
+    }
+  }
   const Root ax = (*d.zeta_G_root)[0], ay = (*d.zeta_G_root)[1], alpha = (*d.zeta_G_root)[2];
   REQUIRE(CGAL::is_positive(*d.I_G_root));
   for (std::size_t i = 0; i < s.contacts.size(); ++i) {

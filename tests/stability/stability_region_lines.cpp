@@ -155,11 +155,16 @@ TEST_CASE("irrational lines: a stance translated by an irrational vector keeps i
   add(stairs, point_contact(0, 0, 0, 1, 2));
   add(stairs, point_contact(1, 1, -4, 3, 2));
   add(stairs, point_contact(q("8/5"), q("9/5"), -4, 3, 2));
+  Scene pushed_feet = feet, pushed_stairs = stairs;  // forces at fixed points: irrational in the translate
+  add_force(pushed_feet, q("1/10"), q("-1/5"), q("3/2"), 2);
+  add_force(pushed_stairs, q("-1/10"), 0, q("1/2"), q("3/2"));
+  add_force(pushed_stairs, 0, q("-1/4"), 1, 1);
   const RootPoint P{sqrt_root(FT(2)) / FT(7), sqrt_root(FT(3)) / FT(5)};
-  for (const Scene& S : {feet, stairs}) {
+  for (const Scene& S : {feet, stairs, pushed_feet, pushed_stairs}) {
     const st::StabilityRegion a = st::stability_region(S);
     const Scene T = st::translated_scene(S, P);
     REQUIRE(T.has_root_points());
+    for (const st::AppliedForce& f : T.applied) CHECK(f.has_root_point());
     const st::StabilityRegion b = st::stability_region(T);
     CHECK(a.complete);
     CHECK(b.complete);
@@ -207,7 +212,10 @@ TEST_CASE("irrational lines: a stance translated by an irrational vector keeps i
     }
     // the verdict at a CG by translation equals stability_at at rational CGs (a rational P' = G)
     for (const Point2& G : {Point2(q("1/2"), 1), Point2(q("7/2"), q("-1/3")), Point2(2, 5)}) {
-      CHECK(st::stability_at_root(S, {Root(G.x()), Root(G.y())}).stability == st::stability_at(S, G).stability);
+      const Stability v = st::stability_at(S, G).stability;
+      CHECK(st::stability_at_root(S, {Root(G.x()), Root(G.y())}).stability == v);
+      // and in the translate, at the irrational CG G − P
+      CHECK(st::stability_at_root(T, {Root(G.x()) - P.x, Root(G.y()) - P.y}).stability == v);
     }
   }
 }
@@ -238,17 +246,53 @@ TEST_CASE("irrational lines: an irrational equilibrium line (a four-bar) is deci
   CHECK_FALSE(noted(r, "holds no rational CG"));
 }
 
-TEST_CASE("irrational lines: a force at a fixed point keeps the line undecided", "[stability]") {
-  // the translation would move the force's point p_WP by an irrational vector: the toe's line is left out
-  // with its note (sound: the region is then the band and the heel's half-line only)
+TEST_CASE("irrational lines: a push at a fixed point moves the toe's line and its critical height",
+          "[stability]") {
+  // the sole of the first case (heel H = (0, 0), toe T = (2√5/5, √5/5), μ = 1, W = 1) pushed by f = (1/10, 0)
+  // at the fixed body point P = (0, 1/2). By hand: L = (0, −1), s(G) = L × G = x; R = −(L + f) = (−1/10, 1)
+  // (inside both cones: μ = 1 > its angle to the normal); m_F = P × f = −1/20. All the load at H or at T
+  // gives the moments H × R = 0 and T × R = 21√5/50, so the strip is −1/20 ≤ x ≤ −1/20 + 21√5/50 (the bound
+  // moved by m_F/W). On the toe's line the pivot about T has a zero first order, and its second order is
+  // V'' = −W (G_y − T_y) + f·(P − T) (the body point X turns about T: X'' = −(X − T)), so the line is
+  // stable iff G_y < T_y + f·(P − T)/W = √5/5 − √5/25 = 4√5/25 (T_y without the push). On the heel's line
+  // x = −1/20, likewise stable iff G_y < H_y + f·(P − H)/W = 0. Deciding the toe's line translates the scene
+  // onto an irrational point of it: the push's point then is irrational (AppliedForce::p_root).
   Scene s = sole({Root(0), Root(0)}, 1);
-  add_force(s, 0, q("-1/10"), q("1/2"), 1);
-  CHECK_FALSE(st::translates_exactly(s, {sqrt5, Root(0)}));
-  CHECK(st::translates_exactly(s, {Root(1), Root(2)}));
-  CHECK_THROWS_AS(st::translated_scene(s, {sqrt5, Root(0)}), poise::InvalidArgument);
+  add_force(s, q("1/10"), 0, 0, q("1/2"));
+  const st::EquilibriumRegion& R0 = st::equilibrium_region(s);
+  REQUIRE(R0.kind == st::EquilibriumRegion::Kind::Strip);
+  const Root x_toe = Root(q("-1/20")) + sqrt5 * q("21/50");
+  CHECK(*R0.lo() == Root(q("-1/20")));
+  CHECK(*R0.hi() == x_toe);
+  const st::Scene t = st::translated_scene(s, R0.point_on_bound_root(x_toe));
+  REQUIRE(t.applied[0].has_root_point());  // the translate's push point is irrational
   const st::StabilityRegion r = st::stability_region(s);
-  CHECK(noted(r, "keeps the scene from being translated"));
-  for (const StabilityPiece& p : r.pieces) CHECK_FALSE(p.s_root.has_value());
+  CHECK(r.complete);
+  CHECK_FALSE(noted(r, "holds no rational CG"));
+  REQUIRE(r.pieces.size() == 3);
+  const RootPoint X{x_toe, sqrt5 * q("4/25")};  // the toe line's critical point (closed form above)
+  check_half_line_below(line_piece_at(r, x_toe), X);
+  const StabilityPiece* heel = line_piece_at(r, Root(q("-1/20")));
+  REQUIRE(heel);
+  CHECK(heel->kind == Kind::HalfLine);
+  CHECK(same(st::piece_to(*heel), RootPoint{Root(q("-1/20")), Root(0)}));
+  CHECK_FALSE(heel->to_closed);
+  CHECK(r.pieces[1].kind == Kind::Band);
+  // the exact verdicts on the toe's line: stable below X; between X and T_y (stable without the push) not
+  const Root Ty = sqrt5 / FT(5);
+  CHECK(st::stability_at_root(s, {x_toe, X.y - Root(q("1/100"))}).stability == Stability::Stable);
+  CHECK(st::stability_at_root(s, {x_toe, (X.y + Ty) / FT(2)}).stability != Stability::Stable);
+  CHECK(st::stability_at_root(s, {x_toe, X.y}).stability != Stability::Stable);
+  // the verdict map on it: stable, then the root X, then not stable
+  const st::VerdictMap::Line* toe = nullptr;
+  for (const auto& l : r.verdicts.lines) {
+    if (l.s_root && *l.s_root == x_toe) toe = &l;
+  }
+  REQUIRE(toe);
+  REQUIRE(toe->elements.size() == 3);
+  CHECK(toe->elements[0] == std::optional<Stability>(Stability::Stable));
+  REQUIRE(toe->elements[2]);
+  CHECK(*toe->elements[2] != Stability::Stable);
 }
 
 TEST_CASE("irrational lines: the flat soles on the incline, and the wide box certified", "[stability]") {

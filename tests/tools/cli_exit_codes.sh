@@ -102,6 +102,13 @@ expect_text "$tmp/incline_contacts.json" '"-1/8 - 3/125\*sqrt\(5\)"' "the heel's
 expect_text "$tmp/incline_contacts.json" '"point_decimal"' "the points' decimals beside them"
 expect 0 "contacts of the written scene" -- "$poise" contacts "$tmp/incline_contacts.json" -o "$tmp/incline_again.json"
 expect 0 "the written algebraic points read back to the same text" -- cmp "$tmp/incline_contacts.json" "$tmp/incline_again.json"
+# the same soles pushed by (12, -5) N at the fixed body point (0.1, 1.5): deciding the inner (irrational) lines
+# translates the push's point by an irrational offset. The long-double oracle calls the box's chords on them
+# stable (tests/tools/oracle_lines.cpp, "pushed flat soles"): certified (formerly exit 1, the lines left out)
+pushed=$data/flat_soles_incline_pushed.json
+expect 0 "certify the pushed soles across their irrational inner lines" -- "$poise" certify "$pushed" --cg-box=-0.2,0.9,0.2,1.1
+expect_text "$tmp/out" '^certified' "certify prints certified"
+expect 1 "certify the pushed soles on a box reaching past the strip" -- "$poise" certify "$pushed" --cg-box=-0.2,0.9,0.4,1.1
 printf '%s\n' '{"format": "poise-scene/1", "contacts": [{"point": ["1/2 + sqrt(", 0], "normal": [0, 1],' \
   '"body": {"shape": "corner"}, "ground": {"shape": "line"}}]}' >"$tmp/bad_algebraic_point.json"
 expect 2 "a malformed algebraic point" -- "$poise" contacts "$tmp/bad_algebraic_point.json"

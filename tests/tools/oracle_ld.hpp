@@ -18,9 +18,19 @@ struct Contact {
   long double rho_body = 0, rho_ground = 0;  ///< signed radii along n (scene.hpp convention), Arc only
 };
 
+/// A constant applied force besides gravity: at the CG, or at a fixed body point (px, py) [N, m].
+struct Force {
+  long double fx = 0, fy = 0;
+  bool at_cg = false;
+  long double px = 0, py = 0;
+};
+
 /// "none", "stable", "unstable", "critical", or "skip" (in the declared band; `why` says which).
 std::string verdict(long double weight, const std::vector<Contact>& contacts, long double gx, long double gy,
                     std::string* why = nullptr);
+/// The same with applied forces.
+std::string verdict(long double weight, const std::vector<Contact>& contacts, const std::vector<Force>& forces,
+                    long double gx, long double gy, std::string* why = nullptr);
 
 /// Whether the CG is clearly in equilibrium to the oracle (not out, not in its equilibrium band).
 bool in_equilibrium(long double weight, const std::vector<Contact>& contacts, long double gx, long double gy);

@@ -54,6 +54,24 @@ std::vector<orc::Contact> oracle_contacts(const st::Scene& s) {
   return out;
 }
 
+// the scene's applied forces in long double (an exact force point, AppliedForce::p_root, rounded once)
+std::vector<orc::Force> oracle_forces(const st::Scene& s) {
+  std::vector<orc::Force> out;
+  for (const st::AppliedForce& a : s.applied) {
+    orc::Force f;
+    f.fx = CGAL::to_double(a.f_W.x());
+    f.fy = CGAL::to_double(a.f_W.y());
+    f.at_cg = a.at_cg;
+    if (!a.at_cg) {
+      const RootPoint p = a.point_root();
+      f.px = to_double(p.x);
+      f.py = to_double(p.y);
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
 struct Tally {
   std::size_t lines = 0, interior = 0, agree = 0, skipped = 0, disagree = 0, stable = 0, not_stable = 0, bound_saturation = 0;
   std::ostringstream failures;
@@ -63,6 +81,7 @@ struct Tally {
 void check_lines(const st::Scene& s, const st::StabilityRegion& r, Tally& t) {
   const st::EquilibriumRegion& R = r.equilibrium;
   const std::vector<orc::Contact> oc = oracle_contacts(s);
+  const std::vector<orc::Force> of = oracle_forces(s);
   const long double W = CGAL::to_double(s.weight());
   const Vector2 up = -R.L_W;
   const long double ux = CGAL::to_double(up.x()), uy = CGAL::to_double(up.y()), ul = std::sqrt(ux * ux + uy * uy);
@@ -86,7 +105,7 @@ void check_lines(const st::Scene& s, const st::StabilityRegion& r, Tally& t) {
       if (!want_exact) return;  // an irrational point where a value vanishes: nothing to compare
       const long double gx = px + d * ux / ul, gy = py + d * uy / ul;
       std::string why;
-      const std::string o = orc::verdict(W, oc, gx, gy, &why);
+      const std::string o = orc::verdict(W, oc, of, gx, gy, &why);
       if (o == "skip") {
         ++t.skipped;
         return;
@@ -105,6 +124,11 @@ void check_lines(const st::Scene& s, const st::StabilityRegion& r, Tally& t) {
           t.failures << " [" << poise::geom::to_exact_string(c.point_root().x) << ", "
                      << poise::geom::to_exact_string(c.point_root().y) << "] n (" << c.n_W << ") mu "
                      << c.mu << (c.body.is_arc() ? " arc " + poise::geom::to_rational_string(c.body.rho) : "");
+        }
+        for (const st::AppliedForce& a : s.applied) {
+          t.failures << " force (" << a.f_W << ") at "
+                     << (a.at_cg ? std::string("cg") : poise::geom::to_exact_string(a.point_root().x) + ", " +
+                                                          poise::geom::to_exact_string(a.point_root().y));
         }
         t.failures << "\n";
       }
@@ -163,6 +187,47 @@ st::Scene draw(std::mt19937_64& rng) {
   return s;
 }
 
+// stances from next() until `want` of them have decided irrational lines (or max_scenes were analysed), each
+// against the oracle: the number analysed; with_lines, how many had such lines
+template <class Next>
+std::size_t check_random(const Next& next, std::size_t want, std::size_t max_scenes, Tally& t, std::size_t& with_lines) {
+  std::size_t scenes = 0;
+  with_lines = 0;
+  while (with_lines < want && scenes < max_scenes) {
+    const st::Scene s = next();
+    st::StabilityRegion r;
+    try {
+      r = st::stability_region(s);
+    } catch (const poise::InvalidArgument&) {
+      continue;  // e.g. interpenetrating curves drawn
+    }
+    ++scenes;
+    const std::size_t before = t.lines;
+    check_lines(s, r, t);
+    with_lines += t.lines > before;
+  }
+  return scenes;
+}
+
+std::string summary(const Tally& t, std::size_t with_lines) {
+  std::ostringstream o;
+  o << with_lines << " with decided irrational lines (" << t.lines << " lines, " << t.interior
+    << " inside the strip): agree " << t.agree << " (stable " << t.stable << ", not stable " << t.not_stable
+    << "), in-band skipped " << t.skipped << " (and " << t.bound_saturation
+    << " stable/critical on a strip end), disagree " << t.disagree;
+  return o.str();
+}
+
+// no disagreement, and enough stances with lines, of each verdict and inside the strip to mean something
+void check_tally(const Tally& t, std::size_t with_lines, std::size_t want, std::size_t each, std::size_t interior) {
+  INFO(t.failures.str());
+  CHECK(t.disagree == 0);
+  CHECK(with_lines >= want);
+  CHECK(t.stable >= each);
+  CHECK(t.not_stable >= each);
+  CHECK(t.interior >= interior);
+}
+
 }  // namespace
 
 TEST_CASE("irrational band lines of the flat soles on the incline agree with the long-double oracle",
@@ -188,31 +253,72 @@ TEST_CASE("irrational band lines of the flat soles on the incline agree with the
   }
 }
 
+TEST_CASE("irrational band lines of the pushed flat soles agree with the long-double oracle",
+          "[tools][oracle][lines]") {
+  // tests/tools/data/flat_soles_incline_pushed.json: the flat soles above pushed by (12, −5) N at the fixed
+  // body point (0.1, 1.5): every band line is irrational, and deciding one translates the push's point by an
+  // irrational offset (AppliedForce::p_root). The inner lines stay inside the strip; the oracle calls the chord
+  // of the box −0.2 ≤ x ≤ 0.2, 0.9 ≤ y ≤ 1.1 on them stable, so `poise certify` exits 0 on that box
+  // (cli_exit_codes.sh)
+  const st::Scene s =
+      poise::io::read_scene_file(std::string(POISE_SOURCE_DIR) + "/tests/tools/data/flat_soles_incline_pushed.json").scene;
+  REQUIRE(s.applied.size() == 1);
+  REQUIRE_FALSE(s.applied[0].at_cg);
+  const st::StabilityRegion r = st::stability_region(s);
+  CHECK(r.complete);
+  Tally t;
+  check_lines(s, r, t);
+  INFO(t.failures.str());
+  CHECK(t.lines == 4);
+  CHECK(t.interior == 2);
+  CHECK(t.disagree == 0);
+  CHECK(t.agree >= 8);
+  const std::vector<orc::Contact> oc = oracle_contacts(s);
+  const std::vector<orc::Force> of = oracle_forces(s);
+  const long double W = CGAL::to_double(s.weight());
+  std::size_t inner = 0;
+  for (const st::VerdictMap::Line& l : r.verdicts.lines) {
+    const st::EquilibriumRegion& R = r.equilibrium;
+    if (!l.s_root || *l.s_root == *R.lo() || *l.s_root == *R.hi()) continue;
+    const long double x = to_double(*l.s_root) / W;  // L = (0, −W): s = W x
+    if (x < -0.2L || x > 0.2L) continue;
+    ++inner;
+    for (long double y : {0.9L, 1.0L, 1.1L}) {
+      CHECK(orc::verdict(W, oc, of, x, y) == "stable");
+    }
+  }
+  CHECK(inner == 2);
+}
+
+TEST_CASE("irrational band lines of random stances with forces at fixed points agree with the long-double oracle",
+          "[tools][random][oracle][lines]") {
+  // the stances of draw() with one or two forces at fixed rational body points: an irrational line is then
+  // decided in a translate whose force points are irrational (AppliedForce::p_root, the exact m_F and Σ F·P)
+  std::mt19937_64 rng(1106);
+  auto uni = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  auto next = [&] {
+    st::Scene s = draw(rng);
+    const int forces = uni(1, 2);
+    for (int i = 0; i < forces; ++i) {
+      st::AppliedForce a;
+      a.f_W = Vector2(FT(uni(-3, 3)) / FT(10), FT(uni(-3, 1)) / FT(10));
+      a.p_WP = Point2(FT(uni(-8, 8)) / FT(4), FT(uni(-4, 8)) / FT(4));
+      s.applied.push_back(a);
+    }
+    return s;
+  };
+  Tally t;
+  std::size_t with_lines = 0;
+  const std::size_t scenes = check_random(next, 200, 4000, t, with_lines);
+  WARN(scenes << " random stances with fixed forces, " << summary(t, with_lines));
+  check_tally(t, with_lines, 200, 10, 50);
+}
+
 TEST_CASE("irrational band lines of random stances agree with the long-double oracle", "[tools][random][oracle][lines]") {
   std::mt19937_64 rng(611);
-  std::size_t scenes = 0, with_lines = 0;
   Tally t;
-  while (with_lines < 300 && scenes < 3000) {
-    const st::Scene s = draw(rng);
-    st::StabilityRegion r;
-    try {
-      r = st::stability_region(s);
-    } catch (const poise::InvalidArgument&) {
-      continue;  // e.g. interpenetrating curves drawn
-    }
-    ++scenes;
-    const std::size_t before = t.lines;
-    check_lines(s, r, t);
-    with_lines += t.lines > before;
-  }
-  WARN(scenes << " random stances, " << with_lines << " with decided irrational lines (" << t.lines
-              << " lines, " << t.interior << " inside the strip): agree " << t.agree << " (stable " << t.stable << ", not stable " << t.not_stable
-              << "), in-band skipped " << t.skipped << " (and " << t.bound_saturation
-              << " stable/critical on a strip end), disagree " << t.disagree);
-  INFO(t.failures.str());
-  CHECK(t.disagree == 0);
-  CHECK(with_lines >= 300);
-  CHECK(t.stable >= 20);
-  CHECK(t.not_stable >= 20);
-  CHECK(t.interior >= 100);
+  std::size_t with_lines = 0;
+  const std::size_t scenes = check_random([&] { return draw(rng); }, 300, 3000, t, with_lines);
+  WARN(scenes << " random stances, " << summary(t, with_lines));
+  check_tally(t, with_lines, 300, 20, 100);
 }

@@ -1179,7 +1179,8 @@ TEST_CASE("stability_at: the oracle on 4-32 contacts, degenerate arrangements, f
 #include "oracle_ld.hpp"
 
 namespace {
-OScene scene_of(long double weight, const std::vector<poise_test_oracle::Contact>& contacts) {
+OScene scene_of(long double weight, const std::vector<poise_test_oracle::Contact>& contacts,
+                const std::vector<poise_test_oracle::Force>& forces = {}) {
   using poise_test_oracle::Contact;
   using poise_test_oracle::Side;
   auto side = [](Side s) { return s == Side::Corner ? Shape::Corner : s == Side::Line ? Shape::Line : Shape::Arc; };
@@ -1195,6 +1196,9 @@ OScene scene_of(long double weight, const std::vector<poise_test_oracle::Contact
     o.ground = {side(c.ground), c.rho_ground};
     s.c.push_back(o);
   }
+  for (const poise_test_oracle::Force& f : forces) {
+    s.f.push_back({{f.fx, f.fy}, {f.px, f.py}, f.at_cg});
+  }
   return s;
 }
 }  // namespace
@@ -1202,6 +1206,12 @@ OScene scene_of(long double weight, const std::vector<poise_test_oracle::Contact
 std::string poise_test_oracle::verdict(long double weight, const std::vector<Contact>& contacts, long double gx,
                                        long double gy, std::string* why) {
   return name(oracle(scene_of(weight, contacts), V2{gx, gy}, why));
+}
+
+std::string poise_test_oracle::verdict(long double weight, const std::vector<Contact>& contacts,
+                                       const std::vector<Force>& forces, long double gx, long double gy,
+                                       std::string* why) {
+  return name(oracle(scene_of(weight, contacts, forces), V2{gx, gy}, why));
 }
 
 bool poise_test_oracle::in_equilibrium(long double weight, const std::vector<Contact>& contacts, long double gx,

@@ -159,6 +159,12 @@ std::string scene_to_json(const stability::Scene& scene) {
     if (a.at_cg) {
       ja["at"] = "cg";
     } else {
+      // engine-internal (a scene translated by an algebraic offset): the format has no algebraic force point,
+      // and writing the stand-in p_WP would change the scene
+      POISE_CHECK_ARG(!a.has_root_point(), "scene writer: an applied force at the irrational point (" +
+                                               geom::to_exact_string(a.p_root->x) + ", " +
+                                               geom::to_exact_string(a.p_root->y) +
+                                               ") cannot be written (scene files hold rational force points)");
       ja["at"] = pair(a.p_WP.x(), a.p_WP.y());
     }
     applied.push_back(std::move(ja));

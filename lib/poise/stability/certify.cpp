@@ -184,12 +184,6 @@ std::optional<Certificate> cover_irrational_line(const Scene& scene, const Stabi
     Certificate c;
     const geom::RootPoint G{P.x + *lam * up.x(), P.y + *lam * up.y()};
     const std::string g = "(" + geom::to_exact_string(G.x) + ", " + geom::to_exact_string(G.y) + ")";
-    if (!translates_exactly(scene, G)) {
-      c.explanation = "the box meets " + name + " between the stability region's bands, which the region leaves "
-                      "out (undecided: see the region's notes); no CG on it is rational, so no exact "
-                      "counterexample is given";
-      return c;
-    }
     const StabilityVerdict v = stability_at_root(scene, G);
     if (v.stability == Stability::Stable) {
       throw InternalError("certify: the stability region excludes the algebraic CG " + g + " on " + name +

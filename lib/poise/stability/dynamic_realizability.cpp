@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <set>
+#include <type_traits>
 
 #include "poise/core/check.hpp"
 #include "poise/stability/exact_rref.hpp"
@@ -109,14 +110,19 @@ Setup<NT> make_setup(const Scene& scene, const Point2& G, const InertiaModel& in
     s.rt.push_back(row_at(tangent_of(n), C, G));
   }
   Vector2 Fl(0, -scene.weight());
-  FT tau(0);
+  NT tau(0);
   for (const AppliedForce& a : scene.applied) {
     Fl = Fl + a.f_W;
-    if (!a.at_cg) {
+    if (a.at_cg) continue;
+    if constexpr (std::is_same_v<NT, FT>) {
+      POISE_CHECK_ARG(!a.has_root_point(), "internal: the rational dynamic criterion on an irrational force point");
       tau += cross(a.p_WP - G, a.f_W);
+    } else {  // (P − G) × F on the exact point (AppliedForce::p_root), never the stand-in p_WP
+      const geom::RootPoint P = a.point_root();
+      tau += geom::in_field((P.x - G.x()) * a.f_W.y() - (P.y - G.y()) * a.f_W.x(), F);
     }
   }
-  s.w0 = {NT(Fl.x()), NT(Fl.y()), NT(tau)};
+  s.w0 = {NT(Fl.x()), NT(Fl.y()), tau};
   return s;
 }
 

@@ -828,7 +828,7 @@ bool algebraic_bounds(const Scene& scene, EquilibriumRegion& region, const LoadR
   }
   auto store = [&](const AlgebraicEnd& end, const geom::Root& moment, std::optional<FT>& s,
                    std::optional<geom::Root>& s_root, EdgeCombination& at) {
-    set_bound(moment + ld.m_F, s, s_root);
+    set_bound(moment + ld.m_F_exact(), s, s_root);  // m_F exact (irrational force points)
     for (std::size_t j = 0; j < k; ++j) {
       if (end.x[j] != 0) {
         at.push_back({j, FT(end.x[j])});
@@ -1009,7 +1009,7 @@ bool field_bounds(const Scene& scene, EquilibriumRegion& region, const LoadResul
   const FieldEnd hi = field_end(X, ids, ld.R_W, +1);
   auto store = [&](const FieldEnd& end, const geom::Root& moment, std::optional<FT>& s,
                    std::optional<geom::Root>& s_root, EdgeCombinationRoot& at) {
-    set_bound(moment + ld.m_F, s, s_root);
+    set_bound(moment + ld.m_F_exact(), s, s_root);  // m_F exact (irrational force points)
     for (std::size_t j = 0; j < k; ++j) {
       if (!detail::is_zero(end.x[j])) {
         at.push_back({j, end.x[j]});
@@ -1055,6 +1055,7 @@ EquilibriumRegion equilibrium_region(const Scene& scene) {
   region.L_W = ld.L_W;
   region.R_W = ld.R_W;
   region.m_F = ld.m_F;
+  region.m_F_root = ld.m_F_root;
   region.edges = cone_edges(scene);
   const bool L_zero = detail::is_zero(ld.L_W.squared_length());
   if (scene.has_root_normals()) {
@@ -1249,12 +1250,11 @@ FieldEnd field_end_of(const AlgebraicEnd& end) {
 // generators, support(on, α) the force rows' maximal-support point on the generators `on`.
 template <class Support>
 bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::size_t>& ids, const FieldEnd& lo,
-                       const FieldEnd& hi, const FT& v_rat, const Support& support, const std::vector<bool>& allowed,
+                       const FieldEnd& hi, const geom::Root& v, const Support& support, const std::vector<bool>& allowed,
                        std::vector<geom::Root>& alpha) {
   using geom::Root;
   using Status = SimplexSolution::Status;
   const std::size_t ne = m.size(), k = ids.size();
-  const Root v(v_rat);
   const CGAL::Comparison_result clo = lo.status == Status::Optimal ? geom::compare(v, -lo.value) : CGAL::LARGER;
   const CGAL::Comparison_result chi = hi.status == Status::Optimal ? geom::compare(v, hi.value) : CGAL::SMALLER;
   if (clo == CGAL::SMALLER || chi == CGAL::LARGER) {
@@ -1322,7 +1322,7 @@ bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::
 // support is the force rows' maximal one; its point α⁰ is moved to the moment v along the segment to the end
 // beyond v (or along a ray of the force rows when that end is infinite): α is then irrational in general.
 bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
-                           const FT& v_rat, std::vector<geom::Root>& alpha) {
+                           const geom::Root& v, std::vector<geom::Root>& alpha) {
   using geom::Root;
   const std::size_t ne = X.m.size();
   const std::vector<std::size_t> ids = allowed_ids(allowed);
@@ -1353,7 +1353,7 @@ bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& all
   // in this order: the second end starts from the first one's basis
   const FieldEnd lo = field_end_of(algebraic_end(lp, neg, true));
   const FieldEnd hi = field_end_of(algebraic_end(lp, m, true));
-  return support_at_moment(X.m, ids, lo, hi, v_rat, support, allowed, alpha);
+  return support_at_moment(X.m, ids, lo, hi, v, support, allowed, alpha);
 }
 
 // A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R} with algebraic e (2 rows): the
@@ -1479,7 +1479,7 @@ bool force_support_point(const std::vector<geom::RootPoint>& e, const std::vecto
 // max_support_point_alg with algebraic force rows (irrational contact normals): the moment range by the field
 // simplex, the faces and the interior by force_support_point
 bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
-                             const FT& v_rat, std::vector<geom::Root>& alpha) {
+                             const geom::Root& v, std::vector<geom::Root>& alpha) {
   const std::vector<std::size_t> ids = allowed_ids(allowed);
   const FieldEnd lo = field_end(X, ids, R_W, -1);
   if (lo.status == SimplexSolution::Status::Infeasible) {
@@ -1489,12 +1489,12 @@ bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allow
   auto support = [&](const std::vector<bool>& on, std::vector<geom::Root>& out) {
     return force_support_point(X.e, on, R, out);
   };
-  return support_at_moment(X.m, ids, lo, field_end(X, ids, R_W, +1), v_rat, support, allowed, alpha);
+  return support_at_moment(X.m, ids, lo, field_end(X, ids, R_W, +1), v, support, allowed, alpha);
 }
 
 // equilibrium_at's witness on an algebraic scene (Interior is Simplex there); fills the *_root fields.
 // Simplex: max_support_point_field on irrational normals, max_support_point_alg (rational force rows) else.
-void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, const FT& v, SupportMethod method,
+void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, const geom::Root& v, SupportMethod method,
                        EquilibriumVerdict& out) {
   using geom::Root;
   const std::size_t n = scene.contacts.size();
@@ -1517,7 +1517,7 @@ void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, cons
     for (std::size_t j = 0; j < X.m.size(); ++j) {
       cols.push_back({X.e[j].x, X.e[j].y, X.m[j]});
     }
-    const Col<Root> b{Root(region.R_W.x()), Root(region.R_W.y()), Root(v)};
+    const Col<Root> b{Root(region.R_W.x()), Root(region.R_W.y()), v};
     out.friction_saturated = saturation_search<Root>(
         region.edges, n,
         [&](const std::vector<bool>& allowed, std::vector<Root>& a) {
@@ -1587,7 +1587,6 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
   }
   out.equilibrium = true;
   out.on_boundary = side == CGAL::ON_BOUNDARY || region.kind == EquilibriumRegion::Kind::Line;
-  const FT v = region.s_of(p_WG) - region.m_F;
   auto finish = [&out] {
     out.reason = out.friction_saturated ? "in equilibrium only with a contact force on a friction-cone edge"
                                         : "in equilibrium";
@@ -1596,10 +1595,11 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
     }
     return out;
   };
-  if (region.algebraic) {
-    algebraic_witness(scene, region, v, method, out);
+  if (region.algebraic) {  // v = s(G) − m_F exactly (m_F irrational at irrational force points)
+    algebraic_witness(scene, region, region.s_of(p_WG) - region.m_F_exact(), method, out);
     return finish();
   }
+  const FT v = region.s_of(p_WG) - region.m_F;  // rational scene: m_F_root unset
 
   using ET = FT::ET;
   std::vector<std::array<ET, 3>> cols;

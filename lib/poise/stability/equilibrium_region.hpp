@@ -56,7 +56,10 @@ struct EquilibriumRegion {
   Kind kind = Kind::Empty;
   Vector2 L_W;   ///< resultant of the forces that travel with the CG, in W [N]
   Vector2 R_W;   ///< total contact force required, in W [N]
-  FT m_F;        ///< moment of the fixed applied forces about the W origin [N m]
+  FT m_F;        ///< moment of the fixed applied forces about the W origin [N m]; 0 when m_F_root is set
+  /// The same exactly when some fixed force acts at an irrational point (AppliedForce::p_root; then
+  /// algebraic is true): use m_F_exact(), which gives either form.
+  std::optional<geom::Root> m_F_root;
   std::vector<ConeEdge> edges;  ///< all cone edges of the scene, in contact order
   std::optional<FT> s_lo, s_hi;  ///< bounds of s(G) = L × G [N m]; nullopt = −∞ / +∞
   EdgeCombination at_lo, at_hi;  ///< contact forces (Σ α e = R) attaining the bounds, when finite
@@ -73,6 +76,8 @@ struct EquilibriumRegion {
   /// the scene's field (scene_field).
   bool algebraic = false;
 
+  /// m_F exactly in either form [N m].
+  geom::Root m_F_exact() const { return m_F_root ? *m_F_root : geom::Root(m_F); }
   /// The finite bounds in either form (nullopt = −∞ / +∞) [N m].
   std::optional<geom::Root> lo() const;
   std::optional<geom::Root> hi() const;

@@ -138,6 +138,11 @@ geom::FieldPtr scene_field(const Scene& scene) {
       }
     }
   }
+  for (const AppliedForce& a : scene.applied) {  // m_F, w_F of irrational force points (loads.hpp)
+    if (a.has_root_point()) {
+      f = geom::join(f, geom::join(a.p_root->x.field(), a.p_root->y.field()));
+    }
+  }
   return q.empty() ? f : geom::join(f, geom::field_of(q));
 }
 

@@ -102,8 +102,8 @@ bool sigma_rational(const Contact& c);
 /// irrational length (q_i = n_i·n_i), joined with the fields of the algebraic σ (Curve::sigma_root), any
 /// number of square classes; null when every σ is rational (then the second-order analysis runs on rationals
 /// alone, its fast path).
-/// It also contains the coordinates of the irrational contact points and normals (Contact::p_root,
-/// Contact::n_root). On an irrational normal, |n|² is its rational normal_squared_length() and σ is along it.
+/// It also contains the coordinates of the irrational contact points, normals and force points (Contact::p_root,
+/// n_root, AppliedForce::p_root). On an irrational normal, |n|² is its rational normal_squared_length(), σ along it.
 geom::FieldPtr scene_field(const Scene& scene);
 
 /// Curvature class of a contact pair (validated): admissible, conforming (equal curvatures: second order

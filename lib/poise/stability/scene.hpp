@@ -117,6 +117,14 @@ struct AppliedForce {
   Vector2 f_W;            ///< force in W [N]
   bool at_cg = false;     ///< true: acts at the CG wherever it is; false: at the fixed body point p_WP
   Point2 p_WP = Point2(0, 0);  ///< point of application in W [m] (this configuration), when !at_cg
+  /// The point of application exactly when it is irrational (engine-internal: a scene translated by an
+  /// algebraic offset, translated_scene.hpp; scene files never carry it). Then p_WP is a rational point within
+  /// 1e-15 m of it for drawing and double modules only: every certified computation uses point_root().
+  std::optional<geom::RootPoint> p_root;
+
+  bool has_root_point() const { return !at_cg && p_root.has_value(); }
+  /// The exact point of application, irrational or not [m, W] (meaningful when !at_cg).
+  geom::RootPoint point_root() const { return p_root ? *p_root : geom::RootPoint{p_WP.x(), p_WP.y()}; }
 };
 
 /// The whole scene (immutable input).
@@ -131,10 +139,14 @@ struct Scene {
 
   /// Weight W = m g [N].
   FT weight() const { return mass * gravity; }
-  /// Some contact point is irrational (Contact::p_root).
+  /// Some contact point, or the point of some force at a fixed body point, is irrational (Contact::p_root,
+  /// AppliedForce::p_root).
   bool has_root_points() const {
     for (const Contact& c : contacts) {
       if (c.p_root) return true;
+    }
+    for (const AppliedForce& a : applied) {
+      if (a.has_root_point()) return true;
     }
     return false;
   }

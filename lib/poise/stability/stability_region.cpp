@@ -553,12 +553,12 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
     }
     // an irrational line: no rational CG. Not stable where a second-order value vanishes along it
     // (secant_vanishes: no piece, the map leaves it unknown); every other one is decided in the translated
-    // scene, unless a force at a fixed point makes the translation inexact: then it is left out
+    // scene (exact for every scene, forces at fixed points included)
     VerdictMap::Line line;
     if constexpr (algebraic) {
       line.s_root = s;
       const bool confirmed = std::find(vanishing.begin(), vanishing.end(), s) != vanishing.end();
-      if (!confirmed && translates_exactly(scene, R.point_on_bound_root(s))) {
+      if (!confirmed) {
         return item(analyse_translated_line(f, s, on_bound, out));
       }
       if (std::find(unconfirmed.begin(), unconfirmed.end(), s) != unconfirmed.end()) {
@@ -566,12 +566,6 @@ void analyse_bands(const Frame& f, const Scene& scene, StabilityRegion& out) {
         out.notes.push_back("the band boundary s = " + geom::to_exact_string(s) +
                             " N m is irrational and the second-order value there could not be shown to vanish "
                             "along it; the line is left out");
-      } else if (!confirmed) {
-        // the pieces stay sound (certify may rely on them): they leave the line out, a subset of the stable set
-        out.notes.push_back("the line s = " + geom::to_exact_string(s) + " N m (a band boundary: an equilibrium " +
-                            "bound or a first-order breakpoint at irrational contact points) holds no rational " +
-                            "CG, and a force applied at a fixed point keeps the scene from being translated onto "
-                            "it exactly; its verdict is not decided and the line is left out of the region");
       }
     }
     line.elements.push_back(std::nullopt);
@@ -762,20 +756,9 @@ StabilityRegion stability_region(const Scene& scene, Criterion criterion) {
   }
   if (R.kind == EquilibriumRegion::Kind::Line) {
     out.verdicts.bands = {Stability::None, Stability::None};
-    if (!R.s_lo && translates_exactly(scene, R.point_on_bound_root(*R.s_lo_root))) {
-      // an irrational line (irrational contact points): decided in the translated scene
-      out.pieces = analyse_translated_line(f, *R.s_lo_root, true, out);
-      return out;
-    }
     if (!R.s_lo) {
-      // the same with a force at a fixed point (no exact translation): no rational CG on it, nothing to certify
-      VerdictMap::Line line;
-      line.s_root = R.s_lo_root;
-      line.elements.push_back(std::nullopt);
-      out.verdicts.lines.push_back(std::move(line));
-      out.complete = false;
-      out.notes.push_back("the equilibrium region is the irrational line s = " + geom::to_exact_string(*R.s_lo_root) +
-                          " N m: it holds no rational CG, so no piece is certified on it");
+      // an irrational line (irrational contact or force points): decided in the translated scene
+      out.pieces = analyse_translated_line(f, *R.s_lo_root, true, out);
       return out;
     }
     out.pieces = algebraic ? analyse_line<Root>(f, *R.s_lo, out) : analyse_line<FT>(f, *R.s_lo, out);

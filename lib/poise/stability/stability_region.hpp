@@ -92,9 +92,9 @@ struct VerdictMap {
     FT s;                            ///< the line s(G) = s [N m] (rational lines; 0 when s_root is irrational)
     std::vector<FT> roots;           ///< ascending τ of the points G = point_on_bound(s) + τ up splitting it
     /// 2 roots.size() + 1 verdicts: (−∞, r_0), r_0, (r_0, r_1), ..., (r_last, ∞); nullopt at an irrational
-    /// point, or along an irrational line where a second-order value vanishes (not stable), or one left
-    /// undecided (a force applied at a fixed point, see StabilityRegion::notes). The other irrational lines
-    /// are decided in the translated scene (translated_scene.hpp), τ from point_on_bound_root(s).
+    /// point, or along an irrational line where a second-order value vanishes (not stable). Every other
+    /// irrational line (forces at fixed points included) is decided in the translated scene
+    /// (translated_scene.hpp), τ from point_on_bound_root(s).
     std::vector<std::optional<Stability>> elements;
     /// algebraic maps: s and every root exactly (then `roots` is empty and `s` holds s only when rational)
     std::optional<geom::Root> s_root;
@@ -118,9 +118,9 @@ struct StabilityRegion {
   /// first-order breakpoint or an equilibrium bound at irrational contact points, or a second-order root)
   /// holds no rational CG: it is decided at the rational points of the scene translated by −P, P a point of
   /// the line (translated_scene.hpp), where the line runs through the origin, and its pieces carry s_root.
-  /// Where that translation is not exact (a force applied at a fixed point: its point would be irrational)
-  /// the line is left out of the pieces with a note while this stays true: completeness is then over
-  /// rational CGs (every CG a file or a box corner can give), and certify refuses a box meeting that line.
+  /// That translation is exact for every scene: a force applied at a fixed point moves to its exact
+  /// irrational point (AppliedForce::p_root), its moment m_F and Σ F·P computed exactly (loads.hpp), so no
+  /// such line is left out and certify decides a box that meets it.
   bool complete = true;
   /// The criterion of the verdicts.
   Criterion criterion = Criterion::Kinematic;

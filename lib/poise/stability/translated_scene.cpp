@@ -32,19 +32,7 @@ void shift(std::optional<Point2>& q, std::optional<RootPoint>& r, const RootPoin
 }  // namespace
 
 
-bool translates_exactly(const Scene& scene, const RootPoint& P) {
-  if (rational_point(P)) return true;
-  for (const AppliedForce& a : scene.applied) {
-    if (!a.at_cg) return false;
-  }
-  return true;
-}
-
-
 Scene translated_scene(const Scene& scene, const RootPoint& P) {
-  POISE_CHECK_ARG(translates_exactly(scene, P),
-                  "translated scene: a force applied at a fixed point would need the irrational point p_WP - (" +
-                      geom::to_exact_string(P.x) + ", " + geom::to_exact_string(P.y) + ")");
   const std::optional<Point2> Pr = rational_point(P);
   Scene t = scene;
   for (Contact& c : t.contacts) {
@@ -54,7 +42,16 @@ Scene translated_scene(const Scene& scene, const RootPoint& P) {
     c.p_WC = Point2(FT(geom::to_double(c.p_root->x)), FT(geom::to_double(c.p_root->y)));
   }
   for (AppliedForce& a : t.applied) {
-    if (!a.at_cg) a.p_WP = a.p_WP - (*Pr - CGAL::ORIGIN);
+    if (a.at_cg) continue;
+    const RootPoint p = a.point_root();
+    const RootPoint q{p.x - P.x, p.y - P.y};
+    if (const std::optional<Point2> qr = rational_point(q)) {  // rational offsets keep rational scenes rational
+      a.p_WP = *qr;
+      a.p_root.reset();
+    } else {
+      a.p_root = q;
+      a.p_WP = Point2(FT(geom::to_double(q.x)), FT(geom::to_double(q.y)));  // for drawing only
+    }
   }
   if (t.p_WG) {
     t.p_WG = Pr ? std::optional<Point2>(*t.p_WG - (*Pr - CGAL::ORIGIN)) : std::nullopt;

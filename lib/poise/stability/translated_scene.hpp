@@ -5,21 +5,18 @@
 //
 // Translating the world by −P moves every contact point to point_root() − P (exact, Contact::p_root) and
 // keeps the normals (n_W, n_root), μ and the curves (ρ, σ, sigma_root: the centre C + σ n moves with C); a
-// force applied at the CG moves with the CG. A force applied at a fixed body point p_WP would need the
-// point p_WP − P, which Point2 holds only for a rational P: such scenes translate by rational offsets only.
+// force applied at the CG moves with the CG, a force applied at a fixed body point moves to point_root() − P
+// (exact, AppliedForce::p_root): every scene translates exactly by every algebraic offset.
 
 #include "poise/geom/algebraic.hpp"
 #include "poise/stability/stability_at.hpp"
 
 namespace poise::stability {
 
-/// Whether translated_scene(scene, P) is exact: P is rational, or no applied force acts at a fixed point.
-bool translates_exactly(const Scene& scene, const geom::RootPoint& P);
-
 /// The scene in the frame whose origin is the point P of W [m]: every contact at point_root() − P (p_root;
-/// p_WC a rational point within 1e-15 m of it, for drawing only), normals, μ, curves and loads unchanged,
-/// the query CG moved when P is rational (else dropped).
-/// \throws poise::InvalidArgument when !translates_exactly(scene, P).
+/// p_WC a rational point within 1e-15 m of it, for drawing only), every force at a fixed point at
+/// point_root() − P (AppliedForce::p_root, p_WP likewise), normals, μ, curves and forces unchanged, the query
+/// CG moved when P is rational (else dropped).
 Scene translated_scene(const Scene& scene, const geom::RootPoint& P);
 
 /// A motion mode of the scene translated by −P, back in W: every pole, inflection pole, circle centre and

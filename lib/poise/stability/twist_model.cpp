@@ -124,7 +124,7 @@ TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
   POISE_CHECK_ARG(CGAL::is_positive(scene.weight()), "stability_at: the weight m g must be positive");
   if constexpr (std::is_same_v<RT, FT>) {
     POISE_CHECK_ARG(!scene.has_root_points() && !scene.has_root_normals(),
-                    "internal: the rational twist model on irrational contact points or normals (use "
+                    "internal: the rational twist model on irrational contact or force points or normals (use "
                     "twist_model<Root>)");
   }
   c.W = scene.weight();
@@ -150,8 +150,13 @@ TwistModelT<RT> twist_model(const Scene& scene, const Point2& G) {
   const LoadResultants ld = load_resultants(scene);
   c.L = ld.L_W;
   c.T = ld.L_W + ld.F_fixed_W;
-  c.m_F = ld.m_F;
-  c.w_F = ld.w_F;
+  if constexpr (std::is_same_v<RT, FT>) {
+    c.m_F = ld.m_F;  // rational: has_root_points is false (checked above)
+    c.w_F = ld.w_F;
+  } else {
+    c.m_F = geom::in_field(ld.m_F_exact(), c.field);  // exact even at irrational force points
+    c.w_F = geom::in_field(ld.w_F_exact(), c.field);
+  }
   set_cg(c, G);
   const Vector2& T = c.T;
   // exact symmetry: all contacts frictionless on straight ground with parallel normals, and the total load
@@ -177,8 +182,13 @@ template <class RT>
 void set_cg(TwistModelT<RT>& c, const Point2& G) {
   c.G = G;
   const Vector2 Gv = G - CGAL::ORIGIN;
-  c.g = {RT(-c.T.x()), RT(-c.T.y()), RT(-(c.L * Vector2(-Gv.y(), Gv.x()) + c.m_F))};
-  c.c0 = RT(c.L * Gv + c.w_F);
+  if constexpr (std::is_same_v<RT, FT>) {
+    c.g = {-c.T.x(), -c.T.y(), -(c.L * Vector2(-Gv.y(), Gv.x()) + c.m_F)};
+    c.c0 = c.L * Gv + c.w_F;
+  } else {  // m_F, w_F algebraic when a fixed force acts at an irrational point
+    c.g = {RT(-c.T.x()), RT(-c.T.y()), RT(-(c.L * Vector2(-Gv.y(), Gv.x()))) - c.m_F};
+    c.c0 = RT(c.L * Gv) + c.w_F;
+  }
 }
 
 Mask::Mask(std::size_t n, std::vector<std::size_t> sorted_ids) : ids(std::move(sorted_ids)), member(n, 0) {

@@ -124,7 +124,7 @@ struct TwistModelT {
   std::vector<RequiredAccelerationT<geom::Root>> req_root;
   std::vector<RT> C_n, C_t;             ///< C·n and C·t
   Vector2 L = Vector2(0, 0), T = Vector2(0, 0);  ///< the CG load and the total load [N]
-  FT m_F = FT(0), w_F = FT(0);          ///< moment and Σ F·P of the fixed forces [N m]
+  RT m_F = RT(0), w_F = RT(0);          ///< moment and Σ F·P of the fixed forces [N m] (exact, LoadResultants)
   Vec3T<RT> g{};                        ///< V̇ = g·ξ (rational: the loads and the CG are)
   RT c0 = RT(0);                        ///< V̈ = g·ζ + ω² c0
   FT W = FT(1);

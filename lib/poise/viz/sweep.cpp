@@ -59,6 +59,11 @@ stability::Scene deep_copy(const stability::Scene& s) {
   for (auto& a : c.applied) {
     a.f_W = fresh(a.f_W);
     a.p_WP = fresh(a.p_WP);
+    if (a.p_root) {  // an algebraic force point (translated scenes): rebuilt from its exact text as well
+      std::string error;
+      a.p_root = geom::RootPoint{geom::parse_root(geom::to_exact_string(a.p_root->x), error)->value,
+                                 geom::parse_root(geom::to_exact_string(a.p_root->y), error)->value};
+    }
   }
   if (c.p_WG) {
     c.p_WG = fresh(*c.p_WG);
