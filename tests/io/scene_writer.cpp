@@ -318,3 +318,20 @@ TEST_CASE("scene_to_json: numbers are exact rational strings", "[io]") {
   s.contacts[0].body = Curve::arc(FT(0));  // no reader produces this
   CHECK_THROWS_AS(scene_to_json(s), poise::InvalidArgument);
 }
+
+TEST_CASE("scene_to_json: a force at an irrational point (a translated scene) is refused, not rounded",
+          "[io]") {
+  // AppliedForce::p_root is engine-internal (translated_scene): writing its stand-in p_WP would change the
+  // scene, so the writer refuses it naming the exact point
+  Scene s;
+  s.name = "pushed";
+  poise::stability::AppliedForce a;
+  a.f_W = poise::geom::Vector2(1, 0);
+  a.p_WP = poise::geom::Point2(FT(14142) / FT(10000), 0);
+  s.applied.push_back(a);
+  CHECK_NOTHROW(scene_to_json(s));
+  s.applied[0].p_root = poise::geom::RootPoint{poise::geom::sqrt_root(FT(2)), poise::geom::Root(0)};
+  CHECK_THROWS_WITH(scene_to_json(s), Catch::Contains("irrational point (sqrt(2), 0)"));
+  s.applied[0].at_cg = true;  // a force at the CG has no point to write
+  CHECK_NOTHROW(scene_to_json(s));
+}
