@@ -125,7 +125,7 @@ struct TwistModelT {
   std::vector<RT> C_n, C_t;             ///< C·n and C·t
   Vector2 L = Vector2(0, 0), T = Vector2(0, 0);  ///< the CG load and the total load [N]
   RT m_F = RT(0), w_F = RT(0);          ///< moment and Σ F·P of the fixed forces [N m] (exact, LoadResultants)
-  Vec3T<RT> g{};                        ///< V̇ = g·ξ (rational: the loads and the CG are)
+  Vec3T<RT> g{};                        ///< V̇ = g·ξ (rational unless a force point is: m_F)
   RT c0 = RT(0);                        ///< V̈ = g·ζ + ω² c0
   FT W = FT(1);
   std::optional<Vec3T<RT>> quotient;    ///< row removing the exact symmetry (neutral slide), if any
