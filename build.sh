@@ -47,7 +47,9 @@ configure_and_build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
-# a sanitizer tree: configure_sanitized DIR "FLAGS" [cmake args...]; built with -O1 -g, separate from build/
+# a sanitizer tree: configure_sanitized DIR "FLAGS" [cmake args...]; built with -g at POISE_SAN_OPT (default
+# -O1; the CI's readers stage uses -O0, which compiles the CGAL-heavy units in about half the time),
+# separate from build/
 configure_sanitized() {
   local dir=$1 flags=$2
   shift 2
@@ -57,7 +59,7 @@ configure_sanitized() {
   # positive: Epic_converter's pair); clang has no such warning and would reject the option under -Werror
   [[ "${CXX:-c++}" == *clang* ]] || cxxflags+=" -Wno-maybe-uninitialized"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOISE_WERROR=$werror \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="$cxxflags" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${POISE_SAN_OPT:--O1} -g -DNDEBUG" -DCMAKE_CXX_FLAGS="$cxxflags" \
     -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" "$@" >/dev/null
 }
 
