@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <cstdio>
 #include <limits>
 #include <type_traits>
@@ -11,6 +12,7 @@
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpz_class.h>
+#include <CGAL/version.h>
 
 #include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
@@ -22,6 +24,67 @@ using ET = FT::ET;
 static_assert(std::is_same_v<ET, mpq_class>, "the field arithmetic reads the GMP rationals of the kernel");
 using Integer = mpz_class;
 using Interval = CGAL::Interval_nt<false>;
+
+// ---- exact coefficients ------------------------------------------------------------------------------------
+// The coefficients of a Root are FT handles, but the field arithmetic computes them on the GMP rationals
+// directly and stores each result as an exact leaf: the canonical form needs an exact zero test of every
+// coefficient sum (frequent exact cancellations: persisting and conforming contacts), which on lazy FT sums
+// evaluated their whole DAG (std::call_once, a futex syscall, an MPFR interval per node). A leaf's interval
+// is the cheap truncated double widened by one ulp (exact rationals: the filter only needs an enclosure).
+
+// an enclosure of e: mpq_get_d truncates toward zero, so e lies between d and its next double away from 0
+Interval enclosure(const ET& e) {
+  const int s = mpq_sgn(e.get_mpq_t());
+  if (s == 0) return Interval(0);
+  const double d = mpq_get_d(e.get_mpq_t());
+  // near the overflow or subnormal ranges the truncation is system dependent: the directed MPFR route
+  if (!std::isfinite(d) || std::abs(d) < 1e-290 || std::abs(d) > 1e290) return Interval(CGAL::to_interval(e));
+  return s > 0 ? Interval(d, std::nextafter(d, HUGE_VAL)) : Interval(std::nextafter(d, -HUGE_VAL), d);
+}
+
+// an FT leaf holding e (not lazy: its exact value is there from the start)
+struct ExactLeaf final : CGAL::Lazy_exact_nt_rep<ET> {
+  ExactLeaf(const Interval& i, ET&& e) : CGAL::Lazy_exact_nt_rep<ET>(i, std::move(e)) {}
+  void update_exact() const override {}
+};
+FT leaf(ET&& e) {
+  const Interval i = enclosure(e);
+  return FT(new ExactLeaf(i, std::move(e)));
+}
+
+// the exact value of q; for a leaf without std::call_once (whose first pass costs a futex syscall). The
+// peek reads the representation of CGAL 5.5's Lazy_exact_nt (Debian 12); other versions take exact().
+const ET& ex(const FT& q) {
+#if CGAL_VERSION_NR >= 1050500000 && CGAL_VERSION_NR < 1050600000
+  using Rep = FT::Self_rep;
+  const auto* r = static_cast<const Rep*>(static_cast<CGAL::Rep*>(q.for_compact_container()));
+  if (!r->is_lazy()) {
+    std::atomic_thread_fence(std::memory_order_acquire);
+    return r->exact_unsafe();
+  }
+#endif
+  return q.exact();
+}
+
+// the sign of q: its interval, else its exact value
+CGAL::Sign sign_ft(const FT& q) {
+  const Interval& i = q.approx();
+  if (i.inf() > 0) return CGAL::POSITIVE;
+  if (i.sup() < 0) return CGAL::NEGATIVE;
+  if (i.inf() == 0 && i.sup() == 0) return CGAL::ZERO;
+  return CGAL::enum_cast<CGAL::Sign>(mpq_sgn(ex(q).get_mpq_t()));
+}
+CGAL::Comparison_result compare_ft(const FT& a, const FT& b) {
+  const Interval &i = a.approx(), &j = b.approx();
+  if (i.sup() < j.inf()) return CGAL::SMALLER;
+  if (i.inf() > j.sup()) return CGAL::LARGER;
+  const int c = mpq_cmp(ex(a).get_mpq_t(), ex(b).get_mpq_t());
+  return c < 0 ? CGAL::SMALLER : (c > 0 ? CGAL::LARGER : CGAL::EQUAL);
+}
+FT add_ft(const FT& a, const FT& b) { return leaf(ET(ex(a) + ex(b))); }
+FT sub_ft(const FT& a, const FT& b) { return leaf(ET(ex(a) - ex(b))); }
+FT mul_ft(const FT& a, const FT& b) { return leaf(ET(ex(a) * ex(b))); }
+FT neg_ft(const FT& a) { return leaf(ET(-ex(a))); }
 }  // namespace
 
 // ---- the field descriptor ----------------------------------------------------------------------------------
@@ -207,7 +270,13 @@ Integer radicand(const Field& f, const Monomial& m) {
   return r;
 }
 
-FT to_ft(const Integer& z) { return FT(ET(z)); }
+FT to_ft(const Integer& z) { return leaf(ET(z)); }
+// n/d in lowest terms
+ET ratio(const Integer& n, const Integer& d) {
+  ET q(n, d);
+  q.canonicalize();
+  return q;
+}
 
 void check_terms(std::size_t n, const char* what) {
   POISE_CHECK_ARG(n <= limits::max_algebraic_terms,
@@ -233,7 +302,7 @@ namespace {
 Integer radicand_integer(const FT& q) {
   POISE_CHECK_ARG(CGAL::is_positive(q), "sqrt_root: the square root of a nonpositive number " +
                                             to_rational_string(q) + " is not real");
-  const ET& e = CGAL::exact(q);
+  const ET& e = ex(q);
   return Integer(e.get_num() * e.get_den());  // √(p/q) = √(p·q)/q
 }
 }  // namespace
@@ -331,9 +400,9 @@ Root lift(const Root& x, const FieldPtr& f) {
       s *= gen[j].s * common;
       m = both;
     });
-    const FT c = term.c * to_ft(s);
+    const FT c = leaf(ET(ex(term.c) * s));
     if (m.empty()) {
-      a0 = a0 + c;
+      a0 = add_ft(a0, c);
     } else {
       t.push_back({m, c});
     }
@@ -352,14 +421,18 @@ std::pair<Root, Root> common(const Root& x, const Root& y) {
 
 const FieldPtr& field_of_pair(const Root& x, const Root& y) { return x.is_rational() ? y.field() : x.field(); }
 
+// a ± b exactly, a itself when b = 0
+FT add_or_sub(const FT& a, const FT& b, bool negate_b) {
+  if (sign_ft(b) == CGAL::ZERO) return a;
+  return negate_b ? sub_ft(a, b) : add_ft(a, b);
+}
+
 Root add(const Root& x0, const Root& y0, bool negate_y) {
-  if (y0.is_rational()) {
-    if (x0.is_rational()) {
-      return Root(negate_y ? x0.rational_part() - y0.rational_part() : x0.rational_part() + y0.rational_part());
-    }
+  if (y0.is_rational() && x0.is_rational()) {
+    return Root(add_or_sub(x0.rational_part(), y0.rational_part(), negate_y));
   }
   auto [x, y] = common(x0, y0);
-  const FT a0 = negate_y ? x.rational_part() - y.rational_part() : x.rational_part() + y.rational_part();
+  const FT a0 = add_or_sub(x.rational_part(), y.rational_part(), negate_y);
   Root::Terms t;
   t.reserve(x.terms().size() + y.terms().size());
   auto i = x.terms().begin(), ie = x.terms().end();
@@ -368,11 +441,11 @@ Root add(const Root& x0, const Root& y0, bool negate_y) {
     if (j == je || (i != ie && i->m < j->m)) {
       t.push_back(*i++);
     } else if (i == ie || j->m < i->m) {
-      t.push_back({j->m, negate_y ? -j->c : j->c});
+      t.push_back({j->m, negate_y ? neg_ft(j->c) : j->c});
       ++j;
     } else {
-      FT c = negate_y ? i->c - j->c : i->c + j->c;
-      if (!CGAL::is_zero(c)) t.push_back({i->m, c});
+      ET c = negate_y ? ET(ex(i->c) - ex(j->c)) : ET(ex(i->c) + ex(j->c));
+      if (mpq_sgn(c.get_mpq_t()) != 0) t.push_back({i->m, leaf(std::move(c))});
       ++i;
       ++j;
     }
@@ -383,11 +456,13 @@ Root add(const Root& x0, const Root& y0, bool negate_y) {
 }
 
 Root scale(const Root& x, const FT& s) {
-  if (x.is_rational()) return Root(x.rational_part() * s);
-  if (CGAL::is_zero(s)) return Root(0);
+  if (x.is_rational()) return Root(mul_ft(x.rational_part(), s));
+  if (sign_ft(s) == CGAL::ZERO) return Root(0);
+  const ET& e = ex(s);
+  if (e == 1) return x;
   Root::Terms t = x.terms();
-  for (Root::Term& term : t) term.c = term.c * s;
-  return Root::from_parts(x.rational_part() * s, std::move(t), x.field());
+  for (Root::Term& term : t) term.c = leaf(ET(ex(term.c) * e));
+  return Root::from_parts(mul_ft(x.rational_part(), s), std::move(t), x.field());
 }
 
 Root multiply(const Root& x0, const Root& y0) {
@@ -400,15 +475,19 @@ Root multiply(const Root& x0, const Root& y0) {
                   "exact algebraic number: a product of values of " + std::to_string(nx) + " and " +
                       std::to_string(ny) + " terms, more than the limit of " +
                       std::to_string(limits::max_algebraic_terms) + " terms per value allows");
-  FT a0 = x.rational_part() * y.rational_part();
-  std::vector<Root::Term> t;
+  const ET &xa = ex(x.rational_part()), &ya = ex(y.rational_part());
+  ET a0 = xa * ya;
+  struct Exact {
+    Monomial m;
+    ET c;
+  };
+  std::vector<Exact> t;
   t.reserve(nx * ny + nx + ny);
-  const bool x0z = CGAL::is_zero(x.rational_part()), y0z = CGAL::is_zero(y.rational_part());
-  if (!y0z) {
-    for (const Root::Term& a : x.terms()) t.push_back({a.m, a.c * y.rational_part()});
+  if (mpq_sgn(ya.get_mpq_t()) != 0) {
+    for (const Root::Term& a : x.terms()) t.push_back({a.m, ex(a.c) * ya});
   }
-  if (!x0z) {
-    for (const Root::Term& b : y.terms()) t.push_back({b.m, b.c * x.rational_part()});
+  if (mpq_sgn(xa.get_mpq_t()) != 0) {
+    for (const Root::Term& b : y.terms()) t.push_back({b.m, ex(b.c) * xa});
   }
   for (const Root::Term& a : x.terms()) {
     for (const Root::Term& b : y.terms()) {
@@ -417,28 +496,28 @@ Root multiply(const Root& x0, const Root& y0) {
       a.m.for_each([&](std::size_t j) {
         if (b.m.test(j)) common_b *= f.b[j];
       });
-      FT c = a.c * b.c;
-      if (common_b != 1) c = c * to_ft(common_b);
+      ET c = ex(a.c) * ex(b.c);
+      if (common_b != 1) c *= common_b;
       if (m.empty()) {
-        a0 = a0 + c;
+        a0 += c;
       } else {
-        t.push_back({std::move(m), c});
+        t.push_back({std::move(m), std::move(c)});
       }
     }
   }
-  std::stable_sort(t.begin(), t.end(), [](const Root::Term& p, const Root::Term& q) { return p.m < q.m; });
+  std::stable_sort(t.begin(), t.end(), [](const Exact& p, const Exact& q) { return p.m < q.m; });
   Root::Terms out;
   for (std::size_t i = 0; i < t.size();) {
     std::size_t j = i + 1;
-    FT c = t[i].c;
-    while (j < t.size() && t[j].m == t[i].m) c = c + t[j++].c;
+    ET c = std::move(t[i].c);
+    while (j < t.size() && t[j].m == t[i].m) c += t[j++].c;
     // a single contribution is a product of nonzeros; a sum may cancel
-    if (j == i + 1 || !CGAL::is_zero(c)) out.push_back({t[i].m, c});
+    if (mpq_sgn(c.get_mpq_t()) != 0) out.push_back({t[i].m, leaf(std::move(c))});
     i = j;
   }
   check_terms(out.size(), "a product");
   FieldPtr fp = out.empty() ? nullptr : x.field();
-  return Root::from_parts(a0, std::move(out), std::move(fp));
+  return Root::from_parts(leaf(std::move(a0)), std::move(out), std::move(fp));
 }
 
 // x = u + v·√b_j with u, v free of √b_j
@@ -467,15 +546,15 @@ std::pair<Root, Root> split(const Root& x, std::size_t j) {
 Root conjugate(const Root& x, std::size_t j) {
   Root::Terms t = x.terms();
   for (Root::Term& term : t) {
-    if (term.m.test(j)) term.c = -term.c;
+    if (term.m.test(j)) term.c = neg_ft(term.c);
   }
   return Root::from_parts(x.rational_part(), std::move(t), x.field());
 }
 
 Root inverse(const Root& y) {
   if (y.is_rational()) {
-    POISE_CHECK_ARG(!CGAL::is_zero(y.rational_part()), "exact algebraic number: division by zero");
-    return Root(FT(1) / y.rational_part());
+    POISE_CHECK_ARG(sign_ft(y.rational_part()) != CGAL::ZERO, "exact algebraic number: division by zero");
+    return Root(leaf(ET(1 / ex(y.rational_part()))));
   }
   // y·ȳ = u² − b v² (y = u + v√b_j) lies in the field without √b_j and is nonzero (the √b_S are
   // independent); formed from u and v, not as y·ȳ, whose cancelling √b_j terms would each cost an exact
@@ -511,7 +590,7 @@ struct Mpfr {
 void bounds(const Root& x, mpfr_prec_t p, mpfr_t lo, mpfr_t hi) {
   Mpfr a(p), b(p), s(p), t(p), u(p), w(p);
   auto rational_bounds = [&](const FT& q, mpfr_t l, mpfr_t h) {
-    const ET& e = CGAL::exact(q);
+    const ET& e = ex(q);
     mpfr_set_q(l, e.get_mpq_t(), MPFR_RNDD);
     mpfr_set_q(h, e.get_mpq_t(), MPFR_RNDU);
   };
@@ -544,7 +623,7 @@ void bounds(const Root& x, mpfr_prec_t p, mpfr_t lo, mpfr_t hi) {
 constexpr mpfr_prec_t first_precision = 128, last_precision = 1 << 14;
 
 CGAL::Sign sign_of(const Root& x) {
-  if (x.is_rational()) return CGAL::sign(x.rational_part());
+  if (x.is_rational()) return sign_ft(x.rational_part());
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const Interval i = filter(x);
@@ -581,8 +660,8 @@ Root::Root(const FT& a0, const FT& a1, const FT& r) : Root(a0 + sqrt_root(r) * a
 
 Root Root::operator-() const {
   Terms t = t_;
-  for (Term& term : t) term.c = -term.c;
-  return from_parts(-a0_, std::move(t), f_);
+  for (Term& term : t) term.c = neg_ft(term.c);
+  return from_parts(neg_ft(a0_), std::move(t), f_);
 }
 
 Root& Root::operator+=(const Root& y) { return *this = add(*this, y, false); }
@@ -597,16 +676,16 @@ Root operator-(const Root& x, const Root& y) { return add(x, y, true); }
 Root operator*(const Root& x, const Root& y) { return multiply(x, y); }
 Root operator/(const Root& x, const Root& y) {
   if (y.is_rational()) {
-    POISE_CHECK_ARG(!CGAL::is_zero(y.rational_part()), "exact algebraic number: division by zero");
-    return scale(x, FT(1) / y.rational_part());
+    POISE_CHECK_ARG(sign_ft(y.rational_part()) != CGAL::ZERO, "exact algebraic number: division by zero");
+    return scale(x, leaf(ET(1 / ex(y.rational_part()))));
   }
   return multiply(x, inverse(y));
 }
 Root operator*(const Root& x, const FT& y) { return scale(x, y); }
 Root operator*(const FT& x, const Root& y) { return scale(y, x); }
 Root operator/(const Root& x, const FT& y) {
-  POISE_CHECK_ARG(!CGAL::is_zero(y), "exact algebraic number: division by zero");
-  return scale(x, FT(1) / y);
+  POISE_CHECK_ARG(sign_ft(y) != CGAL::ZERO, "exact algebraic number: division by zero");
+  return scale(x, leaf(ET(1 / ex(y))));
 }
 Root operator+(const Root& x, const FT& y) { return add(x, Root(y), false); }
 Root operator+(const FT& x, const Root& y) { return add(Root(x), y, false); }
@@ -615,12 +694,12 @@ Root operator-(const FT& x, const Root& y) { return add(Root(x), y, true); }
 Root operator/(const FT& x, const Root& y) { return Root(x) / y; }
 
 CGAL::Comparison_result compare(const Root& x, const Root& y) {
-  if (x.is_rational() && y.is_rational()) return CGAL::compare(x.rational_part(), y.rational_part());
+  if (x.is_rational() && y.is_rational()) return compare_ft(x.rational_part(), y.rational_part());
   return CGAL::enum_cast<CGAL::Comparison_result>((x - y).sign());
 }
 
 bool operator==(const Root& x, const Root& y) {
-  if (x.is_rational() && y.is_rational()) return x.rational_part() == y.rational_part();
+  if (x.is_rational() && y.is_rational()) return compare_ft(x.rational_part(), y.rational_part()) == CGAL::EQUAL;
   const Root d = x - y;
   return d.is_rational() && CGAL::is_zero(d.rational_part());
 }
@@ -629,8 +708,8 @@ Root sqrt_root(const FT& q) { return sqrt_root(q, nullptr); }
 
 Root sqrt_root(const FT& q, const FieldPtr& f) {
   const Integer z = radicand_integer(q);
-  const FT den = to_ft(Integer(CGAL::exact(q).get_den()));
-  if (is_square(z)) return Root(to_ft(isqrt(z)) / den);
+  const Integer den(ex(q).get_den());
+  if (is_square(z)) return Root(leaf(ratio(isqrt(z), den)));
   FieldPtr g = f;
   std::optional<Expressed> e = g ? express(z, *g) : std::nullopt;
   if (!e) {
@@ -642,7 +721,7 @@ Root sqrt_root(const FT& q, const FieldPtr& f) {
     e = express(z, *g);
     POISE_ASSERT(e.has_value());
   }
-  const FT s = to_ft(e->s) / den;
+  const FT s = leaf(ratio(e->s, den));
   if (e->m.empty()) return Root(s);
   Root::Terms t;
   t.push_back({e->m, s});

@@ -81,6 +81,28 @@ std::string mode_name(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, con
 
 // --- evaluation of one direction ξ of mode S ---
 
+// sign(a·b) for the ray tests: the rational rows keep twist_model's filter; on the field, the product of
+// the components' double enclosures decides most rays without forming a value (a field product allocates
+// its exact coefficients), the exact dot product only the rest (tight contacts: exact zeros)
+CGAL::Sign ray_sign(const Vec3& a, const Vec3& b) { return sign_dot3(a, b); }
+CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    CGAL::Interval_nt<false> d(0);
+    bool all_zero = true;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const bool za = CGAL::is_zero(a[k]), zb = CGAL::is_zero(b[k]);  // exact (canonical form)
+      if (za || zb) continue;
+      all_zero = false;
+      d += CGAL::Interval_nt<false>(geom::to_interval(a[k])) * CGAL::Interval_nt<false>(geom::to_interval(b[k]));
+    }
+    if (all_zero) return CGAL::ZERO;
+    if (d.inf() > 0) return CGAL::POSITIVE;
+    if (d.sup() < 0) return CGAL::NEGATIVE;
+  }
+  return sign_dot3(a, b);
+}
+
 enum class RayKind { Inadmissible, RisesFirst, LowersFirst, RisesSecond, LowersSecond, FlatSecond, Undecided };
 
 // NT: FT, or geom::Root on a scene with irrational curvature terms (second_order.hpp)
@@ -101,7 +123,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
     if (in(S, j)) {
       continue;
     }
-    CGAL::Sign s = sign_dot3(c.rn[j], xi);
+    CGAL::Sign s = ray_sign(c.rn[j], xi);
     if (s == CGAL::NEGATIVE) {
       return r;  // penetrates at first order
     }
@@ -115,7 +137,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
   for (std::size_t i = 0; i < c.n; ++i) {
     if ((in(S, i) || std::find(tight.begin(), tight.end(), i) != tight.end()) &&
         c.curv[i] == ContactCurvature::Conforming) {
-      CGAL::Sign e = sign_dot3(c.g, xi);
+      CGAL::Sign e = ray_sign(c.g, xi);
       if (e == CGAL::POSITIVE) {
         r.kind = RayKind::RisesFirst;
         return r;
@@ -126,7 +148,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
       return r;
     }
   }
-  CGAL::Sign e = sign_dot3(c.g, xi);
+  CGAL::Sign e = ray_sign(c.g, xi);
   if (e == CGAL::POSITIVE) {
     r.kind = RayKind::RisesFirst;
     return r;
@@ -138,7 +160,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
   auto strictly_admissible_in = [&](const LinSysT<NT, RT>& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
-      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
+      if (c.scene.contacts[j].is_frictionless() || ray_sign(c.rt[j], xi) == CGAL::ZERO) {
         continue;
       }
       LpResultT<NT> best = lp_min(sy, scale3(FT(-1), c.rn[j]));
@@ -193,7 +215,7 @@ bool held_by_kept(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const s
   for (std::size_t i = 0; i < c.n; ++i) {
     bool kept = in(S, i);
     if (!kept && std::find(tight.begin(), tight.end(), i) != tight.end()) {
-      kept = c.scene.contacts[i].is_frictionless() || sign_dot3(c.rt[i], xi) == CGAL::ZERO;
+      kept = c.scene.contacts[i].is_frictionless() || ray_sign(c.rt[i], xi) == CGAL::ZERO;
     }
     if (kept) {
       sub.contacts.push_back(c.scene.contacts[i]);
@@ -539,7 +561,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
     Mask S = S0;
     std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
-      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
+      if (c.scene.contacts[j].is_frictionless() || ray_sign(c.rt[j], xi) == CGAL::ZERO) {
         S.insert(j);
       } else {
         slipping.push_back(j);
