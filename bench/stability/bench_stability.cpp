@@ -29,6 +29,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -478,7 +479,17 @@ void region_sole(benchmark::State& state, bool irrational) {
 }
 void BM_StabilityRegionSoleRoot(benchmark::State& state) { region_sole(state, true); }
 void BM_StabilityRegionSoleRational(benchmark::State& state) { region_sole(state, false); }
-BENCHMARK(BM_StabilityRegionSoleRoot)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);  // 256: minutes
+BENCHMARK(BM_StabilityRegionSoleRoot)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+// k = 256 (tens of seconds, one iteration): only with POISE_BENCH_LARGE set, so the default run stays short
+const bool large_sole_registered = [] {
+  if (std::getenv("POISE_BENCH_LARGE") != nullptr) {
+    benchmark::RegisterBenchmark("BM_StabilityRegionSoleRoot", [](benchmark::State& st) { region_sole(st, true); })
+        ->Arg(256)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}();
 BENCHMARK(BM_StabilityRegionSoleRational)->Arg(8)->Arg(32)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
 
 // examples/curves/flat_soles_incline_half.json: four irrational lines (strip ends, inner heel and toe)

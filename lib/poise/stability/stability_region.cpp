@@ -43,16 +43,38 @@ std::string line_text(const Frame& f, const FT& s) {
 
 Point2 at(const Frame& f, const FT& s, const FT& tau) { return f.region.point_on_bound(s) + tau * f.up; }
 
+// The callers read a verdict's stability, second-order samples and modes only. A verdict reads its
+// equilibrium verdict through `equilibrium` (the CG's side of the region) and, when no motion lowers the CG,
+// friction_saturated (then Critical, not Stable); so the witness (equilibrium_at's force search, the
+// costliest part on an algebraic scene) is computed only for a sample found stable without it. The other
+// samples keep the stand-in (no witness, and no friction note in a Critical reason).
 StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
   const Point2 G = at(f, s, tau);
-  auto it = f.equilibria.find(s);
-  if (it == f.equilibria.end()) {
-    it = f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G, SupportMethod::Interior)).first;
-  }
   if (!f.context) {
     f.context = std::make_unique<VerdictContext>(f.scene);
   }
-  return stability_at(*f.context, f.region, G, f.criterion, it->second);
+  auto it = f.equilibria.find(s);
+  if (it != f.equilibria.end()) {
+    return stability_at(*f.context, f.region, G, f.criterion, it->second);
+  }
+  auto witness = [&]() -> const EquilibriumVerdict& {
+    return f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G, SupportMethod::Interior)).first->second;
+  };
+  if (f.region.side_of(G) == CGAL::ON_UNBOUNDED_SIDE) {
+    return stability_at(*f.context, f.region, G, f.criterion, witness());  // no force search there
+  }
+  EquilibriumVerdict stand_in;
+  stand_in.equilibrium = true;
+  StabilityVerdict v = stability_at(*f.context, f.region, G, f.criterion, stand_in);
+  if (v.stability != Stability::Stable) {
+    return v;
+  }
+  const EquilibriumVerdict& eq = witness();
+  if (eq.friction_saturated) {
+    return stability_at(*f.context, f.region, G, f.criterion, eq);
+  }
+  v.equilibrium = eq;  // what stability_at would have copied; nothing else depends on it when not saturated
+  return v;
 }
 
 std::map<StabilityVerdict::SampleKey, Sample> samples(const StabilityVerdict& v) {
