@@ -22,7 +22,8 @@
 //  * BM_StabilityRegion/k        the exact stability region (with the verdict map), k = 2 … 128, one iteration
 //  * BM_StabilityRegionSole{Root,Rational}/k  the region of the sole of k corners (an irrational toe line
 //                                decided by translation / the rational incline); BM_StabilityRegionFlatSolesIncline:
-//                                the example flat_soles_incline_half.json (four irrational lines)
+//                                the example flat_soles_incline_half.json (four irrational lines);
+//                                BM_StabilityRegionSoleRoot/256 (~20 s, one iteration) only with POISE_BENCH_LARGE=1
 //  * BM_SweepTwoContacts, BM_SweepFeet/32   10^6-CG sweep on one thread, the analysis included
 // Scenes: k point feet (corners) with friction on gently tilted straight ground, deterministic.
 #include <glpk.h>

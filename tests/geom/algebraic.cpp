@@ -188,6 +188,59 @@ TEST_CASE("algebraic: near-zeros decided past the filter (continued fractions of
   CHECK(mpz_sizeinbase(q1.get_mpz_t(), 2) > 8300);
 }
 
+// The field arithmetic stores every coefficient it computes as an exact leaf whose double interval is the
+// truncated double widened by one ulp (a point for an integer of at most 53 bits; the directed MPFR route
+// near overflow and underflow). Checked here against the exact rationals (mpq comparisons with the interval
+// ends, independent of how they were computed), on the rational part and on a term of sums and products.
+TEST_CASE("algebraic: coefficient enclosures of sums and products contain the exact rationals", "[geom]") {
+  std::mt19937_64 gen(20261220);
+  auto uni = [&](long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(gen); };
+  const Root s2 = g::sqrt_root(FT(2));
+  std::vector<mpq_class> q = {mpq_class(0), mpq_class(1), mpq_class(-1), mpq_class(1, 3), mpq_class(-22, 7),
+                              mpq_class(mpz_class(1) << 53), mpq_class((mpz_class(1) << 53) + 1),
+                              mpq_class(mpz_class(1) << 1100), mpq_class(mpz_class(1), mpz_class(1) << 1100),
+                              mpq_class(-(mpz_class(3) << 1020), mpz_class(7))};
+  for (int i = 0; i < 200; ++i) {
+    mpq_class r(mpz_class(uni(-1000000007L, 1000000007L)), mpz_class(uni(1, 999999937L)));
+    r.canonicalize();
+    q.push_back(r);
+  }
+  auto contains = [](const FT& c, const mpq_class& v) {
+    const std::pair<double, double> i = CGAL::to_interval(c);
+    return (std::isinf(i.first) ? i.first < 0 : mpq_class(i.first) <= v) &&
+           (std::isinf(i.second) ? i.second > 0 : v <= mpq_class(i.second));
+  };
+  auto tight = [](const FT& c) {  // within two ulps away from the extremes
+    const std::pair<double, double> i = CGAL::to_interval(c);
+    return std::abs(i.first) > 1e300 || std::abs(i.first) < 1e-280 ||
+           i.second <= std::nextafter(std::nextafter(i.first, HUGE_VAL), HUGE_VAL);
+  };
+  int checked = 0;
+  for (std::size_t a = 0; a < q.size(); ++a) {
+    const std::size_t b = static_cast<std::size_t>(uni(0, static_cast<long>(q.size()) - 1));
+    const Root x = Root(FT(q[a])) + s2, y = Root(FT(q[b])) * s2;
+    const Root sum = x + y - s2;    // q_a + q_b·√2: the rational part a difference of √2 terms' sum
+    const Root prod = x * Root(FT(q[b]));  // q_a q_b + q_b √2
+    const mpq_class ps = q[a], pp = q[a] * q[b];
+    CHECK(contains(sum.rational_part(), ps));
+    CHECK(contains(prod.rational_part(), pp));
+    CHECK(tight(prod.rational_part()));
+    if (q[b] != 0) {
+      REQUIRE(sum.terms().size() == 1);
+      CHECK(contains(sum.terms()[0].c, q[b]));
+      CHECK(contains(prod.terms()[0].c, q[b]));
+    } else {
+      CHECK(sum.is_rational());  // the √2 terms cancelled exactly
+    }
+    checked += 1;
+  }
+  CHECK(checked == static_cast<int>(q.size()));
+  // integers of at most 53 bits: point intervals (the exact-one shortcut of products relies on it)
+  const Root one = (Root(FT(3)) + s2) * (Root(FT(3)) - s2) - Root(FT(6));  // 9 − 2 − 6
+  CHECK(CGAL::to_interval(one.rational_part()) == std::make_pair(1.0, 1.0));
+  CHECK(one.is_rational());
+}
+
 TEST_CASE("algebraic: the size of a value is limited", "[geom]") {
   // Π (1 + √p) over 11 primes has 2^11 = 2048 terms, more than limits::max_algebraic_terms = 1024
   const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31};

@@ -37,6 +37,10 @@ Interval enclosure(const ET& e) {
   const int s = mpq_sgn(e.get_mpq_t());
   if (s == 0) return Interval(0);
   const double d = mpq_get_d(e.get_mpq_t());
+  // an integer of at most 53 bits is a double exactly
+  if (mpz_cmp_ui(mpq_denref(e.get_mpq_t()), 1) == 0 && mpz_sizeinbase(mpq_numref(e.get_mpq_t()), 2) <= 53) {
+    return Interval(d);
+  }
   // near the overflow or subnormal ranges the truncation is system dependent: the directed MPFR route
   if (!std::isfinite(d) || std::abs(d) < 1e-290 || std::abs(d) > 1e290) return Interval(CGAL::to_interval(e));
   return s > 0 ? Interval(d, std::nextafter(d, HUGE_VAL)) : Interval(std::nextafter(d, -HUGE_VAL), d);
@@ -83,7 +87,13 @@ CGAL::Comparison_result compare_ft(const FT& a, const FT& b) {
 }
 FT add_ft(const FT& a, const FT& b) { return leaf(ET(ex(a) + ex(b))); }
 FT sub_ft(const FT& a, const FT& b) { return leaf(ET(ex(a) - ex(b))); }
-FT mul_ft(const FT& a, const FT& b) { return leaf(ET(ex(a) * ex(b))); }
+// whether q is exactly 1 (a point interval encloses only its point)
+bool is_one(const FT& q) { return q.approx().inf() == 1 && q.approx().sup() == 1; }
+FT mul_ft(const FT& a, const FT& b) {
+  if (is_one(a)) return b;
+  if (is_one(b)) return a;
+  return leaf(ET(ex(a) * ex(b)));
+}
 FT neg_ft(const FT& a) { return leaf(ET(-ex(a))); }
 }  // namespace
 
@@ -427,7 +437,13 @@ FT add_or_sub(const FT& a, const FT& b, bool negate_b) {
   return negate_b ? sub_ft(a, b) : add_ft(a, b);
 }
 
+// whether x is the rational 0 (its leaf interval, or its exact value)
+bool is_zero_value(const Root& x) { return x.is_rational() && sign_ft(x.rational_part()) == CGAL::ZERO; }
+
 Root add(const Root& x0, const Root& y0, bool negate_y) {
+  // an exact zero operand (frequent: twist rows, sums started at 0) costs no new coefficients
+  if (is_zero_value(y0)) return x0;
+  if (is_zero_value(x0)) return negate_y ? -y0 : y0;
   if (y0.is_rational() && x0.is_rational()) {
     return Root(add_or_sub(x0.rational_part(), y0.rational_part(), negate_y));
   }
@@ -456,16 +472,21 @@ Root add(const Root& x0, const Root& y0, bool negate_y) {
 }
 
 Root scale(const Root& x, const FT& s) {
-  if (x.is_rational()) return Root(mul_ft(x.rational_part(), s));
+  if (x.is_rational()) {
+    if (sign_ft(x.rational_part()) == CGAL::ZERO || sign_ft(s) == CGAL::ZERO) return Root(0);
+    return Root(mul_ft(x.rational_part(), s));
+  }
   if (sign_ft(s) == CGAL::ZERO) return Root(0);
   const ET& e = ex(s);
   if (e == 1) return x;
+  if (e == -1) return -x;
   Root::Terms t = x.terms();
   for (Root::Term& term : t) term.c = leaf(ET(ex(term.c) * e));
   return Root::from_parts(mul_ft(x.rational_part(), s), std::move(t), x.field());
 }
 
 Root multiply(const Root& x0, const Root& y0) {
+  if (x0.is_rational() && y0.is_rational()) return Root(mul_ft(x0.rational_part(), y0.rational_part()));
   if (y0.is_rational()) return scale(x0, y0.rational_part());
   if (x0.is_rational()) return scale(y0, x0.rational_part());
   auto [x, y] = common(x0, y0);
@@ -661,7 +682,7 @@ Root::Root(const FT& a0, const FT& a1, const FT& r) : Root(a0 + sqrt_root(r) * a
 Root Root::operator-() const {
   Terms t = t_;
   for (Term& term : t) term.c = neg_ft(term.c);
-  return from_parts(neg_ft(a0_), std::move(t), f_);
+  return from_parts(sign_ft(a0_) == CGAL::ZERO ? a0_ : neg_ft(a0_), std::move(t), f_);
 }
 
 Root& Root::operator+=(const Root& y) { return *this = add(*this, y, false); }

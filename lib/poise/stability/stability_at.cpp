@@ -86,17 +86,21 @@ std::string mode_name(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, con
 // its exact coefficients), the exact dot product only the rest (tight contacts: exact zeros)
 CGAL::Sign ray_sign(const Vec3& a, const Vec3& b) { return sign_dot3(a, b); }
 CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b) {
+  using I = CGAL::Interval_nt<false>;
+  std::array<std::pair<I, I>, 3> f;  // the enclosures, taken in the default rounding mode (GMP, MPFR inside)
+  std::size_t nf = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!CGAL::is_zero(a[k]) && !CGAL::is_zero(b[k])) {  // exact zero tests (canonical form)
+      f[nf++] = {I(geom::to_interval(a[k])), I(geom::to_interval(b[k]))};
+    }
+  }
+  if (nf == 0) {
+    return CGAL::ZERO;
+  }
   {
     CGAL::Protect_FPU_rounding<true> guard;
-    CGAL::Interval_nt<false> d(0);
-    bool all_zero = true;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const bool za = CGAL::is_zero(a[k]), zb = CGAL::is_zero(b[k]);  // exact (canonical form)
-      if (za || zb) continue;
-      all_zero = false;
-      d += CGAL::Interval_nt<false>(geom::to_interval(a[k])) * CGAL::Interval_nt<false>(geom::to_interval(b[k]));
-    }
-    if (all_zero) return CGAL::ZERO;
+    I d(0);
+    for (std::size_t k = 0; k < nf; ++k) d += f[k].first * f[k].second;
     if (d.inf() > 0) return CGAL::POSITIVE;
     if (d.sup() < 0) return CGAL::NEGATIVE;
   }

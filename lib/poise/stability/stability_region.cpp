@@ -34,6 +34,9 @@ struct Frame {
   // a frame translated by −offset (analyse_translated_line): the line s = 0 here is s(G) = line_s in W
   std::optional<Root> line_s{};
   std::optional<geom::RootPoint> offset{};
+  // the verdicts at τ = 0 by s: band_roots and the band samples ask them both, band_roots again in each
+  // round of new cuts (the other heights repeat less; kept too, they would double a region's memory at k = 256)
+  mutable std::map<FT, StabilityVerdict, LessFT> verdicts{};
 };
 
 // the line s(G) = s of this frame, in W, for notes
@@ -48,7 +51,7 @@ Point2 at(const Frame& f, const FT& s, const FT& tau) { return f.region.point_on
 // friction_saturated (then Critical, not Stable); so the witness (equilibrium_at's force search, the
 // costliest part on an algebraic scene) is computed only for a sample found stable without it. The other
 // samples keep the stand-in (no witness, and no friction note in a Critical reason).
-StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
+StabilityVerdict verdict_uncached(const Frame& f, const FT& s, const FT& tau) {
   const Point2 G = at(f, s, tau);
   if (!f.context) {
     f.context = std::make_unique<VerdictContext>(f.scene);
@@ -75,6 +78,16 @@ StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
   }
   v.equilibrium = eq;  // what stability_at would have copied; nothing else depends on it when not saturated
   return v;
+}
+StabilityVerdict verdict(const Frame& f, const FT& s, const FT& tau) {
+  if (!CGAL::is_zero(tau)) {
+    return verdict_uncached(f, s, tau);
+  }
+  auto it = f.verdicts.find(s);
+  if (it == f.verdicts.end()) {
+    it = f.verdicts.emplace(s, verdict_uncached(f, s, tau)).first;
+  }
+  return it->second;
 }
 
 std::map<StabilityVerdict::SampleKey, Sample> samples(const StabilityVerdict& v) {
@@ -188,7 +201,7 @@ std::optional<Root> value_in(const StabilityVerdict& v, const StabilityVerdict::
 template <class NT>
 std::vector<Cut<NT>> line_roots(const Frame& f, const FT& s, StabilityRegion& out) {
   constexpr bool algebraic = std::is_same_v<NT, Root>;
-  StabilityVerdict v0 = verdict(f, s, 0), v1 = verdict(f, s, 1), v2 = verdict(f, s, 2);
+  const StabilityVerdict &v0 = verdict(f, s, 0), &v1 = verdict(f, s, 1), &v2 = verdict(f, s, 2);
   add_modes(f, out, v0);
   auto m0 = samples(v0), m1 = samples(v1), m2 = samples(v2);
   std::vector<Cut<NT>> roots;
