@@ -84,14 +84,30 @@ std::string mode_name(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, con
 // sign(a·b) for the ray tests: the rational rows keep twist_model's filter; on the field, the product of
 // the components' double enclosures decides most rays without forming a value (a field product allocates
 // its exact coefficients), the exact dot product only the rest (tight contacts: exact zeros)
-CGAL::Sign ray_sign(const Vec3& a, const Vec3& b) { return sign_dot3(a, b); }
-CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b) {
+// The ray ξ's side of the test: its components' enclosures (taken once per ray) and exact zeros.
+struct RayBox {
+  std::array<CGAL::Interval_nt<false>, 3> i;
+  std::array<bool, 3> zero;
+};
+RayBox ray_box(const Vec3T<Root>& xi) {
+  RayBox b;
+  for (std::size_t k = 0; k < 3; ++k) {
+    b.zero[k] = CGAL::is_zero(xi[k]);  // exact (canonical form)
+    b.i[k] = b.zero[k] ? CGAL::Interval_nt<false>(0) : CGAL::Interval_nt<false>(geom::to_interval(xi[k]));
+  }
+  return b;
+}
+struct NoBox {};
+NoBox ray_box(const Vec3&) { return {}; }
+
+CGAL::Sign ray_sign(const Vec3& a, const Vec3& b, NoBox = {}) { return sign_dot3(a, b); }
+CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b, const RayBox& eb) {
   using I = CGAL::Interval_nt<false>;
   std::array<std::pair<I, I>, 3> f;  // the enclosures, taken in the default rounding mode (GMP, MPFR inside)
   std::size_t nf = 0;
   for (std::size_t k = 0; k < 3; ++k) {
-    if (!CGAL::is_zero(a[k]) && !CGAL::is_zero(b[k])) {  // exact zero tests (canonical form)
-      f[nf++] = {I(geom::to_interval(a[k])), I(geom::to_interval(b[k]))};
+    if (!eb.zero[k] && !CGAL::is_zero(a[k])) {
+      f[nf++] = {I(geom::to_interval(a[k])), eb.i[k]};
     }
   }
   if (nf == 0) {
@@ -106,6 +122,7 @@ CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b) {
   }
   return sign_dot3(a, b);
 }
+CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b) { return ray_sign(a, b, ray_box(b)); }
 
 enum class RayKind { Inadmissible, RisesFirst, LowersFirst, RisesSecond, LowersSecond, FlatSecond, Undecided };
 
@@ -123,11 +140,12 @@ template <class NT, class RT>
 RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
   RayResult<NT> r;
   std::vector<std::size_t> tight;
+  const auto box = ray_box(xi);
   for (std::size_t j = 0; j < c.n; ++j) {
     if (in(S, j)) {
       continue;
     }
-    CGAL::Sign s = ray_sign(c.rn[j], xi);
+    CGAL::Sign s = ray_sign(c.rn[j], xi, box);
     if (s == CGAL::NEGATIVE) {
       return r;  // penetrates at first order
     }
@@ -141,7 +159,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
   for (std::size_t i = 0; i < c.n; ++i) {
     if ((in(S, i) || std::find(tight.begin(), tight.end(), i) != tight.end()) &&
         c.curv[i] == ContactCurvature::Conforming) {
-      CGAL::Sign e = ray_sign(c.g, xi);
+      CGAL::Sign e = ray_sign(c.g, xi, box);
       if (e == CGAL::POSITIVE) {
         r.kind = RayKind::RisesFirst;
         return r;
@@ -152,7 +170,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
       return r;
     }
   }
-  CGAL::Sign e = ray_sign(c.g, xi);
+  CGAL::Sign e = ray_sign(c.g, xi, box);
   if (e == CGAL::POSITIVE) {
     r.kind = RayKind::RisesFirst;
     return r;
@@ -164,7 +182,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
   auto strictly_admissible_in = [&](const LinSysT<NT, RT>& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
-      if (c.scene.contacts[j].is_frictionless() || ray_sign(c.rt[j], xi) == CGAL::ZERO) {
+      if (c.scene.contacts[j].is_frictionless() || ray_sign(c.rt[j], xi, box) == CGAL::ZERO) {
         continue;
       }
       LpResultT<NT> best = lp_min(sy, scale3(FT(-1), c.rn[j]));
