@@ -100,29 +100,44 @@ RayBox ray_box(const Vec3T<Root>& xi) {
 struct NoBox {};
 NoBox ray_box(const Vec3&) { return {}; }
 
-CGAL::Sign ray_sign(const Vec3& a, const Vec3& b, NoBox = {}) { return sign_dot3(a, b); }
-CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b, const RayBox& eb) {
+// the boxes of rows on the field (the twist rows do not depend on the CG: once per verdict); none on the
+// rational path, whose sign_dot3 filters on the lazy numbers' own intervals
+std::vector<NoBox> row_boxes(const std::vector<Vec3>&) { return {}; }
+std::vector<RayBox> row_boxes(const std::vector<Vec3T<Root>>& rows) {
+  std::vector<RayBox> out;
+  out.reserve(rows.size());
+  for (const Vec3T<Root>& r : rows) out.push_back(ray_box(r));
+  return out;
+}
+
+CGAL::Sign ray_sign(const Vec3& a, NoBox, const Vec3& b, NoBox) { return sign_dot3(a, b); }
+// the enclosures were taken in the default rounding mode (GMP, MPFR inside): only their products here
+CGAL::Sign ray_sign(const Vec3T<Root>& a, const RayBox& ea, const Vec3T<Root>& b, const RayBox& eb) {
   using I = CGAL::Interval_nt<false>;
-  std::array<std::pair<I, I>, 3> f;  // the enclosures, taken in the default rounding mode (GMP, MPFR inside)
-  std::size_t nf = 0;
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (!eb.zero[k] && !CGAL::is_zero(a[k])) {
-      f[nf++] = {I(geom::to_interval(a[k])), eb.i[k]};
-    }
-  }
-  if (nf == 0) {
-    return CGAL::ZERO;
-  }
+  bool any = false;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     I d(0);
-    for (std::size_t k = 0; k < nf; ++k) d += f[k].first * f[k].second;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!ea.zero[k] && !eb.zero[k]) {
+        d += ea.i[k] * eb.i[k];
+        any = true;
+      }
+    }
+    if (!any) return CGAL::ZERO;  // a zero factor in every product
     if (d.inf() > 0) return CGAL::POSITIVE;
     if (d.sup() < 0) return CGAL::NEGATIVE;
   }
   return sign_dot3(a, b);
 }
-CGAL::Sign ray_sign(const Vec3T<Root>& a, const Vec3T<Root>& b) { return ray_sign(a, b, ray_box(b)); }
+template <class RT, class Box>
+CGAL::Sign ray_sign(const Vec3T<RT>& a, const Vec3T<RT>& b, const Box& eb) {
+  return ray_sign(a, ray_box(a), b, eb);
+}
+template <class RT>
+CGAL::Sign ray_sign(const Vec3T<RT>& a, const Vec3T<RT>& b) {
+  return ray_sign(a, ray_box(a), b, ray_box(b));
+}
 
 enum class RayKind { Inadmissible, RisesFirst, LowersFirst, RisesSecond, LowersSecond, FlatSecond, Undecided };
 
@@ -136,16 +151,22 @@ struct RayResult {
   std::string undecided_why;
 };
 
-template <class NT, class RT>
-RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
+// rn_box: row_boxes(c.rn)
+template <class NT, class RT, class Box>
+RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const std::vector<Box>& rn_box) {
   RayResult<NT> r;
   std::vector<std::size_t> tight;
-  const auto box = ray_box(xi);
+  const Box box = ray_box(xi);
   for (std::size_t j = 0; j < c.n; ++j) {
     if (in(S, j)) {
       continue;
     }
-    CGAL::Sign s = ray_sign(c.rn[j], xi, box);
+    CGAL::Sign s;
+    if constexpr (std::is_same_v<RT, Root>) {
+      s = ray_sign(c.rn[j], rn_box[j], xi, box);
+    } else {
+      s = sign_dot3(c.rn[j], xi);
+    }
     if (s == CGAL::NEGATIVE) {
       return r;  // penetrates at first order
     }
@@ -250,9 +271,9 @@ bool held_by_kept(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const s
 // found no realizable start), and a first-order neutral direction along which a contact separates that
 // every equilibrium needs loaded is not a motion either (at rest its force cannot vanish without an O(1)
 // acceleration, which would be a realizable start): such directions are dropped before the second order
-template <class NT, class RT>
-RayResult<NT> eval_ray(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
-  RayResult<NT> r = eval_ray_kinematic<NT>(c, S, xi);
+template <class NT, class RT, class Box>
+RayResult<NT> eval_ray(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const std::vector<Box>& rn_box) {
+  RayResult<NT> r = eval_ray_kinematic<NT>(c, S, xi, rn_box);
   if (!c.dynamic) {
     return r;
   }
@@ -501,6 +522,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
   set_cg(cm, p_WG);
   cm.dynamic = dynamic;
   const Ctx& c = cm;
+  const auto rn_box = row_boxes(c.rn);
   const Scene& scene = c.scene;
   if (dynamic) {
     out.inertia_basis = scene.inertia ? "the scene's inertia I_G = " + geom::to_rational_string(*scene.inertia) +
@@ -658,7 +680,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
     const Mask S(c.n, P.ids);
     auto key_of = [&](Dir d, std::size_t piece = 0) { return StabilityVerdict::SampleKey{S.ids, d, piece}; };
     auto handle_ray = [&](const Vec3& xi, const StabilityVerdict::SampleKey& key) {
-      RayResult<NT> rr = eval_ray<NT>(c, S, xi);
+      RayResult<NT> rr = eval_ray<NT>(c, S, xi, rn_box);
       if (rr.kind == RayKind::Inadmissible) {
         return;
       }
@@ -829,7 +851,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
       }
       // copositivity of A a² + 2B ab + C b² on a, b ≥ 0; lowering directions are confirmed by eval_ray
       auto lowering = [&](const Vec2& d) {
-        RayResult<NT> rr = eval_ray<NT>(c, S, lift(B, d));
+        RayResult<NT> rr = eval_ray<NT>(c, S, lift(B, d), rn_box);
         if (rr.kind == RayKind::LowersSecond || rr.kind == RayKind::LowersFirst) {
           std::size_t mi = record_mode(S, lift(B, d), rr);
           consider(RayKind::LowersSecond, out.modes[mi].name + " lowers the CG at second order", mi);
