@@ -1,8 +1,8 @@
 #include "poise/geom/algebraic.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <type_traits>
