@@ -81,6 +81,64 @@ std::string mode_name(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, con
 
 // --- evaluation of one direction ξ of mode S ---
 
+// sign(a·b) for the ray tests: the rational rows keep twist_model's filter; on the field, the product of
+// the components' double enclosures decides most rays without forming a value (a field product allocates
+// its exact coefficients), the exact dot product only the rest (tight contacts: exact zeros)
+// The ray ξ's side of the test: its components' enclosures (taken once per ray) and exact zeros.
+struct RayBox {
+  std::array<CGAL::Interval_nt<false>, 3> i;
+  std::array<bool, 3> zero;
+};
+RayBox ray_box(const Vec3T<Root>& xi) {
+  RayBox b;
+  for (std::size_t k = 0; k < 3; ++k) {
+    b.zero[k] = CGAL::is_zero(xi[k]);  // exact (canonical form)
+    b.i[k] = b.zero[k] ? CGAL::Interval_nt<false>(0) : CGAL::Interval_nt<false>(geom::to_interval(xi[k]));
+  }
+  return b;
+}
+struct NoBox {};
+NoBox ray_box(const Vec3&) { return {}; }
+
+// the boxes of rows on the field (the twist rows do not depend on the CG: once per verdict); none on the
+// rational path, whose sign_dot3 filters on the lazy numbers' own intervals
+std::vector<NoBox> row_boxes(const std::vector<Vec3>&) { return {}; }
+std::vector<RayBox> row_boxes(const std::vector<Vec3T<Root>>& rows) {
+  std::vector<RayBox> out;
+  out.reserve(rows.size());
+  for (const Vec3T<Root>& r : rows) out.push_back(ray_box(r));
+  return out;
+}
+
+CGAL::Sign ray_sign(const Vec3& a, NoBox, const Vec3& b, NoBox) { return sign_dot3(a, b); }
+// the enclosures were taken in the default rounding mode (GMP, MPFR inside): only their products here
+CGAL::Sign ray_sign(const Vec3T<Root>& a, const RayBox& ea, const Vec3T<Root>& b, const RayBox& eb) {
+  using I = CGAL::Interval_nt<false>;
+  bool any = false;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    I d(0);
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!ea.zero[k] && !eb.zero[k]) {
+        d += ea.i[k] * eb.i[k];
+        any = true;
+      }
+    }
+    if (!any) return CGAL::ZERO;  // a zero factor in every product
+    if (d.inf() > 0) return CGAL::POSITIVE;
+    if (d.sup() < 0) return CGAL::NEGATIVE;
+  }
+  return sign_dot3(a, b);
+}
+template <class RT, class Box>
+CGAL::Sign ray_sign(const Vec3T<RT>& a, const Vec3T<RT>& b, const Box& eb) {
+  return ray_sign(a, ray_box(a), b, eb);
+}
+template <class RT>
+CGAL::Sign ray_sign(const Vec3T<RT>& a, const Vec3T<RT>& b) {
+  return ray_sign(a, ray_box(a), b, ray_box(b));
+}
+
 enum class RayKind { Inadmissible, RisesFirst, LowersFirst, RisesSecond, LowersSecond, FlatSecond, Undecided };
 
 // NT: FT, or geom::Root on a scene with irrational curvature terms (second_order.hpp)
@@ -93,15 +151,22 @@ struct RayResult {
   std::string undecided_why;
 };
 
-template <class NT, class RT>
-RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
+// rn_box: row_boxes(c.rn)
+template <class NT, class RT, class Box>
+RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const std::vector<Box>& rn_box) {
   RayResult<NT> r;
   std::vector<std::size_t> tight;
+  const Box box = ray_box(xi);
   for (std::size_t j = 0; j < c.n; ++j) {
     if (in(S, j)) {
       continue;
     }
-    CGAL::Sign s = sign_dot3(c.rn[j], xi);
+    CGAL::Sign s;
+    if constexpr (std::is_same_v<RT, Root>) {
+      s = ray_sign(c.rn[j], rn_box[j], xi, box);
+    } else {
+      s = sign_dot3(c.rn[j], xi);
+    }
     if (s == CGAL::NEGATIVE) {
       return r;  // penetrates at first order
     }
@@ -115,7 +180,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
   for (std::size_t i = 0; i < c.n; ++i) {
     if ((in(S, i) || std::find(tight.begin(), tight.end(), i) != tight.end()) &&
         c.curv[i] == ContactCurvature::Conforming) {
-      CGAL::Sign e = sign_dot3(c.g, xi);
+      CGAL::Sign e = ray_sign(c.g, xi, box);
       if (e == CGAL::POSITIVE) {
         r.kind = RayKind::RisesFirst;
         return r;
@@ -126,7 +191,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
       return r;
     }
   }
-  CGAL::Sign e = sign_dot3(c.g, xi);
+  CGAL::Sign e = ray_sign(c.g, xi, box);
   if (e == CGAL::POSITIVE) {
     r.kind = RayKind::RisesFirst;
     return r;
@@ -138,7 +203,7 @@ RayResult<NT> eval_ray_kinematic(const CtxT<RT>& c, const Mask& S, const Vec3T<R
   auto strictly_admissible_in = [&](const LinSysT<NT, RT>& sy) {
     for (std::size_t k = 0; k < tight.size(); ++k) {
       std::size_t j = tight[k];
-      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
+      if (c.scene.contacts[j].is_frictionless() || ray_sign(c.rt[j], xi, box) == CGAL::ZERO) {
         continue;
       }
       LpResultT<NT> best = lp_min(sy, scale3(FT(-1), c.rn[j]));
@@ -193,7 +258,7 @@ bool held_by_kept(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const s
   for (std::size_t i = 0; i < c.n; ++i) {
     bool kept = in(S, i);
     if (!kept && std::find(tight.begin(), tight.end(), i) != tight.end()) {
-      kept = c.scene.contacts[i].is_frictionless() || sign_dot3(c.rt[i], xi) == CGAL::ZERO;
+      kept = c.scene.contacts[i].is_frictionless() || ray_sign(c.rt[i], xi) == CGAL::ZERO;
     }
     if (kept) {
       sub.contacts.push_back(c.scene.contacts[i]);
@@ -206,9 +271,9 @@ bool held_by_kept(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const s
 // found no realizable start), and a first-order neutral direction along which a contact separates that
 // every equilibrium needs loaded is not a motion either (at rest its force cannot vanish without an O(1)
 // acceleration, which would be a realizable start): such directions are dropped before the second order
-template <class NT, class RT>
-RayResult<NT> eval_ray(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi) {
-  RayResult<NT> r = eval_ray_kinematic<NT>(c, S, xi);
+template <class NT, class RT, class Box>
+RayResult<NT> eval_ray(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, const std::vector<Box>& rn_box) {
+  RayResult<NT> r = eval_ray_kinematic<NT>(c, S, xi, rn_box);
   if (!c.dynamic) {
     return r;
   }
@@ -457,6 +522,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
   set_cg(cm, p_WG);
   cm.dynamic = dynamic;
   const Ctx& c = cm;
+  const auto rn_box = row_boxes(c.rn);
   const Scene& scene = c.scene;
   if (dynamic) {
     out.inertia_basis = scene.inertia ? "the scene's inertia I_G = " + geom::to_rational_string(*scene.inertia) +
@@ -539,7 +605,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
     Mask S = S0;
     std::vector<std::size_t> slipping;
     for (std::size_t j : rr.tight) {
-      if (c.scene.contacts[j].is_frictionless() || sign_dot3(c.rt[j], xi) == CGAL::ZERO) {
+      if (c.scene.contacts[j].is_frictionless() || ray_sign(c.rt[j], xi) == CGAL::ZERO) {
         S.insert(j);
       } else {
         slipping.push_back(j);
@@ -614,7 +680,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
     const Mask S(c.n, P.ids);
     auto key_of = [&](Dir d, std::size_t piece = 0) { return StabilityVerdict::SampleKey{S.ids, d, piece}; };
     auto handle_ray = [&](const Vec3& xi, const StabilityVerdict::SampleKey& key) {
-      RayResult<NT> rr = eval_ray<NT>(c, S, xi);
+      RayResult<NT> rr = eval_ray<NT>(c, S, xi, rn_box);
       if (rr.kind == RayKind::Inadmissible) {
         return;
       }
@@ -785,7 +851,7 @@ StabilityVerdict verdict(CtxT<RT>& cm, const std::vector<PersistingSetT<RT>>& se
       }
       // copositivity of A a² + 2B ab + C b² on a, b ≥ 0; lowering directions are confirmed by eval_ray
       auto lowering = [&](const Vec2& d) {
-        RayResult<NT> rr = eval_ray<NT>(c, S, lift(B, d));
+        RayResult<NT> rr = eval_ray<NT>(c, S, lift(B, d), rn_box);
         if (rr.kind == RayKind::LowersSecond || rr.kind == RayKind::LowersFirst) {
           std::size_t mi = record_mode(S, lift(B, d), rr);
           consider(RayKind::LowersSecond, out.modes[mi].name + " lowers the CG at second order", mi);
