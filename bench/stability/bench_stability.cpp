@@ -4,7 +4,8 @@
 //  * BM_EquilibriumRegionRootNormals/k  the same feet with normals of irrational direction (Contact::n_root),
 //                                k = 8, 64, 512: the field path (field simplex over algebraic force rows)
 //  * BM_EquilibriumAt[Algebraic|RootNormals]/k  the per-CG witness (equilibrium_at, Simplex), rational /
-//                                algebraic-point / algebraic-normal feet
+//                                algebraic-point / algebraic-normal feet; BM_EquilibriumAtCached*: the same
+//                                with a WitnessCache kept over the calls (the stability region's way)
 //  * BM_EquilibriumSideOf/k      per-CG equilibrium verdict against the computed region (region.side_of)
 //  * BM_EquilibriumClassify/k    the same verdict through certify.hpp's EquilibriumClassifier (interval filter,
 //                                exact fallback); BM_EquilibriumClassifyAlgebraic/k on the algebraic feet
@@ -37,6 +38,7 @@
 #include "poise/io/scene_reader.hpp"
 #include "poise/stability/certify.hpp"
 #include "poise/stability/equilibrium_region.hpp"
+#include "poise/stability/equilibrium_witness.hpp"
 #include "poise/stability/stability_at.hpp"
 #include "poise/stability/stability_region.hpp"
 #include "poise/viz/sweep.hpp"
@@ -142,8 +144,30 @@ BENCHMARK(BM_EquilibriumAt)->Arg(8)->Arg(64)->Unit(benchmark::kMicrosecond);
 void BM_EquilibriumAtRootNormals(benchmark::State& state) {
   equilibrium_at_bench(state, feet_scene_root_normals(static_cast<int>(state.range(0))));
 }
-BENCHMARK(BM_EquilibriumAtAlgebraic)->Arg(8)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquilibriumAtAlgebraic)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EquilibriumAtRootNormals)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
+
+// the same witness with one WitnessCache for the region (as the stability region asks it): the CG-independent
+// strip ends and support points solved once, then per CG only the mix to its moment; 100 CGs in turn
+void equilibrium_at_cached_bench(benchmark::State& state, const st::Scene& s) {
+  const st::EquilibriumRegion r = st::equilibrium_region(s);
+  st::WitnessCache cache;
+  int i = 0;
+  for (auto _ : state) {
+    const Point2 G(FT(1) / FT(2) + FT(1 + i) / FT(1000), 1);
+    i = (i + 1) % 100;
+    st::EquilibriumVerdict v = st::equilibrium_at(s, r, G, st::SupportMethod::Simplex, cache);
+    benchmark::DoNotOptimize(v.equilibrium);
+  }
+}
+void BM_EquilibriumAtCachedAlgebraic(benchmark::State& state) {
+  equilibrium_at_cached_bench(state, feet_scene_algebraic(static_cast<int>(state.range(0))));
+}
+void BM_EquilibriumAtCachedRootNormals(benchmark::State& state) {
+  equilibrium_at_cached_bench(state, feet_scene_root_normals(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_EquilibriumAtCachedAlgebraic)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquilibriumAtCachedRootNormals)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
 
 void BM_EquilibriumSideOf(benchmark::State& state) {
   const st::Scene s = feet_scene(static_cast<int>(state.range(0)));

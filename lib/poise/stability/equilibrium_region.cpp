@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <map>
 #include <memory>
 
 #include <CGAL/Interval_nt.h>
@@ -16,6 +17,7 @@
 #include "poise/stability/lazy_number.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
+#include "poise/stability/equilibrium_witness.hpp"
 
 namespace poise::stability {
 
@@ -1245,7 +1247,7 @@ FieldEnd field_end_of(const AlgebraicEnd& end) {
   return out;
 }
 
-// The moment step shared by max_support_point_alg and max_support_point_field: lo, hi the ends of the force
+// The moment step of WitnessCache::Impl::witness_point on either path: lo, hi the ends of the force
 // rows over the generators ids (feasible; index i of x, ray, tight is generator ids[i]), m the moments of all
 // generators, support(on, α) the force rows' maximal-support point on the generators `on`.
 template <class Support>
@@ -1314,6 +1316,12 @@ bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::
   return true;
 }
 
+// The two ends of the force rows over the generators ids (feasible = false: no balance α ≥ 0 on them).
+struct ForceEnds {
+  bool feasible = false;
+  FieldEnd lo, hi;
+};
+
 // A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R, Σ α m = v} on an algebraic scene, from
 // the force LP alone: its moment range [v_lo, v_hi] (Root ends). v outside: none. v at an end: the
 // equilibria are that end's optimal face, the balances of the forces on its tight generators (the moment is
@@ -1321,39 +1329,41 @@ bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::
 // of the forces does so at the moment v too (mix α' with a balance whose moment lies beyond v), so the
 // support is the force rows' maximal one; its point α⁰ is moved to the moment v along the segment to the end
 // beyond v (or along a ray of the force rows when that end is infinite): α is then irrational in general.
-bool max_support_point_alg(const AlgebraicEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
-                           const geom::Root& v, std::vector<geom::Root>& alpha) {
+// These are the ends (CG-independent); support_at_moment is the step at v.
+ForceEnds algebraic_ends(const AlgebraicEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W) {
   using geom::Root;
-  const std::size_t ne = X.m.size();
-  const std::vector<std::size_t> ids = allowed_ids(allowed);
   const std::size_t k = ids.size();
   ExactSimplex lp = force_lp(X, ids, R_W);
+  ForceEnds out;
   if (!lp.find_feasible()) {
-    return false;
+    return out;
   }
   std::vector<Root> m(k), neg(k);
   for (std::size_t i = 0; i < k; ++i) {
     m[i] = X.m[ids[i]];
     neg[i] = -m[i];
   }
+  // in this order: the second end starts from the first one's basis
+  out.lo = field_end_of(algebraic_end(lp, neg, true));
+  out.hi = field_end_of(algebraic_end(lp, m, true));
+  out.feasible = true;
+  return out;
+}
+
+// the rational force rows' maximal-support point (rational α) on a set of generators
+bool algebraic_support(const AlgebraicEdges& X, const std::vector<bool>& on, const Vector2& R_W,
+                       std::vector<geom::Root>& out) {
   const auto& Re = CGAL::exact(R_W);
   const std::array<FT::ET, 2> b{Re.x(), Re.y()};
-  // the rational force rows' maximal-support point (rational α) on a set of generators
-  auto support = [&](const std::vector<bool>& on, std::vector<Root>& out) {
-    std::vector<FT> a;
-    if (!max_support_point_lp<2>(X.e, on, b, a)) {
-      return false;
-    }
-    out.assign(ne, Root(0));
-    for (std::size_t j = 0; j < ne; ++j) {
-      out[j] = a[j];
-    }
-    return true;
-  };
-  // in this order: the second end starts from the first one's basis
-  const FieldEnd lo = field_end_of(algebraic_end(lp, neg, true));
-  const FieldEnd hi = field_end_of(algebraic_end(lp, m, true));
-  return support_at_moment(X.m, ids, lo, hi, v, support, allowed, alpha);
+  std::vector<FT> a;
+  if (!max_support_point_lp<2>(X.e, on, b, a)) {
+    return false;
+  }
+  out.assign(X.m.size(), geom::Root(0));
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    out[j] = a[j];
+  }
+  return true;
 }
 
 // A maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R} with algebraic e (2 rows): the
@@ -1476,40 +1486,102 @@ bool force_support_point(const std::vector<geom::RootPoint>& e, const std::vecto
   return true;
 }
 
-// max_support_point_alg with algebraic force rows (irrational contact normals): the moment range by the field
-// simplex, the faces and the interior by force_support_point
-bool max_support_point_field(const FieldEdges& X, const std::vector<bool>& allowed, const Vector2& R_W,
-                             const geom::Root& v, std::vector<geom::Root>& alpha) {
-  const std::vector<std::size_t> ids = allowed_ids(allowed);
-  const FieldEnd lo = field_end(X, ids, R_W, -1);
-  if (lo.status == SimplexSolution::Status::Infeasible) {
-    return false;
+// algebraic_ends with algebraic force rows (irrational contact normals): the moment range by the field
+// simplex; the faces and the interior by force_support_point
+ForceEnds field_ends(const FieldEdges& X, const std::vector<std::size_t>& ids, const Vector2& R_W) {
+  ForceEnds out;
+  out.lo = field_end(X, ids, R_W, -1);
+  if (out.lo.status == SimplexSolution::Status::Infeasible) {
+    return out;
   }
-  const geom::RootPoint R{geom::Root(R_W.x()), geom::Root(R_W.y())};
-  auto support = [&](const std::vector<bool>& on, std::vector<geom::Root>& out) {
-    return force_support_point(X.e, on, R, out);
-  };
-  return support_at_moment(X.m, ids, lo, field_end(X, ids, R_W, +1), v, support, allowed, alpha);
+  out.hi = field_end(X, ids, R_W, +1);
+  out.feasible = true;
+  return out;
 }
 
+}  // namespace
+
+// The CG-independent parts of the algebraic witness: the edges once, the ends and the force rows'
+// maximal-support points per set of generators (deterministic functions of that set, so reusing them
+// leaves the witness unchanged).
+struct WitnessCache::Impl {
+  bool filled = false;
+  bool root_normals = false;
+  std::size_t n_edges = 0;
+  Vector2 R_W;
+  AlgebraicEdges A;  // rational force rows (irrational points only)
+  FieldEdges X;      // the edges as Root columns either way
+  geom::RootPoint R{geom::Root(0), geom::Root(0)};
+  std::map<std::vector<bool>, ForceEnds> ends;  // by allowed set
+  std::map<std::vector<bool>, std::pair<bool, std::vector<geom::Root>>> supports;  // by generator set
+
+  void fill(const Scene& scene, const EquilibriumRegion& region) {
+    if (filled) {
+      POISE_CHECK_ARG(region.edges.size() == n_edges && region.R_W == R_W,
+                      "equilibrium_at: the witness cache belongs to another region (" + std::to_string(n_edges) +
+                          " edges, found " + std::to_string(region.edges.size()) + ")");
+      return;
+    }
+    root_normals = scene.has_root_normals();
+    if (root_normals) {
+      X = field_edges(scene, region.edges);
+    } else {
+      A = algebraic_edges(scene, region.edges);
+      X.m = A.m;
+      for (const auto& e : A.e) {
+        X.e.push_back({geom::Root(FT(e[0])), geom::Root(FT(e[1]))});
+      }
+    }
+    n_edges = region.edges.size();
+    R_W = region.R_W;
+    R = {geom::Root(R_W.x()), geom::Root(R_W.y())};
+    filled = true;
+  }
+
+  const ForceEnds& ends_of(const std::vector<bool>& allowed) {
+    auto it = ends.find(allowed);
+    if (it == ends.end()) {
+      const std::vector<std::size_t> ids = allowed_ids(allowed);
+      it = ends.emplace(allowed, root_normals ? field_ends(X, ids, R_W) : algebraic_ends(A, ids, R_W)).first;
+    }
+    return it->second;
+  }
+
+  bool support(const std::vector<bool>& on, std::vector<geom::Root>& alpha) {
+    auto it = supports.find(on);
+    if (it == supports.end()) {
+      std::vector<geom::Root> a;
+      const bool ok = root_normals ? force_support_point(X.e, on, R, a) : algebraic_support(A, on, R_W, a);
+      it = supports.emplace(on, std::make_pair(ok, std::move(a))).first;
+    }
+    alpha = it->second.second;
+    return it->second.first;
+  }
+
+  // a maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R, Σ α m = v} (algebraic_ends)
+  bool witness_point(const std::vector<bool>& allowed, const geom::Root& v, std::vector<geom::Root>& alpha) {
+    const ForceEnds& e = ends_of(allowed);
+    if (!e.feasible) {
+      return false;
+    }
+    auto sup = [this](const std::vector<bool>& on, std::vector<geom::Root>& out) { return support(on, out); };
+    return support_at_moment(X.m, allowed_ids(allowed), e.lo, e.hi, v, sup, allowed, alpha);
+  }
+};
+
+WitnessCache::WitnessCache() : impl_(std::make_unique<Impl>()) {}
+WitnessCache::~WitnessCache() = default;
+
+namespace {
+
 // equilibrium_at's witness on an algebraic scene (Interior is Simplex there); fills the *_root fields.
-// Simplex: max_support_point_field on irrational normals, max_support_point_alg (rational force rows) else.
+// Simplex: field_ends on irrational normals, algebraic_ends (rational force rows) else, through the cache.
 void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, const geom::Root& v, SupportMethod method,
-                       EquilibriumVerdict& out) {
+                       WitnessCache::Impl& cache, EquilibriumVerdict& out) {
   using geom::Root;
   const std::size_t n = scene.contacts.size();
-  const bool root_normals = scene.has_root_normals();
-  AlgebraicEdges A;
-  FieldEdges X;  // the edges as Root columns either way
-  if (root_normals) {
-    X = field_edges(scene, region.edges);
-  } else {
-    A = algebraic_edges(scene, region.edges);
-    X.m = A.m;
-    for (const auto& e : A.e) {
-      X.e.push_back({Root(FT(e[0])), Root(FT(e[1]))});
-    }
-  }
+  cache.fill(scene, region);
+  const FieldEdges& X = cache.X;
   std::vector<Root> alpha;
   if (method == SupportMethod::Enumeration) {
     std::vector<Col<Root>> cols;
@@ -1528,8 +1600,7 @@ void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, cons
     out.friction_saturated = saturation_search<Root>(
         region.edges, n,
         [&](const std::vector<bool>& allowed, std::vector<Root>& a) {
-          return root_normals ? max_support_point_field(X, allowed, region.R_W, v, a)
-                              : max_support_point_alg(A, allowed, region.R_W, v, a);
+          return cache.witness_point(allowed, v, a);
         },
         alpha);
   }
@@ -1562,9 +1633,18 @@ void algebraic_witness(const Scene& scene, const EquilibriumRegion& region, cons
 
 EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
                                   SupportMethod method) {
+  WitnessCache cache;  // this call's: the saturation search still shares ends between its rounds
+  return equilibrium_at(scene, region, p_WG, method, cache);
+}
+
+EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& region, const Point2& p_WG,
+                                  SupportMethod method, WitnessCache& cache) {
   EquilibriumVerdict out;
   const std::size_t n = scene.contacts.size();
   if (region.algebraic) {
+    if (cache.impl().filled) {
+      cache.impl().fill(scene, region);  // only checks: another region's cache refused wherever the CG lies
+    }
     out.f_root.assign(n, geom::RootPoint{geom::Root(0), geom::Root(0)});
     out.normal_part_root.assign(n, geom::Root(0));
     out.tangent_part_root.assign(n, geom::Root(0));
@@ -1596,7 +1676,7 @@ EquilibriumVerdict equilibrium_at(const Scene& scene, const EquilibriumRegion& r
     return out;
   };
   if (region.algebraic) {  // v = s(G) − m_F exactly (m_F irrational at irrational force points)
-    algebraic_witness(scene, region, region.s_of(p_WG) - region.m_F_exact(), method, out);
+    algebraic_witness(scene, region, region.s_of(p_WG) - region.m_F_exact(), method, cache.impl(), out);
     return finish();
   }
   const FT v = region.s_of(p_WG) - region.m_F;  // rational scene: m_F_root unset

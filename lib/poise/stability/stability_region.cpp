@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "poise/core/check.hpp"
+#include "poise/stability/equilibrium_witness.hpp"
 #include "poise/stability/lazy_number.hpp"
 #include "poise/stability/translated_scene.hpp"
 
@@ -37,6 +38,8 @@ struct Frame {
   // the verdicts at τ = 0 by s: band_roots and the band samples ask them both, band_roots again in each
   // round of new cuts (the other heights repeat less; kept too, they would double a region's memory at k = 256)
   mutable std::map<FT, StabilityVerdict, LessFT> verdicts{};
+  // the CG-independent part of the witnesses on an algebraic region (strip ends per allowed set), once
+  mutable std::unique_ptr<WitnessCache> witness_cache{};
 };
 
 // the line s(G) = s of this frame, in W, for notes
@@ -61,7 +64,11 @@ StabilityVerdict verdict_uncached(const Frame& f, const FT& s, const FT& tau) {
     return stability_at(*f.context, f.region, G, f.criterion, it->second);
   }
   auto witness = [&]() -> const EquilibriumVerdict& {
-    return f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G, SupportMethod::Interior)).first->second;
+    if (!f.witness_cache) {
+      f.witness_cache = std::make_unique<WitnessCache>();
+    }
+    return f.equilibria.emplace(s, equilibrium_at(f.scene, f.region, G, SupportMethod::Interior, *f.witness_cache))
+        .first->second;
   };
   if (f.region.side_of(G) == CGAL::ON_UNBOUNDED_SIDE) {
     return stability_at(*f.context, f.region, G, f.criterion, witness());  // no force search there
