@@ -1247,9 +1247,16 @@ FieldEnd field_end_of(const AlgebraicEnd& end) {
   return out;
 }
 
+// a maximal-support point of the force rows on a set of generators, and its moment Σ α m
+struct SupportPoint {
+  bool ok = false;
+  std::vector<geom::Root> alpha;
+  geom::Root moment;
+};
+
 // The moment step of WitnessCache::Impl::witness_point on either path: lo, hi the ends of the force
 // rows over the generators ids (feasible; index i of x, ray, tight is generator ids[i]), m the moments of all
-// generators, support(on, α) the force rows' maximal-support point on the generators `on`.
+// generators, support(on) the force rows' maximal-support point on the generators `on` (a SupportPoint).
 template <class Support>
 bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::size_t>& ids, const FieldEnd& lo,
                        const FieldEnd& hi, const geom::Root& v, const Support& support, const std::vector<bool>& allowed,
@@ -1269,18 +1276,15 @@ bool support_at_moment(const std::vector<geom::Root>& m, const std::vector<std::
     for (std::size_t i = 0; i < k; ++i) {
       face[ids[i]] = end.tight[i];
     }
-    const bool ok = support(face, alpha);
-    POISE_ASSERT(ok);  // the end's optimal vertex is such a balance
+    const SupportPoint& sp = support(face);
+    POISE_ASSERT(sp.ok);  // the end's optimal vertex is such a balance
+    alpha = sp.alpha;
     return true;
   }
-  const bool ok = support(allowed, alpha);
-  POISE_ASSERT(ok);
-  Root v0;
-  for (std::size_t j = 0; j < ne; ++j) {
-    if (!detail::is_zero(alpha[j])) {
-      v0 += m[j] * alpha[j];
-    }
-  }
+  const SupportPoint& sp = support(allowed);
+  POISE_ASSERT(sp.ok);
+  alpha = sp.alpha;
+  const Root& v0 = sp.moment;
   const CGAL::Comparison_result c0 = geom::compare(v0, v);
   if (c0 == CGAL::EQUAL) {
     return true;
@@ -1513,7 +1517,7 @@ struct WitnessCache::Impl {
   FieldEdges X;      // the edges as Root columns either way
   geom::RootPoint R{geom::Root(0), geom::Root(0)};
   std::map<std::vector<bool>, ForceEnds> ends;  // by allowed set
-  std::map<std::vector<bool>, std::pair<bool, std::vector<geom::Root>>> supports;  // by generator set
+  std::map<std::vector<bool>, SupportPoint> supports;  // by generator set
 
   void fill(const Scene& scene, const EquilibriumRegion& region) {
     if (filled) {
@@ -1547,15 +1551,21 @@ struct WitnessCache::Impl {
     return it->second;
   }
 
-  bool support(const std::vector<bool>& on, std::vector<geom::Root>& alpha) {
+  const SupportPoint& support(const std::vector<bool>& on) {
     auto it = supports.find(on);
     if (it == supports.end()) {
-      std::vector<geom::Root> a;
-      const bool ok = root_normals ? force_support_point(X.e, on, R, a) : algebraic_support(A, on, R_W, a);
-      it = supports.emplace(on, std::make_pair(ok, std::move(a))).first;
+      SupportPoint p;
+      p.ok = root_normals ? force_support_point(X.e, on, R, p.alpha) : algebraic_support(A, on, R_W, p.alpha);
+      if (p.ok) {
+        for (std::size_t j = 0; j < p.alpha.size(); ++j) {
+          if (!detail::is_zero(p.alpha[j])) {
+            p.moment += X.m[j] * p.alpha[j];
+          }
+        }
+      }
+      it = supports.emplace(on, std::move(p)).first;
     }
-    alpha = it->second.second;
-    return it->second.first;
+    return it->second;
   }
 
   // a maximal-support point of {α ≥ 0 on the allowed edges : Σ α e = R, Σ α m = v} (algebraic_ends)
@@ -1564,7 +1574,7 @@ struct WitnessCache::Impl {
     if (!e.feasible) {
       return false;
     }
-    auto sup = [this](const std::vector<bool>& on, std::vector<geom::Root>& out) { return support(on, out); };
+    auto sup = [this](const std::vector<bool>& on) -> const SupportPoint& { return support(on); };
     return support_at_moment(X.m, allowed_ids(allowed), e.lo, e.hi, v, sup, allowed, alpha);
   }
 };
