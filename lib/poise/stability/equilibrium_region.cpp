@@ -10,6 +10,7 @@
 
 #include "poise/core/check.hpp"
 #include "poise/core/limits.hpp"
+#include "poise/stability/equilibrium_witness.hpp"
 #include "poise/stability/exact_rref.hpp"
 #include "poise/stability/exact_simplex.hpp"
 #include "poise/stability/field_simplex.hpp"
@@ -17,7 +18,6 @@
 #include "poise/stability/lazy_number.hpp"
 #include "poise/stability/loads.hpp"
 #include "poise/stability/lp2.hpp"
-#include "poise/stability/equilibrium_witness.hpp"
 
 namespace poise::stability {
 
