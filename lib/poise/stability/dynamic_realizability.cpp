@@ -1,6 +1,7 @@
 #include "poise/stability/dynamic_realizability.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <set>
 #include <type_traits>
@@ -227,6 +228,82 @@ LpResult lp_max(std::size_t n, const std::vector<FieldRow<Root>>& rows, const st
     *x = std::move(sol.x);
   }
   return r;
+}
+
+// {x ≥ 0 : rows} is nonempty, exactly. Rational rows: the exact simplex.
+bool lp_feasible(std::size_t n, const std::vector<SimplexRow>& rows) {
+  return lp_max(n, rows, std::vector<FT>(n, FT(0)), nullptr).optimal;
+}
+
+// x satisfies every row exactly (x ≥ 0 is the caller's)
+template <class X>
+bool satisfies(const std::vector<FieldRow<Root>>& rows, const std::vector<X>& x) {
+  for (const FieldRow<Root>& row : rows) {
+    Root ax(0);
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      if (!CGAL::is_zero(x[j])) ax += row.a[j] * x[j];
+    }
+    const CGAL::Comparison_result c = geom::compare(ax, row.b);
+    if (row.rel == SimplexRow::Rel::Eq ? c != CGAL::EQUAL
+                                       : (row.rel == SimplexRow::Rel::Le ? c == CGAL::LARGER : c == CGAL::SMALLER)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Rows over the field: first a point proposed by the double simplex and certified exactly — the double point
+// itself as a rational (strictly inside every row it does not meet: the common case on the box certificates'
+// homogeneous rows), else the vertex of its positive variables P solved in the field from its tight rows (a
+// unique solution), checked x_P > 0 and on every row; a proposal that fails says nothing and the field
+// simplex decides.
+bool lp_feasible(std::size_t n, const std::vector<FieldRow<Root>>& rows) {
+  std::vector<FieldRow<double>> drows(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    drows[r].rel = rows[r].rel;
+    drows[r].b = geom::to_double(rows[r].b);
+    for (const Root& a : rows[r].a) drows[r].a.push_back(geom::to_double(a));
+  }
+  const FieldSolution<double> d = field_simplex_maximize<double>(n, drows, std::vector<double>(n, 0.0), 8 * (n + rows.size()));
+  if (!d.stopped && d.status == SimplexSolution::Status::Optimal && d.x.size() == n) {
+    std::vector<FT> xq(n, FT(0));
+    for (std::size_t j = 0; j < n; ++j) {
+      if (d.x[j] > 0) xq[j] = FT(d.x[j]);  // exact: a double is a rational
+    }
+    if (satisfies(rows, xq)) return true;
+    std::vector<std::size_t> P;
+    double scale = 1;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (d.x[j] > 1e-9) P.push_back(j);
+      scale = std::max(scale, std::abs(d.x[j]));
+    }
+    // the rows the proposal meets with equality (to rounding), as [A_P | b]
+    std::vector<std::vector<Root>> M;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      double ax = 0, mag = std::abs(drows[r].b);
+      for (std::size_t j : P) {
+        ax += drows[r].a[j] * d.x[j];
+        mag += std::abs(drows[r].a[j]) * scale;
+      }
+      if (rows[r].rel == SimplexRow::Rel::Eq || std::abs(ax - drows[r].b) <= 1e-9 * std::max(mag, 1.0)) {
+        std::vector<Root> m;
+        for (std::size_t j : P) m.push_back(rows[r].a[j]);
+        m.push_back(rows[r].b);
+        M.push_back(std::move(m));
+      }
+    }
+    const std::vector<std::size_t> piv = detail::rref(M, P.size());
+    if (piv.size() == P.size()) {  // unique (and, when the rows agree, consistent: checked below)
+      std::vector<Root> x(n, Root(0));
+      bool ok = true;
+      for (std::size_t i = 0; i < piv.size() && ok; ++i) {
+        x[P[piv[i]]] = M[i][P.size()];
+        ok = CGAL::is_positive(x[P[piv[i]]]);
+      }
+      if (ok && satisfies(rows, x)) return true;
+    }
+  }
+  return lp_max(n, rows, std::vector<Root>(n, Root(0)), nullptr).optimal;
 }
 
 // One LP: variables α (one per generator), [ω_aux], t. u = (w0_F + Σ α F_k, Ω) with Ω = κ τ_G(α) (known),
@@ -890,7 +967,7 @@ bool dual_certificate(const GridCases<NT>& g) {
     for (const auto& [r, sg] : vars) a.push_back(sg > 0 ? per_row[r][b] : -per_row[r][b]);
     rows.push_back(lp_row(a, SimplexRow::Rel::Le, NT(0)));
   }
-  return lp_max(vars.size(), rows, std::vector<NT>(vars.size(), NT(0)), nullptr).optimal;
+  return lp_feasible(vars.size(), rows);
 }
 
 // Primal certificate on the box: a witness bilinear in the CG (its values at the 4 corners ≥ 0) of the
