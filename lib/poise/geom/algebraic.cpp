@@ -721,8 +721,7 @@ CGAL::Comparison_result compare(const Root& x, const Root& y) {
 
 bool operator==(const Root& x, const Root& y) {
   if (x.is_rational() && y.is_rational()) return compare_ft(x.rational_part(), y.rational_part()) == CGAL::EQUAL;
-  const Root d = x - y;
-  return d.is_rational() && CGAL::is_zero(d.rational_part());
+  return is_zero_value(x - y);
 }
 
 Root sqrt_root(const FT& q) { return sqrt_root(q, nullptr); }
