@@ -15,6 +15,11 @@ std::optional<Point2> rational_point(const RootPoint& p) {
 }
 
 RootPoint plus(const RootPoint& a, const RootPoint& b) { return {a.x + b.x, a.y + b.y}; }
+RootPoint minus(const RootPoint& a, const RootPoint& b) { return {a.x - b.x, a.y - b.y}; }
+// the rational stand-in of a translated point: its nearest doubles (relative error 2^-53; the translated
+// scene is never drawn, and the engine reads point_root() on it); rational_near's 1e-15 m would cost exact
+// brackets per contact on every decided line
+Point2 nearest_doubles(const RootPoint& p) { return Point2(FT(geom::to_double(p.x)), FT(geom::to_double(p.y))); }
 RootPoint of(const Point2& p) { return {Root(p.x()), Root(p.y())}; }
 
 // a point field pair (rational q, algebraic r; exclusive, as the engine fills them) moved by P
@@ -36,21 +41,18 @@ Scene translated_scene(const Scene& scene, const RootPoint& P) {
   const std::optional<Point2> Pr = rational_point(P);
   Scene t = scene;
   for (Contact& c : t.contacts) {
-    const RootPoint p = c.point_root();
-    c.p_root = RootPoint{p.x - P.x, p.y - P.y};
-    // for drawing only (the engine reads point_root() on such scenes)
-    c.p_WC = Point2(FT(geom::to_double(c.p_root->x)), FT(geom::to_double(c.p_root->y)));
+    c.p_root = minus(c.point_root(), P);
+    c.p_WC = nearest_doubles(*c.p_root);
   }
   for (AppliedForce& a : t.applied) {
     if (a.at_cg) continue;
-    const RootPoint p = a.point_root();
-    const RootPoint q{p.x - P.x, p.y - P.y};
+    const RootPoint q = minus(a.point_root(), P);
     if (const std::optional<Point2> qr = rational_point(q)) {  // rational offsets keep rational scenes rational
       a.p_WP = *qr;
       a.p_root.reset();
     } else {
       a.p_root = q;
-      a.p_WP = Point2(FT(geom::to_double(q.x)), FT(geom::to_double(q.y)));  // for drawing only
+      a.p_WP = nearest_doubles(q);
     }
   }
   if (t.p_WG) {
