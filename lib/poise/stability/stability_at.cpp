@@ -81,9 +81,6 @@ std::string mode_name(const CtxT<RT>& c, const Mask& S, const Vec3T<RT>& xi, con
 
 // --- evaluation of one direction ξ of mode S ---
 
-// sign(a·b) for the ray tests: the rational rows keep twist_model's filter; on the field, the product of
-// the components' double enclosures decides most rays without forming a value (a field product allocates
-// its exact coefficients), the exact dot product only the rest (tight contacts: exact zeros)
 // The ray ξ's side of the test: its components' enclosures (taken once per ray) and exact zeros.
 struct RayBox {
   std::array<CGAL::Interval_nt<false>, 3> i;
@@ -110,6 +107,9 @@ std::vector<RayBox> row_boxes(const std::vector<Vec3T<Root>>& rows) {
   return out;
 }
 
+// sign(a·b) for the ray tests: the rational rows keep twist_model's filter; on the field, the product of
+// the components' double enclosures decides most rays without forming a value (a field product allocates
+// its exact coefficients), the exact dot product only the rest (tight contacts: exact zeros)
 CGAL::Sign ray_sign(const Vec3& a, NoBox, const Vec3& b, NoBox) { return sign_dot3(a, b); }
 // the enclosures were taken in the default rounding mode (GMP, MPFR inside): only their products here
 CGAL::Sign ray_sign(const Vec3T<Root>& a, const RayBox& ea, const Vec3T<Root>& b, const RayBox& eb) {
